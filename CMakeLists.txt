@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.16)
+project(sepia2_cosim LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings apply to the project's own code only (Verilator's generated C++ and
+# SystemC's headers are outside our control and get no -Werror).
+set(SEPIA_WARNINGS -Wall -Wextra)
+
+find_package(verilator 5.0 REQUIRED HINTS /usr/share/verilator)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+find_package(glm REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Catch2 2 REQUIRED)
+
+enable_testing()
+
+add_subdirectory(host)
+add_subdirectory(rtl)
+add_subdirectory(systemc)
+add_subdirectory(tests)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,19 @@
+# rtl/: the Sepia-2 board's Verilog, verilated to C++ (no SYSTEMC keyword: a SystemC
+# module in systemc/ owns and clocks the model in batches of cycles).
+add_library(sepia_rtl STATIC)
+set(SEPIA_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
+foreach(width 8)
+  verilate(sepia_rtl
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend.v
+    TOP_MODULE sepia_blend
+    PREFIX Vsepia_blend${width}
+    VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
+endforeach()
+target_include_directories(sepia_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# `cmake --build build --target lint` runs verilator -Wall over every module.
+file(GLOB SEPIA_RTL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.v)
+add_custom_target(lint
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/lint_rtl.sh
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..
+  COMMENT "verilator --lint-only -Wall on rtl/")

@@ -1,0 +1,36 @@
+#include "blend_rtl.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "Vsepia_blend8.h"
+#include "blend_rtl_driver.h"
+
+namespace sepia {
+namespace {
+
+template <class Model>
+class BlendRtlImpl final : public BlendRtl {
+ public:
+  void set_stalls(const StallPattern& s) override { d_.set_stalls(s); }
+  void begin(const uint64_t* f, const uint64_t* b, uint64_t* o, size_t n) override {
+    d_.begin(f, b, o, n);
+  }
+  uint64_t run(uint64_t max_cycles) override { return d_.run(max_cycles); }
+  bool done() const override { return d_.done(); }
+  uint64_t cycles() const override { return d_.cycles(); }
+  uint64_t handshake_violations() const override { return d_.handshake_violations(); }
+  uint64_t stall_cycles() const override { return d_.stall_cycles(); }
+
+ private:
+  BlendRtlDriver<Model> d_;
+};
+
+}  // namespace
+
+std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width) {
+  if (width == 8) return std::make_unique<BlendRtlImpl<Vsepia_blend8>>();
+  throw std::invalid_argument("no verilated blend core for channel width " + std::to_string(width));
+}
+
+}  // namespace sepia

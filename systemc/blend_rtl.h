@@ -1,0 +1,36 @@
+// The Verilated blend core behind a plain interface, so that SystemC code never includes
+// Verilator's headers (and the other way round) and the channel width is a run-time
+// choice. The cycle loop itself is BlendRtlDriver (blend_rtl_driver.h).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+namespace sepia {
+
+// Random idle and backpressure, in percent of cycles; 0/0 is the stall-free run.
+struct StallPattern {
+  unsigned idle_percent = 0;
+  unsigned backpressure_percent = 0;
+  uint64_t seed = 1;
+};
+
+class BlendRtl {
+ public:
+  virtual ~BlendRtl() = default;
+  virtual void set_stalls(const StallPattern& s) = 0;
+  // Starts streaming n pixel pairs; the arrays must stay valid until done().
+  virtual void begin(const uint64_t* front, const uint64_t* back, uint64_t* out, size_t n) = 0;
+  // Clocks up to max_cycles, stopping once every output has arrived; returns cycles clocked.
+  virtual uint64_t run(uint64_t max_cycles) = 0;
+  virtual bool done() const = 0;
+  virtual uint64_t cycles() const = 0;
+  virtual uint64_t handshake_violations() const = 0;
+  virtual uint64_t stall_cycles() const = 0;
+};
+
+// Channel widths with a verilated model: 8. Throws std::invalid_argument otherwise.
+std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width);
+
+}  // namespace sepia

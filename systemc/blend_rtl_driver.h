@@ -1,0 +1,128 @@
+// A plain C++ cycle loop around a Verilated blend core (no SystemC in here).
+//
+// It streams pixel pairs into the core's valid/ready input and collects its output,
+// optionally inserting random idle cycles on the source and random backpressure on the
+// sink, and checks the handshake rules on the output every cycle. It is resumable
+// (begin(), then run() in batches of cycles), so the SystemC board wrapper can clock it
+// with a quantum, and the same loop run flat out is the simulation-speed anchor.
+#pragma once
+
+#include <verilated.h>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+
+#include "blend_rtl.h"
+
+namespace sepia {
+
+template <class Model>
+class BlendRtlDriver {
+ public:
+  BlendRtlDriver() : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(ctx_.get())) {
+    reset();
+  }
+
+  void reset() {
+    m_->rst_ni = 0;
+    m_->in_valid_i = 0;
+    m_->out_ready_i = 1;
+    for (int i = 0; i < 2; ++i) tick();
+    m_->rst_ni = 1;
+  }
+
+  void set_stalls(const StallPattern& s) {
+    stalls_ = s;
+    rng_ = s.seed ? s.seed : 1;
+  }
+
+  // Starts streaming n pixel pairs; front/back/out must stay valid until done().
+  void begin(const uint64_t* front, const uint64_t* back, uint64_t* out, size_t n) {
+    front_ = front;
+    back_ = back;
+    out_ = out;
+    n_ = n;
+    in_pos_ = out_pos_ = 0;
+    offering_ = false;
+  }
+
+  bool done() const { return out_pos_ == n_; }
+
+  // Clocks up to max_cycles cycles, stopping early once every output has arrived.
+  // Returns the number of cycles clocked.
+  uint64_t run(uint64_t max_cycles) {
+    uint64_t k = 0;
+    for (; k < max_cycles && !done(); ++k) cycle();
+    return k;
+  }
+
+  uint64_t cycles() const { return cycles_; }
+  uint64_t handshake_violations() const { return violations_; }
+  uint64_t stall_cycles() const { return stall_cycles_; }
+
+ private:
+  bool chance(unsigned percent) {
+    if (percent == 0) return false;
+    rng_ ^= rng_ << 13;
+    rng_ ^= rng_ >> 7;
+    rng_ ^= rng_ << 17;
+    return rng_ % 100 < percent;
+  }
+
+  void tick() {
+    m_->clk_i = 0;
+    m_->eval();
+    m_->clk_i = 1;
+    m_->eval();
+  }
+
+  void cycle() {
+    // A source may go idle only between transfers: once valid, it holds until accepted.
+    if (!offering_ && in_pos_ < n_ && !chance(stalls_.idle_percent)) offering_ = true;
+    m_->in_valid_i = offering_;
+    if (offering_) {
+      m_->in_front_i = front_[in_pos_];
+      m_->in_back_i = back_[in_pos_];
+    }
+    const bool accept = !chance(stalls_.backpressure_percent);
+    m_->out_ready_i = accept;
+    m_->clk_i = 0;
+    m_->eval();
+
+    const bool out_valid = m_->out_valid_o;
+    const uint64_t out_data = m_->out_data_o;
+    if (held_valid_ && (!out_valid || out_data != held_data_)) ++violations_;
+    held_valid_ = out_valid && !accept;
+    held_data_ = out_data;
+    if (out_valid && accept) {
+      if (out_pos_ >= n_) throw std::logic_error("blend core produced more pixels than it was given");
+      out_[out_pos_++] = out_data;
+    }
+    if (out_valid && !accept) ++stall_cycles_;
+    const bool in_fire = offering_ && m_->in_ready_o;
+
+    m_->clk_i = 1;
+    m_->eval();
+    if (in_fire) {
+      ++in_pos_;
+      offering_ = false;
+    }
+    ++cycles_;
+  }
+
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<Model> m_;
+  StallPattern stalls_;
+  uint64_t rng_ = 1;
+  const uint64_t* front_ = nullptr;
+  const uint64_t* back_ = nullptr;
+  uint64_t* out_ = nullptr;
+  size_t n_ = 0, in_pos_ = 0, out_pos_ = 0;
+  bool offering_ = false;
+  bool held_valid_ = false;
+  uint64_t held_data_ = 0;
+  uint64_t cycles_ = 0, violations_ = 0, stall_cycles_ = 0;
+};
+
+}  // namespace sepia

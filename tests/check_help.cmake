@@ -1,0 +1,11 @@
+# sepia-sim --help exits 0 and documents every flag the program takes.
+execute_process(COMMAND ${SIM} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out TIMEOUT 30)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "--help exited ${rc}")
+endif()
+foreach(flag --out --nodes --frames --image --tile --fidelity --quantum --help)
+  string(FIND "${out}" "${flag}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "--help does not document ${flag}:\n${out}")
+  endif()
+endforeach()

@@ -1,0 +1,26 @@
+# sepia-sim end to end, through its command line: runs, --help, and bad input.
+set(SIM $<TARGET_FILE:sepia-sim>)
+set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+
+add_test(NAME cli.default_scene_runs_bitexact
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/default
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_default_run.cmake)
+
+add_test(NAME cli.help_documents_every_flag
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_help.cmake)
+
+# Each bad input: non-zero exit and one line naming what is wrong.
+function(sepia_bad_flag name regex)
+  add_test(NAME cli.rejects_${name} COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DREGEX=${regex}
+           "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_flag.cmake)
+endfunction()
+sepia_bad_flag(unknown_flag "--bogus" --bogus)
+sepia_bad_flag(zero_nodes "--nodes" --nodes 0)
+sepia_bad_flag(text_nodes "--nodes" --nodes many)
+sepia_bad_flag(bad_image "--image" --image 256by256)
+sepia_bad_flag(absurd_image "--image" --image 100000x4)
+sepia_bad_flag(bad_fidelity "--fidelity" --fidelity quantum)
+sepia_bad_flag(zero_frames "--frames" --frames 0)
+
+# verilator --lint-only -Wall is clean on every module in rtl/.
+add_test(NAME rtl.lint_clean COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint_rtl.sh)
