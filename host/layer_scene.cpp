@@ -35,3 +35,22 @@ std::vector<ImageRgba8> make_layer_scene(int layers, int width, int height) {
 }
 
 }  // namespace sepia
+
+namespace sepia {
+
+FrameScene layer_frame_scene(int nodes, int width, int height, int tile_size, int frame,
+                             int depth) {
+  FrameScene scene;
+  scene.frame = frame;
+  scene.grid = TileGrid{width, height, tile_size};
+  const auto layers = make_layer_scene(nodes, width, height);
+  for (int n = 0; n < nodes; ++n) {
+    NodeBasePlane bp = crop_to_content(layers[static_cast<size_t>(n)], 0);
+    bp.samples = static_cast<uint64_t>(bp.img.width) * bp.img.height * depth;
+    scene.nodes.push_back(std::move(bp));
+    scene.order.push_back(n);
+  }
+  return scene;
+}
+
+}  // namespace sepia

@@ -2,28 +2,22 @@
 
 namespace sepia {
 
-DisplayNode::DisplayNode(sc_core::sc_module_name name, int frames, TileGrid grid)
-    : sc_module(name),
-      net_in("net_in"),
-      grid_(grid),
-      frames_(static_cast<size_t>(frames), ImageRgba8(grid.width, grid.height)),
-      tiles_seen_(static_cast<size_t>(frames), 0) {
+DisplayNode::DisplayNode(sc_core::sc_module_name name, TileMailbox& inbox,
+                         std::vector<DisplayFrame> frames)
+    : sc_module(name), inbox_(inbox), frames_(std::move(frames)) {
   SC_HAS_PROCESS(DisplayNode);
   SC_THREAD(run);
 }
 
 void DisplayNode::run() {
-  for (;;) {
-    const TilePtr t = net_in.read();
-    if (t->frame < 0 || t->frame >= static_cast<int>(frames_.size()) || t->tile_id < 0 ||
-        t->tile_id >= grid_.count()) {
-      ++bad_tiles_;
-      continue;
+  for (const DisplayFrame& f : frames_) {
+    ImageRgba8 sbp(f.grid.width, f.grid.height, 0);
+    for (int id : *f.active_tiles) {
+      const TilePtr t = inbox_.take(f.frame, id);
+      paste_tile_pixels(sbp, f.grid, id, t->px);
     }
-    paste_tile(frames_[static_cast<size_t>(t->frame)], *t);
-    if (++tiles_seen_[static_cast<size_t>(t->frame)] == grid_.count()) {
-      done_at_.push_back(sc_core::sc_time_stamp());
-    }
+    sbps_.push_back(std::move(sbp));
+    done_at_.push_back(sc_core::sc_time_stamp());
   }
 }
 

@@ -1,30 +1,51 @@
-// A rendering PC: at each frame tick it sends its local SBP, tile by tile, to its board.
+// A rendering PC: frame clock, rendering engine, driver and PCI DMA to its board.
 //
-// In this skeleton the frame is a precomputed layer; the same module also serves as the
-// chain head's network source (a fully transparent frame).
+// At each frame tick the VolumePro renders the node's subvolume; its time is modeled
+// from the samples it resamples at the VolumePro 500's rate, not taken from the wall
+// clock. The driver then writes the board's CSRs for the frame and DMAs the local tiles
+// over 64-bit/66 MHz PCI, each burst paying a set-up latency.
 #pragma once
 
 #include <systemc>
 #include <vector>
 
+#include "frame_scene.h"
 #include "tile.h"
+#include "tile_mailbox.h"
 
 namespace sepia {
 
+struct HostTiming {
+  sc_core::sc_time frame_period = sc_core::sc_time(1.0 / 30.0, sc_core::SC_SEC);
+  double samples_per_second = 500e6;  // VolumePro 500
+  double pci_bytes_per_second = 528e6 * 0.8;  // 64 bit x 66 MHz at 80% bus efficiency
+  sc_core::sc_time dma_setup = sc_core::sc_time(1, sc_core::SC_US);
+  sc_core::sc_time csr_write = sc_core::sc_time(500, sc_core::SC_NS);  // per frame config
+};
+
+// What a host sends for a frame: the board's config and the local tiles it DMAs.
+struct HostFrame {
+  FrameConfigPtr config;
+  std::vector<TilePtr> local_tiles;  // in the order of config->active_tiles
+  uint64_t samples = 0;
+};
+
 class HostNode : public sc_core::sc_module {
  public:
-  sc_core::sc_fifo_out<TilePtr> local_out;
+  sc_core::sc_fifo_out<FrameConfigPtr> csr_out;
 
-  // frames[f] is sent at f * frame_period.
-  HostNode(sc_core::sc_module_name name, std::vector<ImageRgba8> frames, TileGrid grid,
-           sc_core::sc_time frame_period);
+  HostNode(sc_core::sc_module_name name, std::vector<HostFrame> frames, TileMailbox& board_local,
+           const HostTiming& timing);
+
+  sc_core::sc_time render_busy() const { return render_busy_; }
 
  private:
   void run();
 
-  std::vector<ImageRgba8> frames_;
-  TileGrid grid_;
-  sc_core::sc_time frame_period_;
+  std::vector<HostFrame> frames_;
+  TileMailbox& board_local_;
+  HostTiming timing_;
+  sc_core::sc_time render_busy_ = sc_core::SC_ZERO_TIME;
 };
 
 }  // namespace sepia

@@ -1,96 +1,77 @@
-// sepia-sim: parses the command line, builds the scene and the SystemC top, runs, reports.
+// sepia-sim: parses the command line, builds the frames, runs the cluster, reports.
 //
 // The program has its own main() rather than libsystemc's, so that the command line is
 // checked (and --help printed) before SystemC initialises and prints its banner.
-#include <systemc>
-
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "chain_top.h"
-#include "golden_compose.h"
+#include "cluster_run.h"
+#include "frame_scene.h"
 #include "layer_scene.h"
 #include "png_io.h"
 #include "sim_options.h"
 
+// libsystemc.so references sc_main; this program's main() does not call it.
+extern "C" int sc_main(int, char**) { return 1; }
+
 namespace {
 
-struct RunResult {
-  std::vector<sepia::ImageRgba8> frames;
-  uint64_t board_cycles = 0;
-  std::vector<double> latency_ms;
-};
-
-RunResult run_rtl(const sepia::SimOptions& opt, const std::vector<sepia::ImageRgba8>& layers) {
-  using namespace sc_core;
-  sepia::ChainConfig cfg;
-  cfg.frames = opt.frames;
-  cfg.grid = sepia::TileGrid{opt.width, opt.height, opt.tile_size};
-  cfg.board.quantum_cycles = opt.quantum_cycles;
-  std::vector<std::vector<sepia::ImageRgba8>> node_frames;
-  for (const auto& layer : layers) {
-    node_frames.emplace_back(static_cast<size_t>(opt.frames), layer);
-  }
-  sepia::ChainTop top("top", node_frames, cfg);
-  // Generous: every frame tick plus each board streaming every pixel four times over.
-  const double pixels = static_cast<double>(opt.width) * opt.height;
-  const sc_time limit = cfg.frame_period * static_cast<double>(opt.frames) +
-                        cfg.board.clock_period * (4.0 * pixels * (opt.nodes + 1) + 1e6);
-  sc_start(limit);
-  const auto& disp = top.display();
-  if (!disp.complete()) {
-    throw std::runtime_error("simulation timed out at " + sc_time_stamp().to_string() +
-                             ": the display received " +
-                             std::to_string(disp.completion_times().size()) + " of " +
-                             std::to_string(opt.frames) + " frames");
-  }
-  RunResult r;
-  r.frames = disp.frames();
-  for (const auto& b : top.boards()) r.board_cycles += b->cycles();
+std::vector<sepia::FrameScene> build_frames(const sepia::SimOptions& opt) {
+  std::vector<sepia::FrameScene> frames;
   for (int f = 0; f < opt.frames; ++f) {
-    const sc_time tick = cfg.frame_period * static_cast<double>(f);
-    r.latency_ms.push_back((disp.completion_times()[static_cast<size_t>(f)] - tick).to_seconds() *
-                           1e3);
+    frames.push_back(sepia::layer_frame_scene(opt.nodes, opt.width, opt.height, opt.tile_size, f));
   }
-  return r;
+  return frames;
 }
 
 }  // namespace
-
-// libsystemc.so references sc_main; this program's main() does not call it.
-extern "C" int sc_main(int, char**) { return 1; }
 
 int main(int argc, char** argv) {
   sepia::SimOptions opt;
   if (const int rc = sepia::parse_sim_options(argc, argv, opt); rc >= 0) return rc;
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  namespace fs = std::filesystem;
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    namespace fs = std::filesystem;
     fs::create_directories(opt.out_dir);
-    std::cout << "sepia-sim: scene 'layers', " << opt.nodes << " nodes, " << opt.width << "x"
-              << opt.height << " SBP, " << opt.frames << " frame(s), fidelity " << opt.fidelity
-              << ", output in " << fs::absolute(opt.out_dir).string() << "\n";
+    std::cout << "sepia-sim: scene '" << opt.scene << "', " << opt.nodes << " nodes, "
+              << opt.width << "x" << opt.height << " SBP, " << opt.frames << " frame(s), "
+              << opt.topology << " network, fidelity " << opt.fidelity;
+    if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
+    std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
-    const auto layers = sepia::make_layer_scene(opt.nodes, opt.width, opt.height);
-    const sepia::ImageRgba8 golden = sepia::compose_front_to_back(layers);
+    const auto frames = build_frames(opt);
+    std::vector<sepia::PipelinePlan> plans;
+    std::vector<sepia::ImageRgba8> golden;
+    for (const auto& scene : frames) {
+      plans.push_back(sepia::plan_pipeline(scene, opt.topology == "chain"));
+      golden.push_back(sepia::golden_compose_sbp(scene, plans.back()));
+    }
 
-    RunResult r;
-    if (opt.fidelity == "rtl") {
-      r = run_rtl(opt, layers);
+    sepia::ClusterResult r;
+    nlohmann::json timing = nullptr;
+    if (opt.fidelity == "golden") {
+      r.sbps = golden;
     } else {
-      r.frames.assign(static_cast<size_t>(opt.frames), golden);
+      sepia::ClusterConfig cfg;
+      cfg.network.switched = opt.topology == "switched";
+      cfg.board.quantum_cycles = opt.quantum_cycles;
+      cfg.host.frame_period = sc_core::sc_time(1.0 / opt.frame_hz, sc_core::SC_SEC);
+      cfg.board_is_rtl.assign(static_cast<size_t>(opt.nodes), opt.fidelity == "rtl");
+      for (int b : opt.rtl_boards) cfg.board_is_rtl[static_cast<size_t>(b)] = true;
+      r = sepia::run_cluster(frames, plans, cfg, !opt.quiet);
     }
 
     bool bitexact = true;
     nlohmann::json images = nlohmann::json::array();
     for (int f = 0; f < opt.frames; ++f) {
-      const auto& img = r.frames[static_cast<size_t>(f)];
-      const bool same = img.px == golden.px;
+      const auto& img = r.sbps[static_cast<size_t>(f)];
+      const bool same = img.px == golden[static_cast<size_t>(f)].px;
       bitexact = bitexact && same;
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", f);
@@ -103,26 +84,49 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     nlohmann::json report;
-    report["scene"] = "layers";
+    report["scene"] = opt.scene;
     report["frames"] = opt.frames;
     report["nodes"] = opt.nodes;
     report["fidelity"] = opt.fidelity;
+    report["rtl_boards"] = opt.rtl_boards;
+    report["topology"] = opt.topology;
     report["image_width"] = opt.width;
     report["image_height"] = opt.height;
+    report["tile_size"] = opt.tile_size;
     report["pixels"] = static_cast<uint64_t>(opt.width) * opt.height;
     report["image_paths"] = images;
     report["bitexact_vs_golden"] = bitexact;
     report["board_cycles"] = r.board_cycles;
-    report["frame_latency_ms"] = r.latency_ms;
+    report["rtl_board_cycles"] = r.rtl_board_cycles;
     report["wall_seconds"] = wall;
     report["sim_board_cycles_per_second"] = wall > 0 ? r.board_cycles / wall : 0.0;
+    if (opt.fidelity != "golden") {
+      report["simulated_fps"] = r.simulated_fps;
+      report["bottleneck"] = r.bottleneck;
+      report["frame_latency_ms"] = r.latency_ms;
+      report["link_utilization_max"] = r.link_utilization_max;
+      report["network_levels"] = r.network_levels;
+      report["packets"] = r.packets;
+      report["contention_waits"] = r.contention_waits;
+      report["quantum_cycles"] = opt.quantum_cycles;
+    } else {
+      report["simulated_fps"] = nullptr;  // golden has no timing
+      report["frame_latency_ms"] = nullptr;
+      report["link_utilization_max"] = nullptr;
+    }
     const std::string report_path = (fs::path(opt.out_dir) / "report.json").string();
     std::ofstream(report_path) << report.dump(2) << "\n";
 
-    std::cout << "  board cycles " << r.board_cycles << ", wall " << wall << " s, "
-              << (wall > 0 ? r.board_cycles / wall / 1e6 : 0.0) << " M board cycles/s\n"
-              << "  bit-exact vs golden: " << (bitexact ? "yes" : "NO") << "\n"
-              << "  wrote " << images.size() << " PNG(s) and " << report_path << "\n";
+    if (opt.fidelity != "golden") {
+      std::printf("  simulated %.1f frames/s (bottleneck: %s), latency %.2f ms, busiest link %.0f%%\n",
+                  r.simulated_fps, r.bottleneck.c_str(), r.latency_ms.back(),
+                  100 * r.link_utilization_max);
+    }
+    std::printf("  board cycles %llu, wall %.3f s, %.2f M board cycles/s\n",
+                static_cast<unsigned long long>(r.board_cycles), wall,
+                wall > 0 ? r.board_cycles / wall / 1e6 : 0.0);
+    std::printf("  bit-exact vs golden: %s\n  wrote %zu PNG(s) and %s\n", bitexact ? "yes" : "NO",
+                images.size(), report_path.c_str());
     return bitexact ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "sepia-sim: error: " << e.what() << "\n";

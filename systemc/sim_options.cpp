@@ -30,23 +30,38 @@ std::string parse_image_size(const std::string& s, int& w, int& h) {
 int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   CLI::App app{
       "sepia-sim: hardware-in-the-loop co-simulation of the Sepia-2 volume-rendering cluster.\n"
-      "Each node's SBP streams through a Verilated Sepia-2 blend core (SystemC host model),\n"
-      "the boards blend front to back along a daisy chain, and the final image is checked\n"
-      "bit for bit against the golden model. Writes frame PNGs and report.json under --out.",
+      "Each node's base plane streams, tile by tile, through its Sepia-2 board (the Verilated\n"
+      "RTL or a transaction model) and over the network to the next board in the frame's\n"
+      "visibility order; the display's SBP is checked bit for bit against the golden model.\n"
+      "Writes frame PNGs and report.json under --out. With no arguments: the built-in\n"
+      "'layers' scene on 4 nodes at rtl fidelity.",
       "sepia-sim"};
   app.option_defaults()->always_capture_default();
   std::string image = std::to_string(opts.width) + "x" + std::to_string(opts.height);
   app.add_option("--out", opts.out_dir, "Output folder for frame PNGs and report.json");
-  app.add_option("--nodes", opts.nodes, "Number of rendering nodes (boards in the chain)")
-      ->check(CLI::Range(1, 64));
+  app.add_option("--scene", opts.scene, "Built-in scene")->check(CLI::IsMember({"layers"}));
+  app.add_option("--nodes", opts.nodes, "Number of rendering nodes (one board each)")
+      ->check(CLI::Range(1, 4096));
   app.add_option("--frames", opts.frames, "Number of frames to simulate")
       ->check(CLI::Range(1, 100000));
   app.add_option("--image", image, "SBP size in pixels, WIDTHxHEIGHT");
   app.add_option("--tile", opts.tile_size, "Tile edge in pixels (SBP tiles stream one by one)")
       ->check(CLI::Range(1, 1024));
   app.add_option("--fidelity", opts.fidelity,
-                 "golden: C++ golden model only; rtl: every board is the Verilated RTL")
-      ->check(CLI::IsMember({"golden", "rtl"}));
+                 "golden: pixels from the C++ golden model, no timing; model: SystemC "
+                 "transaction model of every board; rtl: every board is the Verilated RTL")
+      ->check(CLI::IsMember({"golden", "model", "rtl"}));
+  app.add_option("--rtl-boards", opts.rtl_boards,
+                 "Boards (comma-separated ids) simulated at rtl whatever --fidelity says")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 4095));
+  app.add_option("--topology", opts.topology,
+                 "chain: fixed daisy chain 0 -> N-1 (slab orders only); switched: fat tree "
+                 "of 12-port ServerNet-II-like crossbars")
+      ->check(CLI::IsMember({"chain", "switched"}));
+  app.add_option("--frame-hz", opts.frame_hz, "Renderer frame rate (frame ticks per second)")
+      ->check(CLI::Range(0.1, 1000.0));
+  app.add_flag("--quiet", opts.quiet, "No progress line");
   app.add_option("--quantum", opts.quantum_cycles,
                  "Cycles the RTL runs between SystemC synchronisations (temporal decoupling)")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 30));
@@ -62,7 +77,16 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     std::cerr << "sepia-sim: error: " << what << " (see --help)\n";
     return 2;
   }
-  const std::string err = parse_image_size(image, opts.width, opts.height);
+  std::string err = parse_image_size(image, opts.width, opts.height);
+  for (int b : opts.rtl_boards) {
+    if (err.empty() && b >= opts.nodes) {
+      err = "--rtl-boards: board " + std::to_string(b) + " does not exist (--nodes " +
+            std::to_string(opts.nodes) + ")";
+    }
+  }
+  if (!opts.rtl_boards.empty() && opts.fidelity == "golden" && err.empty()) {
+    err = "--rtl-boards needs --fidelity model or rtl (golden runs no boards)";
+  }
   if (!err.empty()) {
     std::cerr << "sepia-sim: error: " << err << "\n";
     return 2;

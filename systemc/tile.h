@@ -1,4 +1,4 @@
-// The transaction that flows between hosts, boards and the display: one SBP tile.
+// The transactions that flow between hosts, boards, the network and the display.
 #pragma once
 
 #include <cstdint>
@@ -6,29 +6,34 @@
 #include <ostream>
 #include <vector>
 
-#include "image.h"
-
 namespace sepia {
 
+// One SBP tile of one frame (its geometry is the frame's TileGrid's).
 struct Tile {
   int frame = 0;
   int tile_id = 0;
-  int x0 = 0, y0 = 0, width = 0, height = 0;  // in SBP pixels
-  std::vector<uint32_t> px;                   // premultiplied RGBA8, row-major
+  std::vector<uint32_t> px;  // premultiplied RGBA8, row-major
 };
 using TilePtr = std::shared_ptr<const Tile>;
 
-// The tiling of a width x height SBP into tile_size squares (clipped at the edges), in
-// row-major tile order.
-struct TileGrid {
-  int width = 0, height = 0, tile_size = 32;
-  int cols() const { return (width + tile_size - 1) / tile_size; }
-  int rows() const { return (height + tile_size - 1) / tile_size; }
-  int count() const { return cols() * rows(); }
+// What the host driver writes into a board's CSRs for one frame.
+struct FrameConfig {
+  int frame = 0;
+  std::shared_ptr<const std::vector<int>> active_tiles;  // the tiles the stream carries, in order
+  std::vector<bool> has_local;  // by tile id: the host DMAs this tile
+  std::shared_ptr<const std::vector<int>> tile_pixels;  // by tile id: pixels in the tile
+  bool local_front = false;     // local tile in front of the stream
+  bool head = false;            // first board of the stream: nothing arrives from the network
+  int next_hop = 0;             // network node the result goes to
 };
+using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 
-TilePtr cut_tile(const ImageRgba8& img, const TileGrid& grid, int frame, int tile_id);
-void paste_tile(ImageRgba8& img, const Tile& t);
+// Bytes a tile occupies on the wire: header, payload, CRC-32 trailer.
+constexpr uint64_t kPacketHeaderBytes = 16;
+constexpr uint64_t kPacketTrailerBytes = 4;
+inline uint64_t wire_bytes(const Tile& t) {
+  return kPacketHeaderBytes + 4 * t.px.size() + kPacketTrailerBytes;
+}
 
 }  // namespace sepia
 
@@ -36,4 +41,8 @@ void paste_tile(ImageRgba8& img, const Tile& t);
 inline std::ostream& operator<<(std::ostream& os, const sepia::TilePtr& t) {
   if (!t) return os << "tile(null)";
   return os << "tile(frame " << t->frame << ", id " << t->tile_id << ")";
+}
+inline std::ostream& operator<<(std::ostream& os, const sepia::FrameConfigPtr& c) {
+  if (!c) return os << "frame_config(null)";
+  return os << "frame_config(frame " << c->frame << ")";
 }

@@ -1,0 +1,142 @@
+#include "frame_scene.h"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+#include "golden_blend.h"
+
+namespace sepia {
+
+int TileGrid::tile_width(int id) const { return std::min(tile_size, width - x0(id)); }
+int TileGrid::tile_height(int id) const { return std::min(tile_size, height - y0(id)); }
+
+std::vector<int> tiles_touched(const NodeBasePlane& bp, const TileGrid& grid) {
+  std::vector<int> ids;
+  if (bp.img.width <= 0 || bp.img.height <= 0) return ids;
+  const int x_lo = std::max(bp.x0, 0), y_lo = std::max(bp.y0, 0);
+  const int x_hi = std::min(bp.x0 + bp.img.width, grid.width) - 1;
+  const int y_hi = std::min(bp.y0 + bp.img.height, grid.height) - 1;
+  if (x_hi < x_lo || y_hi < y_lo) return ids;
+  for (int ty = y_lo / grid.tile_size; ty <= y_hi / grid.tile_size; ++ty) {
+    for (int tx = x_lo / grid.tile_size; tx <= x_hi / grid.tile_size; ++tx) {
+      ids.push_back(ty * grid.cols() + tx);
+    }
+  }
+  return ids;
+}
+
+std::vector<int> active_tiles(const FrameScene& scene) {
+  std::set<int> ids;
+  for (const auto& bp : scene.nodes) {
+    for (int id : tiles_touched(bp, scene.grid)) ids.insert(id);
+  }
+  return {ids.begin(), ids.end()};
+}
+
+std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& grid, int id) {
+  const int tw = grid.tile_width(id), th = grid.tile_height(id);
+  const int tx0 = grid.x0(id), ty0 = grid.y0(id);
+  std::vector<uint32_t> px(static_cast<size_t>(tw) * th, 0);
+  for (int y = 0; y < th; ++y) {
+    const int by = ty0 + y - bp.y0;
+    if (by < 0 || by >= bp.img.height) continue;
+    for (int x = 0; x < tw; ++x) {
+      const int bx = tx0 + x - bp.x0;
+      if (bx >= 0 && bx < bp.img.width) px[static_cast<size_t>(y) * tw + x] = bp.img.at(bx, by);
+    }
+  }
+  return px;
+}
+
+PipelinePlan plan_pipeline(const FrameScene& scene, bool daisy_chain) {
+  const size_t n = scene.nodes.size();
+  std::vector<bool> seen(n, false);
+  for (int id : scene.order) {
+    if (id < 0 || static_cast<size_t>(id) >= n || seen[static_cast<size_t>(id)]) {
+      throw std::invalid_argument("visibility order does not name every node exactly once");
+    }
+    seen[static_cast<size_t>(id)] = true;
+  }
+  if (scene.order.size() != n) {
+    throw std::invalid_argument("visibility order does not name every node exactly once");
+  }
+  PipelinePlan plan;
+  if (!daisy_chain) {
+    plan.chain = scene.order;
+    return plan;
+  }
+  bool ascending = true, descending = true;
+  for (size_t i = 0; i < n; ++i) {
+    ascending = ascending && scene.order[i] == static_cast<int>(i);
+    descending = descending && scene.order[i] == static_cast<int>(n - 1 - i);
+  }
+  if (!ascending && !descending) {
+    throw std::invalid_argument(
+        "a daisy chain can only composite a monotone visibility order (slabs along one "
+        "axis); use the switched topology for bricks");
+  }
+  for (size_t i = 0; i < n; ++i) plan.chain.push_back(static_cast<int>(i));
+  plan.local_front = descending && n > 1;
+  return plan;
+}
+
+ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan) {
+  ImageRgba8 sbp(scene.grid.width, scene.grid.height, 0);
+  // Pixels outside a BP are transparent, and over with transparent is exact on either
+  // side, so only BP pixels need visiting.
+  for (int n : plan.chain) {
+    const NodeBasePlane& bp = scene.nodes.at(static_cast<size_t>(n));
+    for (int y = 0; y < bp.img.height; ++y) {
+      const int sy = bp.y0 + y;
+      if (sy < 0 || sy >= sbp.height) continue;
+      for (int x = 0; x < bp.img.width; ++x) {
+        const int sx = bp.x0 + x;
+        if (sx < 0 || sx >= sbp.width) continue;
+        uint32_t& acc = sbp.at(sx, sy);
+        acc = plan.local_front ? golden::over8(bp.img.at(x, y), acc)
+                               : golden::over8(acc, bp.img.at(x, y));
+      }
+    }
+  }
+  return sbp;
+}
+
+void paste_tile_pixels(ImageRgba8& sbp, const TileGrid& grid, int id,
+                       const std::vector<uint32_t>& px) {
+  const int tw = grid.tile_width(id), th = grid.tile_height(id);
+  for (int y = 0; y < th; ++y) {
+    for (int x = 0; x < tw; ++x) {
+      sbp.at(grid.x0(id) + x, grid.y0(id) + y) = px[static_cast<size_t>(y) * tw + x];
+    }
+  }
+}
+
+}  // namespace sepia
+
+namespace sepia {
+
+NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples) {
+  int x_lo = sbp.width, y_lo = sbp.height, x_hi = -1, y_hi = -1;
+  for (int y = 0; y < sbp.height; ++y) {
+    for (int x = 0; x < sbp.width; ++x) {
+      if (sbp.at(x, y) == 0) continue;
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+      y_lo = std::min(y_lo, y);
+      y_hi = std::max(y_hi, y);
+    }
+  }
+  NodeBasePlane bp;
+  bp.samples = samples;
+  if (x_hi < 0) return bp;
+  bp.x0 = x_lo;
+  bp.y0 = y_lo;
+  bp.img = ImageRgba8(x_hi - x_lo + 1, y_hi - y_lo + 1);
+  for (int y = y_lo; y <= y_hi; ++y) {
+    for (int x = x_lo; x <= x_hi; ++x) bp.img.at(x - x_lo, y - y_lo) = sbp.at(x, y);
+  }
+  return bp;
+}
+
+}  // namespace sepia

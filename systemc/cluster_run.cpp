@@ -1,0 +1,82 @@
+#include "cluster_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "board_rtl.h"
+
+namespace sepia {
+
+ClusterResult run_cluster(const std::vector<FrameScene>& frames,
+                          const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg,
+                          bool progress) {
+  using namespace sc_core;
+  ClusterTop top("cluster", frames, plans, cfg);
+  const int nframes = static_cast<int>(frames.size());
+
+  // A frame that takes more than 100 frame periods past its tick, or more than a minute of
+  // simulated time, is a hang.
+  const sc_time period = cfg.host.frame_period;
+  const sc_time limit =
+      period * (nframes + 100.0) > sc_time(60, SC_SEC) ? period * (nframes + 100.0)
+                                                       : sc_time(60, SC_SEC);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_print = t0;
+  const auto& disp = top.display();
+  do {
+    sc_start(period);
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && now - last_print > std::chrono::seconds(1)) {
+      last_print = now;
+      std::fprintf(stderr, "sepia-sim: %zu/%d frames at %.1f ms simulated, %.1f s wall\n",
+                   disp.completion_times().size(), nframes, sc_time_stamp().to_seconds() * 1e3,
+                   std::chrono::duration<double>(now - t0).count());
+    }
+  } while (!disp.complete() && sc_time_stamp() < limit && sc_pending_activity());
+  if (!disp.complete()) {
+    throw std::runtime_error("simulation stopped at " + sc_time_stamp().to_string() +
+                             " with the display holding " +
+                             std::to_string(disp.completion_times().size()) + " of " +
+                             std::to_string(nframes) + " frames (a hang or a lost tile)");
+  }
+
+  ClusterResult r;
+  r.sbps = disp.sbps();
+  for (int f = 0; f < nframes; ++f) {
+    const double done = disp.completion_times()[static_cast<size_t>(f)].to_seconds();
+    r.completion_ms.push_back(done * 1e3);
+    r.latency_ms.push_back((done - period.to_seconds() * f) * 1e3);
+  }
+  r.simulated_seconds = disp.completion_times().back().to_seconds();
+
+  // Busy time of each kind of resource over the run; the busiest bounds the rate.
+  double board_busy = 0, render_busy = 0;
+  for (const auto& b : top.boards()) {
+    r.board_cycles += b->cycles();
+    if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
+    board_busy = std::max(board_busy, b->cycles() * cfg.board.clock_period.to_seconds());
+  }
+  for (const auto& h : top.hosts()) render_busy = std::max(render_busy, h->render_busy().to_seconds());
+  const double link_busy = top.network().busiest_link_time().to_seconds();
+  const double per_frame = std::max({board_busy, render_busy, link_busy}) / nframes;
+  r.bottleneck = per_frame == link_busy / nframes     ? "network link"
+                 : per_frame == board_busy / nframes  ? "board blend"
+                                                      : "rendering";
+  // Sustained rate: the frame tick, unless a resource is busier than one frame period.
+  // With several frames it is measured from the completion times instead.
+  if (nframes >= 2) {
+    const double span = r.completion_ms.back() - r.completion_ms.front();
+    r.simulated_fps = span > 0 ? (nframes - 1) / (span * 1e-3) : 0;
+  } else {
+    r.simulated_fps = 1.0 / std::max(per_frame, period.to_seconds());
+  }
+  r.link_utilization_max = r.simulated_seconds > 0 ? link_busy / r.simulated_seconds : 0;
+  r.packets = top.network().packets_sent();
+  r.contention_waits = top.network().contention_waits();
+  r.network_levels = top.network().levels();
+  return r;
+}
+
+}  // namespace sepia

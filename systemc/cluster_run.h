@@ -1,0 +1,31 @@
+// Runs the cluster co-simulation for a sequence of frames and measures it.
+// One call per process: SystemC elaborates once.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cluster_top.h"
+
+namespace sepia {
+
+struct ClusterResult {
+  std::vector<ImageRgba8> sbps;        // the display's SBP of each frame
+  std::vector<double> latency_ms;      // frame tick to the display's last tile
+  std::vector<double> completion_ms;   // simulated time each frame completed
+  double simulated_fps = 0;            // sustained frame rate (see cluster_run.cpp)
+  std::string bottleneck;              // the busiest resource per frame
+  double link_utilization_max = 0;     // busiest link's busy time / simulated time
+  uint64_t board_cycles = 0;           // summed over boards
+  uint64_t rtl_board_cycles = 0;       // of those, clocked in the Verilated RTL
+  uint64_t packets = 0, contention_waits = 0;
+  double simulated_seconds = 0;
+  int network_levels = 0;
+};
+
+// progress: print a line on stderr about once a second of wall time.
+ClusterResult run_cluster(const std::vector<FrameScene>& frames,
+                          const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg,
+                          bool progress);
+
+}  // namespace sepia

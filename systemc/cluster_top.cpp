@@ -1,0 +1,84 @@
+#include "cluster_top.h"
+
+#include <stdexcept>
+
+#include "board_rtl.h"
+
+namespace sepia {
+
+ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScene>& frames,
+                       const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg)
+    : sc_module(name) {
+  if (frames.empty()) throw std::invalid_argument("cluster: no frames");
+  const int nodes = static_cast<int>(frames[0].nodes.size());
+  const int display_id = nodes;
+  network_ = std::make_unique<Network>("network", nodes, cfg.network);
+
+  for (int n = 0; n < nodes; ++n) {
+    const std::string id = std::to_string(n);
+    const bool rtl = n < static_cast<int>(cfg.board_is_rtl.size()) && cfg.board_is_rtl[n];
+    if (rtl) {
+      boards_.push_back(std::make_unique<BoardRtl>(("board" + id).c_str(), n, *network_, cfg.board));
+    } else {
+      boards_.push_back(
+          std::make_unique<BoardModel>(("board" + id).c_str(), n, *network_, cfg.board));
+    }
+  }
+
+  std::vector<std::vector<HostFrame>> host_frames(static_cast<size_t>(nodes));
+  std::vector<DisplayFrame> display_frames;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const FrameScene& scene = frames[f];
+    const PipelinePlan& plan = plans.at(f);
+    if (static_cast<int>(scene.nodes.size()) != nodes) {
+      throw std::invalid_argument("cluster: frames differ in node count");
+    }
+    auto active = std::make_shared<const std::vector<int>>(active_tiles(scene));
+    auto pixels = std::make_shared<std::vector<int>>();
+    for (int t = 0; t < scene.grid.count(); ++t) {
+      pixels->push_back(scene.grid.tile_width(t) * scene.grid.tile_height(t));
+    }
+    for (size_t k = 0; k < plan.chain.size(); ++k) {
+      const int n = plan.chain[k];
+      const NodeBasePlane& bp = scene.nodes[static_cast<size_t>(n)];
+      auto c = std::make_shared<FrameConfig>();
+      c->frame = scene.frame;
+      c->active_tiles = active;
+      c->tile_pixels = pixels;
+      c->has_local.assign(static_cast<size_t>(scene.grid.count()), false);
+      for (int t : tiles_touched(bp, scene.grid)) c->has_local[static_cast<size_t>(t)] = true;
+      c->local_front = plan.local_front;
+      c->head = k == 0;
+      c->next_hop = k + 1 < plan.chain.size() ? plan.chain[k + 1] : display_id;
+      HostFrame hf;
+      hf.samples = bp.samples;
+      for (int t : *active) {
+        if (!c->has_local[static_cast<size_t>(t)]) continue;
+        auto tile = std::make_shared<Tile>();
+        tile->frame = scene.frame;
+        tile->tile_id = t;
+        tile->px = bp_tile_pixels(bp, scene.grid, t);
+        hf.local_tiles.push_back(tile);
+      }
+      hf.config = c;
+      host_frames[static_cast<size_t>(n)].push_back(std::move(hf));
+    }
+    display_frames.push_back(DisplayFrame{scene.frame, scene.grid, active});
+  }
+
+  for (int n = 0; n < nodes; ++n) {
+    const std::string id = std::to_string(n);
+    csr_links_.push_back(std::make_unique<sc_core::sc_fifo<FrameConfigPtr>>(
+        ("csr" + id).c_str(), static_cast<int>(frames.size())));
+    hosts_.push_back(std::make_unique<HostNode>(("host" + id).c_str(),
+                                                std::move(host_frames[static_cast<size_t>(n)]),
+                                                boards_[static_cast<size_t>(n)]->local_inbox(),
+                                                cfg.host));
+    hosts_.back()->csr_out(*csr_links_.back());
+    boards_[static_cast<size_t>(n)]->csr_in(*csr_links_.back());
+  }
+  display_ = std::make_unique<DisplayNode>("display", network_->inbox(display_id),
+                                           std::move(display_frames));
+}
+
+}  // namespace sepia

@@ -1,0 +1,67 @@
+// The network between the boards and the display: ServerNet-II-like links and switches.
+//
+// Endpoints 0..N-1 are the boards, endpoint N is the display. Topologies:
+//  - chain: a fixed daisy chain of cables, endpoint i to i+1 only;
+//  - switched: a fat tree (k-ary n-tree) of 12-port crossbars, 6 ports down and 6 up,
+//    wormhole-routed with destination-digit (D-mod-k) routing.
+// A packet occupies every link of its path for its serialisation time (wormhole: the
+// worm spans the path), so packets that share a link wait for it: contention. Arrival =
+// start + serialisation + per-switch path set-up. The sender's thread is held until its
+// packet has left (link-level flow control back to the board's transmitter).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <systemc>
+#include <tuple>
+#include <vector>
+
+#include "tile.h"
+#include "tile_mailbox.h"
+
+namespace sepia {
+
+struct NetworkConfig {
+  bool switched = true;
+  double link_bytes_per_second = 125e6;  // ServerNet-II payload rate, each way per port
+  sc_core::sc_time switch_latency = sc_core::sc_time(300, sc_core::SC_NS);
+  int ports_down = 6;  // of a 12-port switch
+};
+
+class Network : public sc_core::sc_module {
+ public:
+  Network(sc_core::sc_module_name name, int boards, const NetworkConfig& cfg);
+
+  // Called from the sender's thread: returns when the packet has left the sender.
+  void send(int src, int dst, TilePtr tile);
+  TileMailbox& inbox(int endpoint) { return *inboxes_.at(static_cast<size_t>(endpoint)); }
+
+  int endpoints() const { return endpoints_; }
+  int levels() const { return levels_; }
+  // Switches on the path (0 for a chain's direct cable).
+  int switches_on_path(int src, int dst) const;
+  // Busy time of the busiest link, and bytes sent in all.
+  sc_core::sc_time busiest_link_time() const;
+  uint64_t bytes_sent() const { return bytes_; }
+  uint64_t packets_sent() const { return packets_; }
+  uint64_t contention_waits() const { return contention_waits_; }
+
+ private:
+  // (kind, level, switch word or endpoint, port)
+  using LinkKey = std::tuple<int, int, long, int>;
+  struct Link {
+    sc_core::sc_time free_at;
+    sc_core::sc_time busy;
+  };
+  std::vector<LinkKey> route(int src, int dst) const;
+
+  NetworkConfig cfg_;
+  int endpoints_;
+  int levels_ = 1;
+  std::vector<std::unique_ptr<TileMailbox>> inboxes_;
+  std::map<LinkKey, Link> links_;
+  uint64_t bytes_ = 0, packets_ = 0, contention_waits_ = 0;
+};
+
+}  // namespace sepia

@@ -1,0 +1,89 @@
+// The SystemC cluster: every frame at the display equals the golden composition along the
+// frame's pipeline, at every fidelity level, on both topologies. One SystemC simulation
+// per test case (ctest runs each case in its own process).
+#include <catch2/catch.hpp>
+
+#include "cluster_run.h"
+#include "layer_scene.h"
+
+using namespace sepia;
+
+namespace {
+
+struct Case {
+  int nodes = 5, frames = 3;
+  bool switched = true;
+  bool reverse_order = false;  // visibility order N-1 .. 0
+  std::vector<bool> rtl;
+  uint64_t quantum = 256;
+};
+
+ClusterResult run_case(const Case& c, std::vector<ImageRgba8>* golden_out = nullptr) {
+  const int w = 67, h = 45;  // not multiples of the tile: edge tiles are clipped
+  std::vector<FrameScene> frames;
+  std::vector<PipelinePlan> plans;
+  std::vector<ImageRgba8> golden;
+  for (int f = 0; f < c.frames; ++f) {
+    FrameScene s = layer_frame_scene(c.nodes, w, h, 16, f);
+    if (c.reverse_order) std::reverse(s.order.begin(), s.order.end());
+    plans.push_back(plan_pipeline(s, !c.switched));
+    golden.push_back(golden_compose_sbp(s, plans.back()));
+    frames.push_back(std::move(s));
+  }
+  ClusterConfig cfg;
+  cfg.network.switched = c.switched;
+  cfg.board.quantum_cycles = c.quantum;
+  cfg.board_is_rtl = c.rtl;
+  ClusterResult r = run_cluster(frames, plans, cfg, false);
+  REQUIRE(r.sbps.size() == golden.size());
+  for (size_t f = 0; f < golden.size(); ++f) {
+    INFO("frame " << f);
+    CHECK(r.sbps[f].px == golden[f].px);
+  }
+  if (golden_out) *golden_out = golden;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("cluster, all boards rtl, switched: frames equal golden", "[sc]") {
+  Case c;
+  c.rtl.assign(5, true);
+  const ClusterResult r = run_case(c);
+  CHECK(r.rtl_board_cycles == r.board_cycles);
+  CHECK(r.board_cycles > 0);
+}
+
+TEST_CASE("cluster, model boards, chain, descending order (local in front)", "[sc]") {
+  Case c;
+  c.switched = false;
+  c.reverse_order = true;
+  const ClusterResult r = run_case(c);
+  CHECK(r.rtl_board_cycles == 0);
+}
+
+TEST_CASE("cluster, mixed fidelity (board 2 rtl), chain, quantum 1", "[sc]") {
+  Case c;
+  c.switched = false;
+  c.rtl = {false, false, true, false, false};
+  c.quantum = 1;
+  const ClusterResult r = run_case(c);
+  CHECK(r.rtl_board_cycles > 0);
+  CHECK(r.rtl_board_cycles < r.board_cycles);
+}
+
+TEST_CASE("cluster, one node: frames equal golden", "[sc]") {
+  Case c;
+  c.nodes = 1;
+  c.rtl = {true};
+  run_case(c);
+}
+
+TEST_CASE("cluster: a daisy chain refuses a non-monotone visibility order", "[sc]") {
+  FrameScene s = layer_frame_scene(4, 32, 32, 16, 0);
+  s.order = {1, 0, 2, 3};
+  CHECK_THROWS_AS(plan_pipeline(s, true), std::invalid_argument);
+  s.order = {1, 1, 2, 3};
+  CHECK_THROWS_AS(plan_pipeline(s, false), std::invalid_argument);
+  CHECK_NOTHROW(plan_pipeline(s = layer_frame_scene(4, 32, 32, 16, 0), true));
+}
