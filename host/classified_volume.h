@@ -1,0 +1,64 @@
+// A volume classified once (transfer function, gradient normals) and stored, like
+// VolPack's classified volumes, in three slice orders, one per principal axis, each with
+// the runs of non-transparent voxels of every voxel row for empty-space skipping.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "transfer_function.h"
+#include "volume.h"
+
+namespace sepia {
+
+// 8 bytes: 12-bit opacity per unit length (0..4095 = 0..1, after gradient modulation),
+// 8-bit unpremultiplied colour, and the gradient direction octahedrally encoded in 7+7
+// bits (kNoNormal where the gradient vanishes).
+struct ClassifiedVoxel {
+  uint16_t alpha = 0;
+  uint16_t normal = 0;
+  uint8_t r = 0, g = 0, b = 0, pad = 0;
+};
+
+constexpr uint16_t kNoNormal = 0xffff;
+constexpr int kNormalBits = 7;
+constexpr int kNormalCodes = 1 << (2 * kNormalBits);
+
+uint16_t encode_normal(const glm::dvec3& n);  // any non-zero vector
+glm::dvec3 decode_normal(uint16_t code);      // unit vector, or 0 for kNoNormal
+
+struct VoxelRun {
+  int32_t begin, end;  // [begin, end) along i
+};
+
+// Slice order for principal axis c: i = (c+1)%3, j = (c+2)%3, k = c.
+struct ClassifiedAxis {
+  glm::ivec3 n{0};                      // (ni, nj, nk)
+  std::vector<ClassifiedVoxel> voxels;  // i + ni * (j + nj * k)
+  std::vector<uint32_t> row_first_run;  // row j + nj * k: runs [first[row], first[row+1])
+  std::vector<VoxelRun> runs;
+  const ClassifiedVoxel* row(int j, int k) const {
+    return voxels.data() + static_cast<size_t>(n.x) * (j + static_cast<size_t>(n.y) * k);
+  }
+};
+
+struct ClassifiedVolume {
+  glm::ivec3 dims{0};
+  glm::dvec3 spacing{1.0};  // normalized, smallest component 1
+  std::array<ClassifiedAxis, 3> axes;
+};
+
+// Classifies every voxel: opacity and colour from the table, opacity times the gradient
+// modulation if the table asks for it, normal from central differences. Multithreaded.
+ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threads = 0);
+
+// Opacity (per unit length, before gradient modulation times the modulation) of voxel
+// (x, y, z) in double precision, exactly as classify() computes it before quantization.
+double classified_alpha(const Volume& v, const TransferFunction& tf, int x, int y, int z,
+                        const glm::dvec3& gradient);
+
+int resolve_threads(int threads);
+
+}  // namespace sepia

@@ -1,0 +1,72 @@
+#include "scene_render.h"
+
+#include <stdexcept>
+
+namespace sepia {
+
+PreparedScene prepare_scene(Volume v, TransferFunction tf, const RenderSettings& rs) {
+  PreparedScene s;
+  s.volume = std::move(v);
+  s.tf = std::move(tf);
+  s.shading.enabled = rs.shading;
+  s.classified = classify(s.volume, s.tf, rs.threads);
+  return s;
+}
+
+PreparedScene prepare_builtin_scene(const std::string& name, int size, const RenderSettings& rs) {
+  return prepare_scene(make_builtin_volume(name, size), default_transfer_function(name), rs);
+}
+
+FrameGeometry factorize(const PreparedScene& scene, const ViewParams& view,
+                        const RenderSettings& rs) {
+  return factorize(scene.volume.dims(), scene.volume.spacing, view, rs.image_width,
+                   rs.image_height);
+}
+
+ShearWarpOptions shear_warp_options(const RenderSettings& rs) {
+  ShearWarpOptions o;
+  o.mode = rs.mode;
+  o.early_termination = rs.early_termination;
+  o.supersample = rs.supersample;
+  o.empty_space_skipping = rs.empty_space_skipping;
+  o.threads = rs.threads;
+  return o;
+}
+
+std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const ViewParams& view,
+                                         const PartitionSpec& partition, const RenderSettings& rs,
+                                         std::vector<int>* visibility_order) {
+  const FrameGeometry g = factorize(scene, view, rs);
+  const Partition p = make_partition(scene.volume.dims(), partition);
+  const ShearWarpOptions opt = shear_warp_options(rs);
+  std::vector<ImageRgba8> out;
+  out.reserve(p.boxes.size());
+  for (const VoxelBox& b : p.boxes)
+    out.push_back(render_sbp(scene.classified, g, b, scene.shading, opt));
+  if (visibility_order) *visibility_order = sepia::visibility_order(p, g);
+  return out;
+}
+
+ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
+                        const RenderSettings& rs) {
+  const FrameGeometry g = factorize(scene, view, rs);
+  const ShearWarpOptions opt = shear_warp_options(rs);
+  if (rs.mode == RenderMode::Float) {
+    const ImageRgbaF sbp =
+        render_sbp_float(scene.classified, g, whole_volume(g.dims), scene.shading, opt);
+    return to_rgba8(warp_to_final(sbp, g, rs.image_width, rs.image_height));
+  }
+  return warp_to_final(render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, opt), g,
+                       rs.image_width, rs.image_height);
+}
+
+ImageRgba8 reference_image(const PreparedScene& scene, const ViewParams& view,
+                           const RenderSettings& rs) {
+  ReferenceOptions ro;
+  ro.step = rs.reference_step;
+  ro.threads = rs.threads;
+  return to_rgba8(reference_render(scene.volume, scene.tf, scene.shading, view, rs.image_width,
+                                   rs.image_height, ro));
+}
+
+}  // namespace sepia

@@ -1,0 +1,88 @@
+// The software VolumePro's entry point: what sepia-sim calls to render a scene.
+//
+//   Volume v = load_volume("head.nii.gz");            // volume_io.h: .nii .nii.gz .den .nhdr .nrrd
+//   Volume v = make_builtin_volume("phantom", 128);   // procedural_volumes.h; throws on an
+//                                                     // unknown name, listing the valid ones
+//   RenderSettings rs;                                // 256x256, float mode, ERT 0.95, ...
+//   PreparedScene scene = prepare_scene(std::move(v), default_transfer_function("phantom"), rs);
+//   ViewParams view{30.0, 20.0};                      // yaw, pitch in degrees
+//   FrameGeometry g = factorize(scene, view, rs);     // principal axis, SBP size, warp
+//   std::vector<int> order;
+//   std::vector<ImageRgba8> sbps = render_node_sbps(scene, view, {PartitionKind::Bricks, 8}, rs,
+//   &order); ImageRgba8 sbp = compose_front_to_back(sbps, order);     // golden_compose.h
+//   (golden::over8) ImageRgba8 final_image = warp_to_final(sbp, g, rs.image_width,
+//   rs.image_height); ImageRgba8 truth = reference_image(scene, view, rs);      // float64 ray
+//   caster double db = psnr(final_image, truth);                     // image_metrics.h
+//
+// Every SBP is premultiplied RGBA8 in the frame's common SBP coordinates
+// (g.sbp_width x g.sbp_height), transparent where its node has no data. `order` is the
+// front-to-back visibility order of the nodes (node n = sbps[n], box partition(...).boxes[n]).
+// The 8-bit composition of the node SBPs matches the one-volume render (nodes = 1) within
+// a few LSB (tests/test_partition.cpp states the bound); with early ray termination at
+// threshold t each node stops on its own, which adds at most (1 - t) of full scale.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "classified_volume.h"
+#include "golden_compose.h"
+#include "image.h"
+#include "image_metrics.h"
+#include "partition.h"
+#include "procedural_volumes.h"
+#include "reference_raycaster.h"
+#include "shading.h"
+#include "shear_warp.h"
+#include "shear_warp_renderer.h"
+#include "transfer_function.h"
+#include "volume.h"
+#include "volume_io.h"
+#include "warp2d.h"
+
+namespace sepia {
+
+struct RenderSettings {
+  int image_width = 256;
+  int image_height = 256;
+  RenderMode mode = RenderMode::Float;  // or RenderMode::Fixed (VolumePro-like widths)
+  double early_termination = 0.95;      // ray opacity that ends a ray; >= 1 disables
+  int supersample = 1;                  // sample planes per slice (trilinear when > 1)
+  bool shading = true;                  // Phong with one directional light, else unlit
+  bool empty_space_skipping = true;
+  int threads = 0;               // 0: all hardware threads
+  double reference_step = 0.25;  // the reference ray caster's step, in voxels
+};
+
+// A volume with its transfer function, classified once for many frames.
+struct PreparedScene {
+  Volume volume;
+  TransferFunction tf;
+  ShadingParams shading;
+  ClassifiedVolume classified;
+};
+
+PreparedScene prepare_scene(Volume v, TransferFunction tf, const RenderSettings& rs);
+// The built-in volume with its default transfer function.
+PreparedScene prepare_builtin_scene(const std::string& name, int size, const RenderSettings& rs);
+
+FrameGeometry factorize(const PreparedScene& scene, const ViewParams& view,
+                        const RenderSettings& rs);
+
+ShearWarpOptions shear_warp_options(const RenderSettings& rs);
+
+// One SBP per node of the partition, each rendered from its box with a one-voxel ghost
+// layer. Throws std::invalid_argument on a bad partition (see make_partition).
+std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const ViewParams& view,
+                                         const PartitionSpec& partition, const RenderSettings& rs,
+                                         std::vector<int>* visibility_order = nullptr);
+
+// The one-volume final image (SBP of the whole volume, warped).
+ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
+                        const RenderSettings& rs);
+
+// The float64 reference ray caster's image of the same view, rounded to 8 bits.
+ImageRgba8 reference_image(const PreparedScene& scene, const ViewParams& view,
+                           const RenderSettings& rs);
+
+}  // namespace sepia

@@ -1,0 +1,344 @@
+#include "shear_warp_renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <glm/gtc/type_precision.hpp>
+#include <stdexcept>
+#include <thread>
+
+namespace sepia {
+namespace {
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+struct FrameTables {
+  std::vector<float> alpha;      // 4096: corrected opacity of a 12-bit opacity
+  std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
+};
+
+FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int supersample) {
+  FrameTables t;
+  t.alpha.resize(4096);
+  const double len = g.slice_distance / supersample;
+  for (int a = 0; a < 4096; ++a)
+    t.alpha[a] = static_cast<float>(1.0 - std::pow(1.0 - a / 4095.0, len));
+  t.shade.resize(kNormalCodes + 1);
+  for (int c = 0; c <= kNormalCodes; ++c) {
+    const glm::dvec3 n = c == kNormalCodes
+                             ? glm::dvec3(0.0)
+                             : g.world_to_eye * decode_normal(static_cast<uint16_t>(c));
+    t.shade[c] = glm::vec2(phong_factors(n, sp));
+  }
+  return t;
+}
+
+inline int shade_index(uint16_t code) { return code == kNoNormal ? kNormalCodes : code; }
+
+struct FloatMode {
+  using Vox = glm::vec4;
+  using Acc = glm::vec4;
+  struct W {
+    float w00, w10, w01, w11, wk;
+  };
+  static W weights(double fu, double fv, double wk) {
+    const float a = static_cast<float>(fu), b = static_cast<float>(fv);
+    return {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b, static_cast<float>(wk)};
+  }
+  static Vox voxel(const glm::vec4& premult) { return premult; }
+  static Vox bilerp(const Vox* r0, const Vox* r1, const W& w) {
+    return r0[0] * w.w00 + r0[1] * w.w10 + r1[0] * w.w01 + r1[1] * w.w11;
+  }
+  static Vox lerp_k(const Vox& a, const Vox& b, const W& w) { return a + (b - a) * w.wk; }
+  static bool over(Acc& acc, const Vox& s, float threshold) {
+    acc += (1.0f - acc.a) * s;
+    return acc.a >= threshold;
+  }
+  static float threshold(double t) { return static_cast<float>(t); }
+};
+
+struct FixedMode {
+  using Vox = glm::u16vec4;  // 12-bit channels
+  using Acc = glm::u16vec4;  // 16-bit channels
+  struct W {
+    uint32_t w00, w10, w01, w11, wk;
+  };
+  static W weights(double fu, double fv, double wk) {
+    const uint32_t a = static_cast<uint32_t>(std::lround(fu * 256.0));
+    const uint32_t b = static_cast<uint32_t>(std::lround(fv * 256.0));
+    return {(256 - a) * (256 - b), a * (256 - b), (256 - a) * b, a * b,
+            static_cast<uint32_t>(std::lround(wk * 256.0))};
+  }
+  static Vox voxel(const glm::vec4& p) {
+    auto q = [](float x) {
+      return static_cast<uint16_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 4095.0f));
+    };
+    return Vox(q(p.r), q(p.g), q(p.b), q(p.a));
+  }
+  static Vox bilerp(const Vox* r0, const Vox* r1, const W& w) {
+    Vox out;
+    for (int c = 0; c < 4; ++c)
+      out[c] = static_cast<uint16_t>(
+          (w.w00 * r0[0][c] + w.w10 * r0[1][c] + w.w01 * r1[0][c] + w.w11 * r1[1][c] + 32768u) >>
+          16);
+    return out;
+  }
+  static Vox lerp_k(const Vox& a, const Vox& b, const W& w) {
+    Vox out;
+    for (int c = 0; c < 4; ++c)
+      out[c] = static_cast<uint16_t>(((256 - w.wk) * a[c] + w.wk * b[c] + 128u) >> 8);
+    return out;
+  }
+  static uint32_t mul16(uint32_t a, uint32_t b) {
+    const uint32_t t = a * b + 32768u;
+    return (t + (t >> 16)) >> 16;
+  }
+  static bool over(Acc& acc, const Vox& s, uint32_t threshold) {
+    const uint32_t inv = 65535u - acc.a;
+    for (int c = 0; c < 4; ++c) {
+      const uint32_t s16 = (static_cast<uint32_t>(s[c]) << 4) | (s[c] >> 8);
+      acc[c] = static_cast<uint16_t>(std::min<uint32_t>(65535u, acc[c] + mul16(inv, s16)));
+    }
+    return acc.a >= threshold;
+  }
+  static uint32_t threshold(double t) {
+    return t >= 1.0 ? 65536u : static_cast<uint32_t>(std::lround(std::max(0.0, t) * 65535.0));
+  }
+};
+
+struct Interval {
+  int b, e;
+};
+
+struct Job {
+  const ClassifiedAxis* ax;
+  const FrameGeometry* g;
+  const FrameTables* tab;
+  glm::ivec3 lo, hi;  // ownership in (i, j, k), lo may be -1
+  int s;
+  bool ess;
+  double threshold;
+};
+
+template <class Mode>
+struct BandScratch {
+  std::vector<typename Mode::Vox> buf[2];
+  std::vector<int> next;  // per band row: W + 1 entries
+  std::vector<Interval> iv, merged;
+  std::vector<Interval> filled[2];  // (row, col_begin) pairs encoded: b = row, e unused
+  std::vector<std::array<int, 3>> fills[2];
+};
+
+inline int find_open(int* next, int u) {
+  while (next[u] != u) {
+    next[u] = next[next[u]];
+    u = next[u];
+  }
+  return u;
+}
+
+template <class Mode>
+void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2,
+                std::vector<typename Mode::Vox>& buf, std::vector<std::array<int, 3>>& fills) {
+  const ClassifiedAxis& ax = *job.ax;
+  const FrameTables& t = *job.tab;
+  for (int r = 0; r < rows; ++r) {
+    const int j = j_first + r;
+    if (j < 0 || j >= ax.n.y) continue;
+    const ClassifiedVoxel* row = ax.row(j, k);
+    auto fill = [&](int b, int e) {
+      b = std::max(b, i_lo);
+      e = std::min(e, i_hi + 1);
+      if (b >= e) return;
+      typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
+      for (int i = b; i < e; ++i) {
+        const ClassifiedVoxel& v = row[i];
+        const float a = t.alpha[v.alpha];
+        const glm::vec2 sh = t.shade[shade_index(v.normal)];
+        const glm::vec3 c =
+            glm::min(glm::vec3(v.r, v.g, v.b) * (sh.x / 255.0f) + sh.y, glm::vec3(1.0f));
+        dst[i] = Mode::voxel(glm::vec4(c * a, a));
+      }
+      fills.push_back({r, b, e});
+    };
+    if (job.ess) {
+      for (uint32_t q = ax.row_first_run[static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k];
+           q < ax.row_first_run[static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k + 1]; ++q)
+        fill(ax.runs[q].begin, ax.runs[q].end);
+    } else {
+      fill(0, ax.n.x);
+    }
+  }
+}
+
+template <class Mode>
+void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
+                 BandScratch<Mode>& sc) {
+  using Vox = typename Mode::Vox;
+  const ClassifiedAxis& ax = *job.ax;
+  const FrameGeometry& g = *job.g;
+  const int ni = ax.n.x, nj = ax.n.y, nk = ax.n.z;
+  const int W2 = ni + 2;
+  const int band = v1 - v0;
+  for (auto& b : sc.buf) b.assign(static_cast<size_t>(band + 1) * W2, Vox(0));
+  sc.next.resize(static_cast<size_t>(band) * (W + 1));
+  for (int r = 0; r < band; ++r)
+    for (int u = 0; u <= W; ++u) sc.next[static_cast<size_t>(r) * (W + 1) + u] = u;
+  const auto thr = Mode::threshold(job.threshold);
+  const bool ert = job.threshold < 1.0;
+  const int m_lo = job.lo.z * job.s, m_hi = job.hi.z * job.s;  // planes [m_lo, m_hi)
+  const int count = m_hi - m_lo;
+  for (int step = 0; step < count; ++step) {
+    const int m = g.k_increasing ? m_lo + step : m_hi - 1 - step;
+    const int k0 = floor_div(m, job.s);
+    const int rem = m - k0 * job.s;
+    const bool two = rem != 0 && k0 + 1 < nk;
+    const bool have0 = k0 >= 0 && k0 < nk;
+    if (!have0 && !two) continue;
+    const double kk = static_cast<double>(m) / job.s;
+    const double off_i = g.shear_i * kk + g.trans_i;
+    const double off_j = g.shear_j * kk + g.trans_j;
+    const int di = static_cast<int>(std::floor(-off_i));
+    const int dj = static_cast<int>(std::floor(-off_j));
+    const double fu = -off_i - di, fv = -off_j - dj;
+    const int uA = std::max(0, job.lo.x - di), uB = std::min(W, job.hi.x - di);
+    const int vA = std::max(v0, job.lo.y - dj), vB = std::min(v1, job.hi.y - dj);
+    if (uA >= uB || vA >= vB) continue;
+    const typename Mode::W w = Mode::weights(fu, fv, static_cast<double>(rem) / job.s);
+    const int rows = vB - vA + 1;
+    const int j_first = vA + dj;
+    const int i_lo = std::max(0, uA + di), i_hi = std::min(ni - 1, uB + di);
+    // shade slices into buffers
+    int slices[2] = {have0 ? k0 : -1, two ? k0 + 1 : -1};
+    for (int q = 0; q < 2; ++q) {
+      sc.fills[q].clear();
+      if (slices[q] >= 0)
+        shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, sc.buf[q], sc.fills[q]);
+    }
+    if (sc.fills[0].empty() && sc.fills[1].empty()) continue;
+    for (int v = vA; v < vB; ++v) {
+      const int r = v - vA;  // buffer rows r and r + 1
+      // intervals of u with data
+      sc.iv.clear();
+      if (job.ess) {
+        for (int q = 0; q < 2; ++q) {
+          if (slices[q] < 0) continue;
+          for (int dr = 0; dr < 2; ++dr) {
+            const int j = j_first + r + dr;
+            if (j < 0 || j >= nj) continue;
+            const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(nj) * slices[q];
+            for (uint32_t x = ax.row_first_run[rowi]; x < ax.row_first_run[rowi + 1]; ++x) {
+              const int b = std::max(uA, ax.runs[x].begin - 1 - di);
+              const int e = std::min(uB, ax.runs[x].end - di);
+              if (b < e) sc.iv.push_back({b, e});
+            }
+          }
+        }
+        if (sc.iv.empty()) continue;
+        std::sort(sc.iv.begin(), sc.iv.end(),
+                  [](const Interval& a, const Interval& b) { return a.b < b.b; });
+        sc.merged.clear();
+        for (const Interval& x : sc.iv) {
+          if (!sc.merged.empty() && x.b <= sc.merged.back().e)
+            sc.merged.back().e = std::max(sc.merged.back().e, x.e);
+          else
+            sc.merged.push_back(x);
+        }
+      } else {
+        sc.merged.assign(1, Interval{uA, uB});
+      }
+      int* next = sc.next.data() + static_cast<size_t>(v - v0) * (W + 1);
+      typename Mode::Acc* orow = out + static_cast<size_t>(v) * W;
+      const Vox* a0 = sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + di;  // index by u
+      const Vox* a1 = a0 + W2;
+      const Vox* b0 = sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di;
+      const Vox* b1 = b0 + W2;
+      for (const Interval& x : sc.merged) {
+        int u = ert ? find_open(next, x.b) : x.b;
+        while (u < x.e) {
+          Vox s = Mode::bilerp(a0 + u, a1 + u, w);
+          if (two) s = Mode::lerp_k(s, Mode::bilerp(b0 + u, b1 + u, w), w);
+          if (Mode::over(orow[u], s, thr) && ert) next[u] = u + 1;
+          u = ert ? find_open(next, u + 1) : u + 1;
+        }
+      }
+    }
+    for (int q = 0; q < 2; ++q)
+      for (const auto& f : sc.fills[q])
+        std::fill(sc.buf[q].begin() + static_cast<long>(f[0]) * W2 + 1 + f[1],
+                  sc.buf[q].begin() + static_cast<long>(f[0]) * W2 + 1 + f[2], Vox(0));
+  }
+}
+
+template <class Mode>
+std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const FrameGeometry& g,
+                                            const VoxelBox& box, const ShadingParams& shading,
+                                            const ShearWarpOptions& opt) {
+  if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
+  if (opt.supersample < 1 || opt.supersample > 8)
+    throw std::invalid_argument("render_sbp: supersample must be 1..8");
+  const int W = g.sbp_width, H = g.sbp_height;
+  std::vector<typename Mode::Acc> out(static_cast<size_t>(W) * H, typename Mode::Acc(0));
+  if (glm::any(glm::lessThan(box.lo, glm::ivec3(0))) || glm::any(glm::greaterThan(box.hi, g.dims)))
+    throw std::invalid_argument("render_sbp: box outside the volume");
+  if (glm::any(glm::lessThanEqual(box.hi, box.lo))) return out;
+  const FrameTables tab = make_tables(g, shading, opt.supersample);
+  Job job;
+  job.ax = &cv.axes[g.axis];
+  job.g = &g;
+  job.tab = &tab;
+  for (int t = 0; t < 3; ++t) {
+    const int a = g.perm[t];
+    job.lo[t] = box.lo[a] == 0 ? -1 : box.lo[a];
+    job.hi[t] = box.hi[a];
+  }
+  job.s = opt.supersample;
+  job.ess = opt.empty_space_skipping;
+  job.threshold = opt.early_termination;
+  const int threads = resolve_threads(opt.threads);
+  const int band_h = std::max(4, std::min(32, H / (4 * threads) + 1));
+  const int bands = (H + band_h - 1) / band_h;
+  std::atomic<int> next_band{0};
+  auto worker = [&] {
+    BandScratch<Mode> sc;
+    for (;;) {
+      const int b = next_band.fetch_add(1);
+      if (b >= bands) break;
+      render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc);
+    }
+  };
+  if (threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  return out;
+}
+
+}  // namespace
+
+ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
+                            const ShadingParams& shading, const ShearWarpOptions& opt) {
+  ImageRgbaF img;
+  img.width = g.sbp_width;
+  img.height = g.sbp_height;
+  img.px = render_impl<FloatMode>(cv, g, box, shading, opt);
+  return img;
+}
+
+ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
+                      const ShadingParams& shading, const ShearWarpOptions& opt) {
+  if (opt.mode == RenderMode::Float) return to_rgba8(render_sbp_float(cv, g, box, shading, opt));
+  const auto acc = render_impl<FixedMode>(cv, g, box, shading, opt);
+  ImageRgba8 img(g.sbp_width, g.sbp_height);
+  for (size_t i = 0; i < acc.size(); ++i) {
+    auto q = [&](int c) { return (static_cast<uint32_t>(acc[i][c]) * 255u + 32767u) / 65535u; };
+    const uint32_t a = q(3);
+    img.px[i] = pack_rgba8(std::min(a, q(0)), std::min(a, q(1)), std::min(a, q(2)), a);
+  }
+  return img;
+}
+
+}  // namespace sepia

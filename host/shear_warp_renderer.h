@@ -1,0 +1,71 @@
+// The software VolumePro: shear-warp ray casting of a classified volume into a base plane.
+//
+// Per frame: a 4096-entry opacity-correction table (1 - (1 - a)^(d / s) for slice
+// distance d and s sample planes per slice) and a shade table over the 2^14 encoded
+// normals (Phong, lights in eye space). Per sample plane, front to back: the voxel rows
+// a band of base-plane rows needs are shaded into a slice buffer (only the runs of
+// non-transparent voxels: empty-space skipping), then each base-plane pixel takes the
+// bilinear sample of that slice at its sheared position (the weights are constant over a
+// slice) and composites it with the VolumePro operator
+//   C_acc += (1 - a_acc) C_s ;  a_acc += (1 - a_acc) a_s   (premultiplied C_s).
+// Rays whose opacity reaches the early-termination threshold are skipped through a
+// path-compressed "next open pixel" list per row (Lacroute's opaque-pixel links).
+// supersample = s > 1 adds s-1 planes between slices, trilinear (lerp of two slices).
+// Rows are split into bands shared by std::thread workers.
+//
+// Float mode: float voxels, weights and accumulators.
+// Fixed mode (VolumePro-like widths): shaded, opacity-corrected voxels as 12-bit
+// premultiplied RGBA; bilinear weights 8-bit per axis (products sum to 2^16); the
+// between-slice weight 8-bit; samples rounded back to 12 bits; accumulators 16-bit per
+// channel (65535 = 1), composited with the exact rounding a * b / 65535 (as
+// golden::mul_round at width 16) and saturating adds; output rounded to 8 bits.
+//
+// Subvolumes: a node renders the samples whose sheared position lies in its box of voxels
+// [lo, hi) (extended to -1 on a face at the volume's low border; the field is zero
+// outside the volume), reading one ghost voxel beyond hi. The ownership test works on the
+// integer part of the sample position, so every sample of the frame belongs to exactly
+// one node and is computed from the same voxels and weights as in the one-volume render.
+#pragma once
+
+#include "classified_volume.h"
+#include "image.h"
+#include "image_float.h"
+#include "shading.h"
+#include "shear_warp.h"
+
+namespace sepia {
+
+enum class RenderMode { Float, Fixed };
+
+struct ShearWarpOptions {
+  RenderMode mode = RenderMode::Float;
+  double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables
+  int supersample = 1;              // sample planes per slice, 1..8
+  bool empty_space_skipping = true;
+  int threads = 0;  // 0: all hardware threads
+};
+
+struct VoxelBox {
+  glm::ivec3 lo{0};
+  glm::ivec3 hi{0};  // exclusive
+};
+
+inline VoxelBox whole_volume(glm::ivec3 dims) { return {glm::ivec3(0), dims}; }
+
+// Base plane of the box's samples in common SBP coordinates (g.sbp_width x g.sbp_height),
+// transparent where the box has no samples. Float mode only.
+ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
+                            const ShadingParams& shading, const ShearWarpOptions& opt);
+
+// The same in the options' mode, as 8-bit premultiplied pixels.
+ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
+                      const ShadingParams& shading, const ShearWarpOptions& opt);
+
+// Samples that one render evaluates (for throughput figures): set by the last render on
+// this thread is not kept; instead callers count with this estimate of the full-volume
+// sample count, ni * nj * nk * supersample.
+inline double full_sample_count(const FrameGeometry& g, int supersample) {
+  return static_cast<double>(g.nijk.x) * g.nijk.y * g.nijk.z * supersample;
+}
+
+}  // namespace sepia

@@ -1,0 +1,17 @@
+// The 2D warp of a (super) base plane into the final image: bilinear resampling of the
+// premultiplied SBP through the inverse of the factorization's warp (zero outside).
+#pragma once
+
+#include "image.h"
+#include "image_float.h"
+#include "shear_warp.h"
+
+namespace sepia {
+
+// out_w x out_h may differ from the geometry's image size: the final image is then the
+// same view scaled to that size.
+ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h);
+// 8-bit in and out: bilinear in float, rounded to nearest.
+ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h);
+
+}  // namespace sepia

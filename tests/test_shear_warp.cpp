@@ -1,0 +1,201 @@
+// The shear-warp renderer against the float64 reference ray caster, and the properties of
+// the factorization it rests on.
+//
+// PSNR bars (asserted for every view below, 256x256 final image, RGB over black):
+//   phantom 64^3:        float mode >= 45 dB, fixed mode >= 45 dB
+//   Marschner-Lobb 41^3: float mode >= 28 dB, fixed mode >= 28 dB
+// The views include pairs 1 degree apart across every kind of principal-axis switch
+// (x<->z, y<->z, x<->y). Measured when written: phantom 52-59 dB, ML 30-45 dB (the ML
+// signal is near the Nyquist limit at 41^3; the axis-aligned view is its worst case).
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <set>
+
+#include "scene_render.h"
+
+using namespace sepia;
+
+namespace {
+
+const std::vector<ViewParams>& test_views() {
+  static const std::vector<ViewParams> v = {
+      {0, 0},     {30, 20},    {100, 40},   {200, -60},   {160, 70},    {44.5, 0},    {45.5, 0},
+      {134.5, 0}, {135.5, 0},  {224.5, 10}, {225.5, 10},  {314.5, -10}, {315.5, -10}, {0, 44.5},
+      {0, 45.5},  {90, -44.5}, {90, -45.5}, {180, -44.6}, {180, -45.4}};
+  return v;
+}
+
+const PreparedScene& scene(const std::string& name) {
+  static const PreparedScene phantom = prepare_builtin_scene("phantom", 64, RenderSettings{});
+  static const PreparedScene ml = prepare_builtin_scene("marschner-lobb", 41, RenderSettings{});
+  return name == "phantom" ? phantom : ml;
+}
+
+void check_accuracy(const std::string& name, double bar_float, double bar_fixed) {
+  const PreparedScene& s = scene(name);
+  RenderSettings rs;
+  double worst_float = 1e9, worst_fixed = 1e9;
+  for (const ViewParams& view : test_views()) {
+    const ImageRgba8 ref = reference_image(s, view, rs);
+    rs.mode = RenderMode::Float;
+    const double pf = psnr(render_final(s, view, rs), ref);
+    rs.mode = RenderMode::Fixed;
+    const double px = psnr(render_final(s, view, rs), ref);
+    INFO(name << " view " << view.yaw_deg << "," << view.pitch_deg << ": float " << pf
+              << " dB, fixed " << px << " dB");
+    CHECK(pf >= bar_float);
+    CHECK(px >= bar_fixed);
+    worst_float = std::min(worst_float, pf);
+    worst_fixed = std::min(worst_fixed, px);
+  }
+  WARN(name << ": worst PSNR float " << worst_float << " dB, fixed " << worst_fixed << " dB over "
+            << test_views().size() << " views");
+}
+
+}  // namespace
+
+TEST_CASE("factorization: rays, warp and SBP bounds", "[shear_warp]") {
+  const glm::ivec3 dims(20, 31, 26);
+  const glm::dvec3 spacing(1.0, 1.0, 1.5);
+  for (double yaw = -170; yaw < 180; yaw += 23)
+    for (double pitch = -85; pitch <= 85; pitch += 17) {
+      const FrameGeometry g = factorize(dims, spacing, {yaw, pitch}, 200, 160);
+      INFO("view " << yaw << "," << pitch << " axis " << g.axis);
+      // the principal axis is the one most parallel to the rays
+      const glm::dvec3 ad = glm::abs(g.ray_dir_object * g.spacing);
+      (void)ad;
+      const glm::dvec3 d = glm::abs(g.ray_dir_object);
+      CHECK(d[g.axis] >= d[(g.axis + 1) % 3]);
+      CHECK(d[g.axis] >= d[(g.axis + 2) % 3]);
+      // one base-plane pixel is one ray: the same image point on every slice, and it is
+      // where the warp sends the pixel
+      for (double u : {0.0, 7.5, 19.0})
+        for (double v : {0.0, 11.25}) {
+          const glm::dvec3 w = g.warp * glm::dvec3(u, v, 1.0);
+          for (double k : {-1.0, 0.0, 3.5, static_cast<double>(g.nijk.z)}) {
+            const glm::dvec4 p = g.object_to_image * glm::dvec4(base_to_object(g, u, v, k), 1.0);
+            CHECK(p.x == Approx(w.x).margin(1e-9));
+            CHECK(p.y == Approx(w.y).margin(1e-9));
+          }
+        }
+      // front to back: z_eye decreases along the ray as k advances
+      const glm::dvec4 a = g.object_to_image * glm::dvec4(base_to_object(g, 5, 5, 0), 1.0);
+      const glm::dvec4 b =
+          g.object_to_image * glm::dvec4(base_to_object(g, 5, 5, g.k_increasing ? 1 : -1), 1.0);
+      CHECK(b.z < a.z);
+      // every sample position (-1..n in the slice, -1..nk across) falls inside the SBP
+      for (double i : {-1.0, static_cast<double>(g.nijk.x)})
+        for (double j : {-1.0, static_cast<double>(g.nijk.y)})
+          for (double k : {-1.0, static_cast<double>(g.nijk.z)}) {
+            const double u = i + g.shear_i * k + g.trans_i, v = j + g.shear_j * k + g.trans_j;
+            CHECK(u >= 0.0);
+            CHECK(v >= 0.0);
+            CHECK(u <= g.sbp_width - 1);
+            CHECK(v <= g.sbp_height - 1);
+          }
+      // the slice distance is the world length of one slice step along the ray
+      CHECK(g.slice_distance >= spacing[g.axis] - 1e-9);
+      CHECK(g.slice_distance <= std::sqrt(3.0) * 1.5 + 1e-9);
+    }
+}
+
+TEST_CASE("views 1 degree apart straddle each principal-axis switch", "[shear_warp]") {
+  const auto& v = test_views();
+  const glm::ivec3 dims(64);
+  std::set<std::pair<int, int>> switches;
+  for (size_t i = 5; i + 1 < v.size(); i += 2) {
+    const FrameGeometry a = factorize(dims, glm::dvec3(1), v[i], 64, 64);
+    const FrameGeometry b = factorize(dims, glm::dvec3(1), v[i + 1], 64, 64);
+    INFO("views " << v[i].yaw_deg << "," << v[i].pitch_deg << " and " << v[i + 1].yaw_deg << ","
+                  << v[i + 1].pitch_deg);
+    CHECK(std::abs(v[i].yaw_deg - v[i + 1].yaw_deg) +
+              std::abs(v[i].pitch_deg - v[i + 1].pitch_deg) <=
+          1.0);
+    CHECK(a.axis != b.axis);
+    switches.insert({std::min(a.axis, b.axis), std::max(a.axis, b.axis)});
+  }
+  CHECK(switches.size() == 3);  // x-y, x-z and y-z switches all covered
+}
+
+TEST_CASE("phantom against the float64 reference", "[shear_warp][accuracy]") {
+  check_accuracy("phantom", 45.0, 45.0);
+}
+
+TEST_CASE("Marschner-Lobb against the float64 reference", "[shear_warp][accuracy]") {
+  check_accuracy("marschner-lobb", 28.0, 28.0);
+}
+
+TEST_CASE("empty-space skipping and threads do not change a pixel", "[shear_warp]") {
+  const PreparedScene& s = scene("phantom");
+  for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed})
+    for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{135.5, 0}}) {
+      RenderSettings rs;
+      rs.mode = mode;
+      rs.threads = 1;
+      const ImageRgba8 base = render_final(s, view, rs);
+      rs.empty_space_skipping = false;
+      CHECK(max_abs_diff(render_final(s, view, rs), base) == 0);
+      rs.empty_space_skipping = true;
+      rs.threads = 3;
+      CHECK(max_abs_diff(render_final(s, view, rs), base) == 0);
+    }
+}
+
+TEST_CASE("early ray termination changes pixels by at most 1 - threshold", "[shear_warp]") {
+  const PreparedScene& s = scene("phantom");
+  RenderSettings rs;
+  rs.early_termination = 1.0;
+  const ImageRgba8 full = render_final(s, {60, 25}, rs);
+  for (double t : {0.9, 0.95, 0.99}) {
+    rs.early_termination = t;
+    const int d = max_abs_diff(render_final(s, {60, 25}, rs), full);
+    INFO("threshold " << t << " max diff " << d);
+    CHECK(d <= static_cast<int>(std::ceil((1.0 - t) * 255)) + 1);
+  }
+}
+
+// Supersampling between slices changes the ML image by little and keeps it within the
+// bar: at these sizes the error against the reference is dominated by the in-slice
+// bilinear and the 2D warp, not by the slice spacing (measured: +-0.4 dB).
+TEST_CASE("trilinear supersampling keeps the image within the bar", "[shear_warp]") {
+  const PreparedScene& s = scene("marschner-lobb");
+  RenderSettings rs;
+  for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{100, 40}}) {
+    const ImageRgba8 ref = reference_image(s, view, rs);
+    rs.supersample = 1;
+    const ImageRgba8 one = render_final(s, view, rs);
+    rs.supersample = 3;
+    const ImageRgba8 three = render_final(s, view, rs);
+    INFO("view " << view.yaw_deg << "," << view.pitch_deg << ": supersample 1: " << psnr(one, ref)
+                 << " dB, 3: " << psnr(three, ref) << " dB");
+    CHECK(psnr(three, ref) >= 28.0);
+    CHECK(std::abs(psnr(three, ref) - psnr(one, ref)) < 1.5);
+    CHECK(psnr(three, one) >= 30.0);
+  }
+}
+
+TEST_CASE("fixed and float modes agree to a few LSB", "[shear_warp]") {
+  const PreparedScene& s = scene("phantom");
+  RenderSettings rs;
+  const ImageRgba8 f = render_final(s, {30, 20}, rs);
+  rs.mode = RenderMode::Fixed;
+  const ImageRgba8 x = render_final(s, {30, 20}, rs);
+  CHECK(max_abs_diff(f, x) <= 6);
+  CHECK(psnr(f, x) >= 45.0);
+}
+
+TEST_CASE("default scene: 128^3 phantom at 256x256 well under a second", "[shear_warp]") {
+  RenderSettings rs;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PreparedScene s = prepare_builtin_scene("phantom", 128, rs);
+  const auto t1 = std::chrono::steady_clock::now();
+  const ImageRgba8 img = render_final(s, {30, 20}, rs);
+  const auto t2 = std::chrono::steady_clock::now();
+  const double prep = std::chrono::duration<double>(t1 - t0).count();
+  const double frame = std::chrono::duration<double>(t2 - t1).count();
+  WARN("phantom 128^3: prepare " << prep << " s, one 256x256 frame " << frame * 1e3 << " ms");
+  CHECK(frame < 0.5);
+  uint32_t max_alpha = 0;
+  for (uint32_t p : img.px) max_alpha = std::max(max_alpha, channel8(p, 3));
+  CHECK(max_alpha > 100);
+}
