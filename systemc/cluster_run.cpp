@@ -43,6 +43,8 @@ ClusterResult run_cluster(const std::vector<FrameScene>& frames,
   }
 
   ClusterResult r;
+  r.sim_wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.sbps = disp.sbps();
   for (int f = 0; f < nframes; ++f) {
     const double done = disp.completion_times()[static_cast<size_t>(f)].to_seconds();

@@ -15,6 +15,7 @@
 #include "layer_scene.h"
 #include "png_io.h"
 #include "sim_options.h"
+#include "speed_anchor.h"
 
 // libsystemc.so references sc_main; this program's main() does not call it.
 extern "C" int sc_main(int, char**) { return 1; }
@@ -83,6 +84,21 @@ int main(int argc, char** argv) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+    // Simulation speed at rtl level against the plain C++ loop around the same core.
+    nlohmann::json speed = nullptr;
+    if (r.rtl_board_cycles > 0 && r.sim_wall_seconds > 0) {
+      const double cosim = r.rtl_board_cycles / r.sim_wall_seconds;
+      const double loop = sepia::plain_loop_cycles_per_second(
+          std::min<uint64_t>(std::max<uint64_t>(r.rtl_board_cycles, 1u << 18), 1u << 22),
+          static_cast<uint64_t>(opt.tile_size) * opt.tile_size);
+      speed = {{"cosim_rtl_cycles_per_second", cosim},
+               {"plain_loop_cycles_per_second", loop},
+               {"ratio", loop > 0 ? cosim / loop : 0.0},
+               {"note", "cosim counts only rtl boards' cycles over the SystemC run's wall time"}};
+      std::printf("  simulation speed: co-sim %.2f M rtl cycles/s, plain C++ loop %.2f M/s, ratio %.2f\n",
+                  cosim / 1e6, loop / 1e6, loop > 0 ? cosim / loop : 0.0);
+    }
+
     nlohmann::json report;
     report["scene"] = opt.scene;
     report["frames"] = opt.frames;
@@ -99,7 +115,10 @@ int main(int argc, char** argv) {
     report["board_cycles"] = r.board_cycles;
     report["rtl_board_cycles"] = r.rtl_board_cycles;
     report["wall_seconds"] = wall;
-    report["sim_board_cycles_per_second"] = wall > 0 ? r.board_cycles / wall : 0.0;
+    report["sim_board_cycles_per_second"] =
+        r.sim_wall_seconds > 0 ? r.board_cycles / r.sim_wall_seconds : 0.0;
+    report["sim_wall_seconds"] = r.sim_wall_seconds;
+    report["simulation_speed"] = speed;
     if (opt.fidelity != "golden") {
       report["simulated_fps"] = r.simulated_fps;
       report["bottleneck"] = r.bottleneck;
@@ -122,9 +141,8 @@ int main(int argc, char** argv) {
                   r.simulated_fps, r.bottleneck.c_str(), r.latency_ms.back(),
                   100 * r.link_utilization_max);
     }
-    std::printf("  board cycles %llu, wall %.3f s, %.2f M board cycles/s\n",
-                static_cast<unsigned long long>(r.board_cycles), wall,
-                wall > 0 ? r.board_cycles / wall / 1e6 : 0.0);
+    std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
+                static_cast<unsigned long long>(r.board_cycles), wall, r.sim_wall_seconds);
     std::printf("  bit-exact vs golden: %s\n  wrote %zu PNG(s) and %s\n", bitexact ? "yes" : "NO",
                 images.size(), report_path.c_str());
     return bitexact ? 0 : 1;
