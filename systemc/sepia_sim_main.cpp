@@ -14,6 +14,7 @@
 #include "frame_scene.h"
 #include "layer_scene.h"
 #include "png_io.h"
+#include "volume_frames.h"
 #include "sim_options.h"
 #include "speed_anchor.h"
 
@@ -22,12 +23,59 @@ extern "C" int sc_main(int, char**) { return 1; }
 
 namespace {
 
-std::vector<sepia::FrameScene> build_frames(const sepia::SimOptions& opt) {
-  std::vector<sepia::FrameScene> frames;
-  for (int f = 0; f < opt.frames; ++f) {
-    frames.push_back(sepia::layer_frame_scene(opt.nodes, opt.width, opt.height, opt.tile_size, f));
+// What the host side produces for the run: the cluster's frames and, for a volume, what
+// the display needs to warp them and the reference to hold them against.
+struct SceneFrames {
+  std::string name;
+  std::vector<sepia::FrameScene> scenes;
+  std::vector<sepia::VolumeFrame> volume_frames;  // empty for 'layers'
+  std::unique_ptr<sepia::PreparedScene> prepared;
+  sepia::RenderSettings rs;
+};
+
+SceneFrames build_frames(const sepia::SimOptions& opt) {
+  SceneFrames out;
+  if (opt.volume_path.empty() && opt.scene == "layers") {
+    out.name = "layers";
+    for (int f = 0; f < opt.frames; ++f) {
+      out.scenes.push_back(
+          sepia::layer_frame_scene(opt.nodes, opt.width, opt.height, opt.tile_size, f));
+    }
+    return out;
   }
-  return frames;
+  out.rs.image_width = opt.width;
+  out.rs.image_height = opt.height;
+  out.rs.mode = opt.render_mode == "fixed" ? sepia::RenderMode::Fixed : sepia::RenderMode::Float;
+  if (opt.volume_path.empty()) {
+    out.name = opt.scene;
+    out.prepared = std::make_unique<sepia::PreparedScene>(
+        sepia::prepare_builtin_scene(opt.scene, opt.volume_size, out.rs));
+  } else {
+    out.name = opt.volume_path;
+    const std::string stem = std::filesystem::path(opt.volume_path).stem().string();
+    sepia::Volume v = sepia::load_volume(opt.volume_path);
+    out.prepared = std::make_unique<sepia::PreparedScene>(
+        sepia::prepare_scene(std::move(v), sepia::default_transfer_function(stem), out.rs));
+  }
+  if (!opt.transfer_function.empty()) {
+    out.prepared = std::make_unique<sepia::PreparedScene>(sepia::prepare_scene(
+        std::move(out.prepared->volume), sepia::load_transfer_function(opt.transfer_function),
+        out.rs));
+  }
+  sepia::OrbitSpec orbit;
+  orbit.first_view.yaw_deg = opt.yaw_deg;
+  orbit.first_view.pitch_deg = opt.pitch_deg;
+  orbit.orbit_deg = opt.orbit_deg;
+  orbit.frames = opt.frames;
+  const sepia::PartitionSpec part{sepia::parse_partition_kind(opt.partition), opt.nodes};
+  out.volume_frames = sepia::render_volume_frames(
+      *out.prepared, orbit, part, out.rs, opt.tile_size, [&](int f) {
+        if (!opt.quiet && opt.frames > 4) {
+          std::fprintf(stderr, "sepia-sim: rendered frame %d/%d\n", f + 1, opt.frames);
+        }
+      });
+  for (const auto& vf : out.volume_frames) out.scenes.push_back(vf.scene);
+  return out;
 }
 
 }  // namespace
@@ -40,13 +88,16 @@ int main(int argc, char** argv) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     fs::create_directories(opt.out_dir);
-    std::cout << "sepia-sim: scene '" << opt.scene << "', " << opt.nodes << " nodes, "
-              << opt.width << "x" << opt.height << " SBP, " << opt.frames << " frame(s), "
-              << opt.topology << " network, fidelity " << opt.fidelity;
+    std::cout << "sepia-sim: "
+              << (opt.volume_path.empty() ? "scene '" + opt.scene + "'" : opt.volume_path)
+              << ", " << opt.nodes << " nodes (" << opt.partition << "), " << opt.width << "x"
+              << opt.height << ", " << opt.frames << " frame(s), " << opt.topology
+              << " network, fidelity " << opt.fidelity;
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
-    const auto frames = build_frames(opt);
+    const SceneFrames sf = build_frames(opt);
+    const auto& frames = sf.scenes;
     std::vector<sepia::PipelinePlan> plans;
     std::vector<sepia::ImageRgba8> golden;
     for (const auto& scene : frames) {
@@ -68,18 +119,40 @@ int main(int argc, char** argv) {
       r = sepia::run_cluster(frames, plans, cfg, !opt.quiet);
     }
 
+    // The display: check the SBP bit for bit, warp it into the final image, hold that
+    // against the float64 reference.
     bool bitexact = true;
     nlohmann::json images = nlohmann::json::array();
+    nlohmann::json references = nlohmann::json::array();
+    nlohmann::json psnrs = nlohmann::json::array();
+    double psnr_min = 1e300;
     for (int f = 0; f < opt.frames; ++f) {
-      const auto& img = r.sbps[static_cast<size_t>(f)];
-      const bool same = img.px == golden[static_cast<size_t>(f)].px;
+      const auto& sbp = r.sbps[static_cast<size_t>(f)];
+      const bool same = sbp.px == golden[static_cast<size_t>(f)].px;
       bitexact = bitexact && same;
-      char name[32];
+      if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden model\n";
+      char name[40];
       std::snprintf(name, sizeof name, "frame_%04d.png", f);
       const std::string path = (fs::path(opt.out_dir) / name).string();
-      sepia::write_png_over_black(img, path);
+      if (sf.volume_frames.empty()) {
+        sepia::write_png_over_black(sbp, path);
+      } else {
+        const auto& vf = sf.volume_frames[static_cast<size_t>(f)];
+        const sepia::ImageRgba8 final_image =
+            sepia::warp_to_final(sbp, vf.geometry, opt.width, opt.height);
+        sepia::write_png_over_black(final_image, path);
+        if (opt.reference) {
+          const sepia::ImageRgba8 truth = sepia::reference_image(*sf.prepared, vf.view, sf.rs);
+          std::snprintf(name, sizeof name, "reference_%04d.png", f);
+          const std::string ref_path = (fs::path(opt.out_dir) / name).string();
+          sepia::write_png_over_black(truth, ref_path);
+          references.push_back(ref_path);
+          const double db = sepia::psnr(final_image, truth);
+          psnrs.push_back(db);
+          psnr_min = std::min(psnr_min, db);
+        }
+      }
       images.push_back(path);
-      if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden model\n";
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -100,7 +173,12 @@ int main(int argc, char** argv) {
     }
 
     nlohmann::json report;
-    report["scene"] = opt.scene;
+    report["scene"] = sf.name;
+    report["partition"] = opt.partition;
+    report["render_mode"] = opt.render_mode;
+    report["reference_paths"] = references;
+    report["psnr_vs_reference_db"] = psnrs.empty() ? nlohmann::json(nullptr) : nlohmann::json(psnr_min);
+    report["psnr_vs_reference_db_per_frame"] = psnrs;
     report["frames"] = opt.frames;
     report["nodes"] = opt.nodes;
     report["fidelity"] = opt.fidelity;
@@ -143,8 +221,9 @@ int main(int argc, char** argv) {
     }
     std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
                 static_cast<unsigned long long>(r.board_cycles), wall, r.sim_wall_seconds);
+    if (!psnrs.empty()) std::printf("  PSNR vs float64 reference: %.2f dB (worst frame)\n", psnr_min);
     std::printf("  bit-exact vs golden: %s\n  wrote %zu PNG(s) and %s\n", bitexact ? "yes" : "NO",
-                images.size(), report_path.c_str());
+                images.size() + references.size(), report_path.c_str());
     return bitexact ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "sepia-sim: error: " << e.what() << "\n";

@@ -39,12 +39,33 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.option_defaults()->always_capture_default();
   std::string image = std::to_string(opts.width) + "x" + std::to_string(opts.height);
   app.add_option("--out", opts.out_dir, "Output folder for frame PNGs and report.json");
-  app.add_option("--scene", opts.scene, "Built-in scene")->check(CLI::IsMember({"layers"}));
+  app.add_option("--scene", opts.scene,
+                 "Built-in scene: phantom (nested spheres), marschner-lobb (the reconstruction "
+                 "test signal), layers (flat translucent discs, no renderer)")
+      ->check(CLI::IsMember({"phantom", "marschner-lobb", "layers"}));
+  app.add_option("--volume", opts.volume_path,
+                 "Volume file instead of a built-in scene: .nii, .nii.gz, .den (VolPack), "
+                 ".nhdr/.nrrd");
+  app.add_option("--volume-size", opts.volume_size, "Edge of a built-in volume, in voxels")
+      ->check(CLI::Range(4, 1024));
+  app.add_option("--tf", opts.transfer_function,
+                 "Transfer function (JSON file); default: the volume's own");
+  app.add_option("--partition", opts.partition, "Subvolumes: slabs (along z) or bricks")
+      ->check(CLI::IsMember({"slabs", "bricks"}));
+  app.add_option("--yaw", opts.yaw_deg, "View yaw of the first frame, degrees");
+  app.add_option("--pitch", opts.pitch_deg, "View pitch, degrees");
+  app.add_option("--orbit-deg", opts.orbit_deg, "Yaw added per frame, degrees");
+  app.add_option("--render-mode", opts.render_mode,
+                 "Software VolumePro arithmetic: float, or fixed (VolumePro-like widths)")
+      ->check(CLI::IsMember({"float", "fixed"}));
+  app.add_flag("!--no-reference", opts.reference,
+               "Skip the float64 reference render (and psnr_vs_reference_db)");
   app.add_option("--nodes", opts.nodes, "Number of rendering nodes (one board each)")
       ->check(CLI::Range(1, 4096));
   app.add_option("--frames", opts.frames, "Number of frames to simulate")
       ->check(CLI::Range(1, 100000));
-  app.add_option("--image", image, "SBP size in pixels, WIDTHxHEIGHT");
+  app.add_option("--image", image,
+                 "Final image size in pixels, WIDTHxHEIGHT (the SBP itself for 'layers')");
   app.add_option("--tile", opts.tile_size, "Tile edge in pixels (SBP tiles stream one by one)")
       ->check(CLI::Range(1, 1024));
   app.add_option("--fidelity", opts.fidelity,

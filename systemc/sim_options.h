@@ -9,7 +9,14 @@ namespace sepia {
 
 struct SimOptions {
   std::string out_dir = "sepia-out";
-  std::string scene = "layers";
+  std::string scene = "phantom";  // layers | phantom | marschner-lobb
+  std::string volume_path;        // a volume file instead of a built-in scene
+  int volume_size = 128;          // edge of a built-in volume, voxels
+  std::string transfer_function;  // JSON file; empty: the volume's default
+  std::string partition = "bricks";
+  double yaw_deg = 30.0, pitch_deg = 20.0, orbit_deg = 0.0;
+  std::string render_mode = "float";
+  bool reference = true;          // float64 reference render and PSNR per frame
   int nodes = 4;
   int frames = 1;
   int width = 256, height = 256;

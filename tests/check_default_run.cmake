@@ -9,7 +9,9 @@ if(NOT EXISTS ${OUT}/frame_0000.png)
   message(FATAL_ERROR "no frame_0000.png in ${OUT}")
 endif()
 file(READ ${OUT}/report.json report)
-foreach(key frames nodes pixels board_cycles wall_seconds bitexact_vs_golden)
+foreach(key frames nodes pixels board_cycles wall_seconds bitexact_vs_golden fidelity
+            image_paths psnr_vs_reference_db simulated_fps frame_latency_ms
+            link_utilization_max sim_board_cycles_per_second)
   string(JSON value ERROR_VARIABLE missing GET "${report}" ${key})
   if(missing)
     message(FATAL_ERROR "report.json has no '${key}'")

@@ -3,7 +3,9 @@ execute_process(COMMAND ${SIM} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out TIM
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "--help exited ${rc}")
 endif()
-foreach(flag --out --nodes --frames --image --tile --fidelity --quantum --help)
+foreach(flag --out --scene --volume --volume-size --tf --partition --yaw --pitch --orbit-deg
+             --render-mode --no-reference --nodes --frames --image --tile --fidelity
+             --rtl-boards --topology --frame-hz --quantum --quiet --help)
   string(FIND "${out}" "${flag}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "--help does not document ${flag}:\n${out}")

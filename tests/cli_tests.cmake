@@ -21,6 +21,11 @@ sepia_bad_flag(bad_image "--image" --image 256by256)
 sepia_bad_flag(absurd_image "--image" --image 100000x4)
 sepia_bad_flag(bad_fidelity "--fidelity" --fidelity quantum)
 sepia_bad_flag(zero_frames "--frames" --frames 0)
+sepia_bad_flag(missing_volume "no-such-file" --volume /no/such/dir/no-such-file.nii --nodes 1)
+sepia_bad_flag(bad_partition "--partition" --partition cubes)
+sepia_bad_flag(bad_scene "--scene" --scene teapot)
+sepia_bad_flag(rtl_board_out_of_range "--rtl-boards" --nodes 2 --rtl-boards 5)
+sepia_bad_flag(chain_with_bricks "daisy chain" --topology chain --partition bricks --nodes 8 --no-reference)
 
 # verilator --lint-only -Wall is clean on every module in rtl/.
 add_test(NAME rtl.lint_clean COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint_rtl.sh)

@@ -1,0 +1,36 @@
+// A volume scene as the cluster's sequence of frames: per frame, the view of an orbit,
+// its shear-warp factorization, every node's base plane (its subvolume's render, cropped
+// to the pixels it touches) and the visibility order of the subvolumes.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "frame_scene.h"
+#include "scene_render.h"
+
+namespace sepia {
+
+struct OrbitSpec {
+  ViewParams first_view;
+  double orbit_deg = 0.0;  // yaw added per frame
+  int frames = 1;
+};
+
+struct VolumeFrame {
+  FrameScene scene;
+  FrameGeometry geometry;
+  ViewParams view;
+};
+
+// The view of frame f.
+ViewParams orbit_view(const OrbitSpec& orbit, int f);
+
+// Renders every node's subvolume for every frame. `progress(f)` is called after frame f.
+// Throws std::invalid_argument on a bad partition.
+std::vector<VolumeFrame> render_volume_frames(const PreparedScene& scene, const OrbitSpec& orbit,
+                                              const PartitionSpec& partition,
+                                              const RenderSettings& rs, int tile_size,
+                                              const std::function<void(int)>& progress = {});
+
+}  // namespace sepia
