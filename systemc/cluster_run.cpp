@@ -9,42 +9,12 @@
 
 namespace sepia {
 
-ClusterResult run_cluster(const std::vector<FrameScene>& frames,
-                          const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg,
-                          bool progress) {
-  using namespace sc_core;
-  ClusterTop top("cluster", frames, plans, cfg);
-  const int nframes = static_cast<int>(frames.size());
+namespace {
 
-  // A frame that takes more than 100 frame periods past its tick, or more than a minute of
-  // simulated time, is a hang.
-  const sc_time period = cfg.host.frame_period;
-  const sc_time limit =
-      period * (nframes + 100.0) > sc_time(60, SC_SEC) ? period * (nframes + 100.0)
-                                                       : sc_time(60, SC_SEC);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last_print = t0;
+ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nframes) {
+  const sc_core::sc_time period = cfg.host.frame_period;
   const auto& disp = top.display();
-  do {
-    sc_start(period);
-    const auto now = std::chrono::steady_clock::now();
-    if (progress && now - last_print > std::chrono::seconds(1)) {
-      last_print = now;
-      std::fprintf(stderr, "sepia-sim: %zu/%d frames at %.1f ms simulated, %.1f s wall\n",
-                   disp.completion_times().size(), nframes, sc_time_stamp().to_seconds() * 1e3,
-                   std::chrono::duration<double>(now - t0).count());
-    }
-  } while (!disp.complete() && sc_time_stamp() < limit && sc_pending_activity());
-  if (!disp.complete()) {
-    throw std::runtime_error("simulation stopped at " + sc_time_stamp().to_string() +
-                             " with the display holding " +
-                             std::to_string(disp.completion_times().size()) + " of " +
-                             std::to_string(nframes) + " frames (a hang or a lost tile)");
-  }
-
   ClusterResult r;
-  r.sim_wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.sbps = disp.sbps();
   for (int f = 0; f < nframes; ++f) {
     const double done = disp.completion_times()[static_cast<size_t>(f)].to_seconds();
@@ -60,25 +30,93 @@ ClusterResult run_cluster(const std::vector<FrameScene>& frames,
     if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
     board_busy = std::max(board_busy, b->cycles() * cfg.board.clock_period.to_seconds());
   }
-  for (const auto& h : top.hosts()) render_busy = std::max(render_busy, h->render_busy().to_seconds());
+  for (const auto& h : top.hosts()) {
+    render_busy = std::max(render_busy, h->render_busy().to_seconds());
+  }
   const double link_busy = top.network().busiest_link_time().to_seconds();
-  const double per_frame = std::max({board_busy, render_busy, link_busy}) / nframes;
-  r.bottleneck = per_frame == link_busy / nframes     ? "network link"
-                 : per_frame == board_busy / nframes  ? "board blend"
-                                                      : "rendering";
-  // Sustained rate: the frame tick, unless a resource is busier than one frame period.
-  // With several frames it is measured from the completion times instead.
+  const double busiest = std::max({board_busy, render_busy, link_busy});
+  r.busiest_resource = busiest == link_busy    ? "network link"
+                       : busiest == board_busy ? "board blend"
+                                               : "rendering";
+  const double per_frame = busiest / nframes;
+  r.tick_bound = per_frame <= period.to_seconds();
+  // With several frames the rate is measured from the completion times; with one, it is
+  // the frame tick's unless a resource is busier than a frame period.
   if (nframes >= 2) {
     const double span = r.completion_ms.back() - r.completion_ms.front();
     r.simulated_fps = span > 0 ? (nframes - 1) / (span * 1e-3) : 0;
   } else {
     r.simulated_fps = 1.0 / std::max(per_frame, period.to_seconds());
   }
-  r.link_utilization_max = r.simulated_seconds > 0 ? link_busy / r.simulated_seconds : 0;
+  // Utilisation over the time the frames occupy: at least one frame period each.
+  const double span = std::max(r.simulated_seconds, nframes * period.to_seconds());
+  r.link_utilization_max = span > 0 ? link_busy / span : 0;
   r.packets = top.network().packets_sent();
   r.contention_waits = top.network().contention_waits();
   r.network_levels = top.network().levels();
   return r;
+}
+
+}  // namespace
+
+std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& frames,
+                                                 const std::vector<PipelinePlan>& plans,
+                                                 const std::vector<ClusterConfig>& cfgs,
+                                                 bool progress) {
+  using namespace sc_core;
+  std::vector<std::unique_ptr<ClusterTop>> tops;
+  for (size_t i = 0; i < cfgs.size(); ++i) {
+    const std::string name = cfgs.size() == 1 ? "cluster" : "cluster" + std::to_string(i);
+    tops.push_back(std::make_unique<ClusterTop>(name.c_str(), frames, plans, cfgs[i]));
+  }
+  const int nframes = static_cast<int>(frames.size());
+  auto all_done = [&] {
+    for (const auto& t : tops) {
+      if (!t->display().complete()) return false;
+    }
+    return true;
+  };
+
+  // A run that takes more than 100 frame periods past its last tick, or more than a
+  // minute of simulated time, is a hang.
+  const sc_time period = cfgs.at(0).host.frame_period;
+  const sc_time limit = period * (nframes + 100.0) > sc_time(60, SC_SEC)
+                            ? period * (nframes + 100.0)
+                            : sc_time(60, SC_SEC);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_print = t0;
+  do {
+    sc_start(period);
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && now - last_print > std::chrono::seconds(1)) {
+      last_print = now;
+      std::fprintf(stderr, "sepia-sim: %zu/%d frames at %.1f ms simulated, %.1f s wall\n",
+                   tops[0]->display().completion_times().size(), nframes,
+                   sc_time_stamp().to_seconds() * 1e3,
+                   std::chrono::duration<double>(now - t0).count());
+    }
+  } while (!all_done() && sc_time_stamp() < limit && sc_pending_activity());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& t : tops) {
+    if (!t->display().complete()) {
+      throw std::runtime_error("simulation stopped at " + sc_time_stamp().to_string() +
+                               " with the display holding " +
+                               std::to_string(t->display().completion_times().size()) + " of " +
+                               std::to_string(nframes) + " frames (a hang or a lost tile)");
+    }
+  }
+  std::vector<ClusterResult> results;
+  for (size_t i = 0; i < tops.size(); ++i) {
+    results.push_back(measure(*tops[i], cfgs[i], nframes));
+    results.back().sim_wall_seconds = wall;
+  }
+  return results;
+}
+
+ClusterResult run_cluster(const std::vector<FrameScene>& frames,
+                          const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg,
+                          bool progress) {
+  return run_clusters_lockstep(frames, plans, {cfg}, progress).at(0);
 }
 
 }  // namespace sepia

@@ -14,7 +14,8 @@ struct ClusterResult {
   std::vector<double> latency_ms;      // frame tick to the display's last tile
   std::vector<double> completion_ms;   // simulated time each frame completed
   double simulated_fps = 0;            // sustained frame rate (see cluster_run.cpp)
-  std::string bottleneck;              // the busiest resource per frame
+  std::string busiest_resource;        // network link, board blend or rendering
+  bool tick_bound = true;              // the frame tick, not a resource, sets the rate
   double link_utilization_max = 0;     // busiest link's busy time / simulated time
   uint64_t board_cycles = 0;           // summed over boards
   uint64_t rtl_board_cycles = 0;       // of those, clocked in the Verilated RTL
@@ -28,5 +29,13 @@ struct ClusterResult {
 ClusterResult run_cluster(const std::vector<FrameScene>& frames,
                           const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg,
                           bool progress);
+
+// Several clusters, independent but in one SystemC simulation (lockstep in simulated
+// time): the same frames at different fidelity levels or quanta, compared in one run.
+// sim_wall_seconds is the whole run's.
+std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& frames,
+                                                 const std::vector<PipelinePlan>& plans,
+                                                 const std::vector<ClusterConfig>& cfgs,
+                                                 bool progress);
 
 }  // namespace sepia

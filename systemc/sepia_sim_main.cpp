@@ -199,7 +199,8 @@ int main(int argc, char** argv) {
     report["simulation_speed"] = speed;
     if (opt.fidelity != "golden") {
       report["simulated_fps"] = r.simulated_fps;
-      report["bottleneck"] = r.bottleneck;
+      report["busiest_resource"] = r.busiest_resource;
+      report["tick_bound"] = r.tick_bound;
       report["frame_latency_ms"] = r.latency_ms;
       report["link_utilization_max"] = r.link_utilization_max;
       report["network_levels"] = r.network_levels;
@@ -215,9 +216,9 @@ int main(int argc, char** argv) {
     std::ofstream(report_path) << report.dump(2) << "\n";
 
     if (opt.fidelity != "golden") {
-      std::printf("  simulated %.1f frames/s (bottleneck: %s), latency %.2f ms, busiest link %.0f%%\n",
-                  r.simulated_fps, r.bottleneck.c_str(), r.latency_ms.back(),
-                  100 * r.link_utilization_max);
+      std::printf("  simulated %.1f frames/s (%s; busiest: %s), latency %.2f ms, busiest link %.0f%%\n",
+                  r.simulated_fps, r.tick_bound ? "bound by the frame tick" : "resource bound",
+                  r.busiest_resource.c_str(), r.latency_ms.back(), 100 * r.link_utilization_max);
     }
     std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
                 static_cast<unsigned long long>(r.board_cycles), wall, r.sim_wall_seconds);
