@@ -52,7 +52,7 @@ double classified_alpha(const Volume& v, const TransferFunction& tf, int x, int 
     const double gm = glm::length(gradient);
     a *= std::clamp((gm - tf.gradient_low) / (tf.gradient_high - tf.gradient_low), 0.0, 1.0);
   }
-  return a;
+  return a < tf.min_opacity ? 0.0 : a;
 }
 
 namespace {
@@ -98,32 +98,27 @@ ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threa
     const glm::ivec3 perm((c + 1) % 3, (c + 2) % 3, c);
     ClassifiedAxis& ax = cv.axes[c];
     ax.n = glm::ivec3(cv.dims[perm[0]], cv.dims[perm[1]], cv.dims[perm[2]]);
-    ax.voxels.resize(obj.size());
     const size_t stride[3] = {1, static_cast<size_t>(v.nx), static_cast<size_t>(v.nx) * v.ny};
     const size_t si = stride[perm[0]], sj = stride[perm[1]], sk = stride[perm[2]];
-    parallel_for(ax.n.z, threads, [&](int k) {
-      for (int j = 0; j < ax.n.y; ++j) {
-        ClassifiedVoxel* dst =
-            ax.voxels.data() + static_cast<size_t>(ax.n.x) * (j + static_cast<size_t>(ax.n.y) * k);
-        const ClassifiedVoxel* src = obj.data() + j * sj + k * sk;
-        for (int i = 0; i < ax.n.x; ++i) dst[i] = src[i * si];
-      }
-    });
     const size_t rows = static_cast<size_t>(ax.n.y) * ax.n.z;
     ax.row_first_run.assign(rows + 1, 0);
     ax.runs.clear();
-    for (size_t r = 0; r < rows; ++r) {
-      ax.row_first_run[r] = static_cast<uint32_t>(ax.runs.size());
-      const ClassifiedVoxel* row = ax.voxels.data() + r * ax.n.x;
-      int i = 0;
-      while (i < ax.n.x) {
-        while (i < ax.n.x && row[i].alpha == 0) ++i;
-        if (i == ax.n.x) break;
-        const int b = i;
-        while (i < ax.n.x && row[i].alpha != 0) ++i;
-        ax.runs.push_back({b, i});
+    ax.packed.clear();
+    for (int k = 0; k < ax.n.z; ++k)
+      for (int j = 0; j < ax.n.y; ++j) {
+        ax.row_first_run[static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k] =
+            static_cast<uint32_t>(ax.runs.size());
+        const ClassifiedVoxel* src = obj.data() + j * sj + k * sk;
+        int i = 0;
+        while (i < ax.n.x) {
+          while (i < ax.n.x && src[i * si].alpha == 0) ++i;
+          if (i == ax.n.x) break;
+          const int b = i;
+          const uint64_t offset = ax.packed.size();
+          while (i < ax.n.x && src[i * si].alpha != 0) ax.packed.push_back(src[i++ * si]);
+          ax.runs.push_back({b, i, offset});
+        }
       }
-    }
     ax.row_first_run[rows] = static_cast<uint32_t>(ax.runs.size());
   }
   return cv;

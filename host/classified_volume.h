@@ -29,19 +29,20 @@ constexpr int kNormalCodes = 1 << (2 * kNormalBits);
 uint16_t encode_normal(const glm::dvec3& n);  // any non-zero vector
 glm::dvec3 decode_normal(uint16_t code);      // unit vector, or 0 for kNoNormal
 
+// A run of non-transparent voxels [begin, end) along i; its voxels are
+// packed[offset .. offset + end - begin) (only non-transparent voxels are stored, as in
+// VolPack's run-length-encoded volumes).
 struct VoxelRun {
-  int32_t begin, end;  // [begin, end) along i
+  int32_t begin, end;
+  uint64_t offset;
 };
 
 // Slice order for principal axis c: i = (c+1)%3, j = (c+2)%3, k = c.
 struct ClassifiedAxis {
   glm::ivec3 n{0};                      // (ni, nj, nk)
-  std::vector<ClassifiedVoxel> voxels;  // i + ni * (j + nj * k)
   std::vector<uint32_t> row_first_run;  // row j + nj * k: runs [first[row], first[row+1])
   std::vector<VoxelRun> runs;
-  const ClassifiedVoxel* row(int j, int k) const {
-    return voxels.data() + static_cast<size_t>(n.x) * (j + static_cast<size_t>(n.y) * k);
-  }
+  std::vector<ClassifiedVoxel> packed;
 };
 
 struct ClassifiedVolume {
@@ -54,8 +55,8 @@ struct ClassifiedVolume {
 // modulation if the table asks for it, normal from central differences. Multithreaded.
 ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threads = 0);
 
-// Opacity (per unit length, before gradient modulation times the modulation) of voxel
-// (x, y, z) in double precision, exactly as classify() computes it before quantization.
+// Opacity per unit length of voxel (x, y, z) in double precision (table, gradient
+// modulation, minimum opacity), exactly as classify() computes it before quantization.
 double classified_alpha(const Volume& v, const TransferFunction& tf, int x, int y, int z,
                         const glm::dvec3& gradient);
 

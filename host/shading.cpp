@@ -23,6 +23,21 @@ glm::dvec3 central_difference_gradient(const Volume& v, int x, int y, int z,
          scale;
 }
 
+namespace {
+
+// x^e, by repeated squaring when e is a small whole number (the usual shininess).
+double power(double x, double e) {
+  if (e >= 0.0 && e <= 1024.0 && e == std::floor(e)) {
+    double r = 1.0, b = x;
+    for (unsigned n = static_cast<unsigned>(e); n; n >>= 1, b *= b)
+      if (n & 1u) r *= b;
+    return r;
+  }
+  return std::pow(x, e);
+}
+
+}  // namespace
+
 glm::dvec2 phong_factors(const glm::dvec3& n, const ShadingParams& p) {
   if (!p.enabled) return {1.0, 0.0};
   double diff = 0.0, spec = 0.0;
@@ -31,7 +46,7 @@ glm::dvec2 phong_factors(const glm::dvec3& n, const ShadingParams& p) {
     const glm::dvec3 ld = glm::normalize(l.direction_eye);
     diff += std::abs(glm::dot(n, ld)) * l.intensity;
     const glm::dvec3 h = glm::normalize(ld + view);
-    spec += std::pow(std::abs(glm::dot(n, h)), p.shininess) * l.intensity;
+    spec += power(std::abs(glm::dot(n, h)), p.shininess) * l.intensity;
   }
   return {p.ambient + p.diffuse * diff, p.specular * spec};
 }

@@ -21,14 +21,19 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
   FrameTables t;
   t.alpha.resize(4096);
   const double len = g.slice_distance / supersample;
-  for (int a = 0; a < 4096; ++a)
-    t.alpha[a] = static_cast<float>(1.0 - std::pow(1.0 - a / 4095.0, len));
+  static const std::vector<double> log1m = [] {  // ln(1 - a / 4095), constant
+    std::vector<double> l(4096);
+    for (int a = 0; a < 4096; ++a) l[a] = a == 4095 ? -1e300 : std::log1p(-a / 4095.0);
+    return l;
+  }();
+  for (int a = 0; a < 4096; ++a) t.alpha[a] = static_cast<float>(-std::expm1(len * log1m[a]));
   t.shade.resize(kNormalCodes + 1);
   for (int c = 0; c <= kNormalCodes; ++c) {
     const glm::dvec3 n = c == kNormalCodes
                              ? glm::dvec3(0.0)
                              : g.world_to_eye * decode_normal(static_cast<uint16_t>(c));
-    t.shade[c] = glm::vec2(phong_factors(n, sp));
+    const glm::dvec2 f = phong_factors(n, sp);
+    t.shade[c] = glm::vec2(static_cast<float>(f.x / 255.0), static_cast<float>(f.y));
   }
   return t;
 }
@@ -137,37 +142,56 @@ inline int find_open(int* next, int u) {
   return u;
 }
 
+// Shades the voxels of buffer rows [0, rows) (voxel rows j_first + r of slice k) that
+// some still-open pixel of this band will read: voxel (i, j) feeds pixels
+// u in {i - di - 1, i - di} of rows v in {j - dj - 1, j - dj}. Opaque pixels are found
+// through the band's next-open links, so voxels hidden behind terminated rays are never
+// shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel lists).
 template <class Mode>
-void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2,
-                std::vector<typename Mode::Vox>& buf, std::vector<std::array<int, 3>>& fills) {
+void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
+                int dj, int v0, int v1, int* next_rows, int W, std::vector<typename Mode::Vox>& buf,
+                std::vector<std::array<int, 3>>& fills) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
+  const bool ert = job.threshold < 1.0;
   for (int r = 0; r < rows; ++r) {
     const int j = j_first + r;
     if (j < 0 || j >= ax.n.y) continue;
-    const ClassifiedVoxel* row = ax.row(j, k);
-    auto fill = [&](int b, int e) {
-      b = std::max(b, i_lo);
+    // the (up to) two pixel rows this voxel row feeds, as next-open link arrays
+    int* links[2] = {nullptr, nullptr};
+    int nl = 0;
+    for (int v = j - dj - 1; v <= j - dj; ++v)
+      if (v >= v0 && v < v1) links[nl++] = next_rows + static_cast<size_t>(v - v0) * (W + 1);
+    if (nl == 0) continue;
+    typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
+    auto fill = [&](const VoxelRun& run) {
+      const ClassifiedVoxel* run_voxels = ax.packed.data() + run.offset;
+      int b = std::max(run.begin, i_lo);
+      int e = run.end;
       e = std::min(e, i_hi + 1);
       if (b >= e) return;
-      typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
+      int first = e, last = b;
       for (int i = b; i < e; ++i) {
-        const ClassifiedVoxel& v = row[i];
+        if (ert) {
+          // first voxel >= i that feeds an open pixel
+          const int u = std::max(0, i - di - 1);
+          int p = find_open(links[0], u);
+          if (nl == 2) p = std::min(p, find_open(links[1], u));
+          i = std::max(i, p + di);
+          if (i >= e) break;
+        }
+        const ClassifiedVoxel& v = run_voxels[i - run.begin];
         const float a = t.alpha[v.alpha];
         const glm::vec2 sh = t.shade[shade_index(v.normal)];
-        const glm::vec3 c =
-            glm::min(glm::vec3(v.r, v.g, v.b) * (sh.x / 255.0f) + sh.y, glm::vec3(1.0f));
+        const glm::vec3 c = glm::min(glm::vec3(v.r, v.g, v.b) * sh.x + sh.y, glm::vec3(1.0f));
         dst[i] = Mode::voxel(glm::vec4(c * a, a));
+        first = std::min(first, i);
+        last = i + 1;
       }
-      fills.push_back({r, b, e});
+      if (first < last) fills.push_back({r, first, last});
     };
-    if (job.ess) {
-      for (uint32_t q = ax.row_first_run[static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k];
-           q < ax.row_first_run[static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k + 1]; ++q)
-        fill(ax.runs[q].begin, ax.runs[q].end);
-    } else {
-      fill(0, ax.n.x);
-    }
+    const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k;
+    for (uint32_t q = ax.row_first_run[rowi]; q < ax.row_first_run[rowi + 1]; ++q) fill(ax.runs[q]);
   }
 }
 
@@ -213,37 +237,51 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     for (int q = 0; q < 2; ++q) {
       sc.fills[q].clear();
       if (slices[q] >= 0)
-        shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, sc.buf[q], sc.fills[q]);
+        shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
+                         sc.next.data() + static_cast<size_t>(vA - v0) * (W + 1), W, sc.buf[q],
+                         sc.fills[q]);
     }
     if (sc.fills[0].empty() && sc.fills[1].empty()) continue;
     for (int v = vA; v < vB; ++v) {
       const int r = v - vA;  // buffer rows r and r + 1
       // intervals of u with data
-      sc.iv.clear();
+      sc.merged.clear();
       if (job.ess) {
+        // merge the (sorted) runs of the up to four voxel rows this pixel row reads,
+        // each dilated to the pixels it feeds
+        const VoxelRun* cur[4];
+        const VoxelRun* end[4];
+        int nc = 0;
         for (int q = 0; q < 2; ++q) {
           if (slices[q] < 0) continue;
           for (int dr = 0; dr < 2; ++dr) {
             const int j = j_first + r + dr;
             if (j < 0 || j >= nj) continue;
             const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(nj) * slices[q];
-            for (uint32_t x = ax.row_first_run[rowi]; x < ax.row_first_run[rowi + 1]; ++x) {
-              const int b = std::max(uA, ax.runs[x].begin - 1 - di);
-              const int e = std::min(uB, ax.runs[x].end - di);
-              if (b < e) sc.iv.push_back({b, e});
-            }
+            cur[nc] = ax.runs.data() + ax.row_first_run[rowi];
+            end[nc] = ax.runs.data() + ax.row_first_run[rowi + 1];
+            if (cur[nc] != end[nc]) ++nc;
           }
         }
-        if (sc.iv.empty()) continue;
-        std::sort(sc.iv.begin(), sc.iv.end(),
-                  [](const Interval& a, const Interval& b) { return a.b < b.b; });
-        sc.merged.clear();
-        for (const Interval& x : sc.iv) {
-          if (!sc.merged.empty() && x.b <= sc.merged.back().e)
-            sc.merged.back().e = std::max(sc.merged.back().e, x.e);
+        while (nc > 0) {
+          int best = 0;
+          for (int c = 1; c < nc; ++c)
+            if (cur[c]->begin < cur[best]->begin) best = c;
+          const VoxelRun& run = *cur[best];
+          if (++cur[best] == end[best]) {
+            cur[best] = cur[nc - 1];
+            end[best] = end[nc - 1];
+            --nc;
+          }
+          const int b = std::max(uA, run.begin - 1 - di);
+          const int e = std::min(uB, run.end - di);
+          if (b >= e) continue;
+          if (!sc.merged.empty() && b <= sc.merged.back().e)
+            sc.merged.back().e = std::max(sc.merged.back().e, e);
           else
-            sc.merged.push_back(x);
+            sc.merged.push_back({b, e});
         }
+        if (sc.merged.empty()) continue;
       } else {
         sc.merged.assign(1, Interval{uA, uB});
       }

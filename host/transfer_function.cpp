@@ -65,6 +65,12 @@ TransferFunction parse_transfer_function(const std::string& text, const std::str
     tf.gradient_low = g["low"].get<float>();
     tf.gradient_high = g["high"].get<float>();
   }
+  if (j.contains("min_opacity")) {
+    const auto& m = j["min_opacity"];
+    if (!m.is_number() || !(m.get<double>() >= 0.0 && m.get<double>() <= 1.0))
+      throw std::runtime_error(what + ": min_opacity must be a number in [0, 1]");
+    tf.min_opacity = m.get<float>();
+  }
   return tf;
 }
 
@@ -104,6 +110,7 @@ TransferFunction default_transfer_function(const std::string& name) {
     tf.gradient_modulation = true;
     tf.gradient_low = 5.0f / 255.0f;
     tf.gradient_high = 20.0f / 255.0f;
+    tf.min_opacity = 0.05f;
     return tf;
   }
   return make_piecewise_linear({{0.00, {1.0, 1.0, 1.0, 0.0}},

@@ -21,6 +21,9 @@ struct TransferFunction {
   bool gradient_modulation = false;
   float gradient_low = 0.0f;
   float gradient_high = 1.0f;
+  // Opacities (after modulation) below this are set to 0, as VolPack's
+  // VP_MIN_VOXEL_OPACITY: such voxels are empty space.
+  float min_opacity = 0.0f;
 };
 
 struct TfPoint {
@@ -31,8 +34,9 @@ struct TfPoint {
 // Piecewise-linear table through the points (sorted by t; held constant outside).
 TransferFunction make_piecewise_linear(std::vector<TfPoint> points);
 
-// JSON: {"points": [[t, r, g, b, a], ...], "gradient_opacity": {"low": L, "high": H}}
-// ("gradient_opacity" optional). Throws std::runtime_error naming the file on error.
+// JSON: {"points": [[t, r, g, b, a], ...], "gradient_opacity": {"low": L, "high": H},
+// "min_opacity": m} ("gradient_opacity" and "min_opacity" optional). Throws std::runtime_error
+// naming the file on error.
 TransferFunction load_transfer_function(const std::string& path);
 TransferFunction parse_transfer_function(const std::string& json_text, const std::string& what);
 

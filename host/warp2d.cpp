@@ -7,59 +7,96 @@
 namespace sepia {
 namespace {
 
-template <class Fetch, class Store>
-void warp_impl(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Fetch fetch,
-               Store store) {
+// Calls sample(x, y, u0, v0, wu, wv) for every output pixel whose bilinear footprint
+// touches the SBP (u0, v0 in [-1, size)), and clear(x, y) for the others. The inverse
+// warp is affine, so (u, v) advances by a constant step along a row.
+template <class Sample, class Clear>
+void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Sample sample,
+          Clear clear) {
   if (out_w <= 0 || out_h <= 0) throw std::invalid_argument("warp_to_final: empty output image");
   if (sw != g.sbp_width || sh != g.sbp_height)
     throw std::invalid_argument("warp_to_final: SBP size does not match the frame geometry");
   const double sx = static_cast<double>(g.image_width) / out_w;
   const double sy = static_cast<double>(g.image_height) / out_h;
+  const glm::dvec3 du = g.inverse_warp * glm::dvec3(sx, 0.0, 0.0);
   for (int y = 0; y < out_h; ++y) {
+    const glm::dvec3 b0 = g.inverse_warp * glm::dvec3(0.5 * sx, (y + 0.5) * sy, 1.0);
     for (int x = 0; x < out_w; ++x) {
-      const glm::dvec3 b = g.inverse_warp * glm::dvec3((x + 0.5) * sx, (y + 0.5) * sy, 1.0);
-      const double fu = std::floor(b.x), fv = std::floor(b.y);
-      const int u0 = static_cast<int>(fu), v0 = static_cast<int>(fv);
-      if (u0 < -1 || v0 < -1 || u0 >= sw || v0 >= sh) {
-        store(x, y, glm::vec4(0.0f));
+      // offset by 1 so that truncation is floor for every position that can be sampled
+      const double u = b0.x + du.x * x + 1.0, v = b0.y + du.y * x + 1.0;
+      if (!(u >= 0.0 && v >= 0.0 && u < sw + 1.0 && v < sh + 1.0)) {
+        clear(x, y);
         continue;
       }
-      const float wu = static_cast<float>(b.x - fu), wv = static_cast<float>(b.y - fv);
-      auto px = [&](int u, int v) {
-        return (u < 0 || v < 0 || u >= sw || v >= sh) ? glm::vec4(0.0f) : fetch(u, v);
-      };
-      const glm::vec4 top = px(u0, v0) * (1 - wu) + px(u0 + 1, v0) * wu;
-      const glm::vec4 bot = px(u0, v0 + 1) * (1 - wu) + px(u0 + 1, v0 + 1) * wu;
-      store(x, y, top * (1 - wv) + bot * wv);
+      const int iu = static_cast<int>(u), iv = static_cast<int>(v);
+      sample(x, y, iu - 1, iv - 1, static_cast<float>(u - iu), static_cast<float>(v - iv));
     }
   }
+}
+
+template <class Px>
+glm::vec4 bilinear(const Px& px, int sw, int sh, int u0, int v0, float wu, float wv) {
+  if (u0 >= 0 && v0 >= 0 && u0 + 1 < sw && v0 + 1 < sh) {
+    const glm::vec4 top = px(u0, v0) * (1 - wu) + px(u0 + 1, v0) * wu;
+    const glm::vec4 bot = px(u0, v0 + 1) * (1 - wu) + px(u0 + 1, v0 + 1) * wu;
+    return top * (1 - wv) + bot * wv;
+  }
+  auto at = [&](int u, int v) {
+    return (u < 0 || v < 0 || u >= sw || v >= sh) ? glm::vec4(0.0f) : px(u, v);
+  };
+  const glm::vec4 top = at(u0, v0) * (1 - wu) + at(u0 + 1, v0) * wu;
+  const glm::vec4 bot = at(u0, v0 + 1) * (1 - wu) + at(u0 + 1, v0 + 1) * wu;
+  return top * (1 - wv) + bot * wv;
 }
 
 }  // namespace
 
 ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h) {
   ImageRgbaF out(out_w, out_h);
-  warp_impl(
-      sbp.width, sbp.height, g, out_w, out_h, [&](int u, int v) { return sbp.at(u, v); },
-      [&](int x, int y, const glm::vec4& c) { out.at(x, y) = c; });
+  const auto px = [&](int u, int v) { return sbp.at(u, v); };
+  scan(
+      sbp.width, sbp.height, g, out_w, out_h,
+      [&](int x, int y, int u0, int v0, float wu, float wv) {
+        out.at(x, y) = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
+      },
+      [](int, int) {});
+  return out;
+}
+
+ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w,
+                               int out_h) {
+  ImageRgba8 out(out_w, out_h);
+  const auto px = [&](int u, int v) { return sbp.at(u, v); };
+  scan(
+      sbp.width, sbp.height, g, out_w, out_h,
+      [&](int x, int y, int u0, int v0, float wu, float wv) {
+        const glm::vec4 c =
+            glm::clamp(bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv), 0.0f, 1.0f) * 255.0f +
+            0.5f;
+        const uint32_t a = static_cast<uint32_t>(c.a);
+        auto q = [&](float f) { return std::min(a, static_cast<uint32_t>(f)); };
+        out.at(x, y) = pack_rgba8(q(c.r), q(c.g), q(c.b), a);
+      },
+      [](int, int) {});
   return out;
 }
 
 ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h) {
   ImageRgba8 out(out_w, out_h);
-  warp_impl(
+  const auto px = [&](int u, int v) {
+    const uint32_t p = sbp.at(u, v);
+    return glm::vec4(channel8(p, 0), channel8(p, 1), channel8(p, 2), channel8(p, 3));
+  };
+  scan(
       sbp.width, sbp.height, g, out_w, out_h,
-      [&](int u, int v) {
-        const uint32_t p = sbp.at(u, v);
-        return glm::vec4(channel8(p, 0), channel8(p, 1), channel8(p, 2), channel8(p, 3));
-      },
-      [&](int x, int y, const glm::vec4& c) {
-        auto q = [](float f) {
-          return static_cast<uint32_t>(std::lround(std::clamp(f, 0.0f, 255.0f)));
-        };
+      [&](int x, int y, int u0, int v0, float wu, float wv) {
+        const glm::vec4 c = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
+        // round to nearest; colour capped at alpha keeps the pixel premultiplied
+        auto q = [](float f) { return static_cast<uint32_t>(std::clamp(f, 0.0f, 255.0f) + 0.5f); };
         const uint32_t a = q(c.a);
         out.at(x, y) = pack_rgba8(std::min(a, q(c.r)), std::min(a, q(c.g)), std::min(a, q(c.b)), a);
-      });
+      },
+      [](int, int) {});
   return out;
 }
 

@@ -11,6 +11,8 @@ namespace sepia {
 // out_w x out_h may differ from the geometry's image size: the final image is then the
 // same view scaled to that size.
 ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h);
+// Float SBP to an 8-bit final image: to_rgba8(warp_to_final(sbp, ...)) in one pass.
+ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h);
 // 8-bit in and out: bilinear in float, rounded to nearest.
 ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h);
 

@@ -1,0 +1,334 @@
+// bench_volpack: the software VolumePro against VolPack (Lacroute's shear-warp library)
+// on VolPack's own example volume, and raw throughput against the VolumePro 500.
+//
+//   cmake --build build --target run_bench_volpack
+//   (or: build/bench/bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR])
+//
+// Part 1, brainsmall.den (128x128x84 MRI head), 256x256 image, N views around the head
+// (yaw 130 + 360 k / N, pitch -15), both at their fastest settings for a comparable
+// image: VolPack renders its classified, run-length-encoded volume
+// (vpClassifyVolume + vpRenderClassifiedVolume, examples' ramps and lookup shader,
+// VP_MIN_VOXEL_OPACITY 0.05, VP_MAX_RAY_OPACITY 0.95, no depth cueing); ours renders the
+// same classification (ramps, gradient modulation, minimum opacity 0.05, the examples'
+// material and light) with early termination 0.95 and empty-space skipping, SBP + warp.
+// Classification is done once for both and not timed per frame. Frames/s is the best of
+// R rounds over the N views. PSNR of both against the float64 reference ray caster (our
+// classification, grey) is measured on every view; VolPack's grey image is matched to
+// the reference's orientation once (the flip with the best PSNR on view 0, reported).
+//
+// Part 2: a 256^3 volume with nothing to skip (every voxel slightly opaque, no ray
+// terminates) rendered at 256x256: samples/s = 256^3 / (time of one SBP render), set
+// against the VolumePro 500's 500 M samples/s (256^3 at 30 frames/s).
+#include <volpack.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "png_io.h"
+#include "scene_render.h"
+
+using namespace sepia;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr const char* kBrain = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
+constexpr int kImage = 256;
+
+struct RawVoxel {
+  short normal;
+  unsigned char density;
+  unsigned char gradient;
+};
+
+void vp_check(vpContext* vpc, vpResult r, const char* what) {
+  if (r != VP_OK)
+    throw std::runtime_error(std::string("VolPack ") + what + ": " +
+                             vpGetErrorString(vpGetError(vpc)));
+}
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+ShadingParams volpack_example_shading() {
+  ShadingParams s;  // examples/rendervolume.c: material 0 and light 0
+  s.ambient = 0.18;
+  s.diffuse = 0.35;
+  s.specular = 0.39;
+  s.shininess = 10.0;
+  s.lights = {DirectionalLight{glm::dvec3(0.3, 0.3, 1.0), 1.0}};
+  return s;
+}
+
+struct VolPackRenderer {
+  vpContext* vpc = nullptr;
+  std::vector<RawVoxel> voxels;
+  std::vector<unsigned char> density;
+  std::vector<float> shade_table = std::vector<float>(VP_NORM_MAX + 1);
+  std::vector<float> density_ramp = std::vector<float>(256);
+  std::vector<float> gradient_ramp = std::vector<float>(VP_GRAD_MAX + 1);
+  std::vector<unsigned char> image = std::vector<unsigned char>(kImage * kImage);
+  double classify_s = 0.0;
+
+  explicit VolPackRenderer(const Volume& v) {
+    vpc = vpCreateContext();
+    RawVoxel* dummy = nullptr;
+    vp_check(vpc, vpSetVolumeSize(vpc, v.nx, v.ny, v.nz), "vpSetVolumeSize");
+    vp_check(vpc, vpSetVoxelSize(vpc, sizeof(RawVoxel), 3, 2, 2), "vpSetVoxelSize");
+    vp_check(vpc, vpSetVoxelField(vpc, 0, sizeof(short), vpFieldOffset(dummy, normal), VP_NORM_MAX),
+             "field");
+    vp_check(vpc, vpSetVoxelField(vpc, 1, 1, vpFieldOffset(dummy, density), 255), "field");
+    vp_check(vpc, vpSetVoxelField(vpc, 2, 1, vpFieldOffset(dummy, gradient), VP_GRAD_MAX), "field");
+    voxels.resize(v.voxel_count());
+    density.resize(v.voxel_count());
+    for (size_t i = 0; i < density.size(); ++i) density[i] = static_cast<unsigned char>(v.data[i]);
+    vp_check(
+        vpc,
+        vpSetRawVoxels(vpc, voxels.data(), static_cast<int>(voxels.size() * sizeof(RawVoxel)),
+                       sizeof(RawVoxel), v.nx * sizeof(RawVoxel), v.nx * v.ny * sizeof(RawVoxel)),
+        "vpSetRawVoxels");
+    const auto t0 = Clock::now();
+    vp_check(vpc, vpVolumeNormals(vpc, density.data(), static_cast<int>(density.size()), 1, 2, 0),
+             "vpVolumeNormals");
+    int dx[] = {0, 24, 255};
+    float dy[] = {0.0f, 1.0f, 1.0f};
+    int gx[] = {0, 5, 20, 221};
+    float gy[] = {0.0f, 0.0f, 1.0f, 1.0f};
+    vpRamp(density_ramp.data(), sizeof(float), 3, dx, dy);
+    vpRamp(gradient_ramp.data(), sizeof(float), 4, gx, gy);
+    vp_check(vpc,
+             vpSetClassifierTable(vpc, 0, 1, density_ramp.data(),
+                                  static_cast<int>(density_ramp.size() * sizeof(float))),
+             "table");
+    vp_check(vpc,
+             vpSetClassifierTable(vpc, 1, 2, gradient_ramp.data(),
+                                  static_cast<int>(gradient_ramp.size() * sizeof(float))),
+             "table");
+    vp_check(vpc, vpSetd(vpc, VP_MIN_VOXEL_OPACITY, 0.05), "min opacity");
+    vp_check(vpc, vpClassifyVolume(vpc), "vpClassifyVolume");
+    classify_s = seconds_since(t0);
+    vp_check(vpc,
+             vpSetLookupShader(vpc, 1, 1, 0, shade_table.data(),
+                               static_cast<int>(shade_table.size() * sizeof(float)), 0, nullptr, 0),
+             "shader");
+    vpSetMaterial(vpc, VP_MATERIAL0, VP_AMBIENT, VP_BOTH_SIDES, 0.18, 0.18, 0.18);
+    vpSetMaterial(vpc, VP_MATERIAL0, VP_DIFFUSE, VP_BOTH_SIDES, 0.35, 0.35, 0.35);
+    vpSetMaterial(vpc, VP_MATERIAL0, VP_SPECULAR, VP_BOTH_SIDES, 0.39, 0.39, 0.39);
+    vpSetMaterial(vpc, VP_MATERIAL0, VP_SHINYNESS, VP_BOTH_SIDES, 10.0, 0.0, 0.0);
+    vpCurrentMatrix(vpc, VP_MODEL);
+    vpIdentityMatrix(vpc);
+    vpSetLight(vpc, VP_LIGHT0, VP_DIRECTION, 0.3, 0.3, 1.0);
+    vpSetLight(vpc, VP_LIGHT0, VP_COLOR, 1.0, 1.0, 1.0);
+    vpEnable(vpc, VP_LIGHT0, 1);
+    vpEnable(vpc, VP_DEPTH_CUE, 0);
+    vpSeti(vpc, VP_CONCAT_MODE, VP_CONCAT_LEFT);
+    vpCurrentMatrix(vpc, VP_PROJECT);
+    vpIdentityMatrix(vpc);
+    vpWindow(vpc, VP_PARALLEL, -0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
+    vpCurrentMatrix(vpc, VP_MODEL);
+    vp_check(vpc, vpSetImage(vpc, image.data(), kImage, kImage, kImage, VP_LUMINANCE),
+             "vpSetImage");
+    vp_check(vpc, vpSetd(vpc, VP_MAX_RAY_OPACITY, 0.95), "max ray opacity");
+  }
+  ~VolPackRenderer() { vpDestroyContext(vpc); }
+
+  void render(const ViewParams& view) {
+    vpIdentityMatrix(vpc);
+    vpRotate(vpc, VP_Y_AXIS, view.yaw_deg);
+    vpRotate(vpc, VP_X_AXIS, view.pitch_deg);
+    vp_check(vpc, vpShadeTable(vpc), "vpShadeTable");
+    vp_check(vpc, vpRenderClassifiedVolume(vpc), "vpRenderClassifiedVolume");
+  }
+
+  // The grey image as premultiplied RGBA (alpha: grey itself, over black), flipped by `flip`
+  // (bit 0: left-right, bit 1: top-bottom).
+  ImageRgba8 rgba(int flip) const {
+    ImageRgba8 out(kImage, kImage);
+    for (int y = 0; y < kImage; ++y)
+      for (int x = 0; x < kImage; ++x) {
+        const int sx = (flip & 1) ? kImage - 1 - x : x;
+        const int sy = (flip & 2) ? kImage - 1 - y : y;
+        const uint32_t g = image[static_cast<size_t>(sy) * kImage + sx];
+        out.at(x, y) = pack_rgba8(g, g, g, 255);
+      }
+    return out;
+  }
+};
+
+// The same volume and classification for us; the zoom makes our framing VolPack's
+// (the longest side of the volume spans the image width).
+ViewParams our_view(const Volume& v, double yaw, double pitch) {
+  const double diag = glm::length(glm::dvec3(v.dims()) + 1.0);
+  const double longest = std::max(v.nx, std::max(v.ny, v.nz));
+  return ViewParams{yaw, pitch, diag / longest};
+}
+
+ImageRgba8 opaque(const ImageRgba8& img) {
+  ImageRgba8 o = img;
+  for (auto& p : o.px) p = (p & 0x00ffffffu) | 0xff000000u;
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 36, rounds = 3, threads = 0;
+  std::string out_dir;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--frames")
+      frames = std::stoi(next());
+    else if (a == "--rounds")
+      rounds = std::stoi(next());
+    else if (a == "--threads")
+      threads = std::stoi(next());
+    else if (a == "--out")
+      out_dir = next();
+    else {
+      std::fprintf(stderr,
+                   "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n");
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  try {
+    if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+    const Volume brain = load_volume(kBrain);
+    std::printf(
+        "bench_volpack: %s %dx%dx%d, image %dx%d, %d views, best of %d rounds, %d threads\n",
+        kBrain, brain.nx, brain.ny, brain.nz, kImage, kImage, frames, rounds,
+        resolve_threads(threads));
+
+    VolPackRenderer vp(brain);
+    RenderSettings rs;
+    rs.image_width = rs.image_height = kImage;
+    rs.early_termination = 0.95;
+    rs.threads = threads;
+    auto t0 = Clock::now();
+    PreparedScene scene = prepare_scene(brain, default_transfer_function("brainsmall"), rs);
+    scene.shading = volpack_example_shading();
+    const double our_classify = seconds_since(t0);
+
+    std::vector<ViewParams> views;
+    for (int k = 0; k < frames; ++k)
+      views.push_back(our_view(brain, 130.0 + 360.0 * k / frames, -15.0));
+
+    double vp_best = 1e30, ours_best = 1e30, ours1_best = 1e30, fixed_best = 1e30;
+    for (int r = 0; r < rounds; ++r) {
+      t0 = Clock::now();
+      for (const auto& v : views) vp.render(v);
+      vp_best = std::min(vp_best, seconds_since(t0));
+      t0 = Clock::now();
+      for (const auto& v : views) (void)render_final(scene, v, rs);
+      ours_best = std::min(ours_best, seconds_since(t0));
+      RenderSettings one = rs;
+      one.threads = 1;
+      t0 = Clock::now();
+      for (const auto& v : views) (void)render_final(scene, v, one);
+      ours1_best = std::min(ours1_best, seconds_since(t0));
+      RenderSettings fx = rs;
+      fx.mode = RenderMode::Fixed;
+      t0 = Clock::now();
+      for (const auto& v : views) (void)render_final(scene, v, fx);
+      fixed_best = std::min(fixed_best, seconds_since(t0));
+    }
+    const double vp_fps = frames / vp_best, ours_fps = frames / ours_best;
+    std::printf("classification (once): VolPack %.3f s, ours %.3f s\n", vp.classify_s,
+                our_classify);
+    std::printf("VolPack (classified, RLE):       %8.1f frames/s\n", vp_fps);
+    std::printf("ours, float, %d threads:          %8.1f frames/s   ratio ours/VolPack %.2f\n",
+                resolve_threads(threads), ours_fps, ours_fps / vp_fps);
+    std::printf("ours, float, 1 thread:           %8.1f frames/s   ratio %.2f\n",
+                frames / ours1_best, (frames / ours1_best) / vp_fps);
+    std::printf("ours, fixed, %d threads:          %8.1f frames/s   ratio %.2f\n",
+                resolve_threads(threads), frames / fixed_best, (frames / fixed_best) / vp_fps);
+
+    // accuracy against the float64 reference (grey, over black)
+    int flip = 0;
+    double sum_ours = 0, sum_vp = 0, min_ours = 1e9, min_vp = 1e9;
+    const int step = std::max(1, frames / 12);
+    int n = 0;
+    for (int k = 0; k < frames; k += step) {
+      const ImageRgba8 ref = opaque(reference_image(scene, views[k], rs));
+      const ImageRgba8 ours = opaque(render_final(scene, views[k], rs));
+      vp.render(views[k]);
+      if (k == 0) {
+        double best = -1;
+        for (int f = 0; f < 4; ++f) {
+          const double p = psnr(vp.rgba(f), ref);
+          if (p > best) {
+            best = p;
+            flip = f;
+          }
+        }
+      }
+      const ImageRgba8 vpi = vp.rgba(flip);
+      const double po = psnr(ours, ref), pv = psnr(vpi, ref);
+      sum_ours += po;
+      sum_vp += pv;
+      min_ours = std::min(min_ours, po);
+      min_vp = std::min(min_vp, pv);
+      ++n;
+      if (!out_dir.empty() && k == 0) {
+        write_png_over_black(ours, out_dir + "/brainsmall_ours.png");
+        write_png_over_black(vpi, out_dir + "/brainsmall_volpack.png");
+        write_png_over_black(ref, out_dir + "/brainsmall_reference.png");
+      }
+    }
+    std::printf(
+        "PSNR vs float64 reference over %d views (mean / worst): ours %.2f / %.2f dB, VolPack %.2f "
+        "/ %.2f dB"
+        " (VolPack image flip %d)\n",
+        n, sum_ours / n, min_ours, sum_vp / n, min_vp, flip);
+
+    // Part 2: 256^3 with nothing to skip
+    Volume big(256, 256, 256, 8);
+    for (int z = 0; z < 256; ++z)
+      for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x)
+          big.at(x, y, z) =
+              static_cast<uint16_t>(128 + 100 * std::sin(x * 0.05) * std::cos(y * 0.07 + z * 0.03));
+    TransferFunction tf =
+        make_piecewise_linear({{0.0, {0.8, 0.7, 0.6, 0.001}}, {1.0, {1.0, 1.0, 1.0, 0.003}}});
+    RenderSettings bs = rs;
+    bs.early_termination = 1.0;
+    t0 = Clock::now();
+    const PreparedScene bigscene = prepare_scene(std::move(big), tf, bs);
+    const double big_prep = seconds_since(t0);
+    const ViewParams bview{20.0, 10.0};
+    const FrameGeometry g = factorize(bigscene, bview, bs);
+    double best_sbp = 1e30, best_frame = 1e30;
+    for (int r = 0; r < std::max(2, rounds); ++r) {
+      t0 = Clock::now();
+      const ImageRgbaF sbp = render_sbp_float(bigscene.classified, g, whole_volume(g.dims),
+                                              bigscene.shading, shear_warp_options(bs));
+      best_sbp = std::min(best_sbp, seconds_since(t0));
+      t0 = Clock::now();
+      (void)render_final(bigscene, bview, bs);
+      best_frame = std::min(best_frame, seconds_since(t0));
+    }
+    const double samples = 256.0 * 256.0 * 256.0;
+    std::printf(
+        "256^3, nothing to skip (classification %.2f s once): SBP render %.1f ms = %.0f M "
+        "samples/s "
+        "(%.2f x VolumePro 500's 500 M samples/s), full frame %.1f ms = %.1f frames/s (VolumePro: "
+        "30)\n",
+        big_prep, best_sbp * 1e3, samples / best_sbp / 1e6, samples / best_sbp / 500e6,
+        best_frame * 1e3, 1.0 / best_frame);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_volpack: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
