@@ -41,11 +41,12 @@ double power(double x, double e) {
 glm::dvec2 phong_factors(const glm::dvec3& n, const ShadingParams& p) {
   if (!p.enabled) return {1.0, 0.0};
   double diff = 0.0, spec = 0.0;
-  const glm::dvec3 view(0.0, 0.0, 1.0);
   for (const auto& l : p.lights) {
-    const glm::dvec3 ld = glm::normalize(l.direction_eye);
+    const double len = glm::length(l.direction_eye);
+    if (!(len > 0.0)) continue;
+    const glm::dvec3 ld = l.direction_eye / len;
+    const glm::dvec3 h = glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0));  // view: +z
     diff += std::abs(glm::dot(n, ld)) * l.intensity;
-    const glm::dvec3 h = glm::normalize(ld + view);
     spec += power(std::abs(glm::dot(n, h)), p.shininess) * l.intensity;
   }
   return {p.ambient + p.diffuse * diff, p.specular * spec};

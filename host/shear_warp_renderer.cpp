@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <thread>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sepia {
 namespace {
 
@@ -27,12 +31,48 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
     return l;
   }();
   for (int a = 0; a < 4096; ++a) t.alpha[a] = static_cast<float>(-std::expm1(len * log1m[a]));
+  // Decoded normals are a constant table; per frame only the rotation and Phong remain.
+  static const std::vector<glm::dvec3> normals = [] {
+    std::vector<glm::dvec3> n(kNormalCodes);
+    for (int c = 0; c < kNormalCodes; ++c) n[c] = decode_normal(static_cast<uint16_t>(c));
+    return n;
+  }();
   t.shade.resize(kNormalCodes + 1);
+  // phong_factors(), specialized: light and half vectors once, then per normal two dot
+  // products and a power (by squaring for whole-number shininess).
+  struct L {
+    glm::dvec3 l, h;
+    double intensity;
+  };
+  std::vector<L> lights;
+  for (const auto& l : sp.lights) {
+    const double len = glm::length(l.direction_eye);
+    if (!(len > 0.0)) continue;
+    const glm::dvec3 ld = l.direction_eye / len;
+    lights.push_back({ld, glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0)), l.intensity});
+  }
+  const bool whole =
+      sp.shininess >= 0.0 && sp.shininess <= 1024.0 && sp.shininess == std::floor(sp.shininess);
   for (int c = 0; c <= kNormalCodes; ++c) {
-    const glm::dvec3 n = c == kNormalCodes
-                             ? glm::dvec3(0.0)
-                             : g.world_to_eye * decode_normal(static_cast<uint16_t>(c));
-    const glm::dvec2 f = phong_factors(n, sp);
+    glm::dvec2 f(1.0, 0.0);
+    if (sp.enabled) {
+      const glm::dvec3 n = c == kNormalCodes ? glm::dvec3(0.0) : g.world_to_eye * normals[c];
+      double diff = 0.0, spec = 0.0;
+      for (const L& l : lights) {
+        diff += std::abs(glm::dot(n, l.l)) * l.intensity;
+        const double x = std::abs(glm::dot(n, l.h));
+        double r = 1.0;
+        if (whole) {
+          double b = x;
+          for (unsigned e = static_cast<unsigned>(sp.shininess); e; e >>= 1, b *= b)
+            if (e & 1u) r *= b;
+        } else {
+          r = std::pow(x, sp.shininess);
+        }
+        spec += r * l.intensity;
+      }
+      f = glm::dvec2(sp.ambient + sp.diffuse * diff, sp.specular * spec);
+    }
     t.shade[c] = glm::vec2(static_cast<float>(f.x / 255.0), static_cast<float>(f.y));
   }
   return t;
@@ -51,6 +91,31 @@ struct FloatMode {
     return {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b, static_cast<float>(wk)};
   }
   static Vox voxel(const glm::vec4& premult) { return premult; }
+#if defined(__SSE2__)
+  // The same operations, in the same order, four channels at a time.
+  static Vox bilerp(const Vox* r0, const Vox* r1, const W& w) {
+    __m128 s = _mm_mul_ps(_mm_loadu_ps(&r0[0].x), _mm_set1_ps(w.w00));
+    s = _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(&r0[1].x), _mm_set1_ps(w.w10)));
+    s = _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(&r1[0].x), _mm_set1_ps(w.w01)));
+    s = _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(&r1[1].x), _mm_set1_ps(w.w11)));
+    Vox out;
+    _mm_storeu_ps(&out.x, s);
+    return out;
+  }
+  static Vox lerp_k(const Vox& a, const Vox& b, const W& w) {
+    const __m128 va = _mm_loadu_ps(&a.x);
+    const __m128 d = _mm_sub_ps(_mm_loadu_ps(&b.x), va);
+    Vox out;
+    _mm_storeu_ps(&out.x, _mm_add_ps(va, _mm_mul_ps(d, _mm_set1_ps(w.wk))));
+    return out;
+  }
+  static bool over(Acc& acc, const Vox& s, float threshold) {
+    const __m128 a = _mm_loadu_ps(&acc.x);
+    const __m128 t = _mm_sub_ps(_mm_set1_ps(1.0f), _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 3, 3)));
+    _mm_storeu_ps(&acc.x, _mm_add_ps(a, _mm_mul_ps(t, _mm_loadu_ps(&s.x))));
+    return acc.a >= threshold;
+  }
+#else
   static Vox bilerp(const Vox* r0, const Vox* r1, const W& w) {
     return r0[0] * w.w00 + r0[1] * w.w10 + r1[0] * w.w01 + r1[1] * w.w11;
   }
@@ -59,6 +124,7 @@ struct FloatMode {
     acc += (1.0f - acc.a) * s;
     return acc.a >= threshold;
   }
+#endif
   static float threshold(double t) { return static_cast<float>(t); }
 };
 

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sepia {
 namespace {
 
@@ -67,12 +71,33 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
                                int out_h) {
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
+  const int sw = sbp.width, sh = sbp.height;
   scan(
-      sbp.width, sbp.height, g, out_w, out_h,
+      sw, sh, g, out_w, out_h,
       [&](int x, int y, int u0, int v0, float wu, float wv) {
+#if defined(__SSE2__)
+        if (u0 >= 0 && v0 >= 0 && u0 + 1 < sw && v0 + 1 < sh) {
+          const float* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0].x;
+          const float* p1 = p0 + 4 * static_cast<size_t>(sw);
+          const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
+          const __m128 top =
+              _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p0), a), _mm_mul_ps(_mm_loadu_ps(p0 + 4), b));
+          const __m128 bot =
+              _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p1), a), _mm_mul_ps(_mm_loadu_ps(p1 + 4), b));
+          __m128 c =
+              _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
+          c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+          c = _mm_add_ps(_mm_mul_ps(c, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
+          __m128i q = _mm_cvttps_epi32(c);                                      // r g b a
+          q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
+          q = _mm_packs_epi32(q, q);
+          q = _mm_packus_epi16(q, q);
+          out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+          return;
+        }
+#endif
         const glm::vec4 c =
-            glm::clamp(bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv), 0.0f, 1.0f) * 255.0f +
-            0.5f;
+            glm::clamp(bilinear(px, sw, sh, u0, v0, wu, wv), 0.0f, 1.0f) * 255.0f + 0.5f;
         const uint32_t a = static_cast<uint32_t>(c.a);
         auto q = [&](float f) { return std::min(a, static_cast<uint32_t>(f)); };
         out.at(x, y) = pack_rgba8(q(c.r), q(c.g), q(c.b), a);
