@@ -63,13 +63,22 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& 
                                                  const std::vector<PipelinePlan>& plans,
                                                  const std::vector<ClusterConfig>& cfgs,
                                                  bool progress) {
+  std::vector<ClusterJob> jobs;
+  for (const auto& c : cfgs) jobs.push_back(ClusterJob{&frames, &plans, c});
+  return run_clusters_lockstep(jobs, progress);
+}
+
+std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& jobs,
+                                                 bool progress) {
   using namespace sc_core;
   std::vector<std::unique_ptr<ClusterTop>> tops;
-  for (size_t i = 0; i < cfgs.size(); ++i) {
-    const std::string name = cfgs.size() == 1 ? "cluster" : "cluster" + std::to_string(i);
-    tops.push_back(std::make_unique<ClusterTop>(name.c_str(), frames, plans, cfgs[i]));
+  int nframes = 0;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const std::string name = jobs.size() == 1 ? "cluster" : "cluster" + std::to_string(i);
+    tops.push_back(
+        std::make_unique<ClusterTop>(name.c_str(), *jobs[i].frames, *jobs[i].plans, jobs[i].cfg));
+    nframes = std::max(nframes, static_cast<int>(jobs[i].frames->size()));
   }
-  const int nframes = static_cast<int>(frames.size());
   auto all_done = [&] {
     for (const auto& t : tops) {
       if (!t->display().complete()) return false;
@@ -79,7 +88,7 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& 
 
   // A run that takes more than 100 frame periods past its last tick, or more than a
   // minute of simulated time, is a hang.
-  const sc_time period = cfgs.at(0).host.frame_period;
+  const sc_time period = jobs.at(0).cfg.host.frame_period;
   const sc_time limit = period * (nframes + 100.0) > sc_time(60, SC_SEC)
                             ? period * (nframes + 100.0)
                             : sc_time(60, SC_SEC);
@@ -97,17 +106,19 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& 
     }
   } while (!all_done() && sc_time_stamp() < limit && sc_pending_activity());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& t : tops) {
-    if (!t->display().complete()) {
+  for (size_t i = 0; i < tops.size(); ++i) {
+    if (!tops[i]->display().complete()) {
       throw std::runtime_error("simulation stopped at " + sc_time_stamp().to_string() +
                                " with the display holding " +
-                               std::to_string(t->display().completion_times().size()) + " of " +
-                               std::to_string(nframes) + " frames (a hang or a lost tile)");
+                               std::to_string(tops[i]->display().completion_times().size()) +
+                               " of " + std::to_string(jobs[i].frames->size()) +
+                               " frames (a hang or a lost tile)");
     }
   }
   std::vector<ClusterResult> results;
   for (size_t i = 0; i < tops.size(); ++i) {
-    results.push_back(measure(*tops[i], cfgs[i], nframes));
+    results.push_back(
+        measure(*tops[i], jobs[i].cfg, static_cast<int>(jobs[i].frames->size())));
     results.back().sim_wall_seconds = wall;
   }
   return results;

@@ -31,8 +31,15 @@ ClusterResult run_cluster(const std::vector<FrameScene>& frames,
                           bool progress);
 
 // Several clusters, independent but in one SystemC simulation (lockstep in simulated
-// time): the same frames at different fidelity levels or quanta, compared in one run.
-// sim_wall_seconds is the whole run's.
+// time): the same frames at different fidelity levels or quanta, or different node
+// counts, compared in one run. sim_wall_seconds is the whole run's.
+struct ClusterJob {
+  const std::vector<FrameScene>* frames;
+  const std::vector<PipelinePlan>* plans;
+  ClusterConfig cfg;
+};
+std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& jobs,
+                                                 bool progress);
 std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& frames,
                                                  const std::vector<PipelinePlan>& plans,
                                                  const std::vector<ClusterConfig>& cfgs,
