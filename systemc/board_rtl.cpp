@@ -9,6 +9,7 @@ void BoardRtl::blend(const uint32_t* front, const uint32_t* back, uint32_t* out,
   front_.assign(front, front + n);
   back_.assign(back, back + n);
   out_.assign(n, 0);
+  if (sc_core::sc_time_stamp() < batch_end_) wait(batch_end_ - sc_core::sc_time_stamp());
   core_->begin(front_.data(), back_.data(), out_.data(), n);
   uint64_t spent = 0;
   while (!core_->done()) {
@@ -16,6 +17,8 @@ void BoardRtl::blend(const uint32_t* front, const uint32_t* back, uint32_t* out,
     spent += k;
     cycles_ += k;
     wait(timing_.clock_period * static_cast<double>(k));
+    batch_end_ = sc_core::sc_time_stamp() +
+                 timing_.clock_period * static_cast<double>(timing_.quantum_cycles - k);
     if (spent > kTileCycleLimit) {
       SC_REPORT_ERROR(name(), "blend core hung: a tile did not finish within the cycle limit");
       return;

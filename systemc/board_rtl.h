@@ -2,7 +2,10 @@
 //
 // The core is clocked by a plain C++ loop for `quantum_cycles` at a time, and SystemC
 // time advances by that many clock periods between batches (temporal decoupling): one
-// synchronisation per quantum, not one event per cycle.
+// synchronisation per quantum, not one event per cycle. The price is timing accuracy:
+// when a tile finishes k cycles into a batch, the board is next synchronised only at the
+// batch's end, so work that arrives in the remaining quantum - k cycles waits for it (an
+// idle core is clock-gated: those cycles are waited, not clocked). Quantum 1 is exact.
 #pragma once
 
 #include <memory>
@@ -24,6 +27,7 @@ class BoardRtl final : public Board {
  private:
   std::unique_ptr<BlendRtl> core_;
   std::vector<uint64_t> front_, back_, out_;
+  sc_core::sc_time batch_end_ = sc_core::SC_ZERO_TIME;  // end of the batch last clocked
   static constexpr uint64_t kTileCycleLimit = 1u << 24;  // longer is a hang
 };
 

@@ -39,7 +39,6 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
                        : busiest == board_busy ? "board blend"
                                                : "rendering";
   const double per_frame = busiest / nframes;
-  r.tick_bound = per_frame <= period.to_seconds();
   // With several frames the rate is measured from the completion times; with one, it is
   // the frame tick's unless a resource is busier than a frame period.
   if (nframes >= 2) {
@@ -48,6 +47,7 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   } else {
     r.simulated_fps = 1.0 / std::max(per_frame, period.to_seconds());
   }
+  r.tick_bound = r.simulated_fps >= 0.99 / period.to_seconds();
   // Utilisation over the time the frames occupy: at least one frame period each.
   const double span = std::max(r.simulated_seconds, nframes * period.to_seconds());
   r.link_utilization_max = span > 0 ? link_busy / span : 0;

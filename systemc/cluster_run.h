@@ -15,7 +15,7 @@ struct ClusterResult {
   std::vector<double> completion_ms;   // simulated time each frame completed
   double simulated_fps = 0;            // sustained frame rate (see cluster_run.cpp)
   std::string busiest_resource;        // network link, board blend or rendering
-  bool tick_bound = true;              // the frame tick, not a resource, sets the rate
+  bool tick_bound = true;              // the rate is the frame tick's (within 1%)
   double link_utilization_max = 0;     // busiest link's busy time / simulated time
   uint64_t board_cycles = 0;           // summed over boards
   uint64_t rtl_board_cycles = 0;       // of those, clocked in the Verilated RTL
