@@ -140,10 +140,13 @@ struct VolPackRenderer {
   }
   ~VolPackRenderer() { vpDestroyContext(vpc); }
 
+  // VolPack's angle conventions relative to ours, found once by matching images.
+  int yaw_sign = 1, pitch_sign = 1;
+
   void render(const ViewParams& view) {
     vpIdentityMatrix(vpc);
-    vpRotate(vpc, VP_Y_AXIS, view.yaw_deg);
-    vpRotate(vpc, VP_X_AXIS, view.pitch_deg);
+    vpRotate(vpc, VP_Y_AXIS, yaw_sign * view.yaw_deg);
+    vpRotate(vpc, VP_X_AXIS, pitch_sign * view.pitch_deg);
     vp_check(vpc, vpShadeTable(vpc), "vpShadeTable");
     vp_check(vpc, vpRenderClassifiedVolume(vpc), "vpRenderClassifiedVolume");
   }
@@ -166,9 +169,10 @@ struct VolPackRenderer {
 // The same volume and classification for us; the zoom makes our framing VolPack's
 // (the longest side of the volume spans the image width).
 ViewParams our_view(const Volume& v, double yaw, double pitch) {
-  const double diag = glm::length(glm::dvec3(v.dims()) + 1.0);
-  const double longest = std::max(v.nx, std::max(v.ny, v.nz));
-  return ViewParams{yaw, pitch, diag / longest};
+  const glm::dvec3 sp = normalized_spacing(v.spacing);
+  const glm::dvec3 size = glm::dvec3(v.dims()) * sp;
+  const double diag = glm::length((glm::dvec3(v.dims()) + 1.0) * sp);
+  return ViewParams{yaw, pitch, diag / std::max(size.x, std::max(size.y, size.z))};
 }
 
 ImageRgba8 opaque(const ImageRgba8& img) {
@@ -215,14 +219,87 @@ int main(int argc, char** argv) {
     rs.image_width = rs.image_height = kImage;
     rs.early_termination = 0.95;
     rs.threads = threads;
+    // Match VolPack's conventions once, on view 0, against the reference: angle signs,
+    // image flips, and whether VolPack keeps the volume's aspect or fits each axis to its
+    // unit cube (then a z voxel is 128/84 long).
+    int flip = 0;
+    bool unit_cube = false;
+    {
+      double best = -1.0;
+      int best_ys = 1, best_ps = 1;
+      for (bool cube : {false, true}) {
+        Volume b = brain;
+        if (cube) b.spacing = glm::dvec3(1.0, 1.0, static_cast<double>(b.nx) / b.nz);
+        PreparedScene s = prepare_scene(b, default_transfer_function("brainsmall"), rs);
+        s.shading = volpack_example_shading();
+        const ImageRgba8 ref = opaque(reference_image(s, our_view(b, 130.0, -15.0), rs));
+        for (int ys : {1, -1})
+          for (int ps : {1, -1}) {
+            vp.yaw_sign = ys;
+            vp.pitch_sign = ps;
+            vp.render(ViewParams{130.0, -15.0});
+            for (int f = 0; f < 4; ++f) {
+              const double p = psnr(vp.rgba(f), ref);
+              if (p > best) {
+                best = p;
+                flip = f;
+                unit_cube = cube;
+                best_ys = ys;
+                best_ps = ps;
+              }
+            }
+          }
+      }
+      vp.yaw_sign = best_ys;
+      vp.pitch_sign = best_ps;
+    }
+    std::printf(
+        "VolPack conventions matched on view 0: yaw sign %+d, pitch sign %+d, flip %d, %s\n",
+        vp.yaw_sign, vp.pitch_sign, flip,
+        unit_cube ? "each axis fitted to the unit cube" : "aspect kept");
+    Volume ours_volume = brain;
+    if (unit_cube)
+      ours_volume.spacing = glm::dvec3(1.0, 1.0, static_cast<double>(brain.nx) / brain.nz);
+
     auto t0 = Clock::now();
-    PreparedScene scene = prepare_scene(brain, default_transfer_function("brainsmall"), rs);
+    PreparedScene scene = prepare_scene(ours_volume, default_transfer_function("brainsmall"), rs);
     scene.shading = volpack_example_shading();
     const double our_classify = seconds_since(t0);
 
+    // Then the framing: VolPack's voxel-corner or voxel-centre extent and pixel-centre
+    // conventions differ from ours by a fraction of a pixel; search zoom and pan with our
+    // own (fast) render on view 0 against VolPack's image.
+    double zoom_scale = 1.0, pan_x = 0.0, pan_y = 0.0;
+    {
+      vp.render(ViewParams{130.0, -15.0});
+      const ImageRgba8 target = vp.rgba(flip);
+      double best = -1.0;
+      for (double zs : {0.985, 0.9925, 1.0, 1.0075, 1.015})
+        for (double px = -1.5; px <= 1.5; px += 0.5)
+          for (double py = -1.5; py <= 1.5; py += 0.5) {
+            ViewParams v = our_view(ours_volume, 130.0, -15.0);
+            v.zoom *= zs;
+            v.pan_x = px;
+            v.pan_y = py;
+            const double p = psnr(opaque(render_final(scene, v, rs)), target);
+            if (p > best) {
+              best = p;
+              zoom_scale = zs;
+              pan_x = px;
+              pan_y = py;
+            }
+          }
+    }
+    std::printf("framing matched on view 0: zoom x %.4f, pan (%.1f, %.1f) pixels\n", zoom_scale,
+                pan_x, pan_y);
     std::vector<ViewParams> views;
-    for (int k = 0; k < frames; ++k)
-      views.push_back(our_view(brain, 130.0 + 360.0 * k / frames, -15.0));
+    for (int k = 0; k < frames; ++k) {
+      ViewParams v = our_view(ours_volume, 130.0 + 360.0 * k / frames, -15.0);
+      v.zoom *= zoom_scale;
+      v.pan_x = pan_x;
+      v.pan_y = pan_y;
+      views.push_back(v);
+    }
 
     double vp_best = 1e30, ours_best = 1e30, ours1_best = 1e30, fixed_best = 1e30;
     for (int r = 0; r < rounds; ++r) {
@@ -255,7 +332,6 @@ int main(int argc, char** argv) {
                 resolve_threads(threads), frames / fixed_best, (frames / fixed_best) / vp_fps);
 
     // accuracy against the float64 reference (grey, over black)
-    int flip = 0;
     double sum_ours = 0, sum_vp = 0, min_ours = 1e9, min_vp = 1e9;
     const int step = std::max(1, frames / 12);
     int n = 0;
@@ -263,16 +339,6 @@ int main(int argc, char** argv) {
       const ImageRgba8 ref = opaque(reference_image(scene, views[k], rs));
       const ImageRgba8 ours = opaque(render_final(scene, views[k], rs));
       vp.render(views[k]);
-      if (k == 0) {
-        double best = -1;
-        for (int f = 0; f < 4; ++f) {
-          const double p = psnr(vp.rgba(f), ref);
-          if (p > best) {
-            best = p;
-            flip = f;
-          }
-        }
-      }
       const ImageRgba8 vpi = vp.rgba(flip);
       const double po = psnr(ours, ref), pv = psnr(vpi, ref);
       sum_ours += po;
@@ -288,9 +354,8 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "PSNR vs float64 reference over %d views (mean / worst): ours %.2f / %.2f dB, VolPack %.2f "
-        "/ %.2f dB"
-        " (VolPack image flip %d)\n",
-        n, sum_ours / n, min_ours, sum_vp / n, min_vp, flip);
+        "/ %.2f dB\n",
+        n, sum_ours / n, min_ours, sum_vp / n, min_vp);
 
     // Part 2: 256^3 with nothing to skip
     Volume big(256, 256, 256, 8);

@@ -30,7 +30,8 @@ FrameGeometry factorize(glm::ivec3 dims, glm::dvec3 spacing, const ViewParams& v
   glm::dmat4 rot = glm::rotate(glm::dmat4(1.0), glm::radians(view.pitch_deg), glm::dvec3(1, 0, 0)) *
                    glm::rotate(glm::dmat4(1.0), glm::radians(view.yaw_deg), glm::dvec3(0, 1, 0));
   glm::dmat4 eye_to_image =
-      glm::translate(glm::dmat4(1.0), glm::dvec3(image_width * 0.5, image_height * 0.5, 0.0)) *
+      glm::translate(glm::dmat4(1.0), glm::dvec3(image_width * 0.5 + view.pan_x,
+                                                 image_height * 0.5 + view.pan_y, 0.0)) *
       glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / g.pixel_size, -1.0 / g.pixel_size, 1.0));
   g.object_to_image = eye_to_image * rot * obj_to_world;
   g.world_to_eye = glm::dmat3(rot);

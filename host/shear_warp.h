@@ -26,6 +26,8 @@ struct ViewParams {
   double yaw_deg = 0.0;    // rotation about the world y axis
   double pitch_deg = 0.0;  // then about the world x axis
   double zoom = 1.0;       // > 1 magnifies (the bounding sphere no longer fits)
+  double pan_x = 0.0;      // image-space shift of the volume's centre, in pixels
+  double pan_y = 0.0;
 };
 
 struct FrameGeometry {

@@ -1,0 +1,101 @@
+// Transfer functions: tables, JSON files and their errors, and classification.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "classified_volume.h"
+#include "procedural_volumes.h"
+#include "shading.h"
+#include "transfer_function.h"
+
+using namespace sepia;
+
+TEST_CASE("piecewise-linear table", "[transfer_function]") {
+  const TransferFunction tf =
+      make_piecewise_linear({{0.5, {1.0, 1.0, 1.0, 1.0}}, {0.0, {0.0, 0.0, 0.0, 0.0}}});
+  CHECK(tf.lut.size() == 4096);
+  CHECK(tf.lut[0].a == 0.0f);
+  CHECK(tf.lut[4095].a == 1.0f);
+  CHECK(tf.lut[1024].a == Approx(1024.0 / 4095.0 / 0.5).margin(1e-6));
+  CHECK(tf_index(255, 8) == 4095);
+  CHECK(tf_index(0, 8) == 0);
+  CHECK(tf_index(1234, 12) == 1234);
+  CHECK(tf_index(65535, 16) == 4095);
+  CHECK_THROWS_AS(make_piecewise_linear({}), std::invalid_argument);
+}
+
+TEST_CASE("transfer function JSON and its errors", "[transfer_function]") {
+  const TransferFunction tf = parse_transfer_function(
+      R"({"points": [[0, 0, 0, 0, 0], [1, 1, 0.5, 0.25, 0.8]],
+          "gradient_opacity": {"low": 0.01, "high": 0.1}, "min_opacity": 0.05})",
+      "inline");
+  CHECK(tf.lut[4095].g == Approx(0.5f));
+  CHECK(tf.gradient_modulation);
+  CHECK(tf.gradient_high == Approx(0.1f));
+  CHECK(tf.min_opacity == Approx(0.05f));
+  for (const char* bad :
+       {"not json", R"({"pts": []})", R"({"points": []})", R"({"points": [[0, 1, 1]]})",
+        R"({"points": [[0, 1, 1, 1, 2]]})", R"({"points": [[0, 1, 1, 1, "x"]]})",
+        R"({"points": [[0, 1, 1, 1, 1]], "gradient_opacity": {"low": 1, "high": 0}})",
+        R"({"points": [[0, 1, 1, 1, 1]], "min_opacity": 3})"}) {
+    INFO(bad);
+    try {
+      parse_transfer_function(bad, "tf.json");
+      FAIL("no exception");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()).find("tf.json") != std::string::npos);
+    }
+  }
+  const auto path = std::filesystem::temp_directory_path() / "sepia_test_tf.json";
+  {
+    std::ofstream f(path);
+    f << R"({"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 0.5]]})";
+  }
+  CHECK(load_transfer_function(path.string()).lut[4095].a == Approx(0.5f));
+  std::filesystem::remove(path);
+  CHECK_THROWS_AS(load_transfer_function("/nonexistent/tf.json"), std::runtime_error);
+}
+
+TEST_CASE("default tables and classification", "[transfer_function]") {
+  for (const char* name : {"phantom", "marschner-lobb", "brainsmall", "anything"}) {
+    const TransferFunction tf = default_transfer_function(name);
+    float mx = 0.0f;
+    for (const auto& e : tf.lut) mx = std::max(mx, e.a);
+    CHECK(mx > 0.0f);
+  }
+  const Volume v = make_phantom(24);
+  TransferFunction tf = default_transfer_function("phantom");
+  const ClassifiedVolume cv = classify(v, tf, 2);
+  CHECK(cv.dims == v.dims());
+  for (int c = 0; c < 3; ++c) {
+    const ClassifiedAxis& ax = cv.axes[c];
+    size_t stored = 0;
+    for (const VoxelRun& r : ax.runs) {
+      REQUIRE(r.begin < r.end);
+      stored += static_cast<size_t>(r.end - r.begin);
+    }
+    CHECK(stored == ax.packed.size());
+    CHECK(stored > 0);
+    CHECK(stored < v.voxel_count());  // the corners are empty
+  }
+  // gradient modulation and minimum opacity
+  tf.gradient_modulation = true;
+  tf.gradient_low = 0.0f;
+  tf.gradient_high = 1e6f;
+  const glm::dvec3 g(0.3, 0.0, 0.0);
+  CHECK(classified_alpha(v, tf, 12, 12, 12, g) ==
+        Approx(tf.lut[tf_index(v.at(12, 12, 12), 12)].a * 0.3 / 1e6).margin(1e-9));
+  tf.gradient_modulation = false;
+  tf.min_opacity = 1.0f;
+  CHECK(classified_alpha(v, tf, 12, 12, 12, g) == 0.0);
+  // normals survive the 7+7-bit octahedral code to within about a degree
+  for (const glm::dvec3 n :
+       {glm::dvec3(1, 0, 0), glm::dvec3(0.3, -0.5, 0.8), glm::dvec3(-0.2, 0.1, -0.97)}) {
+    const glm::dvec3 d = decode_normal(encode_normal(n));
+    CHECK(glm::dot(d, glm::normalize(n)) > std::cos(glm::radians(1.5)));
+  }
+  CHECK(encode_normal(glm::dvec3(0.0)) == kNoNormal);
+  ShadingParams sp;
+  sp.enabled = false;
+  CHECK(phong_factors(glm::dvec3(0, 0, 1), sp) == glm::dvec2(1.0, 0.0));
+}
