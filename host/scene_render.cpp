@@ -54,7 +54,7 @@ ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
   if (rs.mode == RenderMode::Float) {
     const ImageRgbaF sbp =
         render_sbp_float(scene.classified, g, whole_volume(g.dims), scene.shading, opt);
-    return warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height);
+    return warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, rs.threads);
   }
   return warp_to_final(render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, opt), g,
                        rs.image_width, rs.image_height);

@@ -195,9 +195,9 @@ template <class Mode>
 struct BandScratch {
   std::vector<typename Mode::Vox> buf[2];
   std::vector<int> next;  // per band row: W + 1 entries
-  std::vector<Interval> iv, merged;
-  std::vector<Interval> filled[2];  // (row, col_begin) pairs encoded: b = row, e unused
-  std::vector<std::array<int, 3>> fills[2];
+  std::vector<Interval> merged;
+  std::vector<std::array<int, 3>> fills[2];  // shaded spans (buffer row, first i, end i)
+  std::vector<uint32_t> fill_row[2];         // spans of buffer row r: [fill_row[r], [r+1])
 };
 
 inline int find_open(int* next, int u) {
@@ -267,7 +267,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   using Vox = typename Mode::Vox;
   const ClassifiedAxis& ax = *job.ax;
   const FrameGeometry& g = *job.g;
-  const int ni = ax.n.x, nj = ax.n.y, nk = ax.n.z;
+  const int ni = ax.n.x, nk = ax.n.z;
   const int W2 = ni + 2;
   const int band = v1 - v0;
   for (auto& b : sc.buf) b.assign(static_cast<size_t>(band + 1) * W2, Vox(0));
@@ -308,39 +308,41 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                          sc.fills[q]);
     }
     if (sc.fills[0].empty() && sc.fills[1].empty()) continue;
+    for (int q = 0; q < 2; ++q) {  // fills are grouped by buffer row, rows ascending
+      sc.fill_row[q].assign(static_cast<size_t>(rows) + 1, 0);
+      for (const auto& f : sc.fills[q]) ++sc.fill_row[q][f[0] + 1];
+      for (int x = 0; x < rows; ++x) sc.fill_row[q][x + 1] += sc.fill_row[q][x];
+    }
     for (int v = vA; v < vB; ++v) {
       const int r = v - vA;  // buffer rows r and r + 1
       // intervals of u with data
       sc.merged.clear();
       if (job.ess) {
-        // merge the (sorted) runs of the up to four voxel rows this pixel row reads,
-        // each dilated to the pixels it feeds
-        const VoxelRun* cur[4];
-        const VoxelRun* end[4];
+        // merge the shaded spans of the up to four buffer rows this pixel row reads (each
+        // sorted along i), dilated to the pixels they feed
+        const std::array<int, 3>* cur[4];
+        const std::array<int, 3>* end[4];
         int nc = 0;
         for (int q = 0; q < 2; ++q) {
           if (slices[q] < 0) continue;
           for (int dr = 0; dr < 2; ++dr) {
-            const int j = j_first + r + dr;
-            if (j < 0 || j >= nj) continue;
-            const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(nj) * slices[q];
-            cur[nc] = ax.runs.data() + ax.row_first_run[rowi];
-            end[nc] = ax.runs.data() + ax.row_first_run[rowi + 1];
+            cur[nc] = sc.fills[q].data() + sc.fill_row[q][r + dr];
+            end[nc] = sc.fills[q].data() + sc.fill_row[q][r + dr + 1];
             if (cur[nc] != end[nc]) ++nc;
           }
         }
         while (nc > 0) {
           int best = 0;
           for (int c = 1; c < nc; ++c)
-            if (cur[c]->begin < cur[best]->begin) best = c;
-          const VoxelRun& run = *cur[best];
+            if ((*cur[c])[1] < (*cur[best])[1]) best = c;
+          const std::array<int, 3>& span = *cur[best];
           if (++cur[best] == end[best]) {
             cur[best] = cur[nc - 1];
             end[best] = end[nc - 1];
             --nc;
           }
-          const int b = std::max(uA, run.begin - 1 - di);
-          const int e = std::min(uB, run.end - di);
+          const int b = std::max(uA, span[1] - 1 - di);
+          const int e = std::min(uB, span[2] - di);
           if (b >= e) continue;
           if (!sc.merged.empty() && b <= sc.merged.back().e)
             sc.merged.back().e = std::max(sc.merged.back().e, e);

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "classified_volume.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -15,27 +19,58 @@ namespace {
 // touches the SBP (u0, v0 in [-1, size)), and clear(x, y) for the others. The inverse
 // warp is affine, so (u, v) advances by a constant step along a row.
 template <class Sample, class Clear>
-void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Sample sample,
-          Clear clear) {
+void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Sample sample, Clear clear,
+          int threads) {
   if (out_w <= 0 || out_h <= 0) throw std::invalid_argument("warp_to_final: empty output image");
   if (sw != g.sbp_width || sh != g.sbp_height)
     throw std::invalid_argument("warp_to_final: SBP size does not match the frame geometry");
   const double sx = static_cast<double>(g.image_width) / out_w;
   const double sy = static_cast<double>(g.image_height) / out_h;
   const glm::dvec3 du = g.inverse_warp * glm::dvec3(sx, 0.0, 0.0);
-  for (int y = 0; y < out_h; ++y) {
-    const glm::dvec3 b0 = g.inverse_warp * glm::dvec3(0.5 * sx, (y + 0.5) * sy, 1.0);
-    for (int x = 0; x < out_w; ++x) {
+  auto rows = [&](int y_begin, int y_end) {
+    for (int y = y_begin; y < y_end; ++y) {
+      const glm::dvec3 b0 = g.inverse_warp * glm::dvec3(0.5 * sx, (y + 0.5) * sy, 1.0);
       // offset by 1 so that truncation is floor for every position that can be sampled
-      const double u = b0.x + du.x * x + 1.0, v = b0.y + du.y * x + 1.0;
-      if (!(u >= 0.0 && v >= 0.0 && u < sw + 1.0 && v < sh + 1.0)) {
-        clear(x, y);
-        continue;
+      const double u0 = b0.x + 1.0, v0 = b0.y + 1.0;
+      // the x range where 0 <= u < sw + 1 and 0 <= v < sh + 1 (one pixel of slack each side;
+      // the exact test below decides)
+      double xa = 0.0, xb = out_w;
+      auto clip = [&](double f0, double k, double hi) {
+        if (k == 0.0) {
+          if (!(f0 >= 0.0 && f0 < hi)) xb = -1.0;
+          return;
+        }
+        double t0 = (0.0 - f0) / k, t1 = (hi - f0) / k;
+        if (t0 > t1) std::swap(t0, t1);
+        xa = std::max(xa, std::floor(t0) - 1.0);
+        xb = std::min(xb, std::ceil(t1) + 1.0);
+      };
+      clip(u0, du.x, sw + 1.0);
+      clip(v0, du.y, sh + 1.0);
+      const int x_begin = static_cast<int>(std::max(0.0, xa));
+      const int x_end = static_cast<int>(std::min<double>(out_w, std::max(xb, 0.0)));
+      for (int x = 0; x < std::min(x_begin, out_w); ++x) clear(x, y);
+      for (int x = x_begin; x < x_end; ++x) {
+        const double u = u0 + du.x * x, v = v0 + du.y * x;
+        if (!(u >= 0.0 && v >= 0.0 && u < sw + 1.0 && v < sh + 1.0)) {
+          clear(x, y);
+          continue;
+        }
+        const int iu = static_cast<int>(u), iv = static_cast<int>(v);
+        sample(x, y, iu - 1, iv - 1, static_cast<float>(u - iu), static_cast<float>(v - iv));
       }
-      const int iu = static_cast<int>(u), iv = static_cast<int>(v);
-      sample(x, y, iu - 1, iv - 1, static_cast<float>(u - iu), static_cast<float>(v - iv));
+      for (int x = std::max(x_end, x_begin); x < out_w; ++x) clear(x, y);
     }
+  };
+  threads = std::max(1, std::min(threads, out_h / 32));
+  if (threads == 1) {
+    rows(0, out_h);
+    return;
   }
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back(rows, out_h * t / threads, out_h * (t + 1) / threads);
+  for (auto& th : pool) th.join();
 }
 
 template <class Px>
@@ -55,7 +90,8 @@ glm::vec4 bilinear(const Px& px, int sw, int sh, int u0, int v0, float wu, float
 
 }  // namespace
 
-ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h) {
+ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
+                         int threads) {
   ImageRgbaF out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
   scan(
@@ -63,12 +99,12 @@ ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_
       [&](int x, int y, int u0, int v0, float wu, float wv) {
         out.at(x, y) = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
       },
-      [](int, int) {});
+      [](int, int) {}, resolve_threads(threads));
   return out;
 }
 
-ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w,
-                               int out_h) {
+ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
+                               int threads) {
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
   const int sw = sbp.width, sh = sbp.height;
@@ -102,11 +138,12 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
         auto q = [&](float f) { return std::min(a, static_cast<uint32_t>(f)); };
         out.at(x, y) = pack_rgba8(q(c.r), q(c.g), q(c.b), a);
       },
-      [](int, int) {});
+      [](int, int) {}, resolve_threads(threads));
   return out;
 }
 
-ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h) {
+ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h,
+                         int threads) {
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) {
     const uint32_t p = sbp.at(u, v);
@@ -121,7 +158,7 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
         const uint32_t a = q(c.a);
         out.at(x, y) = pack_rgba8(std::min(a, q(c.r)), std::min(a, q(c.g)), std::min(a, q(c.b)), a);
       },
-      [](int, int) {});
+      [](int, int) {}, resolve_threads(threads));
   return out;
 }
 

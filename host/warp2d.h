@@ -9,11 +9,14 @@
 namespace sepia {
 
 // out_w x out_h may differ from the geometry's image size: the final image is then the
-// same view scaled to that size.
-ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h);
+// same view scaled to that size. threads: 0 for all hardware threads (rows are split).
+ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
+                         int threads = 0);
 // Float SBP to an 8-bit final image: to_rgba8(warp_to_final(sbp, ...)) in one pass.
-ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h);
+ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
+                               int threads = 0);
 // 8-bit in and out: bilinear in float, rounded to nearest.
-ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h);
+ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h,
+                         int threads = 0);
 
 }  // namespace sepia
