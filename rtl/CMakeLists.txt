@@ -2,11 +2,20 @@
 # module in systemc/ owns and clocks the model in batches of cycles).
 add_library(sepia_rtl STATIC)
 set(SEPIA_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
-foreach(width 8)
+
+# The walking skeleton's over-only core (2-cycle latency), still used by BoardRtl.
+verilate(sepia_rtl
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend.v
+  TOP_MODULE sepia_blend
+  PREFIX Vsepia_blend8
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
+
+# The full blend core (every operator, depth compare) at each channel width.
+foreach(width 8 12 16)
   verilate(sepia_rtl
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend.v
-    TOP_MODULE sepia_blend
-    PREFIX Vsepia_blend${width}
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v
+    TOP_MODULE sepia_blend_core
+    PREFIX Vsepia_blend_core${width}
     VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
 endforeach()
 target_include_directories(sepia_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

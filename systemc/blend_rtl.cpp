@@ -4,6 +4,9 @@
 #include <string>
 
 #include "Vsepia_blend8.h"
+#include "Vsepia_blend_core12.h"
+#include "Vsepia_blend_core16.h"
+#include "Vsepia_blend_core8.h"
 #include "blend_rtl_driver.h"
 
 namespace sepia {
@@ -12,7 +15,14 @@ namespace {
 template <class Model>
 class BlendRtlImpl final : public BlendRtl {
  public:
+  explicit BlendRtlImpl(unsigned latency) : latency_(latency) {}
   void set_stalls(const StallPattern& s) override { d_.set_stalls(s); }
+  void set_op(unsigned op) override {
+    if (!BlendCoreHasOp<Model>::value && op != 3)
+      throw std::invalid_argument("the over-only blend core has no operator " + std::to_string(op));
+    d_.set_op(op);
+  }
+  unsigned latency_cycles() const override { return latency_; }
   void begin(const uint64_t* f, const uint64_t* b, uint64_t* o, size_t n) override {
     d_.begin(f, b, o, n);
   }
@@ -23,13 +33,22 @@ class BlendRtlImpl final : public BlendRtl {
   uint64_t stall_cycles() const override { return d_.stall_cycles(); }
 
  private:
+  unsigned latency_;
   BlendRtlDriver<Model> d_;
 };
 
 }  // namespace
 
 std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width) {
-  if (width == 8) return std::make_unique<BlendRtlImpl<Vsepia_blend8>>();
+  if (width == 8) return std::make_unique<BlendRtlImpl<Vsepia_blend8>>(2);
+  throw std::invalid_argument("no verilated over-only blend core for channel width " +
+                              std::to_string(width));
+}
+
+std::unique_ptr<BlendRtl> make_blend_core_rtl(unsigned width) {
+  if (width == 8) return std::make_unique<BlendRtlImpl<Vsepia_blend_core8>>(width + 2);
+  if (width == 12) return std::make_unique<BlendRtlImpl<Vsepia_blend_core12>>(width + 2);
+  if (width == 16) return std::make_unique<BlendRtlImpl<Vsepia_blend_core16>>(width + 2);
   throw std::invalid_argument("no verilated blend core for channel width " + std::to_string(width));
 }
 

@@ -20,7 +20,13 @@ class BlendRtl {
  public:
   virtual ~BlendRtl() = default;
   virtual void set_stalls(const StallPattern& s) = 0;
-  // Starts streaming n pixel pairs; the arrays must stay valid until done().
+  // The operator (golden::BlendOp code) for the pixels of the next begin(); default over.
+  // The over-only core (make_blend_rtl) throws std::invalid_argument for any other op.
+  virtual void set_op(unsigned op) = 0;
+  // Cycles from a pixel's input transfer to its output (stall-free n pixels take n + this).
+  virtual unsigned latency_cycles() const = 0;
+  // Starts streaming n pixel pairs (front = src, back = dst in Porter-Duff terms); the
+  // arrays must stay valid until done().
   virtual void begin(const uint64_t* front, const uint64_t* back, uint64_t* out, size_t n) = 0;
   // Clocks up to max_cycles, stopping once every output has arrived; returns cycles clocked.
   virtual uint64_t run(uint64_t max_cycles) = 0;
@@ -30,7 +36,12 @@ class BlendRtl {
   virtual uint64_t stall_cycles() const = 0;
 };
 
-// Channel widths with a verilated model: 8. Throws std::invalid_argument otherwise.
+// The walking skeleton's over-only core (rtl/sepia_blend.v, latency 2): width 8 only.
+// Throws std::invalid_argument otherwise.
 std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width);
+
+// The full core (rtl/sepia_blend_core.v: every golden::BlendOp, latency width + 2) at channel
+// width 8, 12 or 16. Throws std::invalid_argument otherwise.
+std::unique_ptr<BlendRtl> make_blend_core_rtl(unsigned width);
 
 }  // namespace sepia

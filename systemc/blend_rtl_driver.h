@@ -1,6 +1,10 @@
-// A plain C++ cycle loop around a Verilated blend core (no SystemC in here).
+// A plain C++ cycle loop around a Verilated blend core (no SystemC in here): the full core
+// rtl/sepia_blend_core.v (Vsepia_blend_core<W>) or the walking skeleton's over-only
+// rtl/sepia_blend.v (Vsepia_blend8, no op or depth ports: those settings are ignored).
 //
-// It streams pixel pairs into the core's valid/ready input and collects its output,
+// It streams pixel pairs (src, dst; for "over" src is in front) into the core's valid/ready
+// input with an operator (golden::BlendOp code: one for the run, or one per pixel) and
+// optional depth words, and collects its output,
 // optionally inserting random idle cycles on the source and random backpressure on the
 // sink, and checks the handshake rules on the output every cycle. It is resumable
 // (begin(), then run() in batches of cycles), so the SystemC board wrapper can clock it
@@ -12,21 +16,35 @@
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include "blend_rtl.h"
 
 namespace sepia {
 
+// True for the full core (it has an operator input).
+template <class M, class = void>
+struct BlendCoreHasOp : std::false_type {};
+template <class M>
+struct BlendCoreHasOp<M, std::void_t<decltype(std::declval<M&>().in_op_i)>> : std::true_type {};
+
 template <class Model>
 class BlendRtlDriver {
  public:
-  BlendRtlDriver() : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(ctx_.get())) {
+  BlendRtlDriver()
+      : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(ctx_.get())) {
     reset();
   }
 
   void reset() {
     m_->rst_ni = 0;
     m_->in_valid_i = 0;
+    if constexpr (kFull) {
+      m_->in_op_i = op_;
+      m_->in_src_depth_i = 0;
+      m_->in_dst_depth_i = 0;
+    }
     m_->out_ready_i = 1;
     for (int i = 0; i < 2; ++i) tick();
     m_->rst_ni = 1;
@@ -37,10 +55,21 @@ class BlendRtlDriver {
     rng_ = s.seed ? s.seed : 1;
   }
 
-  // Starts streaming n pixel pairs; front/back/out must stay valid until done().
-  void begin(const uint64_t* front, const uint64_t* back, uint64_t* out, size_t n) {
-    front_ = front;
-    back_ = back;
+  // The operator for every pixel of the next begin() (default over), or one per pixel
+  // (ops[i], nullptr to go back to the single op); the array must stay valid until done().
+  void set_op(unsigned op) { op_ = op; }
+  void set_ops(const uint8_t* ops) { ops_ = ops; }
+  // Depth words alongside the pixels (nullptr: depth 0 in, output depth not stored).
+  void set_depth(const uint32_t* src_depth, const uint32_t* dst_depth, uint32_t* out_depth) {
+    src_z_ = src_depth;
+    dst_z_ = dst_depth;
+    out_z_ = out_depth;
+  }
+
+  // Starts streaming n pixel pairs; src/dst/out must stay valid until done().
+  void begin(const uint64_t* src, const uint64_t* dst, uint64_t* out, size_t n) {
+    front_ = src;
+    back_ = dst;
     out_ = out;
     n_ = n;
     in_pos_ = out_pos_ = 0;
@@ -82,8 +111,16 @@ class BlendRtlDriver {
     if (!offering_ && in_pos_ < n_ && !chance(stalls_.idle_percent)) offering_ = true;
     m_->in_valid_i = offering_;
     if (offering_) {
-      m_->in_front_i = front_[in_pos_];
-      m_->in_back_i = back_[in_pos_];
+      if constexpr (kFull) {
+        m_->in_src_i = front_[in_pos_];
+        m_->in_dst_i = back_[in_pos_];
+        m_->in_op_i = ops_ ? ops_[in_pos_] : op_;
+        if (src_z_) m_->in_src_depth_i = src_z_[in_pos_];
+        if (dst_z_) m_->in_dst_depth_i = dst_z_[in_pos_];
+      } else {
+        m_->in_front_i = front_[in_pos_];
+        m_->in_back_i = back_[in_pos_];
+      }
     }
     const bool accept = !chance(stalls_.backpressure_percent);
     m_->out_ready_i = accept;
@@ -92,11 +129,17 @@ class BlendRtlDriver {
 
     const bool out_valid = m_->out_valid_o;
     const uint64_t out_data = m_->out_data_o;
-    if (held_valid_ && (!out_valid || out_data != held_data_)) ++violations_;
+    uint32_t out_depth = 0;
+    if constexpr (kFull) out_depth = m_->out_depth_o;
+    if (held_valid_ && (!out_valid || out_data != held_data_ || out_depth != held_depth_))
+      ++violations_;
     held_valid_ = out_valid && !accept;
     held_data_ = out_data;
+    held_depth_ = out_depth;
     if (out_valid && accept) {
-      if (out_pos_ >= n_) throw std::logic_error("blend core produced more pixels than it was given");
+      if (out_pos_ >= n_)
+        throw std::logic_error("blend core produced more pixels than it was given");
+      if (out_z_) out_z_[out_pos_] = out_depth;
       out_[out_pos_++] = out_data;
     }
     if (out_valid && !accept) ++stall_cycles_;
@@ -111,6 +154,7 @@ class BlendRtlDriver {
     ++cycles_;
   }
 
+  static constexpr bool kFull = BlendCoreHasOp<Model>::value;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Model> m_;
   StallPattern stalls_;
@@ -118,10 +162,16 @@ class BlendRtlDriver {
   const uint64_t* front_ = nullptr;
   const uint64_t* back_ = nullptr;
   uint64_t* out_ = nullptr;
+  unsigned op_ = 3;  // golden::BlendOp::kOver
+  const uint8_t* ops_ = nullptr;
+  const uint32_t* src_z_ = nullptr;
+  const uint32_t* dst_z_ = nullptr;
+  uint32_t* out_z_ = nullptr;
   size_t n_ = 0, in_pos_ = 0, out_pos_ = 0;
   bool offering_ = false;
   bool held_valid_ = false;
   uint64_t held_data_ = 0;
+  uint32_t held_depth_ = 0;
   uint64_t cycles_ = 0, violations_ = 0, stall_cycles_ = 0;
 };
 

@@ -1,0 +1,274 @@
+`default_nettype none
+// sepia_blend_core: the Sepia-2 blend core. Premultiplied RGBA src and dst pixels (plus a depth
+// word each) in, one blended pixel out, operator chosen per pixel by in_op_i (the board
+// holds it constant for a frame). Bit-exact with host/golden_blend.h blend_depth():
+//
+//   Porter-Duff (op 0..12, the X Render / pixman codes, see golden::BlendOp):
+//     out = sat(mul(sc, Fa) + mul(dc, Fb)), Fa in {0, M, da, M-da}, Fb in {0, M, sa, M-sa}
+//     per channel, alpha included, M = 2^Width - 1, each product rounded to nearest as
+//     golden::mul_round and the sum saturated at M (pixman's UN8x4_MUL_UN8_ADD_UN8x4_MUL_UN8).
+//   saturate (13): sat(sc + dc) when sa <= M-da, else
+//     min(M, floor(2^Width * (sc*(M-da) + dc*sa) / (M*sa))), one pipelined restoring
+//     divider a channel (one quotient bit a stage) on the multiplier stage's products.
+//   max (14), min (15): per channel.  depth (16): the pixel with the smaller depth wins, src
+//   on a tie.  Every op: out_depth_o = min(src depth, dst depth).  Codes 17..31: all zero.
+//
+// Pixel bus: channel c (0 R, 1 G, 2 B, 3 A) at bits [Width*c +: Width].
+// Latency: Width + 2 cycles (input register, products, round/add and the first divider
+// step, Width - 2 divider stages, the last divider step and output). Throughput: one pixel per clock. The whole pipeline
+// advances when the output register is empty or accepted (in_ready_o = !out_valid_o ||
+// out_ready_i), so a stall holds every stage and nothing is lost or duplicated. Reset
+// (rst_ni low, synchronous) empties the pipeline; data registers are not reset.
+module sepia_blend_core #(
+  parameter integer Width      = 8,  // channel width in bits, 4..16
+  parameter integer DepthWidth = 24  // depth word width in bits, 1..32
+) (
+  input  wire                  clk_i,
+  input  wire                  rst_ni,
+  input  wire                  in_valid_i,
+  output wire                  in_ready_o,
+  input  wire [4:0]            in_op_i,
+  input  wire [4*Width-1:0]    in_src_i,
+  input  wire [DepthWidth-1:0] in_src_depth_i,
+  input  wire [4*Width-1:0]    in_dst_i,
+  input  wire [DepthWidth-1:0] in_dst_depth_i,
+  output wire                  out_valid_o,
+  input  wire                  out_ready_i,
+  output wire [4*Width-1:0]    out_data_o,
+  output wire [DepthWidth-1:0] out_depth_o
+);
+  localparam integer PixW    = 4 * Width;
+  localparam integer ProdW   = 2 * Width;
+  localparam integer CarryW  = 5 + 2 * PixW + 2 * DepthWidth;  // {op, src, dst, sz, dz}
+  localparam integer Stages  = Width + 1;                      // carry stages 0 .. Width
+  localparam integer Latency = Width + 2;
+  localparam integer DivW    = 3 * Width;                      // {remainder, quotient}
+  localparam integer ResW    = PixW + 5;                       // {sat, big[3:0], Porter-Duff}
+  localparam [Width-1:0] MaxVal = {Width{1'b1}};
+  localparam [Width-1:0] Zero   = {Width{1'b0}};
+  // a*b + 2^(W-1) < 2^(2W) for a, b <= M, so the rounded product needs no carry bit.
+  localparam [ProdW-1:0] Half = {{(ProdW - Width){1'b0}}, 1'b1, {(Width - 1){1'b0}}};
+
+  localparam [4:0] OpClear = 5'd0, OpSrc = 5'd1, OpDst = 5'd2, OpOver = 5'd3,
+                   OpOverReverse = 5'd4, OpIn = 5'd5, OpInReverse = 5'd6, OpOut = 5'd7,
+                   OpOutReverse = 5'd8, OpAtop = 5'd9, OpAtopReverse = 5'd10, OpXor = 5'd11,
+                   OpAdd = 5'd12, OpSaturate = 5'd13, OpMax = 5'd14, OpMin = 5'd15,
+                   OpDepth = 5'd16;
+
+  initial begin
+    if (Width < 4 || Width > 16) begin
+      $display("%m: Width = %0d out of range 4..16", Width);
+      $finish;
+    end
+    if (DepthWidth < 1 || DepthWidth > 32) begin
+      $display("%m: DepthWidth = %0d out of range 1..32", DepthWidth);
+      $finish;
+    end
+  end
+
+  wire advance = !out_valid_o || out_ready_i;
+  assign in_ready_o = advance;
+
+  reg [Latency-1:0]            valid_q;   // bit s: stage s holds a pixel; top bit: output
+  reg [CarryW*Stages-1:0]      carry_q;   // the operands, stage s at [CarryW*s +: CarryW]
+  reg [4*ProdW-1:0]            prod_s_q;  // stage 1: sc*Fa per channel
+  reg [4*ProdW-1:0]            prod_d_q;  // stage 1: dc*Fb per channel
+  reg [ResW*(Width-1)-1:0]     res_q;     // stages 2..Width at [ResW*(s-2) +: ResW]
+  reg [4*DivW*(Width-1)-1:0]   div_q;     // stages 2..Width: divider state, 4 channels
+  reg [PixW-1:0]               data_q;
+  reg [DepthWidth-1:0]         depth_q;
+
+  wire [CarryW-1:0] in_carry = {in_op_i, in_src_i, in_dst_i, in_src_depth_i, in_dst_depth_i};
+
+  // Operand fields of carry stage st.
+  function automatic [4:0] stage_op(input integer st);
+    stage_op = carry_q[CarryW*st + CarryW-1 -: 5];
+  endfunction
+  function automatic [PixW-1:0] stage_src(input integer st);
+    stage_src = carry_q[CarryW*st + 2*DepthWidth + PixW +: PixW];
+  endfunction
+  function automatic [PixW-1:0] stage_dst(input integer st);
+    stage_dst = carry_q[CarryW*st + 2*DepthWidth +: PixW];
+  endfunction
+
+  // Stage 1: the products, with the Porter-Duff factors for the op (saturate: the
+  // divider's dividend terms sc*(M-da) and dc*sa).
+  wire [4:0]       m_op  = stage_op(0);
+  wire [PixW-1:0]  m_src = stage_src(0);
+  wire [PixW-1:0]  m_dst = stage_dst(0);
+  wire [Width-1:0] m_sa  = m_src[3*Width +: Width];
+  wire [Width-1:0] m_da  = m_dst[3*Width +: Width];
+  reg  [Width-1:0] fa, fb;
+  always @(*) begin
+    case (m_op)
+      OpClear:       begin fa = Zero;           fb = Zero;           end
+      OpSrc:         begin fa = MaxVal;         fb = Zero;           end
+      OpDst:         begin fa = Zero;           fb = MaxVal;         end
+      OpOver:        begin fa = MaxVal;         fb = MaxVal - m_sa;  end
+      OpOverReverse: begin fa = MaxVal - m_da;  fb = MaxVal;         end
+      OpIn:          begin fa = m_da;           fb = Zero;           end
+      OpInReverse:   begin fa = Zero;           fb = m_sa;           end
+      OpOut:         begin fa = MaxVal - m_da;  fb = Zero;           end
+      OpOutReverse:  begin fa = Zero;           fb = MaxVal - m_sa;  end
+      OpAtop:        begin fa = m_da;           fb = MaxVal - m_sa;  end
+      OpAtopReverse: begin fa = MaxVal - m_da;  fb = m_sa;           end
+      OpXor:         begin fa = MaxVal - m_da;  fb = MaxVal - m_sa;  end
+      OpAdd:         begin fa = MaxVal;         fb = MaxVal;         end
+      OpSaturate:    begin fa = MaxVal - m_da;  fb = m_sa;           end
+      default:       begin fa = Zero;           fb = Zero;           end  // 14..31
+    endcase
+  end
+
+  reg [4*ProdW-1:0] prod_s_d, prod_d_d;
+  integer c;
+  always @(*) begin
+    for (c = 0; c < 4; c = c + 1) begin
+      prod_s_d[c*ProdW +: ProdW] = {Zero, m_src[c*Width +: Width]} * {Zero, fa};
+      prod_d_d[c*ProdW +: ProdW] = {Zero, m_dst[c*Width +: Width]} * {Zero, fb};
+    end
+  end
+
+  // Stage 2: the rounded Porter-Duff sum; for saturate the dividend N = sc*(M-da) + dc*sa,
+  // big = N >= M*sa (the result is M), and the divider's first step on {N, 0} when it
+  // divides.
+  wire [Width-1:0]  r_sa  = stage_sa(1);
+  wire [Width-1:0]  r_da  = carry_q[CarryW + 2*DepthWidth + 3*Width +: Width];
+  wire              r_sat = r_sa > MaxVal - r_da;
+  wire [ProdW-1:0]  r_div = {r_sa, Zero} - {Zero, r_sa};  // M * sa
+  reg  [ResW-1:0]   res_d;
+  reg  [4*DivW-1:0] div0_d;
+  reg  [ProdW:0]    num;
+  integer k;
+  always @(*) begin
+    res_d[PixW+4] = r_sat;
+    for (k = 0; k < 4; k = k + 1) begin
+      res_d[k*Width +: Width] = sat_add(round_shift(prod_s_q[k*ProdW +: ProdW] + Half),
+                                        round_shift(prod_d_q[k*ProdW +: ProdW] + Half));
+      num = {1'b0, prod_s_q[k*ProdW +: ProdW]} + {1'b0, prod_d_q[k*ProdW +: ProdW]};
+      res_d[PixW+k] = num >= {1'b0, r_div};
+      div0_d[k*DivW +: DivW] = div_step((r_sat && !res_d[PixW+k]) ? {num[ProdW-1:0], Zero}
+                                                                  : {DivW{1'b0}}, r_sa, 1);
+    end
+  end
+
+  // Stages 3..Width: one quotient bit a stage, most significant first (stage st holds
+  // st - 1 bits).
+  reg [4*DivW*(Width-1)-1:0] div_d;
+  integer s, ch;
+  always @(*) begin
+    div_d[0 +: 4*DivW] = div0_d;
+    for (s = 1; s < Width - 1; s = s + 1) begin
+      for (ch = 0; ch < 4; ch = ch + 1) begin
+        div_d[(4*s+ch)*DivW +: DivW] = div_step(div_q[(4*(s-1)+ch)*DivW +: DivW],
+                                                stage_sa(s + 1), s + 1);
+      end
+    end
+  end
+
+  // Output stage, from stage Width: the last quotient bit; pick the op's result.
+  wire [PixW-1:0]       o_src   = stage_src(Width);
+  wire [PixW-1:0]       o_dst   = stage_dst(Width);
+  wire [4:0]            o_op    = stage_op(Width);
+  wire [DepthWidth-1:0] o_sz    = carry_q[CarryW*Width + DepthWidth +: DepthWidth];
+  wire [DepthWidth-1:0] o_dz    = carry_q[CarryW*Width +: DepthWidth];
+  wire [ResW-1:0]       o_res   = res_q[ResW*(Width-2) +: ResW];
+  wire [Width-1:0]      o_sa    = o_src[3*Width +: Width];
+  wire                  o_src_nearer = o_sz <= o_dz;
+  reg  [PixW-1:0]       data_d;
+  reg  [Width-1:0]      sc, dc, q;
+  integer j;
+  always @(*) begin
+    for (j = 0; j < 4; j = j + 1) begin
+      sc = o_src[j*Width +: Width];
+      dc = o_dst[j*Width +: Width];
+      q  = div_last(div_q[(4*(Width-2)+j)*DivW +: DivW], o_sa);
+      case (o_op)
+        OpSaturate: data_d[j*Width +: Width] = !o_res[PixW+4] ? sat_add(sc, dc) :
+                                               o_res[PixW+j] ? MaxVal : q;
+        OpMax:      data_d[j*Width +: Width] = sc > dc ? sc : dc;
+        OpMin:      data_d[j*Width +: Width] = sc < dc ? sc : dc;
+        OpDepth:    data_d[j*Width +: Width] = o_src_nearer ? sc : dc;
+        default:    data_d[j*Width +: Width] = o_res[j*Width +: Width];
+      endcase
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (!rst_ni) begin
+      valid_q <= {Latency{1'b0}};
+    end else if (advance) begin
+      valid_q <= {valid_q[Latency-2:0], in_valid_i};
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (advance) begin
+      carry_q  <= {carry_q[CarryW*(Stages-1)-1:0], in_carry};
+      prod_s_q <= prod_s_d;
+      prod_d_q <= prod_d_d;
+      res_q    <= {res_q[ResW*(Width-2)-1:0], res_d};
+      div_q    <= div_d;
+      data_q   <= data_d;
+      depth_q  <= o_src_nearer ? o_sz : o_dz;
+    end
+  end
+
+  assign out_valid_o = valid_q[Latency-1];
+  assign out_data_o  = data_q;
+  assign out_depth_o = depth_q;
+
+  // The src alpha of carry stage st.
+  function automatic [Width-1:0] stage_sa(input integer st);
+    stage_sa = carry_q[CarryW*st + 2*DepthWidth + PixW + 3*Width +: Width];
+  endfunction
+
+  // One restoring-division step on p = {remainder, quotient} by M*sa: the remainder
+  // doubles, subtracts M*sa if it can, and the quotient bit Width-1-st is set. The
+  // remainder stays below M*sa, so it keeps to 2*Width bits.
+  function automatic [DivW-1:0] div_step(input [DivW-1:0] p, input [Width-1:0] sa,
+                                         input integer st);
+    reg [ProdW:0]   t;
+    reg [ProdW:0]   d;
+    reg [ProdW-1:0] r;
+    reg [Width-1:0] qb;
+    begin
+      d  = {1'b0, sa, Zero} - {{(Width + 1){1'b0}}, sa};
+      t  = {p[DivW-1:Width], 1'b0};
+      r  = t[ProdW-1:0] - d[ProdW-1:0];  // t - d < d < 2^(2W): exact modulo 2^(2W)
+      qb = {{(Width - 1){1'b0}}, t >= d} << (Width - st);
+      div_step = {t >= d ? r : t[ProdW-1:0], p[Width-1:0] | qb};
+    end
+  endfunction
+
+  // The last step: only the quotient's bit 0.
+  function automatic [Width-1:0] div_last(input [DivW-1:0] p, input [Width-1:0] sa);
+    reg [ProdW:0] t;
+    reg [ProdW:0] d;
+    begin
+      d = {1'b0, sa, Zero} - {{(Width + 1){1'b0}}, sa};
+      t = {p[DivW-1:Width], 1'b0};
+      div_last = p[Width-1:0] | {{(Width - 1){1'b0}}, t >= d};
+    end
+  endfunction
+
+  // (t + (t >> W)) >> W, the exact rounding of a*b/M (host/golden_blend.h), written as
+  // hi + carry(lo + hi) with t = {hi, lo}, so that no adder bit is left unused.
+  function automatic [Width-1:0] round_shift(input [ProdW-1:0] t);
+    reg [Width-1:0] hi;
+    reg [Width-1:0] lo;
+    begin
+      hi = t[ProdW-1:Width];
+      lo = t[Width-1:0];
+      round_shift = hi + {{(Width - 1){1'b0}}, (lo > (MaxVal - hi))};
+    end
+  endfunction
+
+  function automatic [Width-1:0] sat_add(input [Width-1:0] a, input [Width-1:0] b);
+    reg [Width:0] sum;
+    begin
+      sum = {1'b0, a} + {1'b0, b};
+      sat_add = sum[Width] ? MaxVal : sum[Width-1:0];
+    end
+  endfunction
+endmodule
+`default_nettype wire
