@@ -63,7 +63,8 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
       hf.config = c;
       host_frames[static_cast<size_t>(n)].push_back(std::move(hf));
     }
-    display_frames.push_back(DisplayFrame{scene.frame, scene.grid, active});
+    display_frames.push_back(DisplayFrame{scene.frame, scene.grid, active,
+                                          cfg.host.frame_period * static_cast<double>(f)});
   }
 
   for (int n = 0; n < nodes; ++n) {

@@ -11,6 +11,7 @@ DisplayNode::DisplayNode(sc_core::sc_module_name name, TileMailbox& inbox,
 
 void DisplayNode::run() {
   for (const DisplayFrame& f : frames_) {
+    if (sc_core::sc_time_stamp() < f.tick) wait(f.tick - sc_core::sc_time_stamp());
     ImageRgba8 sbp(f.grid.width, f.grid.height, 0);
     for (int id : *f.active_tiles) {
       const TilePtr t = inbox_.take(f.frame, id);

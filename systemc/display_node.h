@@ -14,6 +14,7 @@ struct DisplayFrame {
   int frame = 0;
   TileGrid grid;
   std::shared_ptr<const std::vector<int>> active_tiles;
+  sc_core::sc_time tick;  // a frame is never complete before its own tick (an empty one is then)
 };
 
 class DisplayNode : public sc_core::sc_module {
