@@ -214,14 +214,15 @@ Volume nifti_volume(const std::string& path, const std::vector<uint8_t>& bytes, 
                    std::to_string(datatype));
   }
   if (vox_offset < header_size) vox_offset = header_size;  // n+1 files may say 0
-  Volume v(static_cast<int>(d[1]), static_cast<int>(d[2]), static_cast<int>(d[3]));
-  const uint64_t need = v.voxel_count() * sample_size(t);  // first 3D volume only
+  const uint64_t need = static_cast<uint64_t>(d[1]) * static_cast<uint64_t>(d[2]) *
+                        static_cast<uint64_t>(d[3]) * sample_size(t);  // first 3D volume only
   if (static_cast<uint64_t>(vox_offset) > bytes.size() ||
       bytes.size() - static_cast<uint64_t>(vox_offset) < need) {
     fail(path, "truncated: " + std::to_string(need) + " bytes of voxel data expected at offset " +
                    std::to_string(vox_offset) + ", file has " + std::to_string(bytes.size()) +
                    " bytes");
   }
+  Volume v(static_cast<int>(d[1]), static_cast<int>(d[2]), static_cast<int>(d[3]));
   if (!std::isfinite(slope) || slope == 0.0) {
     slope = 1.0;
     inter = 0.0;
@@ -528,13 +529,14 @@ Volume load_nrrd(const std::string& path) {
   }
   if (data_path != path) data_path = path + " (data file " + data_path + ")";
   if (gz) data = gunzip_bytes(data_path, data.data(), data.size());
-  Volume v(static_cast<int>(size[0]), static_cast<int>(size[1]), static_cast<int>(size[2]));
-  const uint64_t want = v.voxel_count() * sample_size(t);
+  const uint64_t want = static_cast<uint64_t>(size[0]) * static_cast<uint64_t>(size[1]) *
+                        static_cast<uint64_t>(size[2]) * sample_size(t);
   if (static_cast<uint64_t>(skip) > data.size() ||
       data.size() - static_cast<uint64_t>(skip) < want) {
     fail(data_path, "truncated: " + std::to_string(want) + " bytes of voxel data expected, " +
                         std::to_string(data.size()) + " present");
   }
+  Volume v(static_cast<int>(size[0]), static_cast<int>(size[1]), static_cast<int>(size[2]));
   convert_samples(data_path, data.data() + skip, t, swap, 1.0, 0.0, v);
   if (fields.count("spacings")) {
     std::istringstream ss(fields["spacings"]);
@@ -556,9 +558,15 @@ Volume load_nrrd(const std::string& path) {
 }
 
 Volume load_volume(const std::string& path) {
-  if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return load_nifti(path);
-  if (ends_with(path, ".den")) return load_den(path);
-  if (ends_with(path, ".nhdr") || ends_with(path, ".nrrd")) return load_nrrd(path);
+  try {
+    if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return load_nifti(path);
+    if (ends_with(path, ".den")) return load_den(path);
+    if (ends_with(path, ".nhdr") || ends_with(path, ".nrrd")) return load_nrrd(path);
+  } catch (const std::bad_alloc&) {
+    fail(path, "out of memory reading the volume");
+  } catch (const std::length_error&) {
+    fail(path, "volume too large");
+  }
   fail(path, "unknown volume file type (expected .nii, .nii.gz, .den, .nhdr or .nrrd)");
 }
 

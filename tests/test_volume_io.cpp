@@ -338,3 +338,36 @@ TEST_CASE("built-in volumes: sizes, ranges and unknown names", "[volume]") {
   }
   CHECK_THROWS_AS(make_builtin_volume("phantom", 0), std::invalid_argument);
 }
+
+TEST_CASE("randomly corrupted headers load or throw std::runtime_error, never crash",
+          "[volume_io]") {
+  const fs::path d = temp_dir();
+  const auto good_nii = nifti_bytes(4, 4, 4, NIFTI_TYPE_UINT8, 8, ramp8(64));
+  const auto good_den = den_bytes(6, 5, 4, ramp8(120));
+  uint32_t seed = 12345;
+  auto rnd = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return seed >> 8;
+  };
+  int loaded = 0, rejected = 0;
+  for (int it = 0; it < 600; ++it) {
+    const bool nii = it % 2 == 0;
+    std::vector<uint8_t> b = nii ? good_nii : good_den;
+    const size_t header = nii ? 352 : 62;
+    for (int m = 0, n = 1 + static_cast<int>(rnd() % 4); m < n; ++m)
+      b[rnd() % header] = static_cast<uint8_t>(rnd());
+    if (rnd() % 4 == 0) b.resize(rnd() % b.size());
+    const fs::path p = d / (nii ? "fuzz.nii" : "fuzz.den");
+    write_bytes(p, b);
+    try {
+      const Volume v = load_volume(p.string());
+      REQUIRE(v.data.size() == v.voxel_count());
+      ++loaded;
+    } catch (const std::runtime_error&) {
+      ++rejected;
+    }
+  }
+  CHECK(loaded + rejected == 600);
+  CHECK(rejected > 0);
+  fs::remove_all(d);
+}
