@@ -108,9 +108,21 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
   const int sw = sbp.width, sh = sbp.height;
+  // the span of non-zero pixels of each SBP row: outside it, all four taps are zero and the
+  // output pixel stays transparent
+  std::vector<int> lo(static_cast<size_t>(sh) + 2, sw), hi(static_cast<size_t>(sh) + 2, -1);
+  for (int v = 0; v < sh; ++v)
+    for (int u = 0; u < sw; ++u)
+      if (sbp.at(u, v) != glm::vec4(0.0f)) {
+        lo[v + 1] = std::min(lo[v + 1], u);
+        hi[v + 1] = u;
+      }
   scan(
       sw, sh, g, out_w, out_h,
       [&](int x, int y, int u0, int v0, float wu, float wv) {
+        // rows v0 and v0 + 1 are lo/hi[v0 + 1] and [v0 + 2]; columns u0 and u0 + 1
+        if ((u0 + 1 < lo[v0 + 1] || u0 > hi[v0 + 1]) && (u0 + 1 < lo[v0 + 2] || u0 > hi[v0 + 2]))
+          return;
 #if defined(__SSE2__)
         if (u0 >= 0 && v0 >= 0 && u0 + 1 < sw && v0 + 1 < sh) {
           const float* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0].x;
