@@ -16,6 +16,7 @@ PACKAGES=(
   libvolpack1-dev      # the shear-warp reference in the benchmark, and brainsmall.den
   yosys                # synthesis counts of the RTL
   gnuplot-nox          # charts
+  gtkwave              # fst2vcd reads traces in the tests; gtkwave views them
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

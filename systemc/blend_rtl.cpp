@@ -7,6 +7,7 @@
 #include "Vsepia_blend_core12.h"
 #include "Vsepia_blend_core16.h"
 #include "Vsepia_blend_core8.h"
+#include "Vsepia_blend_core8_traced.h"
 #include "blend_rtl_driver.h"
 
 namespace sepia {
@@ -31,10 +32,29 @@ class BlendRtlImpl final : public BlendRtl {
   uint64_t cycles() const override { return d_.cycles(); }
   uint64_t handshake_violations() const override { return d_.handshake_violations(); }
   uint64_t stall_cycles() const override { return d_.stall_cycles(); }
+  void open_trace(const std::string& path) override {
+    if (!BlendCoreHasTrace<Model>::value) {
+      throw std::logic_error("this blend core was verilated without tracing");
+    }
+    fst_ = std::make_unique<VerilatedFstC>();
+    d_.attach_trace(fst_.get());
+    fst_->open(path.c_str());
+    if (!fst_->isOpen()) throw std::runtime_error("cannot open trace file '" + path + "'");
+  }
+  void set_tracing(bool on) override { d_.set_tracing(on); }
+  void set_trace_time(uint64_t now_ps, uint64_t period_ps) override {
+    d_.set_trace_time(now_ps, period_ps);
+  }
+  void close_trace() override {
+    d_.set_tracing(false);
+    if (fst_) fst_->close();
+  }
+  ~BlendRtlImpl() override { close_trace(); }
 
  private:
   unsigned latency_;
   BlendRtlDriver<Model> d_;
+  std::unique_ptr<VerilatedFstC> fst_;
 };
 
 }  // namespace
@@ -43,6 +63,10 @@ std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width) {
   if (width == 8) return std::make_unique<BlendRtlImpl<Vsepia_blend8>>(2);
   throw std::invalid_argument("no verilated over-only blend core for channel width " +
                               std::to_string(width));
+}
+
+std::unique_ptr<BlendRtl> make_blend_core_rtl_traced() {
+  return std::make_unique<BlendRtlImpl<Vsepia_blend_core8_traced>>(8 + 2);
 }
 
 std::unique_ptr<BlendRtl> make_blend_core_rtl(unsigned width) {

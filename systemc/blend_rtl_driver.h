@@ -12,6 +12,7 @@
 #pragma once
 
 #include <verilated.h>
+#include <verilated_fst_c.h>
 
 #include <cstdint>
 #include <memory>
@@ -29,12 +30,33 @@ struct BlendCoreHasOp : std::false_type {};
 template <class M>
 struct BlendCoreHasOp<M, std::void_t<decltype(std::declval<M&>().in_op_i)>> : std::true_type {};
 
+// True for a model verilated with tracing (it has trace()).
+template <class M, class = void>
+struct BlendCoreHasTrace : std::false_type {};
+template <class M>
+struct BlendCoreHasTrace<M, std::void_t<decltype(std::declval<M&>().trace(
+                                static_cast<VerilatedFstC*>(nullptr), 0))>> : std::true_type {};
+
 template <class Model>
 class BlendRtlDriver {
  public:
-  BlendRtlDriver()
-      : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(ctx_.get())) {
-    reset();
+  BlendRtlDriver() : ctx_(make_context()), m_(std::make_unique<Model>(ctx_.get())) { reset(); }
+
+  // Traced models only: from now on every clock edge is dumped into tfp (already open),
+  // while tracing is on, at trace_time_ps (set_trace_time) plus the cycles clocked since.
+  void attach_trace(VerilatedFstC* tfp) {
+    if constexpr (kTraced) {
+      m_->trace(tfp, 99);
+      tfp_ = tfp;
+    } else {
+      (void)tfp;
+      throw std::logic_error("this blend core was verilated without tracing");
+    }
+  }
+  void set_tracing(bool on) { tracing_ = on && tfp_ != nullptr; }
+  void set_trace_time(uint64_t now_ps, uint64_t period_ps) {
+    trace_ps_ = now_ps;
+    period_ps_ = period_ps;
   }
 
   void reset() {
@@ -99,6 +121,16 @@ class BlendRtlDriver {
     return rng_ % 100 < percent;
   }
 
+  static std::unique_ptr<VerilatedContext> make_context() {
+    auto ctx = std::make_unique<VerilatedContext>();
+    if constexpr (kTraced) ctx->traceEverOn(true);
+    return ctx;
+  }
+
+  void dump(uint64_t offset_ps) {
+    if (tracing_) tfp_->dump(trace_ps_ + offset_ps);
+  }
+
   void tick() {
     m_->clk_i = 0;
     m_->eval();
@@ -126,6 +158,7 @@ class BlendRtlDriver {
     m_->out_ready_i = accept;
     m_->clk_i = 0;
     m_->eval();
+    dump(0);
 
     const bool out_valid = m_->out_valid_o;
     const uint64_t out_data = m_->out_data_o;
@@ -147,6 +180,8 @@ class BlendRtlDriver {
 
     m_->clk_i = 1;
     m_->eval();
+    dump(period_ps_ / 2);
+    trace_ps_ += period_ps_;
     if (in_fire) {
       ++in_pos_;
       offering_ = false;
@@ -155,6 +190,10 @@ class BlendRtlDriver {
   }
 
   static constexpr bool kFull = BlendCoreHasOp<Model>::value;
+  static constexpr bool kTraced = BlendCoreHasTrace<Model>::value;
+  VerilatedFstC* tfp_ = nullptr;
+  bool tracing_ = false;
+  uint64_t trace_ps_ = 0, period_ps_ = 15152;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Model> m_;
   StallPattern stalls_;

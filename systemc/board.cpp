@@ -17,6 +17,7 @@ void Board::run() {
   std::vector<uint32_t> out;
   for (;;) {
     const FrameConfigPtr cfg = csr_in.read();
+    on_frame(cfg->frame);
     for (int id : *cfg->active_tiles) {
       const bool local = cfg->has_local[static_cast<size_t>(id)];
       TilePtr net = cfg->head ? nullptr : net_.inbox(id_).take(cfg->frame, id);

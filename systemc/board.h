@@ -20,7 +20,7 @@ namespace sepia {
 
 struct BoardTiming {
   sc_core::sc_time clock_period = sc_core::sc_time(15152, sc_core::SC_PS);  // 66 MHz
-  uint64_t pipeline_latency_cycles = 2;  // sepia_blend's two stages
+  uint64_t pipeline_latency_cycles = 10;  // sepia_blend_core at 8 bits: width + 2 stages
   uint64_t quantum_cycles = 256;         // rtl only: cycles between synchronisations
 };
 
@@ -41,6 +41,8 @@ class Board : public sc_core::sc_module {
   // Blends n pixels: out = front over back. Advances simulated time by the cycles spent
   // and adds them to cycles_.
   virtual void blend(const uint32_t* front, const uint32_t* back, uint32_t* out, size_t n) = 0;
+  // Called when the host's CSR writes for a frame take effect.
+  virtual void on_frame(int frame) { (void)frame; }
 
   BoardTiming timing_;
   uint64_t cycles_ = 0;

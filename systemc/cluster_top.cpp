@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "board_rtl.h"
 
 namespace sepia {
 
@@ -16,9 +15,13 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
 
   for (int n = 0; n < nodes; ++n) {
     const std::string id = std::to_string(n);
-    const bool rtl = n < static_cast<int>(cfg.board_is_rtl.size()) && cfg.board_is_rtl[n];
+    const BoardTrace trace =
+        n < static_cast<int>(cfg.traces.size()) ? cfg.traces[static_cast<size_t>(n)] : BoardTrace{};
+    const bool rtl = !trace.path.empty() ||
+                     (n < static_cast<int>(cfg.board_is_rtl.size()) && cfg.board_is_rtl[n]);
     if (rtl) {
-      boards_.push_back(std::make_unique<BoardRtl>(("board" + id).c_str(), n, *network_, cfg.board));
+      boards_.push_back(
+          std::make_unique<BoardRtl>(("board" + id).c_str(), n, *network_, cfg.board, trace));
     } else {
       boards_.push_back(
           std::make_unique<BoardModel>(("board" + id).c_str(), n, *network_, cfg.board));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "board.h"
+#include "board_rtl.h"
 #include "display_node.h"
 #include "frame_scene.h"
 #include "host_node.h"
@@ -20,6 +21,7 @@ struct ClusterConfig {
   BoardTiming board;
   HostTiming host;
   std::vector<bool> board_is_rtl;  // by node id; the rest are the transaction model
+  std::vector<BoardTrace> traces;  // by node id; a traced board is always rtl
 };
 
 class ClusterTop : public sc_core::sc_module {

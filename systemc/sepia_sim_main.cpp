@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     }
 
     sepia::ClusterResult r;
-    nlohmann::json timing = nullptr;
+    std::vector<std::string> trace_paths;
     if (opt.fidelity == "golden") {
       r.sbps = golden;
     } else {
@@ -116,6 +116,18 @@ int main(int argc, char** argv) {
       cfg.host.frame_period = sc_core::sc_time(1.0 / opt.frame_hz, sc_core::SC_SEC);
       cfg.board_is_rtl.assign(static_cast<size_t>(opt.nodes), opt.fidelity == "rtl");
       for (int b : opt.rtl_boards) cfg.board_is_rtl[static_cast<size_t>(b)] = true;
+      cfg.traces.resize(static_cast<size_t>(opt.nodes));
+      for (int b : opt.trace_boards) {
+        const fs::path p(opt.trace_path);
+        const std::string path =
+            opt.trace_boards.size() == 1
+                ? p.string()
+                : (p.parent_path() / (p.stem().string() + ".b" + std::to_string(b) +
+                                      p.extension().string()))
+                      .string();
+        cfg.traces[static_cast<size_t>(b)] = sepia::BoardTrace{path, opt.trace_first, opt.trace_last};
+        trace_paths.push_back(path);
+      }
       r = sepia::run_cluster(frames, plans, cfg, !opt.quiet);
     }
 
@@ -197,6 +209,7 @@ int main(int argc, char** argv) {
         r.sim_wall_seconds > 0 ? r.board_cycles / r.sim_wall_seconds : 0.0;
     report["sim_wall_seconds"] = r.sim_wall_seconds;
     report["simulation_speed"] = speed;
+    report["trace_paths"] = trace_paths;
     if (opt.fidelity != "golden") {
       report["simulated_fps"] = r.simulated_fps;
       report["busiest_resource"] = r.busiest_resource;

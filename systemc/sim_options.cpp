@@ -83,6 +83,16 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--frame-hz", opts.frame_hz, "Renderer frame rate (frame ticks per second)")
       ->check(CLI::Range(0.1, 1000.0));
   app.add_flag("--quiet", opts.quiet, "No progress line");
+  std::string trace_frames;
+  app.add_option("--trace", opts.trace_path,
+                 "Write waveforms (FST) of the traced boards' blend cores to this file; with "
+                 "several boards, FILE.fst becomes FILE.b<N>.fst");
+  app.add_option("--trace-frames", trace_frames,
+                 "Frames to trace, A:B inclusive (default: all); needs --trace");
+  app.add_option("--trace-boards", opts.trace_boards,
+                 "Boards to trace, comma-separated (default: 0); they run at rtl; needs --trace")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 4095));
   app.add_option("--quantum", opts.quantum_cycles,
                  "Cycles the RTL runs between SystemC synchronisations (temporal decoupling)")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 30));
@@ -99,6 +109,35 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     return 2;
   }
   std::string err = parse_image_size(image, opts.width, opts.height);
+  if (err.empty() && !trace_frames.empty()) {
+    const auto colon = trace_frames.find(':');
+    try {
+      size_t used = 0;
+      if (colon == std::string::npos) throw std::invalid_argument("no colon");
+      opts.trace_first = std::stoi(trace_frames.substr(0, colon), &used);
+      if (used != colon) throw std::invalid_argument("junk");
+      opts.trace_last = std::stoi(trace_frames.substr(colon + 1), &used);
+      if (used != trace_frames.size() - colon - 1) throw std::invalid_argument("junk");
+      if (opts.trace_first < 0 || opts.trace_last < opts.trace_first) {
+        throw std::invalid_argument("order");
+      }
+    } catch (const std::exception&) {
+      err = "--trace-frames: '" + trace_frames + "' is not A:B with 0 <= A <= B (e.g. 2:3)";
+    }
+  }
+  if (err.empty() && opts.trace_path.empty() && (!trace_frames.empty() || !opts.trace_boards.empty())) {
+    err = "--trace-frames and --trace-boards need --trace FILE.fst";
+  }
+  if (err.empty() && !opts.trace_path.empty()) {
+    if (opts.fidelity == "golden") err = "--trace needs --fidelity model or rtl (golden runs no boards)";
+    if (opts.trace_boards.empty()) opts.trace_boards.push_back(0);
+    for (int b : opts.trace_boards) {
+      if (err.empty() && b >= opts.nodes) {
+        err = "--trace-boards: board " + std::to_string(b) + " does not exist (--nodes " +
+              std::to_string(opts.nodes) + ")";
+      }
+    }
+  }
   for (int b : opts.rtl_boards) {
     if (err.empty() && b >= opts.nodes) {
       err = "--rtl-boards: board " + std::to_string(b) + " does not exist (--nodes " +

@@ -27,6 +27,9 @@ struct SimOptions {
   uint64_t quantum_cycles = 256;
   double frame_hz = 30.0;
   bool quiet = false;
+  std::string trace_path;           // FST file; empty: no waveforms
+  int trace_first = 0, trace_last = 1 << 30;
+  std::vector<int> trace_boards;    // default with --trace: board 0
 };
 
 // Parses argv into opts. Returns -1 to go on, else the exit code to return now (0 after

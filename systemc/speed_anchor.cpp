@@ -19,7 +19,7 @@ double plain_loop_cycles_per_second(uint64_t pixels, uint64_t chunk, int repeats
   }
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) {
-    auto core = make_blend_rtl(8);
+    auto core = make_blend_core_rtl(8);
     const uint64_t c0 = core->cycles();
     const auto t0 = std::chrono::steady_clock::now();
     for (uint64_t done = 0; done < pixels; done += chunk) {
