@@ -125,6 +125,23 @@ TEST_CASE("Marschner-Lobb against the float64 reference", "[shear_warp][accuracy
   check_accuracy("marschner-lobb", 28.0, 28.0);
 }
 
+TEST_CASE("anisotropic voxels (spacing 1, 1, 2) against the reference", "[shear_warp][accuracy]") {
+  // the 48^3 phantom with every other z slice: the same object on 48x48x24 voxels
+  const Volume full = make_phantom(48);
+  Volume v(48, 48, 24, 12);
+  v.spacing = glm::dvec3(1.0, 1.0, 2.0);
+  for (int z = 0; z < 24; ++z)
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 48; ++x) v.at(x, y, z) = full.at(x, y, 2 * z);
+  RenderSettings rs;
+  const PreparedScene s = prepare_scene(v, default_transfer_function("phantom"), rs);
+  for (const ViewParams& view : {ViewParams{0, 0}, ViewParams{30, 20}, ViewParams{100, 50}}) {
+    const double db = psnr(render_final(s, view, rs), reference_image(s, view, rs));
+    INFO("view " << view.yaw_deg << "," << view.pitch_deg << ": " << db << " dB");
+    CHECK(db >= 40.0);  // measured 45.7-52.6 dB
+  }
+}
+
 TEST_CASE("empty-space skipping and threads do not change a pixel", "[shear_warp]") {
   const PreparedScene& s = scene("phantom");
   for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed})
