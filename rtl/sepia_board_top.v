@@ -1,0 +1,233 @@
+`default_nettype none
+// sepia_board_top: one Sepia-2 board, nominally clocked at 66 MHz.
+//
+//   network rx (AXI-Stream, credits) -> sepia_net_rx (CRC/header checks, Slots-tile
+//   buffer) -> sepia_tile_align (pairs with the local tiles from host DMA) ->
+//   sepia_blend_core (the frame's operator; pass-through tiles as op src) ->
+//   sepia_net_tx (packets with CRC to the next hop, credits) -> network tx (AXI-Stream)
+//   sepia_csr: per-frame configuration and status counters on a register bus.
+//
+// Depth words are not carried by the network packets yet: the core's depth inputs are
+// tied equal, so the depth operator (16) keeps src.
+// Latency: a tile's first pixel leaves about Width + 6 cycles after both of its heads are
+// present (decision, blend pipeline, 3 header words), given a credit. Throughput: one
+// pixel a clock within a tile; a packet costs its payload + 4 link words plus one cycle
+// of decision. Reset (rst_ni low, synchronous, at least 2 cycles) empties every buffer
+// and clears the CSRs; no frame is active until CTRL.start.
+module sepia_board_top #(
+  parameter integer Width     = 8,    // channel width in bits: 8, 12 or 16
+  parameter integer SlotWords = 256,  // the rx buffer's tile size limit, a power of 2
+  parameter integer Slots     = 2     // rx buffer tiles = credits a sender holds
+) (
+  input  wire               clk_i,
+  input  wire               rst_ni,
+  // register bus
+  input  wire [7:0]         csr_addr_i,
+  input  wire [31:0]        csr_wdata_i,
+  input  wire               csr_we_i,
+  output wire [31:0]        csr_rdata_o,
+  // network in
+  input  wire               net_rx_tvalid_i,
+  output wire               net_rx_tready_o,
+  input  wire [4*Width-1:0] net_rx_tdata_i,
+  input  wire               net_rx_tlast_i,
+  output wire               net_rx_credit_o,
+  // network out
+  output wire               net_tx_tvalid_o,
+  input  wire               net_tx_tready_i,
+  output wire [4*Width-1:0] net_tx_tdata_o,
+  output wire               net_tx_tlast_o,
+  input  wire               net_tx_credit_i,
+  // local tiles from host DMA
+  input  wire               loc_valid_i,
+  output wire               loc_ready_o,
+  input  wire [4*Width-1:0] loc_data_i,
+  input  wire [15:0]        loc_tile_i,
+  // frame done (CSR STATUS bit 1), for an interrupt
+  output wire               frame_done_o
+);
+  localparam integer PixW = 4 * Width;
+
+  wire        start, net_end, cfg_local_front;
+  wire [4:0]  cfg_op;
+  wire [7:0]  cfg_node_id, cfg_next_hop;
+  wire [31:0] cfg_frame;
+  wire [15:0] cfg_tile_words, cfg_tile_ids, cfg_net_tiles, cfg_local_tiles;
+  wire        frame_active;
+  wire [3:0]  tx_credits;
+
+  wire            rxo_valid, rxo_ready, rxo_last;
+  wire [PixW-1:0] rxo_data;
+  wire [31:0]     rxo_frame;
+  wire [15:0]     rxo_tile;
+  wire ev_good, ev_overflow, ev_header, ev_length, ev_crc;
+
+  wire            bl_valid, bl_ready;
+  wire [4:0]      bl_op;
+  wire [PixW-1:0] bl_src, bl_dst;
+  wire            desc_valid, desc_ready;
+  wire [31:0]     desc_frame;
+  wire [15:0]     desc_tile, desc_len;
+  wire ev_blend, ev_pass_net, ev_pass_local, ev_stale, ev_net_bad, ev_local_bad;
+
+  wire            px_valid, px_ready;
+  wire [PixW-1:0] px_data;
+  wire            bl_depth;
+  wire            ev_sent, ev_tx_stall, ev_credit_wait;
+
+  sepia_csr u_csr (
+    .clk_i             (clk_i),
+    .rst_ni            (rst_ni),
+    .csr_addr_i        (csr_addr_i),
+    .csr_wdata_i       (csr_wdata_i),
+    .csr_we_i          (csr_we_i),
+    .csr_rdata_o       (csr_rdata_o),
+    .start_o           (start),
+    .net_end_o         (net_end),
+    .cfg_op_o          (cfg_op),
+    .cfg_local_front_o (cfg_local_front),
+    .cfg_node_id_o     (cfg_node_id),
+    .cfg_next_hop_o    (cfg_next_hop),
+    .cfg_frame_o       (cfg_frame),
+    .cfg_tile_words_o  (cfg_tile_words),
+    .cfg_tile_ids_o    (cfg_tile_ids),
+    .cfg_net_tiles_o   (cfg_net_tiles),
+    .cfg_local_tiles_o (cfg_local_tiles),
+    .frame_active_i    (frame_active),
+    .frame_done_i      (frame_done_o),
+    .tx_credits_i      (tx_credits),
+    .ev_net_in_i       (ev_good),
+    .ev_tile_out_i     (ev_sent),
+    .ev_crc_i          (ev_crc),
+    .ev_header_i       (ev_header),
+    .ev_length_i       (ev_length),
+    .ev_overflow_i     (ev_overflow),
+    .ev_stale_i        (ev_stale),
+    .ev_net_bad_i      (ev_net_bad),
+    .ev_local_bad_i    (ev_local_bad),
+    .ev_blend_i        (ev_blend),
+    .ev_pass_net_i     (ev_pass_net),
+    .ev_pass_local_i   (ev_pass_local),
+    .ev_tx_stall_i     (ev_tx_stall),
+    .ev_credit_wait_i  (ev_credit_wait)
+  );
+
+  sepia_net_rx #(
+    .Width     (Width),
+    .SlotWords (SlotWords),
+    .Slots     (Slots)
+  ) u_rx (
+    .clk_i            (clk_i),
+    .rst_ni           (rst_ni),
+    .cfg_node_id_i    (cfg_node_id),
+    .cfg_tile_words_i (cfg_tile_words),
+    .rx_tvalid_i      (net_rx_tvalid_i),
+    .rx_tready_o      (net_rx_tready_o),
+    .rx_tdata_i       (net_rx_tdata_i),
+    .rx_tlast_i       (net_rx_tlast_i),
+    .rx_credit_o      (net_rx_credit_o),
+    .out_valid_o      (rxo_valid),
+    .out_ready_i      (rxo_ready),
+    .out_data_o       (rxo_data),
+    .out_last_o       (rxo_last),
+    .out_frame_o      (rxo_frame),
+    .out_tile_o       (rxo_tile),
+    .ev_good_o        (ev_good),
+    .ev_overflow_o    (ev_overflow),
+    .ev_header_o      (ev_header),
+    .ev_length_o      (ev_length),
+    .ev_crc_o         (ev_crc)
+  );
+
+  sepia_tile_align #(.Width(Width)) u_align (
+    .clk_i             (clk_i),
+    .rst_ni            (rst_ni),
+    .start_i           (start),
+    .net_end_i         (net_end),
+    .cfg_frame_i       (cfg_frame),
+    .cfg_op_i          (cfg_op),
+    .cfg_local_front_i (cfg_local_front),
+    .cfg_tile_ids_i    (cfg_tile_ids),
+    .cfg_net_tiles_i   (cfg_net_tiles),
+    .cfg_local_tiles_i (cfg_local_tiles),
+    .cfg_tile_words_i  (cfg_tile_words),
+    .net_valid_i       (rxo_valid),
+    .net_ready_o       (rxo_ready),
+    .net_data_i        (rxo_data),
+    .net_last_i        (rxo_last),
+    .net_frame_i       (rxo_frame),
+    .net_tile_i        (rxo_tile),
+    .loc_valid_i       (loc_valid_i),
+    .loc_ready_o       (loc_ready_o),
+    .loc_data_i        (loc_data_i),
+    .loc_tile_i        (loc_tile_i),
+    .bl_valid_o        (bl_valid),
+    .bl_ready_i        (bl_ready),
+    .bl_op_o           (bl_op),
+    .bl_src_o          (bl_src),
+    .bl_dst_o          (bl_dst),
+    .desc_valid_o      (desc_valid),
+    .desc_ready_i      (desc_ready),
+    .desc_frame_o      (desc_frame),
+    .desc_tile_o       (desc_tile),
+    .desc_len_o        (desc_len),
+    .frame_active_o    (frame_active),
+    .frame_done_o      (frame_done_o),
+    .ev_blend_o        (ev_blend),
+    .ev_pass_net_o     (ev_pass_net),
+    .ev_pass_local_o   (ev_pass_local),
+    .ev_stale_o        (ev_stale),
+    .ev_net_bad_o      (ev_net_bad),
+    .ev_local_bad_o    (ev_local_bad)
+  );
+
+  sepia_blend_core #(
+    .Width      (Width),
+    .DepthWidth (1)
+  ) u_blend (
+    .clk_i          (clk_i),
+    .rst_ni         (rst_ni),
+    .in_valid_i     (bl_valid),
+    .in_ready_o     (bl_ready),
+    .in_op_i        (bl_op),
+    .in_src_i       (bl_src),
+    .in_src_depth_i (1'b0),
+    .in_dst_i       (bl_dst),
+    .in_dst_depth_i (1'b0),
+    .out_valid_o    (px_valid),
+    .out_ready_i    (px_ready),
+    .out_data_o     (px_data),
+    .out_depth_o    (bl_depth)
+  );
+
+  sepia_net_tx #(
+    .Width   (Width),
+    .Credits (Slots)
+  ) u_tx (
+    .clk_i          (clk_i),
+    .rst_ni         (rst_ni),
+    .cfg_node_id_i  (cfg_node_id),
+    .cfg_next_hop_i (cfg_next_hop),
+    .desc_valid_i   (desc_valid),
+    .desc_ready_o   (desc_ready),
+    .desc_frame_i   (desc_frame),
+    .desc_tile_i    (desc_tile),
+    .desc_len_i     (desc_len),
+    .px_valid_i     (px_valid),
+    .px_ready_o     (px_ready),
+    .px_data_i      (px_data),
+    .tx_tvalid_o    (net_tx_tvalid_o),
+    .tx_tready_i    (net_tx_tready_i),
+    .tx_tdata_o     (net_tx_tdata_o),
+    .tx_tlast_o     (net_tx_tlast_o),
+    .tx_credit_i    (net_tx_credit_i),
+    .credits_o      (tx_credits),
+    .ev_sent_o        (ev_sent),
+    .ev_stall_o       (ev_tx_stall),
+    .ev_credit_wait_o (ev_credit_wait)
+  );
+
+  // The depth output is unused until packets carry depth words.
+  wire unused = bl_depth;
+endmodule
+`default_nettype wire

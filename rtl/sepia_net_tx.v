@@ -1,0 +1,182 @@
+`default_nettype none
+// sepia_net_tx: the board's network transmitter. For each tile descriptor (frame, tile id,
+// length) it waits for a credit from the downstream receiver, sends the three header words
+// (host/sepia_packet.h: source cfg_node_id_i, destination cfg_next_hop_i), then `length`
+// payload words taken from the pixel stream, then the CRC-32 trailer with tlast.
+//
+// Credits: the counter starts at Credits (the receiver's slot count), a packet's header
+// spends one, and each tx_credit_i pulse returns one; it never goes below zero (no packet
+// starts without a credit) or above Credits (checked under `ifdef SEPIA_ASSERT`).
+// Descriptors queue two deep, so the next tile may start upstream while this one drains.
+// Latency: the first header word is offered the cycle after a descriptor is accepted (if
+// a credit is there). Throughput: one word a clock; length + 4 cycles a packet stall-free.
+// AXI-Stream rules hold on tx_*: tvalid waits for nothing but its data and the credit, and
+// tdata/tlast stay stable while tvalid && !tready (header and trailer come from registers;
+// payload words from px_*, whose source holds them). Reset (rst_ni low, synchronous)
+// restores the credits and empties the queue.
+module sepia_net_tx #(
+  parameter integer Width   = 8,  // channel width in bits: 8, 12 or 16
+  parameter integer Credits = 2   // the downstream receiver's slots, 1..15
+) (
+  input  wire               clk_i,
+  input  wire               rst_ni,
+  input  wire [7:0]         cfg_node_id_i,
+  input  wire [7:0]         cfg_next_hop_i,
+  // tile descriptors
+  input  wire               desc_valid_i,
+  output wire               desc_ready_o,
+  input  wire [31:0]        desc_frame_i,
+  input  wire [15:0]        desc_tile_i,
+  input  wire [15:0]        desc_len_i,
+  // payload pixels, in order
+  input  wire               px_valid_i,
+  output wire               px_ready_o,
+  input  wire [4*Width-1:0] px_data_i,
+  // network edge (AXI-Stream)
+  output reg                tx_tvalid_o,
+  input  wire               tx_tready_i,
+  output reg  [4*Width-1:0] tx_tdata_o,
+  output reg                tx_tlast_o,
+  input  wire               tx_credit_i,
+  // status
+  output wire [3:0]         credits_o,
+  output wire               ev_sent_o,   // a packet's trailer accepted
+  output wire               ev_stall_o,       // tvalid && !tready this cycle
+  output wire               ev_credit_wait_o  // a tile queued, no credit this cycle
+);
+  localparam integer PixW = 4 * Width;
+  localparam [2:0] SIdle = 3'd0, SH0 = 3'd1, SH1 = 3'd2, SH2 = 3'd3, SPay = 3'd4, SCrc = 3'd5;
+  localparam [7:0] Magic = 8'h5E, Version = 8'h01;
+  localparam [31:0] Credits32 = Credits;
+  localparam [3:0] MaxCredits = Credits32[3:0];
+
+  initial begin
+    if (Width != 8 && Width != 12 && Width != 16) begin
+      $display("%m: Width = %0d is not 8, 12 or 16", Width);
+      $finish;
+    end
+    if (Credits < 1 || Credits > 15) begin
+      $display("%m: Credits = %0d out of range 1..15", Credits);
+      $finish;
+    end
+  end
+
+  // Two-deep descriptor queue: entry 0 is the head.
+  reg  [1:0]  qn_q;
+  reg  [63:0] q0_q, q1_q;  // {frame, tile, len}
+  wire        q_push = desc_valid_i && desc_ready_o;
+  reg         q_pop;
+  assign desc_ready_o = qn_q != 2'd2;
+
+  reg  [2:0]  state_q, state_d;
+  reg  [3:0]  credits_q;
+  reg  [31:0] crc_q, crc_d;
+  reg  [15:0] cnt_q, cnt_d;
+  reg  [63:0] cur_q;
+  wire        tx_fire = tx_tvalid_o && tx_tready_i;
+  wire [31:0] crc_next;
+  wire        take = state_q == SIdle && qn_q != 2'd0 && credits_q != 4'd0;
+
+  sepia_crc32 #(.DataWidth(PixW)) u_crc (
+    .crc_i  (state_q == SH0 ? 32'hFFFFFFFF : crc_q),
+    .data_i (tx_tdata_o),
+    .crc_o  (crc_next)
+  );
+
+  always @(*) begin
+    tx_tvalid_o = 1'b0;
+    tx_tdata_o  = {PixW{1'b0}};
+    tx_tlast_o  = 1'b0;
+    case (state_q)
+      SH0: begin
+        tx_tvalid_o = 1'b1;
+        tx_tdata_o  = {{(PixW - 32){1'b0}}, Magic, cfg_node_id_i, cfg_next_hop_i, Version};
+      end
+      SH1: begin
+        tx_tvalid_o = 1'b1;
+        tx_tdata_o  = {{(PixW - 32){1'b0}}, cur_q[63:32]};
+      end
+      SH2: begin
+        tx_tvalid_o = 1'b1;
+        tx_tdata_o  = {{(PixW - 32){1'b0}}, cur_q[31:0]};
+      end
+      SPay: begin
+        tx_tvalid_o = px_valid_i;
+        tx_tdata_o  = px_data_i;
+      end
+      SCrc: begin
+        tx_tvalid_o = 1'b1;
+        tx_tdata_o  = {{(PixW - 32){1'b0}}, ~crc_q};
+        tx_tlast_o  = 1'b1;
+      end
+      default: ;
+    endcase
+  end
+
+  assign px_ready_o = state_q == SPay && tx_tready_i;
+
+  always @(*) begin
+    state_d = state_q;
+    crc_d   = crc_q;
+    cnt_d   = cnt_q;
+    q_pop   = 1'b0;
+    if (take) begin
+      q_pop   = 1'b1;
+      state_d = SH0;
+    end
+    if (tx_fire) begin
+      crc_d = crc_next;
+      case (state_q)
+        SH0: state_d = SH1;
+        SH1: state_d = SH2;
+        SH2: begin
+          state_d = SPay;
+          cnt_d   = 16'd0;
+        end
+        SPay: begin
+          cnt_d = cnt_q + 16'd1;
+          if (cnt_d == cur_q[15:0]) state_d = SCrc;
+        end
+        default: state_d = SIdle;  // SCrc
+      endcase
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (!rst_ni) begin
+      state_q   <= SIdle;
+      credits_q <= MaxCredits;
+      qn_q      <= 2'd0;
+    end else begin
+      state_q   <= state_d;
+      credits_q <= credits_q - {3'd0, take} + {3'd0, tx_credit_i};
+      qn_q      <= qn_q + {1'b0, q_push} - {1'b0, q_pop};
+    end
+  end
+
+  always @(posedge clk_i) begin
+    crc_q <= crc_d;
+    cnt_q <= cnt_d;
+    if (take) cur_q <= q0_q;
+    if (q_pop) q0_q <= q1_q;
+    if (q_push) begin
+      if (qn_q == 2'd0 || (qn_q == 2'd1 && q_pop)) q0_q <= {desc_frame_i, desc_tile_i, desc_len_i};
+      else q1_q <= {desc_frame_i, desc_tile_i, desc_len_i};
+    end
+  end
+
+`ifdef SEPIA_ASSERT
+  always @(posedge clk_i) begin
+    if (rst_ni && credits_q == MaxCredits && tx_credit_i && !take) begin
+      $display("%m: credit returned with all %0d credits held", Credits);
+      $stop;
+    end
+  end
+`endif
+
+  assign credits_o  = credits_q;
+  assign ev_sent_o  = tx_fire && state_q == SCrc;
+  assign ev_stall_o = tx_tvalid_o && !tx_tready_i;
+  assign ev_credit_wait_o = state_q == SIdle && qn_q != 2'd0 && credits_q == 4'd0;
+endmodule
+`default_nettype wire

@@ -1,0 +1,236 @@
+`default_nettype none
+// sepia_tile_align: pairs the tiles arriving from the network (checked by sepia_net_rx)
+// with the local tiles arriving by DMA from the host, for the frame configured in the
+// CSRs, and feeds the blend core one pixel pair a clock with the operator to apply.
+//
+// Both streams carry each frame's tiles in ascending tile id order (every board emits in
+// that order, so the order holds down the pipeline). The aligner merges them:
+//   network tile id == local tile id: blend (cfg_op_i; src/dst by cfg_local_front_i);
+//   the smaller id of the two, or the only stream not yet finished: passed through alone
+//   (op src), so tiles with no local data and local tiles the network did not bring
+//   both go on.
+// A stream is finished when it has given its configured count of tiles for the frame
+// (cfg_net_tiles_i, cfg_local_tiles_i), or, for the network, when its buffer is empty
+// after net_end_i (the host's way to close a frame whose network tiles were lost: tiles
+// already received still count). frame_done_o = both finished.
+// Never mis-paired: a network tile of an older frame (stale), one whose id is not above
+// the last taken (duplicate or out of order), out of range (>= cfg_tile_ids_i) or beyond
+// the frame's count is dropped and counted; likewise a local tile that is out of order or
+// out of range. A network tile of a later frame waits for start_i of its frame.
+// Latency: a tile's first pixel goes out the cycle after both heads are seen (a cycle of
+// decision between tiles). Throughput: one pixel a clock within a tile. Reset (rst_ni low,
+// synchronous) leaves no frame active; start_i begins a frame and clears its state.
+module sepia_tile_align #(
+  parameter integer Width = 8  // channel width in bits: 8, 12 or 16
+) (
+  input  wire               clk_i,
+  input  wire               rst_ni,
+  // frame configuration (sepia_csr)
+  input  wire               start_i,
+  input  wire               net_end_i,
+  input  wire [31:0]        cfg_frame_i,
+  input  wire [4:0]         cfg_op_i,
+  input  wire               cfg_local_front_i,
+  input  wire [15:0]        cfg_tile_ids_i,
+  input  wire [15:0]        cfg_net_tiles_i,
+  input  wire [15:0]        cfg_local_tiles_i,
+  input  wire [15:0]        cfg_tile_words_i,
+  // network tiles (sepia_net_rx)
+  input  wire               net_valid_i,
+  output reg                net_ready_o,
+  input  wire [4*Width-1:0] net_data_i,
+  input  wire               net_last_i,
+  input  wire [31:0]        net_frame_i,
+  input  wire [15:0]        net_tile_i,
+  // local tiles (host DMA): cfg_tile_words_i pixels a tile, loc_tile_i alongside
+  input  wire               loc_valid_i,
+  output reg                loc_ready_o,
+  input  wire [4*Width-1:0] loc_data_i,
+  input  wire [15:0]        loc_tile_i,
+  // to the blend core
+  output reg                bl_valid_o,
+  input  wire               bl_ready_i,
+  output reg  [4:0]         bl_op_o,
+  output reg  [4*Width-1:0] bl_src_o,
+  output reg  [4*Width-1:0] bl_dst_o,
+  // one descriptor a tile sent on (sepia_net_tx)
+  output reg                desc_valid_o,
+  input  wire               desc_ready_i,
+  output wire [31:0]        desc_frame_o,
+  output reg  [15:0]        desc_tile_o,
+  output wire [15:0]        desc_len_o,
+  // status and one-cycle event pulses
+  output wire               frame_active_o,
+  output wire               frame_done_o,
+  output reg                ev_blend_o,
+  output reg                ev_pass_net_o,
+  output reg                ev_pass_local_o,
+  output reg                ev_stale_o,
+  output reg                ev_net_bad_o,
+  output reg                ev_local_bad_o
+);
+  localparam integer PixW = 4 * Width;
+  localparam [2:0] SIdle = 3'd0, SBlend = 3'd1, SPassNet = 3'd2, SPassLoc = 3'd3,
+                   SDropNet = 3'd4, SDropLoc = 3'd5;
+  localparam [4:0] OpSrc = 5'd1;
+
+  initial begin
+    if (Width != 8 && Width != 12 && Width != 16) begin
+      $display("%m: Width = %0d is not 8, 12 or 16", Width);
+      $finish;
+    end
+  end
+
+  reg  [2:0]  state_q, state_d;
+  reg         active_q;
+  reg         net_end_q;
+  reg  [15:0] net_cnt_q, loc_cnt_q;
+  reg         net_seen_q, loc_seen_q;
+  reg  [15:0] last_net_q, last_loc_q;
+  reg  [15:0] word_q, word_d;
+
+  // After net_end_i the network is finished once its buffer is empty.
+  wire        net_count_done = net_cnt_q == cfg_net_tiles_i;
+  wire        net_done = net_count_done || (net_end_q && !net_valid_i);
+  wire        loc_done = loc_cnt_q == cfg_local_tiles_i;
+  wire [31:0] frame_diff = net_frame_i - cfg_frame_i;
+  wire        n_stale = net_valid_i && frame_diff[31];
+  wire        n_cur   = net_valid_i && frame_diff == 32'd0;
+  wire        n_bad   = n_cur && (net_count_done || net_tile_i >= cfg_tile_ids_i ||
+                                  (net_seen_q && net_tile_i <= last_net_q));
+  wire        n_ok    = n_cur && !n_bad;
+  wire        l_live  = loc_valid_i && !loc_done;
+  wire        l_bad   = l_live && (loc_tile_i >= cfg_tile_ids_i ||
+                                   (loc_seen_q && loc_tile_i <= last_loc_q));
+  wire        l_ok    = l_live && !l_bad;
+  wire        loc_end = word_q == cfg_tile_words_i - 16'd1;
+
+  assign desc_frame_o   = cfg_frame_i;
+  assign desc_len_o     = cfg_tile_words_i;
+  assign frame_active_o = active_q;
+  assign frame_done_o   = active_q && net_done && loc_done;
+
+  always @(*) begin
+    state_d         = state_q;
+    word_d          = word_q;
+    net_ready_o     = 1'b0;
+    loc_ready_o     = 1'b0;
+    bl_valid_o      = 1'b0;
+    bl_op_o         = OpSrc;
+    bl_src_o        = net_data_i;
+    bl_dst_o        = {PixW{1'b0}};
+    desc_valid_o    = 1'b0;
+    desc_tile_o     = net_tile_i;
+    ev_blend_o      = 1'b0;
+    ev_pass_net_o   = 1'b0;
+    ev_pass_local_o = 1'b0;
+    ev_stale_o      = 1'b0;
+    ev_net_bad_o    = 1'b0;
+    ev_local_bad_o  = 1'b0;
+    case (state_q)
+      SIdle: begin
+        word_d = 16'd0;
+        if (active_q) begin
+          if (n_stale || n_bad) begin
+            state_d      = SDropNet;
+            ev_stale_o   = n_stale;
+            ev_net_bad_o = n_bad;
+          end else if (l_bad) begin
+            state_d        = SDropLoc;
+            ev_local_bad_o = 1'b1;
+          end else if (desc_ready_i) begin
+            if (n_ok && l_ok && net_tile_i == loc_tile_i) begin
+              state_d      = SBlend;
+              desc_valid_o = 1'b1;
+              ev_blend_o   = 1'b1;
+            end else if (n_ok && (l_ok ? net_tile_i < loc_tile_i : loc_done)) begin
+              state_d       = SPassNet;
+              desc_valid_o  = 1'b1;
+              ev_pass_net_o = 1'b1;
+            end else if (l_ok && (n_ok || net_done)) begin
+              state_d         = SPassLoc;
+              desc_valid_o    = 1'b1;
+              desc_tile_o     = loc_tile_i;
+              ev_pass_local_o = 1'b1;
+            end
+          end
+        end
+      end
+      SBlend: begin
+        bl_valid_o  = net_valid_i && loc_valid_i;
+        net_ready_o = bl_ready_i && loc_valid_i;
+        loc_ready_o = bl_ready_i && net_valid_i;
+        bl_op_o     = cfg_op_i;
+        bl_src_o    = cfg_local_front_i ? loc_data_i : net_data_i;
+        bl_dst_o    = cfg_local_front_i ? net_data_i : loc_data_i;
+        if (bl_valid_o && bl_ready_i) begin
+          word_d = word_q + 16'd1;
+          if (loc_end) state_d = SIdle;
+        end
+      end
+      SPassNet: begin
+        bl_valid_o  = net_valid_i;
+        net_ready_o = bl_ready_i;
+        if (net_valid_i && bl_ready_i && net_last_i) state_d = SIdle;
+      end
+      SPassLoc: begin
+        bl_valid_o  = loc_valid_i;
+        loc_ready_o = bl_ready_i;
+        bl_src_o    = loc_data_i;
+        if (loc_valid_i && bl_ready_i) begin
+          word_d = word_q + 16'd1;
+          if (loc_end) state_d = SIdle;
+        end
+      end
+      SDropNet: begin
+        net_ready_o = 1'b1;
+        if (net_valid_i && net_last_i) state_d = SIdle;
+      end
+      default: begin  // SDropLoc
+        loc_ready_o = 1'b1;
+        if (loc_valid_i) begin
+          word_d = word_q + 16'd1;
+          if (loc_end) state_d = SIdle;
+        end
+      end
+    endcase
+  end
+
+  always @(posedge clk_i) begin
+    if (!rst_ni) begin
+      state_q   <= SIdle;
+      active_q  <= 1'b0;
+      net_end_q <= 1'b0;
+    end else begin
+      state_q <= state_d;
+      if (start_i) begin
+        active_q  <= 1'b1;
+        net_end_q <= 1'b0;
+      end else if (net_end_i) begin
+        net_end_q <= 1'b1;
+      end
+    end
+  end
+
+  always @(posedge clk_i) begin
+    word_q <= word_d;
+    if (start_i) begin
+      net_cnt_q  <= 16'd0;
+      loc_cnt_q  <= 16'd0;
+      net_seen_q <= 1'b0;
+      loc_seen_q <= 1'b0;
+    end else begin
+      if (ev_blend_o || ev_pass_net_o) begin
+        net_cnt_q  <= net_cnt_q + 16'd1;
+        net_seen_q <= 1'b1;
+        last_net_q <= net_tile_i;
+      end
+      if (ev_blend_o || ev_pass_local_o) begin
+        loc_cnt_q  <= loc_cnt_q + 16'd1;
+        loc_seen_q <= 1'b1;
+        last_loc_q <= loc_tile_i;
+      end
+    end
+  end
+endmodule
+`default_nettype wire

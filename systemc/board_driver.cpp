@@ -1,0 +1,307 @@
+#include "board_driver.h"
+
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+#include <stdexcept>
+
+#include "Vsepia_board_top.h"
+#include "Vsepia_board_top_traced.h"
+
+namespace sepia {
+
+// The ports of either model, by pointer, so one cycle loop drives both.
+struct BoardDriver::Model {
+  virtual ~Model() = default;
+  virtual void eval() = 0;
+  virtual bool traced() const = 0;
+  virtual void open_trace(const std::string&) { throw std::logic_error("board model not traced"); }
+  virtual void close_trace() {}
+  virtual void dump(uint64_t) {}
+  bool tracing = false;
+
+  uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;
+  uint8_t *tx_tvalid, *tx_tready, *tx_tlast, *tx_credit, *loc_valid, *loc_ready, *frame_done;
+  uint32_t *csr_wdata, *csr_rdata, *rx_tdata, *tx_tdata, *loc_data;
+  uint16_t* loc_tile;
+};
+
+namespace {
+
+template <class V, bool kTraced>
+struct ModelImpl final : BoardDriver::Model {
+  ModelImpl() {
+    if (kTraced) ctx.traceEverOn(true);
+    v = std::make_unique<V>(&ctx);
+    clk = &v->clk_i;
+    rst_ni = &v->rst_ni;
+    csr_addr = &v->csr_addr_i;
+    csr_we = &v->csr_we_i;
+    csr_wdata = &v->csr_wdata_i;
+    csr_rdata = &v->csr_rdata_o;
+    rx_tvalid = &v->net_rx_tvalid_i;
+    rx_tready = &v->net_rx_tready_o;
+    rx_tdata = &v->net_rx_tdata_i;
+    rx_tlast = &v->net_rx_tlast_i;
+    rx_credit = &v->net_rx_credit_o;
+    tx_tvalid = &v->net_tx_tvalid_o;
+    tx_tready = &v->net_tx_tready_i;
+    tx_tdata = &v->net_tx_tdata_o;
+    tx_tlast = &v->net_tx_tlast_o;
+    tx_credit = &v->net_tx_credit_i;
+    loc_valid = &v->loc_valid_i;
+    loc_ready = &v->loc_ready_o;
+    loc_data = &v->loc_data_i;
+    loc_tile = &v->loc_tile_i;
+    frame_done = &v->frame_done_o;
+  }
+  ~ModelImpl() override { close_trace(); }
+  void eval() override { v->eval(); }
+  bool traced() const override { return kTraced; }
+  void open_trace(const std::string& path) override {
+    if constexpr (!kTraced) {
+      (void)path;
+      throw std::logic_error("open_trace: this board model was built without tracing");
+    } else {
+      close_trace();
+      fst = std::make_unique<VerilatedFstC>();
+      v->trace(fst.get(), 99);
+      fst->open(path.c_str());
+      if (!fst->isOpen()) throw std::runtime_error("cannot open trace file " + path);
+      tracing = true;
+    }
+  }
+  void close_trace() override {
+    if constexpr (kTraced) {
+      if (fst) fst->close();
+      fst.reset();
+    }
+    tracing = false;
+  }
+  void dump(uint64_t t) override {
+    if constexpr (kTraced) {
+      if (fst && tracing) fst->dump(t);
+    } else {
+      (void)t;
+    }
+  }
+
+  VerilatedContext ctx;
+  std::unique_ptr<V> v;
+  std::unique_ptr<VerilatedFstC> fst;
+};
+
+}  // namespace
+
+BoardDriver::BoardDriver(bool traced) {
+  if (traced)
+    m_ = std::make_unique<ModelImpl<Vsepia_board_top_traced, true>>();
+  else
+    m_ = std::make_unique<ModelImpl<Vsepia_board_top, false>>();
+  reset();
+}
+
+BoardDriver::~BoardDriver() = default;
+
+bool BoardDriver::traced() const { return m_->traced(); }
+
+void BoardDriver::reset() {
+  rx_q_.clear();
+  loc_q_.clear();
+  tx_done_.clear();
+  tx_cur_.clear();
+  rx_pos_ = loc_pos_ = 0;
+  rx_credits_ = kSlots;
+  rx_in_packet_ = loc_offering_ = tx_held_ = false;
+  tx_credit_return_ = 0;
+  *m_->rst_ni = 0;
+  *m_->csr_we = 0;
+  *m_->rx_tvalid = 0;
+  *m_->loc_valid = 0;
+  *m_->tx_tready = 1;
+  *m_->tx_credit = 0;
+  for (int i = 0; i < 2; ++i) cycle();
+  *m_->rst_ni = 1;
+}
+
+void BoardDriver::set_stalls(const BoardStalls& s) {
+  stalls_ = s;
+  rng_ = s.seed ? s.seed : 1;
+}
+
+bool BoardDriver::chance(unsigned percent) {
+  if (percent == 0) return false;
+  rng_ ^= rng_ << 13;
+  rng_ ^= rng_ >> 7;
+  rng_ ^= rng_ << 17;
+  return rng_ % 100 < percent;
+}
+
+void BoardDriver::write_csr(unsigned addr, uint32_t value) {
+  *m_->csr_addr = static_cast<uint8_t>(addr);
+  *m_->csr_wdata = value;
+  *m_->csr_we = 1;
+  cycle();
+  *m_->csr_we = 0;
+}
+
+uint32_t BoardDriver::read_csr(unsigned addr) {
+  *m_->csr_addr = static_cast<uint8_t>(addr);
+  m_->eval();
+  return *m_->csr_rdata;
+}
+
+void BoardDriver::configure_frame(const golden::BoardFrameConfig& c) {
+  write_csr(csr::kOp, static_cast<uint32_t>(c.op) | (c.local_front ? 0x100u : 0u));
+  write_csr(csr::kNode, c.node | (uint32_t{c.next_hop} << 8));
+  write_csr(csr::kFrame, c.frame);
+  write_csr(csr::kTileWords, c.tile_words);
+  write_csr(csr::kTileIds, c.tile_ids);
+  write_csr(csr::kTileCount, c.net_tiles | (uint32_t{c.local_tiles} << 16));
+  write_csr(csr::kCtrl, csr::kCtrlStart);
+}
+
+void BoardDriver::end_network() { write_csr(csr::kCtrl, csr::kCtrlNetEnd); }
+
+BoardStatus BoardDriver::status() {
+  BoardStatus s;
+  const uint32_t st = read_csr(csr::kStatus);
+  s.frame_active = st & 1;
+  s.frame_done = st & 2;
+  s.tx_credits = (st >> 4) & 15;
+  uint32_t* f[] = {
+      &s.net_in,    &s.tiles_out,  &s.crc_errors, &s.header_errors,   &s.length_errors,
+      &s.overflows, &s.rx_drops,   &s.stale,      &s.net_bad,         &s.local_bad,
+      &s.blended,   &s.pass_net,   &s.pass_local, &s.tx_stall_cycles, &s.credit_wait_cycles,
+      &s.cycles,    &s.frames_done};
+  for (unsigned i = 0; i < sizeof(f) / sizeof(f[0]); ++i) *f[i] = read_csr(csr::kNetIn + i);
+  return s;
+}
+
+void BoardDriver::push_rx_packet(std::vector<uint32_t> words) {
+  if (words.empty()) throw std::invalid_argument("push_rx_packet: empty packet");
+  rx_q_.push_back(std::move(words));
+}
+
+void BoardDriver::push_local_tile(uint16_t tile, std::vector<uint32_t> px) {
+  if (px.empty()) throw std::invalid_argument("push_local_tile: empty tile");
+  loc_q_.push_back({tile, std::move(px)});
+}
+
+bool BoardDriver::pop_tx_packet(TxPacket* p) {
+  if (tx_done_.empty()) return false;
+  *p = std::move(tx_done_.front());
+  tx_done_.pop_front();
+  if (!tx_auto_credit_) ++tx_credit_return_;
+  return true;
+}
+
+bool BoardDriver::quiescent() {
+  if (!rx_q_.empty() || !loc_q_.empty() || !tx_cur_.empty()) return false;
+  if (!*m_->frame_done) return false;
+  const uint32_t started =
+      read_csr(csr::kBlended) + read_csr(csr::kPassNet) + read_csr(csr::kPassLocal);
+  return read_csr(csr::kTilesOut) == started;
+}
+
+uint64_t BoardDriver::run(uint64_t max_cycles) {
+  uint64_t k = 0;
+  for (; k < max_cycles; ++k) {
+    if ((k & 63) == 0 && quiescent()) break;
+    cycle();
+  }
+  return k;
+}
+
+void BoardDriver::cycle() {
+  Model& m = *m_;
+  // rx source: a packet starts only with a credit; idle only between words.
+  bool rx_offer = false;
+  if (!rx_q_.empty() && *m.rst_ni) {
+    if (!rx_in_packet_ && (rx_credits_ > 0 || ignore_rx_credits_)) {
+      rx_in_packet_ = true;
+      if (rx_credits_ > 0) --rx_credits_;
+    }
+    if (rx_in_packet_ && !chance(stalls_.rx_idle_percent)) rx_offer = true;
+  }
+  *m.rx_tvalid = rx_offer;
+  if (rx_offer) {
+    const auto& w = rx_q_.front();
+    *m.rx_tdata = w[rx_pos_];
+    *m.rx_tlast = rx_pos_ + 1 == w.size();
+  } else {
+    *m.rx_tlast = 0;
+  }
+  // DMA source: once valid, holds until accepted.
+  if (!loc_offering_ && !loc_q_.empty() && *m.rst_ni && !chance(stalls_.local_idle_percent))
+    loc_offering_ = true;
+  *m.loc_valid = loc_offering_;
+  if (loc_offering_) {
+    *m.loc_data = loc_q_.front().px[loc_pos_];
+    *m.loc_tile = loc_q_.front().tile;
+  }
+  // tx sink
+  const bool accept = !chance(stalls_.tx_backpressure_percent);
+  *m.tx_tready = accept;
+  *m.tx_credit = tx_credit_return_ > 0;
+  if (tx_credit_return_ > 0) --tx_credit_return_;
+
+  *m.clk = 0;
+  m.eval();
+  m.dump(2 * cycles_);
+
+  const bool tv = *m.tx_tvalid;
+  const uint32_t td = *m.tx_tdata;
+  const bool tl = *m.tx_tlast;
+  if (tx_held_ && (!tv || td != tx_held_data_ || tl != tx_held_last_)) ++violations_;
+  tx_held_ = tv && !accept;
+  tx_held_data_ = td;
+  tx_held_last_ = tl;
+  if (tv && accept) {
+    tx_cur_.push_back(td);
+    if (tl) {
+      TxPacket p;
+      p.words = std::move(tx_cur_);
+      p.destination = static_cast<uint8_t>(p.words[0] >> 8);
+      tx_done_.push_back(std::move(p));
+      tx_cur_.clear();
+      if (tx_auto_credit_) ++tx_credit_return_;
+    }
+  }
+  if (rx_offer && !*m.rx_tready) ++violations_;  // the link never waits
+  const bool rx_credit = *m.rx_credit;
+  const bool loc_fire = loc_offering_ && *m.loc_ready;
+
+  *m.clk = 1;
+  m.eval();
+  m.dump(2 * cycles_ + 1);
+
+  if (rx_credit && *m.rst_ni) {
+    if (rx_credits_ >= kSlots && !ignore_rx_credits_) ++violations_;  // more than it had
+    ++rx_credits_;
+  }
+  if (rx_offer) {
+    if (++rx_pos_ == rx_q_.front().size()) {
+      rx_q_.pop_front();
+      rx_pos_ = 0;
+      rx_in_packet_ = false;
+    }
+  }
+  if (loc_fire) {
+    loc_offering_ = false;
+    if (++loc_pos_ == loc_q_.front().px.size()) {
+      loc_q_.pop_front();
+      loc_pos_ = 0;
+    }
+  }
+  ++cycles_;
+}
+
+void BoardDriver::open_trace(const std::string& path) { m_->open_trace(path); }
+void BoardDriver::trace(bool on) {
+  if (!m_->traced()) throw std::logic_error("trace: this board model was built without tracing");
+  m_->tracing = on;
+}
+void BoardDriver::close_trace() { m_->close_trace(); }
+
+}  // namespace sepia

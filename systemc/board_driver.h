@@ -1,0 +1,186 @@
+// A plain C++ driver for the Verilated Sepia-2 board (rtl/sepia_board_top.v, 8-bit
+// channels): no SystemC and no Verilator headers in here, so a SystemC board wrapper (or a
+// test, or a benchmark) owns one and clocks it in batches of cycles.
+//
+// API (all calls are between cycles; nothing runs unless run() is called):
+//
+//   BoardDriver(bool traced = false)   the plain model (Vsepia_board_top), or the one built
+//                                      with FST tracing (Vsepia_board_top_traced), reset
+//   void     reset()                   2 cycles of rst_ni low; queues and counts cleared
+//   -- registers (rtl/sepia_csr.v map; csr:: names below) --
+//   void     write_csr(unsigned addr, uint32_t value)   one clock cycle
+//   uint32_t read_csr(unsigned addr)                    combinational, no clock
+//   void     configure_frame(const golden::BoardFrameConfig&)
+//                                      writes OP, NODE, FRAME, TILE_WORDS, TILE_IDS,
+//                                      TILE_COUNT, then CTRL.start (7 cycles)
+//   void     end_network()             CTRL.net_end: no more network tiles this frame
+//   BoardStatus status()               STATUS and every counter
+//   -- streams: queued here, fed to the RTL by run() --
+//   void     push_rx_packet(std::vector<uint32_t> words)
+//                                      one packet as link words (packet::build), tlast on
+//                                      its last word. Sent only while the driver holds a
+//                                      credit from the board's receiver (it models the
+//                                      upstream transmitter: Slots credits at reset, one
+//                                      back per net_rx_credit_o pulse), unless
+//                                      set_ignore_rx_credits(true)
+//   void     push_local_tile(uint16_t tile, std::vector<uint32_t> px)   host DMA
+//   bool     pop_tx_packet(TxPacket* p) a packet the board sent (words, destination);
+//                                      popping returns its credit to the board's
+//                                      transmitter (the next hop took it)
+//   void     set_tx_auto_credit(bool)  on: a credit goes back the moment a packet is
+//                                      complete (a next hop that is never full)
+//   size_t   tx_packets() const        packets waiting to be popped
+//   size_t   rx_pending() const        packets (or the rest of one) not yet sent to the
+//                                      board; local_pending(): DMA tiles not yet taken
+//   -- clocking --
+//   void     set_stalls(const BoardStalls&)   random idle on rx and DMA sources, random
+//                                      backpressure (tready low) on tx; 0/0/0 stall-free
+//   uint64_t run(uint64_t max_cycles)  clocks up to max_cycles, stopping early once
+//                                      quiescent(); returns the cycles clocked
+//   bool     quiescent()               frame done, every queue fed, every tile started
+//                                      has left as a packet
+//   uint64_t cycles() const
+//   uint64_t handshake_violations() const   AXI-Stream rules broken on net_tx (tvalid
+//                                      dropped or tdata/tlast changed while !tready) or
+//                                      on the DMA port, and rx words sent without credit
+//   -- waveforms (traced model only; throws std::logic_error on the plain one) --
+//   void     open_trace(const std::string& path)   FST file; tracing starts on
+//   void     trace(bool on)            pause / resume dumping (the file stays open)
+//   void     close_trace()
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "golden_board.h"
+
+namespace sepia {
+
+namespace csr {
+enum : unsigned {
+  kCtrl = 0,
+  kOp = 1,
+  kNode = 2,
+  kFrame = 3,
+  kTileWords = 4,
+  kTileIds = 5,
+  kTileCount = 6,
+  kStatus = 7,
+  kNetIn = 8,
+  kTilesOut = 9,
+  kCrcErrors = 10,
+  kHeaderErrors = 11,
+  kLengthErrors = 12,
+  kOverflows = 13,
+  kRxDrops = 14,
+  kStale = 15,
+  kNetBad = 16,
+  kLocalBad = 17,
+  kBlended = 18,
+  kPassNet = 19,
+  kPassLocal = 20,
+  kTxStallCycles = 21,
+  kCreditWaitCycles = 22,
+  kCycles = 23,
+  kFramesDone = 24,
+};
+constexpr uint32_t kCtrlStart = 1, kCtrlNetEnd = 2, kCtrlClear = 4;
+}  // namespace csr
+
+struct BoardStatus {
+  bool frame_active = false, frame_done = false;
+  unsigned tx_credits = 0;
+  uint32_t net_in = 0, tiles_out = 0, crc_errors = 0, header_errors = 0, length_errors = 0,
+           overflows = 0, rx_drops = 0, stale = 0, net_bad = 0, local_bad = 0, blended = 0,
+           pass_net = 0, pass_local = 0, tx_stall_cycles = 0, credit_wait_cycles = 0, cycles = 0,
+           frames_done = 0;
+};
+
+struct BoardStalls {
+  unsigned rx_idle_percent = 0;
+  unsigned local_idle_percent = 0;
+  unsigned tx_backpressure_percent = 0;
+  uint64_t seed = 1;
+};
+
+struct TxPacket {
+  std::vector<uint32_t> words;
+  uint8_t destination = 0;
+};
+
+class BoardDriver {
+ public:
+  static constexpr unsigned kWidth = 8;  // channel width of the verilated board
+  static constexpr unsigned kSlots = 2;  // rx buffer tiles = credits
+  static constexpr unsigned kSlotWords = 256;
+
+  explicit BoardDriver(bool traced = false);
+  ~BoardDriver();
+  BoardDriver(const BoardDriver&) = delete;
+  BoardDriver& operator=(const BoardDriver&) = delete;
+
+  void reset();
+  void write_csr(unsigned addr, uint32_t value);
+  uint32_t read_csr(unsigned addr);
+  void configure_frame(const golden::BoardFrameConfig& cfg);
+  void end_network();
+  BoardStatus status();
+
+  void push_rx_packet(std::vector<uint32_t> words);
+  void push_local_tile(uint16_t tile, std::vector<uint32_t> px);
+  bool pop_tx_packet(TxPacket* p);
+  size_t tx_packets() const { return tx_done_.size(); }
+  size_t rx_pending() const { return rx_q_.size(); }
+  size_t local_pending() const { return loc_q_.size(); }
+  void set_ignore_rx_credits(bool ignore) { ignore_rx_credits_ = ignore; }
+  void set_tx_auto_credit(bool on) { tx_auto_credit_ = on; }
+
+  void set_stalls(const BoardStalls& s);
+  uint64_t run(uint64_t max_cycles);
+  bool quiescent();
+  uint64_t cycles() const { return cycles_; }
+  uint64_t handshake_violations() const { return violations_; }
+  bool traced() const;
+
+  void open_trace(const std::string& path);
+  void trace(bool on);
+  void close_trace();
+
+  struct Model;  // the Verilated model behind a plain interface (board_driver.cpp)
+
+ private:
+  bool chance(unsigned percent);
+  void cycle();
+
+  std::unique_ptr<Model> m_;
+  BoardStalls stalls_;
+  uint64_t rng_ = 1;
+  // rx source (the upstream transmitter)
+  std::deque<std::vector<uint32_t>> rx_q_;
+  size_t rx_pos_ = 0;  // next word of rx_q_.front()
+  unsigned rx_credits_ = kSlots;
+  bool ignore_rx_credits_ = false;
+  bool rx_in_packet_ = false;
+  // DMA source
+  struct LocalTile {
+    uint16_t tile;
+    std::vector<uint32_t> px;
+  };
+  std::deque<LocalTile> loc_q_;
+  size_t loc_pos_ = 0;
+  bool loc_offering_ = false;
+  // tx sink (the next hop)
+  std::vector<uint32_t> tx_cur_;
+  std::deque<TxPacket> tx_done_;
+  unsigned tx_credit_return_ = 0;
+  bool tx_auto_credit_ = false;
+  bool tx_held_ = false;
+  uint32_t tx_held_data_ = 0;
+  bool tx_held_last_ = false;
+  uint64_t cycles_ = 0, violations_ = 0;
+};
+
+}  // namespace sepia

@@ -1,0 +1,376 @@
+// The Verilated board (rtl/sepia_board_top.v: net rx, tile alignment, blend core, net tx,
+// CSRs) through systemc/board_driver.h, against the golden board (host/golden_board.h)
+// and the golden link (host/sepia_packet.h, CRC by zlib), bit for bit.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <vector>
+
+#include "board_driver.h"
+#include "golden_board.h"
+#include "sepia_packet.h"
+
+using namespace sepia;
+using golden::BlendOp;
+using golden::BoardFrameConfig;
+using golden::BoardTile;
+
+namespace {
+
+constexpr uint8_t kUpstream = 7;
+
+struct Scenario {
+  BoardFrameConfig cfg;
+  std::vector<BoardTile> net, local;
+};
+
+// Each tile id present on the network with probability p_net, locally with p_local.
+Scenario make_scenario(std::mt19937_64& rng, uint32_t frame, BlendOp op, bool local_front,
+                       uint16_t tile_ids, uint16_t tile_words, double p_net = 0.7,
+                       double p_local = 0.7) {
+  Scenario s;
+  s.cfg.op = op;
+  s.cfg.local_front = local_front;
+  s.cfg.node = 3;
+  s.cfg.next_hop = 9;
+  s.cfg.frame = frame;
+  s.cfg.tile_words = tile_words;
+  s.cfg.tile_ids = tile_ids;
+  std::uniform_real_distribution<double> u(0, 1);
+  auto tile = [&](uint16_t id) {
+    BoardTile t{frame, id, std::vector<uint64_t>(tile_words)};
+    for (auto& p : t.px) p = rng() & 0xffffffffu;
+    return t;
+  };
+  for (uint16_t id = 0; id < tile_ids; ++id) {
+    if (u(rng) < p_net) s.net.push_back(tile(id));
+    if (u(rng) < p_local) s.local.push_back(tile(id));
+  }
+  s.cfg.net_tiles = static_cast<uint16_t>(s.net.size());
+  s.cfg.local_tiles = static_cast<uint16_t>(s.local.size());
+  return s;
+}
+
+std::vector<uint32_t> to32(const std::vector<uint64_t>& w) {
+  return std::vector<uint32_t>(w.begin(), w.end());
+}
+
+std::vector<uint32_t> packet_of(const BoardFrameConfig& cfg, const BoardTile& t) {
+  packet::Header h{kUpstream, cfg.node, t.frame, t.tile, static_cast<uint16_t>(t.px.size())};
+  return to32(packet::build(h, t.px, 8));
+}
+
+struct Run {
+  std::vector<BoardTile> out;
+  BoardStatus st;
+  uint64_t cycles = 0;
+  size_t bad_packets = 0;  // tx packets that fail packet::parse or carry a wrong header
+};
+
+// Feeds the frame (network packets as given, so they may be corrupted), clocks until the
+// board is quiescent; with end_net, closes the network side once every packet went in.
+Run run_frame(BoardDriver& b, const BoardFrameConfig& cfg,
+              const std::vector<std::vector<uint32_t>>& packets,
+              const std::vector<BoardTile>& local, bool end_net = false, unsigned pop_percent = 100,
+              uint64_t seed = 5) {
+  Run r;
+  b.set_tx_auto_credit(pop_percent == 100);
+  const uint64_t c0 = b.cycles();
+  b.configure_frame(cfg);
+  for (const auto& p : packets) b.push_rx_packet(p);
+  for (const auto& t : local)
+    b.push_local_tile(t.tile, std::vector<uint32_t>(t.px.begin(), t.px.end()));
+  std::mt19937_64 rng(seed);
+  bool ended = !end_net;
+  for (int guard = 0; guard < 100000; ++guard) {
+    b.run(pop_percent == 100 ? 2048 : 64);
+    TxPacket p;
+    while ((rng() % 100 < pop_percent) && b.pop_tx_packet(&p)) {
+      const packet::Parsed q =
+          packet::parse(std::vector<uint64_t>(p.words.begin(), p.words.end()), 8);
+      if (q.error != packet::Error::kNone || q.header.source != cfg.node ||
+          q.header.destination != cfg.next_hop || p.destination != cfg.next_hop ||
+          q.header.frame != cfg.frame || q.header.length != cfg.tile_words) {
+        ++r.bad_packets;
+        continue;
+      }
+      r.out.push_back({q.header.frame, q.header.tile, q.payload});
+    }
+    if (!ended && b.rx_pending() == 0) {
+      b.run(64);  // the last packet's checks
+      b.end_network();
+      ended = true;
+    }
+    if (ended && b.quiescent() && b.tx_packets() == 0) break;
+  }
+  r.st = b.status();
+  r.cycles = b.cycles() - c0;
+  return r;
+}
+
+Run run_scenario(BoardDriver& b, const Scenario& s) {
+  std::vector<std::vector<uint32_t>> packets;
+  for (const auto& t : s.net) packets.push_back(packet_of(s.cfg, t));
+  return run_frame(b, s.cfg, packets, s.local);
+}
+
+void check_against_golden(const Scenario& s, const std::vector<BoardTile>& good_net, const Run& r) {
+  BoardFrameConfig g = s.cfg;
+  g.net_tiles = static_cast<uint16_t>(good_net.size());
+  const auto want = golden::board_frame(g, good_net, s.local, 8);
+  CHECK(want.done);
+  CHECK(!want.out.empty());
+  CHECK(r.bad_packets == 0);
+  REQUIRE(r.out.size() == want.out.size());
+  size_t bad = 0;
+  for (size_t i = 0; i < r.out.size(); ++i) bad += !(r.out[i] == want.out[i]);
+  CHECK(bad == 0);
+  CHECK(r.st.blended == want.counts.blended);
+  CHECK(r.st.pass_net == want.counts.pass_net);
+  CHECK(r.st.pass_local == want.counts.pass_local);
+  CHECK(r.st.stale == want.counts.stale);
+  CHECK(r.st.net_bad == want.counts.net_bad);
+  CHECK(r.st.local_bad == want.counts.local_bad);
+  CHECK(r.st.overflows == 0);
+  CHECK(r.st.frame_done);
+}
+
+}  // namespace
+
+TEST_CASE("board: every operator, local in front and behind, equals the golden board",
+          "[rtl][board]") {
+  BoardDriver b;
+  std::mt19937_64 rng(1);
+  uint32_t frame = 100;
+  for (unsigned op = 0; op < golden::kBlendOpCount; ++op) {
+    for (const bool front : {false, true}) {
+      INFO("op " << golden::blend_op_name(static_cast<BlendOp>(op)) << ", local front " << front);
+      const Scenario s = make_scenario(rng, frame++, static_cast<BlendOp>(op), front, 24, 64);
+      const BoardStatus before = b.status();
+      Run r = run_scenario(b, s);
+      // counters are cumulative: compare this frame's increments
+      r.st.blended -= before.blended;
+      r.st.pass_net -= before.pass_net;
+      r.st.pass_local -= before.pass_local;
+      check_against_golden(s, s.net, r);
+      CHECK(r.st.net_in - before.net_in == s.net.size());
+      CHECK(r.st.tiles_out - before.tiles_out == r.out.size());
+      CHECK(r.st.rx_drops == 0);
+    }
+  }
+  CHECK(b.handshake_violations() == 0);
+}
+
+TEST_CASE("board: the read-back of the CSRs and the stall-free packet rate", "[rtl][board]") {
+  BoardDriver b;
+  std::mt19937_64 rng(2);
+  Scenario s = make_scenario(rng, 7, BlendOp::kOver, false, 32, 256, 1.0, 1.0);
+  const Run r = run_scenario(b, s);
+  check_against_golden(s, s.net, r);
+  CHECK(b.read_csr(csr::kOp) == 3u);
+  CHECK(b.read_csr(csr::kNode) == (3u | (9u << 8)));
+  CHECK(b.read_csr(csr::kFrame) == 7u);
+  CHECK(b.read_csr(csr::kTileWords) == 256u);
+  CHECK(b.read_csr(csr::kTileCount) == (32u | (32u << 16)));
+  CHECK(r.st.frames_done == 1);
+  CHECK(r.st.tx_stall_cycles == 0);
+  // 32 tiles of 256 pixels: about 256 + 5 cycles a tile once the pipeline is full (the
+  // network side first has to bring 32 packets of 260 words at one word a clock).
+  WARN("32 tiles x 256 px, stall-free: " << r.cycles << " cycles");
+  CHECK(r.cycles < 32 * (256 + 4) + 1200);
+  b.write_csr(csr::kCtrl, csr::kCtrlClear);
+  CHECK(b.read_csr(csr::kBlended) == 0u);
+}
+
+TEST_CASE("board: random idle and backpressure on rx, DMA and tx change nothing", "[rtl][board]") {
+  std::mt19937_64 rng(3);
+  const Scenario s = make_scenario(rng, 11, BlendOp::kXor, true, 20, 64);
+  std::vector<BoardTile> reference;
+  {
+    BoardDriver b;
+    reference = run_scenario(b, s).out;
+  }
+  for (const BoardStalls st :
+       {BoardStalls{30, 0, 0, 1}, BoardStalls{0, 30, 0, 2}, BoardStalls{0, 0, 30, 3},
+        BoardStalls{50, 50, 50, 4}, BoardStalls{90, 10, 90, 5}, BoardStalls{10, 90, 10, 6}}) {
+    INFO("idle rx " << st.rx_idle_percent << "% local " << st.local_idle_percent
+                    << "%, backpressure " << st.tx_backpressure_percent << "%");
+    BoardDriver b;
+    b.set_stalls(st);
+    const Run r = run_scenario(b, s);
+    CHECK(r.out == reference);
+    check_against_golden(s, s.net, r);
+    CHECK(b.handshake_violations() == 0);
+  }
+}
+
+TEST_CASE("board: corrupted packets are detected, counted and never blended", "[rtl][board]") {
+  // Classifies a damaged packet as the receiver must (rtl/sepia_net_rx.v priority).
+  enum Kind { kGood, kHeader, kLength, kCrc };
+  auto classify = [](const std::vector<uint32_t>& w, const BoardFrameConfig& cfg) {
+    const size_t n = w.size();
+    bool hdr = (w[0] >> 24) != packet::kMagic || ((w[0] >> 8) & 0xff) != cfg.node ||
+               (w[0] & 0xff) != packet::kVersion;
+    if (n >= 3) {
+      const uint32_t len = w[2] & 0xffff;
+      hdr = hdr || len != cfg.tile_words || len == 0 || len > BoardDriver::kSlotWords;
+    }
+    if (hdr) return kHeader;
+    if (n != packet::kHeaderWords + cfg.tile_words + 1) return kLength;
+    const std::vector<uint64_t> w64(w.begin(), w.end());
+    return packet::crc(w64.data(), n - 1, 8) == w.back() ? kGood : kCrc;
+  };
+  std::mt19937_64 rng(4);
+  size_t totals[4] = {0, 0, 0, 0};
+  for (int round = 0; round < 24; ++round) {
+    Scenario s = make_scenario(rng, 50 + round, BlendOp::kOver, round & 1, 24, 32, 0.9, 0.8);
+    std::vector<std::vector<uint32_t>> packets;
+    std::vector<BoardTile> good;
+    size_t expect[4] = {0, 0, 0, 0};
+    for (const auto& t : s.net) {
+      std::vector<uint32_t> p = packet_of(s.cfg, t);
+      const unsigned how = rng() % 10;
+      if (how < 3) {          // intact
+      } else if (how == 3) {  // one bit anywhere
+        p[rng() % p.size()] ^= 1u << (rng() % 32);
+      } else if (how == 4) {  // 2..8 bits anywhere
+        for (unsigned k = 2 + rng() % 7; k > 0; --k) p[rng() % p.size()] ^= 1u << (rng() % 32);
+      } else if (how == 5) {  // truncated (tlast early)
+        p.resize(1 + rng() % (p.size() - 1));
+      } else if (how == 6) {  // too long: words inserted before the trailer
+        p.insert(p.end() - 1, 1 + rng() % 3, static_cast<uint32_t>(rng()));
+      } else if (how == 7) {  // wrong length field, CRC recomputed
+        p[2] = (p[2] & 0xffff0000u) | ((p[2] + 1 + rng() % 5) & 0xffffu);
+        const std::vector<uint64_t> w64(p.begin(), p.end() - 1);
+        p.back() = packet::crc(w64.data(), w64.size(), 8);
+      } else if (how == 8) {  // wrong destination or magic, CRC recomputed
+        p[0] ^= (rng() & 1) ? 0x100u << (rng() % 8) : 0x1000000u << (rng() % 8);
+        const std::vector<uint64_t> w64(p.begin(), p.end() - 1);
+        p.back() = packet::crc(w64.data(), w64.size(), 8);
+      } else {  // a payload bit and the trailer both flipped
+        p[3 + rng() % s.cfg.tile_words] ^= 1u << (rng() % 32);
+        p.back() ^= 1u << (rng() % 32);
+      }
+      const Kind k = classify(p, s.cfg);
+      ++expect[k];
+      if (k == kGood) good.push_back(t);
+      packets.push_back(std::move(p));
+    }
+    BoardDriver b;
+    const Run r = run_frame(b, s.cfg, packets, s.local, true);
+    INFO("round " << round);
+    check_against_golden(s, good, r);  // only intact network tiles were ever blended
+    CHECK(r.st.net_in == expect[kGood]);
+    CHECK(r.st.header_errors == expect[kHeader]);
+    CHECK(r.st.length_errors == expect[kLength]);
+    CHECK(r.st.crc_errors == expect[kCrc]);
+    CHECK(r.st.rx_drops == packets.size() - expect[kGood]);
+    CHECK(b.handshake_violations() == 0);
+    for (int k = 0; k < 4; ++k) totals[k] += expect[k];
+  }
+  // every kind of damage was exercised
+  WARN("packets intact " << totals[kGood] << ", header " << totals[kHeader] << ", length "
+                         << totals[kLength] << ", crc " << totals[kCrc]);
+  CHECK(totals[kHeader] > 20);
+  CHECK(totals[kLength] > 20);
+  CHECK(totals[kCrc] > 20);
+}
+
+TEST_CASE("board: the rx buffer never overflows under any credit timing", "[rtl][board]") {
+  std::mt19937_64 rng(5);
+  for (int round = 0; round < 12; ++round) {
+    const Scenario s = make_scenario(rng, 200 + round, BlendOp::kOver, false, 24, 64, 1.0, 0.5);
+    BoardDriver b;
+    b.set_stalls({static_cast<unsigned>(rng() % 60), static_cast<unsigned>(rng() % 95),
+                  static_cast<unsigned>(rng() % 95), rng()});
+    std::vector<std::vector<uint32_t>> packets;
+    for (const auto& t : s.net) packets.push_back(packet_of(s.cfg, t));
+    // The next hop takes packets (returns credits) at a random, often slow, rate.
+    const Run r = run_frame(b, s.cfg, packets, s.local, false, 5 + rng() % 95, rng());
+    INFO("round " << round);
+    CHECK(r.st.overflows == 0);
+    CHECK(b.handshake_violations() == 0);  // incl. never more credits than slots
+    check_against_golden(s, s.net, r);
+  }
+  // A sender that ignores credits overruns the buffer: caught, counted, dropped.
+  const Scenario s = make_scenario(rng, 300, BlendOp::kOver, false, 24, 64, 1.0, 0.0);
+  BoardDriver b;
+  b.set_ignore_rx_credits(true);
+  b.configure_frame(s.cfg);
+  for (const auto& t : s.net) b.push_rx_packet(packet_of(s.cfg, t));
+  b.run(20000);  // nobody takes the output: the buffer fills
+  const BoardStatus st = b.status();
+  CHECK(st.overflows > 0);
+  CHECK(st.net_in + st.overflows == s.net.size());
+}
+
+TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are dropped",
+          "[rtl][board]") {
+  std::mt19937_64 rng(6);
+  Scenario s = make_scenario(rng, 40, BlendOp::kAtop, false, 16, 32, 0.8, 0.8);
+  // The network brings: a tile of frame 39 first, a duplicate, one out of order, one with
+  // an id beyond the frame's range; the host's DMA one out of order.
+  std::vector<BoardTile> net = s.net;
+  BoardTile stale = net[0];
+  stale.frame = 39;
+  net.insert(net.begin(), stale);
+  net.insert(net.begin() + 3, net[2]);  // duplicate of the tile before
+  net.insert(net.begin() + 6, net[1]);  // an old id again: out of order
+  BoardTile far = net.back();
+  far.tile = 16;
+  net.push_back(far);
+  std::vector<BoardTile> local = s.local;
+  local.insert(local.begin() + 4, local[1]);  // out of order
+  s.cfg.net_tiles = static_cast<uint16_t>(s.net.size());
+  s.cfg.local_tiles = static_cast<uint16_t>(s.local.size());
+  std::vector<std::vector<uint32_t>> packets;
+  for (const auto& t : net) packets.push_back(packet_of(s.cfg, t));
+  BoardDriver b;
+  const Run r = run_frame(b, s.cfg, packets, local);
+  const auto want = golden::board_frame(s.cfg, net, local, 8);
+  CHECK(want.counts.stale == 1);
+  CHECK(want.counts.net_bad == 3);
+  CHECK(want.counts.local_bad == 1);
+  CHECK(r.out == want.out);
+  CHECK(r.st.stale == 1);
+  CHECK(r.st.net_bad == 3);
+  CHECK(r.st.local_bad == 1);
+  CHECK(r.st.blended == want.counts.blended);
+}
+
+TEST_CASE("board: frames back to back with a new operator and order each", "[rtl][board]") {
+  BoardDriver b;
+  std::mt19937_64 rng(7);
+  const BlendOp ops[] = {BlendOp::kOver, BlendOp::kMax, BlendOp::kSaturate, BlendOp::kMin,
+                         BlendOp::kAdd};
+  for (unsigned f = 0; f < 5; ++f) {
+    const Scenario s = make_scenario(rng, 1000 + f, ops[f], f & 1, 12, 128);
+    const Run r = run_scenario(b, s);
+    const auto want = golden::board_frame(s.cfg, s.net, s.local, 8);
+    CHECK(r.out == want.out);
+  }
+  CHECK(b.status().frames_done == 5);
+}
+
+TEST_CASE("board: FST tracing switched on at run time on the traced model only", "[rtl][board]") {
+  CHECK_THROWS_AS(BoardDriver(false).open_trace("x.fst"), std::logic_error);
+  const std::string path = "test_rtl_board_top_trace.fst";
+  std::remove(path.c_str());
+  std::mt19937_64 rng(8);
+  const Scenario s = make_scenario(rng, 1, BlendOp::kOver, false, 4, 16);
+  {
+    BoardDriver b(true);
+    CHECK(b.traced());
+    b.open_trace(path);
+    b.trace(false);
+    run_scenario(b, s);
+    b.trace(true);
+    const Run r = run_scenario(b, make_scenario(rng, 2, BlendOp::kOver, false, 4, 16));
+    CHECK(r.out.size() > 0);
+    b.close_trace();
+  }
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  CHECK(f.good());
+  CHECK(f.tellg() > 1000);
+}
