@@ -28,6 +28,27 @@ verilate(sepia_rtl
   TRACE_FST
   VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
 
+# The board top at 8-bit channels, twice: plain (fastest) and with FST tracing, so that
+# tracing can be switched on at run time for chosen boards only (systemc/board_driver.h).
+set(SEPIA_BOARD_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_board_top.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_csr.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_rx.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_tx.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_tile_align.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v)
+verilate(sepia_rtl
+  SOURCES ${SEPIA_BOARD_SOURCES}
+  TOP_MODULE sepia_board_top
+  PREFIX Vsepia_board_top
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_ASSERT)
+verilate(sepia_rtl
+  SOURCES ${SEPIA_BOARD_SOURCES}
+  TOP_MODULE sepia_board_top
+  PREFIX Vsepia_board_top_traced
+  TRACE_FST
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_ASSERT)
 target_include_directories(sepia_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # `cmake --build build --target lint` runs verilator -Wall over every module.
