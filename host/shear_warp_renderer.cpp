@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <glm/gtc/type_precision.hpp>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -230,20 +231,24 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
       if (v >= v0 && v < v1) links[nl++] = next_rows + static_cast<size_t>(v - v0) * (W + 1);
     if (nl == 0) continue;
     typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
+    // voxels below need_from feed only opaque pixels; [need_from, known_end) are needed
+    int need_from = std::numeric_limits<int>::min(), known_end = need_from;
     auto fill = [&](const VoxelRun& run) {
       const ClassifiedVoxel* run_voxels = ax.packed.data() + run.offset;
       int b = std::max(run.begin, i_lo);
       int e = run.end;
       e = std::min(e, i_hi + 1);
-      if (b >= e) return;
+      if (b >= e || (ert && e <= need_from)) return;  // the whole run is hidden
       int first = e, last = b;
       for (int i = b; i < e; ++i) {
-        if (ert) {
+        if (ert && i >= known_end) {
           // first voxel >= i that feeds an open pixel
           const int u = std::max(0, i - di - 1);
           int p = find_open(links[0], u);
           if (nl == 2) p = std::min(p, find_open(links[1], u));
-          i = std::max(i, p + di);
+          need_from = p + di;
+          known_end = p + di + 2;  // voxels p + di and p + di + 1 both feed pixel p
+          i = std::max(i, need_from);
           if (i >= e) break;
         }
         const ClassifiedVoxel& v = run_voxels[i - run.begin];
