@@ -78,6 +78,20 @@ SceneFrames build_frames(const sepia::SimOptions& opt) {
   return out;
 }
 
+// Every node's base plane widened to the whole SBP: each node then sends every tile.
+void widen_to_full_sbp(std::vector<sepia::FrameScene>& scenes) {
+  for (auto& s : scenes) {
+    for (auto& bp : s.nodes) {
+      sepia::ImageRgba8 full(s.grid.width, s.grid.height, 0);
+      for (int y = 0; y < bp.img.height; ++y) {
+        for (int x = 0; x < bp.img.width; ++x) full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
+      }
+      bp.img = std::move(full);
+      bp.x0 = bp.y0 = 0;
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,14 +110,18 @@ int main(int argc, char** argv) {
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
-    const SceneFrames sf = build_frames(opt);
+    SceneFrames sf = build_frames(opt);
+    if (opt.full_sbp) widen_to_full_sbp(sf.scenes);
     const auto& frames = sf.scenes;
     std::vector<sepia::PipelinePlan> plans;
     std::vector<sepia::ImageRgba8> golden;
+    const auto g0 = std::chrono::steady_clock::now();
     for (const auto& scene : frames) {
       plans.push_back(sepia::plan_pipeline(scene, opt.topology == "chain"));
       golden.push_back(sepia::golden_compose_sbp(scene, plans.back()));
     }
+    const double golden_wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
 
     sepia::ClusterResult r;
     std::vector<std::string> trace_paths;
@@ -116,6 +134,10 @@ int main(int argc, char** argv) {
       cfg.host.frame_period = sc_core::sc_time(1.0 / opt.frame_hz, sc_core::SC_SEC);
       cfg.board_is_rtl.assign(static_cast<size_t>(opt.nodes), opt.fidelity == "rtl");
       for (int b : opt.rtl_boards) cfg.board_is_rtl[static_cast<size_t>(b)] = true;
+      // auto: model no more than the run needs; one board stays rtl as a spot check.
+      if (opt.fidelity == "auto" && opt.rtl_boards.empty() && opt.trace_boards.empty()) {
+        cfg.board_is_rtl[0] = true;
+      }
       cfg.traces.resize(static_cast<size_t>(opt.nodes));
       for (int b : opt.trace_boards) {
         const fs::path p(opt.trace_path);
@@ -209,6 +231,17 @@ int main(int argc, char** argv) {
         r.sim_wall_seconds > 0 ? r.board_cycles / r.sim_wall_seconds : 0.0;
     report["sim_wall_seconds"] = r.sim_wall_seconds;
     report["simulation_speed"] = speed;
+    report["golden_wall_seconds"] = golden_wall;
+    report["full_sbp"] = opt.full_sbp;
+    nlohmann::json active = nlohmann::json::array();
+    for (const auto& scene : frames) active.push_back(sepia::active_tiles(scene).size());
+    report["active_tiles_per_frame"] = active;
+    nlohmann::json axes = nlohmann::json::array();
+    for (const auto& vf : sf.volume_frames) axes.push_back(std::string(1, "xyz"[vf.geometry.axis]));
+    report["principal_axis_per_frame"] = axes;
+    nlohmann::json yaws = nlohmann::json::array();
+    for (const auto& vf : sf.volume_frames) yaws.push_back(vf.view.yaw_deg);
+    report["yaw_deg_per_frame"] = yaws;
     report["trace_paths"] = trace_paths;
     if (opt.fidelity != "golden") {
       report["simulated_fps"] = r.simulated_fps;

@@ -70,8 +70,13 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       ->check(CLI::Range(1, 1024));
   app.add_option("--fidelity", opts.fidelity,
                  "golden: pixels from the C++ golden model, no timing; model: SystemC "
-                 "transaction model of every board; rtl: every board is the Verilated RTL")
-      ->check(CLI::IsMember({"golden", "model", "rtl"}));
+                 "transaction model of every board; rtl: every board is the Verilated RTL; "
+                 "auto: model, except the boards a trace or --rtl-boards asks for (board 0 "
+                 "as a spot check when none does)")
+      ->check(CLI::IsMember({"golden", "model", "rtl", "auto"}));
+  app.add_flag("--full-sbp", opts.full_sbp,
+               "Render, send and blend every SBP tile, not only those the scene touches "
+               "(same pixels, more work: for measuring what the default saves)");
   app.add_option("--rtl-boards", opts.rtl_boards,
                  "Boards (comma-separated ids) simulated at rtl whatever --fidelity says")
       ->delimiter(',')

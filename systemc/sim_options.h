@@ -21,7 +21,8 @@ struct SimOptions {
   int frames = 1;
   int width = 256, height = 256;
   int tile_size = 32;
-  std::string fidelity = "rtl";       // default level of every board
+  std::string fidelity = "rtl";       // golden | model | rtl | auto
+  bool full_sbp = false;              // send every SBP tile, not just the touched ones
   std::vector<int> rtl_boards;        // boards at rtl whatever the default
   std::string topology = "switched";  // chain | switched
   uint64_t quantum_cycles = 256;
