@@ -240,7 +240,7 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
       e = std::min(e, i_hi + 1);
       if (b >= e || (ert && e <= need_from)) return;  // the whole run is hidden
       int first = e, last = b;
-      for (int i = b; i < e; ++i) {
+      for (int i = ert ? std::max(b, need_from) : b; i < e; ++i) {
         if (ert && i >= known_end) {
           // first voxel >= i that feeds an open pixel
           const int u = std::max(0, i - di - 1);
