@@ -32,50 +32,59 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
     return l;
   }();
   for (int a = 0; a < 4096; ++a) t.alpha[a] = static_cast<float>(-std::expm1(len * log1m[a]));
-  // Decoded normals are a constant table; per frame only the rotation and Phong remain.
-  static const std::vector<glm::dvec3> normals = [] {
-    std::vector<glm::dvec3> n(kNormalCodes);
-    for (int c = 0; c < kNormalCodes; ++c) n[c] = decode_normal(static_cast<uint16_t>(c));
+  // Decoded normals are a constant table. Per frame, the lights (not the 2^14 normals) are
+  // rotated into world space: n_eye . l = n_world . (R^T l). Then per normal two dot
+  // products and a power (by squaring for whole-number shininess), in float.
+  static const std::vector<glm::vec3> normals = [] {
+    std::vector<glm::vec3> n(kNormalCodes);
+    for (int c = 0; c < kNormalCodes; ++c)
+      n[c] = glm::vec3(decode_normal(static_cast<uint16_t>(c)));
     return n;
   }();
   t.shade.resize(kNormalCodes + 1);
-  // phong_factors(), specialized: light and half vectors once, then per normal two dot
-  // products and a power (by squaring for whole-number shininess).
   struct L {
-    glm::dvec3 l, h;
-    double intensity;
+    glm::vec3 l, h;
+    float intensity;
   };
   std::vector<L> lights;
+  const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
   for (const auto& l : sp.lights) {
-    const double len = glm::length(l.direction_eye);
-    if (!(len > 0.0)) continue;
-    const glm::dvec3 ld = l.direction_eye / len;
-    lights.push_back({ld, glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0)), l.intensity});
+    const double ll = glm::length(l.direction_eye);
+    if (!(ll > 0.0)) continue;
+    const glm::dvec3 ld = l.direction_eye / ll;
+    const glm::dvec3 h = glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0));
+    lights.push_back({glm::vec3(eye_to_world * ld), glm::vec3(eye_to_world * h),
+                      static_cast<float>(l.intensity)});
   }
   const bool whole =
       sp.shininess >= 0.0 && sp.shininess <= 1024.0 && sp.shininess == std::floor(sp.shininess);
-  for (int c = 0; c <= kNormalCodes; ++c) {
-    glm::dvec2 f(1.0, 0.0);
+  const float ka = static_cast<float>(sp.ambient), kd = static_cast<float>(sp.diffuse),
+              ks = static_cast<float>(sp.specular), shin = static_cast<float>(sp.shininess);
+  for (int c = 0; c < kNormalCodes; ++c) {
+    glm::vec2 f(1.0f, 0.0f);
     if (sp.enabled) {
-      const glm::dvec3 n = c == kNormalCodes ? glm::dvec3(0.0) : g.world_to_eye * normals[c];
-      double diff = 0.0, spec = 0.0;
+      const glm::vec3 n = normals[c];
+      float diff = 0.0f, spec = 0.0f;
       for (const L& l : lights) {
         diff += std::abs(glm::dot(n, l.l)) * l.intensity;
-        const double x = std::abs(glm::dot(n, l.h));
-        double r = 1.0;
+        const float x = std::abs(glm::dot(n, l.h));
+        float r = 1.0f;
         if (whole) {
-          double b = x;
+          float b = x;
           for (unsigned e = static_cast<unsigned>(sp.shininess); e; e >>= 1, b *= b)
             if (e & 1u) r *= b;
         } else {
-          r = std::pow(x, sp.shininess);
+          r = std::pow(x, shin);
         }
         spec += r * l.intensity;
       }
-      f = glm::dvec2(sp.ambient + sp.diffuse * diff, sp.specular * spec);
+      f = glm::vec2(ka + kd * diff, ks * spec);
     }
-    t.shade[c] = glm::vec2(static_cast<float>(f.x / 255.0), static_cast<float>(f.y));
+    t.shade[c] = glm::vec2(f.x / 255.0f, f.y);
   }
+  // no normal (vanishing gradient): ambient only
+  t.shade[kNormalCodes] = sp.enabled ? glm::vec2(static_cast<float>(sp.ambient / 255.0), 0.0f)
+                                     : glm::vec2(1.0f / 255.0f, 0.0f);
   return t;
 }
 
