@@ -3,13 +3,6 @@
 add_library(sepia_rtl STATIC)
 set(SEPIA_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
 
-# The walking skeleton's over-only core (2-cycle latency), still used by BoardRtl.
-verilate(sepia_rtl
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend.v
-  TOP_MODULE sepia_blend
-  PREFIX Vsepia_blend8
-  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
-
 # The full blend core (every operator, depth compare) at each channel width.
 foreach(width 8 12 16)
   verilate(sepia_rtl
@@ -57,3 +50,11 @@ add_custom_target(lint
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/lint_rtl.sh
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..
   COMMENT "verilator --lint-only -Wall on rtl/")
+
+# ctest: yosys synthesizes the board top (8-bit channels) for a Xilinx 7-series part.
+# It takes 45 s alone and over 2 minutes on a busy machine, so it is labelled slow as well
+# as synth (ctest -L synth runs it); scripts/synth_report.sh gives the resource table.
+add_test(NAME rtl.synth_board_top_xc7
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/synth_report.sh "" 8)
+set_tests_properties(rtl.synth_board_top_xc7 PROPERTIES LABELS "synth;slow" TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "\n8 +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+")

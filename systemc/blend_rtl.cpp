@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "Vsepia_blend8.h"
 #include "Vsepia_blend_core12.h"
 #include "Vsepia_blend_core16.h"
 #include "Vsepia_blend_core8.h"
@@ -59,11 +58,7 @@ class BlendRtlImpl final : public BlendRtl {
 
 }  // namespace
 
-std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width) {
-  if (width == 8) return std::make_unique<BlendRtlImpl<Vsepia_blend8>>(2);
-  throw std::invalid_argument("no verilated over-only blend core for channel width " +
-                              std::to_string(width));
-}
+std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width) { return make_blend_core_rtl(width); }
 
 std::unique_ptr<BlendRtl> make_blend_core_rtl_traced() {
   return std::make_unique<BlendRtlImpl<Vsepia_blend_core8_traced>>(8 + 2);

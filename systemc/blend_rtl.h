@@ -29,7 +29,6 @@ class BlendRtl {
   virtual void close_trace() = 0;
   virtual void set_stalls(const StallPattern& s) = 0;
   // The operator (golden::BlendOp code) for the pixels of the next begin(); default over.
-  // The over-only core (make_blend_rtl) throws std::invalid_argument for any other op.
   virtual void set_op(unsigned op) = 0;
   // Cycles from a pixel's input transfer to its output (stall-free n pixels take n + this).
   virtual unsigned latency_cycles() const = 0;
@@ -44,8 +43,8 @@ class BlendRtl {
   virtual uint64_t stall_cycles() const = 0;
 };
 
-// The walking skeleton's over-only core (rtl/sepia_blend.v, latency 2): width 8 only.
-// Throws std::invalid_argument otherwise.
+// The same as make_blend_core_rtl (the name of the walking skeleton's over-only core, which
+// it replaced).
 std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width);
 
 // The full core (rtl/sepia_blend_core.v: every golden::BlendOp, latency width + 2) at channel

@@ -1,6 +1,6 @@
 // A plain C++ cycle loop around a Verilated blend core (no SystemC in here): the full core
-// rtl/sepia_blend_core.v (Vsepia_blend_core<W>) or the walking skeleton's over-only
-// rtl/sepia_blend.v (Vsepia_blend8, no op or depth ports: those settings are ignored).
+// rtl/sepia_blend_core.v (Vsepia_blend_core<W>), or a core without op and depth ports
+// (in_front_i/in_back_i, as the walking skeleton's: those settings are then ignored).
 //
 // It streams pixel pairs (src, dst; for "over" src is in front) into the core's valid/ready
 // input with an operator (golden::BlendOp code: one for the run, or one per pixel) and

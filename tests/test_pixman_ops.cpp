@@ -16,7 +16,7 @@
 //    (all 2^24 triples), the other alpha taking all 256 values along the rows (so a
 //    dependence on it would show); the [slow] case runs them over all 2^32 as well.
 // Every pixel's alpha channel is checked too. The RTL is checked against the golden model
-// on random vectors in test_rtl_blend.cpp.
+// on random vectors in test_rtl_blend_core.cpp.
 #include <pixman.h>
 
 #include <algorithm>
