@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -52,6 +53,12 @@ void vp_check(vpContext* vpc, vpResult r, const char* what) {
   if (r != VP_OK)
     throw std::runtime_error(std::string("VolPack ") + what + ": " +
                              vpGetErrorString(vpGetError(vpc)));
+}
+
+double process_cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + t.tv_nsec * 1e-9;
 }
 
 double seconds_since(Clock::time_point t) {
@@ -301,35 +308,42 @@ int main(int argc, char** argv) {
       views.push_back(v);
     }
 
-    double vp_best = 1e30, ours_best = 1e30, ours1_best = 1e30, fixed_best = 1e30;
+    // Wall time (frames/s, best round) and process CPU time per frame (best round: less
+    // sensitive to other jobs on a shared machine; with 2 threads it adds both threads).
+    struct Timing {
+      double wall = 1e30, cpu = 1e30;
+    };
+    auto timed = [&](Timing& t, const auto& body) {
+      const double c0 = process_cpu_seconds();
+      const auto w0 = Clock::now();
+      for (const auto& v : views) body(v);
+      t.wall = std::min(t.wall, seconds_since(w0));
+      t.cpu = std::min(t.cpu, process_cpu_seconds() - c0);
+    };
+    RenderSettings one = rs;
+    one.threads = 1;
+    RenderSettings fx = rs;
+    fx.mode = RenderMode::Fixed;
+    Timing tv, to, t1, tfx;
     for (int r = 0; r < rounds; ++r) {
-      t0 = Clock::now();
-      for (const auto& v : views) vp.render(v);
-      vp_best = std::min(vp_best, seconds_since(t0));
-      t0 = Clock::now();
-      for (const auto& v : views) (void)render_final(scene, v, rs);
-      ours_best = std::min(ours_best, seconds_since(t0));
-      RenderSettings one = rs;
-      one.threads = 1;
-      t0 = Clock::now();
-      for (const auto& v : views) (void)render_final(scene, v, one);
-      ours1_best = std::min(ours1_best, seconds_since(t0));
-      RenderSettings fx = rs;
-      fx.mode = RenderMode::Fixed;
-      t0 = Clock::now();
-      for (const auto& v : views) (void)render_final(scene, v, fx);
-      fixed_best = std::min(fixed_best, seconds_since(t0));
+      timed(tv, [&](const ViewParams& v) { vp.render(v); });
+      timed(to, [&](const ViewParams& v) { (void)render_final(scene, v, rs); });
+      timed(t1, [&](const ViewParams& v) { (void)render_final(scene, v, one); });
+      timed(tfx, [&](const ViewParams& v) { (void)render_final(scene, v, fx); });
     }
-    const double vp_fps = frames / vp_best, ours_fps = frames / ours_best;
+    const double vp_fps = frames / tv.wall;
     std::printf("classification (once): VolPack %.3f s, ours %.3f s\n", vp.classify_s,
                 our_classify);
-    std::printf("VolPack (classified, RLE):       %8.1f frames/s\n", vp_fps);
-    std::printf("ours, float, %d threads:          %8.1f frames/s   ratio ours/VolPack %.2f\n",
-                resolve_threads(threads), ours_fps, ours_fps / vp_fps);
-    std::printf("ours, float, 1 thread:           %8.1f frames/s   ratio %.2f\n",
-                frames / ours1_best, (frames / ours1_best) / vp_fps);
-    std::printf("ours, fixed, %d threads:          %8.1f frames/s   ratio %.2f\n",
-                resolve_threads(threads), frames / fixed_best, (frames / fixed_best) / vp_fps);
+    auto line = [&](const char* what, const Timing& t) {
+      std::printf("%-34s %8.1f frames/s (ratio to VolPack %.2f), CPU %.2f ms/frame (ratio %.2f)\n",
+                  what, frames / t.wall, (frames / t.wall) / vp_fps, t.cpu / frames * 1e3,
+                  tv.cpu / t.cpu);
+    };
+    line("VolPack (classified, RLE, 1 thread)", tv);
+    const std::string n_threads = std::to_string(resolve_threads(threads)) + " threads";
+    line(("ours, float, " + n_threads).c_str(), to);
+    line("ours, float, 1 thread", t1);
+    line(("ours, fixed, " + n_threads).c_str(), tfx);
 
     // accuracy against the float64 reference (grey, over black)
     double sum_ours = 0, sum_vp = 0, min_ours = 1e9, min_vp = 1e9;

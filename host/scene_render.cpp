@@ -10,6 +10,8 @@ PreparedScene prepare_scene(Volume v, TransferFunction tf, const RenderSettings&
   s.tf = std::move(tf);
   s.shading.enabled = rs.shading;
   s.classified = classify(s.volume, s.tf, rs.threads);
+  const int threads = resolve_threads(rs.threads);
+  if (threads > 1) s.pool = std::make_shared<WorkerPool>(threads);
   return s;
 }
 
@@ -33,12 +35,18 @@ ShearWarpOptions shear_warp_options(const RenderSettings& rs) {
   return o;
 }
 
+ShearWarpOptions shear_warp_options(const RenderSettings& rs, const PreparedScene& scene) {
+  ShearWarpOptions o = shear_warp_options(rs);
+  if (scene.pool && scene.pool->size() == resolve_threads(rs.threads)) o.pool = scene.pool.get();
+  return o;
+}
+
 std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const ViewParams& view,
                                          const PartitionSpec& partition, const RenderSettings& rs,
                                          std::vector<int>* visibility_order) {
   const FrameGeometry g = factorize(scene, view, rs);
   const Partition p = make_partition(scene.volume.dims(), partition);
-  const ShearWarpOptions opt = shear_warp_options(rs);
+  const ShearWarpOptions opt = shear_warp_options(rs, scene);
   std::vector<ImageRgba8> out;
   out.reserve(p.boxes.size());
   for (const VoxelBox& b : p.boxes)
@@ -50,14 +58,14 @@ std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const ViewP
 ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
                         const RenderSettings& rs) {
   const FrameGeometry g = factorize(scene, view, rs);
-  const ShearWarpOptions opt = shear_warp_options(rs);
+  const ShearWarpOptions opt = shear_warp_options(rs, scene);
   if (rs.mode == RenderMode::Float) {
     const ImageRgbaF sbp =
         render_sbp_float(scene.classified, g, whole_volume(g.dims), scene.shading, opt);
-    return warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, rs.threads);
+    return warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, rs.threads, opt.pool);
   }
   return warp_to_final(render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, opt), g,
-                       rs.image_width, rs.image_height);
+                       rs.image_width, rs.image_height, rs.threads, opt.pool);
 }
 
 ImageRgba8 reference_image(const PreparedScene& scene, const ViewParams& view,

@@ -22,6 +22,7 @@
 // threshold t each node stops on its own, which adds at most (1 - t) of full scale.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,7 @@
 #include "volume.h"
 #include "volume_io.h"
 #include "warp2d.h"
+#include "worker_pool.h"
 
 namespace sepia {
 
@@ -60,6 +62,9 @@ struct PreparedScene {
   TransferFunction tf;
   ShadingParams shading;
   ClassifiedVolume classified;
+  // Worker threads for this scene's renders (none when rendering single-threaded); used
+  // by render_node_sbps, render_final and shear_warp_options(rs, scene).
+  std::shared_ptr<WorkerPool> pool;
 };
 
 PreparedScene prepare_scene(Volume v, TransferFunction tf, const RenderSettings& rs);
@@ -70,6 +75,8 @@ FrameGeometry factorize(const PreparedScene& scene, const ViewParams& view,
                         const RenderSettings& rs);
 
 ShearWarpOptions shear_warp_options(const RenderSettings& rs);
+// The same, with the scene's worker threads when their number is the settings'.
+ShearWarpOptions shear_warp_options(const RenderSettings& rs, const PreparedScene& scene);
 
 // One SBP per node of the partition, each rendered from its box with a one-voxel ghost
 // layer. Throws std::invalid_argument on a bad partition (see make_partition).

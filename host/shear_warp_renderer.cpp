@@ -429,6 +429,12 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   };
   if (threads <= 1) {
     worker();
+  } else if (opt.pool && opt.pool->size() == threads) {
+    std::vector<BandScratch<Mode>> scratch(static_cast<size_t>(threads));
+    opt.pool->run(bands, [&](int b, int w) {
+      render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W,
+                        scratch[static_cast<size_t>(w)]);
+    });
   } else {
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);

@@ -32,6 +32,7 @@
 #include "image_float.h"
 #include "shading.h"
 #include "shear_warp.h"
+#include "worker_pool.h"
 
 namespace sepia {
 
@@ -43,6 +44,8 @@ struct ShearWarpOptions {
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
   int threads = 0;  // 0: all hardware threads
+  // If set and of `threads` threads, its workers run the bands instead of new threads.
+  WorkerPool* pool = nullptr;
 };
 
 struct VoxelBox {

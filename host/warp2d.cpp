@@ -20,7 +20,7 @@ namespace {
 // warp is affine, so (u, v) advances by a constant step along a row.
 template <class Sample, class Clear>
 void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Sample sample, Clear clear,
-          int threads) {
+          int threads, WorkerPool* pool) {
   if (out_w <= 0 || out_h <= 0) throw std::invalid_argument("warp_to_final: empty output image");
   if (sw != g.sbp_width || sh != g.sbp_height)
     throw std::invalid_argument("warp_to_final: SBP size does not match the frame geometry");
@@ -67,10 +67,14 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Sample s
     rows(0, out_h);
     return;
   }
-  std::vector<std::thread> pool;
+  if (pool && pool->size() == threads) {
+    pool->run(threads, [&](int t, int) { rows(out_h * t / threads, out_h * (t + 1) / threads); });
+    return;
+  }
+  std::vector<std::thread> spawned;
   for (int t = 0; t < threads; ++t)
-    pool.emplace_back(rows, out_h * t / threads, out_h * (t + 1) / threads);
-  for (auto& th : pool) th.join();
+    spawned.emplace_back(rows, out_h * t / threads, out_h * (t + 1) / threads);
+  for (auto& th : spawned) th.join();
 }
 
 template <class Px>
@@ -91,7 +95,7 @@ glm::vec4 bilinear(const Px& px, int sw, int sh, int u0, int v0, float wu, float
 }  // namespace
 
 ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                         int threads) {
+                         int threads, WorkerPool* pool) {
   ImageRgbaF out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
   scan(
@@ -99,12 +103,12 @@ ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_
       [&](int x, int y, int u0, int v0, float wu, float wv) {
         out.at(x, y) = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
       },
-      [](int, int) {}, resolve_threads(threads));
+      [](int, int) {}, resolve_threads(threads), pool);
   return out;
 }
 
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                               int threads) {
+                               int threads, WorkerPool* pool) {
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
   const int sw = sbp.width, sh = sbp.height;
@@ -150,12 +154,12 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
         auto q = [&](float f) { return std::min(a, static_cast<uint32_t>(f)); };
         out.at(x, y) = pack_rgba8(q(c.r), q(c.g), q(c.b), a);
       },
-      [](int, int) {}, resolve_threads(threads));
+      [](int, int) {}, resolve_threads(threads), pool);
   return out;
 }
 
 ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h,
-                         int threads) {
+                         int threads, WorkerPool* pool) {
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) {
     const uint32_t p = sbp.at(u, v);
@@ -170,7 +174,7 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
         const uint32_t a = q(c.a);
         out.at(x, y) = pack_rgba8(std::min(a, q(c.r)), std::min(a, q(c.g)), std::min(a, q(c.b)), a);
       },
-      [](int, int) {}, resolve_threads(threads));
+      [](int, int) {}, resolve_threads(threads), pool);
   return out;
 }
 

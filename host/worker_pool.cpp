@@ -1,0 +1,65 @@
+#include "worker_pool.h"
+
+#include <algorithm>
+
+namespace sepia {
+
+WorkerPool::WorkerPool(int threads) {
+  for (int w = 1; w < std::max(1, threads); ++w) workers_.emplace_back([this, w] { work(w); });
+}
+
+WorkerPool::~WorkerPool() {
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  for (auto& t : workers_) t.join();
+}
+
+void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
+  std::lock_guard<std::mutex> run_lock(run_mutex_);
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    body_ = &body;
+    tasks_ = tasks;
+    next_ = 0;
+    finished_ = 0;
+    ++generation_;
+  }
+  wake_.notify_all();
+  for (;;) {
+    int task;
+    {
+      std::lock_guard<std::mutex> lk(mutex_);
+      if (next_ >= tasks_) break;
+      task = next_++;
+    }
+    body(task, 0);
+  }
+  // Every worker takes part in every generation, so none can still be in this one when
+  // the next starts.
+  std::unique_lock<std::mutex> lk(mutex_);
+  done_.wait(lk, [&] { return finished_ == static_cast<int>(workers_.size()); });
+  body_ = nullptr;
+}
+
+void WorkerPool::work(int worker) {
+  uint64_t seen = 0;
+  std::unique_lock<std::mutex> lk(mutex_);
+  for (;;) {
+    wake_.wait(lk, [&] { return stop_ || generation_ != seen; });
+    if (stop_) return;
+    seen = generation_;
+    const auto* body = body_;
+    while (next_ < tasks_) {
+      const int task = next_++;
+      lk.unlock();
+      (*body)(task, worker);
+      lk.lock();
+    }
+    if (++finished_ == static_cast<int>(workers_.size())) done_.notify_one();
+  }
+}
+
+}  // namespace sepia

@@ -1,0 +1,46 @@
+// A fixed set of worker threads that run the bands of one render (or the rows of one
+// warp) at a time. Spawning and joining two std::threads costs about 0.2 ms here, a
+// tenth of a brainsmall frame, so the renderer reuses these instead when it has one.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace sepia {
+
+class WorkerPool {
+ public:
+  // `threads` in all, the calling thread included (so threads - 1 are spawned).
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  // Calls body(task, worker) for every task in [0, tasks), worker in [0, size()) naming
+  // the thread (0 = the caller), and returns when all have returned. Runs from several
+  // threads are serialized; body must not call run() on the same pool.
+  void run(int tasks, const std::function<void(int, int)>& body);
+
+ private:
+  void work(int worker);
+
+  std::mutex run_mutex_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable done_;
+  const std::function<void(int, int)>* body_ = nullptr;
+  int tasks_ = 0;
+  int next_ = 0;  // guarded by mutex_
+  int finished_ = 0;
+  uint64_t generation_ = 0;
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace sepia
