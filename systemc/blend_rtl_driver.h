@@ -34,8 +34,9 @@ struct BlendCoreHasOp<M, std::void_t<decltype(std::declval<M&>().in_op_i)>> : st
 template <class M, class = void>
 struct BlendCoreHasTrace : std::false_type {};
 template <class M>
-struct BlendCoreHasTrace<M, std::void_t<decltype(std::declval<M&>().trace(
-                                static_cast<VerilatedFstC*>(nullptr), 0))>> : std::true_type {};
+struct BlendCoreHasTrace<
+    M, std::void_t<decltype(std::declval<M&>().trace(static_cast<VerilatedFstC*>(nullptr), 0))>>
+    : std::true_type {};
 
 template <class Model>
 class BlendRtlDriver {
@@ -58,6 +59,15 @@ class BlendRtlDriver {
     trace_ps_ = now_ps;
     period_ps_ = period_ps;
   }
+
+  // Verilator 5 frees a model's scopes through the thread's current context, so make it
+  // this model's: cores may be destroyed in any order.
+  ~BlendRtlDriver() {
+    Verilated::threadContextp(ctx_.get());
+    m_.reset();
+  }
+  BlendRtlDriver(const BlendRtlDriver&) = delete;
+  BlendRtlDriver& operator=(const BlendRtlDriver&) = delete;
 
   void reset() {
     m_->rst_ni = 0;

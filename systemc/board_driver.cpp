@@ -55,7 +55,13 @@ struct ModelImpl final : BoardDriver::Model {
     loc_tile = &v->loc_tile_i;
     frame_done = &v->frame_done_o;
   }
-  ~ModelImpl() override { close_trace(); }
+  // Verilator 5 frees a model's scopes through the thread's current context, so make it
+  // this model's: boards may be destroyed in any order.
+  ~ModelImpl() override {
+    close_trace();
+    Verilated::threadContextp(&ctx);
+    v.reset();
+  }
   void eval() override { v->eval(); }
   bool traced() const override { return kTraced; }
   void open_trace(const std::string& path) override {
@@ -248,7 +254,7 @@ void BoardDriver::cycle() {
 
   *m.clk = 0;
   m.eval();
-  m.dump(2 * cycles_);
+  if (m.tracing) m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_);
 
   const bool tv = *m.tx_tvalid;
   const uint32_t td = *m.tx_tdata;
@@ -274,7 +280,9 @@ void BoardDriver::cycle() {
 
   *m.clk = 1;
   m.eval();
-  m.dump(2 * cycles_ + 1);
+  if (m.tracing)
+    m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_ +
+           trace_period_ps_ / 2);
 
   if (rx_credit && *m.rst_ni) {
     if (rx_credits_ >= kSlots && !ignore_rx_credits_) ++violations_;  // more than it had
@@ -303,5 +311,10 @@ void BoardDriver::trace(bool on) {
   m_->tracing = on;
 }
 void BoardDriver::close_trace() { m_->close_trace(); }
+void BoardDriver::set_trace_time(uint64_t now_ps, uint64_t period_ps) {
+  trace_base_ps_ = now_ps;
+  trace_base_cycle_ = cycles_;
+  trace_period_ps_ = period_ps;
+}
 
 }  // namespace sepia

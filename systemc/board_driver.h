@@ -47,6 +47,10 @@
 //   void     open_trace(const std::string& path)   FST file; tracing starts on
 //   void     trace(bool on)            pause / resume dumping (the file stays open)
 //   void     close_trace()
+//   void     set_trace_time(uint64_t now_ps, uint64_t period_ps)   the next cycle's
+//                                      clock's low phase is dumped at now_ps, its rising
+//                                      edge half a period later, later cycles period_ps
+//                                      apart (default from 0, 15152 ps: 66 MHz)
 #pragma once
 
 #include <cstdint>
@@ -148,6 +152,7 @@ class BoardDriver {
   void open_trace(const std::string& path);
   void trace(bool on);
   void close_trace();
+  void set_trace_time(uint64_t now_ps, uint64_t period_ps);
 
   struct Model;  // the Verilated model behind a plain interface (board_driver.cpp)
 
@@ -181,6 +186,7 @@ class BoardDriver {
   uint32_t tx_held_data_ = 0;
   bool tx_held_last_ = false;
   uint64_t cycles_ = 0, violations_ = 0;
+  uint64_t trace_base_ps_ = 0, trace_base_cycle_ = 0, trace_period_ps_ = 15152;
 };
 
 }  // namespace sepia

@@ -2,6 +2,7 @@
 // CSRs) through systemc/board_driver.h, against the golden board (host/golden_board.h)
 // and the golden link (host/sepia_packet.h, CRC by zlib), bit for bit.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -181,6 +182,61 @@ TEST_CASE("board: the read-back of the CSRs and the stall-free packet rate", "[r
   CHECK(r.cycles < 32 * (256 + 4) + 1200);
   b.write_csr(csr::kCtrl, csr::kCtrlClear);
   CHECK(b.read_csr(csr::kBlended) == 0u);
+
+  // Simulation speed of the plain model, stall-free (measured, not asserted).
+  Scenario big = make_scenario(rng, 8, BlendOp::kOver, true, 128, 256, 1.0, 1.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Run rb = run_scenario(b, big);
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(rb.out.size() == 128);
+  WARN("board model: " << rb.cycles << " cycles in " << sec << " s = " << rb.cycles / sec / 1e6
+                       << " M cycles/s");
+}
+
+TEST_CASE("board: a chain of three boards equals the golden composition", "[rtl][board]") {
+  // Board k sends to board k+1; each adds its local tiles behind (op over, local behind),
+  // so the head's tiles end in front. The link between boards is the driver's queues.
+  std::mt19937_64 rng(9);
+  const uint16_t ids = 16, words = 64;
+  BoardDriver boards[3];
+  std::vector<Scenario> sc;
+  for (int k = 0; k < 3; ++k) {
+    Scenario s = make_scenario(rng, 77, BlendOp::kOver, false, ids, words, 0.0, 0.75);
+    s.cfg.node = static_cast<uint8_t>(10 + k);
+    s.cfg.next_hop = static_cast<uint8_t>(11 + k);
+    sc.push_back(s);
+  }
+  std::vector<BoardTile> stream;  // what arrives at board k
+  for (int k = 0; k < 3; ++k) {
+    Scenario& s = sc[k];
+    s.cfg.net_tiles = static_cast<uint16_t>(stream.size());
+    std::vector<std::vector<uint32_t>> packets;
+    for (const auto& t : stream) {
+      packet::Header h{static_cast<uint8_t>(s.cfg.node - 1), s.cfg.node, t.frame, t.tile, words};
+      packets.push_back(to32(packet::build(h, t.px, 8)));
+    }
+    const Run r = run_frame(boards[k], s.cfg, packets, s.local);
+    const auto want = golden::board_frame(s.cfg, stream, s.local, 8);
+    INFO("board " << k);
+    CHECK(r.out == want.out);
+    CHECK(r.st.frame_done);
+    stream = r.out;
+  }
+  // the chain's result, pixel by pixel: over of the boards' local tiles, board 0 in front
+  for (const auto& t : stream) {
+    for (size_t i = 0; i < words; ++i) {
+      uint64_t acc = 0;
+      bool any = false;
+      for (int k = 0; k < 3; ++k)
+        for (const auto& l : sc[k].local)
+          if (l.tile == t.tile) {
+            acc = any ? golden::over(acc, l.px[i], 8) : l.px[i];
+            any = true;
+          }
+      REQUIRE(any);
+      CHECK(t.px[i] == acc);
+    }
+  }
 }
 
 TEST_CASE("board: random idle and backpressure on rx, DMA and tx change nothing", "[rtl][board]") {
