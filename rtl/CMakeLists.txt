@@ -42,6 +42,18 @@ verilate(sepia_rtl
   PREFIX Vsepia_board_top_traced
   TRACE_FST
   VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_ASSERT)
+# The link's two ends alone, for tests/test_rtl_net.cpp (a transmitter talking to a
+# receiver over a delayed link).
+verilate(sepia_rtl
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_tx.v ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
+  TOP_MODULE sepia_net_tx
+  PREFIX Vsepia_net_tx8
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_ASSERT)
+verilate(sepia_rtl
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_rx.v ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
+  TOP_MODULE sepia_net_rx
+  PREFIX Vsepia_net_rx8
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -GSlotWords=64)
 target_include_directories(sepia_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # `cmake --build build --target lint` runs verilator -Wall over every module.
