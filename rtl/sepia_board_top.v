@@ -68,6 +68,7 @@ module sepia_board_top #(
   wire            desc_valid, desc_ready;
   wire [31:0]     desc_frame;
   wire [15:0]     desc_tile, desc_len;
+  wire [7:0]      desc_dst;
   wire ev_blend, ev_pass_net, ev_pass_local, ev_stale, ev_net_bad, ev_local_bad;
 
   wire            px_valid, px_ready;
@@ -146,6 +147,7 @@ module sepia_board_top #(
     .net_end_i         (net_end),
     .cfg_frame_i       (cfg_frame),
     .cfg_op_i          (cfg_op),
+    .cfg_next_hop_i    (cfg_next_hop),
     .cfg_local_front_i (cfg_local_front),
     .cfg_tile_ids_i    (cfg_tile_ids),
     .cfg_net_tiles_i   (cfg_net_tiles),
@@ -171,6 +173,7 @@ module sepia_board_top #(
     .desc_frame_o      (desc_frame),
     .desc_tile_o       (desc_tile),
     .desc_len_o        (desc_len),
+    .desc_dst_o        (desc_dst),
     .frame_active_o    (frame_active),
     .frame_done_o      (frame_done_o),
     .ev_blend_o        (ev_blend),
@@ -207,12 +210,12 @@ module sepia_board_top #(
     .clk_i          (clk_i),
     .rst_ni         (rst_ni),
     .cfg_node_id_i  (cfg_node_id),
-    .cfg_next_hop_i (cfg_next_hop),
     .desc_valid_i   (desc_valid),
     .desc_ready_o   (desc_ready),
     .desc_frame_i   (desc_frame),
     .desc_tile_i    (desc_tile),
     .desc_len_i     (desc_len),
+    .desc_dst_i     (desc_dst),
     .px_valid_i     (px_valid),
     .px_ready_o     (px_ready),
     .px_data_i      (px_data),

@@ -1,7 +1,7 @@
 `default_nettype none
 // sepia_net_tx: the board's network transmitter. For each tile descriptor (frame, tile id,
-// length) it waits for a credit from the downstream receiver, sends the three header words
-// (host/sepia_packet.h: source cfg_node_id_i, destination cfg_next_hop_i), then `length`
+// length, destination) it waits for a credit from the downstream receiver, sends the three
+// header words (host/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i), then `length`
 // payload words taken from the pixel stream, then the CRC-32 trailer with tlast.
 //
 // Credits: the counter starts at Credits (the receiver's slot count), a packet's header
@@ -21,13 +21,13 @@ module sepia_net_tx #(
   input  wire               clk_i,
   input  wire               rst_ni,
   input  wire [7:0]         cfg_node_id_i,
-  input  wire [7:0]         cfg_next_hop_i,
   // tile descriptors
   input  wire               desc_valid_i,
   output wire               desc_ready_o,
   input  wire [31:0]        desc_frame_i,
   input  wire [15:0]        desc_tile_i,
   input  wire [15:0]        desc_len_i,
+  input  wire [7:0]         desc_dst_i,   // destination node (the frame's next hop)
   // payload pixels, in order
   input  wire               px_valid_i,
   output wire               px_ready_o,
@@ -63,7 +63,7 @@ module sepia_net_tx #(
 
   // Two-deep descriptor queue: entry 0 is the head.
   reg  [1:0]  qn_q;
-  reg  [63:0] q0_q, q1_q;  // {frame, tile, len}
+  reg  [71:0] q0_q, q1_q;  // {dst, frame, tile, len}
   wire        q_push = desc_valid_i && desc_ready_o;
   reg         q_pop;
   assign desc_ready_o = qn_q != 2'd2;
@@ -72,7 +72,7 @@ module sepia_net_tx #(
   reg  [3:0]  credits_q;
   reg  [31:0] crc_q, crc_d;
   reg  [15:0] cnt_q, cnt_d;
-  reg  [63:0] cur_q;
+  reg  [71:0] cur_q;
   wire        tx_fire = tx_tvalid_o && tx_tready_i;
   wire [31:0] crc_next;
   wire        take = state_q == SIdle && qn_q != 2'd0 && credits_q != 4'd0;
@@ -90,7 +90,7 @@ module sepia_net_tx #(
     case (state_q)
       SH0: begin
         tx_tvalid_o = 1'b1;
-        tx_tdata_o  = {{(PixW - 32){1'b0}}, Magic, cfg_node_id_i, cfg_next_hop_i, Version};
+        tx_tdata_o  = {{(PixW - 32){1'b0}}, Magic, cfg_node_id_i, cur_q[71:64], Version};
       end
       SH1: begin
         tx_tvalid_o = 1'b1;
@@ -160,8 +160,9 @@ module sepia_net_tx #(
     if (take) cur_q <= q0_q;
     if (q_pop) q0_q <= q1_q;
     if (q_push) begin
-      if (qn_q == 2'd0 || (qn_q == 2'd1 && q_pop)) q0_q <= {desc_frame_i, desc_tile_i, desc_len_i};
-      else q1_q <= {desc_frame_i, desc_tile_i, desc_len_i};
+      if (qn_q == 2'd0 || (qn_q == 2'd1 && q_pop))
+        q0_q <= {desc_dst_i, desc_frame_i, desc_tile_i, desc_len_i};
+      else q1_q <= {desc_dst_i, desc_frame_i, desc_tile_i, desc_len_i};
     end
   end
 

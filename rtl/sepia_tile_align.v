@@ -17,6 +17,10 @@
 // the last taken (duplicate or out of order), out of range (>= cfg_tile_ids_i) or beyond
 // the frame's count is dropped and counted; likewise a local tile that is out of order or
 // out of range. A network tile of a later frame waits for start_i of its frame.
+// Each tile's descriptor carries the frame's id, length and next hop as configured when
+// the tile starts, and the tile keeps the operator and order it started with, so the host
+// may configure the next frame once frame_done_o is up while this one drains.
+// frame_done_o: both streams finished and the last tile wholly issued to the core.
 // Latency: a tile's first pixel goes out the cycle after both heads are seen (a cycle of
 // decision between tiles). Throughput: one pixel a clock within a tile. Reset (rst_ni low,
 // synchronous) leaves no frame active; start_i begins a frame and clears its state.
@@ -30,6 +34,7 @@ module sepia_tile_align #(
   input  wire               net_end_i,
   input  wire [31:0]        cfg_frame_i,
   input  wire [4:0]         cfg_op_i,
+  input  wire [7:0]         cfg_next_hop_i,
   input  wire               cfg_local_front_i,
   input  wire [15:0]        cfg_tile_ids_i,
   input  wire [15:0]        cfg_net_tiles_i,
@@ -59,6 +64,7 @@ module sepia_tile_align #(
   output wire [31:0]        desc_frame_o,
   output reg  [15:0]        desc_tile_o,
   output wire [15:0]        desc_len_o,
+  output wire [7:0]         desc_dst_o,
   // status and one-cycle event pulses
   output wire               frame_active_o,
   output wire               frame_done_o,
@@ -88,6 +94,8 @@ module sepia_tile_align #(
   reg         net_seen_q, loc_seen_q;
   reg  [15:0] last_net_q, last_loc_q;
   reg  [15:0] word_q, word_d;
+  reg  [4:0]  op_q;     // the operator and order of the tile being streamed,
+  reg         front_q;  // latched at its start
 
   // After net_end_i the network is finished once its buffer is empty.
   wire        net_count_done = net_cnt_q == cfg_net_tiles_i;
@@ -107,8 +115,9 @@ module sepia_tile_align #(
 
   assign desc_frame_o   = cfg_frame_i;
   assign desc_len_o     = cfg_tile_words_i;
+  assign desc_dst_o     = cfg_next_hop_i;
   assign frame_active_o = active_q;
-  assign frame_done_o   = active_q && net_done && loc_done;
+  assign frame_done_o   = active_q && net_done && loc_done && state_q == SIdle;
 
   always @(*) begin
     state_d         = state_q;
@@ -160,9 +169,9 @@ module sepia_tile_align #(
         bl_valid_o  = net_valid_i && loc_valid_i;
         net_ready_o = bl_ready_i && loc_valid_i;
         loc_ready_o = bl_ready_i && net_valid_i;
-        bl_op_o     = cfg_op_i;
-        bl_src_o    = cfg_local_front_i ? loc_data_i : net_data_i;
-        bl_dst_o    = cfg_local_front_i ? net_data_i : loc_data_i;
+        bl_op_o     = op_q;
+        bl_src_o    = front_q ? loc_data_i : net_data_i;
+        bl_dst_o    = front_q ? net_data_i : loc_data_i;
         if (bl_valid_o && bl_ready_i) begin
           word_d = word_q + 16'd1;
           if (loc_end) state_d = SIdle;
@@ -214,6 +223,10 @@ module sepia_tile_align #(
 
   always @(posedge clk_i) begin
     word_q <= word_d;
+    if (ev_blend_o) begin
+      op_q    <= cfg_op_i;
+      front_q <= cfg_local_front_i;
+    end
     if (start_i) begin
       net_cnt_q  <= 16'd0;
       loc_cnt_q  <= 16'd0;

@@ -430,3 +430,41 @@ TEST_CASE("board: FST tracing switched on at run time on the traced model only",
   CHECK(f.good());
   CHECK(f.tellg() > 1000);
 }
+
+TEST_CASE("board: the next frame configured while this one drains keeps each its next hop",
+          "[rtl][board]") {
+  std::mt19937_64 rng(10);
+  Scenario a = make_scenario(rng, 500, BlendOp::kOver, false, 8, 64, 1.0, 1.0);
+  Scenario c = make_scenario(rng, 501, BlendOp::kXor, true, 8, 64, 1.0, 1.0);
+  c.cfg.next_hop = 12;
+  BoardDriver b;
+  b.set_tx_auto_credit(true);
+  b.configure_frame(a.cfg);
+  for (const auto& t : a.net) b.push_rx_packet(packet_of(a.cfg, t));
+  for (const auto& t : a.local)
+    b.push_local_tile(t.tile, std::vector<uint32_t>(t.px.begin(), t.px.end()));
+  for (int i = 0; i < 100000 && !(b.read_csr(csr::kStatus) & 2); ++i) b.run(1);
+  REQUIRE(b.status().frame_done);
+  const uint32_t sent_before = b.read_csr(csr::kTilesOut);
+  CHECK(sent_before < a.net.size());  // the last tile is still on its way
+  b.configure_frame(c.cfg);
+  for (const auto& t : c.net) b.push_rx_packet(packet_of(c.cfg, t));
+  for (const auto& t : c.local)
+    b.push_local_tile(t.tile, std::vector<uint32_t>(t.px.begin(), t.px.end()));
+  b.run(200000);
+  std::vector<BoardTile> out_a, out_c;
+  TxPacket p;
+  while (b.pop_tx_packet(&p)) {
+    const auto q = packet::parse(std::vector<uint64_t>(p.words.begin(), p.words.end()), 8);
+    REQUIRE(q.error == packet::Error::kNone);
+    if (q.header.frame == a.cfg.frame) {
+      CHECK(p.destination == a.cfg.next_hop);
+      out_a.push_back({q.header.frame, q.header.tile, q.payload});
+    } else {
+      CHECK(p.destination == c.cfg.next_hop);
+      out_c.push_back({q.header.frame, q.header.tile, q.payload});
+    }
+  }
+  CHECK(out_a == golden::board_frame(a.cfg, a.net, a.local, 8).out);
+  CHECK(out_c == golden::board_frame(c.cfg, c.net, c.local, 8).out);
+}

@@ -44,7 +44,6 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
   Result r;
   const uint16_t len = static_cast<uint16_t>(tiles[0].px.size());
   tx.cfg_node_id_i = 4;
-  tx.cfg_next_hop_i = 5;
   rx.cfg_node_id_i = 5;
   rx.cfg_tile_words_i = len;
   std::deque<std::pair<uint64_t, std::pair<uint32_t, bool>>> words;  // arrival cycle, word
@@ -73,6 +72,7 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
       tx.desc_frame_i = tiles[desc_pos].frame;
       tx.desc_tile_i = tiles[desc_pos].tile;
       tx.desc_len_i = len;
+      tx.desc_dst_i = 5;
     }
     if (!px_offer && px_tile < tiles.size() && !chance(k.px_idle)) px_offer = true;
     tx.px_valid_i = px_offer;
