@@ -1,6 +1,8 @@
 #include "board.h"
 
+#include <algorithm>
 #include <memory>
+#include <cstdint>
 #include <string>
 
 #include "golden_blend.h"
@@ -8,61 +10,89 @@
 namespace sepia {
 
 Board::Board(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing)
-    : sc_module(name), csr_in("csr_in"), timing_(timing), id_(id), net_(net), local_("local") {
+    : sc_module(name),
+      csr_in("csr_in"),
+      timing_(timing),
+      id_(id),
+      net_(net),
+      local_("local"),
+      tx_("tx", kTxCredits) {
   SC_HAS_PROCESS(Board);
   SC_THREAD(run);
+  SC_THREAD(transmit);
 }
 
-void Board::run() {
-  std::vector<uint32_t> out;
+void Board::transmit() {
   for (;;) {
-    const FrameConfigPtr cfg = csr_in.read();
-    on_frame(cfg->frame);
-    for (int id : *cfg->active_tiles) {
-      const bool local = cfg->has_local[static_cast<size_t>(id)];
-      TilePtr net = cfg->head ? nullptr : net_.inbox(id_).take(cfg->frame, id);
-      TilePtr loc = local ? local_.take(cfg->frame, id) : nullptr;
-      TilePtr result;
-      if (net && loc) {
-        if (net->px.size() != loc->px.size()) {
-          SC_REPORT_ERROR(name(), ("tile " + std::to_string(id) + " of frame " +
-                                   std::to_string(cfg->frame) +
-                                   ": network and local tiles differ in size")
-                                      .c_str());
-          return;
-        }
-        out.assign(net->px.size(), 0);
-        const auto& front = cfg->local_front ? loc->px : net->px;
-        const auto& back = cfg->local_front ? net->px : loc->px;
-        blend(front.data(), back.data(), out.data(), out.size());
-        auto t = std::make_shared<Tile>();
-        t->frame = cfg->frame;
-        t->tile_id = id;
-        t->px = out;
-        result = t;
-        ++blended_;
-      } else if (net || loc) {
-        result = net ? net : loc;  // nothing to blend with: pass through
-        ++passed_;
-      } else {
-        // The head has no data for this tile: it starts the stream with a transparent one.
-        auto t = std::make_shared<Tile>();
-        t->frame = cfg->frame;
-        t->tile_id = id;
-        t->px.assign(static_cast<size_t>((*cfg->tile_pixels)[static_cast<size_t>(id)]), 0);
-        result = t;
-        ++passed_;
-      }
-      net_.send(id_, cfg->next_hop, result);
-    }
+    Outgoing o = tx_.read();
+    if (o.ready > sc_core::sc_time_stamp()) wait(o.ready - sc_core::sc_time_stamp());
+    net_.send(id_, o.dst, std::move(o.tile));
   }
 }
 
-void BoardModel::blend(const uint32_t* front, const uint32_t* back, uint32_t* out, size_t n) {
-  for (size_t i = 0; i < n; ++i) out[i] = golden::over8(front[i], back[i]);
-  const uint64_t c = n + timing_.pipeline_latency_cycles;
-  cycles_ += c;
-  wait(timing_.clock_period * static_cast<double>(c));
+void Board::run() {
+  for (;;) {
+    const FrameConfigPtr cfg = csr_in.read();
+    run_frame(*cfg);
+  }
+}
+
+void BoardModel::run_frame(const FrameConfig& cfg) {
+  size_t i = 0, j = 0;
+  const size_t nn = cfg.net_tiles.size(), nl = cfg.local_tiles.size();
+  while (i < nn || j < nl) {
+    const int id_net = i < nn ? cfg.net_tiles[i] : INT32_MAX;
+    const int id_loc = j < nl ? cfg.local_tiles[j] : INT32_MAX;
+    TilePtr out;
+    if (id_net == id_loc) {
+      const TilePtr net = take_net(cfg.frame, id_net);
+      const TilePtr loc = take_local(cfg.frame, id_loc);
+      if (net->px.size() != loc->px.size()) {
+        SC_REPORT_ERROR(name(), ("tile " + std::to_string(id_net) + " of frame " +
+                                 std::to_string(cfg.frame) +
+                                 ": network and local tiles differ in size")
+                                    .c_str());
+        return;
+      }
+      const auto& front = cfg.local_front ? loc->px : net->px;
+      const auto& back = cfg.local_front ? net->px : loc->px;
+      auto t = std::make_shared<Tile>();
+      t->frame = cfg.frame;
+      t->tile_id = id_net;
+      t->px.resize(front.size());
+      for (size_t k = 0; k < front.size(); ++k) t->px[k] = golden::over8(front[k], back[k]);
+      out = t;
+      ++blended_;
+      ++i;
+      ++j;
+    } else if (id_net < id_loc) {
+      out = take_net(cfg.frame, id_net);
+      ++passed_;
+      ++i;
+    } else {
+      out = take_local(cfg.frame, id_loc);
+      ++passed_;
+      ++j;
+    }
+    // A full tile (edge tiles are padded) framed as a packet, one word a clock.
+    const uint64_t words =
+        static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size + timing_.packet_overhead_cycles;
+    const sc_core::sc_time stream = timing_.clock_period * static_cast<double>(words);
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    const sc_core::sc_time blend =
+        timing_.clock_period *
+        static_cast<double>(static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size +
+                            timing_.pipeline_latency_cycles);
+    const sc_core::sc_time rx_end = std::max(now, rx_free_) + stream;
+    const sc_core::sc_time blend_end = std::max(rx_end, blend_free_) + blend;
+    const sc_core::sc_time tx_end = std::max(blend_end, tx_free_) + stream;
+    rx_free_ = rx_end;
+    blend_free_ = blend_end;
+    tx_free_ = tx_end;
+    cycles_ += words;
+    wait(rx_end - now);
+    send(cfg, std::move(out), tx_end);
+  }
 }
 
 }  // namespace sepia

@@ -1,12 +1,12 @@
 // A Sepia-2 board: the per-frame tile protocol shared by every fidelity level.
 //
 // Per frame the host driver writes the board's CSRs (a FrameConfig), then DMAs the local
-// tiles it has. For each tile of the frame's active list, in order, the board takes the
-// network tile (none at the head of the stream), pairs it with the local tile of the same
-// frame and tile id if the host has one, blends them (local in front or behind), passes
-// the network tile through if not, and sends the result to the next hop. How a tile is
-// blended, and how long it takes, is the fidelity level's: BoardModel (golden pixels,
-// modeled cycles) or BoardRtl (the Verilated core, clocked in batches).
+// tiles it has. The board merges the two ascending streams of tiles: a network tile and
+// the local tile of the same frame and id are blended (local in front or behind), a tile
+// only one stream has passes through, and each result goes to the next hop. How that
+// happens, and how long it takes, is the fidelity level's: BoardModel (the merge below,
+// golden pixels, modeled cycles) or BoardRtl (the Verilated board top, clocked in
+// batches).
 #pragma once
 
 #include <systemc>
@@ -21,6 +21,7 @@ namespace sepia {
 struct BoardTiming {
   sc_core::sc_time clock_period = sc_core::sc_time(15152, sc_core::SC_PS);  // 66 MHz
   uint64_t pipeline_latency_cycles = 10;  // sepia_blend_core at 8 bits: width + 2 stages
+  uint64_t packet_overhead_cycles = 4;    // 3 header words and the CRC trailer
   uint64_t quantum_cycles = 256;         // rtl only: cycles between synchronisations
 };
 
@@ -36,34 +37,61 @@ class Board : public sc_core::sc_module {
   uint64_t cycles() const { return cycles_; }
   uint64_t tiles_blended() const { return blended_; }
   uint64_t tiles_passed() const { return passed_; }
+  uint64_t errors() const { return errors_; }  // tiles the board dropped or flagged
 
  protected:
-  // Blends n pixels: out = front over back. Advances simulated time by the cycles spent
-  // and adds them to cycles_.
-  virtual void blend(const uint32_t* front, const uint32_t* back, uint32_t* out, size_t n) = 0;
-  // Called when the host's CSR writes for a frame take effect.
-  virtual void on_frame(int frame) { (void)frame; }
+  // One frame, from the CSR writes to the last tile sent.
+  virtual void run_frame(const FrameConfig& cfg) = 0;
+  TilePtr take_net(int frame, int id) { return net_.inbox(id_).take(frame, id); }
+  TilePtr take_local(int frame, int id) { return local_.take(frame, id); }
+  TilePtr take_local_if_arrived(int frame, int id) { return local_.try_take(frame, id); }
+  // Queues a tile for the next hop, to leave no earlier than `ready` (when the board has
+  // finished transmitting it); blocks while the transmitter holds kTxCredits tiles not yet
+  // on the wire (the board's output credits).
+  void send(const FrameConfig& cfg, TilePtr t,
+            const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME) {
+    tx_.write({cfg.next_hop, std::move(t), ready});
+  }
+  bool tx_full() const { return tx_.num_free() == 0; }
+  static constexpr int kTxCredits = 2;
+  TileMailbox& net_inbox() { return net_.inbox(id_); }
 
   BoardTiming timing_;
   uint64_t cycles_ = 0;
+  uint64_t blended_ = 0, passed_ = 0, errors_ = 0;
 
  private:
   void run();
+  void transmit();
+
+  struct Outgoing {
+    int dst = 0;
+    TilePtr tile;
+    sc_core::sc_time ready;
+  };
+  friend std::ostream& operator<<(std::ostream& os, const Outgoing& o) { return os << o.tile; }
 
   int id_;
   Network& net_;
   TileMailbox local_;
-  uint64_t blended_ = 0, passed_ = 0;
+  sc_core::sc_fifo<Outgoing> tx_;
 };
 
-// Golden pixels; cycles as the RTL takes them stall-free (n + pipeline latency a tile).
+// The merge with golden pixels, timed as the board top streams it, in three store-and-
+// forward stages that overlap from tile to tile: receive (a full tile framed as a packet,
+// one word a clock; the CRC is checked before any pixel is used), blend (a pixel a clock
+// plus the core's latency, into the transmit buffer), transmit (one word a clock). The RTL's own timing is measured against this
+// (tests/test_sc_end_to_end.cpp bounds the difference).
 class BoardModel final : public Board {
  public:
   using Board::Board;
   const char* fidelity() const override { return "model"; }
 
  protected:
-  void blend(const uint32_t* front, const uint32_t* back, uint32_t* out, size_t n) override;
+  void run_frame(const FrameConfig& cfg) override;
+
+ private:
+  sc_core::sc_time rx_free_, blend_free_, tx_free_;  // when each stage can take a tile
 };
 
 }  // namespace sepia

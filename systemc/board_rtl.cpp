@@ -2,48 +2,145 @@
 
 #include <stdexcept>
 
+#include "sepia_packet.h"
+
 namespace sepia {
+namespace {
+
+std::vector<uint64_t> padded_words(const Tile& t, const FrameConfig& cfg) {
+  std::vector<uint64_t> w(static_cast<size_t>(cfg.tile_size) * cfg.tile_size, 0);
+  for (size_t i = 0; i < t.px.size(); ++i) w[i] = t.px[i];
+  return w;
+}
+
+}  // namespace
 
 BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing,
                    const BoardTrace& trace)
-    : Board(name, id, net, timing),
-      trace_(trace),
-      core_(trace.path.empty() ? make_blend_core_rtl(8) : make_blend_core_rtl_traced()) {
-  if (core_->latency_cycles() != timing.pipeline_latency_cycles) {
-    throw std::logic_error("board timing's pipeline latency does not match the RTL core's");
-  }
-  if (!trace_.path.empty()) core_->open_trace(trace_.path);
-}
-
-void BoardRtl::on_frame(int frame) {
+    : Board(name, id, net, timing), trace_(trace), board_(!trace.path.empty()) {
+  board_.set_tx_auto_credit(true);  // the wrapper's tx queue holds the board's credits
   if (!trace_.path.empty()) {
-    core_->set_tracing(frame >= trace_.first_frame && frame <= trace_.last_frame);
+    board_.open_trace(trace_.path);
+    board_.trace(false);
   }
 }
 
-void BoardRtl::blend(const uint32_t* front, const uint32_t* back, uint32_t* out, size_t n) {
-  front_.assign(front, front + n);
-  back_.assign(back, back + n);
-  out_.assign(n, 0);
-  if (sc_core::sc_time_stamp() < batch_end_) wait(batch_end_ - sc_core::sc_time_stamp());
-  // Waveform time is the simulated time, in picoseconds.
-  core_->set_trace_time(static_cast<uint64_t>(sc_core::sc_time_stamp().to_seconds() * 1e12 + 0.5),
-                        static_cast<uint64_t>(timing_.clock_period.to_seconds() * 1e12 + 0.5));
-  core_->begin(front_.data(), back_.data(), out_.data(), n);
-  uint64_t spent = 0;
-  while (!core_->done()) {
-    const uint64_t k = core_->run(timing_.quantum_cycles);
-    spent += k;
-    cycles_ += k;
-    wait(timing_.clock_period * static_cast<double>(k));
-    batch_end_ = sc_core::sc_time_stamp() +
-                 timing_.clock_period * static_cast<double>(timing_.quantum_cycles - k);
-    if (spent > kTileCycleLimit) {
-      SC_REPORT_ERROR(name(), "blend core hung: a tile did not finish within the cycle limit");
+void BoardRtl::clock(uint64_t max_cycles) {
+  const uint64_t k = board_.run(max_cycles);
+  cycles_ += k;
+  if (k) wait(timing_.clock_period * static_cast<double>(k));
+}
+
+void BoardRtl::run_frame(const FrameConfig& cfg) {
+  const size_t words = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
+  if (words > BoardDriver::kSlotWords) {
+    SC_REPORT_ERROR(name(), ("tile of " + std::to_string(words) + " pixels exceeds the board's " +
+                             std::to_string(BoardDriver::kSlotWords) +
+                             "-word receive slot: use --tile 16 or less at rtl")
+                                .c_str());
+    return;
+  }
+  if (!trace_.path.empty()) {
+    board_.trace(cfg.frame >= trace_.first_frame && cfg.frame <= trace_.last_frame);
+  }
+  golden::BoardFrameConfig bc;
+  bc.op = golden::BlendOp::kOver;
+  bc.local_front = cfg.local_front;
+  bc.node = static_cast<uint8_t>(id() & 0xff);
+  bc.next_hop = static_cast<uint8_t>(cfg.next_hop & 0xff);
+  bc.frame = static_cast<uint32_t>(cfg.frame);
+  bc.tile_words = static_cast<uint16_t>(words);
+  bc.tile_ids = static_cast<uint16_t>(cfg.tile_pixels->size());
+  bc.net_tiles = static_cast<uint16_t>(cfg.net_tiles.size());
+  bc.local_tiles = static_cast<uint16_t>(cfg.local_tiles.size());
+  const uint64_t c0 = board_.cycles();
+  board_.configure_frame(bc);
+  cycles_ += board_.cycles() - c0;
+  wait(timing_.clock_period * static_cast<double>(board_.cycles() - c0));
+
+  // The tiles out: the union of both streams, ascending.
+  size_t expected = 0;
+  for (size_t i = 0, j = 0; i < cfg.net_tiles.size() || j < cfg.local_tiles.size(); ++expected) {
+    const int a = i < cfg.net_tiles.size() ? cfg.net_tiles[i] : INT32_MAX;
+    const int b = j < cfg.local_tiles.size() ? cfg.local_tiles[j] : INT32_MAX;
+    if (a <= b) ++i;
+    if (b <= a) ++j;
+  }
+  const uint64_t drain = 2 * words + 64;  // cycles a fed tile needs to come out
+  size_t fed_net = 0, fed_local = 0, sent = 0;
+  uint64_t idle = 0, spent = 0;  // cycles since the last tile out; cycles this frame
+  while (sent < expected) {
+    bool fed = false;
+    while (fed_net < cfg.net_tiles.size()) {
+      const TilePtr t = net_inbox().try_take(cfg.frame, cfg.net_tiles[fed_net]);
+      if (!t) break;
+      packet::Header h;
+      h.source = 0;
+      h.destination = bc.node;
+      h.frame = bc.frame;
+      h.tile = static_cast<uint16_t>(t->tile_id);
+      h.length = bc.tile_words;
+      const auto pkt = packet::build(h, padded_words(*t, cfg), BoardDriver::kWidth);
+      board_.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));
+      ++fed_net;
+      fed = true;
+    }
+    while (fed_local < cfg.local_tiles.size()) {
+      const TilePtr t = take_local_if_arrived(cfg.frame, cfg.local_tiles[fed_local]);
+      if (!t) break;
+      const auto w = padded_words(*t, cfg);
+      board_.push_local_tile(static_cast<uint16_t>(t->tile_id),
+                             std::vector<uint32_t>(w.begin(), w.end()));
+      ++fed_local;
+      fed = true;
+    }
+    if (fed) idle = 0;
+    uint64_t clocked = 0;
+    if (idle < drain || board_.rx_pending() > 0 || board_.local_pending() > 0) {
+      const uint64_t before = board_.cycles();
+      clock(timing_.quantum_cycles);
+      clocked = board_.cycles() - before;
+      spent += clocked;
+    }
+    bool out = false;
+    TxPacket p;
+    while (board_.pop_tx_packet(&p)) {
+      const std::vector<uint64_t> w(p.words.begin(), p.words.end());
+      const packet::Parsed parsed = packet::parse(w, BoardDriver::kWidth);
+      if (parsed.error != packet::Error::kNone || parsed.header.frame != bc.frame) {
+        // A board that sends a broken packet is a bug the run must stop on.
+        SC_REPORT_ERROR(name(), (std::string("board sent a bad packet: ") +
+                                 packet::error_name(parsed.error))
+                                    .c_str());
+        return;
+      }
+      auto t = std::make_shared<Tile>();
+      t->frame = cfg.frame;
+      t->tile_id = parsed.header.tile;
+      const size_t n = static_cast<size_t>((*cfg.tile_pixels)[t->tile_id]);
+      t->px.resize(n);
+      for (size_t i = 0; i < n; ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
+      send(cfg, std::move(t));
+      ++sent;
+      out = true;
+    }
+    // A board that stopped by itself (quiescent) before the frame is out is idle too.
+    idle = out ? 0 : idle + (clocked ? clocked : drain);
+    if (sent < expected && idle >= drain && board_.rx_pending() == 0 &&
+        board_.local_pending() == 0) {
+      // Nothing in flight can come out before more input arrives: gate the clock.
+      wait(net_inbox().arrival_event() | local_inbox().arrival_event());
+    }
+    if (spent > kFrameCycleLimit) {
+      SC_REPORT_ERROR(name(), "board hung: a frame did not finish within the cycle limit");
       return;
     }
   }
-  for (size_t i = 0; i < n; ++i) out[i] = static_cast<uint32_t>(out_[i]);
+  const BoardStatus st = board_.status();
+  blended_ = st.blended;
+  passed_ = st.pass_net + st.pass_local;
+  errors_ = st.crc_errors + st.header_errors + st.length_errors + st.overflows + st.rx_drops +
+             st.stale + st.net_bad + st.local_bad;
 }
 
 }  // namespace sepia

@@ -1,18 +1,24 @@
-// The Sepia-2 board at rtl fidelity: the Verilated blend core, clocked in batches.
+// The Sepia-2 board at rtl fidelity: the Verilated board top (rtl/sepia_board_top.v:
+// network rx with CRC and credits, tile alignment, blend core, network tx, CSRs), driven
+// through BoardDriver and clocked in batches.
 //
-// The core is clocked by a plain C++ loop for `quantum_cycles` at a time, and SystemC
-// time advances by that many clock periods between batches (temporal decoupling): one
-// synchronisation per quantum, not one event per cycle. The price is timing accuracy:
-// when a tile finishes k cycles into a batch, the board is next synchronised only at the
-// batch's end, so work that arrives in the remaining quantum - k cycles waits for it (an
-// idle core is clock-gated: those cycles are waited, not clocked). Quantum 1 is exact.
+// Per frame the wrapper writes the CSRs, then feeds the board the network tiles (as
+// ServerNet-II packets, host/sepia_packet.h) and the local tiles (DMA) as they arrive in
+// simulated time, clocks it `quantum_cycles` at a time with SystemC time advancing by as
+// many clock periods between batches (temporal decoupling), and sends the packets it
+// transmits on to the next hop. Tiles are padded to the full tile_size^2 words the board
+// is configured for (transparent padding blends exactly) and cut back on the way out.
+//
+// Accuracy costs of the quantum: new input is fed only at batch boundaries, and a batch
+// started runs to its end. When the board has had nothing to do for a drain window, its
+// clock is gated: the wrapper waits for the next arrival instead of clocking idle cycles.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "blend_rtl.h"
 #include "board.h"
+#include "board_driver.h"
 
 namespace sepia {
 
@@ -27,18 +33,18 @@ class BoardRtl final : public Board {
   BoardRtl(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing,
            const BoardTrace& trace = {});
   const char* fidelity() const override { return "rtl"; }
-  uint64_t handshake_violations() const { return core_->handshake_violations(); }
+  uint64_t handshake_violations() const { return board_.handshake_violations(); }
+  BoardStatus status() { return board_.status(); }
 
  protected:
-  void blend(const uint32_t* front, const uint32_t* back, uint32_t* out, size_t n) override;
-  void on_frame(int frame) override;
+  void run_frame(const FrameConfig& cfg) override;
 
  private:
+  void clock(uint64_t max_cycles);
+
   BoardTrace trace_;
-  std::unique_ptr<BlendRtl> core_;
-  std::vector<uint64_t> front_, back_, out_;
-  sc_core::sc_time batch_end_ = sc_core::SC_ZERO_TIME;  // end of the batch last clocked
-  static constexpr uint64_t kTileCycleLimit = 1u << 24;  // longer is a hang
+  BoardDriver board_;
+  static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang
 };
 
 }  // namespace sepia

@@ -1,5 +1,6 @@
 #include "cluster_top.h"
 
+#include <set>
 #include <stdexcept>
 
 
@@ -41,22 +42,23 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
     for (int t = 0; t < scene.grid.count(); ++t) {
       pixels->push_back(scene.grid.tile_width(t) * scene.grid.tile_height(t));
     }
+    // The stream into stage k carries the tiles that stages 0..k-1 touch.
+    std::set<int> carried;
     for (size_t k = 0; k < plan.chain.size(); ++k) {
       const int n = plan.chain[k];
       const NodeBasePlane& bp = scene.nodes[static_cast<size_t>(n)];
       auto c = std::make_shared<FrameConfig>();
       c->frame = scene.frame;
-      c->active_tiles = active;
+      c->net_tiles.assign(carried.begin(), carried.end());
+      c->local_tiles = tiles_touched(bp, scene.grid);
       c->tile_pixels = pixels;
-      c->has_local.assign(static_cast<size_t>(scene.grid.count()), false);
-      for (int t : tiles_touched(bp, scene.grid)) c->has_local[static_cast<size_t>(t)] = true;
+      c->tile_size = scene.grid.tile_size;
       c->local_front = plan.local_front;
-      c->head = k == 0;
       c->next_hop = k + 1 < plan.chain.size() ? plan.chain[k + 1] : display_id;
+      carried.insert(c->local_tiles.begin(), c->local_tiles.end());
       HostFrame hf;
       hf.samples = bp.samples;
-      for (int t : *active) {
-        if (!c->has_local[static_cast<size_t>(t)]) continue;
+      for (int t : c->local_tiles) {
         auto tile = std::make_shared<Tile>();
         tile->frame = scene.frame;
         tile->tile_id = t;

@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
       const double cosim = r.rtl_board_cycles / r.sim_wall_seconds;
       const double loop = sepia::plain_loop_cycles_per_second(
           std::min<uint64_t>(std::max<uint64_t>(r.rtl_board_cycles, 1u << 18), 1u << 22),
-          static_cast<uint64_t>(opt.tile_size) * opt.tile_size);
+          static_cast<unsigned>(opt.tile_size * opt.tile_size));
       speed = {{"cosim_rtl_cycles_per_second", cosim},
                {"plain_loop_cycles_per_second", loop},
                {"ratio", loop > 0 ? cosim / loop : 0.0},

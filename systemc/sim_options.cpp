@@ -66,7 +66,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       ->check(CLI::Range(1, 100000));
   app.add_option("--image", image,
                  "Final image size in pixels, WIDTHxHEIGHT (the SBP itself for 'layers')");
-  app.add_option("--tile", opts.tile_size, "Tile edge in pixels (SBP tiles stream one by one)")
+  app.add_option("--tile", opts.tile_size,
+                 "Tile edge in pixels (SBP tiles stream one by one); at most 16 when a board "
+                 "runs at rtl (the board's receive slot holds 256 pixels)")
       ->check(CLI::Range(1, 1024));
   app.add_option("--fidelity", opts.fidelity,
                  "golden: pixels from the C++ golden model, no timing; model: SystemC "
@@ -148,6 +150,12 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       err = "--rtl-boards: board " + std::to_string(b) + " does not exist (--nodes " +
             std::to_string(opts.nodes) + ")";
     }
+  }
+  const bool any_rtl = opts.fidelity == "rtl" || opts.fidelity == "auto" ||
+                       !opts.rtl_boards.empty() || !opts.trace_path.empty();
+  if (err.empty() && any_rtl && opts.tile_size > 16) {
+    err = "--tile " + std::to_string(opts.tile_size) +
+          ": rtl boards take tiles of at most 16x16 (their receive slot holds 256 pixels)";
   }
   if (!opts.rtl_boards.empty() && opts.fidelity == "golden" && err.empty()) {
     err = "--rtl-boards needs --fidelity model or rtl (golden runs no boards)";

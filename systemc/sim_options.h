@@ -20,7 +20,7 @@ struct SimOptions {
   int nodes = 4;
   int frames = 1;
   int width = 256, height = 256;
-  int tile_size = 32;
+  int tile_size = 16;  // the board's receive slot holds 256 pixels
   std::string fidelity = "rtl";       // golden | model | rtl | auto
   bool full_sbp = false;              // send every SBP tile, not just the touched ones
   std::vector<int> rtl_boards;        // boards at rtl whatever the default

@@ -5,29 +5,54 @@
 #include <random>
 #include <vector>
 
-#include "blend_rtl.h"
+#include "board_driver.h"
+#include "sepia_packet.h"
 
 namespace sepia {
 
-double plain_loop_cycles_per_second(uint64_t pixels, uint64_t chunk, int repeats) {
+double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int repeats) {
+  constexpr unsigned kTiles = 16;
   std::mt19937_64 rng(42);
-  chunk = std::max<uint64_t>(1, std::min(chunk, pixels));
-  std::vector<uint64_t> front(chunk), back(chunk), out(chunk);
-  for (uint64_t i = 0; i < chunk; ++i) {
-    front[i] = rng() & 0xffffffffu;
-    back[i] = rng() & 0xffffffffu;
+  std::vector<std::vector<uint64_t>> net(kTiles);
+  std::vector<std::vector<uint32_t>> local(kTiles);
+  for (unsigned t = 0; t < kTiles; ++t) {
+    for (unsigned i = 0; i < tile_words; ++i) {
+      net[t].push_back(rng() & 0xffffffffu);
+      local[t].push_back(static_cast<uint32_t>(rng()));
+    }
   }
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) {
-    auto core = make_blend_core_rtl(8);
-    const uint64_t c0 = core->cycles();
+    BoardDriver board;
+    board.set_tx_auto_credit(true);
     const auto t0 = std::chrono::steady_clock::now();
-    for (uint64_t done = 0; done < pixels; done += chunk) {
-      core->begin(front.data(), back.data(), out.data(), chunk);
-      core->run(~uint64_t{0});
+    const uint64_t c0 = board.cycles();
+    for (uint32_t frame = 0; board.cycles() - c0 < cycles; ++frame) {
+      golden::BoardFrameConfig cfg;
+      cfg.node = 1;
+      cfg.next_hop = 2;
+      cfg.frame = frame;
+      cfg.tile_words = static_cast<uint16_t>(tile_words);
+      cfg.tile_ids = kTiles;
+      cfg.net_tiles = cfg.local_tiles = kTiles;
+      board.configure_frame(cfg);
+      for (unsigned t = 0; t < kTiles; ++t) {
+        packet::Header h;
+        h.destination = 1;
+        h.frame = frame;
+        h.tile = static_cast<uint16_t>(t);
+        h.length = static_cast<uint16_t>(tile_words);
+        const auto pkt = packet::build(h, net[t], BoardDriver::kWidth);
+        board.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));
+        board.push_local_tile(static_cast<uint16_t>(t), local[t]);
+      }
+      while (!board.quiescent()) board.run(1u << 20);
+      TxPacket p;
+      while (board.pop_tx_packet(&p)) {
+      }
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rates.push_back(s > 0 ? (core->cycles() - c0) / s : 0);
+    rates.push_back(s > 0 ? (board.cycles() - c0) / s : 0);
   }
   std::sort(rates.begin(), rates.end());
   return rates[rates.size() / 2];

@@ -16,15 +16,18 @@ struct Tile {
 };
 using TilePtr = std::shared_ptr<const Tile>;
 
-// What the host driver writes into a board's CSRs for one frame.
+// What the host driver writes into a board's CSRs for one frame. The SBP stream carries,
+// in ascending tile id order, the tiles the boards before this one touch; the board
+// blends a local tile into the network tile of the same id, passes the others through,
+// and inserts its own tiles the stream did not carry, in order.
 struct FrameConfig {
   int frame = 0;
-  std::shared_ptr<const std::vector<int>> active_tiles;  // the tiles the stream carries, in order
-  std::vector<bool> has_local;  // by tile id: the host DMAs this tile
+  std::vector<int> net_tiles;    // ascending: the tiles the network brings (none at the head)
+  std::vector<int> local_tiles;  // ascending: the tiles the host DMAs
   std::shared_ptr<const std::vector<int>> tile_pixels;  // by tile id: pixels in the tile
-  bool local_front = false;     // local tile in front of the stream
-  bool head = false;            // first board of the stream: nothing arrives from the network
-  int next_hop = 0;             // network node the result goes to
+  int tile_size = 32;            // edge of a full tile
+  bool local_front = false;      // local tile in front of the stream
+  int next_hop = 0;              // network node the result goes to
 };
 using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 

@@ -16,6 +16,14 @@ void TileMailbox::post(TilePtr tile, const sc_core::sc_time& arrival) {
   arrived_.notify(at - now);
 }
 
+TilePtr TileMailbox::try_take(int frame, int tile_id) {
+  auto it = pending_.find(Key{frame, tile_id});
+  if (it == pending_.end() || it->second.arrival > sc_core::sc_time_stamp()) return nullptr;
+  TilePtr t = std::move(it->second.tile);
+  pending_.erase(it);
+  return t;
+}
+
 TilePtr TileMailbox::take(int frame, int tile_id) {
   const Key key{frame, tile_id};
   for (;;) {

@@ -20,6 +20,10 @@ class TileMailbox : public sc_core::sc_module {
   void post(TilePtr tile, const sc_core::sc_time& arrival);
   // Blocks the calling thread until tile (frame, id) has arrived, then removes it.
   TilePtr take(int frame, int tile_id);
+  // The tile if it has arrived (and removes it), else null; never blocks.
+  TilePtr try_take(int frame, int tile_id);
+  // Notified whenever a posted tile arrives.
+  const sc_core::sc_event& arrival_event() const { return arrived_.default_event(); }
   size_t pending() const { return pending_.size(); }
   uint64_t duplicates() const { return duplicates_; }
 

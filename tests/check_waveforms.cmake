@@ -17,6 +17,11 @@ if(NOT rc EQUAL 0)
 endif()
 # Full names from the VCD header: scope path + variable name.
 string(REGEX REPLACE "\\$enddefinitions.*" "" header "${vcd}")
+# VCD short ids may be '\', ';', '[' or ']', which CMake lists treat specially.
+string(REPLACE "\\" "_" header "${header}")
+string(REPLACE ";" "_" header "${header}")
+string(REPLACE "[" "_" header "${header}")
+string(REPLACE "]" "_" header "${header}")
 string(REPLACE "\n" ";" lines "${header}")
 set(scope "")
 set(names "")

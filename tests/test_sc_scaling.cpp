@@ -27,7 +27,7 @@ Scaled make(int nodes) {
   rs.threads = 1;
   Scaled s;
   OrbitSpec orbit{ViewParams{20.0, 15.0}, 10.0, 4};
-  for (auto& vf : render_volume_frames(scene, orbit, {PartitionKind::Bricks, nodes}, rs, 32)) {
+  for (auto& vf : render_volume_frames(scene, orbit, {PartitionKind::Bricks, nodes}, rs, 16)) {
     s.plans.push_back(plan_pipeline(vf.scene, false));
     s.golden.push_back(golden_compose_sbp(vf.scene, s.plans.back()));
     s.frames.push_back(std::move(vf.scene));

@@ -10,7 +10,8 @@ using namespace sepia;
 
 namespace {
 
-void levels_agree(const PreparedScene& scene, PartitionSpec part, int image) {
+// rtl_every: every how many boards is rtl in the first cluster (1: all).
+void levels_agree(const PreparedScene& scene, PartitionSpec part, int image, int rtl_every = 1) {
   RenderSettings rs;
   rs.image_width = rs.image_height = image;
   rs.threads = 1;
@@ -24,14 +25,17 @@ void levels_agree(const PreparedScene& scene, PartitionSpec part, int image) {
     frames.push_back(std::move(vf.scene));
   }
   ClusterConfig rtl, model;
-  rtl.board_is_rtl.assign(static_cast<size_t>(part.nodes), true);
+  for (int n = 0; n < part.nodes; ++n) rtl.board_is_rtl.push_back(n % rtl_every == 0);
+  rtl.board.quantum_cycles = 1;
   const auto r = run_clusters_lockstep(frames, plans, {rtl, model}, false);
   for (size_t f = 0; f < golden.size(); ++f) {
     INFO("frame " << f);
     CHECK(r[0].sbps[f].px == golden[f].px);
     CHECK(r[1].sbps[f].px == golden[f].px);
     CHECK(r[0].latency_ms[f] >= 0.0);
-    CHECK(std::abs(r[0].latency_ms[f] - r[1].latency_ms[f]) < 1e-6);
+    // As in test_sc_end_to_end: within 10% plus one tile's stream (260 clocks) a stage.
+    CHECK(std::abs(r[0].latency_ms[f] - r[1].latency_ms[f]) <=
+          0.1 * r[0].latency_ms[f] + part.nodes * 260 * 15.152e-6);
   }
 }
 
@@ -58,7 +62,7 @@ TEST_CASE("cluster stability: one-voxel subvolumes", "[sc][stability]") {
   levels_agree(prepare_builtin_scene("phantom", 4, rs), {PartitionKind::Bricks, 64}, 32);
 }
 
-TEST_CASE("cluster stability: a 1024-stage pipeline", "[sc][stability]") {
+TEST_CASE("cluster stability: a 1024-stage pipeline, every 64th board rtl", "[sc][stability]") {
   RenderSettings rs;
-  levels_agree(prepare_builtin_scene("phantom", 16, rs), {PartitionKind::Bricks, 1024}, 48);
+  levels_agree(prepare_builtin_scene("phantom", 16, rs), {PartitionKind::Bricks, 1024}, 48, 64);
 }

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Speed against accuracy, from scratch, in one run on one machine: four CSV files and
+# four PNG charts under OUT (default build/sweep):
+#   1. renderer.csv / renderer_pareto.png: time per frame against PSNR vs the float64
+#      reference, per renderer mode, on the phantom and the MRI head;
+#   2. blend_depth.csv / blend_depth.png: PSNR of an N-stage blend against the one-volume
+#      image for N = 1..1024 and channel widths 8, 12, 16, with the board's yosys
+#      resources per width (synth.csv) beside it;
+#   3. simulation.csv / simulation.png: wall time per frame against timing error (frame
+#      latency against rtl at quantum 1) per fidelity level and quantum, and what the
+#      automatic fidelity and the touched SBP region save;
+#   4. orbit.csv / orbit.png: PSNR across a full orbit, principal-axis switches marked.
+# Takes about 10 minutes on 2 cores.
+#
+#   scripts/sweep.sh [BUILD_DIR] [OUT]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${1:-build}
+OUT=${2:-$BUILD/sweep}
+SIM=$BUILD/sepia-sim
+for exe in "$SIM" "$BUILD/bench/sweep_renderer" "$BUILD/bench/sweep_blend_depth"; do
+  [ -x "$exe" ] || { echo "sweep.sh: $exe not found: build first (README command 1)" >&2; exit 1; }
+done
+command -v gnuplot > /dev/null || { echo "sweep.sh: gnuplot not found: run scripts/setup.sh" >&2; exit 1; }
+rm -rf "$OUT"
+mkdir -p "$OUT/runs"
+log() { echo "sweep: $*" >&2; }
+
+scalar() {  # scalar FILE KEY: a scalar from report.json (nlohmann dump, one key a line)
+  sed -n "s/^  \"$2\": \([^,]*\),\{0,1\}$/\1/p" "$1" | head -1 | tr -d '"'
+}
+array() {  # array FILE KEY: the elements of a flat array, one a line
+  awk -v k="\"$2\": \\[" '$0 ~ k {on=1; next} on && /^  \]/ {on=0} on {gsub(/[ ",]/, ""); print}' "$1"
+}
+
+log "1/4 renderer modes (phantom and brainsmall, 256x256, 5 views)"
+"$BUILD/bench/sweep_renderer" > "$OUT/renderer.csv"
+
+log "2/4 blending depth, N = 1..1024, widths 8/12/16"
+"$BUILD/bench/sweep_blend_depth" > "$OUT/blend_depth.csv"
+if scripts/synth_report.sh "$OUT/synth.csv" > "$OUT/synth.txt" 2>&1; then
+  log "    yosys resources per width: $(tail -n +2 "$OUT/synth.csv" | tr '\n' ' ')"
+else
+  log "    yosys synthesis failed (see $OUT/synth.txt): chart 2 without resources"
+  echo "width,lut,ff,dsp,bram" > "$OUT/synth.csv"
+fi
+
+log "3/4 simulation: fidelity levels and quanta (phantom, 8 nodes, 4 frames)"
+SCENE=(--nodes 8 --frames 4 --orbit-deg 20 --image 256x256 --no-reference --quiet)
+run() {  # run LABEL ARGS...: one sepia-sim run, its report in runs/LABEL
+  local label=$1; shift
+  "$SIM" "${SCENE[@]}" --out "$OUT/runs/$label" "$@" > "$OUT/runs/$label.log" 2>&1 ||
+    { echo "sweep.sh: sepia-sim $* failed, see $OUT/runs/$label.log" >&2; exit 1; }
+}
+run rtl_q1 --fidelity rtl --quantum 1
+for q in 16 256 4096 65536; do run "rtl_q$q" --fidelity rtl --quantum "$q"; done
+run model --fidelity model
+run auto --fidelity auto
+run golden --fidelity golden
+run rtl_q256_full_sbp --fidelity rtl --quantum 256 --full-sbp
+run model_full_sbp --fidelity model --full-sbp
+array "$OUT/runs/rtl_q1/report.json" frame_latency_ms > "$OUT/runs/reference_latency.txt"
+echo "config,wall_ms_per_frame,timing_error_us,bitexact,board_cycles,rtl_board_cycles,same_pixels_as_rtl_q1" > "$OUT/simulation.csv"
+for label in rtl_q1 rtl_q16 rtl_q256 rtl_q4096 rtl_q65536 model auto golden rtl_q256_full_sbp model_full_sbp; do
+  r="$OUT/runs/$label/report.json"
+  frames=$(scalar "$r" frames)
+  if [ "$label" = golden ]; then
+    wall=$(scalar "$r" golden_wall_seconds); err=nan
+  else
+    wall=$(scalar "$r" sim_wall_seconds)
+    err=$(array "$r" frame_latency_ms | paste - "$OUT/runs/reference_latency.txt" |
+          awk '{d = $1 - $2; s += (d < 0 ? -d : d); n++} END {printf "%.3f", 1000 * s / n}')
+  fi
+  same=yes
+  for f in "$OUT/runs/rtl_q1"/frame_*.png; do
+    cmp -s "$f" "$OUT/runs/$label/$(basename "$f")" || same=no
+  done
+  printf "%s,%.4f,%s,%s,%s,%s,%s\n" "$label" "$(awk -v w="$wall" -v f="$frames" 'BEGIN{print 1000 * w / f}')" \
+    "$err" "$(scalar "$r" bitexact_vs_golden)" "$(scalar "$r" board_cycles)" \
+    "$(scalar "$r" rtl_board_cycles)" "$same" >> "$OUT/simulation.csv"
+done
+
+log "4/4 orbit: 72 views, 5 degrees apart, against the float64 reference"
+"$SIM" --nodes 8 --frames 72 --orbit-deg 5 --yaw 0 --pitch 20 --fidelity golden --image 128x128 \
+  --quiet --out "$OUT/runs/orbit" > "$OUT/runs/orbit.log" 2>&1 ||
+  { echo "sweep.sh: the orbit run failed, see $OUT/runs/orbit.log" >&2; exit 1; }
+paste -d, <(array "$OUT/runs/orbit/report.json" yaw_deg_per_frame) \
+          <(array "$OUT/runs/orbit/report.json" psnr_vs_reference_db_per_frame) \
+          <(array "$OUT/runs/orbit/report.json" principal_axis_per_frame) |
+  { echo "yaw_deg,psnr_db,principal_axis"; cat; } > "$OUT/orbit.csv"
+
+log "charts"
+MACHINE="$(date -u +%Y-%m-%d), $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
+gnuplot -e "out='$OUT'; machine='$MACHINE'" scripts/sweep_charts.gp
+log "done: $OUT/{renderer,blend_depth,simulation,orbit}.{csv,png}"

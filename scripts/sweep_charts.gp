@@ -1,0 +1,53 @@
+# The four charts of scripts/sweep.sh, from its CSV files. Variables: out, machine.
+set terminal pngcairo size 900,560 font "sans,11"
+set datafile separator ","
+set key outside right top
+set grid
+
+# 1. Renderer: time against accuracy, per mode.
+set output out."/renderer_pareto.png"
+set title "Software VolumePro: speed against accuracy, 256x256 (".machine.")"
+set xlabel "time per frame (ms, median of 5 views x 3)"
+set ylabel "PSNR vs float64 reference (dB)"
+set logscale x
+plot out."/renderer.csv" using ($1 eq "phantom" ? $3 : 1/0):4:2 with labels left offset 0.5,0.3 font ",8" notitle, \
+     '' using ($1 eq "phantom" ? $3 : 1/0):4 with points pt 7 ps 1.3 title "phantom 128^3", \
+     '' using ($1 eq "brainsmall" ? $3 : 1/0):4:2 with labels left offset 0.5,-0.5 font ",8" notitle, \
+     '' using ($1 eq "brainsmall" ? $3 : 1/0):4 with points pt 5 ps 1.3 title "brainsmall.den"
+unset logscale x
+
+# 2. Blending depth: PSNR against pipeline depth per channel width, resources beside.
+set output out."/blend_depth.png"
+set title "Blending N stages at W bits against the one-volume image (".machine.")"
+set xlabel "pipeline stages N (bricks of a 64^3 phantom)"
+set ylabel "PSNR (dB)"
+set logscale x 2
+res(w) = system(sprintf("awk -F, '$1==%d {printf \"%%s LUT, %%s FF, %%s DSP\", $2, $3, $4}' %s/synth.csv", w, out))
+plot 40 with lines dt 2 lc rgb "gray" title "40 dB", \
+     out."/blend_depth.csv" using ($2==8 ? $1 : 1/0):3 with linespoints pt 7 title "8 bit: ".res(8), \
+     '' using ($2==12 ? $1 : 1/0):3 with linespoints pt 5 title "12 bit: ".res(12), \
+     '' using ($2==16 ? $1 : 1/0):3 with linespoints pt 9 title "16 bit: ".res(16)
+unset logscale x
+
+# 3. Simulation: wall time against timing error.
+set output out."/simulation.png"
+set title "Co-simulation: wall time against timing error, 8 nodes (".machine.")"
+set xlabel "wall time per frame (ms, SystemC run)"
+set ylabel "frame latency error vs rtl at quantum 1 (us)"
+set logscale x
+set yrange [-50:*]
+plot out."/simulation.csv" using 2:($3 == $3 ? $3 : 1/0):1 every ::1 with labels left offset 0.6,0.4 font ",9" notitle, \
+     '' using 2:($3 == $3 ? $3 : 1/0) every ::1 with points pt 7 ps 1.4 title "runs"
+unset logscale x
+set yrange [*:*]
+
+# 4. Orbit: PSNR around a full turn, principal-axis switches marked.
+set output out."/orbit.png"
+set title "PSNR across an orbit, pitch 20, 8 bricks (".machine.")"
+set xlabel "yaw (degrees)"
+set ylabel "PSNR vs float64 reference (dB)"
+set xrange [0:360]
+set xtics 45
+do for [a in "45 135 225 315"] { set arrow from a, graph 0 to a, graph 1 nohead dt 3 lc rgb "red" }
+set label 1 "red: principal-axis switches (x <-> z)" at graph 0.02, graph 0.05 tc rgb "red"
+plot out."/orbit.csv" using 1:2 every ::1 with linespoints pt 7 ps 0.6 title "final image"
