@@ -1,5 +1,5 @@
 # The four charts of scripts/sweep.sh, from its CSV files. Variables: out, machine.
-set terminal pngcairo size 900,560 font "sans,11"
+set terminal pngcairo size 900,560 font "sans,11" noenhanced
 set datafile separator ","
 set key outside right top
 set grid
@@ -10,16 +10,16 @@ set title "Software VolumePro: speed against accuracy, 256x256 (".machine.")"
 set xlabel "time per frame (ms, median of 5 views x 3)"
 set ylabel "PSNR vs float64 reference (dB)"
 set logscale x
-plot out."/renderer.csv" using ($1 eq "phantom" ? $3 : 1/0):4:2 with labels left offset 0.5,0.3 font ",8" notitle, \
-     '' using ($1 eq "phantom" ? $3 : 1/0):4 with points pt 7 ps 1.3 title "phantom 128^3", \
-     '' using ($1 eq "brainsmall" ? $3 : 1/0):4:2 with labels left offset 0.5,-0.5 font ",8" notitle, \
-     '' using ($1 eq "brainsmall" ? $3 : 1/0):4 with points pt 5 ps 1.3 title "brainsmall.den"
+plot out."/renderer.csv" using (strcol(1) eq "phantom" ? $3 : 1/0):4:(strcol(2)) with labels left offset 0.5,0.3 font ",8" notitle, \
+     '' using (strcol(1) eq "phantom" ? $3 : 1/0):4 with points pt 7 ps 1.3 title "phantom 128^3", \
+     '' using (strcol(1) eq "brainsmall" ? $3 : 1/0):4:(strcol(2)) with labels left offset 0.5,-0.5 font ",8" notitle, \
+     '' using (strcol(1) eq "brainsmall" ? $3 : 1/0):4 with points pt 5 ps 1.3 title "brainsmall.den"
 unset logscale x
 
 # 2. Blending depth: PSNR against pipeline depth per channel width, resources beside.
 set output out."/blend_depth.png"
 set title "Blending N stages at W bits against the one-volume image (".machine.")"
-set xlabel "pipeline stages N (bricks of a 64^3 phantom)"
+set xlabel "pipeline stages N (slabs of a 48x48x1024 fog column, every ray crosses all N)"
 set ylabel "PSNR (dB)"
 set logscale x 2
 res(w) = system(sprintf("awk -F, '$1==%d {printf \"%%s LUT, %%s FF, %%s DSP\", $2, $3, $4}' %s/synth.csv", w, out))
@@ -33,13 +33,11 @@ unset logscale x
 set output out."/simulation.png"
 set title "Co-simulation: wall time against timing error, 8 nodes (".machine.")"
 set xlabel "wall time per frame (ms, SystemC run)"
-set ylabel "frame latency error vs rtl at quantum 1 (us)"
-set logscale x
-set yrange [-50:*]
-plot out."/simulation.csv" using 2:($3 == $3 ? $3 : 1/0):1 every ::1 with labels left offset 0.6,0.4 font ",9" notitle, \
-     '' using 2:($3 == $3 ? $3 : 1/0) every ::1 with points pt 7 ps 1.4 title "runs"
-unset logscale x
-set yrange [*:*]
+set ylabel "1 + mean frame latency error vs rtl at quantum 1 (us)"
+set logscale xy
+plot out."/simulation.csv" using 2:($3 == $3 ? 1 + $3 : 1/0):(strcol(1)) every ::1 with labels left offset 0.6,0.4 font ",9" notitle, \
+     '' using 2:($3 == $3 ? 1 + $3 : 1/0) every ::1 with points pt 7 ps 1.4 title "runs (golden: no timing)"
+unset logscale xy
 
 # 4. Orbit: PSNR around a full turn, principal-axis switches marked.
 set output out."/orbit.png"
