@@ -42,7 +42,6 @@ ImageRgba8 to8(const std::vector<uint64_t>& px, int width, int height, unsigned 
   return out;
 }
 
-
 // Density varies across and along the column, so colour and opacity vary per sample.
 Volume fog_column() {
   Volume v(48, 48, 1024);
@@ -73,8 +72,8 @@ int main() {
   const ViewParams view{0.0, 0.0};
   const FrameGeometry g = factorize(scene, view, rs);
   const ShearWarpOptions opt = shear_warp_options(rs);
-  const ImageRgbaF whole = render_sbp_float(scene.classified, g, whole_volume(g.dims),
-                                            scene.shading, opt);
+  const ImageRgbaF whole =
+      render_sbp_float(scene.classified, g, whole_volume(g.dims), scene.shading, opt);
   const ImageRgba8 truth = to8(quantize(whole, 16), whole.width, whole.height, 16);
   std::printf("nodes,width,psnr_db,max_abs_err\n");
   for (int nodes = 1; nodes <= 1024; nodes *= 2) {

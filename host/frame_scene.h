@@ -12,8 +12,8 @@ namespace sepia {
 
 // A node's rendered base plane: a rectangle of the SBP.
 struct NodeBasePlane {
-  int x0 = 0, y0 = 0;  // offset in the SBP
-  ImageRgba8 img;      // premultiplied RGBA8; may be empty (0x0): the node sees nothing
+  int x0 = 0, y0 = 0;    // offset in the SBP
+  ImageRgba8 img;        // premultiplied RGBA8; may be empty (0x0): the node sees nothing
   uint64_t samples = 0;  // resampled voxels, for the renderer's modeled time
 };
 

@@ -1,8 +1,7 @@
 #include "layer_scene.h"
 
-#include <glm/glm.hpp>
-
 #include <cmath>
+#include <glm/glm.hpp>
 
 namespace sepia {
 
@@ -14,7 +13,8 @@ std::vector<ImageRgba8> make_layer_scene(int layers, int width, int height) {
   const double radius = 0.3 * std::min(width, height);
   for (int i = 0; i < layers; ++i) {
     const double phase = 2.0 * M_PI * i / std::max(layers, 1);
-    const glm::dvec2 centre = size * 0.5 + glm::dvec2(std::cos(phase), std::sin(phase)) * radius * 0.6;
+    const glm::dvec2 centre =
+        size * 0.5 + glm::dvec2(std::cos(phase), std::sin(phase)) * radius * 0.6;
     const glm::dvec3 colour = kPalette[i % 6];
     const double peak_alpha = 0.35 + 0.5 * ((i * 37) % 10) / 10.0;
     ImageRgba8 img(width, height);

@@ -30,9 +30,8 @@ void write_png(const std::string& path, int w, int h, int color_type, int channe
     throw std::runtime_error("libpng: error writing '" + path + "'");
   }
   png_init_io(png, f.get());
-  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
-               color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, color_type,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < h; ++y) {
     png_write_row(png, bytes.data() + static_cast<size_t>(y) * w * channels);
@@ -46,7 +45,8 @@ void write_png(const std::string& path, int w, int h, int color_type, int channe
 void write_png_over_black(const ImageRgba8& img, const std::string& path) {
   std::vector<unsigned char> bytes(static_cast<size_t>(img.width) * img.height * 3);
   for (size_t i = 0; i < img.px.size(); ++i) {
-    for (int c = 0; c < 3; ++c) bytes[i * 3 + c] = static_cast<unsigned char>(channel8(img.px[i], c));
+    for (int c = 0; c < 3; ++c)
+      bytes[i * 3 + c] = static_cast<unsigned char>(channel8(img.px[i], c));
   }
   write_png(path, img.width, img.height, PNG_COLOR_TYPE_RGB, 3, bytes);
 }
@@ -54,7 +54,8 @@ void write_png_over_black(const ImageRgba8& img, const std::string& path) {
 void write_png_rgba(const ImageRgba8& img, const std::string& path) {
   std::vector<unsigned char> bytes(static_cast<size_t>(img.width) * img.height * 4);
   for (size_t i = 0; i < img.px.size(); ++i) {
-    for (int c = 0; c < 4; ++c) bytes[i * 4 + c] = static_cast<unsigned char>(channel8(img.px[i], c));
+    for (int c = 0; c < 4; ++c)
+      bytes[i * 4 + c] = static_cast<unsigned char>(channel8(img.px[i], c));
   }
   write_png(path, img.width, img.height, PNG_COLOR_TYPE_RGBA, 4, bytes);
 }

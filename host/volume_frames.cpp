@@ -24,11 +24,10 @@ std::vector<VolumeFrame> render_volume_frames(const PreparedScene& scene, const 
     for (const VoxelBox& b : p.boxes) {
       // The VolumePro resamples every voxel of its subvolume once per frame.
       const glm::ivec3 size = b.hi - b.lo;
-      const uint64_t samples = static_cast<uint64_t>(size.x) * size.y * size.z *
-                               static_cast<uint64_t>(rs.supersample);
-      vf.scene.nodes.push_back(
-          crop_to_content(render_sbp(scene.classified, vf.geometry, b, scene.shading, opt),
-                          samples));
+      const uint64_t samples =
+          static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample);
+      vf.scene.nodes.push_back(crop_to_content(
+          render_sbp(scene.classified, vf.geometry, b, scene.shading, opt), samples));
     }
     vf.scene.order = visibility_order(p, vf.geometry);
     frames.push_back(std::move(vf));

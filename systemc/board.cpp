@@ -1,8 +1,8 @@
 #include "board.h"
 
 #include <algorithm>
-#include <memory>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "golden_blend.h"
@@ -48,10 +48,10 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
       const TilePtr net = take_net(cfg.frame, id_net);
       const TilePtr loc = take_local(cfg.frame, id_loc);
       if (net->px.size() != loc->px.size()) {
-        SC_REPORT_ERROR(name(), ("tile " + std::to_string(id_net) + " of frame " +
-                                 std::to_string(cfg.frame) +
-                                 ": network and local tiles differ in size")
-                                    .c_str());
+        SC_REPORT_ERROR(
+            name(), ("tile " + std::to_string(id_net) + " of frame " + std::to_string(cfg.frame) +
+                     ": network and local tiles differ in size")
+                        .c_str());
         return;
       }
       const auto& front = cfg.local_front ? loc->px : net->px;

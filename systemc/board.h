@@ -22,7 +22,7 @@ struct BoardTiming {
   sc_core::sc_time clock_period = sc_core::sc_time(15152, sc_core::SC_PS);  // 66 MHz
   uint64_t pipeline_latency_cycles = 10;  // sepia_blend_core at 8 bits: width + 2 stages
   uint64_t packet_overhead_cycles = 4;    // 3 header words and the CRC trailer
-  uint64_t quantum_cycles = 256;         // rtl only: cycles between synchronisations
+  uint64_t quantum_cycles = 256;          // rtl only: cycles between synchronisations
 };
 
 class Board : public sc_core::sc_module {
@@ -80,8 +80,8 @@ class Board : public sc_core::sc_module {
 // The merge with golden pixels, timed as the board top streams it, in three store-and-
 // forward stages that overlap from tile to tile: receive (a full tile framed as a packet,
 // one word a clock; the CRC is checked before any pixel is used), blend (a pixel a clock
-// plus the core's latency, into the transmit buffer), transmit (one word a clock). The RTL's own timing is measured against this
-// (tests/test_sc_end_to_end.cpp bounds the difference).
+// plus the core's latency, into the transmit buffer), transmit (one word a clock). The RTL's own
+// timing is measured against this (tests/test_sc_end_to_end.cpp bounds the difference).
 class BoardModel final : public Board {
  public:
   using Board::Board;

@@ -109,9 +109,9 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       const packet::Parsed parsed = packet::parse(w, BoardDriver::kWidth);
       if (parsed.error != packet::Error::kNone || parsed.header.frame != bc.frame) {
         // A board that sends a broken packet is a bug the run must stop on.
-        SC_REPORT_ERROR(name(), (std::string("board sent a bad packet: ") +
-                                 packet::error_name(parsed.error))
-                                    .c_str());
+        SC_REPORT_ERROR(
+            name(),
+            (std::string("board sent a bad packet: ") + packet::error_name(parsed.error)).c_str());
         return;
       }
       auto t = std::make_shared<Tile>();
@@ -140,7 +140,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   blended_ = st.blended;
   passed_ = st.pass_net + st.pass_local;
   errors_ = st.crc_errors + st.header_errors + st.length_errors + st.overflows + st.rx_drops +
-             st.stale + st.net_bad + st.local_bad;
+            st.stale + st.net_bad + st.local_bad;
 }
 
 }  // namespace sepia

@@ -108,17 +108,15 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (size_t i = 0; i < tops.size(); ++i) {
     if (!tops[i]->display().complete()) {
-      throw std::runtime_error("simulation stopped at " + sc_time_stamp().to_string() +
-                               " with the display holding " +
-                               std::to_string(tops[i]->display().completion_times().size()) +
-                               " of " + std::to_string(jobs[i].frames->size()) +
-                               " frames (a hang or a lost tile)");
+      throw std::runtime_error(
+          "simulation stopped at " + sc_time_stamp().to_string() + " with the display holding " +
+          std::to_string(tops[i]->display().completion_times().size()) + " of " +
+          std::to_string(jobs[i].frames->size()) + " frames (a hang or a lost tile)");
     }
   }
   std::vector<ClusterResult> results;
   for (size_t i = 0; i < tops.size(); ++i) {
-    results.push_back(
-        measure(*tops[i], jobs[i].cfg, static_cast<int>(jobs[i].frames->size())));
+    results.push_back(measure(*tops[i], jobs[i].cfg, static_cast<int>(jobs[i].frames->size())));
     results.back().sim_wall_seconds = wall;
   }
   return results;

@@ -10,18 +10,18 @@
 namespace sepia {
 
 struct ClusterResult {
-  std::vector<ImageRgba8> sbps;        // the display's SBP of each frame
-  std::vector<double> latency_ms;      // frame tick to the display's last tile
-  std::vector<double> completion_ms;   // simulated time each frame completed
-  double simulated_fps = 0;            // sustained frame rate (see cluster_run.cpp)
-  std::string busiest_resource;        // network link, board blend or rendering
-  bool tick_bound = true;              // the rate is the frame tick's (within 1%)
-  double link_utilization_max = 0;     // busiest link's busy time / simulated time
-  uint64_t board_cycles = 0;           // summed over boards
-  uint64_t rtl_board_cycles = 0;       // of those, clocked in the Verilated RTL
+  std::vector<ImageRgba8> sbps;       // the display's SBP of each frame
+  std::vector<double> latency_ms;     // frame tick to the display's last tile
+  std::vector<double> completion_ms;  // simulated time each frame completed
+  double simulated_fps = 0;           // sustained frame rate (see cluster_run.cpp)
+  std::string busiest_resource;       // network link, board blend or rendering
+  bool tick_bound = true;             // the rate is the frame tick's (within 1%)
+  double link_utilization_max = 0;    // busiest link's busy time / simulated time
+  uint64_t board_cycles = 0;          // summed over boards
+  uint64_t rtl_board_cycles = 0;      // of those, clocked in the Verilated RTL
   uint64_t packets = 0, contention_waits = 0;
   double simulated_seconds = 0;
-  double sim_wall_seconds = 0;         // wall time of the SystemC run alone
+  double sim_wall_seconds = 0;  // wall time of the SystemC run alone
   int network_levels = 0;
 };
 

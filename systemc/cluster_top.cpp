@@ -3,7 +3,6 @@
 #include <set>
 #include <stdexcept>
 
-
 namespace sepia {
 
 ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScene>& frames,
@@ -76,10 +75,9 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
     const std::string id = std::to_string(n);
     csr_links_.push_back(std::make_unique<sc_core::sc_fifo<FrameConfigPtr>>(
         ("csr" + id).c_str(), static_cast<int>(frames.size())));
-    hosts_.push_back(std::make_unique<HostNode>(("host" + id).c_str(),
-                                                std::move(host_frames[static_cast<size_t>(n)]),
-                                                boards_[static_cast<size_t>(n)]->local_inbox(),
-                                                cfg.host));
+    hosts_.push_back(std::make_unique<HostNode>(
+        ("host" + id).c_str(), std::move(host_frames[static_cast<size_t>(n)]),
+        boards_[static_cast<size_t>(n)]->local_inbox(), cfg.host));
     hosts_.back()->csr_out(*csr_links_.back());
     boards_[static_cast<size_t>(n)]->csr_in(*csr_links_.back());
   }

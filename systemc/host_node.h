@@ -17,7 +17,7 @@ namespace sepia {
 
 struct HostTiming {
   sc_core::sc_time frame_period = sc_core::sc_time(1.0 / 30.0, sc_core::SC_SEC);
-  double samples_per_second = 500e6;  // VolumePro 500
+  double samples_per_second = 500e6;          // VolumePro 500
   double pci_bytes_per_second = 528e6 * 0.8;  // 64 bit x 66 MHz at 80% bus efficiency
   sc_core::sc_time dma_setup = sc_core::sc_time(1, sc_core::SC_US);
   sc_core::sc_time csr_write = sc_core::sc_time(500, sc_core::SC_NS);  // per frame config

@@ -12,87 +12,13 @@
 
 #include "cluster_run.h"
 #include "frame_scene.h"
-#include "layer_scene.h"
 #include "png_io.h"
-#include "volume_frames.h"
+#include "sim_frames.h"
 #include "sim_options.h"
 #include "speed_anchor.h"
 
 // libsystemc.so references sc_main; this program's main() does not call it.
 extern "C" int sc_main(int, char**) { return 1; }
-
-namespace {
-
-// What the host side produces for the run: the cluster's frames and, for a volume, what
-// the display needs to warp them and the reference to hold them against.
-struct SceneFrames {
-  std::string name;
-  std::vector<sepia::FrameScene> scenes;
-  std::vector<sepia::VolumeFrame> volume_frames;  // empty for 'layers'
-  std::unique_ptr<sepia::PreparedScene> prepared;
-  sepia::RenderSettings rs;
-};
-
-SceneFrames build_frames(const sepia::SimOptions& opt) {
-  SceneFrames out;
-  if (opt.volume_path.empty() && opt.scene == "layers") {
-    out.name = "layers";
-    for (int f = 0; f < opt.frames; ++f) {
-      out.scenes.push_back(
-          sepia::layer_frame_scene(opt.nodes, opt.width, opt.height, opt.tile_size, f));
-    }
-    return out;
-  }
-  out.rs.image_width = opt.width;
-  out.rs.image_height = opt.height;
-  out.rs.mode = opt.render_mode == "fixed" ? sepia::RenderMode::Fixed : sepia::RenderMode::Float;
-  if (opt.volume_path.empty()) {
-    out.name = opt.scene;
-    out.prepared = std::make_unique<sepia::PreparedScene>(
-        sepia::prepare_builtin_scene(opt.scene, opt.volume_size, out.rs));
-  } else {
-    out.name = opt.volume_path;
-    const std::string stem = std::filesystem::path(opt.volume_path).stem().string();
-    sepia::Volume v = sepia::load_volume(opt.volume_path);
-    out.prepared = std::make_unique<sepia::PreparedScene>(
-        sepia::prepare_scene(std::move(v), sepia::default_transfer_function(stem), out.rs));
-  }
-  if (!opt.transfer_function.empty()) {
-    out.prepared = std::make_unique<sepia::PreparedScene>(sepia::prepare_scene(
-        std::move(out.prepared->volume), sepia::load_transfer_function(opt.transfer_function),
-        out.rs));
-  }
-  sepia::OrbitSpec orbit;
-  orbit.first_view.yaw_deg = opt.yaw_deg;
-  orbit.first_view.pitch_deg = opt.pitch_deg;
-  orbit.orbit_deg = opt.orbit_deg;
-  orbit.frames = opt.frames;
-  const sepia::PartitionSpec part{sepia::parse_partition_kind(opt.partition), opt.nodes};
-  out.volume_frames = sepia::render_volume_frames(
-      *out.prepared, orbit, part, out.rs, opt.tile_size, [&](int f) {
-        if (!opt.quiet && opt.frames > 4) {
-          std::fprintf(stderr, "sepia-sim: rendered frame %d/%d\n", f + 1, opt.frames);
-        }
-      });
-  for (const auto& vf : out.volume_frames) out.scenes.push_back(vf.scene);
-  return out;
-}
-
-// Every node's base plane widened to the whole SBP: each node then sends every tile.
-void widen_to_full_sbp(std::vector<sepia::FrameScene>& scenes) {
-  for (auto& s : scenes) {
-    for (auto& bp : s.nodes) {
-      sepia::ImageRgba8 full(s.grid.width, s.grid.height, 0);
-      for (int y = 0; y < bp.img.height; ++y) {
-        for (int x = 0; x < bp.img.width; ++x) full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
-      }
-      bp.img = std::move(full);
-      bp.x0 = bp.y0 = 0;
-    }
-  }
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   sepia::SimOptions opt;
@@ -103,15 +29,15 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     fs::create_directories(opt.out_dir);
     std::cout << "sepia-sim: "
-              << (opt.volume_path.empty() ? "scene '" + opt.scene + "'" : opt.volume_path)
-              << ", " << opt.nodes << " nodes (" << opt.partition << "), " << opt.width << "x"
-              << opt.height << ", " << opt.frames << " frame(s), " << opt.topology
-              << " network, fidelity " << opt.fidelity;
+              << (opt.volume_path.empty() ? "scene '" + opt.scene + "'" : opt.volume_path) << ", "
+              << opt.nodes << " nodes (" << opt.partition << "), " << opt.width << "x" << opt.height
+              << ", " << opt.frames << " frame(s), " << opt.topology << " network, fidelity "
+              << opt.fidelity;
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
-    SceneFrames sf = build_frames(opt);
-    if (opt.full_sbp) widen_to_full_sbp(sf.scenes);
+    sepia::SceneFrames sf = sepia::build_frames(opt);
+    if (opt.full_sbp) sepia::widen_to_full_sbp(sf.scenes);
     const auto& frames = sf.scenes;
     std::vector<sepia::PipelinePlan> plans;
     std::vector<sepia::ImageRgba8> golden;
@@ -144,10 +70,11 @@ int main(int argc, char** argv) {
         const std::string path =
             opt.trace_boards.size() == 1
                 ? p.string()
-                : (p.parent_path() / (p.stem().string() + ".b" + std::to_string(b) +
-                                      p.extension().string()))
+                : (p.parent_path() /
+                   (p.stem().string() + ".b" + std::to_string(b) + p.extension().string()))
                       .string();
-        cfg.traces[static_cast<size_t>(b)] = sepia::BoardTrace{path, opt.trace_first, opt.trace_last};
+        cfg.traces[static_cast<size_t>(b)] =
+            sepia::BoardTrace{path, opt.trace_first, opt.trace_last};
         trace_paths.push_back(path);
       }
       r = sepia::run_cluster(frames, plans, cfg, !opt.quiet);
@@ -202,8 +129,9 @@ int main(int argc, char** argv) {
                {"plain_loop_cycles_per_second", loop},
                {"ratio", loop > 0 ? cosim / loop : 0.0},
                {"note", "cosim counts only rtl boards' cycles over the SystemC run's wall time"}};
-      std::printf("  simulation speed: co-sim %.2f M rtl cycles/s, plain C++ loop %.2f M/s, ratio %.2f\n",
-                  cosim / 1e6, loop / 1e6, loop > 0 ? cosim / loop : 0.0);
+      std::printf(
+          "  simulation speed: co-sim %.2f M rtl cycles/s, plain C++ loop %.2f M/s, ratio %.2f\n",
+          cosim / 1e6, loop / 1e6, loop > 0 ? cosim / loop : 0.0);
     }
 
     nlohmann::json report;
@@ -211,7 +139,8 @@ int main(int argc, char** argv) {
     report["partition"] = opt.partition;
     report["render_mode"] = opt.render_mode;
     report["reference_paths"] = references;
-    report["psnr_vs_reference_db"] = psnrs.empty() ? nlohmann::json(nullptr) : nlohmann::json(psnr_min);
+    report["psnr_vs_reference_db"] =
+        psnrs.empty() ? nlohmann::json(nullptr) : nlohmann::json(psnr_min);
     report["psnr_vs_reference_db_per_frame"] = psnrs;
     report["frames"] = opt.frames;
     report["nodes"] = opt.nodes;
@@ -262,13 +191,15 @@ int main(int argc, char** argv) {
     std::ofstream(report_path) << report.dump(2) << "\n";
 
     if (opt.fidelity != "golden") {
-      std::printf("  simulated %.1f frames/s (%s; busiest: %s), latency %.2f ms, busiest link %.0f%%\n",
-                  r.simulated_fps, r.tick_bound ? "bound by the frame tick" : "resource bound",
-                  r.busiest_resource.c_str(), r.latency_ms.back(), 100 * r.link_utilization_max);
+      std::printf(
+          "  simulated %.1f frames/s (%s; busiest: %s), latency %.2f ms, busiest link %.0f%%\n",
+          r.simulated_fps, r.tick_bound ? "bound by the frame tick" : "resource bound",
+          r.busiest_resource.c_str(), r.latency_ms.back(), 100 * r.link_utilization_max);
     }
     std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
                 static_cast<unsigned long long>(r.board_cycles), wall, r.sim_wall_seconds);
-    if (!psnrs.empty()) std::printf("  PSNR vs float64 reference: %.2f dB (worst frame)\n", psnr_min);
+    if (!psnrs.empty())
+      std::printf("  PSNR vs float64 reference: %.2f dB (worst frame)\n", psnr_min);
     std::printf("  bit-exact vs golden: %s\n  wrote %zu PNG(s) and %s\n", bitexact ? "yes" : "NO",
                 images.size() + references.size(), report_path.c_str());
     return bitexact ? 0 : 1;

@@ -1,7 +1,6 @@
 #include "sim_options.h"
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 namespace sepia {
@@ -132,11 +131,13 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       err = "--trace-frames: '" + trace_frames + "' is not A:B with 0 <= A <= B (e.g. 2:3)";
     }
   }
-  if (err.empty() && opts.trace_path.empty() && (!trace_frames.empty() || !opts.trace_boards.empty())) {
+  if (err.empty() && opts.trace_path.empty() &&
+      (!trace_frames.empty() || !opts.trace_boards.empty())) {
     err = "--trace-frames and --trace-boards need --trace FILE.fst";
   }
   if (err.empty() && !opts.trace_path.empty()) {
-    if (opts.fidelity == "golden") err = "--trace needs --fidelity model or rtl (golden runs no boards)";
+    if (opts.fidelity == "golden")
+      err = "--trace needs --fidelity model or rtl (golden runs no boards)";
     if (opts.trace_boards.empty()) opts.trace_boards.push_back(0);
     for (int b : opts.trace_boards) {
       if (err.empty() && b >= opts.nodes) {

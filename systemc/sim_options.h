@@ -16,11 +16,11 @@ struct SimOptions {
   std::string partition = "bricks";
   double yaw_deg = 30.0, pitch_deg = 20.0, orbit_deg = 0.0;
   std::string render_mode = "float";
-  bool reference = true;          // float64 reference render and PSNR per frame
+  bool reference = true;  // float64 reference render and PSNR per frame
   int nodes = 4;
   int frames = 1;
   int width = 256, height = 256;
-  int tile_size = 16;  // the board's receive slot holds 256 pixels
+  int tile_size = 16;                 // the board's receive slot holds 256 pixels
   std::string fidelity = "rtl";       // golden | model | rtl | auto
   bool full_sbp = false;              // send every SBP tile, not just the touched ones
   std::vector<int> rtl_boards;        // boards at rtl whatever the default
@@ -28,9 +28,9 @@ struct SimOptions {
   uint64_t quantum_cycles = 256;
   double frame_hz = 30.0;
   bool quiet = false;
-  std::string trace_path;           // FST file; empty: no waveforms
+  std::string trace_path;  // FST file; empty: no waveforms
   int trace_first = 0, trace_last = 1 << 30;
-  std::vector<int> trace_boards;    // default with --trace: board 0
+  std::vector<int> trace_boards;  // default with --trace: board 0
 };
 
 // Parses argv into opts. Returns -1 to go on, else the exit code to return now (0 after

@@ -25,9 +25,9 @@ struct FrameConfig {
   std::vector<int> net_tiles;    // ascending: the tiles the network brings (none at the head)
   std::vector<int> local_tiles;  // ascending: the tiles the host DMAs
   std::shared_ptr<const std::vector<int>> tile_pixels;  // by tile id: pixels in the tile
-  int tile_size = 32;            // edge of a full tile
-  bool local_front = false;      // local tile in front of the stream
-  int next_hop = 0;              // network node the result goes to
+  int tile_size = 32;                                   // edge of a full tile
+  bool local_front = false;                             // local tile in front of the stream
+  int next_hop = 0;                                     // network node the result goes to
 };
 using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 

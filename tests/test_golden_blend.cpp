@@ -1,6 +1,5 @@
 // The golden model's arithmetic against hand-computed values and exact rational rounding.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "golden_blend.h"
@@ -15,11 +14,11 @@ TEST_CASE("mul_round: hand-computed 8-bit values", "[golden]") {
   CHECK(mul_round(0, 255, 8) == 0);
   CHECK(mul_round(255, 255, 8) == 255);
   CHECK(mul_round(255, 1, 8) == 1);
-  CHECK(mul_round(128, 128, 8) == 64);   // 64.25
-  CHECK(mul_round(1, 127, 8) == 0);      // 0.498
-  CHECK(mul_round(1, 128, 8) == 1);      // 0.502
-  CHECK(mul_round(200, 100, 8) == 78);   // 78.43
-  CHECK(mul_round(51, 5, 8) == 1);       // exactly 1
+  CHECK(mul_round(128, 128, 8) == 64);  // 64.25
+  CHECK(mul_round(1, 127, 8) == 0);     // 0.498
+  CHECK(mul_round(1, 128, 8) == 1);     // 0.502
+  CHECK(mul_round(200, 100, 8) == 78);  // 78.43
+  CHECK(mul_round(51, 5, 8) == 1);      // exactly 1
 }
 
 // round(a*b/M) computed with no shortcut: floor((2ab + M) / 2M). M is odd, so no ties.
@@ -48,7 +47,8 @@ TEST_CASE("mul_round equals exact rounding for 16 bits (random and edges)", "[go
     mismatches += mul_round(a, b, 16) != exact_round(a, b, 16);
   }
   for (uint32_t a : {0u, 1u, 2u, 32767u, 32768u, 65534u, 65535u}) {
-    for (uint32_t b = 0; b <= 65535; ++b) mismatches += mul_round(a, b, 16) != exact_round(a, b, 16);
+    for (uint32_t b = 0; b <= 65535; ++b)
+      mismatches += mul_round(a, b, 16) != exact_round(a, b, 16);
   }
   CHECK(mismatches == 0);
 }
@@ -58,8 +58,8 @@ TEST_CASE("over8: hand-computed pixels, 0 and 255 in colour and alpha", "[golden
   const uint32_t opaque_red = pack_rgba8(255, 0, 0, 255);
   const uint32_t opaque_blue = pack_rgba8(0, 0, 255, 255);
   const uint32_t half_red = pack_rgba8(128, 0, 0, 128);
-  CHECK(over8(clear, opaque_blue) == opaque_blue);       // transparent front: back shows
-  CHECK(over8(opaque_red, opaque_blue) == opaque_red);   // opaque front hides the back
+  CHECK(over8(clear, opaque_blue) == opaque_blue);      // transparent front: back shows
+  CHECK(over8(opaque_red, opaque_blue) == opaque_red);  // opaque front hides the back
   CHECK(over8(clear, clear) == clear);
   CHECK(over8(half_red, opaque_blue) == pack_rgba8(128, 0, 127, 255));
   CHECK(over8(half_red, half_red) == pack_rgba8(192, 0, 0, 192));  // 128 + 63.75 -> 64

@@ -1,7 +1,6 @@
 // Stability where methods are known to fail: the result stays within its stated bound,
 // never NaN, never a crash. (Fidelity levels on the same edge cases: test_sc_stability.)
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <random>
 
@@ -68,8 +67,8 @@ TEST_CASE("stability: opacities near 0 and near 1", "[stability]") {
     const PreparedScene s = uniform_scene(24, 200, alpha);
     const ViewParams view{30.0, 20.0};
     const FrameGeometry g = factorize(s, view, rs);
-    const ImageRgbaF f = render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading,
-                                          shear_warp_options(rs));
+    const ImageRgbaF f =
+        render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, shear_warp_options(rs));
     CHECK(finite(f));
     CHECK(psnr(render_final(s, view, rs), reference_image(s, view, rs)) > 35.0);
   }
@@ -99,8 +98,7 @@ TEST_CASE("stability: empty and fully opaque volumes", "[stability]") {
     const int bound = ert < 1.0 ? static_cast<int>(std::ceil((1.0 - ert) * 255)) + 2 : 4;
     INFO("early termination " << ert);
     CHECK(max_abs_diff(compose_front_to_back(parts, order),
-                       render_node_sbps(opaque, view, {PartitionKind::Bricks, 1}, r2)[0]) <=
-          bound);
+                       render_node_sbps(opaque, view, {PartitionKind::Bricks, 1}, r2)[0]) <= bound);
   }
 }
 
