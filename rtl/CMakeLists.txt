@@ -11,15 +11,6 @@ foreach(width 8 12 16)
     PREFIX Vsepia_blend_core${width}
     VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
 endforeach()
-# The 8-bit core once more with FST tracing compiled in, for the boards that
-# sepia-sim --trace-boards asks for; tracing is switched on at run time only, for the
-# --trace-frames window, and the other boards use the untraced model at full speed.
-verilate(sepia_rtl
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v
-  TOP_MODULE sepia_blend_core
-  PREFIX Vsepia_blend_core8_traced
-  TRACE_FST
-  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
 
 # The board top at 8-bit channels, twice: plain (fastest) and with FST tracing, so that
 # tracing can be switched on at run time for chosen boards only (systemc/board_driver.h).

@@ -13,13 +13,8 @@ SIM=$BUILD/sepia-sim
 [ -x "$SIM" ] || { echo "scaling.sh: $SIM not found: build first (README command 1)" >&2; exit 1; }
 mkdir -p "$OUT"
 
-field() {  # field FILE KEY: a scalar from report.json (nlohmann dump, one key a line)
-  sed -n "s/^  \"$2\": \([^,]*\),\{0,1\}$/\1/p" "$1" | head -1
-}
-latency() {  # mean of frame_latency_ms
-  awk '/"frame_latency_ms"/{on=1; next} on && /\]/{on=0} on {gsub(/[ ,]/,""); s+=$0; n++}
-       END {if (n) printf "%.2f", s/n}' "$1"
-}
+. "$(dirname "$0")/report_json.sh"
+mean() { awk '{s += $1; n++} END {if (n) printf "%.2f", s / n}'; }
 
 echo "| nodes | fidelity | network levels | simulated frames/s | mean frame latency (ms) | busiest link | wall (s) |"
 echo "| ---: | --- | ---: | ---: | ---: | ---: | ---: |"
@@ -30,9 +25,9 @@ run() {
     --orbit-deg 10 --fidelity "$fid" --no-reference --quiet --out "$dir" > "$dir.log" 2>&1 ||
     { echo "scaling.sh: run with $n nodes at $fid failed, see $dir.log" >&2; exit 1; }
   local r="$dir/report.json"
-  printf "| %s | %s | %s | %.1f | %s | %.1f%% | %.1f |\n" "$n" "$fid" "$(field "$r" network_levels)" \
-    "$(field "$r" simulated_fps)" "$(latency "$r")" \
-    "$(awk -v u="$(field "$r" link_utilization_max)" 'BEGIN{print 100*u}')" "$(field "$r" wall_seconds)"
+  printf "| %s | %s | %s | %.1f | %s | %.1f%% | %.1f |\n" "$n" "$fid" "$(report_scalar "$r" network_levels)" \
+    "$(report_scalar "$r" simulated_fps)" "$(report_array "$r" frame_latency_ms | mean)" \
+    "$(awk -v u="$(report_scalar "$r" link_utilization_max)" 'BEGIN{print 100*u}')" "$(report_scalar "$r" wall_seconds)"
 }
 for n in 1 2 4 8 16; do run "$n" rtl; done
 for n in 1 2 4 8 16 32 64 128 256 512 1024; do run "$n" model; done

@@ -10,7 +10,7 @@
 #      latency against rtl at quantum 1) per fidelity level and quantum, and what the
 #      automatic fidelity and the touched SBP region save;
 #   4. orbit.csv / orbit.png: PSNR across a full orbit, principal-axis switches marked.
-# Takes about 10 minutes on 2 cores.
+# It prints its own run time at the end (5 min 13 s on 2 cores on 2026-12-13).
 #
 #   scripts/sweep.sh [BUILD_DIR] [OUT]
 set -euo pipefail
@@ -26,12 +26,7 @@ rm -rf "$OUT"
 mkdir -p "$OUT/runs"
 log() { echo "sweep: $*" >&2; }
 
-scalar() {  # scalar FILE KEY: a scalar from report.json (nlohmann dump, one key a line)
-  sed -n "s/^  \"$2\": \([^,]*\),\{0,1\}$/\1/p" "$1" | head -1 | tr -d '"'
-}
-array() {  # array FILE KEY: the elements of a flat array, one a line
-  awk -v k="\"$2\": \\[" '$0 ~ k {on=1; next} on && /^  \]/ {on=0} on {gsub(/[ ",]/, ""); print}' "$1"
-}
+. scripts/report_json.sh
 
 log "1/4 renderer modes (phantom and brainsmall, 256x256, 5 views)"
 "$BUILD/bench/sweep_renderer" > "$OUT/renderer.csv"
@@ -59,16 +54,16 @@ run auto --fidelity auto
 run golden --fidelity golden
 run rtl_q256_full_sbp --fidelity rtl --quantum 256 --full-sbp
 run model_full_sbp --fidelity model --full-sbp
-array "$OUT/runs/rtl_q1/report.json" frame_latency_ms > "$OUT/runs/reference_latency.txt"
+report_array "$OUT/runs/rtl_q1/report.json" frame_latency_ms > "$OUT/runs/reference_latency.txt"
 echo "config,wall_ms_per_frame,timing_error_us,bitexact,board_cycles,rtl_board_cycles,same_pixels_as_rtl_q1" > "$OUT/simulation.csv"
 for label in rtl_q1 rtl_q16 rtl_q256 rtl_q4096 rtl_q65536 model auto golden rtl_q256_full_sbp model_full_sbp; do
   r="$OUT/runs/$label/report.json"
-  frames=$(scalar "$r" frames)
+  frames=$(report_scalar "$r" frames)
   if [ "$label" = golden ]; then
-    wall=$(scalar "$r" golden_wall_seconds); err=nan
+    wall=$(report_scalar "$r" golden_wall_seconds); err=nan
   else
-    wall=$(scalar "$r" sim_wall_seconds)
-    err=$(array "$r" frame_latency_ms | paste - "$OUT/runs/reference_latency.txt" |
+    wall=$(report_scalar "$r" sim_wall_seconds)
+    err=$(report_array "$r" frame_latency_ms | paste - "$OUT/runs/reference_latency.txt" |
           awk '{d = $1 - $2; s += (d < 0 ? -d : d); n++} END {printf "%.3f", 1000 * s / n}')
   fi
   same=yes
@@ -76,20 +71,20 @@ for label in rtl_q1 rtl_q16 rtl_q256 rtl_q4096 rtl_q65536 model auto golden rtl_
     cmp -s "$f" "$OUT/runs/$label/$(basename "$f")" || same=no
   done
   printf "%s,%.4f,%s,%s,%s,%s,%s\n" "$label" "$(awk -v w="$wall" -v f="$frames" 'BEGIN{print 1000 * w / f}')" \
-    "$err" "$(scalar "$r" bitexact_vs_golden)" "$(scalar "$r" board_cycles)" \
-    "$(scalar "$r" rtl_board_cycles)" "$same" >> "$OUT/simulation.csv"
+    "$err" "$(report_scalar "$r" bitexact_vs_golden)" "$(report_scalar "$r" board_cycles)" \
+    "$(report_scalar "$r" rtl_board_cycles)" "$same" >> "$OUT/simulation.csv"
 done
 
 log "4/4 orbit: 72 views, 5 degrees apart, against the float64 reference"
 "$SIM" --nodes 8 --frames 72 --orbit-deg 5 --yaw 0 --pitch 20 --fidelity golden --image 128x128 \
   --quiet --out "$OUT/runs/orbit" > "$OUT/runs/orbit.log" 2>&1 ||
   { echo "sweep.sh: the orbit run failed, see $OUT/runs/orbit.log" >&2; exit 1; }
-paste -d, <(array "$OUT/runs/orbit/report.json" yaw_deg_per_frame) \
-          <(array "$OUT/runs/orbit/report.json" psnr_vs_reference_db_per_frame) \
-          <(array "$OUT/runs/orbit/report.json" principal_axis_per_frame) |
+paste -d, <(report_array "$OUT/runs/orbit/report.json" yaw_deg_per_frame) \
+          <(report_array "$OUT/runs/orbit/report.json" psnr_vs_reference_db_per_frame) \
+          <(report_array "$OUT/runs/orbit/report.json" principal_axis_per_frame) |
   { echo "yaw_deg,psnr_db,principal_axis"; cat; } > "$OUT/orbit.csv"
 
 log "charts"
 MACHINE="$(date -u +%Y-%m-%d), $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
 gnuplot -e "out='$OUT'; machine='$MACHINE'" scripts/sweep_charts.gp
-log "done: $OUT/{renderer,blend_depth,simulation,orbit}.{csv,png}"
+log "done in $((SECONDS / 60)) min $((SECONDS % 60)) s: $OUT/{renderer,blend_depth,simulation,orbit}.{csv,png}"

@@ -11,6 +11,7 @@ OUT=${2:-$BUILD/trace_cost}
 SIM=$BUILD/sepia-sim
 [ -x "$SIM" ] || { echo "trace_cost.sh: $SIM not found: build first" >&2; exit 1; }
 mkdir -p "$OUT"
+. "$(dirname "$0")/report_json.sh"
 ARGS=(--scene layers --nodes 8 --frames 8 --image 512x512 --fidelity rtl --quiet)
 
 median_wall() {  # median over 3 runs of sim_wall_seconds, args: label extra-args...
@@ -19,7 +20,7 @@ median_wall() {  # median over 3 runs of sim_wall_seconds, args: label extra-arg
   for i in 1 2 3; do
     "$SIM" "${ARGS[@]}" --out "$OUT/$label" "$@" > "$OUT/$label.log" 2>&1 ||
       { echo "trace_cost.sh: $label run failed, see $OUT/$label.log" >&2; exit 1; }
-    walls+=("$(sed -n 's/^  "sim_wall_seconds": \([^,]*\),\{0,1\}$/\1/p' "$OUT/$label/report.json")")
+    walls+=("$(report_scalar "$OUT/$label/report.json" sim_wall_seconds)")
   done
   printf "%s\n" "${walls[@]}" | sort -g | sed -n 2p
 }

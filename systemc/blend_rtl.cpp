@@ -6,7 +6,6 @@
 #include "Vsepia_blend_core12.h"
 #include "Vsepia_blend_core16.h"
 #include "Vsepia_blend_core8.h"
-#include "Vsepia_blend_core8_traced.h"
 #include "blend_rtl_driver.h"
 
 namespace sepia {
@@ -17,11 +16,7 @@ class BlendRtlImpl final : public BlendRtl {
  public:
   explicit BlendRtlImpl(unsigned latency) : latency_(latency) {}
   void set_stalls(const StallPattern& s) override { d_.set_stalls(s); }
-  void set_op(unsigned op) override {
-    if (!BlendCoreHasOp<Model>::value && op != 3)
-      throw std::invalid_argument("the over-only blend core has no operator " + std::to_string(op));
-    d_.set_op(op);
-  }
+  void set_op(unsigned op) override { d_.set_op(op); }
   unsigned latency_cycles() const override { return latency_; }
   void begin(const uint64_t* f, const uint64_t* b, uint64_t* o, size_t n) override {
     d_.begin(f, b, o, n);
@@ -31,38 +26,13 @@ class BlendRtlImpl final : public BlendRtl {
   uint64_t cycles() const override { return d_.cycles(); }
   uint64_t handshake_violations() const override { return d_.handshake_violations(); }
   uint64_t stall_cycles() const override { return d_.stall_cycles(); }
-  void open_trace(const std::string& path) override {
-    if (!BlendCoreHasTrace<Model>::value) {
-      throw std::logic_error("this blend core was verilated without tracing");
-    }
-    fst_ = std::make_unique<VerilatedFstC>();
-    d_.attach_trace(fst_.get());
-    fst_->open(path.c_str());
-    if (!fst_->isOpen()) throw std::runtime_error("cannot open trace file '" + path + "'");
-  }
-  void set_tracing(bool on) override { d_.set_tracing(on); }
-  void set_trace_time(uint64_t now_ps, uint64_t period_ps) override {
-    d_.set_trace_time(now_ps, period_ps);
-  }
-  void close_trace() override {
-    d_.set_tracing(false);
-    if (fst_) fst_->close();
-  }
-  ~BlendRtlImpl() override { close_trace(); }
 
  private:
   unsigned latency_;
   BlendRtlDriver<Model> d_;
-  std::unique_ptr<VerilatedFstC> fst_;
 };
 
 }  // namespace
-
-std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width) { return make_blend_core_rtl(width); }
-
-std::unique_ptr<BlendRtl> make_blend_core_rtl_traced() {
-  return std::make_unique<BlendRtlImpl<Vsepia_blend_core8_traced>>(8 + 2);
-}
 
 std::unique_ptr<BlendRtl> make_blend_core_rtl(unsigned width) {
   if (width == 8) return std::make_unique<BlendRtlImpl<Vsepia_blend_core8>>(width + 2);

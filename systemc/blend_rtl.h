@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <string>
 
 namespace sepia {
 
@@ -20,13 +19,6 @@ struct StallPattern {
 class BlendRtl {
  public:
   virtual ~BlendRtl() = default;
-  // Waveforms (cores made by make_blend_core_rtl_traced only; the others throw
-  // std::logic_error): open an FST file, switch dumping on and off, and set the simulated
-  // time of the next cycle (dumps carry picoseconds, one clock period a cycle).
-  virtual void open_trace(const std::string& path) = 0;
-  virtual void set_tracing(bool on) = 0;
-  virtual void set_trace_time(uint64_t now_ps, uint64_t period_ps) = 0;
-  virtual void close_trace() = 0;
   virtual void set_stalls(const StallPattern& s) = 0;
   // The operator (golden::BlendOp code) for the pixels of the next begin(); default over.
   virtual void set_op(unsigned op) = 0;
@@ -43,16 +35,8 @@ class BlendRtl {
   virtual uint64_t stall_cycles() const = 0;
 };
 
-// The same as make_blend_core_rtl (the name of the walking skeleton's over-only core, which
-// it replaced).
-std::unique_ptr<BlendRtl> make_blend_rtl(unsigned width);
-
 // The full core (rtl/sepia_blend_core.v: every golden::BlendOp, latency width + 2) at channel
 // width 8, 12 or 16. Throws std::invalid_argument otherwise.
 std::unique_ptr<BlendRtl> make_blend_core_rtl(unsigned width);
-
-// The 8-bit full core verilated with FST tracing (slower even while not dumping: use it
-// only for the boards a trace asks for).
-std::unique_ptr<BlendRtl> make_blend_core_rtl_traced();
 
 }  // namespace sepia

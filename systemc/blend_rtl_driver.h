@@ -1,6 +1,5 @@
-// A plain C++ cycle loop around a Verilated blend core (no SystemC in here): the full core
-// rtl/sepia_blend_core.v (Vsepia_blend_core<W>), or a core without op and depth ports
-// (in_front_i/in_back_i, as the walking skeleton's: those settings are then ignored).
+// A plain C++ cycle loop around a Verilated blend core, rtl/sepia_blend_core.v
+// (Vsepia_blend_core<W>); no SystemC in here.
 //
 // It streams pixel pairs (src, dst; for "over" src is in front) into the core's valid/ready
 // input with an operator (golden::BlendOp code: one for the run, or one per pixel) and
@@ -12,52 +11,21 @@
 #pragma once
 
 #include <verilated.h>
-#include <verilated_fst_c.h>
 
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
-#include <type_traits>
-#include <utility>
 
 #include "blend_rtl.h"
 
 namespace sepia {
 
-// True for the full core (it has an operator input).
-template <class M, class = void>
-struct BlendCoreHasOp : std::false_type {};
-template <class M>
-struct BlendCoreHasOp<M, std::void_t<decltype(std::declval<M&>().in_op_i)>> : std::true_type {};
-
-// True for a model verilated with tracing (it has trace()).
-template <class M, class = void>
-struct BlendCoreHasTrace : std::false_type {};
-template <class M>
-struct BlendCoreHasTrace<
-    M, std::void_t<decltype(std::declval<M&>().trace(static_cast<VerilatedFstC*>(nullptr), 0))>>
-    : std::true_type {};
-
 template <class Model>
 class BlendRtlDriver {
  public:
-  BlendRtlDriver() : ctx_(make_context()), m_(std::make_unique<Model>(ctx_.get())) { reset(); }
-
-  // Traced models only: from now on every clock edge is dumped into tfp (already open),
-  // while tracing is on, at trace_time_ps (set_trace_time) plus the cycles clocked since.
-  void attach_trace(VerilatedFstC* tfp) {
-    if constexpr (kTraced) {
-      m_->trace(tfp, 99);
-      tfp_ = tfp;
-    } else {
-      (void)tfp;
-      throw std::logic_error("this blend core was verilated without tracing");
-    }
-  }
-  void set_tracing(bool on) { tracing_ = on && tfp_ != nullptr; }
-  void set_trace_time(uint64_t now_ps, uint64_t period_ps) {
-    trace_ps_ = now_ps;
-    period_ps_ = period_ps;
+  BlendRtlDriver()
+      : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(ctx_.get())) {
+    reset();
   }
 
   // Verilator 5 frees a model's scopes through the thread's current context, so make it
@@ -72,11 +40,9 @@ class BlendRtlDriver {
   void reset() {
     m_->rst_ni = 0;
     m_->in_valid_i = 0;
-    if constexpr (kFull) {
-      m_->in_op_i = op_;
-      m_->in_src_depth_i = 0;
-      m_->in_dst_depth_i = 0;
-    }
+    m_->in_op_i = op_;
+    m_->in_src_depth_i = 0;
+    m_->in_dst_depth_i = 0;
     m_->out_ready_i = 1;
     for (int i = 0; i < 2; ++i) tick();
     m_->rst_ni = 1;
@@ -131,16 +97,6 @@ class BlendRtlDriver {
     return rng_ % 100 < percent;
   }
 
-  static std::unique_ptr<VerilatedContext> make_context() {
-    auto ctx = std::make_unique<VerilatedContext>();
-    if constexpr (kTraced) ctx->traceEverOn(true);
-    return ctx;
-  }
-
-  void dump(uint64_t offset_ps) {
-    if (tracing_) tfp_->dump(trace_ps_ + offset_ps);
-  }
-
   void tick() {
     m_->clk_i = 0;
     m_->eval();
@@ -153,27 +109,20 @@ class BlendRtlDriver {
     if (!offering_ && in_pos_ < n_ && !chance(stalls_.idle_percent)) offering_ = true;
     m_->in_valid_i = offering_;
     if (offering_) {
-      if constexpr (kFull) {
-        m_->in_src_i = front_[in_pos_];
-        m_->in_dst_i = back_[in_pos_];
-        m_->in_op_i = ops_ ? ops_[in_pos_] : op_;
-        if (src_z_) m_->in_src_depth_i = src_z_[in_pos_];
-        if (dst_z_) m_->in_dst_depth_i = dst_z_[in_pos_];
-      } else {
-        m_->in_front_i = front_[in_pos_];
-        m_->in_back_i = back_[in_pos_];
-      }
+      m_->in_src_i = front_[in_pos_];
+      m_->in_dst_i = back_[in_pos_];
+      m_->in_op_i = ops_ ? ops_[in_pos_] : op_;
+      if (src_z_) m_->in_src_depth_i = src_z_[in_pos_];
+      if (dst_z_) m_->in_dst_depth_i = dst_z_[in_pos_];
     }
     const bool accept = !chance(stalls_.backpressure_percent);
     m_->out_ready_i = accept;
     m_->clk_i = 0;
     m_->eval();
-    dump(0);
 
     const bool out_valid = m_->out_valid_o;
     const uint64_t out_data = m_->out_data_o;
-    uint32_t out_depth = 0;
-    if constexpr (kFull) out_depth = m_->out_depth_o;
+    const uint32_t out_depth = m_->out_depth_o;
     if (held_valid_ && (!out_valid || out_data != held_data_ || out_depth != held_depth_))
       ++violations_;
     held_valid_ = out_valid && !accept;
@@ -190,8 +139,6 @@ class BlendRtlDriver {
 
     m_->clk_i = 1;
     m_->eval();
-    dump(period_ps_ / 2);
-    trace_ps_ += period_ps_;
     if (in_fire) {
       ++in_pos_;
       offering_ = false;
@@ -199,11 +146,6 @@ class BlendRtlDriver {
     ++cycles_;
   }
 
-  static constexpr bool kFull = BlendCoreHasOp<Model>::value;
-  static constexpr bool kTraced = BlendCoreHasTrace<Model>::value;
-  VerilatedFstC* tfp_ = nullptr;
-  bool tracing_ = false;
-  uint64_t trace_ps_ = 0, period_ps_ = 15152;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Model> m_;
   StallPattern stalls_;

@@ -62,16 +62,13 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
       t->px.resize(front.size());
       for (size_t k = 0; k < front.size(); ++k) t->px[k] = golden::over8(front[k], back[k]);
       out = t;
-      ++blended_;
       ++i;
       ++j;
     } else if (id_net < id_loc) {
       out = take_net(cfg.frame, id_net);
-      ++passed_;
       ++i;
     } else {
       out = take_local(cfg.frame, id_loc);
-      ++passed_;
       ++j;
     }
     // A full tile (edge tiles are padded) framed as a packet, one word a clock.

@@ -35,9 +35,8 @@ class Board : public sc_core::sc_module {
   int id() const { return id_; }
   virtual const char* fidelity() const = 0;
   uint64_t cycles() const { return cycles_; }
-  uint64_t tiles_blended() const { return blended_; }
-  uint64_t tiles_passed() const { return passed_; }
-  uint64_t errors() const { return errors_; }  // tiles the board dropped or flagged
+  // AXI-Stream and credit rules the RTL broke (always 0 for the model).
+  virtual uint64_t handshake_violations() const { return 0; }
 
  protected:
   // One frame, from the CSR writes to the last tile sent.
@@ -52,13 +51,11 @@ class Board : public sc_core::sc_module {
             const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME) {
     tx_.write({cfg.next_hop, std::move(t), ready});
   }
-  bool tx_full() const { return tx_.num_free() == 0; }
   static constexpr int kTxCredits = 2;
   TileMailbox& net_inbox() { return net_.inbox(id_); }
 
   BoardTiming timing_;
   uint64_t cycles_ = 0;
-  uint64_t blended_ = 0, passed_ = 0, errors_ = 0;
 
  private:
   void run();

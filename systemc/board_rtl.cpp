@@ -1,5 +1,7 @@
 #include "board_rtl.h"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "sepia_packet.h"
@@ -7,9 +9,11 @@
 namespace sepia {
 namespace {
 
-std::vector<uint64_t> padded_words(const Tile& t, const FrameConfig& cfg) {
-  std::vector<uint64_t> w(static_cast<size_t>(cfg.tile_size) * cfg.tile_size, 0);
-  for (size_t i = 0; i < t.px.size(); ++i) w[i] = t.px[i];
+// The tile's pixels padded with transparent ones to the full tile the board expects.
+template <class Word>
+std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
+  std::vector<Word> w(static_cast<size_t>(cfg.tile_size) * cfg.tile_size, 0);
+  std::copy(t.px.begin(), t.px.end(), w.begin());
   return w;
 }
 
@@ -58,14 +62,11 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   cycles_ += board_.cycles() - c0;
   wait(timing_.clock_period * static_cast<double>(board_.cycles() - c0));
 
-  // The tiles out: the union of both streams, ascending.
-  size_t expected = 0;
-  for (size_t i = 0, j = 0; i < cfg.net_tiles.size() || j < cfg.local_tiles.size(); ++expected) {
-    const int a = i < cfg.net_tiles.size() ? cfg.net_tiles[i] : INT32_MAX;
-    const int b = j < cfg.local_tiles.size() ? cfg.local_tiles[j] : INT32_MAX;
-    if (a <= b) ++i;
-    if (b <= a) ++j;
-  }
+  // The tiles out: the union of both ascending streams.
+  std::vector<int> out_tiles;
+  std::set_union(cfg.net_tiles.begin(), cfg.net_tiles.end(), cfg.local_tiles.begin(),
+                 cfg.local_tiles.end(), std::back_inserter(out_tiles));
+  const size_t expected = out_tiles.size();
   const uint64_t drain = 2 * words + 64;  // cycles a fed tile needs to come out
   size_t fed_net = 0, fed_local = 0, sent = 0;
   uint64_t idle = 0, spent = 0;  // cycles since the last tile out; cycles this frame
@@ -80,7 +81,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       h.frame = bc.frame;
       h.tile = static_cast<uint16_t>(t->tile_id);
       h.length = bc.tile_words;
-      const auto pkt = packet::build(h, padded_words(*t, cfg), BoardDriver::kWidth);
+      const auto pkt = packet::build(h, padded<uint64_t>(*t, cfg), BoardDriver::kWidth);
       board_.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));
       ++fed_net;
       fed = true;
@@ -88,9 +89,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     while (fed_local < cfg.local_tiles.size()) {
       const TilePtr t = take_local_if_arrived(cfg.frame, cfg.local_tiles[fed_local]);
       if (!t) break;
-      const auto w = padded_words(*t, cfg);
-      board_.push_local_tile(static_cast<uint16_t>(t->tile_id),
-                             std::vector<uint32_t>(w.begin(), w.end()));
+      board_.push_local_tile(static_cast<uint16_t>(t->tile_id), padded<uint32_t>(*t, cfg));
       ++fed_local;
       fed = true;
     }
@@ -107,7 +106,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     while (board_.pop_tx_packet(&p)) {
       const std::vector<uint64_t> w(p.words.begin(), p.words.end());
       const packet::Parsed parsed = packet::parse(w, BoardDriver::kWidth);
-      if (parsed.error != packet::Error::kNone || parsed.header.frame != bc.frame) {
+      if (parsed.error != packet::Error::kNone || parsed.header.frame != bc.frame ||
+          sent >= expected || parsed.header.tile != out_tiles[sent]) {
         // A board that sends a broken packet is a bug the run must stop on.
         SC_REPORT_ERROR(
             name(),
@@ -136,11 +136,6 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       return;
     }
   }
-  const BoardStatus st = board_.status();
-  blended_ = st.blended;
-  passed_ = st.pass_net + st.pass_local;
-  errors_ = st.crc_errors + st.header_errors + st.length_errors + st.overflows + st.rx_drops +
-            st.stale + st.net_bad + st.local_bad;
 }
 
 }  // namespace sepia

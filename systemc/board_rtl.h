@@ -33,8 +33,7 @@ class BoardRtl final : public Board {
   BoardRtl(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing,
            const BoardTrace& trace = {});
   const char* fidelity() const override { return "rtl"; }
-  uint64_t handshake_violations() const { return board_.handshake_violations(); }
-  BoardStatus status() { return board_.status(); }
+  uint64_t handshake_violations() const override { return board_.handshake_violations(); }
 
  protected:
   void run_frame(const FrameConfig& cfg) override;

@@ -28,6 +28,7 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   for (const auto& b : top.boards()) {
     r.board_cycles += b->cycles();
     if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
+    r.handshake_violations += b->handshake_violations();
     board_busy = std::max(board_busy, b->cycles() * cfg.board.clock_period.to_seconds());
   }
   for (const auto& h : top.hosts()) {

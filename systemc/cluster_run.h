@@ -20,6 +20,7 @@ struct ClusterResult {
   uint64_t board_cycles = 0;          // summed over boards
   uint64_t rtl_board_cycles = 0;      // of those, clocked in the Verilated RTL
   uint64_t packets = 0, contention_waits = 0;
+  uint64_t handshake_violations = 0;  // AXI-Stream and credit rules the rtl boards broke
   double simulated_seconds = 0;
   double sim_wall_seconds = 0;  // wall time of the SystemC run alone
   int network_levels = 0;

@@ -70,11 +70,6 @@ std::vector<Network::LinkKey> Network::route(int src, int dst) const {
   return path;
 }
 
-int Network::switches_on_path(int src, int dst) const {
-  if (!cfg_.switched) return 0;
-  return static_cast<int>(route(src, dst).size()) - 1;
-}
-
 void Network::send(int src, int dst, TilePtr tile) {
   if (src < 0 || src >= endpoints_ || dst < 0 || dst >= endpoints_ || src == dst) {
     throw std::logic_error("network: bad route " + std::to_string(src) + " -> " +
@@ -96,7 +91,6 @@ void Network::send(int src, int dst, TilePtr tile) {
     l.free_at = start + ser;
     l.busy += ser;
   }
-  bytes_ += bytes;
   ++packets_;
   const int switches = static_cast<int>(path.size()) - 1;
   const sc_core::sc_time setup =

@@ -39,11 +39,8 @@ class Network : public sc_core::sc_module {
 
   int endpoints() const { return endpoints_; }
   int levels() const { return levels_; }
-  // Switches on the path (0 for a chain's direct cable).
-  int switches_on_path(int src, int dst) const;
-  // Busy time of the busiest link, and bytes sent in all.
+  // Busy time of the busiest link.
   sc_core::sc_time busiest_link_time() const;
-  uint64_t bytes_sent() const { return bytes_; }
   uint64_t packets_sent() const { return packets_; }
   uint64_t contention_waits() const { return contention_waits_; }
 
@@ -61,7 +58,7 @@ class Network : public sc_core::sc_module {
   int levels_ = 1;
   std::vector<std::unique_ptr<TileMailbox>> inboxes_;
   std::map<LinkKey, Link> links_;
-  uint64_t bytes_ = 0, packets_ = 0, contention_waits_ = 0;
+  uint64_t packets_ = 0, contention_waits_ = 0;
 };
 
 }  // namespace sepia

@@ -125,13 +125,14 @@ int main(int argc, char** argv) {
       const double loop = sepia::plain_loop_cycles_per_second(
           std::min<uint64_t>(std::max<uint64_t>(r.rtl_board_cycles, 1u << 18), 1u << 22),
           static_cast<unsigned>(opt.tile_size * opt.tile_size));
+      const double ratio = loop > 0 ? cosim / loop : 0.0;
       speed = {{"cosim_rtl_cycles_per_second", cosim},
                {"plain_loop_cycles_per_second", loop},
-               {"ratio", loop > 0 ? cosim / loop : 0.0},
+               {"ratio", ratio},
                {"note", "cosim counts only rtl boards' cycles over the SystemC run's wall time"}};
       std::printf(
           "  simulation speed: co-sim %.2f M rtl cycles/s, plain C++ loop %.2f M/s, ratio %.2f\n",
-          cosim / 1e6, loop / 1e6, loop > 0 ? cosim / loop : 0.0);
+          cosim / 1e6, loop / 1e6, ratio);
     }
 
     nlohmann::json report;
@@ -181,6 +182,7 @@ int main(int argc, char** argv) {
       report["network_levels"] = r.network_levels;
       report["packets"] = r.packets;
       report["contention_waits"] = r.contention_waits;
+      report["handshake_violations"] = r.handshake_violations;
       report["quantum_cycles"] = opt.quantum_cycles;
     } else {
       report["simulated_fps"] = nullptr;  // golden has no timing

@@ -6,16 +6,23 @@
 namespace sepia {
 namespace {
 
+// "A<sep>B", two whole decimal integers and nothing else.
+bool parse_int_pair(const std::string& s, char sep, int& a, int& b) {
+  const auto at = s.find(sep);
+  if (at == std::string::npos) return false;
+  try {
+    size_t used_a = 0, used_b = 0;
+    a = std::stoi(s.substr(0, at), &used_a);
+    b = std::stoi(s.substr(at + 1), &used_b);
+    return used_a == at && used_b == s.size() - at - 1;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 // "WxH" with both in [1, 8192].
 std::string parse_image_size(const std::string& s, int& w, int& h) {
-  const auto x = s.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    size_t used_w = 0, used_h = 0;
-    w = std::stoi(s.substr(0, x), &used_w);
-    h = std::stoi(s.substr(x + 1), &used_h);
-    if (used_w != x || used_h != s.size() - x - 1) throw std::invalid_argument("junk");
-  } catch (const std::exception&) {
+  if (!parse_int_pair(s, 'x', w, h)) {
     return "--image: '" + s + "' is not WIDTHxHEIGHT (e.g. 256x256)";
   }
   if (w < 1 || h < 1 || w > 8192 || h > 8192) {
@@ -33,7 +40,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       "RTL or a transaction model) and over the network to the next board in the frame's\n"
       "visibility order; the display's SBP is checked bit for bit against the golden model.\n"
       "Writes frame PNGs and report.json under --out. With no arguments: the built-in\n"
-      "'layers' scene on 4 nodes at rtl fidelity.",
+      "phantom on 4 nodes (bricks) at rtl fidelity.",
       "sepia-sim"};
   app.option_defaults()->always_capture_default();
   std::string image = std::to_string(opts.width) + "x" + std::to_string(opts.height);
@@ -115,21 +122,10 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     return 2;
   }
   std::string err = parse_image_size(image, opts.width, opts.height);
-  if (err.empty() && !trace_frames.empty()) {
-    const auto colon = trace_frames.find(':');
-    try {
-      size_t used = 0;
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
-      opts.trace_first = std::stoi(trace_frames.substr(0, colon), &used);
-      if (used != colon) throw std::invalid_argument("junk");
-      opts.trace_last = std::stoi(trace_frames.substr(colon + 1), &used);
-      if (used != trace_frames.size() - colon - 1) throw std::invalid_argument("junk");
-      if (opts.trace_first < 0 || opts.trace_last < opts.trace_first) {
-        throw std::invalid_argument("order");
-      }
-    } catch (const std::exception&) {
-      err = "--trace-frames: '" + trace_frames + "' is not A:B with 0 <= A <= B (e.g. 2:3)";
-    }
+  if (err.empty() && !trace_frames.empty() &&
+      (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||
+       opts.trace_first < 0 || opts.trace_last < opts.trace_first)) {
+    err = "--trace-frames: '" + trace_frames + "' is not A:B with 0 <= A <= B (e.g. 2:3)";
   }
   if (err.empty() && opts.trace_path.empty() &&
       (!trace_frames.empty() || !opts.trace_boards.empty())) {

@@ -6,6 +6,8 @@
 #include <ostream>
 #include <vector>
 
+#include "sepia_packet.h"
+
 namespace sepia {
 
 // One SBP tile of one frame (its geometry is the frame's TileGrid's).
@@ -31,11 +33,10 @@ struct FrameConfig {
 };
 using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 
-// Bytes a tile occupies on the wire: header, payload, CRC-32 trailer.
-constexpr uint64_t kPacketHeaderBytes = 16;
-constexpr uint64_t kPacketTrailerBytes = 4;
+// Bytes a tile occupies on the wire: the packet of host/sepia_packet.h (header words,
+// one word a pixel, the CRC-32 trailer word) at 8-bit channels.
 inline uint64_t wire_bytes(const Tile& t) {
-  return kPacketHeaderBytes + 4 * t.px.size() + kPacketTrailerBytes;
+  return packet::word_bytes(8) * (packet::kHeaderWords + t.px.size() + 1);
 }
 
 }  // namespace sepia

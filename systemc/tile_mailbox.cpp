@@ -1,5 +1,7 @@
 #include "tile_mailbox.h"
 
+#include <string>
+
 namespace sepia {
 
 TileMailbox::TileMailbox(sc_core::sc_module_name name) : sc_module(name), arrived_("arrived") {}
@@ -7,7 +9,10 @@ TileMailbox::TileMailbox(sc_core::sc_module_name name) : sc_module(name), arrive
 void TileMailbox::post(TilePtr tile, const sc_core::sc_time& arrival) {
   const Key key{tile->frame, tile->tile_id};
   if (pending_.count(key)) {
-    ++duplicates_;  // flagged, never paired twice
+    // Every sender posts a (frame, tile) once: a second one would be paired twice.
+    SC_REPORT_ERROR(name(), ("tile " + std::to_string(key.second) + " of frame " +
+                             std::to_string(key.first) + " posted twice")
+                                .c_str());
     return;
   }
   const sc_core::sc_time now = sc_core::sc_time_stamp();
@@ -25,14 +30,8 @@ TilePtr TileMailbox::try_take(int frame, int tile_id) {
 }
 
 TilePtr TileMailbox::take(int frame, int tile_id) {
-  const Key key{frame, tile_id};
   for (;;) {
-    auto it = pending_.find(key);
-    if (it != pending_.end() && it->second.arrival <= sc_core::sc_time_stamp()) {
-      TilePtr t = std::move(it->second.tile);
-      pending_.erase(it);
-      return t;
-    }
+    if (TilePtr t = try_take(frame, tile_id)) return t;
     sc_core::wait(arrived_.default_event());
   }
 }

@@ -24,8 +24,6 @@ class TileMailbox : public sc_core::sc_module {
   TilePtr try_take(int frame, int tile_id);
   // Notified whenever a posted tile arrives.
   const sc_core::sc_event& arrival_event() const { return arrived_.default_event(); }
-  size_t pending() const { return pending_.size(); }
-  uint64_t duplicates() const { return duplicates_; }
 
  private:
   using Key = std::pair<int, int>;
@@ -35,7 +33,6 @@ class TileMailbox : public sc_core::sc_module {
   };
   std::map<Key, Entry> pending_;
   sc_core::sc_event_queue arrived_;
-  uint64_t duplicates_ = 0;
 };
 
 }  // namespace sepia

@@ -168,7 +168,7 @@ TEST_CASE("blend core, 16 bit: random idle and backpressure change nothing", "[r
 
 TEST_CASE("blend core: make_blend_core_rtl widths, latency and the per-run operator", "[rtl]") {
   CHECK_THROWS_AS(make_blend_core_rtl(10), std::invalid_argument);
-  CHECK(make_blend_rtl(8)->latency_cycles() == 10);
+  CHECK(make_blend_core_rtl(8)->latency_cycles() == 10);
   for (unsigned w : {8u, 12u, 16u}) {
     auto rtl = make_blend_core_rtl(w);
     CHECK(rtl->latency_cycles() == w + 2);

@@ -52,6 +52,7 @@ TEST_CASE("cluster, all boards rtl, switched: frames equal golden", "[sc]") {
   const ClusterResult r = run_case(c);
   CHECK(r.rtl_board_cycles == r.board_cycles);
   CHECK(r.board_cycles > 0);
+  CHECK(r.handshake_violations == 0);
 }
 
 TEST_CASE("cluster, model boards, chain, descending order (local in front)", "[sc]") {

@@ -1,0 +1,12 @@
+# Sourced by the scripts that read sepia-sim's report.json (nlohmann's dump(2): one key a
+# line at two spaces, array elements one a line at four).
+
+# report_scalar FILE KEY: a top-level scalar, quotes stripped.
+report_scalar() {
+  sed -n "s/^  \"$2\": \([^,]*\),\{0,1\}$/\1/p" "$1" | head -1 | tr -d '"'
+}
+
+# report_array FILE KEY: the elements of a top-level flat array, one a line.
+report_array() {
+  awk -v k="^  \"$2\": \\\\[" '$0 ~ k {on = 1; next} on && /^  \]/ {on = 0} on {gsub(/[ ",]/, ""); print}' "$1"
+}
