@@ -36,7 +36,6 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
     if (static_cast<int>(scene.nodes.size()) != nodes) {
       throw std::invalid_argument("cluster: frames differ in node count");
     }
-    auto active = std::make_shared<const std::vector<int>>(active_tiles(scene));
     auto pixels = std::make_shared<std::vector<int>>();
     for (int t = 0; t < scene.grid.count(); ++t) {
       pixels->push_back(scene.grid.tile_width(t) * scene.grid.tile_height(t));
@@ -67,6 +66,8 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
       hf.config = c;
       host_frames[static_cast<size_t>(n)].push_back(std::move(hf));
     }
+    // What the last stage sends: every tile some node touches (active_tiles()).
+    auto active = std::make_shared<const std::vector<int>>(carried.begin(), carried.end());
     display_frames.push_back(DisplayFrame{scene.frame, scene.grid, active,
                                           cfg.host.frame_period * static_cast<double>(f)});
   }

@@ -95,15 +95,15 @@ int main(int argc, char** argv) {
       char name[40];
       std::snprintf(name, sizeof name, "frame_%04d.png", f);
       const std::string path = (fs::path(opt.out_dir) / name).string();
-      if (sf.volume_frames.empty()) {
+      if (sf.geometry.empty()) {
         sepia::write_png_over_black(sbp, path);
       } else {
-        const auto& vf = sf.volume_frames[static_cast<size_t>(f)];
         const sepia::ImageRgba8 final_image =
-            sepia::warp_to_final(sbp, vf.geometry, opt.width, opt.height);
+            sepia::warp_to_final(sbp, sf.geometry[static_cast<size_t>(f)], opt.width, opt.height);
         sepia::write_png_over_black(final_image, path);
         if (opt.reference) {
-          const sepia::ImageRgba8 truth = sepia::reference_image(*sf.prepared, vf.view, sf.rs);
+          const sepia::ImageRgba8 truth =
+              sepia::reference_image(*sf.prepared, sf.views[static_cast<size_t>(f)], sf.rs);
           std::snprintf(name, sizeof name, "reference_%04d.png", f);
           const std::string ref_path = (fs::path(opt.out_dir) / name).string();
           sepia::write_png_over_black(truth, ref_path);
@@ -167,10 +167,10 @@ int main(int argc, char** argv) {
     for (const auto& scene : frames) active.push_back(sepia::active_tiles(scene).size());
     report["active_tiles_per_frame"] = active;
     nlohmann::json axes = nlohmann::json::array();
-    for (const auto& vf : sf.volume_frames) axes.push_back(std::string(1, "xyz"[vf.geometry.axis]));
+    for (const auto& g : sf.geometry) axes.push_back(std::string(1, "xyz"[g.axis]));
     report["principal_axis_per_frame"] = axes;
     nlohmann::json yaws = nlohmann::json::array();
-    for (const auto& vf : sf.volume_frames) yaws.push_back(vf.view.yaw_deg);
+    for (const auto& v : sf.views) yaws.push_back(v.yaw_deg);
     report["yaw_deg_per_frame"] = yaws;
     report["trace_paths"] = trace_paths;
     if (opt.fidelity != "golden") {

@@ -19,34 +19,34 @@ SceneFrames build_frames(const SimOptions& opt) {
   out.rs.image_width = opt.width;
   out.rs.image_height = opt.height;
   out.rs.mode = opt.render_mode == "fixed" ? RenderMode::Fixed : RenderMode::Float;
-  if (opt.volume_path.empty()) {
-    out.name = opt.scene;
-    out.prepared =
-        std::make_unique<PreparedScene>(prepare_builtin_scene(opt.scene, opt.volume_size, out.rs));
-  } else {
-    out.name = opt.volume_path;
-    const std::string stem = std::filesystem::path(opt.volume_path).stem().string();
-    Volume v = load_volume(opt.volume_path);
-    out.prepared = std::make_unique<PreparedScene>(
-        prepare_scene(std::move(v), default_transfer_function(stem), out.rs));
-  }
-  if (!opt.transfer_function.empty()) {
-    out.prepared = std::make_unique<PreparedScene>(prepare_scene(
-        std::move(out.prepared->volume), load_transfer_function(opt.transfer_function), out.rs));
-  }
+  // The volume is classified once, with --tf's table or the volume's own.
+  const bool builtin = opt.volume_path.empty();
+  out.name = builtin ? opt.scene : opt.volume_path;
+  Volume v =
+      builtin ? make_builtin_volume(opt.scene, opt.volume_size) : load_volume(opt.volume_path);
+  TransferFunction tf =
+      !opt.transfer_function.empty()
+          ? load_transfer_function(opt.transfer_function)
+          : default_transfer_function(
+                builtin ? opt.scene : std::filesystem::path(opt.volume_path).stem().string());
+  out.prepared = std::make_unique<PreparedScene>(prepare_scene(std::move(v), tf, out.rs));
   OrbitSpec orbit;
   orbit.first_view.yaw_deg = opt.yaw_deg;
   orbit.first_view.pitch_deg = opt.pitch_deg;
   orbit.orbit_deg = opt.orbit_deg;
   orbit.frames = opt.frames;
   const PartitionSpec part{parse_partition_kind(opt.partition), opt.nodes};
-  out.volume_frames =
+  auto rendered =
       render_volume_frames(*out.prepared, orbit, part, out.rs, opt.tile_size, [&](int f) {
         if (!opt.quiet && opt.frames > 4) {
           std::fprintf(stderr, "sepia-sim: rendered frame %d/%d\n", f + 1, opt.frames);
         }
       });
-  for (const auto& vf : out.volume_frames) out.scenes.push_back(vf.scene);
+  for (auto& vf : rendered) {
+    out.scenes.push_back(std::move(vf.scene));
+    out.views.push_back(vf.view);
+    out.geometry.push_back(vf.geometry);
+  }
   return out;
 }
 

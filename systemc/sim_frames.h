@@ -17,7 +17,9 @@ namespace sepia {
 struct SceneFrames {
   std::string name;
   std::vector<FrameScene> scenes;
-  std::vector<VolumeFrame> volume_frames;  // empty for 'layers'
+  // A volume's frames only (empty for 'layers'): each frame's view and factorization.
+  std::vector<ViewParams> views;
+  std::vector<FrameGeometry> geometry;
   std::unique_ptr<PreparedScene> prepared;
   RenderSettings rs;
 };
