@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <glm/gtc/type_precision.hpp>
 #include <limits>
 #include <stdexcept>
@@ -24,71 +25,90 @@ struct FrameTables {
 
 FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int supersample) {
   FrameTables t;
+  // Both tables are rebuilt every frame (VolPack's vpShadeTable does the same), so they are
+  // built in float, in loops over the entries that the compiler vectorizes.
   t.alpha.resize(4096);
-  const double len = g.slice_distance / supersample;
-  static const std::vector<double> log1m = [] {  // ln(1 - a / 4095), constant
-    std::vector<double> l(4096);
-    for (int a = 0; a < 4096; ++a) l[a] = a == 4095 ? -1e300 : std::log1p(-a / 4095.0);
+  const float len = static_cast<float>(g.slice_distance / supersample);
+  static const std::vector<float> log1m = [] {  // ln(1 - a / 4095), constant
+    std::vector<float> l(4096);
+    for (int a = 0; a < 4096; ++a)
+      l[a] = a == 4095 ? -std::numeric_limits<float>::infinity()
+                       : static_cast<float>(std::log1p(-a / 4095.0));
     return l;
   }();
-  for (int a = 0; a < 4096; ++a) t.alpha[a] = static_cast<float>(-std::expm1(len * log1m[a]));
-  // Decoded normals are a constant table. Per frame, the lights (not the 2^14 normals) are
-  // rotated into world space: n_eye . l = n_world . (R^T l). Then per normal two dot
-  // products and a power (by squaring for whole-number shininess), in float.
-  static const std::vector<glm::vec3> normals = [] {
-    std::vector<glm::vec3> n(kNormalCodes);
-    for (int c = 0; c < kNormalCodes; ++c)
-      n[c] = glm::vec3(decode_normal(static_cast<uint16_t>(c)));
+  for (int a = 0; a < 4096; ++a) {
+    // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
+    const float x = len * log1m[a];
+    t.alpha[a] = x > -1.0f / 64.0f ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
+                                   : 1.0f - std::exp(x);
+  }
+  // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
+  // the 2^14 normals) are rotated into world space: n_eye . l = n_world . (R^T l). Then per
+  // normal two dot products and a power (by squaring for whole-number shininess).
+  struct Normals {
+    std::vector<float> x, y, z;
+  };
+  static const Normals normals = [] {
+    Normals n{std::vector<float>(kNormalCodes), std::vector<float>(kNormalCodes),
+              std::vector<float>(kNormalCodes)};
+    for (int c = 0; c < kNormalCodes; ++c) {
+      const glm::dvec3 d = decode_normal(static_cast<uint16_t>(c));
+      n.x[c] = static_cast<float>(d.x);
+      n.y[c] = static_cast<float>(d.y);
+      n.z[c] = static_cast<float>(d.z);
+    }
     return n;
   }();
   t.shade.resize(kNormalCodes + 1);
-  struct L {
-    glm::vec3 l, h;
-    float intensity;
-  };
-  std::vector<L> lights;
+  if (!sp.enabled) {
+    std::fill(t.shade.begin(), t.shade.end(), glm::vec2(1.0f / 255.0f, 0.0f));
+    return t;
+  }
+  std::vector<float> diff(kNormalCodes, 0.0f), spec(kNormalCodes, 0.0f), x(kNormalCodes),
+      r(kNormalCodes);
   const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
+  const bool whole =
+      sp.shininess >= 0.0 && sp.shininess <= 1024.0 && sp.shininess == std::floor(sp.shininess);
+  const float shin = static_cast<float>(sp.shininess);
   for (const auto& l : sp.lights) {
     const double ll = glm::length(l.direction_eye);
     if (!(ll > 0.0)) continue;
     const glm::dvec3 ld = l.direction_eye / ll;
-    const glm::dvec3 h = glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0));
-    lights.push_back({glm::vec3(eye_to_world * ld), glm::vec3(eye_to_world * h),
-                      static_cast<float>(l.intensity)});
-  }
-  const bool whole =
-      sp.shininess >= 0.0 && sp.shininess <= 1024.0 && sp.shininess == std::floor(sp.shininess);
-  const float ka = static_cast<float>(sp.ambient), kd = static_cast<float>(sp.diffuse),
-              ks = static_cast<float>(sp.specular), shin = static_cast<float>(sp.shininess);
-  for (int c = 0; c < kNormalCodes; ++c) {
-    glm::vec2 f(1.0f, 0.0f);
-    if (sp.enabled) {
-      const glm::vec3 n = normals[c];
-      float diff = 0.0f, spec = 0.0f;
-      for (const L& l : lights) {
-        diff += std::abs(glm::dot(n, l.l)) * l.intensity;
-        const float x = std::abs(glm::dot(n, l.h));
-        float r = 1.0f;
-        if (whole) {
-          float b = x;
-          for (unsigned e = static_cast<unsigned>(sp.shininess); e; e >>= 1, b *= b)
-            if (e & 1u) r *= b;
-        } else {
-          r = std::pow(x, shin);
-        }
-        spec += r * l.intensity;
-      }
-      f = glm::vec2(ka + kd * diff, ks * spec);
+    const glm::vec3 lw(eye_to_world * ld);
+    const glm::vec3 hw(eye_to_world * glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0)));
+    const float li = static_cast<float>(l.intensity);
+    const float *nx = normals.x.data(), *ny = normals.y.data(), *nz = normals.z.data();
+    for (int c = 0; c < kNormalCodes; ++c) {
+      diff[c] += std::abs(nx[c] * lw.x + ny[c] * lw.y + nz[c] * lw.z) * li;
+      x[c] = std::abs(nx[c] * hw.x + ny[c] * hw.y + nz[c] * hw.z);
+      r[c] = 1.0f;
     }
-    t.shade[c] = glm::vec2(f.x / 255.0f, f.y);
+    if (whole) {
+      for (unsigned e = static_cast<unsigned>(sp.shininess); e; e >>= 1) {
+        if (e & 1u)
+          for (int c = 0; c < kNormalCodes; ++c) r[c] *= x[c];
+        for (int c = 0; c < kNormalCodes; ++c) x[c] *= x[c];
+      }
+    } else {
+      for (int c = 0; c < kNormalCodes; ++c) r[c] = std::pow(x[c], shin);
+    }
+    for (int c = 0; c < kNormalCodes; ++c) spec[c] += r[c] * li;
   }
+  const float ka = static_cast<float>(sp.ambient), kd = static_cast<float>(sp.diffuse),
+              ks = static_cast<float>(sp.specular);
+  for (int c = 0; c < kNormalCodes; ++c)
+    t.shade[c] = glm::vec2((ka + kd * diff[c]) / 255.0f, ks * spec[c]);
   // no normal (vanishing gradient): ambient only
-  t.shade[kNormalCodes] = sp.enabled ? glm::vec2(static_cast<float>(sp.ambient / 255.0), 0.0f)
-                                     : glm::vec2(1.0f / 255.0f, 0.0f);
+  t.shade[kNormalCodes] = glm::vec2(static_cast<float>(sp.ambient / 255.0), 0.0f);
   return t;
 }
 
 inline int shade_index(uint16_t code) { return code == kNoNormal ? kNormalCodes : code; }
+
+// base colour * (ambient + diffuse) + specular, capped at 1 (before the opacity)
+inline glm::vec3 shaded_colour(const ClassifiedVoxel& v, glm::vec2 sh) {
+  return glm::min(glm::vec3(v.r, v.g, v.b) * sh.x + sh.y, glm::vec3(1.0f));
+}
 
 struct FloatMode {
   using Vox = glm::vec4;
@@ -100,8 +120,23 @@ struct FloatMode {
     const float a = static_cast<float>(fu), b = static_cast<float>(fv);
     return {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b, static_cast<float>(wk)};
   }
-  static Vox voxel(const glm::vec4& premult) { return premult; }
 #if defined(__SSE2__)
+  // The same operations, in the same order, as the generic shade() below.
+  static Vox shade(const ClassifiedVoxel& v, float a, glm::vec2 sh) {
+    uint32_t rgbx;
+    std::memcpy(&rgbx, &v.r, 4);
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i c32 =
+        _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(rgbx)), zero), zero);
+    __m128 c = _mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(c32), _mm_set1_ps(sh.x)), _mm_set1_ps(sh.y));
+    c = _mm_min_ps(c, _mm_set1_ps(1.0f));
+    // alpha lane: 1, so that the product below is (c a, a)
+    const __m128 rgb_mask = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    c = _mm_or_ps(_mm_and_ps(c, rgb_mask), _mm_set_ps(1.0f, 0.0f, 0.0f, 0.0f));
+    Vox out;
+    _mm_storeu_ps(&out.x, _mm_mul_ps(c, _mm_set1_ps(a)));
+    return out;
+  }
   // The same operations, in the same order, four channels at a time.
   static Vox bilerp(const Vox* r0, const Vox* r1, const W& w) {
     __m128 s = _mm_mul_ps(_mm_loadu_ps(&r0[0].x), _mm_set1_ps(w.w00));
@@ -130,6 +165,9 @@ struct FloatMode {
     return r0[0] * w.w00 + r0[1] * w.w10 + r1[0] * w.w01 + r1[1] * w.w11;
   }
   static Vox lerp_k(const Vox& a, const Vox& b, const W& w) { return a + (b - a) * w.wk; }
+  static Vox shade(const ClassifiedVoxel& v, float a, glm::vec2 sh) {
+    return glm::vec4(shaded_colour(v, sh) * a, a);
+  }
   static bool over(Acc& acc, const Vox& s, float threshold) {
     acc += (1.0f - acc.a) * s;
     return acc.a >= threshold;
@@ -150,11 +188,12 @@ struct FixedMode {
     return {(256 - a) * (256 - b), a * (256 - b), (256 - a) * b, a * b,
             static_cast<uint32_t>(std::lround(wk * 256.0))};
   }
-  static Vox voxel(const glm::vec4& p) {
+  static Vox shade(const ClassifiedVoxel& v, float a, glm::vec2 sh) {
+    const glm::vec3 c = shaded_colour(v, sh) * a;
     auto q = [](float x) {
       return static_cast<uint16_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 4095.0f));
     };
-    return Vox(q(p.r), q(p.g), q(p.b), q(p.a));
+    return Vox(q(c.r), q(c.g), q(c.b), q(a));
   }
   static Vox bilerp(const Vox* r0, const Vox* r1, const W& w) {
     Vox out;
@@ -249,24 +288,36 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
       e = std::min(e, i_hi + 1);
       if (b >= e || (ert && e <= need_from)) return;  // the whole run is hidden
       int first = e, last = b;
-      for (int i = ert ? std::max(b, need_from) : b; i < e; ++i) {
-        if (ert && i >= known_end) {
-          // first voxel >= i that feeds an open pixel
-          const int u = std::max(0, i - di - 1);
-          int p = find_open(links[0], u);
-          if (nl == 2) p = std::min(p, find_open(links[1], u));
-          need_from = p + di;
-          known_end = p + di + 2;  // voxels p + di and p + di + 1 both feed pixel p
-          i = std::max(i, need_from);
-          if (i >= e) break;
+      auto shade_span = [&](int from, int to) {  // voxels [from, to) of this run
+        for (int i = from; i < to; ++i) {
+          const ClassifiedVoxel& v = run_voxels[i - run.begin];
+          dst[i] = Mode::shade(v, t.alpha[v.alpha], t.shade[shade_index(v.normal)]);
         }
-        const ClassifiedVoxel& v = run_voxels[i - run.begin];
-        const float a = t.alpha[v.alpha];
-        const glm::vec2 sh = t.shade[shade_index(v.normal)];
-        const glm::vec3 c = glm::min(glm::vec3(v.r, v.g, v.b) * sh.x + sh.y, glm::vec3(1.0f));
-        dst[i] = Mode::voxel(glm::vec4(c * a, a));
-        first = std::min(first, i);
-        last = i + 1;
+        first = std::min(first, from);
+        last = to;
+      };
+      if (!ert) {
+        shade_span(b, e);
+      } else {
+        int i = std::max(b, need_from);
+        while (i < e) {
+          if (i >= known_end) {
+            // the first pixel at or after the ones voxel i feeds that is open in either row,
+            // then the stretch of pixels open in either row from there (up to the run's end)
+            int p = find_open(links[0], std::max(0, i - di - 1));
+            if (nl == 2) p = std::min(p, find_open(links[1], std::max(0, i - di - 1)));
+            int q = p + 1;
+            const int q_end = std::min(W, e - di);
+            while (q < q_end && (links[0][q] == q || (nl == 2 && links[1][q] == q))) ++q;
+            need_from = p + di;
+            known_end = q + di + 1;  // pixel q - 1 is fed by voxels q - 1 + di and q + di
+            i = std::max(i, need_from);
+            if (i >= e) break;
+          }
+          const int to = std::min(e, known_end);
+          shade_span(i, to);
+          i = to;
+        }
       }
       if (first < last) fills.push_back({r, first, last});
     };
@@ -284,7 +335,11 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   const int ni = ax.n.x, nk = ax.n.z;
   const int W2 = ni + 2;
   const int band = v1 - v0;
-  for (auto& b : sc.buf) b.assign(static_cast<size_t>(band + 1) * W2, Vox(0));
+  // The slice buffers are all zero between sample planes (each plane clears what it
+  // shaded), so they are zeroed only when first made; the second only for supersampling.
+  for (int q = 0; q < (job.s > 1 ? 2 : 1); ++q)
+    if (sc.buf[q].size() < static_cast<size_t>(band + 1) * W2)
+      sc.buf[q].assign(static_cast<size_t>(band + 1) * W2, Vox(0));
   sc.next.resize(static_cast<size_t>(band) * (W + 1));
   for (int r = 0; r < band; ++r)
     for (int u = 0; u <= W; ++u) sc.next[static_cast<size_t>(r) * (W + 1) + u] = u;
@@ -371,8 +426,8 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       typename Mode::Acc* orow = out + static_cast<size_t>(v) * W;
       const Vox* a0 = sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + di;  // index by u
       const Vox* a1 = a0 + W2;
-      const Vox* b0 = sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di;
-      const Vox* b1 = b0 + W2;
+      const Vox* b0 = two ? sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di : nullptr;
+      const Vox* b1 = two ? b0 + W2 : nullptr;
       for (const Interval& x : sc.merged) {
         int u = ert ? find_open(next, x.b) : x.b;
         while (u < x.e) {

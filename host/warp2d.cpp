@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -15,11 +17,13 @@
 namespace sepia {
 namespace {
 
-// Calls sample(x, y, u0, v0, wu, wv) for every output pixel whose bilinear footprint
-// touches the SBP (u0, v0 in [-1, size)), and clear(x, y) for the others. The inverse
-// warp is affine, so (u, v) advances by a constant step along a row.
-template <class Sample, class Clear>
-void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Sample sample, Clear clear,
+// Calls edge(x, y, u0, v0, wu, wv) for every output pixel whose bilinear footprint
+// touches the SBP border (u0, v0 in [-1, size)), and inner(...) with the same arguments
+// for those whose four taps all lie inside (u0 in [0, sw - 2], v0 in [0, sh - 2]), so that
+// the inner path needs no bounds tests. Other pixels are not visited (the output starts
+// transparent). The inverse warp is affine: (u, v) advances by a constant step along a row.
+template <class Edge, class Inner>
+void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edge, Inner inner,
           int threads, WorkerPool* pool) {
   if (out_w <= 0 || out_h <= 0) throw std::invalid_argument("warp_to_final: empty output image");
   if (sw != g.sbp_width || sh != g.sbp_height)
@@ -32,34 +36,59 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Sample s
       const glm::dvec3 b0 = g.inverse_warp * glm::dvec3(0.5 * sx, (y + 0.5) * sy, 1.0);
       // offset by 1 so that truncation is floor for every position that can be sampled
       const double u0 = b0.x + 1.0, v0 = b0.y + 1.0;
-      // the x range where 0 <= u < sw + 1 and 0 <= v < sh + 1 (one pixel of slack each side;
-      // the exact test below decides)
-      double xa = 0.0, xb = out_w;
-      auto clip = [&](double f0, double k, double hi) {
-        if (k == 0.0) {
-          if (!(f0 >= 0.0 && f0 < hi)) xb = -1.0;
-          return;
-        }
-        double t0 = (0.0 - f0) / k, t1 = (hi - f0) / k;
-        if (t0 > t1) std::swap(t0, t1);
-        xa = std::max(xa, std::floor(t0) - 1.0);
-        xb = std::min(xb, std::ceil(t1) + 1.0);
+      // The x range where lo <= u < hi and lo <= v < hi': widened by a pixel each side for
+      // the outer range (the exact test below decides), narrowed by one for the inner range
+      // (which then holds whatever the rounding).
+      auto range = [&](double lo_u, double hi_u, double lo_v, double hi_v, int slack) {
+        double xa = 0.0, xb = out_w;
+        auto clip = [&](double f0, double k, double lo, double hi) {
+          if (k == 0.0) {
+            if (!(f0 >= lo && f0 < hi)) xb = -1.0;
+            return;
+          }
+          double t0 = (lo - f0) / k, t1 = (hi - f0) / k;
+          if (t0 > t1) std::swap(t0, t1);
+          xa = std::max(xa, slack > 0 ? std::floor(t0) - 1.0 : std::ceil(t0) + 1.0);
+          xb = std::min(xb, slack > 0 ? std::ceil(t1) + 1.0 : std::floor(t1) - 1.0);
+        };
+        clip(u0, du.x, lo_u, hi_u);
+        clip(v0, du.y, lo_v, hi_v);
+        const int b = static_cast<int>(std::max(0.0, xa));
+        return std::pair<int, int>(b, std::max(b, static_cast<int>(std::min<double>(out_w, xb))));
       };
-      clip(u0, du.x, sw + 1.0);
-      clip(v0, du.y, sh + 1.0);
-      const int x_begin = static_cast<int>(std::max(0.0, xa));
-      const int x_end = static_cast<int>(std::min<double>(out_w, std::max(xb, 0.0)));
-      for (int x = 0; x < std::min(x_begin, out_w); ++x) clear(x, y);
-      for (int x = x_begin; x < x_end; ++x) {
-        const double u = u0 + du.x * x, v = v0 + du.y * x;
-        if (!(u >= 0.0 && v >= 0.0 && u < sw + 1.0 && v < sh + 1.0)) {
-          clear(x, y);
-          continue;
+      const auto [x_begin, x_end] = range(0.0, sw + 1.0, 0.0, sh + 1.0, 1);
+      // Inner pixels step in 32.32 fixed point: exact integer steps, no drift along the row,
+      // and, the position being linear in x, the range holds if both of its ends do.
+      constexpr double kOne = 4294967296.0;
+      const int64_t fu0 = std::llround(u0 * kOne), fv0 = std::llround(v0 * kOne);
+      const int64_t dfu = std::llround(du.x * kOne), dfv = std::llround(du.y * kOne);
+      auto inside = [&](int x) {
+        const int64_t fu = fu0 + dfu * x, fv = fv0 + dfv * x;
+        return fu >= (int64_t{1} << 32) && fu < (int64_t{sw} << 32) &&
+               fv >= (int64_t{1} << 32) && fv < (int64_t{sh} << 32);
+      };
+      auto [xi_begin, xi_end] = range(1.0, sw, 1.0, sh, -1);
+      xi_begin = std::clamp(xi_begin, x_begin, x_end);
+      xi_end = std::clamp(xi_end, xi_begin, x_end);
+      while (xi_begin < xi_end && !inside(xi_begin)) ++xi_begin;
+      while (xi_end > xi_begin && !inside(xi_end - 1)) --xi_end;
+      auto border = [&](int xa, int xb) {
+        for (int x = xa; x < xb; ++x) {
+          const double u = u0 + du.x * x, v = v0 + du.y * x;
+          if (!(u >= 0.0 && v >= 0.0 && u < sw + 1.0 && v < sh + 1.0)) continue;
+          const int iu = static_cast<int>(u), iv = static_cast<int>(v);
+          edge(x, y, iu - 1, iv - 1, static_cast<float>(u - iu), static_cast<float>(v - iv));
         }
-        const int iu = static_cast<int>(u), iv = static_cast<int>(v);
-        sample(x, y, iu - 1, iv - 1, static_cast<float>(u - iu), static_cast<float>(v - iv));
-      }
-      for (int x = std::max(x_end, x_begin); x < out_w; ++x) clear(x, y);
+      };
+      border(x_begin, xi_begin);
+      // weights from the top 24 fraction bits (a float's precision), via int32 conversion
+      constexpr float kFrac = 1.0f / 16777216.0f;
+      auto frac = [](int64_t f) { return static_cast<int32_t>((f >> 8) & 0xffffff); };
+      int64_t fu = fu0 + dfu * xi_begin, fv = fv0 + dfv * xi_begin;
+      for (int x = xi_begin; x < xi_end; ++x, fu += dfu, fv += dfv)
+        inner(x, y, static_cast<int>(fu >> 32) - 1, static_cast<int>(fv >> 32) - 1,
+              static_cast<float>(frac(fu)) * kFrac, static_cast<float>(frac(fv)) * kFrac);
+      border(xi_end, x_end);
     }
   };
   threads = std::max(1, std::min(threads, out_h / 32));
@@ -98,12 +127,10 @@ ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_
                          int threads, WorkerPool* pool) {
   ImageRgbaF out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
-  scan(
-      sbp.width, sbp.height, g, out_w, out_h,
-      [&](int x, int y, int u0, int v0, float wu, float wv) {
-        out.at(x, y) = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
-      },
-      [](int, int) {}, resolve_threads(threads), pool);
+  const auto sample = [&](int x, int y, int u0, int v0, float wu, float wv) {
+    out.at(x, y) = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
+  };
+  scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, resolve_threads(threads), pool);
   return out;
 }
 
@@ -114,47 +141,57 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
   const int sw = sbp.width, sh = sbp.height;
   // the span of non-zero pixels of each SBP row: outside it, all four taps are zero and the
   // output pixel stays transparent
+  // (found from both ends of the row, so only the transparent margins are read)
   std::vector<int> lo(static_cast<size_t>(sh) + 2, sw), hi(static_cast<size_t>(sh) + 2, -1);
-  for (int v = 0; v < sh; ++v)
-    for (int u = 0; u < sw; ++u)
-      if (sbp.at(u, v) != glm::vec4(0.0f)) {
-        lo[v + 1] = std::min(lo[v + 1], u);
-        hi[v + 1] = u;
-      }
-  scan(
-      sw, sh, g, out_w, out_h,
-      [&](int x, int y, int u0, int v0, float wu, float wv) {
-        // rows v0 and v0 + 1 are lo/hi[v0 + 1] and [v0 + 2]; columns u0 and u0 + 1
-        if ((u0 + 1 < lo[v0 + 1] || u0 > hi[v0 + 1]) && (u0 + 1 < lo[v0 + 2] || u0 > hi[v0 + 2]))
-          return;
+  const auto zero = [&](int u, int v) {  // all bits zero (a -0.0 counts as data: harmless)
+    uint64_t w[2];
+    std::memcpy(w, &sbp.at(u, v), sizeof w);
+    return (w[0] | w[1]) == 0;
+  };
+  for (int v = 0; v < sh; ++v) {
+    int b = 0, e = sw - 1;
+    while (b < sw && zero(b, v)) ++b;
+    if (b == sw) continue;
+    while (zero(e, v)) --e;
+    lo[v + 1] = b;
+    hi[v + 1] = e;
+  }
+  // rows v0 and v0 + 1 are lo/hi[v0 + 1] and [v0 + 2]; columns u0 and u0 + 1
+  const auto transparent = [&](int u0, int v0) {
+    return (u0 + 1 < lo[v0 + 1] || u0 > hi[v0 + 1]) && (u0 + 1 < lo[v0 + 2] || u0 > hi[v0 + 2]);
+  };
+  const auto edge = [&](int x, int y, int u0, int v0, float wu, float wv) {
+    if (transparent(u0, v0)) return;
+    const glm::vec4 c =
+        glm::clamp(bilinear(px, sw, sh, u0, v0, wu, wv), 0.0f, 1.0f) * 255.0f + 0.5f;
+    const uint32_t a = static_cast<uint32_t>(c.a);
+    auto q = [&](float f) { return std::min(a, static_cast<uint32_t>(f)); };
+    out.at(x, y) = pack_rgba8(q(c.r), q(c.g), q(c.b), a);
+  };
 #if defined(__SSE2__)
-        if (u0 >= 0 && v0 >= 0 && u0 + 1 < sw && v0 + 1 < sh) {
-          const float* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0].x;
-          const float* p1 = p0 + 4 * static_cast<size_t>(sw);
-          const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
-          const __m128 top =
-              _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p0), a), _mm_mul_ps(_mm_loadu_ps(p0 + 4), b));
-          const __m128 bot =
-              _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p1), a), _mm_mul_ps(_mm_loadu_ps(p1 + 4), b));
-          __m128 c =
-              _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
-          c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-          c = _mm_add_ps(_mm_mul_ps(c, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
-          __m128i q = _mm_cvttps_epi32(c);                                      // r g b a
-          q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
-          q = _mm_packs_epi32(q, q);
-          q = _mm_packus_epi16(q, q);
-          out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
-          return;
-        }
+  // the same arithmetic as edge(), four channels at a time
+  const auto inner = [&](int x, int y, int u0, int v0, float wu, float wv) {
+    if (transparent(u0, v0)) return;
+    const float* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0].x;
+    const float* p1 = p0 + 4 * static_cast<size_t>(sw);
+    const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
+    const __m128 top =
+        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p0), a), _mm_mul_ps(_mm_loadu_ps(p0 + 4), b));
+    const __m128 bot =
+        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p1), a), _mm_mul_ps(_mm_loadu_ps(p1 + 4), b));
+    __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
+    c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    c = _mm_add_ps(_mm_mul_ps(c, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
+    __m128i q = _mm_cvttps_epi32(c);                                      // r g b a
+    q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
+    q = _mm_packs_epi32(q, q);
+    q = _mm_packus_epi16(q, q);
+    out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+  };
+#else
+  const auto& inner = edge;
 #endif
-        const glm::vec4 c =
-            glm::clamp(bilinear(px, sw, sh, u0, v0, wu, wv), 0.0f, 1.0f) * 255.0f + 0.5f;
-        const uint32_t a = static_cast<uint32_t>(c.a);
-        auto q = [&](float f) { return std::min(a, static_cast<uint32_t>(f)); };
-        out.at(x, y) = pack_rgba8(q(c.r), q(c.g), q(c.b), a);
-      },
-      [](int, int) {}, resolve_threads(threads), pool);
+  scan(sw, sh, g, out_w, out_h, edge, inner, resolve_threads(threads), pool);
   return out;
 }
 
@@ -165,16 +202,14 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
     const uint32_t p = sbp.at(u, v);
     return glm::vec4(channel8(p, 0), channel8(p, 1), channel8(p, 2), channel8(p, 3));
   };
-  scan(
-      sbp.width, sbp.height, g, out_w, out_h,
-      [&](int x, int y, int u0, int v0, float wu, float wv) {
-        const glm::vec4 c = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
-        // round to nearest; colour capped at alpha keeps the pixel premultiplied
-        auto q = [](float f) { return static_cast<uint32_t>(std::clamp(f, 0.0f, 255.0f) + 0.5f); };
-        const uint32_t a = q(c.a);
-        out.at(x, y) = pack_rgba8(std::min(a, q(c.r)), std::min(a, q(c.g)), std::min(a, q(c.b)), a);
-      },
-      [](int, int) {}, resolve_threads(threads), pool);
+  const auto sample = [&](int x, int y, int u0, int v0, float wu, float wv) {
+    const glm::vec4 c = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
+    // round to nearest; colour capped at alpha keeps the pixel premultiplied
+    auto q = [](float f) { return static_cast<uint32_t>(std::clamp(f, 0.0f, 255.0f) + 0.5f); };
+    const uint32_t a = q(c.a);
+    out.at(x, y) = pack_rgba8(std::min(a, q(c.r)), std::min(a, q(c.g)), std::min(a, q(c.b)), a);
+  };
+  scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, resolve_threads(threads), pool);
   return out;
 }
 
