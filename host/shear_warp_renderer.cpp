@@ -244,9 +244,9 @@ template <class Mode>
 struct BandScratch {
   std::vector<typename Mode::Vox> buf[2];
   std::vector<int> next;  // per band row: W + 1 entries
-  std::vector<Interval> merged;
-  std::vector<std::array<int, 3>> fills[2];  // shaded spans (buffer row, first i, end i)
-  std::vector<uint32_t> fill_row[2];         // spans of buffer row r: [fill_row[r], [r+1])
+  // per buffer row, the voxels [b, e) along i that this sample plane shaded (b >= e: none);
+  // the buffer is zero outside them
+  std::vector<Interval> shaded[2];
 };
 
 inline int find_open(int* next, int u) {
@@ -265,7 +265,7 @@ inline int find_open(int* next, int u) {
 template <class Mode>
 void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
                 int dj, int v0, int v1, int* next_rows, int W, std::vector<typename Mode::Vox>& buf,
-                std::vector<std::array<int, 3>>& fills) {
+                Interval* shaded) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
@@ -319,7 +319,10 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
           i = to;
         }
       }
-      if (first < last) fills.push_back({r, first, last});
+      if (first < last) {
+        shaded[r].b = std::min(shaded[r].b, first);
+        shaded[r].e = last;  // runs come in ascending order
+      }
     };
     const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k;
     for (uint32_t q = ax.row_first_run[rowi]; q < ax.row_first_run[rowi + 1]; ++q) fill(ax.runs[q]);
@@ -369,58 +372,36 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     const int i_lo = std::max(0, uA + di), i_hi = std::min(ni - 1, uB + di);
     // shade slices into buffers
     int slices[2] = {have0 ? k0 : -1, two ? k0 + 1 : -1};
+    bool any = false;
     for (int q = 0; q < 2; ++q) {
-      sc.fills[q].clear();
-      if (slices[q] >= 0)
-        shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
-                         sc.next.data() + static_cast<size_t>(vA - v0) * (W + 1), W, sc.buf[q],
-                         sc.fills[q]);
+      if (slices[q] < 0) continue;
+      sc.shaded[q].assign(static_cast<size_t>(rows), Interval{std::numeric_limits<int>::max(), 0});
+      shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
+                       sc.next.data() + static_cast<size_t>(vA - v0) * (W + 1), W, sc.buf[q],
+                       sc.shaded[q].data());
+      for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
-    if (sc.fills[0].empty() && sc.fills[1].empty()) continue;
-    for (int q = 0; q < 2; ++q) {  // fills are grouped by buffer row, rows ascending
-      sc.fill_row[q].assign(static_cast<size_t>(rows) + 1, 0);
-      for (const auto& f : sc.fills[q]) ++sc.fill_row[q][f[0] + 1];
-      for (int x = 0; x < rows; ++x) sc.fill_row[q][x + 1] += sc.fill_row[q][x];
-    }
+    if (!any) continue;
     for (int v = vA; v < vB; ++v) {
       const int r = v - vA;  // buffer rows r and r + 1
-      // intervals of u with data
-      sc.merged.clear();
+      // The pixels [ub, ue) that read any shaded voxel: voxel i feeds pixels i - di - 1 and
+      // i - di. Pixels between the shaded runs in there read zeros, which leave the ray as
+      // it is: compositing them costs less than keeping a list of runs to merge.
+      int ub = uA, ue = uB;
       if (job.ess) {
-        // merge the shaded spans of the up to four buffer rows this pixel row reads (each
-        // sorted along i), dilated to the pixels they feed
-        const std::array<int, 3>* cur[4];
-        const std::array<int, 3>* end[4];
-        int nc = 0;
+        int b = std::numeric_limits<int>::max(), e = std::numeric_limits<int>::min();
         for (int q = 0; q < 2; ++q) {
           if (slices[q] < 0) continue;
           for (int dr = 0; dr < 2; ++dr) {
-            cur[nc] = sc.fills[q].data() + sc.fill_row[q][r + dr];
-            end[nc] = sc.fills[q].data() + sc.fill_row[q][r + dr + 1];
-            if (cur[nc] != end[nc]) ++nc;
+            const Interval& x = sc.shaded[q][static_cast<size_t>(r + dr)];
+            if (x.b >= x.e) continue;
+            b = std::min(b, x.b);
+            e = std::max(e, x.e);
           }
         }
-        while (nc > 0) {
-          int best = 0;
-          for (int c = 1; c < nc; ++c)
-            if ((*cur[c])[1] < (*cur[best])[1]) best = c;
-          const std::array<int, 3>& span = *cur[best];
-          if (++cur[best] == end[best]) {
-            cur[best] = cur[nc - 1];
-            end[best] = end[nc - 1];
-            --nc;
-          }
-          const int b = std::max(uA, span[1] - 1 - di);
-          const int e = std::min(uB, span[2] - di);
-          if (b >= e) continue;
-          if (!sc.merged.empty() && b <= sc.merged.back().e)
-            sc.merged.back().e = std::max(sc.merged.back().e, e);
-          else
-            sc.merged.push_back({b, e});
-        }
-        if (sc.merged.empty()) continue;
-      } else {
-        sc.merged.assign(1, Interval{uA, uB});
+        ub = std::max(uA, b - 1 - di);
+        ue = std::min(uB, e - di);
+        if (ub >= ue) continue;
       }
       int* next = sc.next.data() + static_cast<size_t>(v - v0) * (W + 1);
       typename Mode::Acc* orow = out + static_cast<size_t>(v) * W;
@@ -428,20 +409,23 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       const Vox* a1 = a0 + W2;
       const Vox* b0 = two ? sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di : nullptr;
       const Vox* b1 = two ? b0 + W2 : nullptr;
-      for (const Interval& x : sc.merged) {
-        int u = ert ? find_open(next, x.b) : x.b;
-        while (u < x.e) {
-          Vox s = Mode::bilerp(a0 + u, a1 + u, w);
-          if (two) s = Mode::lerp_k(s, Mode::bilerp(b0 + u, b1 + u, w), w);
-          if (Mode::over(orow[u], s, thr) && ert) next[u] = u + 1;
-          u = ert ? find_open(next, u + 1) : u + 1;
-        }
+      int u = ert ? find_open(next, ub) : ub;
+      while (u < ue) {
+        Vox s = Mode::bilerp(a0 + u, a1 + u, w);
+        if (two) s = Mode::lerp_k(s, Mode::bilerp(b0 + u, b1 + u, w), w);
+        if (Mode::over(orow[u], s, thr) && ert) next[u] = u + 1;
+        u = ert ? find_open(next, u + 1) : u + 1;
       }
     }
-    for (int q = 0; q < 2; ++q)
-      for (const auto& f : sc.fills[q])
-        std::fill(sc.buf[q].begin() + static_cast<long>(f[0]) * W2 + 1 + f[1],
-                  sc.buf[q].begin() + static_cast<long>(f[0]) * W2 + 1 + f[2], Vox(0));
+    for (int q = 0; q < 2; ++q) {
+      if (slices[q] < 0) continue;
+      for (int r = 0; r < rows; ++r) {
+        const Interval& x = sc.shaded[q][static_cast<size_t>(r)];
+        if (x.b < x.e)
+          std::fill(sc.buf[q].begin() + static_cast<long>(r) * W2 + 1 + x.b,
+                    sc.buf[q].begin() + static_cast<long>(r) * W2 + 1 + x.e, Vox(0));
+      }
+    }
   }
 }
 
