@@ -421,9 +421,9 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       if (slices[q] < 0) continue;
       for (int r = 0; r < rows; ++r) {
         const Interval& x = sc.shaded[q][static_cast<size_t>(r)];
-        if (x.b < x.e)
-          std::fill(sc.buf[q].begin() + static_cast<long>(r) * W2 + 1 + x.b,
-                    sc.buf[q].begin() + static_cast<long>(r) * W2 + 1 + x.e, Vox(0));
+        if (x.b < x.e)  // Vox(0) is all zero bytes in both modes
+          std::memset(static_cast<void*>(sc.buf[q].data() + static_cast<size_t>(r) * W2 + 1 + x.b),
+                      0, sizeof(Vox) * static_cast<size_t>(x.e - x.b));
       }
     }
   }
