@@ -457,23 +457,21 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   const int threads = resolve_threads(opt.threads);
   const int band_h = std::max(4, std::min(32, H / (4 * threads) + 1));
   const int bands = (H + band_h - 1) / band_h;
+  // Each thread keeps its scratch from frame to frame: allocating it afresh costs page
+  // faults every frame (worker threads' malloc arenas give memory back eagerly). The slice
+  // buffers are all zero between renders, as between sample planes.
+  auto band = [&](int b) {
+    static thread_local BandScratch<Mode> sc;
+    render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc);
+  };
   std::atomic<int> next_band{0};
   auto worker = [&] {
-    BandScratch<Mode> sc;
-    for (;;) {
-      const int b = next_band.fetch_add(1);
-      if (b >= bands) break;
-      render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc);
-    }
+    for (int b; (b = next_band.fetch_add(1)) < bands;) band(b);
   };
   if (threads <= 1) {
     worker();
   } else if (opt.pool && opt.pool->size() == threads) {
-    std::vector<BandScratch<Mode>> scratch(static_cast<size_t>(threads));
-    opt.pool->run(bands, [&](int b, int w) {
-      render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W,
-                        scratch[static_cast<size_t>(w)]);
-    });
+    opt.pool->run(bands, [&](int b, int) { band(b); });
   } else {
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
