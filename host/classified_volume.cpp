@@ -115,7 +115,14 @@ ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threa
           if (i == ax.n.x) break;
           const int b = i;
           const uint64_t offset = ax.packed.size();
-          while (i < ax.n.x && src[i * si].alpha != 0) ax.packed.push_back(src[i++ * si]);
+          for (;;) {
+            while (i < ax.n.x && src[i * si].alpha != 0) ax.packed.push_back(src[i++ * si]);
+            // a gap of up to kRunBridge transparent voxels joins the run (stored as such)
+            int gap = 0;
+            while (gap <= kRunBridge && i + gap < ax.n.x && src[(i + gap) * si].alpha == 0) ++gap;
+            if (gap > kRunBridge || i + gap == ax.n.x) break;
+            for (; gap > 0; --gap) ax.packed.push_back(src[i++ * si]);
+          }
           ax.runs.push_back({b, i, offset});
         }
       }

@@ -30,8 +30,11 @@ uint16_t encode_normal(const glm::dvec3& n);  // any non-zero vector
 glm::dvec3 decode_normal(uint16_t code);      // unit vector, or 0 for kNoNormal
 
 // A run of non-transparent voxels [begin, end) along i; its voxels are
-// packed[offset .. offset + end - begin) (only non-transparent voxels are stored, as in
-// VolPack's run-length-encoded volumes).
+// packed[offset .. offset + end - begin) (only the runs are stored, as in VolPack's
+// run-length-encoded volumes). A run bridges gaps of up to kRunBridge transparent voxels,
+// which it stores (as zero opacity): a frame visits every run of the volume, and a visit
+// costs more than shading two voxels (on brainsmall, half its runs are one voxel apart).
+constexpr int kRunBridge = 2;
 struct VoxelRun {
   int32_t begin, end;
   uint64_t offset;

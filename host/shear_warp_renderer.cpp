@@ -42,6 +42,7 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
     t.alpha[a] = x > -1.0f / 64.0f ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
                                    : 1.0f - std::exp(x);
   }
+  t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
   // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
   // the 2^14 normals) are rotated into world space: n_eye . l = n_world . (R^T l). Then per
   // normal two dot products and a power (by squaring for whole-number shininess).
