@@ -67,6 +67,7 @@ TEST_CASE("default tables and classification", "[transfer_function]") {
   TransferFunction tf = default_transfer_function("phantom");
   const ClassifiedVolume cv = classify(v, tf, 2);
   CHECK(cv.dims == v.dims());
+  size_t opaque[3] = {0, 0, 0};
   for (int c = 0; c < 3; ++c) {
     const ClassifiedAxis& ax = cv.axes[c];
     size_t stored = 0;
@@ -77,7 +78,22 @@ TEST_CASE("default tables and classification", "[transfer_function]") {
     CHECK(stored == ax.packed.size());
     CHECK(stored > 0);
     CHECK(stored < v.voxel_count());  // the corners are empty
+    // runs start and end on a non-transparent voxel, and the gaps between the runs of a
+    // row are wider than what a run bridges
+    const size_t rows = static_cast<size_t>(ax.n.y) * ax.n.z;
+    for (size_t row = 0; row < rows; ++row)
+      for (uint32_t q = ax.row_first_run[row]; q < ax.row_first_run[row + 1]; ++q) {
+        const VoxelRun& r = ax.runs[q];
+        CHECK(ax.packed[r.offset].alpha != 0);
+        CHECK(ax.packed[r.offset + static_cast<uint64_t>(r.end - r.begin) - 1].alpha != 0);
+        if (q > ax.row_first_run[row]) CHECK(r.begin - ax.runs[q - 1].end > kRunBridge);
+      }
+    for (const ClassifiedVoxel& x : ax.packed) opaque[c] += x.alpha != 0;
   }
+  // every axis holds the same non-transparent voxels
+  CHECK(opaque[0] == opaque[1]);
+  CHECK(opaque[0] == opaque[2]);
+  CHECK(opaque[0] < cv.axes[0].packed.size());  // some gaps were bridged
   // gradient modulation and minimum opacity
   tf.gradient_modulation = true;
   tf.gradient_low = 0.0f;
