@@ -4,14 +4,16 @@
 // distance d and s sample planes per slice) and a shade table over the 2^14 encoded
 // normals (Phong, lights in eye space). Per sample plane, front to back: the voxel rows
 // a band of base-plane rows needs are shaded into a slice buffer (only the runs of
-// non-transparent voxels: empty-space skipping), then each base-plane pixel takes the
-// bilinear sample of that slice at its sheared position (the weights are constant over a
-// slice) and composites it with the VolumePro operator
+// non-transparent voxels: empty-space skipping), then each base-plane pixel in the span
+// of its rows' shaded voxels takes the bilinear sample of that slice at its sheared
+// position (the weights are constant over a slice) and composites it with the VolumePro
+// operator
 //   C_acc += (1 - a_acc) C_s ;  a_acc += (1 - a_acc) a_s   (premultiplied C_s).
 // Rays whose opacity reaches the early-termination threshold are skipped through a
 // path-compressed "next open pixel" list per row (Lacroute's opaque-pixel links).
 // supersample = s > 1 adds s-1 planes between slices, trilinear (lerp of two slices).
-// Rows are split into bands shared by std::thread workers.
+// Rows are split into bands shared by std::thread workers (or a WorkerPool's); each
+// thread keeps its band scratch from frame to frame.
 //
 // Float mode: float voxels, weights and accumulators.
 // Fixed mode (VolumePro-like widths): shaded, opacity-corrected voxels as 12-bit
