@@ -158,6 +158,33 @@ TEST_CASE("empty-space skipping and threads do not change a pixel", "[shear_warp
     }
 }
 
+TEST_CASE("a render does not depend on what its threads rendered before", "[shear_warp]") {
+  // Each thread keeps its band scratch (slice buffers, open-pixel links) from render to
+  // render; renders of other volumes, axes, sizes and modes in between must leave no trace.
+  const PreparedScene& a = scene("phantom");
+  const PreparedScene& b = scene("marschner-lobb");
+  for (int threads : {1, 2}) {
+    RenderSettings rs;
+    rs.threads = threads;
+    RenderSettings other = rs;
+    other.supersample = 2;  // the second slice buffer
+    other.early_termination = 1.0;
+    other.image_width = other.image_height = 64;
+    for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed}) {
+      rs.mode = mode;
+      const ViewParams view{30, 20};
+      const ImageRgba8 first = render_final(a, view, rs);
+      for (const ViewParams& v : {ViewParams{100, 40}, ViewParams{0, 44.5}, ViewParams{90, -45.5}}) {
+        other.mode = mode == RenderMode::Float ? RenderMode::Fixed : RenderMode::Float;
+        (void)render_final(b, v, other);
+        (void)render_final(a, v, rs);
+      }
+      INFO("threads " << threads << ", mode " << static_cast<int>(mode));
+      CHECK(max_abs_diff(render_final(a, view, rs), first) == 0);
+    }
+  }
+}
+
 TEST_CASE("early ray termination changes pixels by at most 1 - threshold", "[shear_warp]") {
   const PreparedScene& s = scene("phantom");
   RenderSettings rs;
