@@ -37,8 +37,8 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edg
       // offset by 1 so that truncation is floor for every position that can be sampled
       const double u0 = b0.x + 1.0, v0 = b0.y + 1.0;
       // The x range where lo <= u < hi and lo <= v < hi': widened by a pixel each side for
-      // the outer range (the exact test below decides), narrowed by one for the inner range
-      // (which then holds whatever the rounding).
+      // the outer range (the border's exact test decides), narrowed by one for the inner
+      // range (which the fixed-point test below then trims to exactly its pixels).
       auto range = [&](double lo_u, double hi_u, double lo_v, double hi_v, int slack) {
         double xa = 0.0, xb = out_w;
         auto clip = [&](double f0, double k, double lo, double hi) {
@@ -139,9 +139,9 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
   const int sw = sbp.width, sh = sbp.height;
-  // the span of non-zero pixels of each SBP row: outside it, all four taps are zero and the
-  // output pixel stays transparent
-  // (found from both ends of the row, so only the transparent margins are read)
+  // The span of non-zero pixels of each SBP row: outside it, all four taps are zero and
+  // the output pixel stays transparent. Found from both ends of the row, so that only the
+  // transparent margins are read.
   std::vector<int> lo(static_cast<size_t>(sh) + 2, sw), hi(static_cast<size_t>(sh) + 2, -1);
   const auto zero = [&](int u, int v) {  // all bits zero (a -0.0 counts as data: harmless)
     uint64_t w[2];
