@@ -231,15 +231,21 @@ int main(int argc, char** argv) {
     // unit cube (then a z voxel is 128/84 long).
     int flip = 0;
     bool unit_cube = false;
+    // both aspects classified once; the matched one is the scene ours renders
+    std::vector<PreparedScene> candidates;
+    double classify_s[2] = {0.0, 0.0};
     {
       double best = -1.0;
       int best_ys = 1, best_ps = 1;
       for (bool cube : {false, true}) {
         Volume b = brain;
         if (cube) b.spacing = glm::dvec3(1.0, 1.0, static_cast<double>(b.nx) / b.nz);
-        PreparedScene s = prepare_scene(b, default_transfer_function("brainsmall"), rs);
+        const auto t0 = Clock::now();
+        candidates.push_back(prepare_scene(b, default_transfer_function("brainsmall"), rs));
+        classify_s[cube] = seconds_since(t0);
+        PreparedScene& s = candidates.back();
         s.shading = volpack_example_shading();
-        const ImageRgba8 ref = opaque(reference_image(s, our_view(b, 130.0, -15.0), rs));
+        const ImageRgba8 ref = opaque(reference_image(s, our_view(s.volume, 130.0, -15.0), rs));
         for (int ys : {1, -1})
           for (int ps : {1, -1}) {
             vp.yaw_sign = ys;
@@ -264,14 +270,10 @@ int main(int argc, char** argv) {
         "VolPack conventions matched on view 0: yaw sign %+d, pitch sign %+d, flip %d, %s\n",
         vp.yaw_sign, vp.pitch_sign, flip,
         unit_cube ? "each axis fitted to the unit cube" : "aspect kept");
-    Volume ours_volume = brain;
-    if (unit_cube)
-      ours_volume.spacing = glm::dvec3(1.0, 1.0, static_cast<double>(brain.nx) / brain.nz);
-
-    auto t0 = Clock::now();
-    PreparedScene scene = prepare_scene(ours_volume, default_transfer_function("brainsmall"), rs);
-    scene.shading = volpack_example_shading();
-    const double our_classify = seconds_since(t0);
+    PreparedScene scene = std::move(candidates[unit_cube]);
+    candidates.clear();
+    const Volume& ours_volume = scene.volume;
+    const double our_classify = classify_s[unit_cube];
 
     // Then the framing: VolPack's voxel-corner or voxel-centre extent and pixel-centre
     // conventions differ from ours by a fraction of a pixel; search zoom and pan with our
@@ -394,7 +396,7 @@ int main(int argc, char** argv) {
         make_piecewise_linear({{0.0, {0.8, 0.7, 0.6, 0.001}}, {1.0, {1.0, 1.0, 1.0, 0.003}}});
     RenderSettings bs = rs;
     bs.early_termination = 1.0;
-    t0 = Clock::now();
+    auto t0 = Clock::now();
     const PreparedScene bigscene = prepare_scene(std::move(big), tf, bs);
     const double big_prep = seconds_since(t0);
     const ViewParams bview{20.0, 10.0};

@@ -4,7 +4,7 @@
 // put only a few stages on any one ray). Each node's base plane is rendered in float,
 // quantized to W bits and composed with the golden operator at W bits in visibility order
 // (what an N-stage Sepia-2 pipeline of width W computes); the result, rounded to 8 bits,
-// against the float one-volume base plane rounded to 8 bits.
+// against the float one-volume base plane rounded to 8 bits (through 16).
 // CSV on stdout:  nodes,width,psnr_db,max_abs_err
 #include <cmath>
 #include <cstdio>

@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
     std::vector<ImageRgba8> truth;
     for (const auto& v : views) truth.push_back(reference_image(scene, v, rs0));
     for (const Mode& m : modes(size)) {
-      // Classification differs with the mode (fixed-point tables): prepare per mode.
-      const PreparedScene s = prepare_scene(scene.volume, scene.tf, m.rs);
+      // The modes differ only in how they render: the classified volume is the same.
+      const PreparedScene& s = scene;
       std::vector<double> ms;
       double psnr_sum = 0;
       for (size_t i = 0; i < views.size(); ++i) {
