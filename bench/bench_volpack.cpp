@@ -276,28 +276,45 @@ int main(int argc, char** argv) {
     const double our_classify = classify_s[unit_cube];
 
     // Then the framing: VolPack's voxel-corner or voxel-centre extent and pixel-centre
-    // conventions differ from ours by a fraction of a pixel; search zoom and pan with our
-    // own (fast) render on view 0 against VolPack's image.
+    // conventions differ from ours by a fraction of a pixel; climb from (zoom 1, pan 0) on
+    // a lattice of zoom and pan steps, with our own (fast) render on view 0 against
+    // VolPack's image, to where no neighbour matches better (no fixed grid whose edge could
+    // stop the search short).
     double zoom_scale = 1.0, pan_x = 0.0, pan_y = 0.0;
     {
       vp.render(ViewParams{130.0, -15.0});
       const ImageRgba8 target = vp.rgba(flip);
-      double best = -1.0;
-      for (double zs : {0.985, 0.9925, 1.0, 1.0075, 1.015})
-        for (double px = -1.5; px <= 1.5; px += 0.5)
-          for (double py = -1.5; py <= 1.5; py += 0.5) {
-            ViewParams v = our_view(ours_volume, 130.0, -15.0);
-            v.zoom *= zs;
-            v.pan_x = px;
-            v.pan_y = py;
-            const double p = psnr(opaque(render_final(scene, v, rs)), target);
-            if (p > best) {
-              best = p;
-              zoom_scale = zs;
-              pan_x = px;
-              pan_y = py;
+      auto match = [&](double zs, double px, double py) {
+        ViewParams v = our_view(ours_volume, 130.0, -15.0);
+        v.zoom *= zs;
+        v.pan_x = px;
+        v.pan_y = py;
+        return psnr(opaque(render_final(scene, v, rs)), target);
+      };
+      constexpr double kZoomStep = 0.0075, kPanStep = 0.5;
+      double best = match(zoom_scale, pan_x, pan_y);
+      for (int step = 0; step < 200; ++step) {
+        double bz = zoom_scale, bx = pan_x, by = pan_y, bp = best;
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy) {
+              if (dz == 0 && dx == 0 && dy == 0) continue;
+              const double z = zoom_scale + dz * kZoomStep, x = pan_x + dx * kPanStep,
+                           y = pan_y + dy * kPanStep;
+              const double p = match(z, x, y);
+              if (p > bp) {
+                bp = p;
+                bz = z;
+                bx = x;
+                by = y;
+              }
             }
-          }
+        if (bp <= best) break;
+        best = bp;
+        zoom_scale = bz;
+        pan_x = bx;
+        pan_y = by;
+      }
     }
     std::printf("framing matched on view 0: zoom x %.4f, pan (%.1f, %.1f) pixels\n", zoom_scale,
                 pan_x, pan_y);
