@@ -2,28 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
+#include <tuple>
+#include <utility>
 
 #include "shading.h"
 
 namespace sepia {
 
-int resolve_threads(int threads) {
-  if (threads > 0) return threads;
-  const unsigned hc = std::thread::hardware_concurrency();
-  return hc == 0 ? 1 : static_cast<int>(std::min(hc, 64u));
+namespace {
+
+// The octahedral map's fold of the lower hemisphere (z < 0) onto the square's corners.
+std::pair<double, double> octahedral_fold(double px, double py) {
+  return {(1.0 - std::abs(py)) * (px >= 0.0 ? 1.0 : -1.0),
+          (1.0 - std::abs(px)) * (py >= 0.0 ? 1.0 : -1.0)};
 }
+
+}  // namespace
 
 uint16_t encode_normal(const glm::dvec3& n) {
   const double l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
   if (!(l1 > 0.0)) return kNoNormal;
   double px = n.x / l1, py = n.y / l1;
-  if (n.z < 0.0) {
-    const double ox = (1.0 - std::abs(py)) * (px >= 0.0 ? 1.0 : -1.0);
-    const double oy = (1.0 - std::abs(px)) * (py >= 0.0 ? 1.0 : -1.0);
-    px = ox;
-    py = oy;
-  }
+  if (n.z < 0.0) std::tie(px, py) = octahedral_fold(px, py);
   constexpr double kMax = (1 << kNormalBits) - 1;
   const int qx = static_cast<int>(std::lround((px * 0.5 + 0.5) * kMax));
   const int qy = static_cast<int>(std::lround((py * 0.5 + 0.5) * kMax));
@@ -36,12 +36,7 @@ glm::dvec3 decode_normal(uint16_t code) {
   const double px = (code & ((1 << kNormalBits) - 1)) / kMax * 2.0 - 1.0;
   const double py = (code >> kNormalBits) / kMax * 2.0 - 1.0;
   glm::dvec3 n(px, py, 1.0 - std::abs(px) - std::abs(py));
-  if (n.z < 0.0) {
-    const double ox = (1.0 - std::abs(py)) * (px >= 0.0 ? 1.0 : -1.0);
-    const double oy = (1.0 - std::abs(px)) * (py >= 0.0 ? 1.0 : -1.0);
-    n.x = ox;
-    n.y = oy;
-  }
+  if (n.z < 0.0) std::tie(n.x, n.y) = octahedral_fold(px, py);
   return glm::normalize(n);
 }
 
@@ -55,30 +50,13 @@ double classified_alpha(const Volume& v, const TransferFunction& tf, int x, int 
   return a < tf.min_opacity ? 0.0 : a;
 }
 
-namespace {
-
-template <typename F>
-void parallel_for(int n, int threads, F&& f) {
-  threads = std::max(1, std::min(threads, n));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back([&, t] {
-      for (int i = t; i < n; i += threads) f(i);
-    });
-  }
-  for (auto& th : pool) th.join();
-}
-
-}  // namespace
-
 ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threads) {
-  threads = resolve_threads(threads);
   ClassifiedVolume cv;
   cv.dims = v.dims();
   cv.spacing = normalized_spacing(v.spacing);
   const glm::dvec3 inv_spacing = 1.0 / cv.spacing;
   std::vector<ClassifiedVoxel> obj(v.voxel_count());
-  parallel_for(v.nz, threads, [&](int z) {
+  parallel_tasks(v.nz, threads, nullptr, [&](int z) {
     for (int y = 0; y < v.ny; ++y)
       for (int x = 0; x < v.nx; ++x) {
         const glm::vec4 e = tf.lut[tf_index(v.at(x, y, z), v.bits)];

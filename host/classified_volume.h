@@ -10,6 +10,7 @@
 
 #include "transfer_function.h"
 #include "volume.h"
+#include "worker_pool.h"  // resolve_threads
 
 namespace sepia {
 
@@ -62,7 +63,5 @@ ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threa
 // modulation, minimum opacity), exactly as classify() computes it before quantization.
 double classified_alpha(const Volume& v, const TransferFunction& tf, int x, int y, int z,
                         const glm::dvec3& gradient);
-
-int resolve_threads(int threads);
 
 }  // namespace sepia

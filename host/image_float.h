@@ -1,6 +1,8 @@
 // A float RGBA image (premultiplied), for renders kept at full precision.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -20,9 +22,15 @@ struct ImageRgbaF {
   const glm::vec4& at(int x, int y) const { return px[static_cast<size_t>(y) * width + x]; }
 };
 
-// Rounds each channel of clamp(x, 0, 1) * 255 to nearest, and caps colour at alpha so the
-// result is a valid premultiplied pixel.
+// Rounds each channel of clamp(x, 0, 1) * 255 to nearest (half up), and caps colour at
+// alpha so that the result is a valid premultiplied pixel.
+inline uint32_t to_rgba8(const glm::vec4& px) {
+  const glm::vec4 p = glm::clamp(px, 0.0f, 1.0f) * 255.0f + 0.5f;
+  const uint32_t a = static_cast<uint32_t>(p.a);
+  auto q = [&](float c) { return std::min(a, static_cast<uint32_t>(c)); };
+  return pack_rgba8(q(p.r), q(p.g), q(p.b), a);
+}
+// The same for every pixel.
 ImageRgba8 to_rgba8(const ImageRgbaF& img);
-ImageRgbaF to_float(const ImageRgba8& img);
 
 }  // namespace sepia

@@ -51,28 +51,4 @@ void write_png_over_black(const ImageRgba8& img, const std::string& path) {
   write_png(path, img.width, img.height, PNG_COLOR_TYPE_RGB, 3, bytes);
 }
 
-void write_png_rgba(const ImageRgba8& img, const std::string& path) {
-  std::vector<unsigned char> bytes(static_cast<size_t>(img.width) * img.height * 4);
-  for (size_t i = 0; i < img.px.size(); ++i) {
-    for (int c = 0; c < 4; ++c)
-      bytes[i * 4 + c] = static_cast<unsigned char>(channel8(img.px[i], c));
-  }
-  write_png(path, img.width, img.height, PNG_COLOR_TYPE_RGBA, 4, bytes);
-}
-
-ImageRgba8 read_png_rgba(const std::string& path) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) {
-    throw std::runtime_error("cannot read PNG '" + path + "': " + image.message);
-  }
-  image.format = PNG_FORMAT_RGBA;
-  ImageRgba8 out(static_cast<int>(image.width), static_cast<int>(image.height));
-  if (!png_image_finish_read(&image, nullptr, out.px.data(), 0, nullptr)) {
-    png_image_free(&image);
-    throw std::runtime_error("cannot decode PNG '" + path + "': " + image.message);
-  }
-  return out;
-}
-
 }  // namespace sepia

@@ -12,10 +12,4 @@ namespace sepia {
 // naming the path on failure.
 void write_png_over_black(const ImageRgba8& img, const std::string& path);
 
-// Writes the image's RGBA channels as they are (premultiplied) into an RGBA PNG.
-void write_png_rgba(const ImageRgba8& img, const std::string& path);
-
-// Reads an 8-bit RGB or RGBA PNG (alpha 255 where absent). Throws on error.
-ImageRgba8 read_png_rgba(const std::string& path);
-
 }  // namespace sepia

@@ -1,9 +1,7 @@
 #include "reference_raycaster.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "classified_volume.h"
@@ -22,7 +20,7 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
     return static_cast<size_t>(x + 1) +
            static_cast<size_t>(px) * ((y + 1) + static_cast<size_t>(py) * (z + 1));
   };
-  for (int z = 0; z < v.nz; ++z)
+  parallel_tasks(v.nz, opt.threads, nullptr, [&](int z) {
     for (int y = 0; y < v.ny; ++y)
       for (int x = 0; x < v.nx; ++x) {
         const glm::dvec4 e(tf.lut[tf_index(v.at(x, y, z), v.bits)]);
@@ -36,6 +34,7 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
         const glm::dvec3 c = glm::min(glm::dvec3(e) * f.x + f.y, glm::dvec3(1.0));
         vox[pidx(x, y, z)] = glm::dvec4(c * a, a);
       }
+  });
   auto sample = [&](const glm::dvec3& p) {
     const glm::dvec3 f = glm::floor(p);
     const glm::ivec3 i(f);
@@ -57,11 +56,7 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
   const glm::dvec3 lo(-1.0), hi = glm::dvec3(v.dims());
   const double step = opt.step;
   ImageRgbaF out(width, height);
-  std::atomic<int> next_row{0};
-  auto worker = [&] {
-    for (;;) {
-      const int y = next_row.fetch_add(1);
-      if (y >= height) break;
+  parallel_tasks(height, opt.threads, nullptr, [&](int y) {
       for (int x = 0; x < width; ++x) {
         const glm::dvec3 o = glm::dvec3(inv * glm::dvec4(x + 0.5, y + 0.5, 0.0, 1.0));
         double t0 = -1e30, t1 = 1e30;
@@ -85,12 +80,7 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
         }
         out.at(x, y) = glm::vec4(acc);
       }
-    }
-  };
-  const int threads = resolve_threads(opt.threads);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
+  });
   return out;
 }
 

@@ -37,7 +37,7 @@ ShearWarpOptions shear_warp_options(const RenderSettings& rs) {
 
 ShearWarpOptions shear_warp_options(const RenderSettings& rs, const PreparedScene& scene) {
   ShearWarpOptions o = shear_warp_options(rs);
-  if (scene.pool && scene.pool->size() == resolve_threads(rs.threads)) o.pool = scene.pool.get();
+  o.pool = scene.pool.get();  // parallel_tasks uses it when it has threads enough
   return o;
 }
 
@@ -46,12 +46,17 @@ std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const ViewP
                                          std::vector<int>* visibility_order) {
   const FrameGeometry g = factorize(scene, view, rs);
   const Partition p = make_partition(scene.volume.dims(), partition);
+  if (visibility_order) *visibility_order = sepia::visibility_order(p, g);
+  return render_node_sbps(scene, g, p, rs);
+}
+
+std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const FrameGeometry& g,
+                                         const Partition& p, const RenderSettings& rs) {
   const ShearWarpOptions opt = shear_warp_options(rs, scene);
   std::vector<ImageRgba8> out;
   out.reserve(p.boxes.size());
   for (const VoxelBox& b : p.boxes)
     out.push_back(render_sbp(scene.classified, g, b, scene.shading, opt));
-  if (visibility_order) *visibility_order = sepia::visibility_order(p, g);
   return out;
 }
 

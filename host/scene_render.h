@@ -1,5 +1,6 @@
 // The software VolumePro's entry point: what sepia-sim calls to render a scene.
 //
+// clang-format off
 //   Volume v = load_volume("head.nii.gz");            // volume_io.h: .nii .nii.gz .den .nhdr .nrrd
 //   Volume v = make_builtin_volume("phantom", 128);   // procedural_volumes.h; throws on an
 //                                                     // unknown name, listing the valid ones
@@ -8,11 +9,13 @@
 //   ViewParams view{30.0, 20.0};                      // yaw, pitch in degrees
 //   FrameGeometry g = factorize(scene, view, rs);     // principal axis, SBP size, warp
 //   std::vector<int> order;
-//   std::vector<ImageRgba8> sbps = render_node_sbps(scene, view, {PartitionKind::Bricks, 8}, rs,
-//   &order); ImageRgba8 sbp = compose_front_to_back(sbps, order);     // golden_compose.h
-//   (golden::over8) ImageRgba8 final_image = warp_to_final(sbp, g, rs.image_width,
-//   rs.image_height); ImageRgba8 truth = reference_image(scene, view, rs);      // float64 ray
-//   caster double db = psnr(final_image, truth);                     // image_metrics.h
+//   std::vector<ImageRgba8> sbps =
+//       render_node_sbps(scene, view, {PartitionKind::Bricks, 8}, rs, &order);
+//   ImageRgba8 sbp = compose_front_to_back(sbps, order);     // golden_compose.h (golden::over8)
+//   ImageRgba8 final_image = warp_to_final(sbp, g, rs.image_width, rs.image_height);
+//   ImageRgba8 truth = reference_image(scene, view, rs);     // float64 ray caster
+//   double db = psnr(final_image, truth);                    // image_metrics.h
+// clang-format on
 //
 // Every SBP is premultiplied RGBA8 in the frame's common SBP coordinates
 // (g.sbp_width x g.sbp_height), transparent where its node has no data. `order` is the
@@ -63,7 +66,8 @@ struct PreparedScene {
   ShadingParams shading;
   ClassifiedVolume classified;
   // Worker threads for this scene's renders (none when rendering single-threaded); used
-  // by render_node_sbps, render_final and shear_warp_options(rs, scene).
+  // through shear_warp_options(rs, scene) by render_node_sbps (so render_volume_frames)
+  // and render_final.
   std::shared_ptr<WorkerPool> pool;
 };
 
@@ -75,7 +79,7 @@ FrameGeometry factorize(const PreparedScene& scene, const ViewParams& view,
                         const RenderSettings& rs);
 
 ShearWarpOptions shear_warp_options(const RenderSettings& rs);
-// The same, with the scene's worker threads when their number is the settings'.
+// The same, with the scene's worker threads (used when they are at least rs.threads).
 ShearWarpOptions shear_warp_options(const RenderSettings& rs, const PreparedScene& scene);
 
 // One SBP per node of the partition, each rendered from its box with a one-voxel ghost
@@ -83,6 +87,9 @@ ShearWarpOptions shear_warp_options(const RenderSettings& rs, const PreparedScen
 std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const ViewParams& view,
                                          const PartitionSpec& partition, const RenderSettings& rs,
                                          std::vector<int>* visibility_order = nullptr);
+// The same for a frame already factorized and a partition already made.
+std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const FrameGeometry& g,
+                                         const Partition& p, const RenderSettings& rs);
 
 // The one-volume final image (SBP of the whole volume, warped).
 ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,

@@ -60,8 +60,9 @@ struct Parsed {
 };
 
 // Checks a received packet (its words up to and including the tlast word) the way the
-// receiver does: header words and magic/version first (kBadHeader), then the word count
-// against the length field (kTruncated / kTooLong), then the CRC (kBadCrc).
+// receiver does: fewer words than a header and a trailer first (kTruncated), then the
+// header words and magic/version (kBadHeader), then the word count against the length
+// field (kTruncated / kTooLong), then the CRC (kBadCrc).
 // Destination and length-versus-configured checks belong to the board (see golden_board.h).
 Parsed parse(const uint64_t* words, size_t n, unsigned width);
 inline Parsed parse(const std::vector<uint64_t>& words, unsigned width) {

@@ -27,7 +27,7 @@ namespace {
 
 // x^e, by repeated squaring when e is a small whole number (the usual shininess).
 double power(double x, double e) {
-  if (e >= 0.0 && e <= 1024.0 && e == std::floor(e)) {
+  if (whole_exponent(e)) {
     double r = 1.0, b = x;
     for (unsigned n = static_cast<unsigned>(e); n; n >>= 1, b *= b)
       if (n & 1u) r *= b;
@@ -45,7 +45,7 @@ glm::dvec2 phong_factors(const glm::dvec3& n, const ShadingParams& p) {
     const double len = glm::length(l.direction_eye);
     if (!(len > 0.0)) continue;
     const glm::dvec3 ld = l.direction_eye / len;
-    const glm::dvec3 h = glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0));  // view: +z
+    const glm::dvec3 h = half_vector(ld);
     diff += std::abs(glm::dot(n, ld)) * l.intensity;
     spec += power(std::abs(glm::dot(n, h)), p.shininess) * l.intensity;
   }

@@ -1,6 +1,7 @@
 // Gradients and Phong illumination with directional lights.
 #pragma once
 
+#include <cmath>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -33,6 +34,15 @@ glm::dvec3 central_difference_gradient(const Volume& v, int x, int y, int z,
 // The two Phong factors for a unit normal in eye space: out.x multiplies the base colour
 // (ambient + diffuse), out.y is added (specular). Shading off gives (1, 0).
 glm::dvec2 phong_factors(const glm::dvec3& normal_eye, const ShadingParams& p);
+
+// Whether x^e is computed by repeated squaring: e a whole number in [0, 1024], as the
+// usual shininess is.
+inline bool whole_exponent(double e) { return e >= 0.0 && e <= 1024.0 && e == std::floor(e); }
+
+// The Blinn half vector of a unit light direction in eye space (the viewer is at +z).
+inline glm::dvec3 half_vector(const glm::dvec3& light_dir) {
+  return glm::normalize(light_dir + glm::dvec3(0.0, 0.0, 1.0));
+}
 
 // Spacing normalized so that its smallest component is 1.
 glm::dvec3 normalized_spacing(const glm::dvec3& spacing);

@@ -1,13 +1,13 @@
 #include "shear_warp_renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/type_precision.hpp>
 #include <limits>
 #include <stdexcept>
-#include <thread>
+
+#include "golden_blend.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -68,15 +68,14 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
   std::vector<float> diff(kNormalCodes, 0.0f), spec(kNormalCodes, 0.0f), x(kNormalCodes),
       r(kNormalCodes);
   const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
-  const bool whole =
-      sp.shininess >= 0.0 && sp.shininess <= 1024.0 && sp.shininess == std::floor(sp.shininess);
+  const bool whole = whole_exponent(sp.shininess);
   const float shin = static_cast<float>(sp.shininess);
   for (const auto& l : sp.lights) {
     const double ll = glm::length(l.direction_eye);
     if (!(ll > 0.0)) continue;
     const glm::dvec3 ld = l.direction_eye / ll;
     const glm::vec3 lw(eye_to_world * ld);
-    const glm::vec3 hw(eye_to_world * glm::normalize(ld + glm::dvec3(0.0, 0.0, 1.0)));
+    const glm::vec3 hw(eye_to_world * half_vector(ld));
     const float li = static_cast<float>(l.intensity);
     const float *nx = normals.x.data(), *ny = normals.y.data(), *nz = normals.z.data();
     for (int c = 0; c < kNormalCodes; ++c) {
@@ -210,15 +209,12 @@ struct FixedMode {
       out[c] = static_cast<uint16_t>(((256 - w.wk) * a[c] + w.wk * b[c] + 128u) >> 8);
     return out;
   }
-  static uint32_t mul16(uint32_t a, uint32_t b) {
-    const uint32_t t = a * b + 32768u;
-    return (t + (t >> 16)) >> 16;
-  }
   static bool over(Acc& acc, const Vox& s, uint32_t threshold) {
     const uint32_t inv = 65535u - acc.a;
     for (int c = 0; c < 4; ++c) {
       const uint32_t s16 = (static_cast<uint32_t>(s[c]) << 4) | (s[c] >> 8);
-      acc[c] = static_cast<uint16_t>(std::min<uint32_t>(65535u, acc[c] + mul16(inv, s16)));
+      acc[c] = static_cast<uint16_t>(
+          golden::add_sat(acc[c], golden::mul_round(inv, s16, 16), 16));
     }
     return acc.a >= threshold;
   }
@@ -461,23 +457,10 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   // Each thread keeps its scratch from frame to frame: allocating it afresh costs page
   // faults every frame (worker threads' malloc arenas give memory back eagerly). The slice
   // buffers are all zero between renders, as between sample planes.
-  auto band = [&](int b) {
+  parallel_tasks(bands, threads, opt.pool, [&](int b) {
     static thread_local BandScratch<Mode> sc;
     render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc);
-  };
-  std::atomic<int> next_band{0};
-  auto worker = [&] {
-    for (int b; (b = next_band.fetch_add(1)) < bands;) band(b);
-  };
-  if (threads <= 1) {
-    worker();
-  } else if (opt.pool && opt.pool->size() == threads) {
-    opt.pool->run(bands, [&](int b, int) { band(b); });
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& th : pool) th.join();
-  }
+  });
   return out;
 }
 

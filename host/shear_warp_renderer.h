@@ -12,8 +12,9 @@
 // Rays whose opacity reaches the early-termination threshold are skipped through a
 // path-compressed "next open pixel" list per row (Lacroute's opaque-pixel links).
 // supersample = s > 1 adds s-1 planes between slices, trilinear (lerp of two slices).
-// Rows are split into bands shared by std::thread workers (or a WorkerPool's); each
-// thread keeps its band scratch from frame to frame.
+// Rows are split into bands shared by threads (parallel_tasks: a WorkerPool's, or threads
+// started for the call); each thread keeps its band scratch while it lives, so a pool's
+// workers keep theirs from frame to frame.
 //
 // Float mode: float voxels, weights and accumulators.
 // Fixed mode (VolumePro-like widths): shaded, opacity-corrected voxels as 12-bit
@@ -46,7 +47,8 @@ struct ShearWarpOptions {
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
   int threads = 0;  // 0: all hardware threads
-  // If set and of `threads` threads, its workers run the bands instead of new threads.
+  // If set and of at least `threads` threads, its workers run the bands instead of new
+  // threads (parallel_tasks).
   WorkerPool* pool = nullptr;
 };
 
@@ -65,12 +67,5 @@ ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, 
 // The same in the options' mode, as 8-bit premultiplied pixels.
 ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                       const ShadingParams& shading, const ShearWarpOptions& opt);
-
-// Samples that one render evaluates (for throughput figures): set by the last render on
-// this thread is not kept; instead callers count with this estimate of the full-volume
-// sample count, ni * nj * nk * supersample.
-inline double full_sample_count(const FrameGeometry& g, int supersample) {
-  return static_cast<double>(g.nijk.x) * g.nijk.y * g.nijk.z * supersample;
-}
 
 }  // namespace sepia

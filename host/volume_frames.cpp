@@ -13,7 +13,6 @@ std::vector<VolumeFrame> render_volume_frames(const PreparedScene& scene, const 
                                               const RenderSettings& rs, int tile_size,
                                               const std::function<void(int)>& progress) {
   const Partition p = make_partition(scene.volume.dims(), partition);
-  const ShearWarpOptions opt = shear_warp_options(rs);
   std::vector<VolumeFrame> frames;
   for (int f = 0; f < orbit.frames; ++f) {
     VolumeFrame vf;
@@ -21,13 +20,13 @@ std::vector<VolumeFrame> render_volume_frames(const PreparedScene& scene, const 
     vf.geometry = factorize(scene, vf.view, rs);
     vf.scene.frame = f;
     vf.scene.grid = TileGrid{vf.geometry.sbp_width, vf.geometry.sbp_height, tile_size};
-    for (const VoxelBox& b : p.boxes) {
+    const std::vector<ImageRgba8> sbps = render_node_sbps(scene, vf.geometry, p, rs);
+    for (size_t n = 0; n < p.boxes.size(); ++n) {
       // The VolumePro resamples every voxel of its subvolume once per frame.
-      const glm::ivec3 size = b.hi - b.lo;
+      const glm::ivec3 size = p.boxes[n].hi - p.boxes[n].lo;
       const uint64_t samples =
           static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample);
-      vf.scene.nodes.push_back(crop_to_content(
-          render_sbp(scene.classified, vf.geometry, b, scene.shading, opt), samples));
+      vf.scene.nodes.push_back(crop_to_content(sbps[n], samples));
     }
     vf.scene.order = visibility_order(p, vf.geometry);
     frames.push_back(std::move(vf));

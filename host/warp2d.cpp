@@ -5,10 +5,8 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
-#include "classified_volume.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -91,19 +89,10 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edg
       border(xi_end, x_end);
     }
   };
-  threads = std::max(1, std::min(threads, out_h / 32));
-  if (threads == 1) {
-    rows(0, out_h);
-    return;
-  }
-  if (pool && pool->size() == threads) {
-    pool->run(threads, [&](int t, int) { rows(out_h * t / threads, out_h * (t + 1) / threads); });
-    return;
-  }
-  std::vector<std::thread> spawned;
-  for (int t = 0; t < threads; ++t)
-    spawned.emplace_back(rows, out_h * t / threads, out_h * (t + 1) / threads);
-  for (auto& th : spawned) th.join();
+  // one task per thread, each a block of at least 32 rows
+  const int tasks = std::max(1, std::min(resolve_threads(threads), out_h / 32));
+  parallel_tasks(tasks, tasks, pool,
+                 [&](int t) { rows(out_h * t / tasks, out_h * (t + 1) / tasks); });
 }
 
 template <class Px>
@@ -122,17 +111,6 @@ glm::vec4 bilinear(const Px& px, int sw, int sh, int u0, int v0, float wu, float
 }
 
 }  // namespace
-
-ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                         int threads, WorkerPool* pool) {
-  ImageRgbaF out(out_w, out_h);
-  const auto px = [&](int u, int v) { return sbp.at(u, v); };
-  const auto sample = [&](int x, int y, int u0, int v0, float wu, float wv) {
-    out.at(x, y) = bilinear(px, sbp.width, sbp.height, u0, v0, wu, wv);
-  };
-  scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, resolve_threads(threads), pool);
-  return out;
-}
 
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
                                int threads, WorkerPool* pool) {
@@ -161,15 +139,10 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
     return (u0 + 1 < lo[v0 + 1] || u0 > hi[v0 + 1]) && (u0 + 1 < lo[v0 + 2] || u0 > hi[v0 + 2]);
   };
   const auto edge = [&](int x, int y, int u0, int v0, float wu, float wv) {
-    if (transparent(u0, v0)) return;
-    const glm::vec4 c =
-        glm::clamp(bilinear(px, sw, sh, u0, v0, wu, wv), 0.0f, 1.0f) * 255.0f + 0.5f;
-    const uint32_t a = static_cast<uint32_t>(c.a);
-    auto q = [&](float f) { return std::min(a, static_cast<uint32_t>(f)); };
-    out.at(x, y) = pack_rgba8(q(c.r), q(c.g), q(c.b), a);
+    if (!transparent(u0, v0)) out.at(x, y) = to_rgba8(bilinear(px, sw, sh, u0, v0, wu, wv));
   };
 #if defined(__SSE2__)
-  // the same arithmetic as edge(), four channels at a time
+  // the same arithmetic as edge() (bilinear, then to_rgba8), four channels at a time
   const auto inner = [&](int x, int y, int u0, int v0, float wu, float wv) {
     if (transparent(u0, v0)) return;
     const float* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0].x;
@@ -191,7 +164,7 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
 #else
   const auto& inner = edge;
 #endif
-  scan(sw, sh, g, out_w, out_h, edge, inner, resolve_threads(threads), pool);
+  scan(sw, sh, g, out_w, out_h, edge, inner, threads, pool);
   return out;
 }
 
@@ -209,7 +182,7 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
     const uint32_t a = q(c.a);
     out.at(x, y) = pack_rgba8(std::min(a, q(c.r)), std::min(a, q(c.g)), std::min(a, q(c.b)), a);
   };
-  scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, resolve_threads(threads), pool);
+  scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, threads, pool);
   return out;
 }
 

@@ -11,9 +11,7 @@ namespace sepia {
 
 // out_w x out_h may differ from the geometry's image size: the final image is then the
 // same view scaled to that size. threads: 0 for all hardware threads (rows are split).
-ImageRgbaF warp_to_final(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                         int threads = 0, WorkerPool* pool = nullptr);
-// Float SBP to an 8-bit final image: to_rgba8(warp_to_final(sbp, ...)) in one pass.
+// Float SBP to an 8-bit final image: bilinear in float, then to_rgba8 of each pixel.
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
                                int threads = 0, WorkerPool* pool = nullptr);
 // 8-bit in and out: bilinear in float, rounded to nearest.

@@ -1,6 +1,7 @@
 #include "worker_pool.h"
 
 #include <algorithm>
+#include <atomic>
 
 namespace sepia {
 
@@ -59,6 +60,30 @@ void WorkerPool::work(int worker) {
       lk.lock();
     }
     if (++finished_ == static_cast<int>(workers_.size())) done_.notify_one();
+  }
+}
+
+int resolve_threads(int threads) {
+  if (threads > 0) return threads;
+  const unsigned hc = std::thread::hardware_concurrency();
+  return hc == 0 ? 1 : static_cast<int>(std::min(hc, 64u));
+}
+
+void parallel_tasks(int tasks, int threads, WorkerPool* pool,
+                    const std::function<void(int)>& body) {
+  threads = std::min(resolve_threads(threads), tasks);
+  if (threads <= 1) {
+    for (int t = 0; t < tasks; ++t) body(t);
+  } else if (pool && pool->size() >= threads) {
+    pool->run(tasks, [&](int t, int) { body(t); });
+  } else {
+    std::atomic<int> next{0};
+    std::vector<std::thread> spawned;
+    for (int w = 0; w < threads; ++w)
+      spawned.emplace_back([&] {
+        for (int t; (t = next.fetch_add(1)) < tasks;) body(t);
+      });
+    for (auto& th : spawned) th.join();
   }
 }
 

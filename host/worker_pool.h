@@ -43,4 +43,13 @@ class WorkerPool {
   std::vector<std::thread> workers_;
 };
 
+// 0: all hardware threads (at most 64); otherwise `threads`.
+int resolve_threads(int threads);
+
+// Calls body(task) for every task in [0, tasks) on `threads` threads (0: all hardware
+// threads): on the caller alone for one, on the pool's when it has at least that many,
+// else on threads started for the call. Tasks go out in order as threads free up.
+void parallel_tasks(int tasks, int threads, WorkerPool* pool,
+                    const std::function<void(int)>& body);
+
 }  // namespace sepia
