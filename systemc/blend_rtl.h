@@ -1,6 +1,7 @@
-// The Verilated blend core behind a plain interface, so that SystemC code never includes
-// Verilator's headers (and the other way round) and the channel width is a run-time
-// choice. The cycle loop itself is BlendRtlDriver (blend_rtl_driver.h).
+// The Verilated blend core behind a plain interface, so that its users (today the blend
+// core's own tests, tests/test_rtl_blend_core.cpp) never include Verilator's headers and
+// the channel width is a run-time choice. The cycle loop itself is BlendRtlDriver
+// (blend_rtl_driver.h). The cluster's boards use the whole board top (board_driver.h).
 #pragma once
 
 #include <cstddef>

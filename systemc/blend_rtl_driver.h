@@ -6,8 +6,8 @@
 // optional depth words, and collects its output,
 // optionally inserting random idle cycles on the source and random backpressure on the
 // sink, and checks the handshake rules on the output every cycle. It is resumable
-// (begin(), then run() in batches of cycles), so the SystemC board wrapper can clock it
-// with a quantum, and the same loop run flat out is the simulation-speed anchor.
+// (begin(), then run() in batches of cycles). The board wrapper and the simulation-speed
+// anchor clock the whole board top instead (BoardDriver, board_driver.h).
 #pragma once
 
 #include <verilated.h>

@@ -38,6 +38,13 @@ void Board::run() {
 }
 
 void BoardModel::run_frame(const FrameConfig& cfg) {
+  // A full tile (edge tiles are padded) framed as a packet, one word a clock, through
+  // receive and transmit; the blend streams the pixels through the core's pipeline.
+  const uint64_t tile_words = static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size;
+  const uint64_t words = tile_words + timing_.packet_overhead_cycles;
+  const sc_core::sc_time stream = timing_.clock_period * static_cast<double>(words);
+  const sc_core::sc_time blend =
+      timing_.clock_period * static_cast<double>(tile_words + timing_.pipeline_latency_cycles);
   size_t i = 0, j = 0;
   const size_t nn = cfg.net_tiles.size(), nl = cfg.local_tiles.size();
   while (i < nn || j < nl) {
@@ -71,15 +78,7 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
       out = take_local(cfg.frame, id_loc);
       ++j;
     }
-    // A full tile (edge tiles are padded) framed as a packet, one word a clock.
-    const uint64_t words =
-        static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size + timing_.packet_overhead_cycles;
-    const sc_core::sc_time stream = timing_.clock_period * static_cast<double>(words);
     const sc_core::sc_time now = sc_core::sc_time_stamp();
-    const sc_core::sc_time blend =
-        timing_.clock_period *
-        static_cast<double>(static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size +
-                            timing_.pipeline_latency_cycles);
     const sc_core::sc_time rx_end = std::max(now, rx_free_) + stream;
     const sc_core::sc_time blend_end = std::max(rx_end, blend_free_) + blend;
     const sc_core::sc_time tx_end = std::max(blend_end, tx_free_) + stream;

@@ -21,7 +21,7 @@ namespace sepia {
 struct BoardTiming {
   sc_core::sc_time clock_period = sc_core::sc_time(15152, sc_core::SC_PS);  // 66 MHz
   uint64_t pipeline_latency_cycles = 10;  // sepia_blend_core at 8 bits: width + 2 stages
-  uint64_t packet_overhead_cycles = 4;    // 3 header words and the CRC trailer
+  uint64_t packet_overhead_cycles = packet::kHeaderWords + 1;  // the header and CRC trailer
   uint64_t quantum_cycles = 256;          // rtl only: cycles between synchronisations
 };
 
@@ -45,8 +45,8 @@ class Board : public sc_core::sc_module {
   TilePtr take_local(int frame, int id) { return local_.take(frame, id); }
   TilePtr take_local_if_arrived(int frame, int id) { return local_.try_take(frame, id); }
   // Queues a tile for the next hop, to leave no earlier than `ready` (when the board has
-  // finished transmitting it); blocks while the transmitter holds kTxCredits tiles not yet
-  // on the wire (the board's output credits).
+  // finished transmitting it); blocks while kTxCredits tiles wait behind the one being
+  // sent (kTxCredits + 1 not yet on the wire: the board's output credits).
   void send(const FrameConfig& cfg, TilePtr t,
             const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME) {
     tx_.write({cfg.next_hop, std::move(t), ready});

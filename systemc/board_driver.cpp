@@ -15,9 +15,9 @@ struct BoardDriver::Model {
   virtual ~Model() = default;
   virtual void eval() = 0;
   virtual bool traced() const = 0;
-  virtual void open_trace(const std::string&) { throw std::logic_error("board model not traced"); }
-  virtual void close_trace() {}
-  virtual void dump(uint64_t) {}
+  virtual void open_trace(const std::string& path) = 0;
+  virtual void close_trace() = 0;
+  virtual void dump(uint64_t time) = 0;
   bool tracing = false;
 
   uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;

@@ -36,7 +36,8 @@
 //   void     set_stalls(const BoardStalls&)   random idle on rx and DMA sources, random
 //                                      backpressure (tready low) on tx; 0/0/0 stall-free
 //   uint64_t run(uint64_t max_cycles)  clocks up to max_cycles, stopping early once
-//                                      quiescent(); returns the cycles clocked
+//                                      quiescent() (tested every 64 cycles, so up to 63
+//                                      idle cycles may follow); returns the cycles clocked
 //   bool     quiescent()               frame done, every queue fed, every tile started
 //                                      has left as a packet
 //   uint64_t cycles() const

@@ -40,7 +40,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   if (words > BoardDriver::kSlotWords) {
     SC_REPORT_ERROR(name(), ("tile of " + std::to_string(words) + " pixels exceeds the board's " +
                              std::to_string(BoardDriver::kSlotWords) +
-                             "-word receive slot: use --tile 16 or less at rtl")
+                             "-word receive slot")
                                 .c_str());
     return;
   }

@@ -16,12 +16,11 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   const auto& disp = top.display();
   ClusterResult r;
   r.sbps = disp.sbps();
+  std::vector<double> done_s;  // simulated time each frame completed
   for (int f = 0; f < nframes; ++f) {
-    const double done = disp.completion_times()[static_cast<size_t>(f)].to_seconds();
-    r.completion_ms.push_back(done * 1e3);
-    r.latency_ms.push_back((done - period.to_seconds() * f) * 1e3);
+    done_s.push_back(disp.completion_times()[static_cast<size_t>(f)].to_seconds());
+    r.latency_ms.push_back((done_s.back() - period.to_seconds() * f) * 1e3);
   }
-  r.simulated_seconds = disp.completion_times().back().to_seconds();
 
   // Busy time of each kind of resource over the run; the busiest bounds the rate.
   double board_busy = 0, render_busy = 0;
@@ -43,14 +42,14 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   // With several frames the rate is measured from the completion times; with one, it is
   // the frame tick's unless a resource is busier than a frame period.
   if (nframes >= 2) {
-    const double span = r.completion_ms.back() - r.completion_ms.front();
-    r.simulated_fps = span > 0 ? (nframes - 1) / (span * 1e-3) : 0;
+    const double span = done_s.back() - done_s.front();
+    r.simulated_fps = span > 0 ? (nframes - 1) / span : 0;
   } else {
     r.simulated_fps = 1.0 / std::max(per_frame, period.to_seconds());
   }
   r.tick_bound = r.simulated_fps >= 0.99 / period.to_seconds();
   // Utilisation over the time the frames occupy: at least one frame period each.
-  const double span = std::max(r.simulated_seconds, nframes * period.to_seconds());
+  const double span = std::max(done_s.back(), nframes * period.to_seconds());
   r.link_utilization_max = span > 0 ? link_busy / span : 0;
   r.packets = top.network().packets_sent();
   r.contention_waits = top.network().contention_waits();

@@ -12,7 +12,6 @@ namespace sepia {
 struct ClusterResult {
   std::vector<ImageRgba8> sbps;       // the display's SBP of each frame
   std::vector<double> latency_ms;     // frame tick to the display's last tile
-  std::vector<double> completion_ms;  // simulated time each frame completed
   double simulated_fps = 0;           // sustained frame rate (see cluster_run.cpp)
   std::string busiest_resource;       // network link, board blend or rendering
   bool tick_bound = true;             // the rate is the frame tick's (within 1%)
@@ -21,7 +20,6 @@ struct ClusterResult {
   uint64_t rtl_board_cycles = 0;      // of those, clocked in the Verilated RTL
   uint64_t packets = 0, contention_waits = 0;
   uint64_t handshake_violations = 0;  // AXI-Stream and credit rules the rtl boards broke
-  double simulated_seconds = 0;
   double sim_wall_seconds = 0;  // wall time of the SystemC run alone
   int network_levels = 0;
 };

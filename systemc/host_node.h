@@ -1,9 +1,9 @@
 // A rendering PC: frame clock, rendering engine, driver and PCI DMA to its board.
 //
-// At each frame tick the VolumePro renders the node's subvolume; its time is modeled
-// from the samples it resamples at the VolumePro 500's rate, not taken from the wall
-// clock. The driver then writes the board's CSRs for the frame and DMAs the local tiles
-// over 64-bit/66 MHz PCI, each burst paying a set-up latency.
+// At each frame tick the driver writes the board's CSRs for the frame, then the VolumePro
+// renders the node's subvolume (its time modeled from the samples it resamples at the
+// VolumePro 500's rate, not taken from the wall clock), then the driver DMAs the local
+// tiles over 64-bit/66 MHz PCI, each burst paying a set-up latency.
 #pragma once
 
 #include <systemc>
@@ -26,7 +26,7 @@ struct HostTiming {
 // What a host sends for a frame: the board's config and the local tiles it DMAs.
 struct HostFrame {
   FrameConfigPtr config;
-  std::vector<TilePtr> local_tiles;  // in the order of config->active_tiles
+  std::vector<TilePtr> local_tiles;  // in the order of config->local_tiles
   uint64_t samples = 0;
 };
 

@@ -37,7 +37,6 @@ class Network : public sc_core::sc_module {
   void send(int src, int dst, TilePtr tile);
   TileMailbox& inbox(int endpoint) { return *inboxes_.at(static_cast<size_t>(endpoint)); }
 
-  int endpoints() const { return endpoints_; }
   int levels() const { return levels_; }
   // Busy time of the busiest link.
   sc_core::sc_time busiest_link_time() const;

@@ -1,5 +1,7 @@
 #include "sim_options.h"
 
+#include "board_driver.h"
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -98,7 +100,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_flag("--quiet", opts.quiet, "No progress line");
   std::string trace_frames;
   app.add_option("--trace", opts.trace_path,
-                 "Write waveforms (FST) of the traced boards' blend cores to this file; with "
+                 "Write waveforms (FST) of the traced boards (the whole board top) to this file; with "
                  "several boards, FILE.fst becomes FILE.b<N>.fst");
   app.add_option("--trace-frames", trace_frames,
                  "Frames to trace, A:B inclusive (default: all); needs --trace");
@@ -150,9 +152,13 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   }
   const bool any_rtl = opts.fidelity == "rtl" || opts.fidelity == "auto" ||
                        !opts.rtl_boards.empty() || !opts.trace_path.empty();
-  if (err.empty() && any_rtl && opts.tile_size > 16) {
-    err = "--tile " + std::to_string(opts.tile_size) +
-          ": rtl boards take tiles of at most 16x16 (their receive slot holds 256 pixels)";
+  // the rtl board's receive slot holds a whole tile
+  int max_tile = 1;
+  while ((max_tile + 1) * (max_tile + 1) <= static_cast<int>(BoardDriver::kSlotWords)) ++max_tile;
+  if (err.empty() && any_rtl && opts.tile_size > max_tile) {
+    err = "--tile " + std::to_string(opts.tile_size) + ": rtl boards take tiles of at most " +
+          std::to_string(max_tile) + "x" + std::to_string(max_tile) + " (their receive slot holds " +
+          std::to_string(BoardDriver::kSlotWords) + " pixels)";
   }
   if (!opts.rtl_boards.empty() && opts.fidelity == "golden" && err.empty()) {
     err = "--rtl-boards needs --fidelity model or rtl (golden runs no boards)";

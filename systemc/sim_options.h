@@ -1,4 +1,4 @@
-// sepia-sim's command line (CLI11). The flag names are a contract: see DESIGN.md.
+// sepia-sim's command line (CLI11). The flag names are a contract: README.md lists them.
 #pragma once
 
 #include <cstdint>
