@@ -10,10 +10,9 @@ set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-$BUILD/scaling}
 SIM=$BUILD/sepia-sim
-[ -x "$SIM" ] || { echo "scaling.sh: $SIM not found: build first (README command 1)" >&2; exit 1; }
-mkdir -p "$OUT"
-
 . "$(dirname "$0")/report_json.sh"
+need_built scaling.sh "$SIM"
+mkdir -p "$OUT"
 mean() { awk '{s += $1; n++} END {if (n) printf "%.2f", s / n}'; }
 
 echo "| nodes | fidelity | network levels | simulated frames/s | mean frame latency (ms) | busiest link | wall (s) |"

@@ -18,15 +18,12 @@ cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 OUT=${2:-$BUILD/sweep}
 SIM=$BUILD/sepia-sim
-for exe in "$SIM" "$BUILD/bench/sweep_renderer" "$BUILD/bench/sweep_blend_depth"; do
-  [ -x "$exe" ] || { echo "sweep.sh: $exe not found: build first (README command 1)" >&2; exit 1; }
-done
+. scripts/report_json.sh
+need_built sweep.sh "$SIM" "$BUILD/bench/sweep_renderer" "$BUILD/bench/sweep_blend_depth"
 command -v gnuplot > /dev/null || { echo "sweep.sh: gnuplot not found: run scripts/setup.sh" >&2; exit 1; }
 rm -rf "$OUT"
 mkdir -p "$OUT/runs"
 log() { echo "sweep: $*" >&2; }
-
-. scripts/report_json.sh
 
 log "1/4 renderer modes (phantom and brainsmall, 256x256, 5 views)"
 "$BUILD/bench/sweep_renderer" > "$OUT/renderer.csv"
@@ -37,7 +34,7 @@ if scripts/synth_report.sh "$OUT/synth.csv" > "$OUT/synth.txt" 2>&1; then
   log "    yosys resources per width: $(tail -n +2 "$OUT/synth.csv" | tr '\n' ' ')"
 else
   log "    yosys synthesis failed (see $OUT/synth.txt): chart 2 without resources"
-  echo "width,lut,ff,dsp,bram" > "$OUT/synth.csv"
+  echo "width,lut,ff,dsp,bram18" > "$OUT/synth.csv"
 fi
 
 log "3/4 simulation: fidelity levels and quanta (phantom, 8 nodes, 4 frames)"

@@ -5,13 +5,19 @@
 #   scripts/synth_report.sh [out.csv] [widths...]     (default widths: 8 12 16)
 # LUT counts every LUT a slice spends: logic LUT1..LUT6, shift registers (SRL16E/SRLC32E)
 # and distributed RAM (RAM32M/RAM64M: 4, RAM*X1D: 2, RAM*X1S: 1); FF counts FD* cells;
-# BRAM counts 18 Kb blocks (RAMB36E1 = 2). Logs go to $SYNTH_DIR (default a temp dir).
+# BRAM counts 18 Kb blocks (RAMB36E1 = 2). Logs go to $SYNTH_DIR (default a temp dir,
+# removed after a successful run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 csv=${1:-}
 shift || true
 widths=${*:-8 12 16}
-dir=${SYNTH_DIR:-$(mktemp -d)}
+if [ -n "${SYNTH_DIR:-}" ]; then
+  dir=$SYNTH_DIR
+else
+  dir=$(mktemp -d)
+  trap 'rc=$?; [ "$rc" -eq 0 ] && rm -rf "$dir"; exit "$rc"' EXIT  # kept when yosys fails
+fi
 mkdir -p "$dir"
 rows=()
 for w in $widths; do

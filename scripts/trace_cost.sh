@@ -9,9 +9,9 @@ set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-$BUILD/trace_cost}
 SIM=$BUILD/sepia-sim
-[ -x "$SIM" ] || { echo "trace_cost.sh: $SIM not found: build first" >&2; exit 1; }
-mkdir -p "$OUT"
 . "$(dirname "$0")/report_json.sh"
+need_built trace_cost.sh "$SIM"
+mkdir -p "$OUT"
 ARGS=(--scene layers --nodes 8 --frames 8 --image 512x512 --fidelity rtl --quiet)
 
 median_wall() {  # median over 3 runs of sim_wall_seconds, args: label extra-args...

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "blend_rtl.h"
+#include "stall_rng.h"
 
 namespace sepia {
 
@@ -50,7 +51,7 @@ class BlendRtlDriver {
 
   void set_stalls(const StallPattern& s) {
     stalls_ = s;
-    rng_ = s.seed ? s.seed : 1;
+    rng_.seed(s.seed);
   }
 
   // The operator for every pixel of the next begin() (default over), or one per pixel
@@ -89,14 +90,6 @@ class BlendRtlDriver {
   uint64_t stall_cycles() const { return stall_cycles_; }
 
  private:
-  bool chance(unsigned percent) {
-    if (percent == 0) return false;
-    rng_ ^= rng_ << 13;
-    rng_ ^= rng_ >> 7;
-    rng_ ^= rng_ << 17;
-    return rng_ % 100 < percent;
-  }
-
   void tick() {
     m_->clk_i = 0;
     m_->eval();
@@ -106,7 +99,7 @@ class BlendRtlDriver {
 
   void cycle() {
     // A source may go idle only between transfers: once valid, it holds until accepted.
-    if (!offering_ && in_pos_ < n_ && !chance(stalls_.idle_percent)) offering_ = true;
+    if (!offering_ && in_pos_ < n_ && !rng_.chance(stalls_.idle_percent)) offering_ = true;
     m_->in_valid_i = offering_;
     if (offering_) {
       m_->in_src_i = front_[in_pos_];
@@ -115,7 +108,7 @@ class BlendRtlDriver {
       if (src_z_) m_->in_src_depth_i = src_z_[in_pos_];
       if (dst_z_) m_->in_dst_depth_i = dst_z_[in_pos_];
     }
-    const bool accept = !chance(stalls_.backpressure_percent);
+    const bool accept = !rng_.chance(stalls_.backpressure_percent);
     m_->out_ready_i = accept;
     m_->clk_i = 0;
     m_->eval();
@@ -149,7 +142,7 @@ class BlendRtlDriver {
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Model> m_;
   StallPattern stalls_;
-  uint64_t rng_ = 1;
+  StallRng rng_;
   const uint64_t* front_ = nullptr;
   const uint64_t* back_ = nullptr;
   uint64_t* out_ = nullptr;

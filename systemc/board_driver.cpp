@@ -132,15 +132,7 @@ void BoardDriver::reset() {
 
 void BoardDriver::set_stalls(const BoardStalls& s) {
   stalls_ = s;
-  rng_ = s.seed ? s.seed : 1;
-}
-
-bool BoardDriver::chance(unsigned percent) {
-  if (percent == 0) return false;
-  rng_ ^= rng_ << 13;
-  rng_ ^= rng_ >> 7;
-  rng_ ^= rng_ << 17;
-  return rng_ % 100 < percent;
+  rng_.seed(s.seed);
 }
 
 void BoardDriver::write_csr(unsigned addr, uint32_t value) {
@@ -228,7 +220,7 @@ void BoardDriver::cycle() {
       rx_in_packet_ = true;
       if (rx_credits_ > 0) --rx_credits_;
     }
-    if (rx_in_packet_ && !chance(stalls_.rx_idle_percent)) rx_offer = true;
+    if (rx_in_packet_ && !rng_.chance(stalls_.rx_idle_percent)) rx_offer = true;
   }
   *m.rx_tvalid = rx_offer;
   if (rx_offer) {
@@ -239,7 +231,7 @@ void BoardDriver::cycle() {
     *m.rx_tlast = 0;
   }
   // DMA source: once valid, holds until accepted.
-  if (!loc_offering_ && !loc_q_.empty() && *m.rst_ni && !chance(stalls_.local_idle_percent))
+  if (!loc_offering_ && !loc_q_.empty() && *m.rst_ni && !rng_.chance(stalls_.local_idle_percent))
     loc_offering_ = true;
   *m.loc_valid = loc_offering_;
   if (loc_offering_) {
@@ -247,7 +239,7 @@ void BoardDriver::cycle() {
     *m.loc_tile = loc_q_.front().tile;
   }
   // tx sink
-  const bool accept = !chance(stalls_.tx_backpressure_percent);
+  const bool accept = !rng_.chance(stalls_.tx_backpressure_percent);
   *m.tx_tready = accept;
   *m.tx_credit = tx_credit_return_ > 0;
   if (tx_credit_return_ > 0) --tx_credit_return_;

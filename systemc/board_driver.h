@@ -61,6 +61,7 @@
 #include <vector>
 
 #include "golden_board.h"
+#include "stall_rng.h"
 
 namespace sepia {
 
@@ -158,12 +159,11 @@ class BoardDriver {
   struct Model;  // the Verilated model behind a plain interface (board_driver.cpp)
 
  private:
-  bool chance(unsigned percent);
   void cycle();
 
   std::unique_ptr<Model> m_;
   BoardStalls stalls_;
-  uint64_t rng_ = 1;
+  StallRng rng_;
   // rx source (the upstream transmitter)
   std::deque<std::vector<uint32_t>> rx_q_;
   size_t rx_pos_ = 0;  // next word of rx_q_.front()
