@@ -81,7 +81,7 @@ Run run_frame(BoardDriver& b, const BoardFrameConfig& cfg,
   b.configure_frame(cfg);
   for (const auto& p : packets) b.push_rx_packet(p);
   for (const auto& t : local)
-    b.push_local_tile(t.tile, std::vector<uint32_t>(t.px.begin(), t.px.end()));
+    b.push_local_tile(t.tile, to32(t.px));
   std::mt19937_64 rng(seed);
   bool ended = !end_net;
   for (int guard = 0; guard < 100000; ++guard) {
@@ -366,7 +366,9 @@ TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are drop
   std::mt19937_64 rng(6);
   Scenario s = make_scenario(rng, 40, BlendOp::kAtop, false, 16, 32, 0.8, 0.8);
   // The network brings: a tile of frame 39 first, a duplicate, one out of order, one with
-  // an id beyond the frame's range; the host's DMA one out of order.
+  // an id beyond the frame's range; the host's DMA one out of order and one out of range.
+  // The out-of-range tiles come before the last good one of their stream, while the
+  // frame's count is not yet reached, so only their id can drop them.
   std::vector<BoardTile> net = s.net;
   BoardTile stale = net[0];
   stale.frame = 39;
@@ -374,12 +376,13 @@ TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are drop
   net.insert(net.begin() + 3, net[2]);  // duplicate of the tile before
   net.insert(net.begin() + 6, net[1]);  // an old id again: out of order
   BoardTile far = net.back();
-  far.tile = 16;
-  net.push_back(far);
+  far.tile = s.cfg.tile_ids;  // the first id out of range
+  net.insert(net.end() - 1, far);
   std::vector<BoardTile> local = s.local;
   local.insert(local.begin() + 4, local[1]);  // out of order
-  s.cfg.net_tiles = static_cast<uint16_t>(s.net.size());
-  s.cfg.local_tiles = static_cast<uint16_t>(s.local.size());
+  BoardTile far_local = local.back();
+  far_local.tile = s.cfg.tile_ids;
+  local.insert(local.end() - 1, far_local);
   std::vector<std::vector<uint32_t>> packets;
   for (const auto& t : net) packets.push_back(packet_of(s.cfg, t));
   BoardDriver b;
@@ -387,11 +390,12 @@ TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are drop
   const auto want = golden::board_frame(s.cfg, net, local, 8);
   CHECK(want.counts.stale == 1);
   CHECK(want.counts.net_bad == 3);
-  CHECK(want.counts.local_bad == 1);
+  CHECK(want.counts.local_bad == 2);
+  CHECK(want.done);
   CHECK(r.out == want.out);
   CHECK(r.st.stale == 1);
   CHECK(r.st.net_bad == 3);
-  CHECK(r.st.local_bad == 1);
+  CHECK(r.st.local_bad == 2);
   CHECK(r.st.blended == want.counts.blended);
 }
 
@@ -442,7 +446,7 @@ TEST_CASE("board: the next frame configured while this one drains keeps each its
   b.configure_frame(a.cfg);
   for (const auto& t : a.net) b.push_rx_packet(packet_of(a.cfg, t));
   for (const auto& t : a.local)
-    b.push_local_tile(t.tile, std::vector<uint32_t>(t.px.begin(), t.px.end()));
+    b.push_local_tile(t.tile, to32(t.px));
   for (int i = 0; i < 100000 && !(b.read_csr(csr::kStatus) & 2); ++i) b.run(1);
   REQUIRE(b.status().frame_done);
   const uint32_t sent_before = b.read_csr(csr::kTilesOut);
@@ -450,7 +454,7 @@ TEST_CASE("board: the next frame configured while this one drains keeps each its
   b.configure_frame(c.cfg);
   for (const auto& t : c.net) b.push_rx_packet(packet_of(c.cfg, t));
   for (const auto& t : c.local)
-    b.push_local_tile(t.tile, std::vector<uint32_t>(t.px.begin(), t.px.end()));
+    b.push_local_tile(t.tile, to32(t.px));
   b.run(200000);
   std::vector<BoardTile> out_a, out_c;
   TxPacket p;

@@ -367,7 +367,8 @@ TEST_CASE("randomly corrupted headers load or throw std::runtime_error, never cr
       ++rejected;
     }
   }
-  CHECK(loaded + rejected == 600);
+  // both outcomes occur: some corruptions leave a valid header, most do not
+  CHECK(loaded > 0);
   CHECK(rejected > 0);
   fs::remove_all(d);
 }
