@@ -5,7 +5,8 @@ if(NOT rc EQUAL 0)
 endif()
 foreach(flag --out --scene --volume --volume-size --tf --partition --yaw --pitch --orbit-deg
              --render-mode --no-reference --nodes --frames --image --tile --fidelity
-             --rtl-boards --topology --frame-hz --quantum --quiet --help)
+             --full-sbp --rtl-boards --topology --frame-hz --quantum --quiet --trace
+             --trace-frames --trace-boards --help)
   string(FIND "${out}" "${flag}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "--help does not document ${flag}:\n${out}")

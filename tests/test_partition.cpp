@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 #include <set>
 
+#include "image_metrics.h"
 #include "scene_render.h"
 
 using namespace sepia;
@@ -142,7 +143,7 @@ TEST_CASE("partition with early ray termination stays within (1 - t) of full sca
       render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, shear_warp_options(rs));
   std::vector<int> order;
   const auto sbps = render_node_sbps(scene, view, {PartitionKind::Bricks, 8}, rs, &order);
-  const Diff d = diff(compose_front_to_back(sbps, order), whole);
-  INFO("max " << d.max << " mean " << d.mean);
-  CHECK(d.max <= kMaxLsb + static_cast<int>(std::ceil(0.05 * 255)));
+  const int max = max_abs_diff(compose_front_to_back(sbps, order), whole);
+  INFO("max " << max);
+  CHECK(max <= kMaxLsb + static_cast<int>(std::ceil(0.05 * 255)));
 }

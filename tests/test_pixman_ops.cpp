@@ -122,18 +122,6 @@ size_t reduced_sweep(BlendOp op, bool rows_are_sa) {
   return rows_are_sa ? plane.run(op, row, spread) : plane.run(op, spread, row);
 }
 
-// The alpha each operator reads, when it reads only one: Fb uses sa, Fa uses da.
-bool reads_sa(BlendOp op) {
-  switch (op) {
-    case BlendOp::kOverReverse:
-    case BlendOp::kIn:
-    case BlendOp::kOut:
-      return false;
-    default:
-      return true;
-  }
-}
-
 }  // namespace
 
 TEST_CASE("pixman: the 8-bit operators' codes are pixman's", "[golden][pixman]") {
@@ -178,8 +166,8 @@ TEST_CASE("pixman: the one-alpha operators, all (sc, dc, the alpha read) triples
        {BlendOp::kClear, BlendOp::kSrc, BlendOp::kDst, BlendOp::kOver, BlendOp::kOverReverse,
         BlendOp::kIn, BlendOp::kInReverse, BlendOp::kOut, BlendOp::kOutReverse, BlendOp::kAdd}) {
     INFO(sepia::golden::blend_op_name(op));
-    CHECK(reduced_sweep(op, reads_sa(op)) == 0);
-    CHECK(reduced_sweep(op, !reads_sa(op)) == 0);  // and with the roles of the alphas swapped
+    // rows over every sa (da spread along them), then rows over every da (sa spread)
+    for (bool rows_are_sa : {true, false}) CHECK(reduced_sweep(op, rows_are_sa) == 0);
   }
 }
 

@@ -85,7 +85,8 @@ Result run_rtl(const Vectors& v, const StallPattern& stalls, uint64_t* violation
   return r;
 }
 
-// Mismatches against the golden model, counted per operator code.
+// Pixels that differ from the golden model (colour or depth), over all operators; the
+// first five are reported with their operator.
 size_t mismatches_vs_golden(unsigned w, const Vectors& v, const Result& out) {
   size_t bad = 0;
   for (size_t i = 0; i < v.size(); ++i) {

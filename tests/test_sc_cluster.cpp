@@ -18,7 +18,7 @@ struct Case {
   uint64_t quantum = 256;
 };
 
-ClusterResult run_case(const Case& c, std::vector<ImageRgba8>* golden_out = nullptr) {
+ClusterResult run_case(const Case& c) {
   const int w = 67, h = 45;  // not multiples of the tile: edge tiles are clipped
   std::vector<FrameScene> frames;
   std::vector<PipelinePlan> plans;
@@ -40,7 +40,6 @@ ClusterResult run_case(const Case& c, std::vector<ImageRgba8>* golden_out = null
     INFO("frame " << f);
     CHECK(r.sbps[f].px == golden[f].px);
   }
-  if (golden_out) *golden_out = golden;
   return r;
 }
 

@@ -2,7 +2,8 @@
 // nodes as slabs (daisy chain) and bricks (switched network), over an orbit that crosses
 // every principal-axis switch. In one SystemC run, two clusters in lockstep, one with
 // every board at rtl and one at model level: every frame of both is bit-identical to the
-// golden composition, and the model's frame latency is within 10% of the RTL's.
+// golden composition, and the model's frame latency is within 10% of the RTL's plus one
+// tile stream (260 clocks) per node, a pipeline stage each.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>

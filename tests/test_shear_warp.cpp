@@ -5,8 +5,9 @@
 //   phantom 64^3:        float mode >= 45 dB, fixed mode >= 45 dB
 //   Marschner-Lobb 41^3: float mode >= 28 dB, fixed mode >= 28 dB
 // The views include pairs 1 degree apart across every kind of principal-axis switch
-// (x<->z, y<->z, x<->y). Measured when written: phantom 52-59 dB, ML 30-45 dB (the ML
-// signal is near the Nyquist limit at 41^3; the axis-aligned view is its worst case).
+// (x<->z, y<->z, x<->y). Measured worst over the views (the [accuracy] cases' WARN
+// lines): phantom 49.9 dB float, 49.8 dB fixed; ML 29.5 dB both (the ML signal is near
+// the Nyquist limit at 41^3; the axis-aligned view is its worst case).
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <set>
@@ -62,8 +63,6 @@ TEST_CASE("factorization: rays, warp and SBP bounds", "[shear_warp]") {
       const FrameGeometry g = factorize(dims, spacing, {yaw, pitch}, 200, 160);
       INFO("view " << yaw << "," << pitch << " axis " << g.axis);
       // the principal axis is the one most parallel to the rays
-      const glm::dvec3 ad = glm::abs(g.ray_dir_object * g.spacing);
-      (void)ad;
       const glm::dvec3 d = glm::abs(g.ray_dir_object);
       CHECK(d[g.axis] >= d[(g.axis + 1) % 3]);
       CHECK(d[g.axis] >= d[(g.axis + 2) % 3]);
