@@ -9,11 +9,12 @@
 //
 // Depth words are not carried by the network packets yet: the core's depth inputs are
 // tied equal, so the depth operator (16) keeps src.
-// Latency: a tile's first pixel leaves about Width + 6 cycles after both of its heads are
-// present (decision, blend pipeline, 3 header words), given a credit. Throughput: one
-// pixel a clock within a tile; a packet costs its payload + 4 link words plus one cycle
-// of decision. Reset (rst_ni low, synchronous, at least 2 cycles) empties every buffer
-// and clears the CSRs; no frame is active until CTRL.start.
+// Latency: a tile's first pixel leaves Width + 3 cycles after the cycle both of its heads
+// are present (one of decision, then the blend core's Width + 2; the 3 header words go
+// out meanwhile, from 2 cycles after), given a credit and an idle transmitter.
+// Throughput: one pixel a clock within a tile; a packet costs its payload + 4 link words
+// plus one cycle of decision. Reset (rst_ni low, synchronous, at least 2 cycles) empties
+// every buffer and clears the CSRs; no frame is active until CTRL.start.
 module sepia_board_top #(
   parameter integer Width     = 8,    // channel width in bits: 8, 12 or 16
   parameter integer SlotWords = 256,  // the rx buffer's tile size limit, a power of 2

@@ -12,7 +12,8 @@
 // A stream is finished when it has given its configured count of tiles for the frame
 // (cfg_net_tiles_i, cfg_local_tiles_i), or, for the network, when its buffer is empty
 // after net_end_i (the host's way to close a frame whose network tiles were lost: tiles
-// already received still count). frame_done_o = both finished.
+// already received still count). frame_done_o = both finished and the last tile wholly
+// issued to the core.
 // Never mis-paired: a network tile of an older frame (stale), one whose id is not above
 // the last taken (duplicate or out of order), out of range (>= cfg_tile_ids_i) or beyond
 // the frame's count is dropped and counted; likewise a local tile that is out of order or
@@ -90,8 +91,9 @@ module sepia_tile_align #(
   reg  [2:0]  state_q, state_d;
   reg         active_q;
   reg         net_end_q;
+  // Tiles taken this frame; nonzero: last_*_q holds the last id taken. Ids taken rise
+  // strictly and stay below 16'hFFFF, so a count never wraps back to 0.
   reg  [15:0] net_cnt_q, loc_cnt_q;
-  reg         net_seen_q, loc_seen_q;
   reg  [15:0] last_net_q, last_loc_q;
   reg  [15:0] word_q, word_d;
   reg  [4:0]  op_q;     // the operator and order of the tile being streamed,
@@ -105,11 +107,11 @@ module sepia_tile_align #(
   wire        n_stale = net_valid_i && frame_diff[31];
   wire        n_cur   = net_valid_i && frame_diff == 32'd0;
   wire        n_bad   = n_cur && (net_count_done || net_tile_i >= cfg_tile_ids_i ||
-                                  (net_seen_q && net_tile_i <= last_net_q));
+                                  (net_cnt_q != 16'd0 && net_tile_i <= last_net_q));
   wire        n_ok    = n_cur && !n_bad;
   wire        l_live  = loc_valid_i && !loc_done;
   wire        l_bad   = l_live && (loc_tile_i >= cfg_tile_ids_i ||
-                                   (loc_seen_q && loc_tile_i <= last_loc_q));
+                                   (loc_cnt_q != 16'd0 && loc_tile_i <= last_loc_q));
   wire        l_ok    = l_live && !l_bad;
   wire        loc_end = word_q == cfg_tile_words_i - 16'd1;
 
@@ -228,19 +230,15 @@ module sepia_tile_align #(
       front_q <= cfg_local_front_i;
     end
     if (start_i) begin
-      net_cnt_q  <= 16'd0;
-      loc_cnt_q  <= 16'd0;
-      net_seen_q <= 1'b0;
-      loc_seen_q <= 1'b0;
+      net_cnt_q <= 16'd0;
+      loc_cnt_q <= 16'd0;
     end else begin
       if (ev_blend_o || ev_pass_net_o) begin
         net_cnt_q  <= net_cnt_q + 16'd1;
-        net_seen_q <= 1'b1;
         last_net_q <= net_tile_i;
       end
       if (ev_blend_o || ev_pass_local_o) begin
         loc_cnt_q  <= loc_cnt_q + 16'd1;
-        loc_seen_q <= 1'b1;
         last_loc_q <= loc_tile_i;
       end
     end
