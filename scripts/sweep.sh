@@ -10,7 +10,7 @@
 #      latency against rtl at quantum 1) per fidelity level and quantum, and what the
 #      automatic fidelity and the touched SBP region save;
 #   4. orbit.csv / orbit.png: PSNR across a full orbit, principal-axis switches marked.
-# It prints its own run time at the end (4 to 5 min on 2 cores on 2026-12-13).
+# It prints its own run time at the end (3 min 46 s to 5 min on 2 cores on 2026-12-13).
 #
 #   scripts/sweep.sh [BUILD_DIR] [OUT]
 set -euo pipefail
