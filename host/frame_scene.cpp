@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "golden_blend.h"
+#include "golden_board.h"
 
 namespace sepia {
 
@@ -79,6 +80,61 @@ PipelinePlan plan_pipeline(const FrameScene& scene, bool daisy_chain) {
   for (size_t i = 0; i < n; ++i) plan.chain.push_back(static_cast<int>(i));
   plan.local_front = descending && n > 1;
   return plan;
+}
+
+std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePlan& plan) {
+  std::vector<PipelineStage> stages;
+  std::set<int> carried;
+  for (size_t k = 0; k < plan.chain.size(); ++k) {
+    PipelineStage s;
+    s.node = plan.chain[k];
+    s.net_tiles.assign(carried.begin(), carried.end());
+    s.local_tiles = tiles_touched(scene.nodes.at(static_cast<size_t>(s.node)), scene.grid);
+    s.next_hop = k + 1 < plan.chain.size() ? plan.chain[k + 1] : -1;
+    carried.insert(s.local_tiles.begin(), s.local_tiles.end());
+    stages.push_back(std::move(s));
+  }
+  return stages;
+}
+
+ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& plan) {
+  const TileGrid& g = scene.grid;
+  const size_t words = static_cast<size_t>(g.tile_size) * g.tile_size;
+  if (g.count() > 0xffff || words > 0xffff) {
+    throw std::invalid_argument(
+        "golden_board_pipeline: more tiles or tile pixels than a board's 16-bit CSRs hold");
+  }
+  auto padded = [&](std::vector<uint32_t> px) {
+    std::vector<uint64_t> w(words, 0);
+    std::copy(px.begin(), px.end(), w.begin());
+    return w;
+  };
+  std::vector<golden::BoardTile> stream;
+  for (const PipelineStage& s : plan_stages(scene, plan)) {
+    const NodeBasePlane& bp = scene.nodes.at(static_cast<size_t>(s.node));
+    std::vector<golden::BoardTile> local;
+    for (int id : s.local_tiles) {
+      local.push_back({static_cast<uint32_t>(scene.frame), static_cast<uint16_t>(id),
+                       padded(bp_tile_pixels(bp, g, id))});
+    }
+    golden::BoardFrameConfig cfg;
+    cfg.op = golden::BlendOp::kOver;
+    cfg.local_front = plan.local_front;
+    cfg.frame = static_cast<uint32_t>(scene.frame);
+    cfg.tile_words = static_cast<uint16_t>(words);
+    cfg.tile_ids = static_cast<uint16_t>(g.count());
+    cfg.net_tiles = static_cast<uint16_t>(s.net_tiles.size());
+    cfg.local_tiles = static_cast<uint16_t>(s.local_tiles.size());
+    golden::BoardResult r = golden::board_frame(cfg, stream, local, 8);
+    if (!r.done) throw std::logic_error("golden_board_pipeline: a stage did not finish");
+    stream = std::move(r.out);
+  }
+  ImageRgba8 sbp(g.width, g.height, 0);
+  for (const golden::BoardTile& t : stream) {
+    const size_t n = static_cast<size_t>(g.tile_width(t.tile)) * g.tile_height(t.tile);
+    paste_tile_pixels(sbp, g, t.tile, std::vector<uint32_t>(t.px.begin(), t.px.begin() + n));
+  }
+  return sbp;
 }
 
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan) {

@@ -58,10 +58,28 @@ struct PipelinePlan {
 // frame's visibility order.
 PipelinePlan plan_pipeline(const FrameScene& scene, bool daisy_chain);
 
+// One stage of the plan: what the node's board gets and where its result goes. The stream
+// into stage k carries the tiles that stages 0..k-1 touch.
+struct PipelineStage {
+  int node = 0;
+  std::vector<int> net_tiles;    // ascending: the tiles the network brings (none at the head)
+  std::vector<int> local_tiles;  // ascending: the tiles the node's BP touches
+  int next_hop = -1;             // the next stage's node; -1 after the last (the display)
+};
+std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePlan& plan);
+
 // The golden composition along the plan: acc = acc over bp (local behind) or bp over acc
-// (local in front), node by node, with golden::over8. The board path must match it bit
-// for bit.
+// (local in front), node by node, with golden::over8, pixel by pixel over the whole SBP.
+// The board path must match it bit for bit.
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan);
+
+// The same frame made as the boards make it, with no time (fidelity `golden`): stage by
+// stage, golden::board_frame merges the stream with the node's tiles (padded to full
+// tiles, as the boards take them) using the operator table's "over" at 8 bits, and the
+// last stage's tiles are pasted into the SBP. It shares no code with golden_compose_sbp
+// but the rounding contract, so holding one against the other checks the tile merge,
+// the stage lists, the padding and the operator.
+ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& plan);
 
 // Writes a tile's pixels into an SBP image.
 void paste_tile_pixels(ImageRgba8& sbp, const TileGrid& grid, int id,

@@ -56,10 +56,10 @@ echo "config,wall_ms_per_frame,timing_error_us,bitexact,board_cycles,rtl_board_c
 for label in rtl_q1 rtl_q16 rtl_q256 rtl_q4096 rtl_q65536 model auto golden rtl_q256_full_sbp model_full_sbp; do
   r="$OUT/runs/$label/report.json"
   frames=$(report_scalar "$r" frames)
+  wall=$(report_scalar "$r" sim_wall_seconds)  # golden: the boards' path with no time
   if [ "$label" = golden ]; then
-    wall=$(report_scalar "$r" golden_wall_seconds); err=nan
+    err=nan
   else
-    wall=$(report_scalar "$r" sim_wall_seconds)
     err=$(report_array "$r" frame_latency_ms | paste - "$OUT/runs/reference_latency.txt" |
           awk '{d = $1 - $2; s += (d < 0 ? -d : d); n++} END {printf "%.3f", 1000 * s / n}')
   fi

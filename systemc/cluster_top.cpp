@@ -1,6 +1,5 @@
 #include "cluster_top.h"
 
-#include <set>
 #include <stdexcept>
 
 namespace sepia {
@@ -40,20 +39,16 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
     for (int t = 0; t < scene.grid.count(); ++t) {
       pixels->push_back(scene.grid.tile_width(t) * scene.grid.tile_height(t));
     }
-    // The stream into stage k carries the tiles that stages 0..k-1 touch.
-    std::set<int> carried;
-    for (size_t k = 0; k < plan.chain.size(); ++k) {
-      const int n = plan.chain[k];
-      const NodeBasePlane& bp = scene.nodes[static_cast<size_t>(n)];
+    for (const PipelineStage& st : plan_stages(scene, plan)) {
+      const NodeBasePlane& bp = scene.nodes[static_cast<size_t>(st.node)];
       auto c = std::make_shared<FrameConfig>();
       c->frame = scene.frame;
-      c->net_tiles.assign(carried.begin(), carried.end());
-      c->local_tiles = tiles_touched(bp, scene.grid);
+      c->net_tiles = st.net_tiles;
+      c->local_tiles = st.local_tiles;
       c->tile_pixels = pixels;
       c->tile_size = scene.grid.tile_size;
       c->local_front = plan.local_front;
-      c->next_hop = k + 1 < plan.chain.size() ? plan.chain[k + 1] : display_id;
-      carried.insert(c->local_tiles.begin(), c->local_tiles.end());
+      c->next_hop = st.next_hop < 0 ? display_id : st.next_hop;
       HostFrame hf;
       hf.samples = bp.samples;
       for (int t : c->local_tiles) {
@@ -64,10 +59,10 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
         hf.local_tiles.push_back(tile);
       }
       hf.config = c;
-      host_frames[static_cast<size_t>(n)].push_back(std::move(hf));
+      host_frames[static_cast<size_t>(st.node)].push_back(std::move(hf));
     }
     // What the last stage sends: every tile some node touches (active_tiles()).
-    auto active = std::make_shared<const std::vector<int>>(carried.begin(), carried.end());
+    auto active = std::make_shared<const std::vector<int>>(active_tiles(scene));
     display_frames.push_back(DisplayFrame{scene.frame, scene.grid, active,
                                           cfg.host.frame_period * static_cast<double>(f)});
   }

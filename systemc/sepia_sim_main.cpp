@@ -54,12 +54,12 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto t0 = std::chrono::steady_clock::now();
   sepia::SimOptions opt;
   if (const int rc = sepia::parse_sim_options(argc, argv, opt); rc >= 0) return rc;
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
   namespace fs = std::filesystem;
   try {
-    const auto t0 = std::chrono::steady_clock::now();
     fs::create_directories(opt.out_dir);
     std::cout << "sepia-sim: "
               << (opt.volume_path.empty() ? "scene '" + opt.scene + "'" : opt.volume_path) << ", "
@@ -85,18 +85,26 @@ int main(int argc, char** argv) {
     sepia::ClusterResult r;
     std::vector<std::string> trace_paths;
     if (opt.fidelity == "golden") {
-      r.sbps = golden;
+      // The boards' path with no time, held against the pixel-wise composition above.
+      const auto b0 = std::chrono::steady_clock::now();
+      for (size_t f = 0; f < frames.size(); ++f) {
+        r.sbps.push_back(sepia::golden_board_pipeline(frames[f], plans[f]));
+      }
+      r.sim_wall_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
     } else {
       const sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
       r = sepia::run_cluster(frames, plans, cfg, !opt.quiet);
     }
 
     const sepia::DisplayResult display = sepia::show_frames(opt, sf, r.sbps, golden);
+    const nlohmann::json speed = sepia::measure_simulation_speed(opt, r);
     sepia::RunTimes times;
+    // Everything but writing report.json itself: parsing, rendering, the run, the
+    // display's checks and PNGs, and the speed anchor.
     times.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     times.golden_wall_seconds = golden_wall;
-    const nlohmann::json speed = sepia::measure_simulation_speed(opt, r);
     const nlohmann::json report =
         sepia::make_report(opt, sf, r, display, trace_paths, speed, times);
     sepia::write_report(opt, report, r, display, times);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "speed_anchor.h"
 
@@ -99,7 +100,12 @@ nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const C
 std::string write_report(const SimOptions& opt, const nlohmann::json& report,
                          const ClusterResult& r, const DisplayResult& d, const RunTimes& times) {
   const std::string path = (std::filesystem::path(opt.out_dir) / "report.json").string();
-  std::ofstream(path) << report.dump(2) << "\n";
+  {
+    std::ofstream out(path);
+    out << report.dump(2) << "\n";
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
   if (opt.fidelity != "golden") {
     std::printf(
         "  simulated %.1f frames/s (%s; busiest: %s), latency %.2f ms, busiest link %.0f%%\n",

@@ -1,5 +1,9 @@
 # Runs SIM with ARGS (a ;-list); passes if it exits non-zero with exactly one stderr line
-# that matches REGEX and starts with "sepia-sim: error:".
+# that matches REGEX and starts with "sepia-sim: error:". MKDIR, if set, is a directory
+# made first (e.g. where the run must write a file, so that the write fails).
+if(MKDIR)
+  file(MAKE_DIRECTORY ${MKDIR})
+endif()
 execute_process(COMMAND ${SIM} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 30)
 if(rc EQUAL 0)

@@ -38,3 +38,10 @@ add_test(NAME waveforms.save_files_match_trace
 sepia_bad_flag(trace_frames_without_trace "--trace" --trace-frames 1:2)
 sepia_bad_flag(bad_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 3:1)
 sepia_bad_flag(trace_board_out_of_range "--trace-boards" --trace /tmp/x.fst --trace-boards 9)
+
+# A write that fails ends the run: report.json cannot be written over a directory.
+add_test(NAME cli.rejects_unwritable_report
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DREGEX=report.json
+                 -DMKDIR=${CLI_OUT}/unwritable/report.json
+                 "-DARGS=--fidelity;golden;--nodes;1;--volume-size;32;--image;32x32;--no-reference;--quiet;--out;${CLI_OUT}/unwritable"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_flag.cmake)
