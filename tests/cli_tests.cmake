@@ -45,3 +45,11 @@ add_test(NAME cli.rejects_unwritable_report
                  -DMKDIR=${CLI_OUT}/unwritable/report.json
                  "-DARGS=--fidelity;golden;--nodes;1;--volume-size;32;--image;32x32;--no-reference;--quiet;--out;${CLI_OUT}/unwritable"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_flag.cmake)
+
+# The tests can fail: every mutation in tests/mutations.json, applied to a scratch copy,
+# makes its test fail (scripts/mutation_check.py; a full scratch build, so not in the
+# default run: ctest -L mutation).
+add_test(NAME mutation.check
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/mutation_check.py
+                 --scratch ${CMAKE_BINARY_DIR}/mutation)
+set_tests_properties(mutation.check PROPERTIES LABELS "mutation;slow" TIMEOUT 7200)
