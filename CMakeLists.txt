@@ -25,9 +25,12 @@ find_package(Catch2 2 REQUIRED)
 
 enable_testing()
 
+add_subdirectory(golden)
 add_subdirectory(host)
 add_subdirectory(rtl)
+add_subdirectory(drivers)
 add_subdirectory(systemc)
+add_subdirectory(app)
 add_subdirectory(tests)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

@@ -13,8 +13,10 @@ foreach(src ${SEPIA_TEST_SOURCES})
   add_executable(${name} ${src} $<TARGET_OBJECTS:sepia_catch_main>)
   target_compile_options(${name} PRIVATE ${SEPIA_WARNINGS})
   target_link_libraries(${name} PRIVATE Catch2::Catch2 sepia_host)
-  # RTL and SystemC tests get the Verilated models and the SystemC layer.
-  if(name MATCHES "^test_(rtl|sc)_")
+  # RTL tests get the Verilated models and their drivers; SystemC tests the SystemC layer.
+  if(name MATCHES "^test_rtl_")
+    target_link_libraries(${name} PRIVATE sepia_drivers)
+  elseif(name MATCHES "^test_sc_")
     target_link_libraries(${name} PRIVATE sepia_systemc)
     target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sc_main_stub.cpp)
   endif()

@@ -1,6 +1,7 @@
-// One frame as the cluster sees it: each node's base plane (BP) at its offset in the
-// common Superimage Base Plane (SBP), the front-to-back visibility order of the nodes,
-// and the tiling of the SBP. Plain values; no SystemC.
+// One frame as the boards see it, and its golden composition: each node's base plane (BP)
+// at its offset in the common Superimage Base Plane (SBP), the front-to-back visibility
+// order of the nodes, the tiling of the SBP, the pipeline's stages, and the two golden
+// paths every fidelity level is held against. Plain values; no GLM, PNG or SystemC.
 #pragma once
 
 #include <cstdint>
@@ -54,10 +55,6 @@ struct PipelinePlan {
   bool local_front = false;  // every board: local in front of the incoming stream
 };
 
-// Throws std::invalid_argument (naming the reason) when a chain cannot composite the
-// frame's visibility order.
-PipelinePlan plan_pipeline(const FrameScene& scene, bool daisy_chain);
-
 // One stage of the plan: what the node's board gets and where its result goes. The stream
 // into stage k carries the tiles that stages 0..k-1 touch.
 struct PipelineStage {
@@ -84,13 +81,5 @@ ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& pl
 // Writes a tile's pixels into an SBP image.
 void paste_tile_pixels(ImageRgba8& sbp, const TileGrid& grid, int id,
                        const std::vector<uint32_t>& px);
-
-}  // namespace sepia
-
-namespace sepia {
-
-// A node's full-SBP render cropped to the bounding box of its non-transparent pixels:
-// tiles outside it are neither sent nor blended (the scene's touched region).
-NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples);
 
 }  // namespace sepia

@@ -1,0 +1,19 @@
+// Frame planning: which pipeline a frame's visibility order allows, and a node's render
+// cut down to the tiles it touches.
+#pragma once
+
+#include <cstdint>
+
+#include "golden_sbp.h"
+
+namespace sepia {
+
+// Throws std::invalid_argument (naming the reason) when a chain cannot composite the
+// frame's visibility order.
+PipelinePlan plan_pipeline(const FrameScene& scene, bool daisy_chain);
+
+// A node's full-SBP render cropped to the bounding box of its non-transparent pixels:
+// tiles outside it are neither sent nor blended (the scene's touched region).
+NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples);
+
+}  // namespace sepia
