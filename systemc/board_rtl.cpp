@@ -29,7 +29,17 @@ BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, Network& net, const Boa
   }
 }
 
+// The trace's time is SystemC's: the cycles about to be clocked start now. A stretch
+// the board is not clocked (gated, waiting for tiles) thus shows as a gap in the trace.
+void BoardRtl::sync_trace_time() {
+  if (trace_.path.empty()) return;
+  const sc_core::sc_time ps(1, sc_core::SC_PS);
+  board_.set_trace_time(static_cast<uint64_t>(sc_core::sc_time_stamp() / ps),
+                        static_cast<uint64_t>(timing_.clock_period / ps));
+}
+
 void BoardRtl::clock(uint64_t max_cycles) {
+  sync_trace_time();
   const uint64_t k = board_.run(max_cycles);
   cycles_ += k;
   if (k) wait(timing_.clock_period * static_cast<double>(k));
@@ -58,6 +68,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   bc.net_tiles = static_cast<uint16_t>(cfg.net_tiles.size());
   bc.local_tiles = static_cast<uint16_t>(cfg.local_tiles.size());
   const uint64_t c0 = board_.cycles();
+  sync_trace_time();
   board_.configure_frame(bc);
   cycles_ += board_.cycles() - c0;
   wait(timing_.clock_period * static_cast<double>(board_.cycles() - c0));

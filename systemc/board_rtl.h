@@ -40,6 +40,7 @@ class BoardRtl final : public Board {
 
  private:
   void clock(uint64_t max_cycles);
+  void sync_trace_time();  // traced boards: the next cycles are dumped at SystemC's time
 
   BoardTrace trace_;
   BoardDriver board_;

@@ -16,6 +16,7 @@
 #include "sim_frames.h"
 #include "sim_options.h"
 #include "sim_report.h"
+#include "sim_waves.h"
 
 // libsystemc.so references sc_main; this program's main() does not call it.
 extern "C" int sc_main(int, char**) { return 1; }
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
       r = sepia::run_cluster(frames, plans, cfg, !opt.quiet);
     }
 
+    sepia::write_wave_saves(opt, trace_paths, r);
     const sepia::DisplayResult display = sepia::show_frames(opt, sf, r.sbps, golden);
     sepia::RunTimes times;
     times.wall_seconds =
