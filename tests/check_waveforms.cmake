@@ -1,9 +1,13 @@
 # Records a one-frame trace of one board with sepia-sim, then checks that every signal
-# named by each waveforms/*.gtkw save file exists in the trace (fst2vcd lists them).
+# named by each waveforms/*.gtkw save file, and by each per-run save file sepia-sim wrote
+# beside the trace, exists in the trace (fst2vcd lists them), and that the per-run ones
+# name the trace and open on the traced frame.
+include(${CMAKE_CURRENT_LIST_DIR}/trace_times.cmake)
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${SIM} --nodes 2 --frames 2 --no-reference --quiet --out ${OUT}
                         --trace ${OUT}/board.fst --trace-boards 1 --trace-frames 1:1
-                RESULT_VARIABLE rc TIMEOUT 300)
+                RESULT_VARIABLE rc OUTPUT_VARIABLE printed TIMEOUT 300)
+message(STATUS "sepia-sim printed:\n${printed}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sepia-sim with --trace exited ${rc}")
 endif()
@@ -35,10 +39,56 @@ foreach(line ${lines})
     list(APPEND names "${path}.${CMAKE_MATCH_1}")
   endif()
 endforeach()
-file(GLOB saves ${WAVES}/*.gtkw)
-if(NOT saves)
+file(GLOB views ${WAVES}/*.gtkw)
+if(NOT views)
   message(FATAL_ERROR "no save files in ${WAVES}")
 endif()
+
+# The per-run save files: OUT/board.VIEW.gtkw for each view, printed as the command to open
+# it, naming the trace, opening on frame 1. GTKWave's zoom -N shows 2^N ps per 200 pixels,
+# so the 600-pixel wave area sepia-sim sizes for (sim_waves.h) shows 3 << N ps from
+# [timestart]: that must hold every traced cycle, and be no more than 4 times their span
+# (the whole run, or the 2 ps of a default zoom, would not do).
+trace_times(${OUT}/board.fst trace)
+set(tick1 33333333333)  # frame 1's tick at 30 Hz
+set(saves ${views})
+foreach(view ${views})
+  get_filename_component(name ${view} NAME_WE)
+  set(save ${OUT}/board.${name}.gtkw)
+  if(NOT EXISTS ${save})
+    message(FATAL_ERROR "no per-run save file ${save}")
+  endif()
+  string(FIND "${printed}" "    gtkwave ${OUT}/board.${name}.gtkw\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "sepia-sim did not print the command to open ${save}")
+  endif()
+  file(READ ${save} text)
+  string(FIND "${text}" "\n[dumpfile] \"${OUT}/board.fst\"\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${save} does not name the trace ${OUT}/board.fst as its dump file")
+  endif()
+  if(NOT text MATCHES "\n\\[timestart\\] ([0-9]+)\n")
+    message(FATAL_ERROR "${save} has no [timestart]")
+  endif()
+  set(start ${CMAKE_MATCH_1})
+  if(NOT text MATCHES "\n\\*-([0-9]+)\\.0+ ([0-9]+) ([0-9]+)\n")
+    message(FATAL_ERROR "${save} has no zoom line with a marker at each traced frame's tick")
+  endif()
+  set(zoom ${CMAKE_MATCH_1})
+  if(NOT CMAKE_MATCH_2 EQUAL tick1 OR NOT CMAKE_MATCH_3 EQUAL tick1)
+    message(FATAL_ERROR "${save}: markers at ${CMAKE_MATCH_2}, ${CMAKE_MATCH_3}, not frame 1's tick")
+  endif()
+  math(EXPR shown "3 << ${zoom}")
+  math(EXPR end "${start} + ${shown}")
+  math(EXPR span "${trace_last} - ${trace_first}")
+  math(EXPR most "4 * ${span}")
+  if(start GREATER trace_first OR end LESS trace_last OR shown GREATER most)
+    message(FATAL_ERROR "${save} shows ${start} to ${end} ps; the trace runs from "
+                        "${trace_first} to ${trace_last} ps")
+  endif()
+  message(STATUS "${save}: shows ${start} to ${end} ps, the trace ${trace_first} to ${trace_last}")
+  list(APPEND saves ${save})
+endforeach()
 foreach(save ${saves})
   file(STRINGS ${save} entries)
   set(count 0)

@@ -30,7 +30,8 @@ sepia_bad_flag(chain_with_bricks "daisy chain" --topology chain --partition bric
 # verilator --lint-only -Wall is clean on every module in rtl/.
 add_test(NAME rtl.lint_clean COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint_rtl.sh)
 
-# A trace of one frame of one board opens with every save file in waveforms/.
+# A trace of one frame of one board opens with every save file in waveforms/, and with the
+# per-run save files sepia-sim writes beside it, zoomed on that frame.
 add_test(NAME waveforms.save_files_match_trace
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/trace
                  -DWAVES=${CMAKE_SOURCE_DIR}/waveforms
@@ -38,3 +39,7 @@ add_test(NAME waveforms.save_files_match_trace
 sepia_bad_flag(trace_frames_without_trace "--trace" --trace-frames 1:2)
 sepia_bad_flag(bad_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 3:1)
 sepia_bad_flag(trace_board_out_of_range "--trace-boards" --trace /tmp/x.fst --trace-boards 9)
+# Trace time is simulated time, and --trace-frames traces only the frames it names.
+add_test(NAME waveforms.trace_time_and_frames
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/trace_time
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_trace_time.cmake)
