@@ -22,7 +22,8 @@
 
 namespace sepia {
 
-// Waveforms of one board: written to `path` for the frames first..last only.
+// Waveforms of one board: written to `path` for the frames first..last only, each cycle at
+// its SystemC time (so a gated clock is a gap in the trace).
 struct BoardTrace {
   std::string path;  // empty: not traced (the untraced model, at full speed)
   int first_frame = 0, last_frame = 1 << 30;
