@@ -29,13 +29,13 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
                                     std::vector<std::string>& trace_paths) {
   namespace fs = std::filesystem;
   sepia::ClusterConfig cfg;
-  cfg.network.switched = opt.topology == "switched";
+  cfg.network.switched = opt.topology == sepia::Topology::Switched;
   cfg.board.quantum_cycles = opt.quantum_cycles;
   cfg.host.frame_period = sc_core::sc_time(1.0 / opt.frame_hz, sc_core::SC_SEC);
-  cfg.board_is_rtl.assign(static_cast<size_t>(opt.nodes), opt.fidelity == "rtl");
+  cfg.board_is_rtl.assign(static_cast<size_t>(opt.nodes), opt.fidelity == sepia::Fidelity::Rtl);
   for (int b : opt.rtl_boards) cfg.board_is_rtl[static_cast<size_t>(b)] = true;
   // auto: model no more than the run needs; one board stays rtl as a spot check.
-  if (opt.fidelity == "auto" && opt.rtl_boards.empty() && opt.trace_boards.empty()) {
+  if (opt.fidelity == sepia::Fidelity::Auto && opt.rtl_boards.empty() && opt.trace_boards.empty()) {
     cfg.board_is_rtl[0] = true;
   }
   cfg.traces.resize(static_cast<size_t>(opt.nodes));
@@ -64,9 +64,10 @@ int main(int argc, char** argv) {
     fs::create_directories(opt.out_dir);
     std::cout << "sepia-sim: "
               << (opt.volume_path.empty() ? "scene '" + opt.scene + "'" : opt.volume_path) << ", "
-              << opt.nodes << " nodes (" << opt.partition << "), " << opt.width << "x" << opt.height
-              << ", " << opt.frames << " frame(s), " << opt.topology << " network, fidelity "
-              << opt.fidelity;
+              << opt.nodes << " nodes (" << sepia::to_string(opt.partition) << "), " << opt.width
+              << "x" << opt.height << ", " << opt.frames << " frame(s), "
+              << sepia::to_string(opt.topology) << " network, fidelity "
+              << sepia::to_string(opt.fidelity);
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
     std::vector<sepia::ImageRgba8> golden;
     const auto g0 = std::chrono::steady_clock::now();
     for (const auto& scene : frames) {
-      plans.push_back(sepia::plan_pipeline(scene, opt.topology == "chain"));
+      plans.push_back(sepia::plan_pipeline(scene, opt.topology == sepia::Topology::Chain));
       golden.push_back(sepia::golden_compose_sbp(scene, plans.back()));
     }
     const double golden_wall =
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
 
     sepia::ClusterResult r;
     std::vector<std::string> trace_paths;
-    if (opt.fidelity == "golden") {
+    if (opt.fidelity == sepia::Fidelity::Golden) {
       // The boards' path with no time, held against the pixel-wise composition above.
       const auto b0 = std::chrono::steady_clock::now();
       for (size_t f = 0; f < frames.size(); ++f) {

@@ -18,7 +18,7 @@ SceneFrames build_frames(const SimOptions& opt) {
   }
   out.rs.image_width = opt.width;
   out.rs.image_height = opt.height;
-  out.rs.mode = opt.render_mode == "fixed" ? RenderMode::Fixed : RenderMode::Float;
+  out.rs.mode = opt.render_mode;
   // The volume is classified once, with --tf's table or the volume's own.
   const bool builtin = opt.volume_path.empty();
   out.name = builtin ? opt.scene : opt.volume_path;
@@ -35,7 +35,7 @@ SceneFrames build_frames(const SimOptions& opt) {
   orbit.first_view.pitch_deg = opt.pitch_deg;
   orbit.orbit_deg = opt.orbit_deg;
   orbit.frames = opt.frames;
-  const PartitionSpec part{parse_partition_kind(opt.partition), opt.nodes};
+  const PartitionSpec part{opt.partition, opt.nodes};
   auto rendered =
       render_volume_frames(*out.prepared, orbit, part, out.rs, opt.tile_size, [&](int f) {
         if (!opt.quiet && opt.frames > 4) {

@@ -1,12 +1,49 @@
 #include "sim_options.h"
 
-#include "board_driver.h"
-
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <map>
+#include <sstream>
+
+#include "board_driver.h"
 
 namespace sepia {
+
+const char* to_string(Fidelity f) {
+  switch (f) {
+    case Fidelity::Golden:
+      return "golden";
+    case Fidelity::Model:
+      return "model";
+    case Fidelity::Rtl:
+      return "rtl";
+    case Fidelity::Auto:
+      return "auto";
+  }
+  return "?";
+}
+const char* to_string(Topology t) { return t == Topology::Chain ? "chain" : "switched"; }
+const char* to_string(RenderMode m) { return m == RenderMode::Fixed ? "fixed" : "float"; }
+
 namespace {
+
+const std::map<std::string, PartitionKind> kPartitions{{"slabs", PartitionKind::Slabs},
+                                                       {"bricks", PartitionKind::Bricks}};
+const std::map<std::string, RenderMode> kRenderModes{{"float", RenderMode::Float},
+                                                     {"fixed", RenderMode::Fixed}};
+const std::map<std::string, Fidelity> kFidelities{{"golden", Fidelity::Golden},
+                                                  {"model", Fidelity::Model},
+                                                  {"rtl", Fidelity::Rtl},
+                                                  {"auto", Fidelity::Auto}};
+const std::map<std::string, Topology> kTopologies{{"chain", Topology::Chain},
+                                                  {"switched", Topology::Switched}};
+
+template <class E>
+std::vector<std::string> names(const std::map<std::string, E>& m) {
+  std::vector<std::string> v;
+  for (const auto& kv : m) v.push_back(kv.first);
+  return v;
+}
 
 // "A<sep>B", two whole decimal integers and nothing else.
 bool parse_int_pair(const std::string& s, char sep, int& a, int& b) {
@@ -58,15 +95,18 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       ->check(CLI::Range(4, 1024));
   app.add_option("--tf", opts.transfer_function,
                  "Transfer function (JSON file); default: the volume's own");
-  app.add_option("--partition", opts.partition, "Subvolumes: slabs (along z) or bricks")
-      ->check(CLI::IsMember({"slabs", "bricks"}));
+  std::string partition = to_string(opts.partition);
+  app.add_option("--partition", partition, "Subvolumes: slabs (along z) or bricks")
+      ->check(CLI::IsMember(names(kPartitions)));
   app.add_option("--yaw", opts.yaw_deg, "View yaw of the first frame, degrees");
   app.add_option("--pitch", opts.pitch_deg, "View pitch, degrees");
   app.add_option("--orbit-deg", opts.orbit_deg, "Yaw added per frame, degrees");
-  app.add_option("--render-mode", opts.render_mode,
+  std::string render_mode = to_string(opts.render_mode);
+  app.add_option("--render-mode", render_mode,
                  "Software VolumePro arithmetic: float, or fixed (VolumePro-like widths)")
-      ->check(CLI::IsMember({"float", "fixed"}));
-  app.add_flag("!--no-reference", opts.reference,
+      ->check(CLI::IsMember(names(kRenderModes)));
+  bool no_reference = !opts.reference;  // a plain flag: a negated one reads back inverted
+  app.add_flag("--no-reference", no_reference,
                "Skip the float64 reference render (and psnr_vs_reference_db)");
   app.add_option("--nodes", opts.nodes, "Number of rendering nodes (one board each)")
       ->check(CLI::Range(1, 4096));
@@ -78,12 +118,13 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Tile edge in pixels (SBP tiles stream one by one); at most 16 when a board "
                  "runs at rtl (the board's receive slot holds 256 pixels)")
       ->check(CLI::Range(1, 1024));
-  app.add_option("--fidelity", opts.fidelity,
+  std::string fidelity = to_string(opts.fidelity);
+  app.add_option("--fidelity", fidelity,
                  "golden: pixels from the C++ golden model, no timing; model: SystemC "
                  "transaction model of every board; rtl: every board is the Verilated RTL; "
                  "auto: model, except the boards a trace or --rtl-boards asks for (board 0 "
                  "as a spot check when none does)")
-      ->check(CLI::IsMember({"golden", "model", "rtl", "auto"}));
+      ->check(CLI::IsMember(names(kFidelities)));
   app.add_flag("--full-sbp", opts.full_sbp,
                "Render, send and blend every SBP tile, not only those the scene touches "
                "(same pixels, more work: for measuring what the default saves)");
@@ -91,17 +132,19 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Boards (comma-separated ids) simulated at rtl whatever --fidelity says")
       ->delimiter(',')
       ->check(CLI::Range(0, 4095));
-  app.add_option("--topology", opts.topology,
+  std::string topology = to_string(opts.topology);
+  app.add_option("--topology", topology,
                  "chain: fixed daisy chain 0 -> N-1 (slab orders only); switched: fat tree "
                  "of 12-port ServerNet-II-like crossbars")
-      ->check(CLI::IsMember({"chain", "switched"}));
+      ->check(CLI::IsMember(names(kTopologies)));
   app.add_option("--frame-hz", opts.frame_hz, "Renderer frame rate (frame ticks per second)")
       ->check(CLI::Range(0.1, 1000.0));
   app.add_flag("--quiet", opts.quiet, "No progress line");
   std::string trace_frames;
-  app.add_option("--trace", opts.trace_path,
-                 "Write waveforms (FST) of the traced boards (the whole board top) to this file; with "
-                 "several boards, FILE.fst becomes FILE.b<N>.fst");
+  app.add_option(
+      "--trace", opts.trace_path,
+      "Write waveforms (FST) of the traced boards (the whole board top) to this file; with "
+      "several boards, FILE.fst becomes FILE.b<N>.fst");
   app.add_option("--trace-frames", trace_frames,
                  "Frames to trace, A:B inclusive (default: all); needs --trace");
   app.add_option("--trace-boards", opts.trace_boards,
@@ -111,18 +154,32 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--quantum", opts.quantum_cycles,
                  "Cycles the RTL runs between SystemC synchronisations (temporal decoupling)")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 30));
+  app.set_config("--config", "",
+                 "Read options from a TOML or INI file (report.json's 'config' is one: any "
+                 "run can be repeated from its report); flags on the command line win");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::string what = e.what();
+    // A config file's errors name the file but not the flag that named it.
+    std::string what = std::string(dynamic_cast<const CLI::FileError*>(&e) ||
+                                           dynamic_cast<const CLI::ConfigError*>(&e)
+                                       ? "--config: "
+                                       : "") +
+                       e.what();
     for (auto& ch : what) {
       if (ch == '\n') ch = ' ';
     }
     std::cerr << "sepia-sim: error: " << what << " (see --help)\n";
     return 2;
   }
+  // The named choices become enums here, once (CLI11 has checked each is a member).
+  opts.partition = kPartitions.at(partition);
+  opts.render_mode = kRenderModes.at(render_mode);
+  opts.fidelity = kFidelities.at(fidelity);
+  opts.topology = kTopologies.at(topology);
+  opts.reference = !no_reference;
   std::string err = parse_image_size(image, opts.width, opts.height);
   if (err.empty() && !trace_frames.empty() &&
       (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||
@@ -134,7 +191,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     err = "--trace-frames and --trace-boards need --trace FILE.fst";
   }
   if (err.empty() && !opts.trace_path.empty()) {
-    if (opts.fidelity == "golden")
+    if (opts.fidelity == Fidelity::Golden)
       err = "--trace needs --fidelity model or rtl (golden runs no boards)";
     if (opts.trace_boards.empty()) opts.trace_boards.push_back(0);
     for (int b : opts.trace_boards) {
@@ -150,22 +207,30 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
             std::to_string(opts.nodes) + ")";
     }
   }
-  const bool any_rtl = opts.fidelity == "rtl" || opts.fidelity == "auto" ||
+  const bool any_rtl = opts.fidelity == Fidelity::Rtl || opts.fidelity == Fidelity::Auto ||
                        !opts.rtl_boards.empty() || !opts.trace_path.empty();
   // the rtl board's receive slot holds a whole tile
   int max_tile = 1;
   while ((max_tile + 1) * (max_tile + 1) <= static_cast<int>(BoardDriver::kSlotWords)) ++max_tile;
   if (err.empty() && any_rtl && opts.tile_size > max_tile) {
     err = "--tile " + std::to_string(opts.tile_size) + ": rtl boards take tiles of at most " +
-          std::to_string(max_tile) + "x" + std::to_string(max_tile) + " (their receive slot holds " +
-          std::to_string(BoardDriver::kSlotWords) + " pixels)";
+          std::to_string(max_tile) + "x" + std::to_string(max_tile) +
+          " (their receive slot holds " + std::to_string(BoardDriver::kSlotWords) + " pixels)";
   }
-  if (!opts.rtl_boards.empty() && opts.fidelity == "golden" && err.empty()) {
+  if (!opts.rtl_boards.empty() && opts.fidelity == Fidelity::Golden && err.empty()) {
     err = "--rtl-boards needs --fidelity model or rtl (golden runs no boards)";
   }
   if (!err.empty()) {
     std::cerr << "sepia-sim: error: " << err << "\n";
     return 2;
+  }
+  // Every option, defaults included, so that a later default cannot change a repeated
+  // run; an empty list's default ("[]") is left out, as CLI11 cannot read it back.
+  std::istringstream all(app.config_to_str(true, false));
+  for (std::string line; std::getline(all, line);) {
+    if (line.size() < 5 || line.compare(line.size() - 5, 5, "=\"[]\"") != 0) {
+      opts.config_toml += line + "\n";
+    }
   }
   return -1;
 }

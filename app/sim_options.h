@@ -5,7 +5,16 @@
 #include <string>
 #include <vector>
 
+#include "partition.h"
+#include "shear_warp_renderer.h"
+
 namespace sepia {
+
+enum class Fidelity { Golden, Model, Rtl, Auto };
+enum class Topology { Chain, Switched };
+const char* to_string(Fidelity f);
+const char* to_string(Topology t);
+const char* to_string(RenderMode m);
 
 struct SimOptions {
   std::string out_dir = "sepia-out";
@@ -13,27 +22,30 @@ struct SimOptions {
   std::string volume_path;        // a volume file instead of a built-in scene
   int volume_size = 128;          // edge of a built-in volume, voxels
   std::string transfer_function;  // JSON file; empty: the volume's default
-  std::string partition = "bricks";
+  PartitionKind partition = PartitionKind::Bricks;
   double yaw_deg = 30.0, pitch_deg = 20.0, orbit_deg = 0.0;
-  std::string render_mode = "float";
+  RenderMode render_mode = RenderMode::Float;
   bool reference = true;  // float64 reference render and PSNR per frame
   int nodes = 4;
   int frames = 1;
   int width = 256, height = 256;
-  int tile_size = 16;                 // the board's receive slot holds 256 pixels
-  std::string fidelity = "rtl";       // golden | model | rtl | auto
-  bool full_sbp = false;              // send every SBP tile, not just the touched ones
-  std::vector<int> rtl_boards;        // boards at rtl whatever the default
-  std::string topology = "switched";  // chain | switched
+  int tile_size = 16;  // the board's receive slot holds 256 pixels
+  Fidelity fidelity = Fidelity::Rtl;
+  bool full_sbp = false;        // send every SBP tile, not just the touched ones
+  std::vector<int> rtl_boards;  // boards at rtl whatever the default
+  Topology topology = Topology::Switched;
   uint64_t quantum_cycles = 256;
   double frame_hz = 30.0;
   bool quiet = false;
   std::string trace_path;  // FST file; empty: no waveforms
   int trace_first = 0, trace_last = 1 << 30;
   std::vector<int> trace_boards;  // default with --trace: board 0
+  // The whole resolved configuration as a --config file (TOML) would give it.
+  std::string config_toml;
 };
 
-// Parses argv into opts. Returns -1 to go on, else the exit code to return now (0 after
+// Parses argv into opts (options may also come from a TOML or INI file, --config FILE;
+// the command line wins). Returns -1 to go on, else the exit code to return now (0 after
 // --help; 2 after one "sepia-sim: error: ..." line on stderr).
 int parse_sim_options(int argc, char** argv, SimOptions& opts);
 

@@ -39,19 +39,20 @@ nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const C
   json report;
   // the run
   report["scene"] = sf.name;
-  report["partition"] = opt.partition;
-  report["render_mode"] = opt.render_mode;
+  report["partition"] = to_string(opt.partition);
+  report["render_mode"] = to_string(opt.render_mode);
   report["frames"] = opt.frames;
   report["nodes"] = opt.nodes;
-  report["fidelity"] = opt.fidelity;
+  report["fidelity"] = to_string(opt.fidelity);
   report["rtl_boards"] = opt.rtl_boards;
-  report["topology"] = opt.topology;
+  report["topology"] = to_string(opt.topology);
   report["image_width"] = opt.width;
   report["image_height"] = opt.height;
   report["tile_size"] = opt.tile_size;
   report["pixels"] = static_cast<uint64_t>(opt.width) * opt.height;
   report["full_sbp"] = opt.full_sbp;
   report["trace_paths"] = trace_paths;
+  report["config"] = opt.config_toml;
   // the display's checks
   report["image_paths"] = d.images;
   report["reference_paths"] = d.references;
@@ -78,7 +79,7 @@ nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const C
   report["simulation_speed"] = speed;
   report["golden_wall_seconds"] = times.golden_wall_seconds;
   // the simulated machine's timing (golden has none)
-  if (opt.fidelity != "golden") {
+  if (opt.fidelity != Fidelity::Golden) {
     report["simulated_fps"] = r.simulated_fps;
     report["busiest_resource"] = r.busiest_resource;
     report["tick_bound"] = r.tick_bound;
@@ -106,7 +107,7 @@ std::string write_report(const SimOptions& opt, const nlohmann::json& report,
     out.close();
     if (!out) throw std::runtime_error("cannot write " + path);
   }
-  if (opt.fidelity != "golden") {
+  if (opt.fidelity != Fidelity::Golden) {
     std::printf(
         "  simulated %.1f frames/s (%s; busiest: %s), latency %.2f ms, busiest link %.0f%%\n",
         r.simulated_fps, r.tick_bound ? "bound by the frame tick" : "resource bound",

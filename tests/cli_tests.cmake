@@ -58,3 +58,9 @@ set_tests_properties(mutation.check PROPERTIES LABELS "mutation;slow" TIMEOUT 72
 add_test(NAME waveforms.trace_time_and_frames
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/trace_time
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_trace_time.cmake)
+
+# Any run can be repeated from its report (--config reads report.json's 'config').
+add_test(NAME cli.config_from_report_repeats_the_run
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/config
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_config_roundtrip.cmake)
+sepia_bad_flag(missing_config "config" --config /no/such/dir/run.toml)
