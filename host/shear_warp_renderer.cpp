@@ -1,6 +1,7 @@
 #include "shear_warp_renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/type_precision.hpp>
@@ -262,7 +263,7 @@ inline int find_open(int* next, int u) {
 template <class Mode>
 void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
                 int dj, int v0, int v1, int* next_rows, int W, std::vector<typename Mode::Vox>& buf,
-                Interval* shaded) {
+                Interval* shaded, uint64_t& voxels_shaded) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
@@ -292,6 +293,7 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
         }
         first = std::min(first, from);
         last = to;
+        voxels_shaded += static_cast<uint64_t>(to - from);
       };
       if (!ert) {
         shade_span(b, e);
@@ -328,7 +330,7 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
 
 template <class Mode>
 void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
-                 BandScratch<Mode>& sc) {
+                 BandScratch<Mode>& sc, RenderCounters& counts) {
   using Vox = typename Mode::Vox;
   const ClassifiedAxis& ax = *job.ax;
   const FrameGeometry& g = *job.g;
@@ -345,6 +347,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     for (int u = 0; u <= W; ++u) sc.next[static_cast<size_t>(r) * (W + 1) + u] = u;
   const auto thr = Mode::threshold(job.threshold);
   const bool ert = job.threshold < 1.0;
+  uint64_t samples = 0;  // a local, so the compositing loop keeps it in a register
   const int m_lo = job.lo.z * job.s, m_hi = job.hi.z * job.s;  // planes [m_lo, m_hi)
   const int count = m_hi - m_lo;
   for (int step = 0; step < count; ++step) {
@@ -375,7 +378,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       sc.shaded[q].assign(static_cast<size_t>(rows), Interval{std::numeric_limits<int>::max(), 0});
       shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
                        sc.next.data() + static_cast<size_t>(vA - v0) * (W + 1), W, sc.buf[q],
-                       sc.shaded[q].data());
+                       sc.shaded[q].data(), counts.voxels_shaded);
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
     if (!any) continue;
@@ -408,6 +411,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       const Vox* b1 = two ? b0 + W2 : nullptr;
       int u = ert ? find_open(next, ub) : ub;
       while (u < ue) {
+        ++samples;
         Vox s = Mode::bilerp(a0 + u, a1 + u, w);
         if (two) s = Mode::lerp_k(s, Mode::bilerp(b0 + u, b1 + u, w), w);
         if (Mode::over(orow[u], s, thr) && ert) next[u] = u + 1;
@@ -424,6 +428,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       }
     }
   }
+  counts.samples += samples;
 }
 
 template <class Mode>
@@ -457,10 +462,18 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   // Each thread keeps its scratch from frame to frame: allocating it afresh costs page
   // faults every frame (worker threads' malloc arenas give memory back eagerly). The slice
   // buffers are all zero between renders, as between sample planes.
+  std::atomic<uint64_t> samples{0}, voxels_shaded{0};
   parallel_tasks(bands, threads, opt.pool, [&](int b) {
     static thread_local BandScratch<Mode> sc;
-    render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc);
+    RenderCounters counts;
+    render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc, counts);
+    samples += counts.samples;
+    voxels_shaded += counts.voxels_shaded;
   });
+  if (opt.counters) {
+    opt.counters->samples += samples;
+    opt.counters->voxels_shaded += voxels_shaded;
+  }
   return out;
 }
 

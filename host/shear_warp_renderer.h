@@ -30,6 +30,8 @@
 // one node and is computed from the same voxels and weights as in the one-volume render.
 #pragma once
 
+#include <cstdint>
+
 #include "classified_volume.h"
 #include "image.h"
 #include "image_float.h"
@@ -41,6 +43,13 @@ namespace sepia {
 
 enum class RenderMode { Float, Fixed };
 
+// What a render did, for tests that show a switch changes the work (skipping, early
+// termination, supersampling). A render adds its counts to these.
+struct RenderCounters {
+  uint64_t samples = 0;        // resampled slice samples composited into rays
+  uint64_t voxels_shaded = 0;  // voxels shaded into slice buffers
+};
+
 struct ShearWarpOptions {
   RenderMode mode = RenderMode::Float;
   double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables
@@ -50,6 +59,7 @@ struct ShearWarpOptions {
   // If set and of at least `threads` threads, its workers run the bands instead of new
   // threads (parallel_tasks).
   WorkerPool* pool = nullptr;
+  RenderCounters* counters = nullptr;  // if set, the render adds its counts here
 };
 
 struct VoxelBox {

@@ -148,6 +148,9 @@ void convert_samples(const std::string& path, const uint8_t* p, SampleType t, bo
     v.data[i] = static_cast<uint16_t>(std::lround((vals[i] - lo) * scale));
 }
 
+// Some NIfTI writers leave pixdim 0 when the spacing is unknown, so a NIfTI spacing that
+// is not positive and finite means 1.0. NRRD spacings are checked where they are
+// parsed (load_nrrd), so this passes them through unchanged.
 double sane_spacing(double s) { return (std::isfinite(s) && s > 0.0) ? s : 1.0; }
 
 void set_spacing(Volume& v, double sx, double sy, double sz) {
@@ -539,17 +542,31 @@ Volume load_nrrd(const std::string& path) {
   Volume v(static_cast<int>(size[0]), static_cast<int>(size[1]), static_cast<int>(size[2]));
   convert_samples(data_path, data.data() + skip, t, swap, 1.0, 0.0, v);
   if (fields.count("spacings")) {
-    std::istringstream ss(fields["spacings"]);
+    // A spacing that does not parse, or that is zero, negative or infinite, is an error:
+    // silently rendering at 1.0 would give a plausible but wrongly proportioned image.
+    // "nan" is the one exception: the NRRD format defines it as "no spacing known".
+    const std::string& field = fields["spacings"];
+    std::istringstream ss(field);
     double s[3] = {1, 1, 1};
     for (int i = 0; i < dimension; ++i) {
       std::string tok;
-      if (ss >> tok) {
-        try {
-          s[i] = std::stod(tok);
-        } catch (const std::exception&) {
-          s[i] = 1.0;
-        }
+      if (!(ss >> tok))
+        fail(path, "NRRD spacings '" + field + "' has fewer than " + std::to_string(dimension) +
+                       " values");
+      std::string low = tok;
+      std::transform(low.begin(), low.end(), low.begin(),
+                     [](unsigned char c) { return std::tolower(c); });
+      if (low == "nan") continue;
+      size_t used = 0;
+      double x = 0.0;
+      try {
+        x = std::stod(tok, &used);
+      } catch (const std::exception&) {
+        used = 0;
       }
+      if (used != tok.size() || !std::isfinite(x) || x <= 0.0)
+        fail(path, "bad NRRD spacings value '" + tok + "' (a positive number or nan expected)");
+      s[i] = x;
     }
     set_spacing(v, s[0], s[1], s[2]);
   }

@@ -53,6 +53,15 @@ void check_accuracy(const std::string& name, double bar_float, double bar_fixed)
             << test_views().size() << " views");
 }
 
+// The whole-volume SBP of a view, with what the render counted.
+ImageRgba8 counted_sbp(const PreparedScene& s, const ViewParams& view, const RenderSettings& rs,
+                       RenderCounters* counts) {
+  const FrameGeometry g = factorize(s, view, rs);
+  ShearWarpOptions opt = shear_warp_options(rs);
+  opt.counters = counts;
+  return render_sbp(s.classified, g, whole_volume(g.dims), s.shading, opt);
+}
+
 }  // namespace
 
 TEST_CASE("factorization: rays, warp and SBP bounds", "[shear_warp]") {
@@ -141,6 +150,29 @@ TEST_CASE("anisotropic voxels (spacing 1, 1, 2) against the reference", "[shear_
   }
 }
 
+// Skipping is shown to do something by what it saves: the same SBP, from fewer samples.
+TEST_CASE("empty-space skipping composites fewer samples for the same SBP", "[shear_warp]") {
+  const PreparedScene& s = scene("phantom");
+  for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed})
+    for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{135.5, 0}}) {
+      RenderSettings rs;
+      rs.mode = mode;
+      RenderCounters skip, all;
+      const ImageRgba8 a = counted_sbp(s, view, rs, &skip);
+      rs.empty_space_skipping = false;
+      const ImageRgba8 b = counted_sbp(s, view, rs, &all);
+      INFO("mode " << static_cast<int>(mode) << " view " << view.yaw_deg << "," << view.pitch_deg
+                   << ": samples " << skip.samples << " skipping, " << all.samples
+                   << " not; voxels shaded " << skip.voxels_shaded << ", " << all.voxels_shaded);
+      CHECK(max_abs_diff(a, b) == 0);
+      CHECK(skip.samples > 0);
+      // measured: 83812 samples skipping, 185981 not (view 30,20, float)
+      CHECK(static_cast<double>(skip.samples) < 0.6 * static_cast<double>(all.samples));
+      // shading reads only the runs of non-transparent voxels either way
+      CHECK(skip.voxels_shaded == all.voxels_shaded);
+    }
+}
+
 TEST_CASE("empty-space skipping and threads do not change a pixel", "[shear_warp]") {
   const PreparedScene& s = scene("phantom");
   for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed})
@@ -197,6 +229,32 @@ TEST_CASE("early ray termination changes pixels by at most 1 - threshold", "[she
   }
 }
 
+// Termination is shown to do something on a view whose rays saturate: at 0.95 the image
+// differs from the one at 1.0 (off), and fewer samples and voxels are computed.
+TEST_CASE("early ray termination changes the image and saves samples", "[shear_warp]") {
+  const PreparedScene& s = scene("phantom");
+  const ViewParams view{60, 25};
+  for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed}) {
+    RenderSettings rs;
+    rs.mode = mode;
+    rs.early_termination = 1.0;
+    RenderCounters off, on;
+    const ImageRgba8 full = counted_sbp(s, view, rs, &off);
+    int saturated = 0;
+    for (uint32_t p : full.px) saturated += channel8(p, 3) >= 243;  // 0.95 * 255 = 242.25
+    rs.early_termination = 0.95;
+    const ImageRgba8 cut = counted_sbp(s, view, rs, &on);
+    INFO("mode " << static_cast<int>(mode) << ": " << saturated << " rays reach 0.95; samples "
+                 << on.samples << " at 0.95, " << off.samples << " at 1.0; voxels shaded "
+                 << on.voxels_shaded << ", " << off.voxels_shaded);
+    REQUIRE(saturated > 100);
+    CHECK(max_abs_diff(full, cut) > 0);
+    // measured: 84009 samples at 0.95, 90726 at 1.0 (341 rays reach 0.95), both modes
+    CHECK(static_cast<double>(on.samples) < 0.95 * static_cast<double>(off.samples));
+    CHECK(on.voxels_shaded < off.voxels_shaded);
+  }
+}
+
 // Supersampling between slices changes the ML image by little and keeps it within the
 // bar: at these sizes the error against the reference is dominated by the in-slice
 // bilinear and the 2D warp, not by the slice spacing (measured: +-0.4 dB).
@@ -214,15 +272,48 @@ TEST_CASE("trilinear supersampling keeps the image within the bar", "[shear_warp
     CHECK(psnr(three, ref) >= 28.0);
     CHECK(std::abs(psnr(three, ref) - psnr(one, ref)) < 1.5);
     CHECK(psnr(three, one) >= 30.0);
+    CHECK(max_abs_diff(three, one) > 0);  // yet it is not the same image
   }
 }
 
-TEST_CASE("fixed and float modes agree to a few LSB", "[shear_warp]") {
+// Supersampling is shown to do something by its work: s sample planes a slice composite
+// about s times the samples (without termination, which would cut the deeper planes).
+TEST_CASE("supersampling s composites about s times the samples", "[shear_warp]") {
+  const PreparedScene& s = scene("marschner-lobb");
+  for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed}) {
+    RenderSettings rs;
+    rs.mode = mode;
+    rs.early_termination = 1.0;
+    RenderCounters c1;
+    const ImageRgba8 one = counted_sbp(s, {30, 20}, rs, &c1);
+    for (int ss : {2, 3}) {
+      rs.supersample = ss;
+      RenderCounters cs;
+      const ImageRgba8 img = counted_sbp(s, {30, 20}, rs, &cs);
+      const double ratio = static_cast<double>(cs.samples) / static_cast<double>(c1.samples);
+      INFO("mode " << static_cast<int>(mode) << " supersample " << ss << ": samples " << cs.samples
+                   << " vs " << c1.samples << " (x" << ratio << ")");
+      CHECK(max_abs_diff(img, one) > 0);
+      CHECK(ratio > ss - 0.25);
+      CHECK(ratio < ss + 0.25);
+    }
+  }
+}
+
+// Two different renderers, as their SBPs show (both 8-bit: the final images would differ
+// anyway, since float mode warps its float SBP), that agree to a few LSB.
+TEST_CASE("fixed and float modes differ by a few LSB", "[shear_warp]") {
   const PreparedScene& s = scene("phantom");
   RenderSettings rs;
+  const ImageRgba8 sf = counted_sbp(s, {30, 20}, rs, nullptr);
   const ImageRgba8 f = render_final(s, {30, 20}, rs);
   rs.mode = RenderMode::Fixed;
+  const ImageRgba8 sx = counted_sbp(s, {30, 20}, rs, nullptr);
   const ImageRgba8 x = render_final(s, {30, 20}, rs);
+  const int d = max_abs_diff(sf, sx);
+  INFO("SBP float vs fixed: max " << d << " LSB");
+  CHECK(d > 0);
+  CHECK(d <= 6);
   CHECK(max_abs_diff(f, x) <= 6);
   CHECK(psnr(f, x) >= 45.0);
 }

@@ -1,6 +1,8 @@
 // Volume files: every format read correctly from small files built here byte by byte,
-// and every kind of bad file rejected with a std::runtime_error naming the file.
+// and every kind of bad file rejected with a std::runtime_error naming the file. Also the
+// PNG writer: what it writes reads back, and a failed write throws naming the file.
 #include <nifti/nifti1.h>
+#include <png.h>
 #include <zlib.h>
 
 #include <catch2/catch.hpp>
@@ -10,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "png_io.h"
 #include "procedural_volumes.h"
 #include "volume_io.h"
 
@@ -205,6 +208,13 @@ TEST_CASE("NRRD detached .nhdr raw and gzip, attached .nrrd", "[volume_io]") {
   CHECK(v.bits == 16);
   CHECK(v.at(2, 3, 4) == (2 + 3 * (3 + 4 * 4)) * 1000);
   CHECK(v.spacing.z == Approx(3.0));
+  {  // "nan" is NRRD's "spacing unknown": that axis gets 1.0, the others keep theirs.
+    std::ofstream h(d / "n.nhdr");
+    h << "NRRD0004\ntype: unsigned short\ndimension: 3\nsizes: 3 4 5\n"
+         "spacings: 0.5 NaN 2\nendian: big\nencoding: raw\ndata file: v.raw\n";
+  }
+  const Volume n = load_volume((d / "n.nhdr").string());
+  CHECK(n.spacing == glm::dvec3(0.5, 1.0, 2.0));
 
   std::vector<uint8_t> le;
   for (int i = 0; i < 60; ++i) append<uint16_t>(le, static_cast<uint16_t>(i * 10));
@@ -310,6 +320,14 @@ TEST_CASE("bad volume files throw a clear error naming the file", "[volume_io]")
   expect_error(d / "nomagic.nhdr", "NRRD");
   nhdr("noty.nhdr", "NRRD0004\ndimension: 3\nsizes: 2 2 5\nencoding: raw\ndata file: r.raw\n");
   expect_error(d / "noty.nhdr", "type");
+  // A spacing that does not parse or is not positive names the field, not silently 1.0.
+  for (const char* bad : {"1 x 1", "1 0 1", "1 -2 1", "1 inf 1", "1 1.5mm 1", "1 1"}) {
+    INFO("spacings: " << bad);
+    nhdr("sp.nhdr", std::string("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 5\n"
+                                "encoding: raw\ndata file: r.raw\nspacings: ") +
+                        bad + "\n");
+    expect_error(d / "sp.nhdr", "NRRD spacings");
+  }
   fs::remove_all(d);
 }
 
@@ -370,5 +388,55 @@ TEST_CASE("randomly corrupted headers load or throw std::runtime_error, never cr
   // both outcomes occur: some corruptions leave a valid header, most do not
   CHECK(loaded > 0);
   CHECK(rejected > 0);
+  fs::remove_all(d);
+}
+
+TEST_CASE("PNG writer: the image reads back and a failed write throws naming the file",
+          "[png_io]") {
+  ImageRgba8 img(5, 3);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) img.at(x, y) = pack_rgba8(40 * x, 80 * y, 7 + x + y, 255);
+  const fs::path d = temp_dir();
+  const fs::path p = d / "img.png";
+  write_png_over_black(img, p.string());
+  {  // read back through libpng's simplified API
+    png_image r;
+    std::memset(&r, 0, sizeof r);
+    r.version = PNG_IMAGE_VERSION;
+    REQUIRE(png_image_begin_read_from_file(&r, p.string().c_str()) != 0);
+    r.format = PNG_FORMAT_RGB;
+    std::vector<uint8_t> px(PNG_IMAGE_SIZE(r));
+    REQUIRE(png_image_finish_read(&r, nullptr, px.data(), 0, nullptr) != 0);
+    REQUIRE(r.width == 5u);
+    REQUIRE(r.height == 3u);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          CHECK(px[(static_cast<size_t>(y) * 5 + x) * 3 + c] == channel8(img.at(x, y), c));
+  }
+  auto expect_write_error = [&](const std::string& path) {
+    INFO("writing " << path);
+    try {
+      write_png_over_black(img, path);
+      FAIL("no exception");
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      INFO("message: " << msg);
+      CHECK(msg.find(path) != std::string::npos);
+    }
+  };
+  // A directory cannot be opened for writing.
+  expect_write_error(d.string());
+  // /dev/full opens, but every write fails with ENOSPC; a 5x3 PNG fits in stdio's buffer,
+  // so the failure first shows when fclose flushes it.
+  if (fs::exists("/dev/full")) expect_write_error("/dev/full");
+  // A large image overflows the buffer, so fwrite itself fails, inside libpng.
+  if (fs::exists("/dev/full")) {
+    ImageRgba8 big(1024, 1024);
+    for (size_t i = 0; i < big.px.size(); ++i) big.px[i] = static_cast<uint32_t>(i * 2654435761u);
+    INFO("1024x1024 to /dev/full");
+    CHECK_THROWS_WITH(write_png_over_black(big, "/dev/full"),
+                      Catch::Contains("/dev/full") && Catch::Contains("error writing"));
+  }
   fs::remove_all(d);
 }
