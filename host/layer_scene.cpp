@@ -5,14 +5,14 @@
 
 namespace sepia {
 
-std::vector<ImageRgba8> make_layer_scene(int layers, int width, int height) {
+std::vector<ImageRgba8> make_layer_scene(int layers, int width, int height, int frame) {
   static const glm::dvec3 kPalette[] = {{0.95, 0.25, 0.20}, {0.20, 0.75, 0.30}, {0.25, 0.40, 0.95},
                                         {0.95, 0.85, 0.20}, {0.80, 0.30, 0.85}, {0.20, 0.85, 0.85}};
   std::vector<ImageRgba8> out;
   const glm::dvec2 size(width, height);
   const double radius = 0.3 * std::min(width, height);
   for (int i = 0; i < layers; ++i) {
-    const double phase = 2.0 * M_PI * i / std::max(layers, 1);
+    const double phase = 2.0 * M_PI * i / std::max(layers, 1) + M_PI / 18.0 * frame;
     const glm::dvec2 centre =
         size * 0.5 + glm::dvec2(std::cos(phase), std::sin(phase)) * radius * 0.6;
     const glm::dvec3 colour = kPalette[i % 6];
@@ -43,7 +43,7 @@ FrameScene layer_frame_scene(int nodes, int width, int height, int tile_size, in
   FrameScene scene;
   scene.frame = frame;
   scene.grid = TileGrid{width, height, tile_size};
-  const auto layers = make_layer_scene(nodes, width, height);
+  const auto layers = make_layer_scene(nodes, width, height, frame);
   for (int n = 0; n < nodes; ++n) {
     NodeBasePlane bp = crop_to_content(layers[static_cast<size_t>(n)], 0);
     bp.samples = static_cast<uint64_t>(bp.img.width) * bp.img.height * depth;
