@@ -28,8 +28,9 @@ struct SceneFrames {
 // transfer function or partition.
 SceneFrames build_frames(const SimOptions& opt);
 
-// Every node's base plane widened to the whole SBP: each node then sends every tile
-// (--full-sbp, for measuring what the touched region saves).
+// Every node's base plane widened to the whole SBP with transparent pixels: each node
+// then sends, and each board blends, every tile (--full-sbp, for measuring what the
+// touched region saves). The rendering, done before, is unchanged.
 void widen_to_full_sbp(std::vector<FrameScene>& scenes);
 
 }  // namespace sepia

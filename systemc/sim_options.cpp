@@ -85,8 +85,10 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "as a spot check when none does)")
       ->check(CLI::IsMember({"golden", "model", "rtl", "auto"}));
   app.add_flag("--full-sbp", opts.full_sbp,
-               "Render, send and blend every SBP tile, not only those the scene touches "
-               "(same pixels, more work: for measuring what the default saves)");
+               "Pad every node's base plane with transparent pixels to the whole SBP, so "
+               "that every node sends and every board blends every SBP tile, not only those "
+               "the scene touches (the rendering is unchanged; same pixels, more work: for "
+               "measuring what the default saves)");
   app.add_option("--rtl-boards", opts.rtl_boards,
                  "Boards (comma-separated ids) simulated at rtl whatever --fidelity says")
       ->delimiter(',')

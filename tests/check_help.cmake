@@ -7,8 +7,11 @@ foreach(flag --out --scene --volume --volume-size --tf --partition --yaw --pitch
              --render-mode --no-reference --nodes --frames --image --tile --fidelity
              --full-sbp --rtl-boards --topology --frame-hz --quantum --quiet --trace
              --trace-frames --trace-boards --help)
-  string(FIND "${out}" "${flag}" at)
-  if(at EQUAL -1)
+  # An option entry: a line that starts with the flag (after CLI11's two-space indent and
+  # an optional short name, as in "  -h,--help"), the whole flag, not a prefix of a longer
+  # one (--trace of --trace-frames) nor a mention in another flag's description.
+  string(REGEX MATCH "\n  (-[A-Za-z],)?${flag}([^-A-Za-z0-9_]|$)" entry "${out}")
+  if(NOT entry)
     message(FATAL_ERROR "--help does not document ${flag}:\n${out}")
   endif()
 endforeach()

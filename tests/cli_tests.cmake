@@ -6,6 +6,10 @@ add_test(NAME cli.default_scene_runs_bitexact
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/default
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_default_run.cmake)
 
+add_test(NAME cli.full_sbp_sends_every_tile
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/full_sbp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_full_sbp.cmake)
+
 add_test(NAME cli.help_documents_every_flag
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_help.cmake)
 

@@ -1,0 +1,40 @@
+# --full-sbp reaches the run: on the layers scene (its SBP is the image, 96x64 in 16-pixel
+# tiles: a 6x4 grid of 24), every frame's active tiles are the whole grid with the flag and
+# fewer without, the frames' pixels are the same, and the boards do more work.
+set(ARGS --scene layers --nodes 3 --frames 2 --image 96x64 --tile 16 --fidelity model
+         --no-reference --quiet)
+set(GRID 24)
+foreach(mode sparse full)
+  file(REMOVE_RECURSE ${OUT}/${mode})
+  set(extra)
+  if(mode STREQUAL "full")
+    set(extra --full-sbp)
+  endif()
+  execute_process(COMMAND ${SIM} ${ARGS} ${extra} --out ${OUT}/${mode} RESULT_VARIABLE rc
+                  TIMEOUT 120)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sepia-sim ${extra} exited ${rc}")
+  endif()
+  file(READ ${OUT}/${mode}/report.json report)
+  string(JSON cycles_${mode} GET "${report}" board_cycles)
+  foreach(f 0 1)
+    string(JSON tiles_${mode}_${f} GET "${report}" active_tiles_per_frame ${f})
+    file(SHA256 ${OUT}/${mode}/frame_000${f}.png png_${mode}_${f})
+  endforeach()
+endforeach()
+foreach(f 0 1)
+  if(NOT tiles_full_${f} EQUAL GRID)
+    message(FATAL_ERROR "frame ${f}: ${tiles_full_${f}} active tiles with --full-sbp, not the "
+                        "whole grid of ${GRID}")
+  endif()
+  if(NOT tiles_sparse_${f} LESS GRID)
+    message(FATAL_ERROR "frame ${f}: ${tiles_sparse_${f}} active tiles without --full-sbp, "
+                        "the whole grid: the test scene no longer leaves tiles untouched")
+  endif()
+  if(NOT png_full_${f} STREQUAL png_sparse_${f})
+    message(FATAL_ERROR "frame ${f}: --full-sbp changed the pixels")
+  endif()
+endforeach()
+if(NOT cycles_full GREATER cycles_sparse)
+  message(FATAL_ERROR "--full-sbp board cycles ${cycles_full}, not more than ${cycles_sparse}")
+endif()
