@@ -50,7 +50,22 @@ PreparedScene uniform_scene(int n, uint16_t value, double alpha) {
 }  // namespace
 
 TEST_CASE("cluster stability: empty volume, no active tile", "[sc][stability]") {
-  levels_agree(uniform_scene(16, 0, 0.0), {PartitionKind::Bricks, 8}, 48);
+  const PreparedScene scene = uniform_scene(16, 0, 0.0);
+  const PartitionSpec part{PartitionKind::Bricks, 8};
+  {  // the frames levels_agree runs: no node touches a tile, so no tile is active
+    RenderSettings rs;
+    rs.image_width = rs.image_height = 48;
+    rs.threads = 1;
+    const auto frames =
+        render_volume_frames(scene, {ViewParams{30.0, 20.0}, 40.0, 3}, part, rs, 16);
+    REQUIRE(frames.size() == 3);
+    for (const auto& vf : frames) {
+      INFO("frame " << vf.scene.frame);
+      CHECK(vf.scene.grid.count() > 0);
+      CHECK(active_tiles(vf.scene).empty());
+    }
+  }
+  levels_agree(scene, part, 48);
 }
 
 TEST_CASE("cluster stability: fully opaque volume", "[sc][stability]") {
