@@ -89,31 +89,49 @@ TEST_CASE("image metrics", "[metrics]") {
   CHECK_THROWS_AS(psnr(a, ImageRgba8(8, 8)), std::invalid_argument);
 }
 
+// The warp's pixel placement to a fraction of a pixel: a smooth blob (so that resampling
+// keeps its centroid) lands with its centroid where the factorization's warp sends the
+// blob's centroid. Output pixel (x, y) is the image point (x + 0.5, y + 0.5) scaled by
+// image size / output size. A half-pixel shift of the warp (0.5 output pixel, or 0.5 SBP
+// pixel) is well outside the 0.1-pixel bar; measured error under 0.02 pixel.
 TEST_CASE("2D warp puts a base-plane pixel where the factorization says", "[warp]") {
   const glm::ivec3 dims(20, 24, 28);
-  for (const ViewParams& view : {ViewParams{0, 0}, ViewParams{37, -21}, ViewParams{120, 60}}) {
-    const FrameGeometry g = factorize(dims, glm::dvec3(1.0), view, 96, 96);
-    ImageRgba8 sbp(g.sbp_width, g.sbp_height);
-    const int u = g.sbp_width / 2, v = g.sbp_height / 2;
-    sbp.at(u, v) = pack_rgba8(200, 100, 50, 200);
-    const ImageRgba8 out = warp_to_final(sbp, g, 96, 96);
-    const glm::dvec3 p = g.warp * glm::dvec3(u, v, 1.0);  // image position of the pixel
-    int best_x = -1, best_y = -1;
-    uint32_t best = 0;
-    for (int y = 0; y < 96; ++y)
-      for (int x = 0; x < 96; ++x)
-        if (channel8(out.at(x, y), 3) > best) {
-          best = channel8(out.at(x, y), 3);
-          best_x = x;
-          best_y = y;
+  for (const ViewParams& view : {ViewParams{0, 0}, ViewParams{37, -21}, ViewParams{120, 60}})
+    for (int out_size : {96, 64}) {
+      const FrameGeometry g = factorize(dims, glm::dvec3(1.0), view, 96, 96);
+      ImageRgba8 sbp(g.sbp_width, g.sbp_height);
+      const int u = g.sbp_width / 2, v = g.sbp_height / 2;
+      double sum = 0, su = 0, sv = 0;
+      for (int j = -6; j <= 6; ++j)
+        for (int i = -6; i <= 6; ++i) {
+          const uint32_t a =
+              static_cast<uint32_t>(std::lround(255.0 * std::exp(-(i * i + j * j) / 8.0)));
+          sbp.at(u + i, v + j) = pack_rgba8(a * 4 / 5, a / 2, a / 4, a);
+          sum += a;
+          su += a * (u + i);
+          sv += a * (v + j);
         }
-    INFO("view " << view.yaw_deg << "," << view.pitch_deg << ": expected near " << p.x << ","
-                 << p.y);
-    REQUIRE(best > 0);
-    CHECK(std::abs(best_x + 0.5 - p.x) <= 1.0);
-    CHECK(std::abs(best_y + 0.5 - p.y) <= 1.0);
-    // premultiplied stays premultiplied
-    for (uint32_t px : out.px)
-      for (int c = 0; c < 3; ++c) REQUIRE(channel8(px, c) <= channel8(px, 3));
-  }
+      const ImageRgba8 out = warp_to_final(sbp, g, out_size, out_size);
+      // where the warp sends the blob's centroid, in output pixels
+      const glm::dvec3 p = g.warp * glm::dvec3(su / sum, sv / sum, 1.0);
+      const double px = p.x * out_size / g.image_width, py = p.y * out_size / g.image_height;
+      double w = 0, cx = 0, cy = 0;
+      for (int y = 0; y < out_size; ++y)
+        for (int x = 0; x < out_size; ++x) {
+          const double a = channel8(out.at(x, y), 3);
+          w += a;
+          cx += a * (x + 0.5);
+          cy += a * (y + 0.5);
+        }
+      REQUIRE(w > 0);
+      cx /= w;
+      cy /= w;
+      INFO("view " << view.yaw_deg << "," << view.pitch_deg << " at " << out_size << ": centroid "
+                   << cx << "," << cy << ", expected " << px << "," << py);
+      CHECK(std::abs(cx - px) <= 0.1);
+      CHECK(std::abs(cy - py) <= 0.1);
+      // premultiplied stays premultiplied
+      for (uint32_t q : out.px)
+        for (int c = 0; c < 3; ++c) REQUIRE(channel8(q, c) <= channel8(q, 3));
+    }
 }
