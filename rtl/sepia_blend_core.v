@@ -55,15 +55,12 @@ module sepia_blend_core #(
                    OpAdd = 5'd12, OpSaturate = 5'd13, OpMax = 5'd14, OpMin = 5'd15,
                    OpDepth = 5'd16;
 
-  initial begin
-    if (Width < 4 || Width > 16) begin
-      $display("%m: Width = %0d out of range 4..16", Width);
-      $finish;
-    end
-    if (DepthWidth < 1 || DepthWidth > 32) begin
-      $display("%m: DepthWidth = %0d out of range 1..32", DepthWidth);
-      $finish;
-    end
+  // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
+  if (Width < 4 || Width > 16) begin : g_check_width
+    $error("sepia_blend_core: Width must be in 4..16");
+  end
+  if (DepthWidth < 1 || DepthWidth > 32) begin : g_check_depth_width
+    $error("sepia_blend_core: DepthWidth must be in 1..32");
   end
 
   wire advance = !out_valid_o || out_ready_i;

@@ -10,11 +10,9 @@ module sepia_crc32 #(
   input  wire [DataWidth-1:0] data_i,
   output reg  [31:0]          crc_o
 );
-  initial begin
-    if (DataWidth < 8 || DataWidth > 64 || DataWidth % 8 != 0) begin
-      $display("%m: DataWidth = %0d is not a multiple of 8 in 8..64", DataWidth);
-      $finish;
-    end
+  // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
+  if (DataWidth < 8 || DataWidth > 64 || DataWidth % 8 != 0) begin : g_check_data_width
+    $error("sepia_crc32: DataWidth must be a multiple of 8 in 8..64");
   end
 
   integer i;

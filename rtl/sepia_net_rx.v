@@ -58,20 +58,16 @@ module sepia_net_rx #(
   localparam [2:0] ENone = 3'd0, EOverflow = 3'd1, EHeader = 3'd2, ELength = 3'd3, ECrc = 3'd4;
   localparam [7:0] Magic = 8'h5E, Version = 8'h01;
 
-
-  initial begin
-    if (Width != 8 && Width != 12 && Width != 16) begin
-      $display("%m: Width = %0d is not 8, 12 or 16", Width);
-      $finish;
-    end
-    if (SlotWords < 4 || SlotWords > 4096 || (SlotWords & (SlotWords - 1)) != 0) begin
-      $display("%m: SlotWords = %0d is not a power of 2 in 4..4096", SlotWords);
-      $finish;
-    end
-    if (Slots < 2 || Slots > 8 || (Slots & (Slots - 1)) != 0) begin
-      $display("%m: Slots = %0d is not a power of 2 in 2..8", Slots);
-      $finish;
-    end
+  // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
+  if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width
+    $error("sepia_net_rx: Width must be 8, 12 or 16");
+  end
+  if (SlotWords < 4 || SlotWords > 4096 || (SlotWords & (SlotWords - 1)) != 0)
+  begin : g_check_slot_words
+    $error("sepia_net_rx: SlotWords must be a power of 2 in 4..4096");
+  end
+  if (Slots < 2 || Slots > 8 || (Slots & (Slots - 1)) != 0) begin : g_check_slots
+    $error("sepia_net_rx: Slots must be a power of 2 in 2..8");
   end
 
   // ---- receive side ----

@@ -50,15 +50,12 @@ module sepia_net_tx #(
   localparam [31:0] Credits32 = Credits;
   localparam [3:0] MaxCredits = Credits32[3:0];
 
-  initial begin
-    if (Width != 8 && Width != 12 && Width != 16) begin
-      $display("%m: Width = %0d is not 8, 12 or 16", Width);
-      $finish;
-    end
-    if (Credits < 1 || Credits > 15) begin
-      $display("%m: Credits = %0d out of range 1..15", Credits);
-      $finish;
-    end
+  // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
+  if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width
+    $error("sepia_net_tx: Width must be 8, 12 or 16");
+  end
+  if (Credits < 1 || Credits > 15) begin : g_check_credits
+    $error("sepia_net_tx: Credits must be in 1..15");
   end
 
   // Two-deep descriptor queue: entry 0 is the head.

@@ -81,11 +81,9 @@ module sepia_tile_align #(
                    SDropNet = 3'd4, SDropLoc = 3'd5;
   localparam [4:0] OpSrc = 5'd1;
 
-  initial begin
-    if (Width != 8 && Width != 12 && Width != 16) begin
-      $display("%m: Width = %0d is not 8, 12 or 16", Width);
-      $finish;
-    end
+  // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
+  if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width
+    $error("sepia_tile_align: Width must be 8, 12 or 16");
   end
 
   reg  [2:0]  state_q, state_d;

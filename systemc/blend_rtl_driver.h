@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "blend_rtl.h"
 #include "stall_rng.h"
@@ -26,6 +27,9 @@ class BlendRtlDriver {
  public:
   BlendRtlDriver()
       : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(ctx_.get())) {
+    // $stop (an RTL assertion) then only prints and sets gotFinish, which cycle() turns
+    // into an exception, instead of aborting the process.
+    ctx_->fatalOnError(false);
     reset();
   }
 
@@ -90,11 +94,24 @@ class BlendRtlDriver {
   uint64_t stall_cycles() const { return stall_cycles_; }
 
  private:
+  // Verilator 5 records $stop in the thread's current context: make it this model's.
+  void eval() {
+    Verilated::threadContextp(ctx_.get());
+    m_->eval();
+  }
+
+  void check_stopped() const {
+    if (ctx_->gotFinish())
+      throw std::runtime_error("blend core RTL stopped at cycle " + std::to_string(cycles_) +
+                               " ($stop or $finish: the assertion printed above)");
+  }
+
   void tick() {
     m_->clk_i = 0;
-    m_->eval();
+    eval();
     m_->clk_i = 1;
-    m_->eval();
+    eval();
+    check_stopped();
   }
 
   void cycle() {
@@ -111,7 +128,7 @@ class BlendRtlDriver {
     const bool accept = !rng_.chance(stalls_.backpressure_percent);
     m_->out_ready_i = accept;
     m_->clk_i = 0;
-    m_->eval();
+    eval();
 
     const bool out_valid = m_->out_valid_o;
     const uint64_t out_data = m_->out_data_o;
@@ -131,7 +148,8 @@ class BlendRtlDriver {
     const bool in_fire = offering_ && m_->in_ready_o;
 
     m_->clk_i = 1;
-    m_->eval();
+    eval();
+    check_stopped();
     if (in_fire) {
       ++in_pos_;
       offering_ = false;

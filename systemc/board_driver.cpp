@@ -4,6 +4,7 @@
 #include <verilated_fst_c.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "Vsepia_board_top.h"
 #include "Vsepia_board_top_traced.h"
@@ -18,6 +19,8 @@ struct BoardDriver::Model {
   virtual void open_trace(const std::string& path) = 0;
   virtual void close_trace() = 0;
   virtual void dump(uint64_t time) = 0;
+  // True once the RTL ran $stop, $fatal or $finish (an assertion under SEPIA_ASSERT).
+  virtual bool stopped() const = 0;
   bool tracing = false;
 
   uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;
@@ -32,6 +35,9 @@ template <class V, bool kTraced>
 struct ModelImpl final : BoardDriver::Model {
   ModelImpl() {
     if (kTraced) ctx.traceEverOn(true);
+    // $stop (an RTL assertion) then only prints and sets gotFinish, which cycle() turns
+    // into an exception, instead of aborting the process.
+    ctx.fatalOnError(false);
     v = std::make_unique<V>(&ctx);
     clk = &v->clk_i;
     rst_ni = &v->rst_ni;
@@ -62,7 +68,12 @@ struct ModelImpl final : BoardDriver::Model {
     Verilated::threadContextp(&ctx);
     v.reset();
   }
-  void eval() override { v->eval(); }
+  // Verilator 5 records $stop in the thread's current context: make it this model's.
+  void eval() override {
+    Verilated::threadContextp(&ctx);
+    v->eval();
+  }
+  bool stopped() const override { return ctx.gotFinish(); }
   bool traced() const override { return kTraced; }
   void open_trace(const std::string& path) override {
     if constexpr (!kTraced) {
@@ -118,7 +129,7 @@ void BoardDriver::reset() {
   tx_cur_.clear();
   rx_pos_ = loc_pos_ = 0;
   rx_credits_ = kSlots;
-  rx_in_packet_ = loc_offering_ = tx_held_ = false;
+  rx_in_packet_ = rx_uncredited_ = loc_offering_ = loc_held_ = tx_held_ = false;
   tx_credit_return_ = 0;
   *m_->rst_ni = 0;
   *m_->csr_we = 0;
@@ -218,6 +229,7 @@ void BoardDriver::cycle() {
   if (!rx_q_.empty() && *m.rst_ni) {
     if (!rx_in_packet_ && (rx_credits_ > 0 || ignore_rx_credits_)) {
       rx_in_packet_ = true;
+      rx_uncredited_ = rx_credits_ == 0;
       if (rx_credits_ > 0) --rx_credits_;
     }
     if (rx_in_packet_ && !rng_.chance(stalls_.rx_idle_percent)) rx_offer = true;
@@ -230,14 +242,21 @@ void BoardDriver::cycle() {
   } else {
     *m.rx_tlast = 0;
   }
-  // DMA source: once valid, holds until accepted.
+  // DMA source: once valid, holds until accepted (unless set_faulty_dma(true)).
   if (!loc_offering_ && !loc_q_.empty() && *m.rst_ni && !rng_.chance(stalls_.local_idle_percent))
     loc_offering_ = true;
+  else if (loc_offering_ && faulty_dma_ && rng_.chance(50))
+    loc_offering_ = false;
   *m.loc_valid = loc_offering_;
   if (loc_offering_) {
     *m.loc_data = loc_q_.front().px[loc_pos_];
     *m.loc_tile = loc_q_.front().tile;
   }
+  // The board only drives loc_ready_o, which may do anything; the rules are the source's
+  // (this driver's): a word offered and not taken stays offered, unchanged.
+  if (loc_held_ &&
+      (!*m.loc_valid || *m.loc_data != loc_held_data_ || *m.loc_tile != loc_held_tile_))
+    ++violations_;
   // tx sink
   const bool accept = !rng_.chance(stalls_.tx_backpressure_percent);
   *m.tx_tready = accept;
@@ -266,15 +285,22 @@ void BoardDriver::cycle() {
       if (tx_auto_credit_) ++tx_credit_return_;
     }
   }
-  if (rx_offer && !*m.rx_tready) ++violations_;  // the link never waits
+  if (rx_offer && !*m.rx_tready) ++violations_;   // the link never waits
+  if (rx_offer && rx_uncredited_) ++violations_;  // a word of a packet sent without credit
   const bool rx_credit = *m.rx_credit;
   const bool loc_fire = loc_offering_ && *m.loc_ready;
+  loc_held_ = loc_offering_ && !loc_fire;
+  loc_held_data_ = *m.loc_data;
+  loc_held_tile_ = *m.loc_tile;
 
   *m.clk = 1;
   m.eval();
   if (m.tracing)
     m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_ +
            trace_period_ps_ / 2);
+  if (m.stopped())
+    throw std::runtime_error("board RTL stopped at cycle " + std::to_string(cycles_) +
+                             " ($stop or $finish: the assertion printed above)");
 
   if (rx_credit && *m.rst_ni) {
     if (rx_credits_ >= kSlots && !ignore_rx_credits_) ++violations_;  // more than it had

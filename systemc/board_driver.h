@@ -41,9 +41,20 @@
 //   bool     quiescent()               frame done, every queue fed, every tile started
 //                                      has left as a packet
 //   uint64_t cycles() const
-//   uint64_t handshake_violations() const   AXI-Stream rules broken on net_tx (tvalid
-//                                      dropped or tdata/tlast changed while !tready) or
-//                                      on the DMA port, and rx words sent without credit
+//   uint64_t handshake_violations() const   one a cycle for each rule broken: on net_tx
+//                                      (the board's source: tvalid dropped or tdata/tlast
+//                                      changed while !tready); on the DMA port (the
+//                                      driver's source, the board drives only loc_ready_o:
+//                                      loc_valid dropped or loc_data/loc_tile changed
+//                                      while !loc_ready); on net_rx, tready low under a
+//                                      word, a credit back with all Slots held, and each
+//                                      word of a packet sent without a credit (only with
+//                                      set_ignore_rx_credits(true))
+//   void     set_faulty_dma(bool)      test only: the DMA source at random withdraws valid
+//                                      before ready, to show the DMA checks catch it
+//   -- errors --
+//   A $stop or $finish in the RTL (a SEPIA_ASSERT assertion firing) makes the cycle that
+//   ran it throw std::runtime_error, after Verilator printed the assertion's message.
 //   -- waveforms (traced model only; throws std::logic_error on the plain one) --
 //   void     open_trace(const std::string& path)   FST file; tracing starts on
 //   void     trace(bool on)            pause / resume dumping (the file stays open)
@@ -143,6 +154,7 @@ class BoardDriver {
   size_t local_pending() const { return loc_q_.size(); }
   void set_ignore_rx_credits(bool ignore) { ignore_rx_credits_ = ignore; }
   void set_tx_auto_credit(bool on) { tx_auto_credit_ = on; }
+  void set_faulty_dma(bool on) { faulty_dma_ = on; }
 
   void set_stalls(const BoardStalls& s);
   uint64_t run(uint64_t max_cycles);
@@ -170,6 +182,7 @@ class BoardDriver {
   unsigned rx_credits_ = kSlots;
   bool ignore_rx_credits_ = false;
   bool rx_in_packet_ = false;
+  bool rx_uncredited_ = false;  // the packet being sent started without a credit
   // DMA source
   struct LocalTile {
     uint16_t tile;
@@ -178,6 +191,10 @@ class BoardDriver {
   std::deque<LocalTile> loc_q_;
   size_t loc_pos_ = 0;
   bool loc_offering_ = false;
+  bool faulty_dma_ = false;
+  bool loc_held_ = false;  // offered and not taken last cycle: must stay, unchanged
+  uint32_t loc_held_data_ = 0;
+  uint16_t loc_held_tile_ = 0;
   // tx sink (the next hop)
   std::vector<uint32_t> tx_cur_;
   std::deque<TxPacket> tx_done_;

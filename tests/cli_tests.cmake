@@ -38,3 +38,6 @@ add_test(NAME waveforms.save_files_match_trace
 sepia_bad_flag(trace_frames_without_trace "--trace" --trace-frames 1:2)
 sepia_bad_flag(bad_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 3:1)
 sepia_bad_flag(trace_board_out_of_range "--trace-boards" --trace /tmp/x.fst --trace-boards 9)
+
+# A bad RTL parameter stops verilator and yosys with the check's message.
+include(${CMAKE_CURRENT_SOURCE_DIR}/rtl_param_checks.cmake)

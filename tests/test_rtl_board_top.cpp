@@ -80,8 +80,7 @@ Run run_frame(BoardDriver& b, const BoardFrameConfig& cfg,
   const uint64_t c0 = b.cycles();
   b.configure_frame(cfg);
   for (const auto& p : packets) b.push_rx_packet(p);
-  for (const auto& t : local)
-    b.push_local_tile(t.tile, to32(t.px));
+  for (const auto& t : local) b.push_local_tile(t.tile, to32(t.px));
   std::mt19937_64 rng(seed);
   bool ended = !end_net;
   for (int guard = 0; guard < 100000; ++guard) {
@@ -359,6 +358,53 @@ TEST_CASE("board: the rx buffer never overflows under any credit timing", "[rtl]
   const BoardStatus st = b.status();
   CHECK(st.overflows > 0);
   CHECK(st.net_in + st.overflows == s.net.size());
+  // Each word of a packet sent without a credit is one violation, and every packet that
+  // overflowed was one (a credited packet always finds its slot free).
+  const uint64_t words = 64 + 4;
+  CHECK(b.handshake_violations() % words == 0);
+  CHECK(b.handshake_violations() >= words * st.overflows);
+  CHECK(b.handshake_violations() <= words * s.net.size());
+}
+
+TEST_CASE("board: a DMA source that withdraws valid before ready is caught", "[rtl][board]") {
+  std::mt19937_64 rng(12);
+  const Scenario s = make_scenario(rng, 40, BlendOp::kOver, true, 16, 32, 0.5, 1.0);
+  for (const bool faulty : {false, true}) {
+    INFO("faulty DMA " << faulty);
+    BoardDriver b;
+    // Backpressure on tx stalls the core, so DMA words wait unaccepted for a while.
+    b.set_stalls({0, 20, 70, 4});
+    b.set_faulty_dma(faulty);
+    const Run r = run_scenario(b, s);
+    // The word withdrawn is offered again later: the tiles are still right, so only the
+    // handshake check can tell the faulty source from a good one.
+    check_against_golden(s, s.net, r);
+    if (faulty)
+      CHECK(b.handshake_violations() > 0);
+    else
+      CHECK(b.handshake_violations() == 0);
+  }
+}
+
+TEST_CASE("board: an RTL assertion that fires stops the run with an exception", "[rtl][board]") {
+  // sepia_net_tx asserts (SEPIA_ASSERT) that no credit comes back while it holds all of
+  // them. A next hop that returns a packet's credit twice (once as it completes, once as it
+  // is popped) breaks that, and the driver throws instead of clocking on.
+  std::mt19937_64 rng(13);
+  const Scenario s = make_scenario(rng, 50, BlendOp::kOver, false, 4, 16, 1.0, 1.0);
+  BoardDriver b;
+  b.set_tx_auto_credit(true);
+  b.configure_frame(s.cfg);
+  for (const auto& t : s.net) b.push_rx_packet(packet_of(s.cfg, t));
+  for (const auto& t : s.local) b.push_local_tile(t.tile, to32(t.px));
+  b.run(5000);
+  REQUIRE(b.tx_packets() > 0);
+  b.set_tx_auto_credit(false);
+  TxPacket p;
+  REQUIRE(b.pop_tx_packet(&p));  // a second credit for a packet already credited
+  // The board is quiescent, so run() would not clock: a register write clocks one cycle.
+  CHECK_THROWS_WITH(b.write_csr(csr::kFrame, s.cfg.frame), Catch::Contains("board RTL stopped"));
+  CHECK_THROWS_WITH(b.write_csr(csr::kFrame, s.cfg.frame), Catch::Contains("board RTL stopped"));
 }
 
 TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are dropped",
@@ -445,16 +491,14 @@ TEST_CASE("board: the next frame configured while this one drains keeps each its
   b.set_tx_auto_credit(true);
   b.configure_frame(a.cfg);
   for (const auto& t : a.net) b.push_rx_packet(packet_of(a.cfg, t));
-  for (const auto& t : a.local)
-    b.push_local_tile(t.tile, to32(t.px));
+  for (const auto& t : a.local) b.push_local_tile(t.tile, to32(t.px));
   for (int i = 0; i < 100000 && !(b.read_csr(csr::kStatus) & 2); ++i) b.run(1);
   REQUIRE(b.status().frame_done);
   const uint32_t sent_before = b.read_csr(csr::kTilesOut);
   CHECK(sent_before < a.net.size());  // the last tile is still on its way
   b.configure_frame(c.cfg);
   for (const auto& t : c.net) b.push_rx_packet(packet_of(c.cfg, t));
-  for (const auto& t : c.local)
-    b.push_local_tile(t.tile, to32(t.px));
+  for (const auto& t : c.local) b.push_local_tile(t.tile, to32(t.px));
   b.run(200000);
   std::vector<BoardTile> out_a, out_c;
   TxPacket p;

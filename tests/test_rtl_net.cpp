@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <deque>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "Vsepia_net_rx8.h"
@@ -53,10 +54,18 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
   uint32_t held_data = 0;
   std::vector<uint64_t> cur;
   Tile rx_cur{0, 0, {}};
+  // A $stop (an RTL assertion) only sets gotFinish in the thread's current context, which
+  // each eval makes its model's own; the run then ends with an exception.
+  ctx_tx.fatalOnError(false);
+  ctx_rx.fatalOnError(false);
   auto both = [&](int clk) {
     tx.clk_i = rx.clk_i = static_cast<uint8_t>(clk);
+    Verilated::threadContextp(&ctx_tx);
     tx.eval();
+    Verilated::threadContextp(&ctx_rx);
     rx.eval();
+    if (ctx_tx.gotFinish() || ctx_rx.gotFinish())
+      throw std::runtime_error("net RTL stopped ($stop or $finish: the assertion printed above)");
   };
   tx.rst_ni = rx.rst_ni = 0;
   for (int i = 0; i < 2; ++i) {
