@@ -1,12 +1,16 @@
 # rtl/: the Sepia-2 board's Verilog, verilated to C++ (no SYSTEMC keyword: a SystemC
 # module in systemc/ owns and clocks the model in batches of cycles).
 add_library(sepia_rtl STATIC)
-set(SEPIA_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
+# Every model is built with the RTL's assertions on (rtl/sepia_assert.vh: -DSEPIA_ASSERT
+# and --assert); a failing one runs $stop, which the C++ drivers turn into an exception.
+set(SEPIA_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast --assert -DSEPIA_ASSERT
+    -I${CMAKE_CURRENT_SOURCE_DIR})
+set(SEPIA_CHECK_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/sepia_stream_check.v)
 
 # The full blend core (every operator, depth compare) at each channel width.
 foreach(width 8 12 16)
   verilate(sepia_rtl
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v ${SEPIA_CHECK_SOURCE}
     TOP_MODULE sepia_blend_core
     PREFIX Vsepia_blend_core${width}
     VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
@@ -21,27 +25,30 @@ set(SEPIA_BOARD_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_tx.v
   ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
   ${CMAKE_CURRENT_SOURCE_DIR}/sepia_tile_align.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v)
+  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v
+  ${SEPIA_CHECK_SOURCE})
 verilate(sepia_rtl
   SOURCES ${SEPIA_BOARD_SOURCES}
   TOP_MODULE sepia_board_top
   PREFIX Vsepia_board_top
-  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_ASSERT)
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
 verilate(sepia_rtl
   SOURCES ${SEPIA_BOARD_SOURCES}
   TOP_MODULE sepia_board_top
   PREFIX Vsepia_board_top_traced
   TRACE_FST
-  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_ASSERT)
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
 # The link's two ends alone, for tests/test_rtl_net.cpp (a transmitter talking to a
 # receiver over a delayed link).
 verilate(sepia_rtl
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_tx.v ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
+          ${SEPIA_CHECK_SOURCE}
   TOP_MODULE sepia_net_tx
   PREFIX Vsepia_net_tx8
-  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_ASSERT)
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
 verilate(sepia_rtl
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_rx.v ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
+          ${SEPIA_CHECK_SOURCE}
   TOP_MODULE sepia_net_rx
   PREFIX Vsepia_net_rx8
   VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -GSlotWords=64)
@@ -54,10 +61,13 @@ add_custom_target(lint
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..
   COMMENT "verilator --lint-only -Wall on rtl/")
 
-# ctest: yosys synthesizes the board top (8-bit channels) for a Xilinx 7-series part.
-# It takes 45 s alone and over 2 minutes on a busy machine, so it is labelled slow as well
-# as synth (ctest -L synth runs it); scripts/synth_report.sh gives the resource table.
+# ctest: yosys synthesizes the board top (8-bit channels) for a Xilinx 7-series part and
+# rtl/synth/check_synth.cmake holds the counts to rtl/README.md's table (DSP and BRAM
+# exactly, LUT and FF within 10%). It takes 45 s alone and over 2 minutes on a busy
+# machine, so it is labelled slow as well as synth (ctest -L synth runs it).
 add_test(NAME rtl.synth_board_top_xc7
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/synth_report.sh "" 8)
-set_tests_properties(rtl.synth_board_top_xc7 PROPERTIES LABELS "synth;slow" TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "\n8 +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+")
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/../scripts/synth_report.sh
+          -DCSV=${CMAKE_CURRENT_BINARY_DIR}/synth_board_top_w8.csv -DWIDTH=8 -DTOLERANCE=10
+          -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/synth/check_synth.cmake)
+set_tests_properties(rtl.synth_board_top_xc7 PROPERTIES LABELS "synth;slow" TIMEOUT 900)

@@ -1,4 +1,5 @@
 `default_nettype none
+`include "sepia_assert.vh"
 // sepia_blend_core: the Sepia-2 blend core. Premultiplied RGBA src and dst pixels (plus a depth
 // word each) in, one blended pixel out, operator chosen per pixel by in_op_i (the board
 // holds it constant for a frame). Bit-exact with host/golden_blend.h blend_depth():
@@ -267,5 +268,10 @@ module sepia_blend_core #(
       sat_add = sum[Width] ? MaxVal : sum[Width-1:0];
     end
   endfunction
+  // Assertions (sepia_assert.vh): the handshake rules on both streams.
+  `SEPIA_ASSERT_STREAM(u_check_in, clk_i, rst_ni, in_valid_i, in_ready_o,
+                       ({in_op_i, in_src_i, in_src_depth_i, in_dst_i, in_dst_depth_i}))
+  `SEPIA_ASSERT_STREAM(u_check_out, clk_i, rst_ni, out_valid_o, out_ready_i,
+                       ({out_data_o, out_depth_o}))
 endmodule
 `default_nettype wire

@@ -1,4 +1,5 @@
 `default_nettype none
+`include "sepia_assert.vh"
 // sepia_net_rx: the board's network receiver. Takes packets (host/sepia_packet.h) from the
 // link as an AXI-Stream (one word a beat, tlast on the CRC trailer), checks them, stores
 // good payloads in a buffer of Slots tiles and hands them on in arrival order as a pixel
@@ -256,5 +257,12 @@ module sepia_net_rx #(
   assign out_last_o  = head_last;
   assign out_frame_o = slot_frame_q[32*rslot_q +: 32];
   assign out_tile_o  = slot_tile_q[16*rslot_q +: 16];
+  // Assertions (sepia_assert.vh): the output stream's handshake; never more published
+  // tiles than slots, nor more credits owed than slots (the link has no tready to check:
+  // it is always high).
+  `SEPIA_ASSERT_STREAM(u_check_out, clk_i, rst_ni, out_valid_o, out_ready_i,
+                       ({out_data_o, out_last_o, out_frame_o, out_tile_o}))
+  `SEPIA_ASSERT_AT(slots_in_range, full_q <= Slots[CntW-1:0], clk_i, rst_ni)
+  `SEPIA_ASSERT_AT(credits_owed_in_range, {28'd0, credit_pend_q} <= Slots, clk_i, rst_ni)
 endmodule
 `default_nettype wire

@@ -1,4 +1,5 @@
 `default_nettype none
+`include "sepia_assert.vh"
 // sepia_net_tx: the board's network transmitter. For each tile descriptor (frame, tile id,
 // length, destination) it waits for a credit from the downstream receiver, sends the three
 // header words (host/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i), then `length`
@@ -163,18 +164,21 @@ module sepia_net_tx #(
     end
   end
 
-`ifdef SEPIA_ASSERT
-  always @(posedge clk_i) begin
-    if (rst_ni && credits_q == MaxCredits && tx_credit_i && !take) begin
-      $display("%m: credit returned with all %0d credits held", Credits);
-      $stop;
-    end
-  end
-`endif
-
   assign credits_o  = credits_q;
   assign ev_sent_o  = tx_fire && state_q == SCrc;
   assign ev_stall_o = tx_tvalid_o && !tx_tready_i;
   assign ev_credit_wait_o = state_q == SIdle && qn_q != 2'd0 && credits_q == 4'd0;
+  // Assertions (sepia_assert.vh): the handshake on the descriptor, pixel and link streams;
+  // the credit count stays in 0..Credits (a credit back while all are held is a next hop
+  // returning more than it had) and the descriptor queue in 0..2.
+  `SEPIA_ASSERT_STREAM(u_check_desc, clk_i, rst_ni, desc_valid_i, desc_ready_o,
+                       ({desc_dst_i, desc_frame_i, desc_tile_i, desc_len_i}))
+  `SEPIA_ASSERT_STREAM(u_check_px, clk_i, rst_ni, px_valid_i, px_ready_o, px_data_i)
+  `SEPIA_ASSERT_STREAM(u_check_tx, clk_i, rst_ni, tx_tvalid_o, tx_tready_i,
+                       ({tx_tdata_o, tx_tlast_o}))
+  `SEPIA_ASSERT_AT(credits_in_range, credits_q <= MaxCredits, clk_i, rst_ni)
+  `SEPIA_ASSERT_AT(no_credit_beyond_all, !(credits_q == MaxCredits && tx_credit_i && !take),
+                   clk_i, rst_ni)
+  `SEPIA_ASSERT_AT(queue_in_range, qn_q <= 2'd2, clk_i, rst_ni)
 endmodule
 `default_nettype wire

@@ -1,4 +1,5 @@
 `default_nettype none
+`include "sepia_assert.vh"
 // sepia_tile_align: pairs the tiles arriving from the network (checked by sepia_net_rx)
 // with the local tiles arriving by DMA from the host, for the frame configured in the
 // CSRs, and feeds the blend core one pixel pair a clock with the operator to apply.
@@ -247,5 +248,15 @@ module sepia_tile_align #(
       end
     end
   end
+  // Assertions (sepia_assert.vh): the handshake on both input streams (the network's, from
+  // the receiver, and the host DMA's, from outside the board) and both outputs.
+  `SEPIA_ASSERT_STREAM(u_check_net, clk_i, rst_ni, net_valid_i, net_ready_o,
+                       ({net_data_i, net_last_i, net_frame_i, net_tile_i}))
+  `SEPIA_ASSERT_STREAM(u_check_loc, clk_i, rst_ni, loc_valid_i, loc_ready_o,
+                       ({loc_data_i, loc_tile_i}))
+  `SEPIA_ASSERT_STREAM(u_check_bl, clk_i, rst_ni, bl_valid_o, bl_ready_i,
+                       ({bl_op_o, bl_src_o, bl_dst_o}))
+  `SEPIA_ASSERT_STREAM(u_check_desc, clk_i, rst_ni, desc_valid_o, desc_ready_i,
+                       ({desc_frame_o, desc_tile_o, desc_len_o, desc_dst_o}))
 endmodule
 `default_nettype wire

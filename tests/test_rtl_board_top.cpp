@@ -21,6 +21,19 @@ namespace {
 
 constexpr uint8_t kUpstream = 7;
 
+// The cycles run_scenario() takes for a stall-free frame of n tiles of 256 pixels, every
+// tile on the network and local: the board is link-bound. A packet is 260 link words (3
+// header, 256 payload, CRC); the receiver stores a whole packet before its tile starts;
+// 8 cycles later (rx slot read, alignment, core, tx header; measured stepping run(1):
+// the first packet leaves complete at 260 + 8 + 260) the transmitter sends the n packets,
+// one word a clock with one idle cycle between packets. configure_frame() takes 7 cycles
+// first, and run() tests for quiescence every 64 cycles.
+uint64_t stall_free_cycles(uint64_t n) {
+  const uint64_t words = 256 + 4;
+  const uint64_t done = words + 8 + n * words + (n - 1);
+  return 7 + (done + 63) / 64 * 64;
+}
+
 struct Scenario {
   BoardFrameConfig cfg;
   std::vector<BoardTile> net, local;
@@ -175,19 +188,19 @@ TEST_CASE("board: the read-back of the CSRs and the stall-free packet rate", "[r
   CHECK(b.read_csr(csr::kTileCount) == (32u | (32u << 16)));
   CHECK(r.st.frames_done == 1);
   CHECK(r.st.tx_stall_cycles == 0);
-  // 32 tiles of 256 pixels: about 256 + 5 cycles a tile once the pipeline is full (the
-  // network side first has to bring 32 packets of 260 words at one word a clock).
+  // The count is deterministic: any change to the board's timing (or the driver's) shows.
   WARN("32 tiles x 256 px, stall-free: " << r.cycles << " cycles");
-  CHECK(r.cycles < 32 * (256 + 4) + 1200);
+  CHECK(r.cycles == stall_free_cycles(32));
   b.write_csr(csr::kCtrl, csr::kCtrlClear);
   CHECK(b.read_csr(csr::kBlended) == 0u);
 
-  // Simulation speed of the plain model, stall-free (measured, not asserted).
+  // Simulation speed of the plain model, stall-free (the speed is measured, not asserted).
   Scenario big = make_scenario(rng, 8, BlendOp::kOver, true, 128, 256, 1.0, 1.0);
   const auto t0 = std::chrono::steady_clock::now();
   const Run rb = run_scenario(b, big);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(rb.out.size() == 128);
+  CHECK(rb.cycles == stall_free_cycles(128));  // 33735 (rtl/README.md)
   WARN("board model: " << rb.cycles << " cycles in " << sec << " s = " << rb.cycles / sec / 1e6
                        << " M cycles/s");
 }
@@ -367,6 +380,10 @@ TEST_CASE("board: the rx buffer never overflows under any credit timing", "[rtl]
 }
 
 TEST_CASE("board: a DMA source that withdraws valid before ready is caught", "[rtl][board]") {
+  // The withdrawn word is offered again later, so the tiles would still be right: only
+  // the handshake checks can tell the faulty source from a good one. Both catch it: the
+  // driver's count, and the RTL's assertion on the DMA stream (sepia_tile_align's
+  // u_check_loc.valid_held), which stops the run.
   std::mt19937_64 rng(12);
   const Scenario s = make_scenario(rng, 40, BlendOp::kOver, true, 16, 32, 0.5, 1.0);
   for (const bool faulty : {false, true}) {
@@ -375,21 +392,20 @@ TEST_CASE("board: a DMA source that withdraws valid before ready is caught", "[r
     // Backpressure on tx stalls the core, so DMA words wait unaccepted for a while.
     b.set_stalls({0, 20, 70, 4});
     b.set_faulty_dma(faulty);
-    const Run r = run_scenario(b, s);
-    // The word withdrawn is offered again later: the tiles are still right, so only the
-    // handshake check can tell the faulty source from a good one.
-    check_against_golden(s, s.net, r);
-    if (faulty)
+    if (faulty) {
+      CHECK_THROWS_WITH(run_scenario(b, s), Catch::Contains("board RTL stopped"));
       CHECK(b.handshake_violations() > 0);
-    else
+    } else {
+      check_against_golden(s, s.net, run_scenario(b, s));
       CHECK(b.handshake_violations() == 0);
+    }
   }
 }
 
 TEST_CASE("board: an RTL assertion that fires stops the run with an exception", "[rtl][board]") {
-  // sepia_net_tx asserts (SEPIA_ASSERT) that no credit comes back while it holds all of
-  // them. A next hop that returns a packet's credit twice (once as it completes, once as it
-  // is popped) breaks that, and the driver throws instead of clocking on.
+  // sepia_net_tx asserts (no_credit_beyond_all, rtl/sepia_assert.vh) that no credit comes
+  // back while it holds all of them. A next hop that returns a packet's credit twice (once as it
+  // completes, once as it is popped) breaks that, and the driver throws instead of clocking on.
   std::mt19937_64 rng(13);
   const Scenario s = make_scenario(rng, 50, BlendOp::kOver, false, 4, 16, 1.0, 1.0);
   BoardDriver b;
