@@ -24,9 +24,9 @@ constexpr uint8_t kUpstream = 7;
 // The cycles run_scenario() takes for a stall-free frame of n tiles of 256 pixels, every
 // tile on the network and local: the board is link-bound. A packet is 260 link words (3
 // header, 256 payload, CRC); the receiver stores a whole packet before its tile starts;
-// 8 cycles later (rx slot read, alignment, core, tx header; measured stepping run(1):
-// the first packet leaves complete at 260 + 8 + 260) the transmitter sends the n packets,
-// one word a clock with one idle cycle between packets. configure_frame() takes 7 cycles
+// 8 cycles later (measured, stepping run(1): the first packet leaves complete at 260 + 8 +
+// 260) the transmitter sends the n packets, one word a clock with one idle cycle between
+// packets. configure_frame() takes 7 cycles
 // first, and run() tests for quiescence every 64 cycles.
 uint64_t stall_free_cycles(uint64_t n) {
   const uint64_t words = 256 + 4;
