@@ -1,4 +1,5 @@
 `default_nettype none
+`include "sepia_assert.vh"
 // sepia_blend_core: the Sepia-2 blend core. Premultiplied RGBA src and dst pixels (plus a depth
 // word each) in, one blended pixel out, operator chosen per pixel by in_op_i (the board
 // holds it constant for a frame). Bit-exact with host/golden_blend.h blend_depth():
@@ -55,15 +56,12 @@ module sepia_blend_core #(
                    OpAdd = 5'd12, OpSaturate = 5'd13, OpMax = 5'd14, OpMin = 5'd15,
                    OpDepth = 5'd16;
 
-  initial begin
-    if (Width < 4 || Width > 16) begin
-      $display("%m: Width = %0d out of range 4..16", Width);
-      $finish;
-    end
-    if (DepthWidth < 1 || DepthWidth > 32) begin
-      $display("%m: DepthWidth = %0d out of range 1..32", DepthWidth);
-      $finish;
-    end
+  // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
+  if (Width < 4 || Width > 16) begin : g_check_width
+    $error("sepia_blend_core: Width must be in 4..16");
+  end
+  if (DepthWidth < 1 || DepthWidth > 32) begin : g_check_depth_width
+    $error("sepia_blend_core: DepthWidth must be in 1..32");
   end
 
   wire advance = !out_valid_o || out_ready_i;
@@ -270,5 +268,10 @@ module sepia_blend_core #(
       sat_add = sum[Width] ? MaxVal : sum[Width-1:0];
     end
   endfunction
+  // Assertions (sepia_assert.vh): the handshake rules on both streams.
+  `SEPIA_ASSERT_STREAM(u_check_in, clk_i, rst_ni, in_valid_i, in_ready_o,
+                       ({in_op_i, in_src_i, in_src_depth_i, in_dst_i, in_dst_depth_i}))
+  `SEPIA_ASSERT_STREAM(u_check_out, clk_i, rst_ni, out_valid_o, out_ready_i,
+                       ({out_data_o, out_depth_o}))
 endmodule
 `default_nettype wire

@@ -1,4 +1,5 @@
 `default_nettype none
+`include "sepia_assert.vh"
 // sepia_net_rx: the board's network receiver. Takes packets (host/sepia_packet.h) from the
 // link as an AXI-Stream (one word a beat, tlast on the CRC trailer), checks them, stores
 // good payloads in a buffer of Slots tiles and hands them on in arrival order as a pixel
@@ -58,20 +59,16 @@ module sepia_net_rx #(
   localparam [2:0] ENone = 3'd0, EOverflow = 3'd1, EHeader = 3'd2, ELength = 3'd3, ECrc = 3'd4;
   localparam [7:0] Magic = 8'h5E, Version = 8'h01;
 
-
-  initial begin
-    if (Width != 8 && Width != 12 && Width != 16) begin
-      $display("%m: Width = %0d is not 8, 12 or 16", Width);
-      $finish;
-    end
-    if (SlotWords < 4 || SlotWords > 4096 || (SlotWords & (SlotWords - 1)) != 0) begin
-      $display("%m: SlotWords = %0d is not a power of 2 in 4..4096", SlotWords);
-      $finish;
-    end
-    if (Slots < 2 || Slots > 8 || (Slots & (Slots - 1)) != 0) begin
-      $display("%m: Slots = %0d is not a power of 2 in 2..8", Slots);
-      $finish;
-    end
+  // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
+  if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width
+    $error("sepia_net_rx: Width must be 8, 12 or 16");
+  end
+  if (SlotWords < 4 || SlotWords > 4096 || (SlotWords & (SlotWords - 1)) != 0)
+  begin : g_check_slot_words
+    $error("sepia_net_rx: SlotWords must be a power of 2 in 4..4096");
+  end
+  if (Slots < 2 || Slots > 8 || (Slots & (Slots - 1)) != 0) begin : g_check_slots
+    $error("sepia_net_rx: Slots must be a power of 2 in 2..8");
   end
 
   // ---- receive side ----
@@ -260,5 +257,12 @@ module sepia_net_rx #(
   assign out_last_o  = head_last;
   assign out_frame_o = slot_frame_q[32*rslot_q +: 32];
   assign out_tile_o  = slot_tile_q[16*rslot_q +: 16];
+  // Assertions (sepia_assert.vh): the output stream's handshake; never more published
+  // tiles than slots, nor more credits owed than slots (the link has no tready to check:
+  // it is always high).
+  `SEPIA_ASSERT_STREAM(u_check_out, clk_i, rst_ni, out_valid_o, out_ready_i,
+                       ({out_data_o, out_last_o, out_frame_o, out_tile_o}))
+  `SEPIA_ASSERT_AT(slots_in_range, full_q <= Slots[CntW-1:0], clk_i, rst_ni)
+  `SEPIA_ASSERT_AT(credits_owed_in_range, {28'd0, credit_pend_q} <= Slots, clk_i, rst_ni)
 endmodule
 `default_nettype wire

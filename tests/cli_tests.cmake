@@ -68,3 +68,5 @@ add_test(NAME cli.config_from_report_repeats_the_run
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/config
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_config_roundtrip.cmake)
 sepia_bad_flag(missing_config "config" --config /no/such/dir/run.toml)
+# A bad RTL parameter stops verilator and yosys with the check's message.
+include(${CMAKE_CURRENT_SOURCE_DIR}/rtl_param_checks.cmake)

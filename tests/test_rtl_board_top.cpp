@@ -21,6 +21,19 @@ namespace {
 
 constexpr uint8_t kUpstream = 7;
 
+// The cycles run_scenario() takes for a stall-free frame of n tiles of 256 pixels, every
+// tile on the network and local: the board is link-bound. A packet is 260 link words (3
+// header, 256 payload, CRC); the receiver stores a whole packet before its tile starts;
+// 8 cycles later (measured, stepping run(1): the first packet leaves complete at 260 + 8 +
+// 260) the transmitter sends the n packets, one word a clock with one idle cycle between
+// packets. configure_frame() takes 7 cycles
+// first, and run() tests for quiescence every 64 cycles.
+uint64_t stall_free_cycles(uint64_t n) {
+  const uint64_t words = 256 + 4;
+  const uint64_t done = words + 8 + n * words + (n - 1);
+  return 7 + (done + 63) / 64 * 64;
+}
+
 struct Scenario {
   BoardFrameConfig cfg;
   std::vector<BoardTile> net, local;
@@ -80,8 +93,7 @@ Run run_frame(BoardDriver& b, const BoardFrameConfig& cfg,
   const uint64_t c0 = b.cycles();
   b.configure_frame(cfg);
   for (const auto& p : packets) b.push_rx_packet(p);
-  for (const auto& t : local)
-    b.push_local_tile(t.tile, to32(t.px));
+  for (const auto& t : local) b.push_local_tile(t.tile, to32(t.px));
   std::mt19937_64 rng(seed);
   bool ended = !end_net;
   for (int guard = 0; guard < 100000; ++guard) {
@@ -176,19 +188,19 @@ TEST_CASE("board: the read-back of the CSRs and the stall-free packet rate", "[r
   CHECK(b.read_csr(csr::kTileCount) == (32u | (32u << 16)));
   CHECK(r.st.frames_done == 1);
   CHECK(r.st.tx_stall_cycles == 0);
-  // 32 tiles of 256 pixels: about 256 + 5 cycles a tile once the pipeline is full (the
-  // network side first has to bring 32 packets of 260 words at one word a clock).
+  // The count is deterministic: any change to the board's timing (or the driver's) shows.
   WARN("32 tiles x 256 px, stall-free: " << r.cycles << " cycles");
-  CHECK(r.cycles < 32 * (256 + 4) + 1200);
+  CHECK(r.cycles == stall_free_cycles(32));
   b.write_csr(csr::kCtrl, csr::kCtrlClear);
   CHECK(b.read_csr(csr::kBlended) == 0u);
 
-  // Simulation speed of the plain model, stall-free (measured, not asserted).
+  // Simulation speed of the plain model, stall-free (the speed is measured, not asserted).
   Scenario big = make_scenario(rng, 8, BlendOp::kOver, true, 128, 256, 1.0, 1.0);
   const auto t0 = std::chrono::steady_clock::now();
   const Run rb = run_scenario(b, big);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(rb.out.size() == 128);
+  CHECK(rb.cycles == stall_free_cycles(128));  // 33735 (rtl/README.md)
   WARN("board model: " << rb.cycles << " cycles in " << sec << " s = " << rb.cycles / sec / 1e6
                        << " M cycles/s");
 }
@@ -359,6 +371,56 @@ TEST_CASE("board: the rx buffer never overflows under any credit timing", "[rtl]
   const BoardStatus st = b.status();
   CHECK(st.overflows > 0);
   CHECK(st.net_in + st.overflows == s.net.size());
+  // Each word of a packet sent without a credit is one violation, and every packet that
+  // overflowed was one (a credited packet always finds its slot free).
+  const uint64_t words = 64 + 4;
+  CHECK(b.handshake_violations() % words == 0);
+  CHECK(b.handshake_violations() >= words * st.overflows);
+  CHECK(b.handshake_violations() <= words * s.net.size());
+}
+
+TEST_CASE("board: a DMA source that withdraws valid before ready is caught", "[rtl][board]") {
+  // The withdrawn word is offered again later, so the tiles would still be right: only
+  // the handshake checks can tell the faulty source from a good one. Both catch it: the
+  // driver's count, and the RTL's assertion on the DMA stream (sepia_tile_align's
+  // u_check_loc.valid_held), which stops the run.
+  std::mt19937_64 rng(12);
+  const Scenario s = make_scenario(rng, 40, BlendOp::kOver, true, 16, 32, 0.5, 1.0);
+  for (const bool faulty : {false, true}) {
+    INFO("faulty DMA " << faulty);
+    BoardDriver b;
+    // Backpressure on tx stalls the core, so DMA words wait unaccepted for a while.
+    b.set_stalls({0, 20, 70, 4});
+    b.set_faulty_dma(faulty);
+    if (faulty) {
+      CHECK_THROWS_WITH(run_scenario(b, s), Catch::Contains("board RTL stopped"));
+      CHECK(b.handshake_violations() > 0);
+    } else {
+      check_against_golden(s, s.net, run_scenario(b, s));
+      CHECK(b.handshake_violations() == 0);
+    }
+  }
+}
+
+TEST_CASE("board: an RTL assertion that fires stops the run with an exception", "[rtl][board]") {
+  // sepia_net_tx asserts (no_credit_beyond_all, rtl/sepia_assert.vh) that no credit comes
+  // back while it holds all of them. A next hop that returns a packet's credit twice (once as it
+  // completes, once as it is popped) breaks that, and the driver throws instead of clocking on.
+  std::mt19937_64 rng(13);
+  const Scenario s = make_scenario(rng, 50, BlendOp::kOver, false, 4, 16, 1.0, 1.0);
+  BoardDriver b;
+  b.set_tx_auto_credit(true);
+  b.configure_frame(s.cfg);
+  for (const auto& t : s.net) b.push_rx_packet(packet_of(s.cfg, t));
+  for (const auto& t : s.local) b.push_local_tile(t.tile, to32(t.px));
+  b.run(5000);
+  REQUIRE(b.tx_packets() > 0);
+  b.set_tx_auto_credit(false);
+  TxPacket p;
+  REQUIRE(b.pop_tx_packet(&p));  // a second credit for a packet already credited
+  // The board is quiescent, so run() would not clock: a register write clocks one cycle.
+  CHECK_THROWS_WITH(b.write_csr(csr::kFrame, s.cfg.frame), Catch::Contains("board RTL stopped"));
+  CHECK_THROWS_WITH(b.write_csr(csr::kFrame, s.cfg.frame), Catch::Contains("board RTL stopped"));
 }
 
 TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are dropped",
@@ -445,16 +507,14 @@ TEST_CASE("board: the next frame configured while this one drains keeps each its
   b.set_tx_auto_credit(true);
   b.configure_frame(a.cfg);
   for (const auto& t : a.net) b.push_rx_packet(packet_of(a.cfg, t));
-  for (const auto& t : a.local)
-    b.push_local_tile(t.tile, to32(t.px));
+  for (const auto& t : a.local) b.push_local_tile(t.tile, to32(t.px));
   for (int i = 0; i < 100000 && !(b.read_csr(csr::kStatus) & 2); ++i) b.run(1);
   REQUIRE(b.status().frame_done);
   const uint32_t sent_before = b.read_csr(csr::kTilesOut);
   CHECK(sent_before < a.net.size());  // the last tile is still on its way
   b.configure_frame(c.cfg);
   for (const auto& t : c.net) b.push_rx_packet(packet_of(c.cfg, t));
-  for (const auto& t : c.local)
-    b.push_local_tile(t.tile, to32(t.px));
+  for (const auto& t : c.local) b.push_local_tile(t.tile, to32(t.px));
   b.run(200000);
   std::vector<BoardTile> out_a, out_c;
   TxPacket p;
