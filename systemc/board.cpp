@@ -37,58 +37,117 @@ void Board::run() {
   }
 }
 
+sc_core::sc_time BoardModel::board_time(const sc_core::sc_time& t) const {
+  // t less the board clock's stops before it (a time inside a stop maps to its start).
+  sc_core::sc_time before = stopped_;
+  for (auto it = stops_.rbegin(); it != stops_.rend(); ++it) {
+    if (it->at + it->length <= t) break;
+    before -= it->at >= t ? it->length : it->at + it->length - t;
+  }
+  return t - before;
+}
+
 void BoardModel::run_frame(const FrameConfig& cfg) {
-  // A full tile (edge tiles are padded) framed as a packet, one word a clock, through
-  // receive and transmit; the blend streams the pixels through the core's pipeline.
+  using sc_core::sc_time;
+  // A full tile (edge tiles are padded), framed as a packet on the links.
   const uint64_t tile_words = static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size;
   const uint64_t words = tile_words + timing_.packet_overhead_cycles;
-  const sc_core::sc_time stream = timing_.clock_period * static_cast<double>(words);
-  const sc_core::sc_time blend =
-      timing_.clock_period * static_cast<double>(tile_words + timing_.pipeline_latency_cycles);
-  size_t i = 0, j = 0;
+  // The host's CSR writes clock the board before any tile of the frame can go in.
+  wait(cycles(timing_.csr_config_cycles));
+  busy_ += cycles(timing_.csr_config_cycles);
+  const sc_time frame_real = sc_core::sc_time_stamp();
+  const sc_time frame_start = board_time(frame_real);
+  busy_until_ = std::max(busy_until_, frame_start);
+  // Stops that ended before this frame began map no tile of it.
+  while (!stops_.empty() && stops_.front().at + stops_.front().length <= frame_real) {
+    stops_.erase(stops_.begin());
+  }
+  // The head of each stream, taken as soon as it arrives: the aligner merges by the
+  // heads' ids, so a tile only one stream has waits for the other stream's next head (or
+  // for that stream to be finished) before it can pass.
+  struct Head {
+    TilePtr tile;
+    sc_time present;  // board time: in the board and (network) its CRC checked
+    sc_time fed;      // board time: the first word went in
+  };
+  Head net, loc;
+  size_t i = 0, j = 0;  // tiles of each stream taken
   const size_t nn = cfg.net_tiles.size(), nl = cfg.local_tiles.size();
-  while (i < nn || j < nl) {
-    const int id_net = i < nn ? cfg.net_tiles[i] : INT32_MAX;
-    const int id_loc = j < nl ? cfg.local_tiles[j] : INT32_MAX;
+  for (;;) {
+    if (!net.tile && i < nn) {
+      sc_time at;
+      net.tile = take_net(cfg.frame, cfg.net_tiles[i++], &at);
+      net.fed = std::max(board_time(at), frame_start);
+      net.present = std::max(net.fed, rx_free_) + cycles(words);  // receive
+      rx_free_ = net.present;
+    }
+    if (!loc.tile && j < nl) {
+      sc_time at;
+      loc.tile = take_local(cfg.frame, cfg.local_tiles[j++], &at);
+      loc.fed = loc.present = std::max(board_time(at), frame_start);
+    }
+    if (!net.tile && !loc.tile) break;
+    // Both heads (the ones present) decide; the tile goes with whichever it takes.
+    sc_time heads = frame_start, first_in;
+    for (const Head* h : {&net, &loc}) {
+      if (h->tile) {
+        heads = std::max(heads, h->present);
+      }
+    }
+    const int id_net = net.tile ? net.tile->tile_id : INT32_MAX;
+    const int id_loc = loc.tile ? loc.tile->tile_id : INT32_MAX;
     TilePtr out;
     if (id_net == id_loc) {
-      const TilePtr net = take_net(cfg.frame, id_net);
-      const TilePtr loc = take_local(cfg.frame, id_loc);
-      if (net->px.size() != loc->px.size()) {
+      if (net.tile->px.size() != loc.tile->px.size()) {
         SC_REPORT_ERROR(
             name(), ("tile " + std::to_string(id_net) + " of frame " + std::to_string(cfg.frame) +
                      ": network and local tiles differ in size")
                         .c_str());
         return;
       }
-      const auto& front = cfg.local_front ? loc->px : net->px;
-      const auto& back = cfg.local_front ? net->px : loc->px;
+      const auto& front = cfg.local_front ? loc.tile->px : net.tile->px;
+      const auto& back = cfg.local_front ? net.tile->px : loc.tile->px;
       auto t = std::make_shared<Tile>();
       t->frame = cfg.frame;
       t->tile_id = id_net;
       t->px.resize(front.size());
       for (size_t k = 0; k < front.size(); ++k) t->px[k] = golden::over8(front[k], back[k]);
       out = t;
-      ++i;
-      ++j;
+      first_in = std::min(net.fed, loc.fed);
+      net = Head{};
+      loc = Head{};
     } else if (id_net < id_loc) {
-      out = take_net(cfg.frame, id_net);
-      ++i;
+      out = net.tile;
+      first_in = net.fed;
+      net = Head{};
     } else {
-      out = take_local(cfg.frame, id_loc);
-      ++j;
+      out = loc.tile;
+      first_in = loc.fed;
+      loc = Head{};
     }
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
-    const sc_core::sc_time rx_end = std::max(now, rx_free_) + stream;
-    const sc_core::sc_time blend_end = std::max(rx_end, blend_free_) + blend;
-    const sc_core::sc_time tx_end = std::max(blend_end, tx_free_) + stream;
-    rx_free_ = rx_end;
-    blend_free_ = blend_end;
-    tx_free_ = tx_end;
-    cycles_ += words;
-    wait(rx_end - now);
-    send(cfg, std::move(out), tx_end);
+    const sc_time decision = std::max(heads, next_decision_);
+    const sc_time blend_end =  // the last pixel out of the core
+        decision + cycles(timing_.decision_cycles + timing_.pipeline_latency_cycles + tile_words);
+    const sc_time tx_end = blend_end + cycles(1);  // the CRC trailer: the packet is out
+    next_decision_ = decision + cycles(words + timing_.decision_cycles);  // transmit rate
+    // Busy: the union of the tiles' spans in the board, in board time.
+    const sc_time from = std::max(first_in, busy_until_);
+    if (tx_end > from) busy_ += tx_end - from;
+    busy_until_ = std::max(busy_until_, tx_end);
+    // Out at tx_end on the board clock; if the next hop cannot take the packet, the board
+    // clock stops until it can.
+    const sc_time out_real = tx_end + stopped_;
+    if (out_real > sc_core::sc_time_stamp()) wait(out_real - sc_core::sc_time_stamp());
+    const sc_time call = sc_core::sc_time_stamp();
+    send(cfg, std::move(out));
+    const sc_time held = sc_core::sc_time_stamp() - call;
+    if (held > sc_core::SC_ZERO_TIME) {
+      stops_.push_back({call, held});
+      stopped_ += held;
+    }
   }
+  busy_cycles_ = static_cast<uint64_t>(busy_ / timing_.clock_period + 0.5);
+  cycles_ = busy_cycles_;
 }
 
 }  // namespace sepia

@@ -9,6 +9,8 @@
 // batches).
 #pragma once
 
+#include <cstdio>
+#include <cstdlib>
 #include <systemc>
 #include <vector>
 
@@ -18,11 +20,19 @@
 
 namespace sepia {
 
+// The board top's cycle costs (rtl/sepia_board_top.v at 8 bits, 66 MHz), each measured on
+// the Verilated board through BoardDriver, a tile of 256 words pushed at cycle 0: a local
+// tile's packet is complete after 268 cycles, a network tile's after 528, and tiles back to
+// back leave 261 cycles apart.
 struct BoardTiming {
   sc_core::sc_time clock_period = sc_core::sc_time(15152, sc_core::SC_PS);  // 66 MHz
+  // BoardDriver::configure_frame: six CSR writes and CTRL.start, a cycle each.
+  uint64_t csr_config_cycles = 7;
+  // sepia_tile_align: one cycle of decision once both heads are present.
+  uint64_t decision_cycles = 1;
   uint64_t pipeline_latency_cycles = 10;  // sepia_blend_core at 8 bits: width + 2 stages
   uint64_t packet_overhead_cycles = packet::kHeaderWords + 1;  // the header and CRC trailer
-  uint64_t quantum_cycles = 256;          // rtl only: cycles between synchronisations
+  uint64_t quantum_cycles = 256;  // rtl only: cycles between synchronisations
 };
 
 class Board : public sc_core::sc_module {
@@ -34,28 +44,40 @@ class Board : public sc_core::sc_module {
   TileMailbox& local_inbox() { return local_; }
   int id() const { return id_; }
   virtual const char* fidelity() const = 0;
+  // rtl: cycles clocked (drain windows and quantum padding included); model: its busy
+  // cycles, as it clocks nothing.
   uint64_t cycles() const { return cycles_; }
+  // Cycles with a tile in the board (fed to it and not yet wholly sent) or a CSR write:
+  // the same measure at every fidelity level, so the busiest resource is the same.
+  uint64_t busy_cycles() const { return busy_cycles_; }
   // AXI-Stream and credit rules the RTL broke (always 0 for the model).
   virtual uint64_t handshake_violations() const { return 0; }
 
  protected:
   // One frame, from the CSR writes to the last tile sent.
   virtual void run_frame(const FrameConfig& cfg) = 0;
-  TilePtr take_net(int frame, int id) { return net_.inbox(id_).take(frame, id); }
-  TilePtr take_local(int frame, int id) { return local_.take(frame, id); }
+  TilePtr take_net(int frame, int id, sc_core::sc_time* arrival = nullptr) {
+    return net_.inbox(id_).take(frame, id, arrival);
+  }
+  TilePtr take_local(int frame, int id, sc_core::sc_time* arrival = nullptr) {
+    return local_.take(frame, id, arrival);
+  }
   TilePtr take_local_if_arrived(int frame, int id) { return local_.try_take(frame, id); }
   // Queues a tile for the next hop, to leave no earlier than `ready` (when the board has
   // finished transmitting it); blocks while kTxCredits tiles wait behind the one being
   // sent (kTxCredits + 1 not yet on the wire: the board's output credits).
   void send(const FrameConfig& cfg, TilePtr t,
             const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME) {
+    if (std::getenv("SEPIA_DBG"))
+      std::printf("SEND %s %d f%d t%d %.1f\n", fidelity(), id_, cfg.frame, t->tile_id,
+                  sc_core::sc_time_stamp().to_seconds() / 15.152e-12);
     tx_.write({cfg.next_hop, std::move(t), ready});
   }
   static constexpr int kTxCredits = 2;
   TileMailbox& net_inbox() { return net_.inbox(id_); }
 
   BoardTiming timing_;
-  uint64_t cycles_ = 0;
+  uint64_t cycles_ = 0, busy_cycles_ = 0;
 
  private:
   void run();
@@ -74,11 +96,19 @@ class Board : public sc_core::sc_module {
   sc_core::sc_fifo<Outgoing> tx_;
 };
 
-// The merge with golden pixels, timed as the board top streams it, in three store-and-
-// forward stages that overlap from tile to tile: receive (a full tile framed as a packet,
-// one word a clock; the CRC is checked before any pixel is used), blend (a pixel a clock
-// plus the core's latency, into the transmit buffer), transmit (one word a clock). The RTL's own
-// timing is measured against this (tests/test_sc_end_to_end.cpp bounds the difference).
+// The merge with golden pixels, timed as the Verilated board top runs it under BoardRtl at
+// quantum 1 (tests/test_sc_end_to_end.cpp and test_sc_stability.cpp bound the difference):
+//  - receive: a network tile is stored and forwarded: its packet (tile + header + CRC
+//    words) comes in a word a clock and is used only once its CRC checked. A local tile
+//    streams straight from the DMA port alongside the blend: no receive stage.
+//  - blend: once both heads are present (and the previous tile is out of the way), a
+//    cycle of decision, then a pixel a clock through the core's pipeline.
+//  - transmit: cut through behind the core: the header goes out during the core's
+//    latency, the last pixel is followed by the CRC trailer; the transmitter takes a
+//    packet's words plus the decision cycle a tile, which bounds the rate.
+// Board time: when the board's next hop is full, BoardRtl's wrapper is blocked in send()
+// and the Verilated board is not clocked (its whole pipeline waits); the model keeps the
+// stages' times on a board clock that stops likewise, so a tile in flight is held as long.
 class BoardModel final : public Board {
  public:
   using Board::Board;
@@ -88,7 +118,19 @@ class BoardModel final : public Board {
   void run_frame(const FrameConfig& cfg) override;
 
  private:
-  sc_core::sc_time rx_free_, blend_free_, tx_free_;  // when each stage can take a tile
+  sc_core::sc_time board_time(const sc_core::sc_time& t) const;  // real -> board time
+  sc_core::sc_time cycles(uint64_t n) const {
+    return timing_.clock_period * static_cast<double>(n);
+  }
+
+  struct Stop {
+    sc_core::sc_time at, length;  // real time
+  };
+  std::vector<Stop> stops_;                   // the board clock's stops, oldest first
+  sc_core::sc_time stopped_;                  // their total
+  sc_core::sc_time rx_free_, next_decision_;  // board time
+  sc_core::sc_time busy_until_;               // board time: end of the last busy span
+  sc_core::sc_time busy_;                     // board time busy in all
 };
 
 }  // namespace sepia

@@ -39,8 +39,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   const size_t words = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
   if (words > BoardDriver::kSlotWords) {
     SC_REPORT_ERROR(name(), ("tile of " + std::to_string(words) + " pixels exceeds the board's " +
-                             std::to_string(BoardDriver::kSlotWords) +
-                             "-word receive slot")
+                             std::to_string(BoardDriver::kSlotWords) + "-word receive slot")
                                 .c_str());
     return;
   }
@@ -60,6 +59,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   const uint64_t c0 = board_.cycles();
   board_.configure_frame(bc);
   cycles_ += board_.cycles() - c0;
+  busy_cycles_ += board_.cycles() - c0;
   wait(timing_.clock_period * static_cast<double>(board_.cycles() - c0));
 
   // The tiles out: the union of both ascending streams.
@@ -69,7 +69,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   const size_t expected = out_tiles.size();
   const uint64_t drain = 2 * words + 64;  // cycles a fed tile needs to come out
   size_t fed_net = 0, fed_local = 0, sent = 0;
-  uint64_t idle = 0, spent = 0;  // cycles since the last tile out; cycles this frame
+  size_t sent_net = 0, sent_local = 0;  // of the tiles sent, those with a network / local input
+  uint64_t idle = 0, spent = 0;         // cycles since the last tile out; cycles this frame
   while (sent < expected) {
     bool fed = false;
     while (fed_net < cfg.net_tiles.size()) {
@@ -97,9 +98,12 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     uint64_t clocked = 0;
     if (idle < drain || board_.rx_pending() > 0 || board_.local_pending() > 0) {
       const uint64_t before = board_.cycles();
+      // Busy: a tile is in the board (fed, not yet wholly sent), as BoardModel counts.
+      const bool in_flight = fed_net > sent_net || fed_local > sent_local;
       clock(timing_.quantum_cycles);
       clocked = board_.cycles() - before;
       spent += clocked;
+      if (in_flight) busy_cycles_ += clocked;
     }
     bool out = false;
     TxPacket p;
@@ -120,6 +124,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       const size_t n = static_cast<size_t>((*cfg.tile_pixels)[t->tile_id]);
       t->px.resize(n);
       for (size_t i = 0; i < n; ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
+      sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
+      sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
       send(cfg, std::move(t));
       ++sent;
       out = true;

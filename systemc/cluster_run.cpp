@@ -28,8 +28,12 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
     r.board_cycles += b->cycles();
     if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
     r.handshake_violations += b->handshake_violations();
-    board_busy = std::max(board_busy, b->cycles() * cfg.board.clock_period.to_seconds());
+    r.board_busy_cycles += b->busy_cycles();
+    r.board_busy_cycles_max = std::max(r.board_busy_cycles_max, b->busy_cycles());
   }
+  // Busy cycles, not cycles clocked: an rtl board also clocks drain windows and quantum
+  // padding, which the model has not, and the busiest resource is the same at both levels.
+  board_busy = r.board_busy_cycles_max * cfg.board.clock_period.to_seconds();
   for (const auto& h : top.hosts()) {
     render_busy = std::max(render_busy, h->render_busy().to_seconds());
   }
@@ -44,6 +48,7 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   if (nframes >= 2) {
     const double span = done_s.back() - done_s.front();
     r.simulated_fps = span > 0 ? (nframes - 1) / span : 0;
+    r.simulated_fps_measured = true;
   } else {
     r.simulated_fps = 1.0 / std::max(per_frame, period.to_seconds());
   }

@@ -10,17 +10,23 @@
 namespace sepia {
 
 struct ClusterResult {
-  std::vector<ImageRgba8> sbps;       // the display's SBP of each frame
-  std::vector<double> latency_ms;     // frame tick to the display's last tile
-  double simulated_fps = 0;           // sustained frame rate (see cluster_run.cpp)
-  std::string busiest_resource;       // network link, board blend or rendering
-  bool tick_bound = true;             // the rate is the frame tick's (within 1%)
-  double link_utilization_max = 0;    // busiest link's busy time / simulated time
-  uint64_t board_cycles = 0;          // summed over boards
-  uint64_t rtl_board_cycles = 0;      // of those, clocked in the Verilated RTL
+  std::vector<ImageRgba8> sbps;    // the display's SBP of each frame
+  std::vector<double> latency_ms;  // frame tick to the display's last tile
+  // Sustained frame rate. Measured, (frames - 1) / (last completion - first completion),
+  // from 2 frames on; for 1 frame derived: 1 / max(busiest resource's busy time, frame
+  // period), with simulated_fps_measured false.
+  double simulated_fps = 0;
+  bool simulated_fps_measured = false;
+  std::string busiest_resource;        // network link, board blend or rendering: busy time
+  bool tick_bound = true;              // the rate is the frame tick's (within 1%)
+  double link_utilization_max = 0;     // busiest link's busy time / simulated time
+  uint64_t board_cycles = 0;           // summed over boards: rtl cycles clocked, model busy
+  uint64_t board_busy_cycles = 0;      // summed over boards: a tile in the board, or CSR writes
+  uint64_t board_busy_cycles_max = 0;  // the busiest board's (what busiest_resource uses)
+  uint64_t rtl_board_cycles = 0;       // of those, clocked in the Verilated RTL
   uint64_t packets = 0, contention_waits = 0;
   uint64_t handshake_violations = 0;  // AXI-Stream and credit rules the rtl boards broke
-  double sim_wall_seconds = 0;  // wall time of the SystemC run alone
+  double sim_wall_seconds = 0;        // wall time of the SystemC run alone
   int network_levels = 0;
 };
 

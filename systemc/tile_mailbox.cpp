@@ -21,17 +21,18 @@ void TileMailbox::post(TilePtr tile, const sc_core::sc_time& arrival) {
   arrived_.notify(at - now);
 }
 
-TilePtr TileMailbox::try_take(int frame, int tile_id) {
+TilePtr TileMailbox::try_take(int frame, int tile_id, sc_core::sc_time* arrival) {
   auto it = pending_.find(Key{frame, tile_id});
   if (it == pending_.end() || it->second.arrival > sc_core::sc_time_stamp()) return nullptr;
+  if (arrival) *arrival = it->second.arrival;
   TilePtr t = std::move(it->second.tile);
   pending_.erase(it);
   return t;
 }
 
-TilePtr TileMailbox::take(int frame, int tile_id) {
+TilePtr TileMailbox::take(int frame, int tile_id, sc_core::sc_time* arrival) {
   for (;;) {
-    if (TilePtr t = try_take(frame, tile_id)) return t;
+    if (TilePtr t = try_take(frame, tile_id, arrival)) return t;
     sc_core::wait(arrived_.default_event());
   }
 }

@@ -18,10 +18,11 @@ class TileMailbox : public sc_core::sc_module {
 
   // The tile becomes visible at `arrival` (>= now).
   void post(TilePtr tile, const sc_core::sc_time& arrival);
-  // Blocks the calling thread until tile (frame, id) has arrived, then removes it.
-  TilePtr take(int frame, int tile_id);
+  // Blocks the calling thread until tile (frame, id) has arrived, then removes it; its
+  // arrival time goes to *arrival if given (a taker that was busy may take it later).
+  TilePtr take(int frame, int tile_id, sc_core::sc_time* arrival = nullptr);
   // The tile if it has arrived (and removes it), else null; never blocks.
-  TilePtr try_take(int frame, int tile_id);
+  TilePtr try_take(int frame, int tile_id, sc_core::sc_time* arrival = nullptr);
   // Notified whenever a posted tile arrives.
   const sc_core::sc_event& arrival_event() const { return arrived_.default_event(); }
 

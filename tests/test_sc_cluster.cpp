@@ -3,6 +3,7 @@
 // per test case (ctest runs each case in its own process).
 #include <catch2/catch.hpp>
 
+#include "board_driver.h"
 #include "cluster_run.h"
 #include "layer_scene.h"
 
@@ -86,4 +87,56 @@ TEST_CASE("cluster: a daisy chain refuses a non-monotone visibility order", "[sc
   s.order = {1, 1, 2, 3};
   CHECK_THROWS_AS(plan_pipeline(s, false), std::invalid_argument);
   CHECK_NOTHROW(plan_pipeline(s = layer_frame_scene(4, 32, 32, 16, 0), true));
+}
+
+namespace {
+
+// Cycles from pushing the frame's tiles (after its CSR writes) to each tile's packet
+// having wholly left the Verilated board, clocked one cycle at a time.
+std::vector<uint64_t> board_out_cycles(int net, int local, uint64_t* config_cycles) {
+  BoardDriver b;
+  b.set_tx_auto_credit(true);
+  golden::BoardFrameConfig bc;
+  bc.node = 1;
+  bc.next_hop = 2;
+  bc.tile_words = 256;
+  bc.tile_ids = 16;
+  bc.net_tiles = static_cast<uint16_t>(net);
+  bc.local_tiles = static_cast<uint16_t>(local);
+  uint64_t c0 = b.cycles();
+  b.configure_frame(bc);
+  *config_cycles = b.cycles() - c0;
+  for (int i = 0; i < net; ++i) {
+    packet::Header h{0, 1, 0, static_cast<uint16_t>(i), 256};
+    const auto pkt = packet::build(h, std::vector<uint64_t>(256, 0x80808080u), 8);
+    b.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));
+  }
+  for (int i = 0; i < local; ++i)
+    b.push_local_tile(static_cast<uint16_t>(i), std::vector<uint32_t>(256, 0x40404040u));
+  c0 = b.cycles();
+  std::vector<uint64_t> out;
+  TxPacket p;
+  while (out.size() < static_cast<size_t>(std::max(net, local)) && b.cycles() - c0 < 10000) {
+    b.run(1);
+    while (b.pop_tx_packet(&p)) out.push_back(b.cycles() - c0);
+  }
+  return out;
+}
+
+}  // namespace
+
+// BoardModel's cycle counts (systemc/board.h) are the Verilated board's.
+TEST_CASE("board timing: the model's stage cycles are the rtl board's", "[sc]") {
+  const BoardTiming t;
+  const uint64_t words = 256 + t.packet_overhead_cycles;
+  const uint64_t local_out = t.decision_cycles + t.pipeline_latency_cycles + 256 + 1;
+  uint64_t config = 0;
+  const auto local = board_out_cycles(0, 3, &config);
+  CHECK(config == t.csr_config_cycles);
+  // A local tile: no receive stage; tiles back to back at the transmitter's rate.
+  CHECK(local == std::vector<uint64_t>{local_out, local_out + words + t.decision_cycles,
+                                       local_out + 2 * (words + t.decision_cycles)});
+  // A network tile: received whole first; blended with a local one, no later.
+  CHECK(board_out_cycles(1, 0, &config) == std::vector<uint64_t>{words + local_out});
+  CHECK(board_out_cycles(1, 1, &config) == std::vector<uint64_t>{words + local_out});
 }

@@ -2,8 +2,8 @@
 // nodes as slabs (daisy chain) and bricks (switched network), over an orbit that crosses
 // every principal-axis switch. In one SystemC run, two clusters in lockstep, one with
 // every board at rtl and one at model level: every frame of both is bit-identical to the
-// golden composition, and the model's frame latency is within 10% of the RTL's plus one
-// tile stream (260 clocks) per node, a pipeline stage each.
+// golden composition, and the model's frame latency is within a clock a node (plus one)
+// of the RTL's at quantum 1.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -16,8 +16,8 @@ using namespace sepia;
 
 namespace {
 
-// 16x16 pixels and 4 packet words at 66 MHz.
-constexpr double kTileStreamMs = 260 * 15.152e-6;
+// A board clock at 66 MHz, in ms.
+constexpr double kClockMs = 15.152e-6;
 
 const char* kBrainsmall = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
 
@@ -72,10 +72,11 @@ void check_levels_agree(const PreparedScene& scene, const RenderSettings& rs, Pa
                   << e.frames[f].geometry.axis);
     CHECK(r.sbps[f].px == e.golden[f].px);
     CHECK(m.sbps[f].px == e.golden[f].px);
-    // The model charges each tile the board top's three streaming stages; the RTL's
-    // alignment details make the rest: within 10% plus one tile's stream a stage.
-    CHECK(std::abs(r.latency_ms[f] - m.latency_ms[f]) <=
-          0.1 * r.latency_ms[f] + nodes * kTileStreamMs);
+    // The model charges each tile the board top's cycles (systemc/board.h); what it does
+    // not model is the cycle grid: a tile reaching a board waits up to a clock for its next
+    // edge, at most a clock a hop. Dropping any one stage (receive 260 clocks, blend 267,
+    // the transmitter's rate) moves a frame by far more; measured worst: 7 clocks at 8.
+    CHECK(std::abs(r.latency_ms[f] - m.latency_ms[f]) <= (nodes + 1) * kClockMs);
   }
   // The orbit did cross every principal axis.
   std::set<int> axes;

@@ -25,6 +25,14 @@ void levels_agree(const PreparedScene& scene, PartitionSpec part, int image, int
     frames.push_back(std::move(vf.scene));
   }
   ClusterConfig rtl, model;
+  // The least a frame with a tile can take: the CSR writes, one DMA set-up, one tile
+  // through a board (CSR cycles, then decision, core latency, the tile's pixels padded to
+  // 16x16 and the CRC trailer) and a switch's set-up to the display.
+  const double min_ms =
+      (rtl.host.csr_write + rtl.host.dma_setup + rtl.network.switch_latency).to_seconds() * 1e3 +
+      (rtl.board.csr_config_cycles + rtl.board.decision_cycles + rtl.board.pipeline_latency_cycles +
+       16 * 16 + 1) *
+          rtl.board.clock_period.to_seconds() * 1e3;
   for (int n = 0; n < part.nodes; ++n) rtl.board_is_rtl.push_back(n % rtl_every == 0);
   rtl.board.quantum_cycles = 1;
   const auto r = run_clusters_lockstep(frames, plans, {rtl, model}, false);
@@ -32,10 +40,16 @@ void levels_agree(const PreparedScene& scene, PartitionSpec part, int image, int
     INFO("frame " << f);
     CHECK(r[0].sbps[f].px == golden[f].px);
     CHECK(r[1].sbps[f].px == golden[f].px);
-    CHECK(r[0].latency_ms[f] >= 0.0);
-    // As in test_sc_end_to_end: within 10% plus one tile's stream (260 clocks) a stage.
+    // No tile at all: the frame is complete at its tick.
+    if (active_tiles(frames[f]).empty()) {
+      CHECK(r[0].latency_ms[f] == 0.0);
+    } else {
+      CHECK(r[0].latency_ms[f] >= min_ms);
+    }
+    // As in test_sc_end_to_end: within a clock a node (plus one) of the rtl; with model
+    // boards in the rtl cluster too, that holds all the more.
     CHECK(std::abs(r[0].latency_ms[f] - r[1].latency_ms[f]) <=
-          0.1 * r[0].latency_ms[f] + part.nodes * 260 * 15.152e-6);
+          (part.nodes + 1) * rtl.board.clock_period.to_seconds() * 1e3);
   }
 }
 
