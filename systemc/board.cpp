@@ -57,7 +57,7 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
   busy_ += cycles(timing_.csr_config_cycles);
   const sc_time frame_real = sc_core::sc_time_stamp();
   const sc_time frame_start = board_time(frame_real);
-  busy_until_ = std::max(busy_until_, frame_start);
+  std::vector<std::pair<sc_time, sc_time>> spans;  // each tile's, in board time
   // Stops that ended before this frame began map no tile of it.
   while (!stops_.empty() && stops_.front().at + stops_.front().length <= frame_real) {
     stops_.erase(stops_.begin());
@@ -130,10 +130,7 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
         decision + cycles(timing_.decision_cycles + timing_.pipeline_latency_cycles + tile_words);
     const sc_time tx_end = blend_end + cycles(1);  // the CRC trailer: the packet is out
     next_decision_ = decision + cycles(words + timing_.decision_cycles);  // transmit rate
-    // Busy: the union of the tiles' spans in the board, in board time.
-    const sc_time from = std::max(first_in, busy_until_);
-    if (tx_end > from) busy_ += tx_end - from;
-    busy_until_ = std::max(busy_until_, tx_end);
+    spans.emplace_back(first_in, tx_end);  // in the board: first input fed to packet out
     // Out at tx_end on the board clock; if the next hop cannot take the packet, the board
     // clock stops until it can.
     const sc_time out_real = tx_end + stopped_;
@@ -145,6 +142,15 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
       stops_.push_back({call, held});
       stopped_ += held;
     }
+  }
+  // Busy: the union of the spans (a later tile's local input may be fed before an earlier
+  // tile's network one).
+  std::sort(spans.begin(), spans.end());
+  sc_time covered;  // the end of the union so far
+  for (const auto& [from, to] : spans) {
+    const sc_time start = std::max(from, covered);
+    if (to > start) busy_ += to - start;
+    covered = std::max(covered, to);
   }
   busy_cycles_ = static_cast<uint64_t>(busy_ / timing_.clock_period + 0.5);
   cycles_ = busy_cycles_;

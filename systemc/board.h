@@ -129,7 +129,6 @@ class BoardModel final : public Board {
   std::vector<Stop> stops_;                   // the board clock's stops, oldest first
   sc_core::sc_time stopped_;                  // their total
   sc_core::sc_time rx_free_, next_decision_;  // board time
-  sc_core::sc_time busy_until_;               // board time: end of the last busy span
   sc_core::sc_time busy_;                     // board time busy in all
 };
 

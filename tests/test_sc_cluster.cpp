@@ -6,6 +6,7 @@
 #include "board_driver.h"
 #include "cluster_run.h"
 #include "layer_scene.h"
+#include "sim_frames.h"
 
 using namespace sepia;
 
@@ -17,6 +18,7 @@ struct Case {
   bool reverse_order = false;  // visibility order N-1 .. 0
   std::vector<bool> rtl;
   uint64_t quantum = 256;
+  double link_bytes_per_second = 125e6;
 };
 
 ClusterResult run_case(const Case& c) {
@@ -34,6 +36,7 @@ ClusterResult run_case(const Case& c) {
   ClusterConfig cfg;
   cfg.network.switched = c.switched;
   cfg.board.quantum_cycles = c.quantum;
+  cfg.network.link_bytes_per_second = c.link_bytes_per_second;
   cfg.board_is_rtl = c.rtl;
   ClusterResult r = run_cluster(frames, plans, cfg, false);
   REQUIRE(r.sbps.size() == golden.size());
@@ -139,4 +142,48 @@ TEST_CASE("board timing: the model's stage cycles are the rtl board's", "[sc]") 
   // A network tile: received whole first; blended with a local one, no later.
   CHECK(board_out_cycles(1, 0, &config) == std::vector<uint64_t>{words + local_out});
   CHECK(board_out_cycles(1, 1, &config) == std::vector<uint64_t>{words + local_out});
+}
+
+// With links far faster than the board, the boards' own rate bounds the frame: the model
+// keeps the rtl's latency (within a clock a node, plus one) there too.
+TEST_CASE("cluster timing, board bound: model latency = rtl latency at quantum 1", "[sc]") {
+  std::vector<FrameScene> frames;
+  std::vector<PipelinePlan> plans;
+  for (int f = 0; f < 3; ++f) {
+    frames.push_back(layer_frame_scene(5, 67, 45, 16, f));
+    plans.push_back(plan_pipeline(frames.back(), false));
+  }
+  ClusterConfig rtl, model;
+  rtl.network.link_bytes_per_second = model.network.link_bytes_per_second = 1e12;
+  rtl.board_is_rtl.assign(5, true);
+  rtl.board.quantum_cycles = 1;
+  const auto r = run_clusters_lockstep(frames, plans, {rtl, model}, false);
+  const double clock_ms = rtl.board.clock_period.to_seconds() * 1e3;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    INFO("frame " << f << ": rtl " << r[0].latency_ms[f] << " ms, model " << r[1].latency_ms[f]);
+    CHECK(std::abs(r[0].latency_ms[f] - r[1].latency_ms[f]) <= (5 + 1) * clock_ms);
+  }
+}
+
+// sepia-sim's default run (SimOptions' defaults: rtl boards at quantum 256) and the same
+// at model level name the same busiest resource, from busy cycles, not cycles clocked.
+TEST_CASE("cluster timing, default scene: rtl and model agree on the busiest resource", "[sc]") {
+  const SimOptions opt;
+  const SceneFrames sf = build_frames(opt);
+  std::vector<PipelinePlan> plans;
+  for (const auto& s : sf.scenes) plans.push_back(plan_pipeline(s, opt.topology == "chain"));
+  ClusterConfig rtl, model;
+  rtl.board_is_rtl.assign(static_cast<size_t>(opt.nodes), true);
+  rtl.board.quantum_cycles = model.board.quantum_cycles = opt.quantum_cycles;
+  const auto r = run_clusters_lockstep(sf.scenes, plans, {rtl, model}, false);
+  INFO("rtl: " << r[0].busiest_resource << ", busiest board " << r[0].board_busy_cycles_max
+               << " busy cycles of " << r[0].board_cycles << " clocked; model: "
+               << r[1].busiest_resource << ", " << r[1].board_busy_cycles_max);
+  CHECK(r[0].busiest_resource == r[1].busiest_resource);
+  CHECK(r[0].board_busy_cycles < r[0].board_cycles);
+  // At quantum 256 the rtl's busy cycles hold up to a quantum of padding a tile's wait.
+  CHECK(std::abs(static_cast<double>(r[0].board_busy_cycles_max) -
+                 static_cast<double>(r[1].board_busy_cycles_max)) <=
+        0.1 * r[1].board_busy_cycles_max);
+  CHECK_FALSE(r[0].simulated_fps_measured);  // one frame: derived from the frame tick
 }
