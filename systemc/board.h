@@ -109,6 +109,9 @@ class Board : public sc_core::sc_module {
 // Board time: when the board's next hop is full, BoardRtl's wrapper is blocked in send()
 // and the Verilated board is not clocked (its whole pipeline waits); the model keeps the
 // stages' times on a board clock that stops likewise, so a tile in flight is held as long.
+// Not modeled: the cycle grid (a tile reaching an rtl board waits up to a clock for its
+// next edge: at most a clock a hop) and the receive buffer's two credits (a link brings
+// a 16x16 tile every 549 clocks, a board takes one every 261: the slots never fill).
 class BoardModel final : public Board {
  public:
   using Board::Board;
