@@ -3,8 +3,10 @@
 // per test case (ctest runs each case in its own process).
 #include <catch2/catch.hpp>
 
+#include "board_driver.h"
 #include "cluster_run.h"
 #include "layer_scene.h"
+#include "sim_frames.h"
 
 using namespace sepia;
 
@@ -16,6 +18,7 @@ struct Case {
   bool reverse_order = false;  // visibility order N-1 .. 0
   std::vector<bool> rtl;
   uint64_t quantum = 256;
+  double link_bytes_per_second = 125e6;
 };
 
 ClusterResult run_case(const Case& c) {
@@ -33,6 +36,7 @@ ClusterResult run_case(const Case& c) {
   ClusterConfig cfg;
   cfg.network.switched = c.switched;
   cfg.board.quantum_cycles = c.quantum;
+  cfg.network.link_bytes_per_second = c.link_bytes_per_second;
   cfg.board_is_rtl = c.rtl;
   ClusterResult r = run_cluster(frames, plans, cfg, false);
   REQUIRE(r.sbps.size() == golden.size());
@@ -86,4 +90,107 @@ TEST_CASE("cluster: a daisy chain refuses a non-monotone visibility order", "[sc
   s.order = {1, 1, 2, 3};
   CHECK_THROWS_AS(plan_pipeline(s, false), std::invalid_argument);
   CHECK_NOTHROW(plan_pipeline(s = layer_frame_scene(4, 32, 32, 16, 0), true));
+}
+
+namespace {
+
+// Cycles from pushing the frame's tiles (after its CSR writes) to each tile's packet
+// having wholly left the Verilated board, clocked one cycle at a time.
+std::vector<uint64_t> board_out_cycles(int net, int local, uint64_t* config_cycles) {
+  BoardDriver b;
+  b.set_tx_auto_credit(true);
+  golden::BoardFrameConfig bc;
+  bc.node = 1;
+  bc.next_hop = 2;
+  bc.tile_words = 256;
+  bc.tile_ids = 16;
+  bc.net_tiles = static_cast<uint16_t>(net);
+  bc.local_tiles = static_cast<uint16_t>(local);
+  uint64_t c0 = b.cycles();
+  b.configure_frame(bc);
+  *config_cycles = b.cycles() - c0;
+  for (int i = 0; i < net; ++i) {
+    packet::Header h{0, 1, 0, static_cast<uint16_t>(i), 256};
+    const auto pkt = packet::build(h, std::vector<uint64_t>(256, 0x80808080u), 8);
+    b.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));
+  }
+  for (int i = 0; i < local; ++i)
+    b.push_local_tile(static_cast<uint16_t>(i), std::vector<uint32_t>(256, 0x40404040u));
+  c0 = b.cycles();
+  std::vector<uint64_t> out;
+  TxPacket p;
+  while (out.size() < static_cast<size_t>(std::max(net, local)) && b.cycles() - c0 < 10000) {
+    b.run(1);
+    while (b.pop_tx_packet(&p)) out.push_back(b.cycles() - c0);
+  }
+  return out;
+}
+
+}  // namespace
+
+// BoardModel's cycle counts (systemc/board.h) are the Verilated board's.
+TEST_CASE("board timing: the model's stage cycles are the rtl board's", "[sc]") {
+  const BoardTiming t;
+  const uint64_t words = 256 + t.packet_overhead_cycles;
+  const uint64_t local_out = t.decision_cycles + t.pipeline_latency_cycles + 256 + 1;
+  uint64_t config = 0;
+  const auto local = board_out_cycles(0, 3, &config);
+  CHECK(config == t.csr_config_cycles);
+  // A local tile: no receive stage; tiles back to back at the transmitter's rate.
+  CHECK(local == std::vector<uint64_t>{local_out, local_out + words + t.decision_cycles,
+                                       local_out + 2 * (words + t.decision_cycles)});
+  // A network tile: received whole first; blended with a local one, no later.
+  CHECK(board_out_cycles(1, 0, &config) == std::vector<uint64_t>{words + local_out});
+  CHECK(board_out_cycles(1, 1, &config) == std::vector<uint64_t>{words + local_out});
+}
+
+// With links far faster than the board, the boards' own rate bounds the frame: the model
+// keeps the rtl's latency (within a clock a node, plus one) there too.
+TEST_CASE("cluster timing, board bound: model latency = rtl latency at quantum 1", "[sc]") {
+  std::vector<FrameScene> frames;
+  std::vector<PipelinePlan> plans;
+  for (int f = 0; f < 3; ++f) {
+    frames.push_back(layer_frame_scene(5, 67, 45, 16, f));
+    plans.push_back(plan_pipeline(frames.back(), false));
+  }
+  ClusterConfig rtl, model;
+  rtl.network.link_bytes_per_second = model.network.link_bytes_per_second = 1e12;
+  rtl.board_is_rtl.assign(5, true);
+  rtl.board.quantum_cycles = 1;
+  const auto r = run_clusters_lockstep(frames, plans, {rtl, model}, false);
+  const double clock_ms = rtl.board.clock_period.to_seconds() * 1e3;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    INFO("frame " << f << ": rtl " << r[0].latency_ms[f] << " ms, model " << r[1].latency_ms[f]);
+    CHECK(std::abs(r[0].latency_ms[f] - r[1].latency_ms[f]) <= (5 + 1) * clock_ms);
+  }
+}
+
+// sepia-sim's default run (SimOptions' defaults: rtl boards at quantum 256), the same at
+// quantum 1 and at model level name the same busiest resource, from busy cycles (a tile
+// in the board), not cycles clocked (which hold drain windows and quantum padding).
+TEST_CASE("cluster timing, default scene: rtl and model agree on the busiest resource", "[sc]") {
+  const SimOptions opt;
+  const SceneFrames sf = build_frames(opt);
+  std::vector<PipelinePlan> plans;
+  for (const auto& s : sf.scenes) plans.push_back(plan_pipeline(s, opt.topology == "chain"));
+  ClusterConfig rtl, rtl1, model;
+  rtl.board_is_rtl.assign(static_cast<size_t>(opt.nodes), true);
+  rtl1.board_is_rtl = rtl.board_is_rtl;
+  rtl.board.quantum_cycles = model.board.quantum_cycles = opt.quantum_cycles;
+  rtl1.board.quantum_cycles = 1;
+  const auto r = run_clusters_lockstep(sf.scenes, plans, {rtl, rtl1, model}, false);
+  const auto busy = [](const ClusterResult& c) {
+    return static_cast<double>(c.board_busy_cycles_max);
+  };
+  INFO("busiest: rtl " << r[0].busiest_resource << ", rtl at quantum 1 " << r[1].busiest_resource
+                       << ", model " << r[2].busiest_resource << "; busiest board's busy cycles "
+                       << busy(r[0]) << ", " << busy(r[1]) << ", " << busy(r[2]));
+  CHECK(r[0].busiest_resource == r[2].busiest_resource);
+  CHECK(r[1].busiest_resource == r[2].busiest_resource);
+  CHECK(r[0].board_busy_cycles < r[0].board_cycles);
+  // Cycle-exact, busy cycles are the model's within the cycle grid; at quantum 256 a
+  // batch clocked while a tile is in the board counts whole (measured 4% more).
+  CHECK(std::abs(busy(r[1]) - busy(r[2])) <= 0.001 * busy(r[2]));
+  CHECK(std::abs(busy(r[0]) - busy(r[2])) <= 0.1 * busy(r[2]));
+  CHECK_FALSE(r[0].simulated_fps_measured);  // one frame: derived from the frame tick
 }
