@@ -1,5 +1,6 @@
 # app/: the sepia-sim program: its command line (CLI11), the run's frames, the display's
-# checks and report.json (nlohmann-json). Only this links CLI11.
+# checks and report.json (nlohmann-json): the library sepia_app, which tests named
+# test_app_* link too, and main(). Only these link CLI11.
 file(GLOB SEPIA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The standard waveform views (waveforms/*.gtkw), built in: sepia-sim writes each beside a
 # trace, opened on the traced frames (sim_waves.h). A changed view re-runs CMake.
@@ -17,9 +18,13 @@ string(APPEND views_cpp "  };\n  return views;\n}\n}  // namespace sepia\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/wave_views.cpp.new "${views_cpp}")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/wave_views.cpp.new
                ${CMAKE_CURRENT_BINARY_DIR}/wave_views.cpp COPYONLY)  # rewritten only if changed
-add_executable(sepia-sim ${SEPIA_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/wave_views.cpp)
-target_include_directories(sepia-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+list(REMOVE_ITEM SEPIA_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_sim_main.cpp)
+add_library(sepia_app STATIC ${SEPIA_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/wave_views.cpp)
+target_include_directories(sepia_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(sepia_app PRIVATE ${SEPIA_WARNINGS})
+target_link_libraries(sepia_app PUBLIC sepia_systemc CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(sepia-sim sepia_sim_main.cpp)
 target_compile_options(sepia-sim PRIVATE ${SEPIA_WARNINGS})
-target_link_libraries(sepia-sim PRIVATE sepia_systemc CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sepia-sim PRIVATE sepia_app)
 # The program sits at the top of the build tree: build/sepia-sim.
 set_target_properties(sepia-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -13,11 +13,15 @@ foreach(src ${SEPIA_TEST_SOURCES})
   add_executable(${name} ${src} $<TARGET_OBJECTS:sepia_catch_main>)
   target_compile_options(${name} PRIVATE ${SEPIA_WARNINGS})
   target_link_libraries(${name} PRIVATE Catch2::Catch2 sepia_host)
-  # RTL tests get the Verilated models and their drivers; SystemC tests the SystemC layer.
+  # RTL tests get the Verilated models and their drivers; SystemC tests the SystemC layer;
+  # app tests sepia-sim's layer.
   if(name MATCHES "^test_rtl_")
     target_link_libraries(${name} PRIVATE sepia_drivers)
   elseif(name MATCHES "^test_sc_")
     target_link_libraries(${name} PRIVATE sepia_systemc)
+    target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sc_main_stub.cpp)
+  elseif(name MATCHES "^test_app_")  # sepia-sim's own layer (app/)
+    target_link_libraries(${name} PRIVATE sepia_app)
     target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sc_main_stub.cpp)
   endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cmake)
