@@ -81,6 +81,9 @@ nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const C
   // the simulated machine's timing (golden has none)
   if (opt.fidelity != Fidelity::Golden) {
     report["simulated_fps"] = r.simulated_fps;
+    report["simulated_fps_measured"] = r.simulated_fps_measured;
+    report["board_busy_cycles"] = r.board_busy_cycles;
+    report["board_busy_cycles_max"] = r.board_busy_cycles_max;
     report["busiest_resource"] = r.busiest_resource;
     report["tick_bound"] = r.tick_bound;
     report["frame_latency_ms"] = r.latency_ms;
@@ -92,6 +95,7 @@ nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const C
     report["quantum_cycles"] = opt.quantum_cycles;
   } else {
     report["simulated_fps"] = nullptr;
+    report["simulated_fps_measured"] = false;
     report["frame_latency_ms"] = nullptr;
     report["link_utilization_max"] = nullptr;
   }
@@ -109,8 +113,12 @@ std::string write_report(const SimOptions& opt, const nlohmann::json& report,
   }
   if (opt.fidelity != Fidelity::Golden) {
     std::printf(
-        "  simulated %.1f frames/s (%s; busiest: %s), latency %.2f ms, busiest link %.0f%%\n",
-        r.simulated_fps, r.tick_bound ? "bound by the frame tick" : "resource bound",
+        "  simulated %.1f frames/s (%s; %s; busiest: %s), latency %.2f ms, busiest link "
+        "%.0f%%\n",
+        r.simulated_fps,
+        r.simulated_fps_measured ? "measured at the display"
+                                 : "derived from one frame: 1 / max(busiest, frame tick)",
+        r.tick_bound ? "bound by the frame tick" : "resource bound",
         r.busiest_resource.c_str(), r.latency_ms.back(), 100 * r.link_utilization_max);
   }
   std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
