@@ -188,11 +188,47 @@ ImageRgba8 opaque(const ImageRgba8& img) {
   return o;
 }
 
+// Part 2's volume: every voxel slightly opaque, so nothing is skipped and no ray ends.
+PreparedScene big_scene(const RenderSettings& rs) {
+  Volume big(256, 256, 256, 8);
+  for (int z = 0; z < 256; ++z)
+    for (int y = 0; y < 256; ++y)
+      for (int x = 0; x < 256; ++x)
+        big.at(x, y, z) =
+            static_cast<uint16_t>(128 + 100 * std::sin(x * 0.05) * std::cos(y * 0.07 + z * 0.03));
+  const TransferFunction tf =
+      make_piecewise_linear({{0.0, {0.8, 0.7, 0.6, 0.001}}, {1.0, {1.0, 1.0, 1.0, 0.003}}});
+  return prepare_scene(std::move(big), tf, rs);
+}
+
+// --profile: only our renders of one case, for valgrind --tool=callgrind (no VolPack, no
+// matching, no reference): brain (float) or brain-fixed renders the N views R times,
+// big renders part 2's frame R times.
+int run_profile(const std::string& what, int frames, int rounds, int threads) {
+  RenderSettings rs;
+  rs.image_width = rs.image_height = kImage;
+  rs.early_termination = 0.95;
+  rs.threads = threads;
+  if (what == "big") {
+    rs.early_termination = 1.0;
+    const PreparedScene s = big_scene(rs);
+    for (int r = 0; r < rounds; ++r) (void)render_final(s, ViewParams{20.0, 10.0}, rs);
+    return 0;
+  }
+  if (what == "brain-fixed") rs.mode = RenderMode::Fixed;
+  PreparedScene s = prepare_scene(load_volume(kBrain), default_transfer_function("brainsmall"), rs);
+  s.shading = volpack_example_shading();
+  for (int r = 0; r < rounds; ++r)
+    for (int k = 0; k < frames; ++k)
+      (void)render_final(s, our_view(s.volume, 130.0 + 360.0 * k / frames, -15.0), rs);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 36, rounds = 3, threads = 0;
-  std::string out_dir;
+  std::string out_dir, profile;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -207,13 +243,22 @@ int main(int argc, char** argv) {
       threads = std::stoi(next());
     else if (a == "--out")
       out_dir = next();
+    else if (a == "--profile")
+      profile = next();
     else {
       std::fprintf(stderr,
-                   "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n");
+                   "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n"
+                   "                     [--profile brain|brain-fixed|big]\n");
       return a == "--help" ? 0 : 2;
     }
   }
+  if (!profile.empty() && profile != "brain" && profile != "brain-fixed" && profile != "big") {
+    std::fprintf(stderr, "bench_volpack: --profile takes brain, brain-fixed or big, not %s\n",
+                 profile.c_str());
+    return 2;
+  }
   try {
+    if (!profile.empty()) return run_profile(profile, frames, rounds, threads);
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
     const Volume brain = load_volume(kBrain);
     std::printf(
@@ -403,18 +448,10 @@ int main(int argc, char** argv) {
         sum_ours / n, sum_vp / n);
 
     // Part 2: 256^3 with nothing to skip
-    Volume big(256, 256, 256, 8);
-    for (int z = 0; z < 256; ++z)
-      for (int y = 0; y < 256; ++y)
-        for (int x = 0; x < 256; ++x)
-          big.at(x, y, z) =
-              static_cast<uint16_t>(128 + 100 * std::sin(x * 0.05) * std::cos(y * 0.07 + z * 0.03));
-    TransferFunction tf =
-        make_piecewise_linear({{0.0, {0.8, 0.7, 0.6, 0.001}}, {1.0, {1.0, 1.0, 1.0, 0.003}}});
     RenderSettings bs = rs;
     bs.early_termination = 1.0;
     auto t0 = Clock::now();
-    const PreparedScene bigscene = prepare_scene(std::move(big), tf, bs);
+    const PreparedScene bigscene = big_scene(bs);
     const double big_prep = seconds_since(t0);
     const ViewParams bview{20.0, 10.0};
     const FrameGeometry g = factorize(bigscene, bview, bs);

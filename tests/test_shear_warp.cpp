@@ -10,6 +10,7 @@
 // the Nyquist limit at 41^3; the axis-aligned view is its worst case).
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cstring>
 #include <set>
 
 #include "scene_render.h"
@@ -241,4 +242,49 @@ TEST_CASE("default scene: 128^3 phantom at 256x256 well under a second", "[shear
   uint32_t max_alpha = 0;
   for (uint32_t p : img.px) max_alpha = std::max(max_alpha, channel8(p, 3));
   CHECK(max_alpha > 100);
+}
+
+// The vector compositing (ShearWarpOptions::simd, AVX2 where the CPU has it) against the
+// scalar reference: the same base planes bit for bit, in both modes, with and without
+// supersampling (the two-slice path) and early termination, for the whole volume and for
+// a subvolume box (ownership at both box faces), over views of every principal axis.
+TEST_CASE("vector compositing gives the scalar path's base planes bit for bit", "[shear_warp][simd]") {
+  WARN("vector compositing " << (render_simd_available() ? "available (AVX2)"
+                                                          : "not available: scalar both times"));
+  RenderSettings rs;
+  int planes = 0;
+  for (const char* name : {"phantom", "marschner-lobb"}) {
+    const PreparedScene& s = scene(name);
+    for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{100, 40}, ViewParams{0, 45.5},
+                                   ViewParams{200, -60}, ViewParams{135.5, 0}}) {
+      const FrameGeometry g = factorize(s, view, rs);
+      for (const VoxelBox& box :
+           {whole_volume(g.dims), VoxelBox{g.dims / 3, g.dims - g.dims / 5}})
+        for (int ss : {1, 2})
+          for (double ert : {0.95, 1.0}) {
+            ShearWarpOptions o;
+            o.supersample = ss;
+            o.early_termination = ert;
+            o.threads = 1;
+            INFO(name << " view " << view.yaw_deg << "," << view.pitch_deg << " box lo "
+                      << box.lo.x << " supersample " << ss << " termination " << ert);
+            o.simd = false;
+            const ImageRgbaF fs = render_sbp_float(s.classified, g, box, s.shading, o);
+            o.mode = RenderMode::Fixed;
+            const ImageRgba8 xs = render_sbp(s.classified, g, box, s.shading, o);
+            o.simd = true;
+            const ImageRgba8 xv = render_sbp(s.classified, g, box, s.shading, o);
+            o.mode = RenderMode::Float;
+            const ImageRgbaF fv = render_sbp_float(s.classified, g, box, s.shading, o);
+            REQUIRE(fv.px.size() == fs.px.size());
+            CHECK(std::memcmp(fv.px.data(), fs.px.data(), fs.px.size() * sizeof fs.px[0]) == 0);
+            CHECK(xv.px == xs.px);
+            size_t lit = 0;  // the planes compared hold something
+            for (uint32_t p : xs.px) lit += channel8(p, 3) > 0;
+            CHECK(lit > 100);
+            ++planes;
+          }
+    }
+  }
+  CHECK(planes == 80);
 }

@@ -6,6 +6,7 @@
 #include <glm/gtc/type_precision.hpp>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "golden_blend.h"
 
@@ -223,6 +224,137 @@ struct FixedMode {
   }
 };
 
+// One base-plane row's compositing over the pixels [b, e), all open: slice buffer rows
+// a0, a1 (and b0, b1 of the next slice when supersampling), indexed by pixel. A pixel
+// whose ray reaches the threshold is closed in the row's links (next[u] = u + 1) when
+// ert. The scalar loop is the reference; the vector ones do the same operations in the
+// same order on two pixels at once, so their images are the same bit for bit.
+template <class Mode>
+struct Span {
+  typename Mode::Acc* acc;
+  int* next;
+  const typename Mode::Vox *a0, *a1, *b0, *b1;  // b0, b1: null without a second slice
+  typename Mode::W w;
+  decltype(Mode::threshold(0.0)) thr;
+  bool ert;
+};
+
+template <class Mode>
+void composite_scalar(const Span<Mode>& sp, int b, int e) {
+  for (int u = b; u < e; ++u) {
+    typename Mode::Vox s = Mode::bilerp(sp.a0 + u, sp.a1 + u, sp.w);
+    if (sp.b0) s = Mode::lerp_k(s, Mode::bilerp(sp.b0 + u, sp.b1 + u, sp.w), sp.w);
+    if (Mode::over(sp.acc[u], s, sp.thr) && sp.ert) sp.next[u] = u + 1;
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SEPIA_AVX2 1
+// GCC vector extensions, compiled for AVX2 in the functions marked so (no FMA: a fused
+// multiply-add rounds once, the scalar code twice, and the images would differ).
+typedef float f32x8 __attribute__((vector_size(32)));
+typedef int32_t i32x8 __attribute__((vector_size(32)));
+typedef uint32_t u32x8 __attribute__((vector_size(32)));
+typedef uint16_t u16x8 __attribute__((vector_size(16)));
+#define SEPIA_TARGET_AVX2 __attribute__((target("avx2")))
+
+// two RGBA float pixels (8 floats) from p, p + 1
+SEPIA_TARGET_AVX2 inline f32x8 load2(const glm::vec4* p) {
+  f32x8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+SEPIA_TARGET_AVX2 inline f32x8 bilerp2(const glm::vec4* r0, const glm::vec4* r1, f32x8 w00,
+                                       f32x8 w10, f32x8 w01, f32x8 w11) {
+  f32x8 s = load2(r0) * w00;
+  s = s + load2(r0 + 1) * w10;
+  s = s + load2(r1) * w01;
+  s = s + load2(r1 + 1) * w11;
+  return s;
+}
+
+template <bool Two>
+SEPIA_TARGET_AVX2 void composite_float_avx2(const Span<FloatMode>& sp, int b, int e) {
+  const f32x8 w00 = f32x8{} + sp.w.w00, w10 = f32x8{} + sp.w.w10, w01 = f32x8{} + sp.w.w01,
+              w11 = f32x8{} + sp.w.w11, wk = f32x8{} + sp.w.wk;
+  int u = b;
+  for (; u + 2 <= e; u += 2) {
+    f32x8 s = bilerp2(sp.a0 + u, sp.a1 + u, w00, w10, w01, w11);
+    if (Two) s = s + (bilerp2(sp.b0 + u, sp.b1 + u, w00, w10, w01, w11) - s) * wk;
+    f32x8 a = load2(sp.acc + u);
+    const f32x8 aa = __builtin_shuffle(a, i32x8{3, 3, 3, 3, 7, 7, 7, 7});
+    a = a + (1.0f - aa) * s;
+    std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
+    if (sp.ert) {
+      if (a[3] >= sp.thr) sp.next[u] = u + 1;
+      if (a[7] >= sp.thr) sp.next[u + 1] = u + 2;
+    }
+  }
+  if (u < e) composite_scalar(sp, u, e);
+}
+
+// two 12-bit (voxel) or 16-bit (accumulator) pixels, widened to 32 bits a channel
+SEPIA_TARGET_AVX2 inline u32x8 load2(const glm::u16vec4* p) {
+  u16x8 v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, u32x8);
+}
+SEPIA_TARGET_AVX2 inline u32x8 bilerp2(const glm::u16vec4* r0, const glm::u16vec4* r1,
+                                       const FixedMode::W& w) {
+  return (w.w00 * load2(r0) + w.w10 * load2(r0 + 1) + w.w01 * load2(r1) + w.w11 * load2(r1 + 1) +
+          32768u) >>
+         16;
+}
+
+template <bool Two>
+SEPIA_TARGET_AVX2 void composite_fixed_avx2(const Span<FixedMode>& sp, int b, int e) {
+  const FixedMode::W& w = sp.w;
+  int u = b;
+  for (; u + 2 <= e; u += 2) {
+    u32x8 s = bilerp2(sp.a0 + u, sp.a1 + u, w);
+    if (Two) s = ((256u - w.wk) * s + w.wk * bilerp2(sp.b0 + u, sp.b1 + u, w) + 128u) >> 8;
+    const u32x8 s16 = (s << 4) | (s >> 8);
+    u32x8 a = load2(sp.acc + u);
+    const u32x8 inv = 65535u - __builtin_shuffle(a, u32x8{3, 3, 3, 3, 7, 7, 7, 7});
+    const u32x8 t = inv * s16 + 32768u;  // golden::mul_round(inv, s16, 16), add_sat
+    a = a + ((t + (t >> 16)) >> 16);
+    a = a > 65535u ? u32x8{} + 65535u : a;
+    const u16x8 a16 = __builtin_convertvector(a, u16x8);
+    std::memcpy(static_cast<void*>(sp.acc + u), &a16, sizeof a16);
+    if (sp.ert) {
+      if (a[3] >= sp.thr) sp.next[u] = u + 1;
+      if (a[7] >= sp.thr) sp.next[u + 1] = u + 2;
+    }
+  }
+  if (u < e) composite_scalar(sp, u, e);
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#endif
+
+template <class Mode>
+using SpanFn = void (*)(const Span<Mode>&, int, int);
+
+// The compositing function of a frame: scalar, or the vector code where the CPU has it.
+template <class Mode>
+SpanFn<Mode> span_function(bool simd, bool two) {
+#if defined(SEPIA_AVX2)
+  if (simd && cpu_has_avx2()) {
+    if constexpr (std::is_same_v<Mode, FloatMode>)
+      return two ? composite_float_avx2<true> : composite_float_avx2<false>;
+    else
+      return two ? composite_fixed_avx2<true> : composite_fixed_avx2<false>;
+  }
+#else
+  (void)simd;
+  (void)two;
+#endif
+  return composite_scalar<Mode>;
+}
+
 struct Interval {
   int b, e;
 };
@@ -234,6 +366,7 @@ struct Job {
   glm::ivec3 lo, hi;  // ownership in (i, j, k), lo may be -1
   int s;
   bool ess;
+  bool simd;
   double threshold;
 };
 
@@ -379,6 +512,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
     if (!any) continue;
+    const SpanFn<Mode> composite = span_function<Mode>(job.simd, two);
     for (int v = vA; v < vB; ++v) {
       const int r = v - vA;  // buffer rows r and r + 1
       // The pixels [ub, ue) that read any shaded voxel: voxel i feeds pixels i - di - 1 and
@@ -406,12 +540,19 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       const Vox* a1 = a0 + W2;
       const Vox* b0 = two ? sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di : nullptr;
       const Vox* b1 = two ? b0 + W2 : nullptr;
-      int u = ert ? find_open(next, ub) : ub;
-      while (u < ue) {
-        Vox s = Mode::bilerp(a0 + u, a1 + u, w);
-        if (two) s = Mode::lerp_k(s, Mode::bilerp(b0 + u, b1 + u, w), w);
-        if (Mode::over(orow[u], s, thr) && ert) next[u] = u + 1;
-        u = ert ? find_open(next, u + 1) : u + 1;
+      const Span<Mode> sp{orow, next, a0, a1, b0, b1, w, thr, ert};
+      if (!ert) {
+        composite(sp, ub, ue);
+        continue;
+      }
+      // stretches of open pixels, each composited in one call (rays that end in it are
+      // closed in the links, which the next stretch's search then skips)
+      for (int u = find_open(next, ub); u < ue;) {
+        int q = u + 1;
+        while (q < ue && next[q] == q) ++q;
+        composite(sp, u, q);
+        if (q >= ue) break;
+        u = find_open(next, q);
       }
     }
     for (int q = 0; q < 2; ++q) {
@@ -450,6 +591,7 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   }
   job.s = opt.supersample;
   job.ess = opt.empty_space_skipping;
+  job.simd = opt.simd;
   job.threshold = opt.early_termination;
   const int threads = resolve_threads(opt.threads);
   const int band_h = std::max(4, std::min(32, H / (4 * threads) + 1));
@@ -465,6 +607,14 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
 }
 
 }  // namespace
+
+bool render_simd_available() {
+#if defined(SEPIA_AVX2)
+  return cpu_has_avx2();
+#else
+  return false;
+#endif
+}
 
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                             const ShadingParams& shading, const ShearWarpOptions& opt) {

@@ -47,6 +47,10 @@ struct ShearWarpOptions {
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
   int threads = 0;  // 0: all hardware threads
+  // Vector code (AVX2, chosen at run time where the CPU has it) for compositing; false
+  // runs the scalar code, the reference. Both give the same image, bit for bit, in both
+  // modes (asserted in tests/test_render_simd.cpp).
+  bool simd = true;
   // If set and of at least `threads` threads, its workers run the bands instead of new
   // threads (parallel_tasks).
   WorkerPool* pool = nullptr;
@@ -58,6 +62,9 @@ struct VoxelBox {
 };
 
 inline VoxelBox whole_volume(glm::ivec3 dims) { return {glm::ivec3(0), dims}; }
+
+// Whether ShearWarpOptions::simd runs vector code on this CPU (else the scalar code).
+bool render_simd_available();
 
 // Base plane of the box's samples in common SBP coordinates (g.sbp_width x g.sbp_height),
 // transparent where the box has no samples. Float mode only.
