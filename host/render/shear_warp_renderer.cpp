@@ -13,6 +13,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace sepia {
 namespace {
@@ -335,6 +338,99 @@ bool cpu_has_avx2() {
 }
 #endif
 
+// Shading of n voxels into dst: the scalar reference, and eight voxels at a time (table
+// lookups by gather, the arithmetic of Mode::shade lane by lane in the same order, then
+// transposed to RGBA pixels).
+template <class Mode>
+void shade_scalar(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst, const FrameTables& t) {
+  for (int i = 0; i < n; ++i)
+    dst[i] = Mode::shade(v[i], t.alpha[v[i].alpha], t.shade[shade_index(v[i].normal)]);
+}
+
+#if defined(SEPIA_AVX2)
+// min(c * sx + sy, 1) * a, as shaded_colour() and Mode::shade, eight lanes
+SEPIA_TARGET_AVX2 inline __m256 shade8(__m256i c, __m256 sx, __m256 sy, __m256 a) {
+  const __m256 f = _mm256_cvtepi32_ps(c);
+  return _mm256_mul_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(f, sx), sy), _mm256_set1_ps(1.0f)),
+                       a);
+}
+
+// std::lround(clamp(x, 0, 1) * 4095) exactly, as FixedMode::shade's q(): the product is
+// >= 0, so truncate and add one where the fraction (exact in float) is at least one half
+SEPIA_TARGET_AVX2 inline __m256i q12(__m256 x) {
+  x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)),
+                    _mm256_set1_ps(4095.0f));
+  const __m256i k = _mm256_cvttps_epi32(x);
+  const __m256 f = _mm256_sub_ps(x, _mm256_cvtepi32_ps(k));
+  const __m256i up = _mm256_castps_si256(_mm256_cmp_ps(f, _mm256_set1_ps(0.5f), _CMP_GE_OQ));
+  return _mm256_sub_epi32(k, up);
+}
+
+template <class Mode>
+SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
+                                  const FrameTables& t) {
+  static_assert(sizeof(ClassifiedVoxel) == 8);
+  const float* shade = &t.shade[0].x;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
+    const __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
+    const __m256i x1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4));
+    const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    const __m256i y0 = _mm256_permutevar8x32_epi32(x0, order);  // lo 0-3 | hi 0-3
+    const __m256i y1 = _mm256_permutevar8x32_epi32(x1, order);  // lo 4-7 | hi 4-7
+    const __m256i lo = _mm256_permute2x128_si256(y0, y1, 0x20);
+    const __m256i hi = _mm256_permute2x128_si256(y0, y1, 0x31);
+    const __m256i byte = _mm256_set1_epi32(0xff);
+    const __m256i ai = _mm256_and_si256(lo, _mm256_set1_epi32(0xffff));
+    __m256i ni = _mm256_srli_epi32(lo, 16);
+    const __m256i none = _mm256_cmpeq_epi32(ni, _mm256_set1_epi32(kNoNormal));
+    ni = _mm256_blendv_epi8(ni, _mm256_set1_epi32(kNormalCodes), none);  // shade_index
+    const __m256 a = _mm256_i32gather_ps(t.alpha.data(), ai, 4);
+    const __m256i n2 = _mm256_slli_epi32(ni, 1);
+    const __m256 sx = _mm256_i32gather_ps(shade, n2, 4);
+    const __m256 sy = _mm256_i32gather_ps(shade + 1, n2, 4);
+    const __m256 r = shade8(_mm256_and_si256(hi, byte), sx, sy, a);
+    const __m256 g = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 8), byte), sx, sy, a);
+    const __m256 b = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 16), byte), sx, sy, a);
+    // transpose: p_q holds pixels q (low half) and q + 4 (high half)
+    const __m256 t0 = _mm256_unpacklo_ps(r, g), t1 = _mm256_unpackhi_ps(r, g);
+    const __m256 t2 = _mm256_unpacklo_ps(b, a), t3 = _mm256_unpackhi_ps(b, a);
+    const __m256 p[4] = {_mm256_shuffle_ps(t0, t2, 0x44), _mm256_shuffle_ps(t0, t2, 0xee),
+                         _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xee)};
+    if constexpr (std::is_same_v<Mode, FloatMode>) {
+      float* d = &dst[i].x;
+      _mm256_storeu_ps(d, _mm256_permute2f128_ps(p[0], p[1], 0x20));
+      _mm256_storeu_ps(d + 8, _mm256_permute2f128_ps(p[2], p[3], 0x20));
+      _mm256_storeu_ps(d + 16, _mm256_permute2f128_ps(p[0], p[1], 0x31));
+      _mm256_storeu_ps(d + 24, _mm256_permute2f128_ps(p[2], p[3], 0x31));
+    } else {
+      const __m256i A = _mm256_packus_epi32(q12(p[0]), q12(p[1]));  // pixels 0 1 | 4 5
+      const __m256i B = _mm256_packus_epi32(q12(p[2]), q12(p[3]));  // pixels 2 3 | 6 7
+      auto* d = reinterpret_cast<__m128i*>(dst + i);
+      _mm_storeu_si128(d, _mm256_castsi256_si128(A));
+      _mm_storeu_si128(d + 1, _mm256_castsi256_si128(B));
+      _mm_storeu_si128(d + 2, _mm256_extracti128_si256(A, 1));
+      _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
+    }
+  }
+  shade_scalar<Mode>(v + i, n - i, dst + i, t);
+}
+#endif
+
+template <class Mode>
+using ShadeFn = void (*)(const ClassifiedVoxel*, int, typename Mode::Vox*, const FrameTables&);
+
+template <class Mode>
+ShadeFn<Mode> shade_function(bool simd) {
+#if defined(SEPIA_AVX2)
+  if (simd && cpu_has_avx2()) return shade_avx2<Mode>;
+#else
+  (void)simd;
+#endif
+  return shade_scalar<Mode>;
+}
+
 template <class Mode>
 using SpanFn = void (*)(const Span<Mode>&, int, int);
 
@@ -393,12 +489,13 @@ inline int find_open(int* next, int u) {
 // through the band's next-open links, so voxels hidden behind terminated rays are never
 // shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel lists).
 template <class Mode>
-void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
+__attribute__((noinline)) void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
                 int dj, int v0, int v1, int* next_rows, int W, std::vector<typename Mode::Vox>& buf,
                 Interval* shaded) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
+  const ShadeFn<Mode> shade = shade_function<Mode>(job.simd);
   for (int r = 0; r < rows; ++r) {
     const int j = j_first + r;
     if (j < 0 || j >= ax.n.y) continue;
@@ -419,10 +516,7 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
       if (b >= e || (ert && e <= need_from)) return;  // the whole run is hidden
       int first = e, last = b;
       auto shade_span = [&](int from, int to) {  // voxels [from, to) of this run
-        for (int i = from; i < to; ++i) {
-          const ClassifiedVoxel& v = run_voxels[i - run.begin];
-          dst[i] = Mode::shade(v, t.alpha[v.alpha], t.shade[shade_index(v.normal)]);
-        }
+        shade(run_voxels + (from - run.begin), to - from, dst + from, t);
         first = std::min(first, from);
         last = to;
       };
