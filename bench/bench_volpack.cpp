@@ -434,18 +434,19 @@ int main(int argc, char** argv) {
         "PSNR vs float64 reference over %d views (mean / worst): ours %.2f / %.2f dB, VolPack %.2f "
         "/ %.2f dB\n",
         n, sum_ours / n, min_ours, sum_vp / n, min_vp);
-    // The issue's aim, judged on this run: at least VolPack's frames/s with an image no
-    // worse against the reference, ours at its fastest float setting (all threads or one:
-    // on a shared machine the second core is not always free); per core for the record.
+    // The aim (issue 15), judged on this run: at least twice VolPack's frames/s with an
+    // image no worse against the reference, ours at its fastest float setting (all threads
+    // or one: on a shared machine the second core is not always free); per core for the
+    // record.
     const bool one_faster = t1.wall < to.wall;
-    const double ratio = (frames / std::min(to.wall, t1.wall)) / vp_fps,
-                 per_core = tv.cpu / t1.cpu;
-    const bool met = ratio >= 1.0 && sum_ours >= sum_vp;
+    const double ratio = (frames / std::min(to.wall, t1.wall)) / vp_fps, per_core = tv.cpu / t1.cpu;
+    const bool met = ratio >= 2.0 && sum_ours >= sum_vp;
     std::printf(
-        "aim (ours >= VolPack in frames/s, image no worse): %s: %.2f x VolPack's frames/s "
-        "(float, %s), %.2f x per core (CPU time, 1 thread); %.1f dB against VolPack's %.1f dB\n",
+        "aim (ours >= 2 x VolPack in frames/s, image no worse): %s: %.2f x VolPack's frames/s "
+        "(float, %s), %.2f x per core (CPU time, 1 thread); %.1f dB against VolPack's %.1f dB; "
+        "fixed mode %.2f x\n",
         met ? "met" : "NOT met", ratio, one_faster ? "1 thread" : n_threads.c_str(), per_core,
-        sum_ours / n, sum_vp / n);
+        sum_ours / n, sum_vp / n, (frames / tfx.wall) / vp_fps);
 
     // Part 2: 256^3 with nothing to skip
     RenderSettings bs = rs;
@@ -473,6 +474,13 @@ int main(int argc, char** argv) {
         "30)\n",
         big_prep, best_sbp * 1e3, samples / best_sbp / 1e6, samples / best_sbp / 500e6,
         best_frame * 1e3, 1.0 / best_frame);
+    // The second aim: 256^3 with nothing to skip at 1 G samples/s on 2 cores, twice the
+    // VolumePro 500's 500 M.
+    const double rate = samples / best_sbp;
+    std::printf(
+        "aim (256^3, nothing to skip, >= 1 G samples/s on %d threads): %s: %.0f M samples/s "
+        "(VolumePro 500: 500 M)\n",
+        resolve_threads(threads), rate >= 1e9 ? "met" : "NOT met", rate / 1e6);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_volpack: %s\n", e.what());
     return 1;

@@ -174,7 +174,8 @@ TEST_CASE("a render does not depend on what its threads rendered before", "[shea
       rs.mode = mode;
       const ViewParams view{30, 20};
       const ImageRgba8 first = render_final(a, view, rs);
-      for (const ViewParams& v : {ViewParams{100, 40}, ViewParams{0, 44.5}, ViewParams{90, -45.5}}) {
+      for (const ViewParams& v :
+           {ViewParams{100, 40}, ViewParams{0, 44.5}, ViewParams{90, -45.5}}) {
         other.mode = mode == RenderMode::Float ? RenderMode::Fixed : RenderMode::Float;
         (void)render_final(b, v, other);
         (void)render_final(a, v, rs);
@@ -248,9 +249,10 @@ TEST_CASE("default scene: 128^3 phantom at 256x256 well under a second", "[shear
 // scalar reference: the same base planes bit for bit, in both modes, with and without
 // supersampling (the two-slice path) and early termination, for the whole volume and for
 // a subvolume box (ownership at both box faces), over views of every principal axis.
-TEST_CASE("vector compositing gives the scalar path's base planes bit for bit", "[shear_warp][simd]") {
+TEST_CASE("vector compositing gives the scalar path's base planes bit for bit",
+          "[shear_warp][simd]") {
   WARN("vector compositing " << (render_simd_available() ? "available (AVX2)"
-                                                          : "not available: scalar both times"));
+                                                         : "not available: scalar both times"));
   RenderSettings rs;
   int planes = 0;
   for (const char* name : {"phantom", "marschner-lobb"}) {
@@ -258,16 +260,15 @@ TEST_CASE("vector compositing gives the scalar path's base planes bit for bit", 
     for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{100, 40}, ViewParams{0, 45.5},
                                    ViewParams{200, -60}, ViewParams{135.5, 0}}) {
       const FrameGeometry g = factorize(s, view, rs);
-      for (const VoxelBox& box :
-           {whole_volume(g.dims), VoxelBox{g.dims / 3, g.dims - g.dims / 5}})
+      for (const VoxelBox& box : {whole_volume(g.dims), VoxelBox{g.dims / 3, g.dims - g.dims / 5}})
         for (int ss : {1, 2})
           for (double ert : {0.95, 1.0}) {
             ShearWarpOptions o;
             o.supersample = ss;
             o.early_termination = ert;
             o.threads = 1;
-            INFO(name << " view " << view.yaw_deg << "," << view.pitch_deg << " box lo "
-                      << box.lo.x << " supersample " << ss << " termination " << ert);
+            INFO(name << " view " << view.yaw_deg << "," << view.pitch_deg << " box lo " << box.lo.x
+                      << " supersample " << ss << " termination " << ert);
             o.simd = false;
             const ImageRgbaF fs = render_sbp_float(s.classified, g, box, s.shading, o);
             o.mode = RenderMode::Fixed;

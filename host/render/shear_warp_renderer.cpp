@@ -43,8 +43,9 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
   for (int a = 0; a < 4096; ++a) {
     // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
     const float x = len * log1m[a];
-    t.alpha[a] = x > -1.0f / 64.0f ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
-                                   : 1.0f - std::exp(x);
+    t.alpha[a] = x > -1.0f / 64.0f
+                     ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
+                     : 1.0f - std::exp(x);
   }
   t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
   // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
@@ -130,8 +131,8 @@ struct FloatMode {
     uint32_t rgbx;
     std::memcpy(&rgbx, &v.r, 4);
     const __m128i zero = _mm_setzero_si128();
-    const __m128i c32 =
-        _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(rgbx)), zero), zero);
+    const __m128i c32 = _mm_unpacklo_epi16(
+        _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(rgbx)), zero), zero);
     __m128 c = _mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(c32), _mm_set1_ps(sh.x)), _mm_set1_ps(sh.y));
     c = _mm_min_ps(c, _mm_set1_ps(1.0f));
     // alpha lane: 1, so that the product below is (c a, a)
@@ -217,8 +218,7 @@ struct FixedMode {
     const uint32_t inv = 65535u - acc.a;
     for (int c = 0; c < 4; ++c) {
       const uint32_t s16 = (static_cast<uint32_t>(s[c]) << 4) | (s[c] >> 8);
-      acc[c] = static_cast<uint16_t>(
-          golden::add_sat(acc[c], golden::mul_round(inv, s16, 16), 16));
+      acc[c] = static_cast<uint16_t>(golden::add_sat(acc[c], golden::mul_round(inv, s16, 16), 16));
     }
     return acc.a >= threshold;
   }
@@ -229,13 +229,54 @@ struct FixedMode {
 
 // One base-plane row's compositing over the pixels [b, e), all open: slice buffer rows
 // a0, a1 (and b0, b1 of the next slice when supersampling), indexed by pixel. A pixel
-// whose ray reaches the threshold is closed in the row's links (next[u] = u + 1) when
-// ert. The scalar loop is the reference; the vector ones do the same operations in the
-// same order on two pixels at once, so their images are the same bit for bit.
+// whose ray reaches the threshold is closed in the row's bit mask (close()) when ert. The scalar
+// loop is the reference; the vector ones do the same operations in the same order on two pixels at
+// once, so their images are the same bit for bit.
+template <class Mode>
+struct Span;
+
+// Per band row, one bit per pixel, set once the pixel's ray has ended (early
+// termination): word w holds pixels [64 w, 64 w + 64). Row pointers point at word 0; word
+// -1 is all ones (pixels left of the row count as closed, as a clamped search made them)
+// and the words past the row's width are zero (pixels right of it count as open).
+inline void close(uint64_t* closed, int u) { closed[u >> 6] |= uint64_t{1} << (u & 63); }
+
+// bits of pixels [p, p + 64), p >= -64
+inline uint64_t bits_at(const uint64_t* c, int p) {
+  const int w = p >> 6, o = p & 63;  // floor division, also for p < 0
+  return o == 0 ? c[w] : (c[w] >> o) | (c[w + 1] << (64 - o));
+}
+
+// Calls f(from, to) for each maximal stretch [from, to) of [b, e) whose bits are set in
+// mask(i), the bits of positions [i, i + 64): 64 positions a step, no branch per position.
+template <class Mask, class F>
+inline void for_each_stretch(int b, int e, Mask mask, F f) {
+  int ps = b, pe = b;  // the pending stretch, joined across steps
+  for (int i = b; i < e; i += 64) {
+    uint64_t m = mask(i);
+    if (e - i < 64) m &= (uint64_t{1} << (e - i)) - 1;
+    while (m) {
+      const int s0 = __builtin_ctzll(m);
+      const uint64_t rest = ~(m >> s0);
+      const int len = rest ? __builtin_ctzll(rest) : 64;
+      const int from = i + s0, to = from + len;
+      if (from == pe) {
+        pe = to;
+      } else {
+        if (pe > ps) f(ps, pe);
+        ps = from;
+        pe = to;
+      }
+      m = s0 + len >= 64 ? 0 : m & (~uint64_t{0} << (s0 + len));
+    }
+  }
+  if (pe > ps) f(ps, pe);
+}
+
 template <class Mode>
 struct Span {
   typename Mode::Acc* acc;
-  int* next;
+  uint64_t* closed;                             // the row's closed-pixel bits (ClosedRows)
   const typename Mode::Vox *a0, *a1, *b0, *b1;  // b0, b1: null without a second slice
   typename Mode::W w;
   decltype(Mode::threshold(0.0)) thr;
@@ -247,7 +288,7 @@ void composite_scalar(const Span<Mode>& sp, int b, int e) {
   for (int u = b; u < e; ++u) {
     typename Mode::Vox s = Mode::bilerp(sp.a0 + u, sp.a1 + u, sp.w);
     if (sp.b0) s = Mode::lerp_k(s, Mode::bilerp(sp.b0 + u, sp.b1 + u, sp.w), sp.w);
-    if (Mode::over(sp.acc[u], s, sp.thr) && sp.ert) sp.next[u] = u + 1;
+    if (Mode::over(sp.acc[u], s, sp.thr) && sp.ert) close(sp.closed, u);
   }
 }
 
@@ -289,8 +330,8 @@ SEPIA_TARGET_AVX2 void composite_float_avx2(const Span<FloatMode>& sp, int b, in
     a = a + (1.0f - aa) * s;
     std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
     if (sp.ert) {
-      if (a[3] >= sp.thr) sp.next[u] = u + 1;
-      if (a[7] >= sp.thr) sp.next[u + 1] = u + 2;
+      if (a[3] >= sp.thr) close(sp.closed, u);
+      if (a[7] >= sp.thr) close(sp.closed, u + 1);
     }
   }
   if (u < e) composite_scalar(sp, u, e);
@@ -325,8 +366,8 @@ SEPIA_TARGET_AVX2 void composite_fixed_avx2(const Span<FixedMode>& sp, int b, in
     const u16x8 a16 = __builtin_convertvector(a, u16x8);
     std::memcpy(static_cast<void*>(sp.acc + u), &a16, sizeof a16);
     if (sp.ert) {
-      if (a[3] >= sp.thr) sp.next[u] = u + 1;
-      if (a[7] >= sp.thr) sp.next[u + 1] = u + 2;
+      if (a[3] >= sp.thr) close(sp.closed, u);
+      if (a[7] >= sp.thr) close(sp.closed, u + 1);
     }
   }
   if (u < e) composite_scalar(sp, u, e);
@@ -469,29 +510,25 @@ struct Job {
 template <class Mode>
 struct BandScratch {
   std::vector<typename Mode::Vox> buf[2];
-  std::vector<int> next;  // per band row: W + 1 entries
+  std::vector<uint64_t> closed;  // per band row: closed_words(W) words (Span::closed)
   // per buffer row, the voxels [b, e) along i that this sample plane shaded (b >= e: none);
   // the buffer is zero outside them
   std::vector<Interval> shaded[2];
 };
 
-inline int find_open(int* next, int u) {
-  while (next[u] != u) {
-    next[u] = next[next[u]];
-    u = next[u];
-  }
-  return u;
-}
+// words per band row of the closed-pixel bits: one before, two after the row's width
+inline size_t closed_words(int W) { return static_cast<size_t>(W + 63) / 64 + 3; }
 
 // Shades the voxels of buffer rows [0, rows) (voxel rows j_first + r of slice k) that
 // some still-open pixel of this band will read: voxel (i, j) feeds pixels
-// u in {i - di - 1, i - di} of rows v in {j - dj - 1, j - dj}. Opaque pixels are found
-// through the band's next-open links, so voxels hidden behind terminated rays are never
-// shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel lists).
+// u in {i - di - 1, i - di} of rows v in {j - dj - 1, j - dj}. Opaque pixels are read
+// from the band's closed-pixel bits, 64 at a time, so voxels hidden behind terminated rays
+// are never shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel
+// lists).
 template <class Mode>
-__attribute__((noinline)) void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
-                int dj, int v0, int v1, int* next_rows, int W, std::vector<typename Mode::Vox>& buf,
-                Interval* shaded) {
+void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
+                int dj, int v0, int v1, uint64_t* closed_rows, int W,
+                std::vector<typename Mode::Vox>& buf, Interval* shaded) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
@@ -499,50 +536,39 @@ __attribute__((noinline)) void shade_rows(const Job& job, int k, int j_first, in
   for (int r = 0; r < rows; ++r) {
     const int j = j_first + r;
     if (j < 0 || j >= ax.n.y) continue;
-    // the (up to) two pixel rows this voxel row feeds, as next-open link arrays
-    int* links[2] = {nullptr, nullptr};
+    // the (up to) two pixel rows this voxel row feeds, as closed-pixel bits (one row twice
+    // if it feeds only one)
+    const uint64_t* rows_fed[2] = {nullptr, nullptr};
     int nl = 0;
     for (int v = j - dj - 1; v <= j - dj; ++v)
-      if (v >= v0 && v < v1) links[nl++] = next_rows + static_cast<size_t>(v - v0) * (W + 1);
+      if (v >= v0 && v < v1)
+        rows_fed[nl++] = closed_rows + static_cast<size_t>(v - v0) * closed_words(W) + 1;
     if (nl == 0) continue;
+    if (nl == 1) rows_fed[1] = rows_fed[0];
+    const uint64_t *c0 = rows_fed[0], *c1 = rows_fed[1];
     typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
-    // voxels below need_from feed only opaque pixels; [need_from, known_end) are needed
-    int need_from = std::numeric_limits<int>::min(), known_end = need_from;
+    // voxels [i, i + 64) that feed an open pixel: not both of pixels i - di - 1 and i - di
+    // closed in both rows
+    const auto needed = [&](int i) {
+      const int p = i - di - 1;
+      return ~(bits_at(c0, p) & bits_at(c1, p) & bits_at(c0, p + 1) & bits_at(c1, p + 1));
+    };
     auto fill = [&](const VoxelRun& run) {
       const ClassifiedVoxel* run_voxels = ax.packed.data() + run.offset;
       int b = std::max(run.begin, i_lo);
       int e = run.end;
       e = std::min(e, i_hi + 1);
-      if (b >= e || (ert && e <= need_from)) return;  // the whole run is hidden
+      if (b >= e) return;
       int first = e, last = b;
       auto shade_span = [&](int from, int to) {  // voxels [from, to) of this run
         shade(run_voxels + (from - run.begin), to - from, dst + from, t);
         first = std::min(first, from);
         last = to;
       };
-      if (!ert) {
+      if (!ert)
         shade_span(b, e);
-      } else {
-        int i = std::max(b, need_from);
-        while (i < e) {
-          if (i >= known_end) {
-            // the first pixel at or after the ones voxel i feeds that is open in either row,
-            // then the stretch of pixels open in either row from there (up to the run's end)
-            int p = find_open(links[0], std::max(0, i - di - 1));
-            if (nl == 2) p = std::min(p, find_open(links[1], std::max(0, i - di - 1)));
-            int q = p + 1;
-            const int q_end = std::min(W, e - di);
-            while (q < q_end && (links[0][q] == q || (nl == 2 && links[1][q] == q))) ++q;
-            need_from = p + di;
-            known_end = q + di + 1;  // pixel q - 1 is fed by voxels q - 1 + di and q + di
-            i = std::max(i, need_from);
-            if (i >= e) break;
-          }
-          const int to = std::min(e, known_end);
-          shade_span(i, to);
-          i = to;
-        }
-      }
+      else
+        for_each_stretch(b, e, needed, shade_span);
       if (first < last) {
         shaded[r].b = std::min(shaded[r].b, first);
         shaded[r].e = last;  // runs come in ascending order
@@ -567,9 +593,9 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   for (int q = 0; q < (job.s > 1 ? 2 : 1); ++q)
     if (sc.buf[q].size() < static_cast<size_t>(band + 1) * W2)
       sc.buf[q].assign(static_cast<size_t>(band + 1) * W2, Vox(0));
-  sc.next.resize(static_cast<size_t>(band) * (W + 1));
-  for (int r = 0; r < band; ++r)
-    for (int u = 0; u <= W; ++u) sc.next[static_cast<size_t>(r) * (W + 1) + u] = u;
+  const size_t cw = closed_words(W);
+  sc.closed.assign(static_cast<size_t>(band) * cw, 0);
+  for (int r = 0; r < band; ++r) sc.closed[static_cast<size_t>(r) * cw] = ~uint64_t{0};
   const auto thr = Mode::threshold(job.threshold);
   const bool ert = job.threshold < 1.0;
   const int m_lo = job.lo.z * job.s, m_hi = job.hi.z * job.s;  // planes [m_lo, m_hi)
@@ -601,7 +627,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       if (slices[q] < 0) continue;
       sc.shaded[q].assign(static_cast<size_t>(rows), Interval{std::numeric_limits<int>::max(), 0});
       shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
-                       sc.next.data() + static_cast<size_t>(vA - v0) * (W + 1), W, sc.buf[q],
+                       sc.closed.data() + static_cast<size_t>(vA - v0) * cw, W, sc.buf[q],
                        sc.shaded[q].data());
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
@@ -628,26 +654,22 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
         ue = std::min(uB, e - di);
         if (ub >= ue) continue;
       }
-      int* next = sc.next.data() + static_cast<size_t>(v - v0) * (W + 1);
+      uint64_t* closed = sc.closed.data() + static_cast<size_t>(v - v0) * cw + 1;
       typename Mode::Acc* orow = out + static_cast<size_t>(v) * W;
       const Vox* a0 = sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + di;  // index by u
       const Vox* a1 = a0 + W2;
       const Vox* b0 = two ? sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di : nullptr;
       const Vox* b1 = two ? b0 + W2 : nullptr;
-      const Span<Mode> sp{orow, next, a0, a1, b0, b1, w, thr, ert};
+      const Span<Mode> sp{orow, closed, a0, a1, b0, b1, w, thr, ert};
       if (!ert) {
         composite(sp, ub, ue);
         continue;
       }
-      // stretches of open pixels, each composited in one call (rays that end in it are
-      // closed in the links, which the next stretch's search then skips)
-      for (int u = find_open(next, ub); u < ue;) {
-        int q = u + 1;
-        while (q < ue && next[q] == q) ++q;
-        composite(sp, u, q);
-        if (q >= ue) break;
-        u = find_open(next, q);
-      }
+      // stretches of open pixels, each composited in one call (a ray that ends in one is
+      // closed for the next sample plane)
+      for_each_stretch(
+          ub, ue, [&](int u) { return ~bits_at(closed, u); },
+          [&](int from, int to) { composite(sp, from, to); });
     }
     for (int q = 0; q < 2; ++q) {
       if (slices[q] < 0) continue;
