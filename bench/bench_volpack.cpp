@@ -188,11 +188,47 @@ ImageRgba8 opaque(const ImageRgba8& img) {
   return o;
 }
 
+// Part 2's volume: every voxel slightly opaque, so nothing is skipped and no ray ends.
+PreparedScene big_scene(const RenderSettings& rs) {
+  Volume big(256, 256, 256, 8);
+  for (int z = 0; z < 256; ++z)
+    for (int y = 0; y < 256; ++y)
+      for (int x = 0; x < 256; ++x)
+        big.at(x, y, z) =
+            static_cast<uint16_t>(128 + 100 * std::sin(x * 0.05) * std::cos(y * 0.07 + z * 0.03));
+  const TransferFunction tf =
+      make_piecewise_linear({{0.0, {0.8, 0.7, 0.6, 0.001}}, {1.0, {1.0, 1.0, 1.0, 0.003}}});
+  return prepare_scene(std::move(big), tf, rs);
+}
+
+// --profile: only our renders of one case, for valgrind --tool=callgrind (no VolPack, no
+// matching, no reference): brain (float) or brain-fixed renders the N views R times,
+// big renders part 2's frame R times.
+int run_profile(const std::string& what, int frames, int rounds, int threads) {
+  RenderSettings rs;
+  rs.image_width = rs.image_height = kImage;
+  rs.early_termination = 0.95;
+  rs.threads = threads;
+  if (what == "big") {
+    rs.early_termination = 1.0;
+    const PreparedScene s = big_scene(rs);
+    for (int r = 0; r < rounds; ++r) (void)render_final(s, ViewParams{20.0, 10.0}, rs);
+    return 0;
+  }
+  if (what == "brain-fixed") rs.mode = RenderMode::Fixed;
+  PreparedScene s = prepare_scene(load_volume(kBrain), default_transfer_function("brainsmall"), rs);
+  s.shading = volpack_example_shading();
+  for (int r = 0; r < rounds; ++r)
+    for (int k = 0; k < frames; ++k)
+      (void)render_final(s, our_view(s.volume, 130.0 + 360.0 * k / frames, -15.0), rs);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 36, rounds = 3, threads = 0;
-  std::string out_dir;
+  std::string out_dir, profile;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -207,13 +243,22 @@ int main(int argc, char** argv) {
       threads = std::stoi(next());
     else if (a == "--out")
       out_dir = next();
+    else if (a == "--profile")
+      profile = next();
     else {
       std::fprintf(stderr,
-                   "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n");
+                   "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n"
+                   "                     [--profile brain|brain-fixed|big]\n");
       return a == "--help" ? 0 : 2;
     }
   }
+  if (!profile.empty() && profile != "brain" && profile != "brain-fixed" && profile != "big") {
+    std::fprintf(stderr, "bench_volpack: --profile takes brain, brain-fixed or big, not %s\n",
+                 profile.c_str());
+    return 2;
+  }
   try {
+    if (!profile.empty()) return run_profile(profile, frames, rounds, threads);
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
     const Volume brain = load_volume(kBrain);
     std::printf(
@@ -389,32 +434,25 @@ int main(int argc, char** argv) {
         "PSNR vs float64 reference over %d views (mean / worst): ours %.2f / %.2f dB, VolPack %.2f "
         "/ %.2f dB\n",
         n, sum_ours / n, min_ours, sum_vp / n, min_vp);
-    // The issue's aim, judged on this run: at least VolPack's frames/s with an image no
-    // worse against the reference, ours at its fastest float setting (all threads or one:
-    // on a shared machine the second core is not always free); per core for the record.
+    // The aim (issue 15), judged on this run: at least twice VolPack's frames/s with an
+    // image no worse against the reference, ours at its fastest float setting (all threads
+    // or one: on a shared machine the second core is not always free); per core for the
+    // record.
     const bool one_faster = t1.wall < to.wall;
-    const double ratio = (frames / std::min(to.wall, t1.wall)) / vp_fps,
-                 per_core = tv.cpu / t1.cpu;
-    const bool met = ratio >= 1.0 && sum_ours >= sum_vp;
+    const double ratio = (frames / std::min(to.wall, t1.wall)) / vp_fps, per_core = tv.cpu / t1.cpu;
+    const bool met = ratio >= 2.0 && sum_ours >= sum_vp;
     std::printf(
-        "aim (ours >= VolPack in frames/s, image no worse): %s: %.2f x VolPack's frames/s "
-        "(float, %s), %.2f x per core (CPU time, 1 thread); %.1f dB against VolPack's %.1f dB\n",
+        "aim (ours >= 2 x VolPack in frames/s, image no worse): %s: %.2f x VolPack's frames/s "
+        "(float, %s), %.2f x per core (CPU time, 1 thread); %.1f dB against VolPack's %.1f dB; "
+        "fixed mode %.2f x\n",
         met ? "met" : "NOT met", ratio, one_faster ? "1 thread" : n_threads.c_str(), per_core,
-        sum_ours / n, sum_vp / n);
+        sum_ours / n, sum_vp / n, (frames / tfx.wall) / vp_fps);
 
     // Part 2: 256^3 with nothing to skip
-    Volume big(256, 256, 256, 8);
-    for (int z = 0; z < 256; ++z)
-      for (int y = 0; y < 256; ++y)
-        for (int x = 0; x < 256; ++x)
-          big.at(x, y, z) =
-              static_cast<uint16_t>(128 + 100 * std::sin(x * 0.05) * std::cos(y * 0.07 + z * 0.03));
-    TransferFunction tf =
-        make_piecewise_linear({{0.0, {0.8, 0.7, 0.6, 0.001}}, {1.0, {1.0, 1.0, 1.0, 0.003}}});
     RenderSettings bs = rs;
     bs.early_termination = 1.0;
     auto t0 = Clock::now();
-    const PreparedScene bigscene = prepare_scene(std::move(big), tf, bs);
+    const PreparedScene bigscene = big_scene(bs);
     const double big_prep = seconds_since(t0);
     const ViewParams bview{20.0, 10.0};
     const FrameGeometry g = factorize(bigscene, bview, bs);
@@ -436,6 +474,13 @@ int main(int argc, char** argv) {
         "30)\n",
         big_prep, best_sbp * 1e3, samples / best_sbp / 1e6, samples / best_sbp / 500e6,
         best_frame * 1e3, 1.0 / best_frame);
+    // The second aim: 256^3 with nothing to skip at 1 G samples/s on 2 cores, twice the
+    // VolumePro 500's 500 M.
+    const double rate = samples / best_sbp;
+    std::printf(
+        "aim (256^3, nothing to skip, >= 1 G samples/s on %d threads): %s: %.0f M samples/s "
+        "(VolumePro 500: 500 M)\n",
+        resolve_threads(threads), rate >= 1e9 ? "met" : "NOT met", rate / 1e6);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_volpack: %s\n", e.what());
     return 1;

@@ -41,7 +41,14 @@ def copy_tree(dst):
     src = os.path.join(dst, "src")
     files = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
                            cwd=ROOT, check=True, capture_output=True).stdout.split(b"\0")
-    for rel in (f.decode() for f in files if f):
+    tracked = {f.decode() for f in files if f}
+    # Files the tree no longer has go, so the scratch copy is the tree and nothing else.
+    for dirpath, _, names in os.walk(src):
+        for n in names:
+            rel = os.path.relpath(os.path.join(dirpath, n), src)
+            if rel not in tracked:
+                os.remove(os.path.join(dirpath, n))
+    for rel in tracked:
         a, b = os.path.join(ROOT, rel), os.path.join(src, rel)
         if not os.path.isfile(a):
             continue

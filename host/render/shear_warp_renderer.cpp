@@ -7,11 +7,15 @@
 #include <glm/gtc/type_precision.hpp>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "golden_blend.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__)
+#include <immintrin.h>
 #endif
 
 namespace sepia {
@@ -40,8 +44,9 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
   for (int a = 0; a < 4096; ++a) {
     // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
     const float x = len * log1m[a];
-    t.alpha[a] = x > -1.0f / 64.0f ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
-                                   : 1.0f - std::exp(x);
+    t.alpha[a] = x > -1.0f / 64.0f
+                     ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
+                     : 1.0f - std::exp(x);
   }
   t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
   // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
@@ -127,8 +132,8 @@ struct FloatMode {
     uint32_t rgbx;
     std::memcpy(&rgbx, &v.r, 4);
     const __m128i zero = _mm_setzero_si128();
-    const __m128i c32 =
-        _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(rgbx)), zero), zero);
+    const __m128i c32 = _mm_unpacklo_epi16(
+        _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(rgbx)), zero), zero);
     __m128 c = _mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(c32), _mm_set1_ps(sh.x)), _mm_set1_ps(sh.y));
     c = _mm_min_ps(c, _mm_set1_ps(1.0f));
     // alpha lane: 1, so that the product below is (c a, a)
@@ -214,8 +219,7 @@ struct FixedMode {
     const uint32_t inv = 65535u - acc.a;
     for (int c = 0; c < 4; ++c) {
       const uint32_t s16 = (static_cast<uint32_t>(s[c]) << 4) | (s[c] >> 8);
-      acc[c] = static_cast<uint16_t>(
-          golden::add_sat(acc[c], golden::mul_round(inv, s16, 16), 16));
+      acc[c] = static_cast<uint16_t>(golden::add_sat(acc[c], golden::mul_round(inv, s16, 16), 16));
     }
     return acc.a >= threshold;
   }
@@ -223,6 +227,271 @@ struct FixedMode {
     return t >= 1.0 ? 65536u : static_cast<uint32_t>(std::lround(std::max(0.0, t) * 65535.0));
   }
 };
+
+// One base-plane row's compositing over the pixels [b, e), all open: slice buffer rows
+// a0, a1 (and b0, b1 of the next slice when supersampling), indexed by pixel. A pixel
+// whose ray reaches the threshold is closed in the row's bit mask (close()) when ert. The scalar
+// loop is the reference; the vector ones do the same operations in the same order on two pixels at
+// once, so their images are the same bit for bit.
+template <class Mode>
+struct Span;
+
+// Per band row, one bit per pixel, set once the pixel's ray has ended (early
+// termination): word w holds pixels [64 w, 64 w + 64). Row pointers point at word 0; word
+// -1 is all ones (pixels left of the row count as closed, as a clamped search made them)
+// and the words past the row's width are zero (pixels right of it count as open).
+inline void close(uint64_t* closed, int u) { closed[u >> 6] |= uint64_t{1} << (u & 63); }
+
+// bits of pixels [p, p + 64), p >= -64
+inline uint64_t bits_at(const uint64_t* c, int p) {
+  const int w = p >> 6, o = p & 63;  // floor division, also for p < 0
+  return o == 0 ? c[w] : (c[w] >> o) | (c[w + 1] << (64 - o));
+}
+
+// Calls f(from, to) for each maximal stretch [from, to) of [b, e) whose bits are set in
+// mask(i), the bits of positions [i, i + 64): 64 positions a step, no branch per position.
+template <class Mask, class F>
+inline void for_each_stretch(int b, int e, Mask mask, F f) {
+  int ps = b, pe = b;  // the pending stretch, joined across steps
+  for (int i = b; i < e; i += 64) {
+    uint64_t m = mask(i);
+    if (e - i < 64) m &= (uint64_t{1} << (e - i)) - 1;
+    while (m) {
+      const int s0 = __builtin_ctzll(m);
+      const uint64_t rest = ~(m >> s0);
+      const int len = rest ? __builtin_ctzll(rest) : 64;
+      const int from = i + s0, to = from + len;
+      if (from == pe) {
+        pe = to;
+      } else {
+        if (pe > ps) f(ps, pe);
+        ps = from;
+        pe = to;
+      }
+      m = s0 + len >= 64 ? 0 : m & (~uint64_t{0} << (s0 + len));
+    }
+  }
+  if (pe > ps) f(ps, pe);
+}
+
+template <class Mode>
+struct Span {
+  typename Mode::Acc* acc;
+  uint64_t* closed;                             // the row's closed-pixel bits (ClosedRows)
+  const typename Mode::Vox *a0, *a1, *b0, *b1;  // b0, b1: null without a second slice
+  typename Mode::W w;
+  decltype(Mode::threshold(0.0)) thr;
+  bool ert;
+};
+
+template <class Mode>
+void composite_scalar(const Span<Mode>& sp, int b, int e) {
+  for (int u = b; u < e; ++u) {
+    typename Mode::Vox s = Mode::bilerp(sp.a0 + u, sp.a1 + u, sp.w);
+    if (sp.b0) s = Mode::lerp_k(s, Mode::bilerp(sp.b0 + u, sp.b1 + u, sp.w), sp.w);
+    if (Mode::over(sp.acc[u], s, sp.thr) && sp.ert) close(sp.closed, u);
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SEPIA_AVX2 1
+// GCC vector extensions, compiled for AVX2 in the functions marked so (no FMA: a fused
+// multiply-add rounds once, the scalar code twice, and the images would differ).
+typedef float f32x8 __attribute__((vector_size(32)));
+typedef int32_t i32x8 __attribute__((vector_size(32)));
+typedef uint32_t u32x8 __attribute__((vector_size(32)));
+typedef uint16_t u16x8 __attribute__((vector_size(16)));
+#define SEPIA_TARGET_AVX2 __attribute__((target("avx2")))
+
+// two RGBA float pixels (8 floats) from p, p + 1
+SEPIA_TARGET_AVX2 inline f32x8 load2(const glm::vec4* p) {
+  f32x8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+SEPIA_TARGET_AVX2 inline f32x8 bilerp2(const glm::vec4* r0, const glm::vec4* r1, f32x8 w00,
+                                       f32x8 w10, f32x8 w01, f32x8 w11) {
+  f32x8 s = load2(r0) * w00;
+  s = s + load2(r0 + 1) * w10;
+  s = s + load2(r1) * w01;
+  s = s + load2(r1 + 1) * w11;
+  return s;
+}
+
+template <bool Two>
+SEPIA_TARGET_AVX2 void composite_float_avx2(const Span<FloatMode>& sp, int b, int e) {
+  const f32x8 w00 = f32x8{} + sp.w.w00, w10 = f32x8{} + sp.w.w10, w01 = f32x8{} + sp.w.w01,
+              w11 = f32x8{} + sp.w.w11, wk = f32x8{} + sp.w.wk;
+  int u = b;
+  for (; u + 2 <= e; u += 2) {
+    f32x8 s = bilerp2(sp.a0 + u, sp.a1 + u, w00, w10, w01, w11);
+    if (Two) s = s + (bilerp2(sp.b0 + u, sp.b1 + u, w00, w10, w01, w11) - s) * wk;
+    f32x8 a = load2(sp.acc + u);
+    const f32x8 aa = __builtin_shuffle(a, i32x8{3, 3, 3, 3, 7, 7, 7, 7});
+    a = a + (1.0f - aa) * s;
+    std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
+    if (sp.ert) {
+      if (a[3] >= sp.thr) close(sp.closed, u);
+      if (a[7] >= sp.thr) close(sp.closed, u + 1);
+    }
+  }
+  if (u < e) composite_scalar(sp, u, e);
+}
+
+// two 12-bit (voxel) or 16-bit (accumulator) pixels, widened to 32 bits a channel
+SEPIA_TARGET_AVX2 inline u32x8 load2(const glm::u16vec4* p) {
+  u16x8 v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, u32x8);
+}
+SEPIA_TARGET_AVX2 inline u32x8 bilerp2(const glm::u16vec4* r0, const glm::u16vec4* r1,
+                                       const FixedMode::W& w) {
+  return (w.w00 * load2(r0) + w.w10 * load2(r0 + 1) + w.w01 * load2(r1) + w.w11 * load2(r1 + 1) +
+          32768u) >>
+         16;
+}
+
+template <bool Two>
+SEPIA_TARGET_AVX2 void composite_fixed_avx2(const Span<FixedMode>& sp, int b, int e) {
+  const FixedMode::W& w = sp.w;
+  int u = b;
+  for (; u + 2 <= e; u += 2) {
+    u32x8 s = bilerp2(sp.a0 + u, sp.a1 + u, w);
+    if (Two) s = ((256u - w.wk) * s + w.wk * bilerp2(sp.b0 + u, sp.b1 + u, w) + 128u) >> 8;
+    const u32x8 s16 = (s << 4) | (s >> 8);
+    u32x8 a = load2(sp.acc + u);
+    const u32x8 inv = 65535u - __builtin_shuffle(a, u32x8{3, 3, 3, 3, 7, 7, 7, 7});
+    const u32x8 t = inv * s16 + 32768u;  // golden::mul_round(inv, s16, 16), add_sat
+    a = a + ((t + (t >> 16)) >> 16);
+    a = a > 65535u ? u32x8{} + 65535u : a;
+    const u16x8 a16 = __builtin_convertvector(a, u16x8);
+    std::memcpy(static_cast<void*>(sp.acc + u), &a16, sizeof a16);
+    if (sp.ert) {
+      if (a[3] >= sp.thr) close(sp.closed, u);
+      if (a[7] >= sp.thr) close(sp.closed, u + 1);
+    }
+  }
+  if (u < e) composite_scalar(sp, u, e);
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#endif
+
+// Shading of n voxels into dst: the scalar reference, and eight voxels at a time (table
+// lookups by gather, the arithmetic of Mode::shade lane by lane in the same order, then
+// transposed to RGBA pixels).
+template <class Mode>
+void shade_scalar(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst, const FrameTables& t) {
+  for (int i = 0; i < n; ++i)
+    dst[i] = Mode::shade(v[i], t.alpha[v[i].alpha], t.shade[shade_index(v[i].normal)]);
+}
+
+#if defined(SEPIA_AVX2)
+// min(c * sx + sy, 1) * a, as shaded_colour() and Mode::shade, eight lanes
+SEPIA_TARGET_AVX2 inline __m256 shade8(__m256i c, __m256 sx, __m256 sy, __m256 a) {
+  const __m256 f = _mm256_cvtepi32_ps(c);
+  return _mm256_mul_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(f, sx), sy), _mm256_set1_ps(1.0f)),
+                       a);
+}
+
+// std::lround(clamp(x, 0, 1) * 4095) exactly, as FixedMode::shade's q(): the product is
+// >= 0, so truncate and add one where the fraction (exact in float) is at least one half
+SEPIA_TARGET_AVX2 inline __m256i q12(__m256 x) {
+  x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)),
+                    _mm256_set1_ps(4095.0f));
+  const __m256i k = _mm256_cvttps_epi32(x);
+  const __m256 f = _mm256_sub_ps(x, _mm256_cvtepi32_ps(k));
+  const __m256i up = _mm256_castps_si256(_mm256_cmp_ps(f, _mm256_set1_ps(0.5f), _CMP_GE_OQ));
+  return _mm256_sub_epi32(k, up);
+}
+
+template <class Mode>
+SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
+                                  const FrameTables& t) {
+  static_assert(sizeof(ClassifiedVoxel) == 8);
+  const float* shade = &t.shade[0].x;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
+    const __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
+    const __m256i x1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4));
+    const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    const __m256i y0 = _mm256_permutevar8x32_epi32(x0, order);  // lo 0-3 | hi 0-3
+    const __m256i y1 = _mm256_permutevar8x32_epi32(x1, order);  // lo 4-7 | hi 4-7
+    const __m256i lo = _mm256_permute2x128_si256(y0, y1, 0x20);
+    const __m256i hi = _mm256_permute2x128_si256(y0, y1, 0x31);
+    const __m256i byte = _mm256_set1_epi32(0xff);
+    const __m256i ai = _mm256_and_si256(lo, _mm256_set1_epi32(0xffff));
+    __m256i ni = _mm256_srli_epi32(lo, 16);
+    const __m256i none = _mm256_cmpeq_epi32(ni, _mm256_set1_epi32(kNoNormal));
+    ni = _mm256_blendv_epi8(ni, _mm256_set1_epi32(kNormalCodes), none);  // shade_index
+    const __m256 a = _mm256_i32gather_ps(t.alpha.data(), ai, 4);
+    const __m256i n2 = _mm256_slli_epi32(ni, 1);
+    const __m256 sx = _mm256_i32gather_ps(shade, n2, 4);
+    const __m256 sy = _mm256_i32gather_ps(shade + 1, n2, 4);
+    const __m256 r = shade8(_mm256_and_si256(hi, byte), sx, sy, a);
+    const __m256 g = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 8), byte), sx, sy, a);
+    const __m256 b = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 16), byte), sx, sy, a);
+    // transpose: p_q holds pixels q (low half) and q + 4 (high half)
+    const __m256 t0 = _mm256_unpacklo_ps(r, g), t1 = _mm256_unpackhi_ps(r, g);
+    const __m256 t2 = _mm256_unpacklo_ps(b, a), t3 = _mm256_unpackhi_ps(b, a);
+    const __m256 p[4] = {_mm256_shuffle_ps(t0, t2, 0x44), _mm256_shuffle_ps(t0, t2, 0xee),
+                         _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xee)};
+    if constexpr (std::is_same_v<Mode, FloatMode>) {
+      float* d = &dst[i].x;
+      _mm256_storeu_ps(d, _mm256_permute2f128_ps(p[0], p[1], 0x20));
+      _mm256_storeu_ps(d + 8, _mm256_permute2f128_ps(p[2], p[3], 0x20));
+      _mm256_storeu_ps(d + 16, _mm256_permute2f128_ps(p[0], p[1], 0x31));
+      _mm256_storeu_ps(d + 24, _mm256_permute2f128_ps(p[2], p[3], 0x31));
+    } else {
+      const __m256i A = _mm256_packus_epi32(q12(p[0]), q12(p[1]));  // pixels 0 1 | 4 5
+      const __m256i B = _mm256_packus_epi32(q12(p[2]), q12(p[3]));  // pixels 2 3 | 6 7
+      auto* d = reinterpret_cast<__m128i*>(dst + i);
+      _mm_storeu_si128(d, _mm256_castsi256_si128(A));
+      _mm_storeu_si128(d + 1, _mm256_castsi256_si128(B));
+      _mm_storeu_si128(d + 2, _mm256_extracti128_si256(A, 1));
+      _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
+    }
+  }
+  shade_scalar<Mode>(v + i, n - i, dst + i, t);
+}
+#endif
+
+template <class Mode>
+using ShadeFn = void (*)(const ClassifiedVoxel*, int, typename Mode::Vox*, const FrameTables&);
+
+template <class Mode>
+ShadeFn<Mode> shade_function(bool simd) {
+#if defined(SEPIA_AVX2)
+  if (simd && cpu_has_avx2()) return shade_avx2<Mode>;
+#else
+  (void)simd;
+#endif
+  return shade_scalar<Mode>;
+}
+
+template <class Mode>
+using SpanFn = void (*)(const Span<Mode>&, int, int);
+
+// The compositing function of a frame: scalar, or the vector code where the CPU has it.
+template <class Mode>
+SpanFn<Mode> span_function(bool simd, bool two) {
+#if defined(SEPIA_AVX2)
+  if (simd && cpu_has_avx2()) {
+    if constexpr (std::is_same_v<Mode, FloatMode>)
+      return two ? composite_float_avx2<true> : composite_float_avx2<false>;
+    else
+      return two ? composite_fixed_avx2<true> : composite_fixed_avx2<false>;
+  }
+#else
+  (void)simd;
+  (void)two;
+#endif
+  return composite_scalar<Mode>;
+}
 
 struct Interval {
   int b, e;
@@ -235,89 +504,73 @@ struct Job {
   glm::ivec3 lo, hi;  // ownership in (i, j, k), lo may be -1
   int s;
   bool ess;
+  bool simd;
   double threshold;
 };
 
 template <class Mode>
 struct BandScratch {
   std::vector<typename Mode::Vox> buf[2];
-  std::vector<int> next;  // per band row: W + 1 entries
+  std::vector<uint64_t> closed;  // per band row: closed_words(W) words (Span::closed)
   // per buffer row, the voxels [b, e) along i that this sample plane shaded (b >= e: none);
   // the buffer is zero outside them
   std::vector<Interval> shaded[2];
 };
 
-inline int find_open(int* next, int u) {
-  while (next[u] != u) {
-    next[u] = next[next[u]];
-    u = next[u];
-  }
-  return u;
-}
+// words per band row of the closed-pixel bits: one before, two after the row's width
+inline size_t closed_words(int W) { return static_cast<size_t>(W + 63) / 64 + 3; }
 
 // Shades the voxels of buffer rows [0, rows) (voxel rows j_first + r of slice k) that
 // some still-open pixel of this band will read: voxel (i, j) feeds pixels
-// u in {i - di - 1, i - di} of rows v in {j - dj - 1, j - dj}. Opaque pixels are found
-// through the band's next-open links, so voxels hidden behind terminated rays are never
-// shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel lists).
+// u in {i - di - 1, i - di} of rows v in {j - dj - 1, j - dj}. Opaque pixels are read
+// from the band's closed-pixel bits, 64 at a time, so voxels hidden behind terminated rays
+// are never shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel
+// lists).
 template <class Mode>
 void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
-                int dj, int v0, int v1, int* next_rows, int W, std::vector<typename Mode::Vox>& buf,
-                Interval* shaded, uint64_t& voxels_shaded) {
+                int dj, int v0, int v1, uint64_t* closed_rows, int W,
+                std::vector<typename Mode::Vox>& buf, Interval* shaded, uint64_t& voxels_shaded) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
+  const ShadeFn<Mode> shade = shade_function<Mode>(job.simd);
   for (int r = 0; r < rows; ++r) {
     const int j = j_first + r;
     if (j < 0 || j >= ax.n.y) continue;
-    // the (up to) two pixel rows this voxel row feeds, as next-open link arrays
-    int* links[2] = {nullptr, nullptr};
+    // the (up to) two pixel rows this voxel row feeds, as closed-pixel bits (one row twice
+    // if it feeds only one)
+    const uint64_t* rows_fed[2] = {nullptr, nullptr};
     int nl = 0;
     for (int v = j - dj - 1; v <= j - dj; ++v)
-      if (v >= v0 && v < v1) links[nl++] = next_rows + static_cast<size_t>(v - v0) * (W + 1);
+      if (v >= v0 && v < v1)
+        rows_fed[nl++] = closed_rows + static_cast<size_t>(v - v0) * closed_words(W) + 1;
     if (nl == 0) continue;
+    if (nl == 1) rows_fed[1] = rows_fed[0];
+    const uint64_t *c0 = rows_fed[0], *c1 = rows_fed[1];
     typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
-    // voxels below need_from feed only opaque pixels; [need_from, known_end) are needed
-    int need_from = std::numeric_limits<int>::min(), known_end = need_from;
+    // voxels [i, i + 64) that feed an open pixel: not both of pixels i - di - 1 and i - di
+    // closed in both rows
+    const auto needed = [&](int i) {
+      const int p = i - di - 1;
+      return ~(bits_at(c0, p) & bits_at(c1, p) & bits_at(c0, p + 1) & bits_at(c1, p + 1));
+    };
     auto fill = [&](const VoxelRun& run) {
       const ClassifiedVoxel* run_voxels = ax.packed.data() + run.offset;
       int b = std::max(run.begin, i_lo);
       int e = run.end;
       e = std::min(e, i_hi + 1);
-      if (b >= e || (ert && e <= need_from)) return;  // the whole run is hidden
+      if (b >= e) return;
       int first = e, last = b;
       auto shade_span = [&](int from, int to) {  // voxels [from, to) of this run
-        for (int i = from; i < to; ++i) {
-          const ClassifiedVoxel& v = run_voxels[i - run.begin];
-          dst[i] = Mode::shade(v, t.alpha[v.alpha], t.shade[shade_index(v.normal)]);
-        }
+        shade(run_voxels + (from - run.begin), to - from, dst + from, t);
         first = std::min(first, from);
         last = to;
         voxels_shaded += static_cast<uint64_t>(to - from);
       };
-      if (!ert) {
+      if (!ert)
         shade_span(b, e);
-      } else {
-        int i = std::max(b, need_from);
-        while (i < e) {
-          if (i >= known_end) {
-            // the first pixel at or after the ones voxel i feeds that is open in either row,
-            // then the stretch of pixels open in either row from there (up to the run's end)
-            int p = find_open(links[0], std::max(0, i - di - 1));
-            if (nl == 2) p = std::min(p, find_open(links[1], std::max(0, i - di - 1)));
-            int q = p + 1;
-            const int q_end = std::min(W, e - di);
-            while (q < q_end && (links[0][q] == q || (nl == 2 && links[1][q] == q))) ++q;
-            need_from = p + di;
-            known_end = q + di + 1;  // pixel q - 1 is fed by voxels q - 1 + di and q + di
-            i = std::max(i, need_from);
-            if (i >= e) break;
-          }
-          const int to = std::min(e, known_end);
-          shade_span(i, to);
-          i = to;
-        }
-      }
+      else
+        for_each_stretch(b, e, needed, shade_span);
       if (first < last) {
         shaded[r].b = std::min(shaded[r].b, first);
         shaded[r].e = last;  // runs come in ascending order
@@ -342,9 +595,9 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   for (int q = 0; q < (job.s > 1 ? 2 : 1); ++q)
     if (sc.buf[q].size() < static_cast<size_t>(band + 1) * W2)
       sc.buf[q].assign(static_cast<size_t>(band + 1) * W2, Vox(0));
-  sc.next.resize(static_cast<size_t>(band) * (W + 1));
-  for (int r = 0; r < band; ++r)
-    for (int u = 0; u <= W; ++u) sc.next[static_cast<size_t>(r) * (W + 1) + u] = u;
+  const size_t cw = closed_words(W);
+  sc.closed.assign(static_cast<size_t>(band) * cw, 0);
+  for (int r = 0; r < band; ++r) sc.closed[static_cast<size_t>(r) * cw] = ~uint64_t{0};
   const auto thr = Mode::threshold(job.threshold);
   const bool ert = job.threshold < 1.0;
   uint64_t samples = 0;  // a local, so the compositing loop keeps it in a register
@@ -377,11 +630,12 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       if (slices[q] < 0) continue;
       sc.shaded[q].assign(static_cast<size_t>(rows), Interval{std::numeric_limits<int>::max(), 0});
       shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
-                       sc.next.data() + static_cast<size_t>(vA - v0) * (W + 1), W, sc.buf[q],
+                       sc.closed.data() + static_cast<size_t>(vA - v0) * cw, W, sc.buf[q],
                        sc.shaded[q].data(), counts.voxels_shaded);
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
     if (!any) continue;
+    const SpanFn<Mode> composite = span_function<Mode>(job.simd, two);
     for (int v = vA; v < vB; ++v) {
       const int r = v - vA;  // buffer rows r and r + 1
       // The pixels [ub, ue) that read any shaded voxel: voxel i feeds pixels i - di - 1 and
@@ -403,20 +657,26 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
         ue = std::min(uB, e - di);
         if (ub >= ue) continue;
       }
-      int* next = sc.next.data() + static_cast<size_t>(v - v0) * (W + 1);
+      uint64_t* closed = sc.closed.data() + static_cast<size_t>(v - v0) * cw + 1;
       typename Mode::Acc* orow = out + static_cast<size_t>(v) * W;
       const Vox* a0 = sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + di;  // index by u
       const Vox* a1 = a0 + W2;
       const Vox* b0 = two ? sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di : nullptr;
       const Vox* b1 = two ? b0 + W2 : nullptr;
-      int u = ert ? find_open(next, ub) : ub;
-      while (u < ue) {
-        ++samples;
-        Vox s = Mode::bilerp(a0 + u, a1 + u, w);
-        if (two) s = Mode::lerp_k(s, Mode::bilerp(b0 + u, b1 + u, w), w);
-        if (Mode::over(orow[u], s, thr) && ert) next[u] = u + 1;
-        u = ert ? find_open(next, u + 1) : u + 1;
+      const Span<Mode> sp{orow, closed, a0, a1, b0, b1, w, thr, ert};
+      if (!ert) {
+        composite(sp, ub, ue);
+        samples += static_cast<uint64_t>(ue - ub);
+        continue;
       }
+      // stretches of open pixels, each composited in one call (a ray that ends in one is
+      // closed for the next sample plane)
+      for_each_stretch(
+          ub, ue, [&](int u) { return ~bits_at(closed, u); },
+          [&](int from, int to) {
+            composite(sp, from, to);
+            samples += static_cast<uint64_t>(to - from);
+          });
     }
     for (int q = 0; q < 2; ++q) {
       if (slices[q] < 0) continue;
@@ -455,6 +715,7 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   }
   job.s = opt.supersample;
   job.ess = opt.empty_space_skipping;
+  job.simd = opt.simd;
   job.threshold = opt.early_termination;
   const int threads = resolve_threads(opt.threads);
   const int band_h = std::max(4, std::min(32, H / (4 * threads) + 1));
@@ -478,6 +739,14 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
 }
 
 }  // namespace
+
+bool render_simd_available() {
+#if defined(SEPIA_AVX2)
+  return cpu_has_avx2();
+#else
+  return false;
+#endif
+}
 
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                             const ShadingParams& shading, const ShearWarpOptions& opt) {

@@ -56,6 +56,12 @@ struct ShearWarpOptions {
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
   int threads = 0;  // 0: all hardware threads
+  // Vector code (AVX2, chosen at run time where the CPU has it) for shading and
+  // compositing; false runs the scalar code, the reference. Both give the same base plane
+  // bit for bit in both modes (asserted in tests/test_shear_warp.cpp, "[simd]"). Off by
+  // default: on the machine of bench/README.md the vector path measured slower in float
+  // mode and no faster in fixed mode (see there).
+  bool simd = false;
   // If set and of at least `threads` threads, its workers run the bands instead of new
   // threads (parallel_tasks).
   WorkerPool* pool = nullptr;
@@ -68,6 +74,9 @@ struct VoxelBox {
 };
 
 inline VoxelBox whole_volume(glm::ivec3 dims) { return {glm::ivec3(0), dims}; }
+
+// Whether ShearWarpOptions::simd runs vector code on this CPU (else the scalar code).
+bool render_simd_available();
 
 // Base plane of the box's samples in common SBP coordinates (g.sbp_width x g.sbp_height),
 // transparent where the box has no samples. Float mode only.
