@@ -4,6 +4,7 @@
 //
 // The program has its own main() rather than libsystemc's, so that the command line is
 // checked (and --help printed) before SystemC initialises and prints its banner.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -71,47 +72,55 @@ int main(int argc, char** argv) {
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
-    sepia::SceneFrames sf = sepia::build_frames(opt);
-    if (opt.full_sbp) sepia::widen_to_full_sbp(sf.scenes);
-    const auto& frames = sf.scenes;
-    std::vector<sepia::PipelinePlan> plans;
-    std::vector<sepia::ImageRgba8> golden;
-    const auto g0 = std::chrono::steady_clock::now();
-    for (const auto& scene : frames) {
-      plans.push_back(sepia::plan_pipeline(scene, opt.topology == sepia::Topology::Chain));
-      golden.push_back(sepia::golden_compose_sbp(scene, plans.back()));
-    }
-    const double golden_wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
-
+    const sepia::RunScene scene(opt);
+    sepia::FrameDisplay display(opt, scene);
+    // The renderer in the loop: every host and the display take each frame once.
+    const bool golden = opt.fidelity == sepia::Fidelity::Golden;
+    sepia::RenderedFrames frames(opt.frames, opt.nodes, golden ? 1 : opt.nodes + 1,
+                                 [&](int f) { return scene.make_frame(f); });
     sepia::ClusterResult r;
     std::vector<std::string> trace_paths;
-    if (opt.fidelity == sepia::Fidelity::Golden) {
-      // The boards' path with no time, held against the pixel-wise composition above.
+    if (golden) {
+      // The boards' path with no time, held by the display against the pixel-wise
+      // composition.
       const auto b0 = std::chrono::steady_clock::now();
-      for (size_t f = 0; f < frames.size(); ++f) {
-        r.sbps.push_back(sepia::golden_board_pipeline(frames[f], plans[f]));
+      for (int f = 0; f < opt.frames; ++f) {
+        const sepia::ClusterFramePtr cf = frames.frame(f);
+        display.frame_done(*cf, sepia::golden_board_pipeline(cf->scene, cf->plan),
+                           sc_core::SC_ZERO_TIME);
       }
       r.sim_wall_seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
     } else {
       const sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
-      r = sepia::run_cluster(frames, plans, cfg, !opt.quiet);
+      r = sepia::run_cluster(frames, display, cfg, !opt.quiet);
+      // The SystemC run's own time: less the waits for the renderer (in the loop).
+      r.render_wait_seconds = frames.wait_seconds();
+      r.sim_wall_seconds = std::max(0.0, r.sim_wall_seconds - r.render_wait_seconds);
     }
 
     sepia::write_wave_saves(opt, trace_paths, r);
-    const sepia::DisplayResult display = sepia::show_frames(opt, sf, r.sbps, golden);
+    const sepia::DisplayResult& shown = display.result();
     const nlohmann::json speed = sepia::measure_simulation_speed(opt, r);
     sepia::RunTimes times;
     // Everything but writing report.json itself: parsing, rendering, the run, the
     // display's checks and PNGs, and the speed anchor.
     times.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    times.golden_wall_seconds = golden_wall;
+    times.golden_wall_seconds = shown.golden_wall_seconds;
     const nlohmann::json report =
-        sepia::make_report(opt, sf, r, display, trace_paths, speed, times);
-    sepia::write_report(opt, report, r, display, times);
-    return display.bitexact ? 0 : 1;
+        sepia::make_report(opt, scene, r, shown, trace_paths, speed, times);
+    sepia::write_report(opt, report, r, shown, times);
+    return shown.bitexact ? 0 : 1;
+  } catch (const sc_core::sc_report& e) {
+    // An exception out of a SystemC process (a frame the topology cannot composite)
+    // reaches here as a report: its message alone, on one line.
+    std::string msg = e.get_msg();
+    for (auto& ch : msg) {
+      if (ch == '\n') ch = ' ';
+    }
+    std::cerr << "sepia-sim: error: " << msg << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "sepia-sim: error: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,6 @@
 #include "sim_display.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,39 +10,46 @@
 
 namespace sepia {
 
-DisplayResult show_frames(const SimOptions& opt, const SceneFrames& sf,
-                          const std::vector<ImageRgba8>& sbps,
-                          const std::vector<ImageRgba8>& golden) {
+void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time&) {
   namespace fs = std::filesystem;
-  DisplayResult d;
-  auto out_path = [&](const char* stem, int f) {
+  const int f = cf.scene.frame;
+  auto out_path = [&](const char* stem) {
     char name[40];
     std::snprintf(name, sizeof name, "%s_%04d.png", stem, f);
-    return (fs::path(opt.out_dir) / name).string();
+    return (fs::path(opt_.out_dir) / name).string();
   };
-  for (int f = 0; f < opt.frames; ++f) {
-    const size_t i = static_cast<size_t>(f);
-    const ImageRgba8& sbp = sbps[i];
-    const bool same = sbp.px == golden[i].px;
-    d.bitexact = d.bitexact && same;
-    if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden model\n";
-    const std::string path = out_path("frame", f);
-    if (sf.geometry.empty()) {  // 'layers': the SBP is the image
-      write_png_over_black(sbp, path);
-    } else {
-      const ImageRgba8 final_image = warp_to_final(sbp, sf.geometry[i], opt.width, opt.height);
-      write_png_over_black(final_image, path);
-      if (opt.reference) {
-        const ImageRgba8 truth = reference_image(*sf.prepared, sf.views[i], sf.rs);
-        const std::string ref_path = out_path("reference", f);
-        write_png_over_black(truth, ref_path);
-        d.references.push_back(ref_path);
-        d.psnr_db.push_back(psnr(final_image, truth));
-      }
+  const auto g0 = std::chrono::steady_clock::now();
+  const ImageRgba8 golden = golden_compose_sbp(cf.scene, cf.plan);
+  d_.golden_wall_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+  const bool same = sbp.px == golden.px;
+  d_.bitexact = d_.bitexact && same;
+  if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden model\n";
+  d_.active_tiles.push_back(static_cast<int>(cf.active->size()));
+  const bool save = f >= opt_.save_first && f <= opt_.save_last;
+  if (!scene_.is_volume()) {  // 'layers': the SBP is the image
+    if (save) {
+      write_png_over_black(sbp, out_path("frame"));
+      d_.images.push_back(out_path("frame"));
     }
-    d.images.push_back(path);
+    return;
   }
-  return d;
+  const auto& vv = *std::static_pointer_cast<const VolumeView>(cf.host_data);
+  d_.principal_axis.push_back("xyz"[vv.geometry.axis]);
+  d_.yaw_deg.push_back(vv.view.yaw_deg);
+  const ImageRgba8 final_image = warp_to_final(sbp, vv.geometry, opt_.width, opt_.height);
+  if (save) {
+    write_png_over_black(final_image, out_path("frame"));
+    d_.images.push_back(out_path("frame"));
+  }
+  if (opt_.reference) {
+    const ImageRgba8 truth = reference_image(scene_.prepared(), vv.view, scene_.settings());
+    if (save) {
+      write_png_over_black(truth, out_path("reference"));
+      d_.references.push_back(out_path("reference"));
+    }
+    d_.psnr_db.push_back(psnr(final_image, truth));
+  }
 }
 
 }  // namespace sepia

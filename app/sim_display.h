@@ -1,12 +1,13 @@
-// sepia-sim's display: every frame's SBP checked bit for bit against the golden model,
-// warped into the final image (a PNG under --out), and held against the float64
-// reference render of the same view.
+// sepia-sim's display, a sink of the cluster's frames: each frame's SBP is checked bit for
+// bit against the golden model as it completes, warped into the final image (a PNG under
+// --out for the frames --save-frames names), and held against the float64 reference render
+// of the same view. Nothing but a few numbers a frame is kept.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "image.h"
+#include "frame_source.h"
 #include "sim_frames.h"
 #include "sim_options.h"
 
@@ -14,15 +15,26 @@ namespace sepia {
 
 struct DisplayResult {
   bool bitexact = true;             // every frame equal to the golden model's
-  std::vector<std::string> images;  // frame_NNNN.png
+  std::vector<std::string> images;  // frame_NNNN.png written
   std::vector<std::string> references;
-  std::vector<double> psnr_db;  // per frame, against the reference (empty without one)
+  std::vector<double> psnr_db;       // per frame, against the reference (empty without one)
+  std::vector<int> active_tiles;     // per frame
+  std::vector<char> principal_axis;  // per frame, 'x', 'y' or 'z' (volumes only)
+  std::vector<double> yaw_deg;       // per frame (volumes only)
+  double golden_wall_seconds = 0;    // the pixel-wise golden composition of every frame
 };
 
-// Writes the frames (and references) under opt.out_dir; names each frame that differs on
-// stderr. Throws if a PNG cannot be written.
-DisplayResult show_frames(const SimOptions& opt, const SceneFrames& sf,
-                          const std::vector<ImageRgba8>& sbps,
-                          const std::vector<ImageRgba8>& golden);
+class FrameDisplay final : public FrameSink {
+ public:
+  FrameDisplay(const SimOptions& opt, const RunScene& scene) : opt_(opt), scene_(scene) {}
+  // Throws if a PNG cannot be written; names a frame that differs on stderr.
+  void frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time& done) override;
+  const DisplayResult& result() const { return d_; }
+
+ private:
+  const SimOptions& opt_;
+  const RunScene& scene_;
+  DisplayResult d_;
+};
 
 }  // namespace sepia

@@ -1,36 +1,50 @@
-// sepia-sim's frames: the host side of a run, from the command line's scene to the
-// cluster's frames (and, for a volume, what the display needs to warp and check them).
+// sepia-sim's frames: the host side of a run, from the command line's scene to each of
+// the cluster's frames, made when the cluster asks for it (the renderer in the loop).
 #pragma once
 
 #include <memory>
 #include <string>
-#include <vector>
 
-#include "frame_scene.h"
+#include "frame_source.h"
 #include "sim_options.h"
 #include "volume_frames.h"
 
 namespace sepia {
 
-// What the host side produces for the run: the cluster's frames and, for a volume, what
-// the display needs to warp them and the reference to hold them against.
-struct SceneFrames {
-  std::string name;
-  std::vector<FrameScene> scenes;
-  // A volume's frames only (empty for 'layers'): each frame's view and factorization.
-  std::vector<ViewParams> views;
-  std::vector<FrameGeometry> geometry;
-  std::unique_ptr<PreparedScene> prepared;
-  RenderSettings rs;
+// What the host side keeps with a volume's frame (ClusterFrame::host_data): the display
+// warps with its factorization and renders the reference from its view.
+struct VolumeView {
+  ViewParams view;
+  FrameGeometry geometry;
 };
 
-// Renders (or, for 'layers', draws) every frame of the run. Throws on a bad volume file,
-// transfer function or partition.
-SceneFrames build_frames(const SimOptions& opt);
+// The run's scene, loaded and classified once; its frames are made one at a time.
+class RunScene {
+ public:
+  // Throws on a bad volume file, transfer function or partition.
+  explicit RunScene(const SimOptions& opt);
+
+  const std::string& name() const { return name_; }
+  bool is_volume() const { return prepared_ != nullptr; }
+  const PreparedScene& prepared() const { return *prepared_; }
+  const RenderSettings& settings() const { return rs_; }
+
+  // Frame f rendered (or, for 'layers', drawn), widened with --full-sbp and planned for
+  // the topology. Throws when the topology cannot composite it. Thread-safe.
+  ClusterFramePtr make_frame(int f) const;
+
+ private:
+  SimOptions opt_;
+  std::string name_;
+  std::unique_ptr<PreparedScene> prepared_;
+  RenderSettings rs_;
+  Partition partition_;
+  OrbitSpec orbit_;
+};
 
 // Every node's base plane widened to the whole SBP with transparent pixels: each node
 // then sends, and each board blends, every tile (--full-sbp, for measuring what the
 // touched region saves). The rendering, done before, is unchanged.
-void widen_to_full_sbp(std::vector<FrameScene>& scenes);
+void widen_to_full_sbp(FrameScene& scene);
 
 }  // namespace sepia

@@ -153,6 +153,10 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Boards to trace, comma-separated (default: 0); they run at rtl; needs --trace")
       ->delimiter(',')
       ->check(CLI::Range(0, 4095));
+  std::string save_frames = "all";
+  app.add_option("--save-frames", save_frames,
+                 "Frames whose final and reference PNGs are written: all, none, or A:B "
+                 "inclusive (every frame is still checked; for long runs)");
   app.add_option("--quantum", opts.quantum_cycles,
                  "Cycles the RTL runs between SystemC synchronisations (temporal decoupling)")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 30));
@@ -187,6 +191,16 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||
        opts.trace_first < 0 || opts.trace_last < opts.trace_first)) {
     err = "--trace-frames: '" + trace_frames + "' is not A:B with 0 <= A <= B (e.g. 2:3)";
+  }
+  if (save_frames == "none") {
+    opts.save_first = 1;
+    opts.save_last = 0;
+  } else if (save_frames != "all" &&
+             (!parse_int_pair(save_frames, ':', opts.save_first, opts.save_last) ||
+              opts.save_first < 0 || opts.save_last < opts.save_first)) {
+    if (err.empty()) {
+      err = "--save-frames: '" + save_frames + "' is not all, none or A:B with 0 <= A <= B";
+    }
   }
   if (err.empty() && opts.trace_path.empty() &&
       (!trace_frames.empty() || !opts.trace_boards.empty())) {

@@ -1,5 +1,7 @@
 #include "sim_report.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -32,13 +34,13 @@ double worst(const std::vector<double>& v) { return *std::min_element(v.begin(),
 
 }  // namespace
 
-nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const ClusterResult& r,
+nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const ClusterResult& r,
                            const DisplayResult& d, const std::vector<std::string>& trace_paths,
                            const nlohmann::json& speed, const RunTimes& times) {
   using nlohmann::json;
   json report;
   // the run
-  report["scene"] = sf.name;
+  report["scene"] = scene.name();
   report["partition"] = to_string(opt.partition);
   report["render_mode"] = to_string(opt.render_mode);
   report["frames"] = opt.frames;
@@ -61,13 +63,13 @@ nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const C
   report["bitexact_vs_golden"] = d.bitexact;
   // per frame
   json active = json::array();
-  for (const auto& scene : sf.scenes) active.push_back(active_tiles(scene).size());
+  for (int n : d.active_tiles) active.push_back(n);
   report["active_tiles_per_frame"] = active;
   json axes = json::array();
-  for (const auto& g : sf.geometry) axes.push_back(std::string(1, "xyz"[g.axis]));
+  for (char a : d.principal_axis) axes.push_back(std::string(1, a));
   report["principal_axis_per_frame"] = axes;
   json yaws = json::array();
-  for (const auto& v : sf.views) yaws.push_back(v.yaw_deg);
+  for (double y : d.yaw_deg) yaws.push_back(y);
   report["yaw_deg_per_frame"] = yaws;
   // the simulation's cost
   report["board_cycles"] = r.board_cycles;
@@ -76,6 +78,10 @@ nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const C
   report["sim_board_cycles_per_second"] =
       r.sim_wall_seconds > 0 ? r.board_cycles / r.sim_wall_seconds : 0.0;
   report["sim_wall_seconds"] = r.sim_wall_seconds;
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  report["peak_rss_mb"] = static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: kilobytes
+  report["render_wait_seconds"] = r.render_wait_seconds;
   report["simulation_speed"] = speed;
   report["golden_wall_seconds"] = times.golden_wall_seconds;
   // the simulated machine's timing (golden has none)
@@ -118,8 +124,8 @@ std::string write_report(const SimOptions& opt, const nlohmann::json& report,
         r.simulated_fps,
         r.simulated_fps_measured ? "measured at the display"
                                  : "derived from one frame: 1 / max(busiest, frame tick)",
-        r.tick_bound ? "bound by the frame tick" : "resource bound",
-        r.busiest_resource.c_str(), r.latency_ms.back(), 100 * r.link_utilization_max);
+        r.tick_bound ? "bound by the frame tick" : "resource bound", r.busiest_resource.c_str(),
+        r.latency_ms.back(), 100 * r.link_utilization_max);
   }
   std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
               static_cast<unsigned long long>(r.board_cycles), times.wall_seconds,

@@ -14,15 +14,15 @@
 namespace sepia {
 
 struct RunTimes {
-  double wall_seconds = 0.0;         // the whole run up to the display's checks
-  double golden_wall_seconds = 0.0;  // planning and the golden model's composition
+  double wall_seconds = 0.0;         // the whole run but writing report.json
+  double golden_wall_seconds = 0.0;  // the display's pixel-wise golden composition
 };
 
 // The rtl boards' simulation speed against a plain C++ loop around the same board, run
 // now (prints its line); null when no rtl board ran.
 nlohmann::json measure_simulation_speed(const SimOptions& opt, const ClusterResult& r);
 
-nlohmann::json make_report(const SimOptions& opt, const SceneFrames& sf, const ClusterResult& r,
+nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const ClusterResult& r,
                            const DisplayResult& d, const std::vector<std::string>& trace_paths,
                            const nlohmann::json& speed, const RunTimes& times);
 

@@ -31,7 +31,7 @@ CONFIGS = {
 
 # Keys that measure the host machine, not the simulated one.
 WALL_KEYS = {"wall_seconds", "sim_wall_seconds", "golden_wall_seconds",
-             "sim_board_cycles_per_second", "simulation_speed"}
+             "sim_board_cycles_per_second", "simulation_speed", "render_wait_seconds"}
 
 
 def run(args):
@@ -52,10 +52,14 @@ def run(args):
 
 def normalized(report, root):
     r = {k: v for k, v in report.items() if k not in WALL_KEYS}
+    # The resolved configuration as option -> value; an option only one side has (added
+    # since) is left out of the comparison.
+    if "config" in r:
+        r["config"] = dict(l.split("=", 1) for l in r["config"].splitlines() if "=" in l)
 
     def rel(v):
-        if isinstance(v, str) and v.startswith(root):
-            return os.path.relpath(v, root)
+        if isinstance(v, str) and root in v:
+            return v.replace(root, "OUT")
         if isinstance(v, list):
             return [rel(x) for x in v]
         if isinstance(v, dict):
@@ -92,6 +96,10 @@ def compare(args):
                 problems.append(f"{f} differs")
         ra = normalized(json.load(open(os.path.join(a, "report.json"))), os.path.abspath(a))
         rb = normalized(json.load(open(os.path.join(b, "report.json"))), os.path.abspath(b))
+        if isinstance(ra.get("config"), dict) and isinstance(rb.get("config"), dict):
+            both = set(ra["config"]) & set(rb["config"])
+            ra["config"] = {k: ra["config"][k] for k in both}
+            rb["config"] = {k: rb["config"][k] for k in both}
         for k in sorted(set(ra) | set(rb)):
             if ra.get(k, "<missing>") != rb.get(k, "<missing>"):
                 problems.append(f"report.json '{k}': {ra.get(k, '<missing>')} -> {rb.get(k, '<missing>')}")

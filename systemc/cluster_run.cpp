@@ -15,7 +15,6 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   const sc_core::sc_time period = cfg.host.frame_period;
   const auto& disp = top.display();
   ClusterResult r;
-  r.sbps = disp.sbps();
   std::vector<double> done_s;  // simulated time each frame completed
   for (int f = 0; f < nframes; ++f) {
     done_s.push_back(disp.completion_times()[static_cast<size_t>(f)].to_seconds());
@@ -64,25 +63,15 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
 
 }  // namespace
 
-std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& frames,
-                                                 const std::vector<PipelinePlan>& plans,
-                                                 const std::vector<ClusterConfig>& cfgs,
-                                                 bool progress) {
-  std::vector<ClusterJob> jobs;
-  for (const auto& c : cfgs) jobs.push_back(ClusterJob{&frames, &plans, c});
-  return run_clusters_lockstep(jobs, progress);
-}
-
-std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& jobs,
-                                                 bool progress) {
+std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jobs, bool progress) {
   using namespace sc_core;
   std::vector<std::unique_ptr<ClusterTop>> tops;
   int nframes = 0;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const std::string name = jobs.size() == 1 ? "cluster" : "cluster" + std::to_string(i);
     tops.push_back(
-        std::make_unique<ClusterTop>(name.c_str(), *jobs[i].frames, *jobs[i].plans, jobs[i].cfg));
-    nframes = std::max(nframes, static_cast<int>(jobs[i].frames->size()));
+        std::make_unique<ClusterTop>(name.c_str(), *jobs[i].frames, *jobs[i].sink, jobs[i].cfg));
+    nframes = std::max(nframes, jobs[i].frames->frame_count());
   }
   auto all_done = [&] {
     for (const auto& t : tops) {
@@ -116,21 +105,50 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& 
       throw std::runtime_error(
           "simulation stopped at " + sc_time_stamp().to_string() + " with the display holding " +
           std::to_string(tops[i]->display().completion_times().size()) + " of " +
-          std::to_string(jobs[i].frames->size()) + " frames (a hang or a lost tile)");
+          std::to_string(jobs[i].frames->frame_count()) + " frames (a hang or a lost tile)");
     }
   }
   std::vector<ClusterResult> results;
   for (size_t i = 0; i < tops.size(); ++i) {
-    results.push_back(measure(*tops[i], jobs[i].cfg, static_cast<int>(jobs[i].frames->size())));
+    results.push_back(measure(*tops[i], jobs[i].cfg, jobs[i].frames->frame_count()));
     results.back().sim_wall_seconds = wall;
   }
   return results;
+}
+
+std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& jobs,
+                                                 bool progress) {
+  std::vector<std::unique_ptr<FrameList>> lists;
+  std::vector<std::unique_ptr<FrameCollector>> sinks;
+  std::vector<StreamJob> streams;
+  for (const ClusterJob& j : jobs) {
+    lists.push_back(std::make_unique<FrameList>(*j.frames, *j.plans));
+    sinks.push_back(std::make_unique<FrameCollector>());
+    streams.push_back(StreamJob{lists.back().get(), sinks.back().get(), j.cfg});
+  }
+  std::vector<ClusterResult> results = run_streams_lockstep(streams, progress);
+  for (size_t i = 0; i < results.size(); ++i) results[i].sbps = sinks[i]->take();
+  return results;
+}
+
+std::vector<ClusterResult> run_clusters_lockstep(const std::vector<FrameScene>& frames,
+                                                 const std::vector<PipelinePlan>& plans,
+                                                 const std::vector<ClusterConfig>& cfgs,
+                                                 bool progress) {
+  std::vector<ClusterJob> jobs;
+  for (const auto& c : cfgs) jobs.push_back(ClusterJob{&frames, &plans, c});
+  return run_clusters_lockstep(jobs, progress);
 }
 
 ClusterResult run_cluster(const std::vector<FrameScene>& frames,
                           const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg,
                           bool progress) {
   return run_clusters_lockstep(frames, plans, {cfg}, progress).at(0);
+}
+
+ClusterResult run_cluster(FrameSource& frames, FrameSink& sink, const ClusterConfig& cfg,
+                          bool progress) {
+  return run_streams_lockstep({StreamJob{&frames, &sink, cfg}}, progress).at(0);
 }
 
 }  // namespace sepia

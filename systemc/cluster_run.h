@@ -27,10 +27,23 @@ struct ClusterResult {
   uint64_t packets = 0, contention_waits = 0;
   uint64_t handshake_violations = 0;  // AXI-Stream and credit rules the rtl boards broke
   double sim_wall_seconds = 0;        // wall time of the SystemC run alone
+  double render_wait_seconds = 0;     // of the run's wall time, waiting for frames to render
   int network_levels = 0;
 };
 
+// Frames rendered in the loop (frame_source.h): the hosts take each from `frames` at its
+// tick, the display hands each SBP to `sink` as it completes; r.sbps stays empty.
 // progress: print a line on stderr about once a second of wall time.
+ClusterResult run_cluster(FrameSource& frames, FrameSink& sink, const ClusterConfig& cfg,
+                          bool progress);
+struct StreamJob {
+  FrameSource* frames;
+  FrameSink* sink;
+  ClusterConfig cfg;
+};
+std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jobs, bool progress);
+
+// Frames made beforehand (tests): every SBP comes back in r.sbps.
 ClusterResult run_cluster(const std::vector<FrameScene>& frames,
                           const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg,
                           bool progress);

@@ -1,14 +1,13 @@
 #include "cluster_top.h"
 
-#include <stdexcept>
+#include <algorithm>
 
 namespace sepia {
 
-ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScene>& frames,
-                       const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg)
+ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
+                       const ClusterConfig& cfg)
     : sc_module(name) {
-  if (frames.empty()) throw std::invalid_argument("cluster: no frames");
-  const int nodes = static_cast<int>(frames[0].nodes.size());
+  const int nodes = frames.node_count();
   const int display_id = nodes;
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
 
@@ -27,58 +26,22 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
     }
   }
 
-  std::vector<std::vector<HostFrame>> host_frames(static_cast<size_t>(nodes));
-  std::vector<DisplayFrame> display_frames;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    const FrameScene& scene = frames[f];
-    const PipelinePlan& plan = plans.at(f);
-    if (static_cast<int>(scene.nodes.size()) != nodes) {
-      throw std::invalid_argument("cluster: frames differ in node count");
-    }
-    auto pixels = std::make_shared<std::vector<int>>();
-    for (int t = 0; t < scene.grid.count(); ++t) {
-      pixels->push_back(scene.grid.tile_width(t) * scene.grid.tile_height(t));
-    }
-    for (const PipelineStage& st : plan_stages(scene, plan)) {
-      const NodeBasePlane& bp = scene.nodes[static_cast<size_t>(st.node)];
-      auto c = std::make_shared<FrameConfig>();
-      c->frame = scene.frame;
-      c->net_tiles = st.net_tiles;
-      c->local_tiles = st.local_tiles;
-      c->tile_pixels = pixels;
-      c->tile_size = scene.grid.tile_size;
-      c->local_front = plan.local_front;
-      c->next_hop = st.next_hop < 0 ? display_id : st.next_hop;
-      HostFrame hf;
-      hf.samples = bp.samples;
-      for (int t : c->local_tiles) {
-        auto tile = std::make_shared<Tile>();
-        tile->frame = scene.frame;
-        tile->tile_id = t;
-        tile->px = bp_tile_pixels(bp, scene.grid, t);
-        hf.local_tiles.push_back(tile);
-      }
-      hf.config = c;
-      host_frames[static_cast<size_t>(st.node)].push_back(std::move(hf));
-    }
-    // What the last stage sends: every tile some node touches (active_tiles()).
-    auto active = std::make_shared<const std::vector<int>>(active_tiles(scene));
-    display_frames.push_back(DisplayFrame{scene.frame, scene.grid, active,
-                                          cfg.host.frame_period * static_cast<double>(f)});
-  }
-
   for (int n = 0; n < nodes; ++n) {
     const std::string id = std::to_string(n);
+    // A host may write later frames' CSRs before its board has taken this one's; it would
+    // wait only if its board fell 64 frames behind.
     csr_links_.push_back(std::make_unique<sc_core::sc_fifo<FrameConfigPtr>>(
-        ("csr" + id).c_str(), static_cast<int>(frames.size())));
+        ("csr" + id).c_str(), std::min(frames.frame_count(), 64)));
     hosts_.push_back(std::make_unique<HostNode>(
-        ("host" + id).c_str(), std::move(host_frames[static_cast<size_t>(n)]),
-        boards_[static_cast<size_t>(n)]->local_inbox(), cfg.host));
+        ("host" + id).c_str(), n, boards_[static_cast<size_t>(n)]->local_inbox(), cfg.host));
     hosts_.back()->csr_out(*csr_links_.back());
+    hosts_.back()->frames(frames);
     boards_[static_cast<size_t>(n)]->csr_in(*csr_links_.back());
   }
-  display_ = std::make_unique<DisplayNode>("display", network_->inbox(display_id),
-                                           std::move(display_frames));
+  display_ =
+      std::make_unique<DisplayNode>("display", network_->inbox(display_id), cfg.host.frame_period);
+  display_->frames(frames);
+  display_->sink(sink);
 }
 
 }  // namespace sepia

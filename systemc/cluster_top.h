@@ -10,7 +10,7 @@
 #include "board.h"
 #include "board_rtl.h"
 #include "display_node.h"
-#include "frame_scene.h"
+#include "frame_source.h"
 #include "host_node.h"
 #include "network.h"
 
@@ -26,9 +26,10 @@ struct ClusterConfig {
 
 class ClusterTop : public sc_core::sc_module {
  public:
-  // frames[f].nodes.size() boards; every frame must have the same node count.
-  ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScene>& frames,
-             const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg);
+  // frames.node_count() hosts and boards; the hosts and the display take their frames from
+  // `frames`, and the display hands each completed one to `sink`.
+  ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
+             const ClusterConfig& cfg);
 
   const DisplayNode& display() const { return *display_; }
   const Network& network() const { return *network_; }

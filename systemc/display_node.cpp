@@ -3,22 +3,25 @@
 namespace sepia {
 
 DisplayNode::DisplayNode(sc_core::sc_module_name name, TileMailbox& inbox,
-                         std::vector<DisplayFrame> frames)
-    : sc_module(name), inbox_(inbox), frames_(std::move(frames)) {
+                         const sc_core::sc_time& frame_period)
+    : sc_module(name), frames("frames"), sink("sink"), inbox_(inbox), period_(frame_period) {
   SC_HAS_PROCESS(DisplayNode);
   SC_THREAD(run);
 }
 
 void DisplayNode::run() {
-  for (const DisplayFrame& f : frames_) {
-    if (sc_core::sc_time_stamp() < f.tick) wait(f.tick - sc_core::sc_time_stamp());
-    ImageRgba8 sbp(f.grid.width, f.grid.height, 0);
-    for (int id : *f.active_tiles) {
-      const TilePtr t = inbox_.take(f.frame, id);
-      paste_tile_pixels(sbp, f.grid, id, t->px);
+  for (int f = 0; f < frames->frame_count(); ++f) {
+    const sc_core::sc_time tick = period_ * static_cast<double>(f);
+    if (sc_core::sc_time_stamp() < tick) wait(tick - sc_core::sc_time_stamp());
+    const ClusterFramePtr cf = frames->frame(f);
+    const TileGrid& grid = cf->scene.grid;
+    ImageRgba8 sbp(grid.width, grid.height, 0);
+    for (int id : *cf->active) {
+      const TilePtr t = inbox_.take(cf->scene.frame, id);
+      paste_tile_pixels(sbp, grid, id, t->px);
     }
-    sbps_.push_back(std::move(sbp));
     done_at_.push_back(sc_core::sc_time_stamp());
+    sink->frame_done(*cf, std::move(sbp), done_at_.back());
   }
 }
 

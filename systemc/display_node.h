@@ -1,36 +1,33 @@
-// The display node: collects the last board's tiles into the final SBP of each frame and
-// records when each frame completed.
+// The display node: collects the last board's tiles into the final SBP of each frame,
+// hands it to the sink as the frame completes (nothing is kept), and records when each
+// frame completed.
 #pragma once
 
 #include <systemc>
 #include <vector>
 
-#include "frame_scene.h"
+#include "frame_source.h"
 #include "tile_mailbox.h"
 
 namespace sepia {
 
-struct DisplayFrame {
-  int frame = 0;
-  TileGrid grid;
-  std::shared_ptr<const std::vector<int>> active_tiles;
-  sc_core::sc_time tick;  // a frame is never complete before its own tick (an empty one is then)
-};
-
 class DisplayNode : public sc_core::sc_module {
  public:
-  DisplayNode(sc_core::sc_module_name name, TileMailbox& inbox, std::vector<DisplayFrame> frames);
+  sc_core::sc_port<FrameSource> frames;
+  sc_core::sc_port<FrameSink> sink;
 
-  const std::vector<ImageRgba8>& sbps() const { return sbps_; }
+  // A frame is never complete before its own tick, f x frame_period (an empty one is then).
+  DisplayNode(sc_core::sc_module_name name, TileMailbox& inbox,
+              const sc_core::sc_time& frame_period);
+
   const std::vector<sc_core::sc_time>& completion_times() const { return done_at_; }
-  bool complete() const { return done_at_.size() == frames_.size(); }
+  bool complete() const { return static_cast<int>(done_at_.size()) == frames->frame_count(); }
 
  private:
   void run();
 
   TileMailbox& inbox_;
-  std::vector<DisplayFrame> frames_;
-  std::vector<ImageRgba8> sbps_;
+  sc_core::sc_time period_;
   std::vector<sc_core::sc_time> done_at_;
 };
 

@@ -1,6 +1,7 @@
 // A rendering PC: frame clock, rendering engine, driver and PCI DMA to its board.
 //
-// At each frame tick the driver writes the board's CSRs for the frame, then the VolumePro
+// At each frame tick the host asks the frame source for the frame (the renderer in the
+// loop: frame_source.h), the driver writes the board's CSRs for the frame, then the VolumePro
 // renders the node's subvolume (its time modeled from the samples it resamples at the
 // VolumePro 500's rate, not taken from the wall clock), then the driver DMAs the local
 // tiles over 64-bit/66 MHz PCI, each burst paying a set-up latency.
@@ -9,7 +10,7 @@
 #include <systemc>
 #include <vector>
 
-#include "frame_scene.h"
+#include "frame_source.h"
 #include "tile.h"
 #include "tile_mailbox.h"
 
@@ -30,11 +31,15 @@ struct HostFrame {
   uint64_t samples = 0;
 };
 
+// Node `node`'s part of a frame; the last stage sends to `display_id`.
+HostFrame host_frame(const ClusterFrame& cf, int node, int display_id);
+
 class HostNode : public sc_core::sc_module {
  public:
   sc_core::sc_fifo_out<FrameConfigPtr> csr_out;
+  sc_core::sc_port<FrameSource> frames;
 
-  HostNode(sc_core::sc_module_name name, std::vector<HostFrame> frames, TileMailbox& board_local,
+  HostNode(sc_core::sc_module_name name, int node, TileMailbox& board_local,
            const HostTiming& timing);
 
   sc_core::sc_time render_busy() const { return render_busy_; }
@@ -42,7 +47,7 @@ class HostNode : public sc_core::sc_module {
  private:
   void run();
 
-  std::vector<HostFrame> frames_;
+  int node_;
   TileMailbox& board_local_;
   HostTiming timing_;
   sc_core::sc_time render_busy_ = sc_core::SC_ZERO_TIME;

@@ -14,15 +14,20 @@ using namespace sepia;
 // in the board), not cycles clocked (which hold drain windows and quantum padding).
 TEST_CASE("cluster timing, default scene: rtl and model agree on the busiest resource", "[sc]") {
   const SimOptions opt;
-  const SceneFrames sf = build_frames(opt);
+  const RunScene scene(opt);
+  std::vector<FrameScene> scenes;
   std::vector<PipelinePlan> plans;
-  for (const auto& s : sf.scenes) plans.push_back(plan_pipeline(s, opt.topology == Topology::Chain));
+  for (int f = 0; f < opt.frames; ++f) {
+    const ClusterFramePtr cf = scene.make_frame(f);
+    scenes.push_back(cf->scene);
+    plans.push_back(cf->plan);
+  }
   ClusterConfig rtl, rtl1, model;
   rtl.board_is_rtl.assign(static_cast<size_t>(opt.nodes), true);
   rtl1.board_is_rtl = rtl.board_is_rtl;
   rtl.board.quantum_cycles = model.board.quantum_cycles = opt.quantum_cycles;
   rtl1.board.quantum_cycles = 1;
-  const auto r = run_clusters_lockstep(sf.scenes, plans, {rtl, rtl1, model}, false);
+  const auto r = run_clusters_lockstep(scenes, plans, {rtl, rtl1, model}, false);
   const auto busy = [](const ClusterResult& c) {
     return static_cast<double>(c.board_busy_cycles_max);
   };

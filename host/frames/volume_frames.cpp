@@ -8,6 +8,26 @@ ViewParams orbit_view(const OrbitSpec& orbit, int f) {
   return v;
 }
 
+VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& p,
+                                const ViewParams& view, int frame, const RenderSettings& rs,
+                                int tile_size) {
+  VolumeFrame vf;
+  vf.view = view;
+  vf.geometry = factorize(scene, vf.view, rs);
+  vf.scene.frame = frame;
+  vf.scene.grid = TileGrid{vf.geometry.sbp_width, vf.geometry.sbp_height, tile_size};
+  const std::vector<ImageRgba8> sbps = render_node_sbps(scene, vf.geometry, p, rs);
+  for (size_t n = 0; n < p.boxes.size(); ++n) {
+    // The VolumePro resamples every voxel of its subvolume once per frame.
+    const glm::ivec3 size = p.boxes[n].hi - p.boxes[n].lo;
+    const uint64_t samples =
+        static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample);
+    vf.scene.nodes.push_back(crop_to_content(sbps[n], samples));
+  }
+  vf.scene.order = visibility_order(p, vf.geometry);
+  return vf;
+}
+
 std::vector<VolumeFrame> render_volume_frames(const PreparedScene& scene, const OrbitSpec& orbit,
                                               const PartitionSpec& partition,
                                               const RenderSettings& rs, int tile_size,
@@ -15,21 +35,7 @@ std::vector<VolumeFrame> render_volume_frames(const PreparedScene& scene, const 
   const Partition p = make_partition(scene.volume.dims(), partition);
   std::vector<VolumeFrame> frames;
   for (int f = 0; f < orbit.frames; ++f) {
-    VolumeFrame vf;
-    vf.view = orbit_view(orbit, f);
-    vf.geometry = factorize(scene, vf.view, rs);
-    vf.scene.frame = f;
-    vf.scene.grid = TileGrid{vf.geometry.sbp_width, vf.geometry.sbp_height, tile_size};
-    const std::vector<ImageRgba8> sbps = render_node_sbps(scene, vf.geometry, p, rs);
-    for (size_t n = 0; n < p.boxes.size(); ++n) {
-      // The VolumePro resamples every voxel of its subvolume once per frame.
-      const glm::ivec3 size = p.boxes[n].hi - p.boxes[n].lo;
-      const uint64_t samples =
-          static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample);
-      vf.scene.nodes.push_back(crop_to_content(sbps[n], samples));
-    }
-    vf.scene.order = visibility_order(p, vf.geometry);
-    frames.push_back(std::move(vf));
+    frames.push_back(render_volume_frame(scene, p, orbit_view(orbit, f), f, rs, tile_size));
     if (progress) progress(f);
   }
   return frames;

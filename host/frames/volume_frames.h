@@ -26,6 +26,12 @@ struct VolumeFrame {
 // The view of frame f.
 ViewParams orbit_view(const OrbitSpec& orbit, int f);
 
+// Frame `frame` of the view: every node's subvolume rendered into its base plane (cropped
+// to the pixels it touches) and the visibility order of the subvolumes.
+VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& partition,
+                                const ViewParams& view, int frame, const RenderSettings& rs,
+                                int tile_size);
+
 // Renders every node's subvolume for every frame. `progress(f)` is called after frame f.
 // Throws std::invalid_argument on a bad partition.
 std::vector<VolumeFrame> render_volume_frames(const PreparedScene& scene, const OrbitSpec& orbit,
