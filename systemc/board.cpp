@@ -9,31 +9,57 @@
 
 namespace sepia {
 
-Board::Board(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing)
+Board::Board(sc_core::sc_module_name name, int id, const BoardTiming& timing)
     : sc_module(name),
-      csr_in("csr_in"),
+      host("host"),
+      net("net"),
+      net_in("net_in"),
       timing_(timing),
       id_(id),
-      net_(net),
+      regs_(id),
       local_("local"),
       tx_("tx", kTxCredits) {
   SC_HAS_PROCESS(Board);
   SC_THREAD(run);
   SC_THREAD(transmit);
+  host.register_b_transport(this, &Board::b_transport);
+}
+
+void Board::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
+  if (delay > sc_core::SC_ZERO_TIME) {
+    wait(delay);
+    delay = sc_core::SC_ZERO_TIME;
+  }
+  regs::RegisterFile::Result r = regs_.transport(p);
+  p.set_response_status(r.status);
+  if (r.status != tlm::TLM_OK_RESPONSE) {
+    last_error_ = std::move(r.error);
+    return;
+  }
+  if (r.started) {
+    started_.emplace_back(std::move(r.started), sc_core::sc_delta_count());
+    started_event_.notify(sc_core::SC_ZERO_TIME);
+  }
+  if (r.local_tile) local_.post(std::move(r.local_tile), sc_core::sc_time_stamp());
 }
 
 void Board::transmit() {
   for (;;) {
     Outgoing o = tx_.read();
     if (o.ready > sc_core::sc_time_stamp()) wait(o.ready - sc_core::sc_time_stamp());
-    net_.send(id_, o.dst, std::move(o.tile));
+    net->send(id_, o.dst, std::move(o.tile));
   }
 }
 
 void Board::run() {
   for (;;) {
-    const FrameConfigPtr cfg = csr_in.read();
+    while (started_.empty() || started_.front().second == sc_core::sc_delta_count()) {
+      wait(started_event_);
+    }
+    const FrameConfigPtr cfg = std::move(started_.front().first);
+    started_.pop_front();
     run_frame(*cfg);
+    regs_.frame_done();
   }
 }
 

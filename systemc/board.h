@@ -1,20 +1,32 @@
 // A Sepia-2 board: the per-frame tile protocol shared by every fidelity level.
 //
 // Per frame the host driver writes the board's CSRs (a FrameConfig), then DMAs the local
-// tiles it has. The board merges the two ascending streams of tiles: a network tile and
-// the local tile of the same frame and id are blended (local in front or behind), a tile
+// tiles it has, both as TLM-2.0 writes to the board's target socket `host` (the address map
+// and its responses: board_regs.h). The board merges the two ascending streams of tiles: a network
+// tile and the local tile of the same frame and id are blended (local in front or behind), a tile
 // only one stream has passes through, and each result goes to the next hop. How that
 // happens, and how long it takes, is the fidelity level's: BoardModel (the merge below,
 // golden pixels, modeled cycles) or BoardRtl (the Verilated board top, clocked in
 // batches).
+//
+// Every board model is a Board: it exposes the same `host` socket, sends through its `net`
+// port (network_if) and receives through its `net_in` port (tile_inbox_if: its network
+// endpoint's inbox), and implements run_frame(). tests/test_sc_board_conformance.cpp is
+// what a board model must pass; board_factory.h is how a cluster chooses one per board.
 #pragma once
+
+#include <tlm_utils/simple_target_socket.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
+#include <string>
 #include <systemc>
+#include <tlm>
 #include <vector>
 
-#include "network.h"
+#include "board_regs.h"
+#include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
 
@@ -37,11 +49,12 @@ struct BoardTiming {
 
 class Board : public sc_core::sc_module {
  public:
-  sc_core::sc_fifo_in<FrameConfigPtr> csr_in;
+  tlm_utils::simple_target_socket<Board> host;  // CSRs, tile table, local-tile DMA
+  sc_core::sc_port<network_if> net;             // packets out, to the next hop
+  sc_core::sc_port<tile_inbox_if> net_in;       // packets in: this endpoint's inbox
 
-  Board(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing);
+  Board(sc_core::sc_module_name name, int id, const BoardTiming& timing);
 
-  TileMailbox& local_inbox() { return local_; }
   int id() const { return id_; }
   virtual const char* fidelity() const = 0;
   // rtl: cycles clocked (drain windows and quantum padding included); model: its busy
@@ -52,12 +65,14 @@ class Board : public sc_core::sc_module {
   uint64_t busy_cycles() const { return busy_cycles_; }
   // AXI-Stream and credit rules the RTL broke (always 0 for the model).
   virtual uint64_t handshake_violations() const { return 0; }
+  // Why the host socket last answered with an error response.
+  const std::string& last_error() const { return last_error_; }
 
  protected:
   // One frame, from the CSR writes to the last tile sent.
   virtual void run_frame(const FrameConfig& cfg) = 0;
   TilePtr take_net(int frame, int id, sc_core::sc_time* arrival = nullptr) {
-    return net_.inbox(id_).take(frame, id, arrival);
+    return net_in->take(frame, id, arrival);
   }
   TilePtr take_local(int frame, int id, sc_core::sc_time* arrival = nullptr) {
     return local_.take(frame, id, arrival);
@@ -74,7 +89,8 @@ class Board : public sc_core::sc_module {
     tx_.write({cfg.next_hop, std::move(t), ready});
   }
   static constexpr int kTxCredits = 2;
-  TileMailbox& net_inbox() { return net_.inbox(id_); }
+  tile_inbox_if& net_inbox() { return *net_in.operator->(); }
+  TileMailbox& local_inbox() { return local_; }
 
   BoardTiming timing_;
   uint64_t cycles_ = 0, busy_cycles_ = 0;
@@ -82,6 +98,9 @@ class Board : public sc_core::sc_module {
  private:
   void run();
   void transmit();
+  // The host socket: the board acts on a transaction at its annotated time (it syncs
+  // first), so a frame starts, or a DMA tile arrives, where the host's time says.
+  void b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay);
 
   struct Outgoing {
     int dst = 0;
@@ -91,7 +110,12 @@ class Board : public sc_core::sc_module {
   friend std::ostream& operator<<(std::ostream& os, const Outgoing& o) { return os << o.tile; }
 
   int id_;
-  Network& net_;
+  regs::RegisterFile regs_;
+  std::string last_error_;
+  // Frames started and not yet run, each with the delta it was started in: run() takes one
+  // a delta later, as from an sc_fifo, but the host never blocks on a full queue.
+  std::deque<std::pair<FrameConfigPtr, sc_dt::uint64>> started_;
+  sc_core::sc_event started_event_;
   TileMailbox local_;
   sc_core::sc_fifo<Outgoing> tx_;
 };

@@ -19,9 +19,9 @@ std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
 
 }  // namespace
 
-BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing,
+BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
                    const BoardTrace& trace)
-    : Board(name, id, net, timing), trace_(trace), board_(!trace.path.empty()) {
+    : Board(name, id, timing), trace_(trace), board_(!trace.path.empty()) {
   board_.set_tx_auto_credit(true);  // the wrapper's tx queue holds the board's credits
   if (!trace_.path.empty()) {
     board_.open_trace(trace_.path);
@@ -38,11 +38,17 @@ void BoardRtl::sync_trace_time() {
                         static_cast<uint64_t>(timing_.clock_period / ps));
 }
 
+void BoardRtl::advance(uint64_t k) {
+  if (!k) return;  // a sync with no local time would still cost a delta
+  qk_.inc(timing_.clock_period * static_cast<double>(k));
+  qk_.sync();
+}
+
 void BoardRtl::clock(uint64_t max_cycles) {
   sync_trace_time();
   const uint64_t k = board_.run(max_cycles);
   cycles_ += k;
-  if (k) wait(timing_.clock_period * static_cast<double>(k));
+  advance(k);
 }
 
 void BoardRtl::run_frame(const FrameConfig& cfg) {
@@ -71,7 +77,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   board_.configure_frame(bc);
   cycles_ += board_.cycles() - c0;
   busy_cycles_ += board_.cycles() - c0;
-  wait(timing_.clock_period * static_cast<double>(board_.cycles() - c0));
+  advance(board_.cycles() - c0);
 
   // The tiles out: the union of both ascending streams.
   std::vector<int> out_tiles;

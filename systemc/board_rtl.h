@@ -12,10 +12,20 @@
 // Accuracy costs of the quantum: new input is fed only at batch boundaries, and a batch
 // started runs to its end. When the board has had nothing to do for a drain window, its
 // clock is gated: the wrapper waits for the next arrival instead of clocking idle cycles.
+//
+// The board's local time runs ahead of SystemC's in a tlm_utils::tlm_quantumkeeper; the
+// wrapper syncs after every batch. It does not ask need_sync() against
+// tlm_global_quantum: that quantum is one per simulation, and lockstep runs give each
+// cluster its own (quantum_cycles), and after every batch the wrapper reads the inboxes,
+// which needs SystemC's time to have caught up.
 #pragma once
+
+#include <tlm_utils/tlm_quantumkeeper.h>
 
 #include <memory>
 #include <string>
+#include <systemc>
+#include <tlm>
 
 #include "board.h"
 #include "board_driver.h"
@@ -31,7 +41,7 @@ struct BoardTrace {
 
 class BoardRtl final : public Board {
  public:
-  BoardRtl(sc_core::sc_module_name name, int id, Network& net, const BoardTiming& timing,
+  BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
            const BoardTrace& trace = {});
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
@@ -41,10 +51,12 @@ class BoardRtl final : public Board {
 
  private:
   void clock(uint64_t max_cycles);
-  void sync_trace_time();  // traced boards: the next cycles are dumped at SystemC's time
+  void advance(uint64_t cycles);  // the board clocked `cycles`: sync SystemC's time to it
+  void sync_trace_time();         // traced boards: the next cycles are dumped at SystemC's time
 
   BoardTrace trace_;
   BoardDriver board_;
+  tlm_utils::tlm_quantumkeeper qk_;
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang
 };
 

@@ -4,6 +4,13 @@
 
 namespace sepia {
 
+std::string ClusterConfig::board_model(int n) const {
+  const size_t i = static_cast<size_t>(n);
+  if (i < traces.size() && !traces[i].path.empty()) return "rtl";
+  if (i < board_models.size() && !board_models[i].empty()) return board_models[i];
+  return i < board_is_rtl.size() && board_is_rtl[i] ? "rtl" : "model";
+}
+
 ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScene>& frames,
                        const std::vector<PipelinePlan>& plans, const ClusterConfig& cfg)
     : sc_module(name) {
@@ -13,18 +20,14 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
 
   for (int n = 0; n < nodes; ++n) {
-    const std::string id = std::to_string(n);
-    const BoardTrace trace =
-        n < static_cast<int>(cfg.traces.size()) ? cfg.traces[static_cast<size_t>(n)] : BoardTrace{};
-    const bool rtl = !trace.path.empty() ||
-                     (n < static_cast<int>(cfg.board_is_rtl.size()) && cfg.board_is_rtl[n]);
-    if (rtl) {
-      boards_.push_back(
-          std::make_unique<BoardRtl>(("board" + id).c_str(), n, *network_, cfg.board, trace));
-    } else {
-      boards_.push_back(
-          std::make_unique<BoardModel>(("board" + id).c_str(), n, *network_, cfg.board));
-    }
+    BoardSpec spec;
+    spec.id = n;
+    spec.timing = cfg.board;
+    if (n < static_cast<int>(cfg.traces.size())) spec.trace = cfg.traces[static_cast<size_t>(n)];
+    boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
+    Board& b = *boards_.back();
+    b.net(*network_);
+    b.net_in(network_->inbox[static_cast<size_t>(n)]);
   }
 
   std::vector<std::vector<HostFrame>> host_frames(static_cast<size_t>(nodes));
@@ -49,6 +52,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
       c->tile_size = scene.grid.tile_size;
       c->local_front = plan.local_front;
       c->next_hop = st.next_hop < 0 ? display_id : st.next_hop;
+      c->node = st.node;
       HostFrame hf;
       hf.samples = bp.samples;
       for (int t : c->local_tiles) {
@@ -68,17 +72,13 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, const std::vector<FrameScen
   }
 
   for (int n = 0; n < nodes; ++n) {
-    const std::string id = std::to_string(n);
-    csr_links_.push_back(std::make_unique<sc_core::sc_fifo<FrameConfigPtr>>(
-        ("csr" + id).c_str(), static_cast<int>(frames.size())));
-    hosts_.push_back(std::make_unique<HostNode>(
-        ("host" + id).c_str(), std::move(host_frames[static_cast<size_t>(n)]),
-        boards_[static_cast<size_t>(n)]->local_inbox(), cfg.host));
-    hosts_.back()->csr_out(*csr_links_.back());
-    boards_[static_cast<size_t>(n)]->csr_in(*csr_links_.back());
+    hosts_.push_back(std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(),
+                                                std::move(host_frames[static_cast<size_t>(n)]),
+                                                cfg.host));
+    hosts_.back()->board.bind(boards_[static_cast<size_t>(n)]->host);
   }
-  display_ = std::make_unique<DisplayNode>("display", network_->inbox(display_id),
-                                           std::move(display_frames));
+  display_ = std::make_unique<DisplayNode>("display", std::move(display_frames));
+  display_->in(network_->inbox[static_cast<size_t>(display_id)]);
 }
 
 }  // namespace sepia

@@ -1,5 +1,7 @@
 // The cluster: N host nodes, N boards, the network and the display. Constructs and binds
-// only; the frames' contents and each board's fidelity come from the caller.
+// only; the frames' contents and each board's model come from the caller. Host n's
+// initiator socket is bound to board n's target socket; every board's `net` port to the
+// network and its `net_in` port to the network's inbox[n]; the display's `in` to inbox[N].
 #pragma once
 
 #include <memory>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "board.h"
+#include "board_factory.h"
 #include "board_rtl.h"
 #include "display_node.h"
 #include "frame_scene.h"
@@ -22,6 +25,10 @@ struct ClusterConfig {
   HostTiming host;
   std::vector<bool> board_is_rtl;  // by node id; the rest are the transaction model
   std::vector<BoardTrace> traces;  // by node id; a traced board is always rtl
+  // By node id: a board model registered in board_factory.h ("model", "rtl", or your own);
+  // an entry left empty (or missing) goes by board_is_rtl.
+  std::vector<std::string> board_models;
+  std::string board_model(int node) const;  // the one node `node` gets
 };
 
 class ClusterTop : public sc_core::sc_module {
@@ -39,7 +46,6 @@ class ClusterTop : public sc_core::sc_module {
   std::unique_ptr<Network> network_;
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;
-  std::vector<std::unique_ptr<sc_core::sc_fifo<FrameConfigPtr>>> csr_links_;
   std::unique_ptr<DisplayNode> display_;
 };
 

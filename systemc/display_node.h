@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "frame_scene.h"
-#include "tile_mailbox.h"
+#include "interfaces.h"
 
 namespace sepia {
 
@@ -19,7 +19,9 @@ struct DisplayFrame {
 
 class DisplayNode : public sc_core::sc_module {
  public:
-  DisplayNode(sc_core::sc_module_name name, TileMailbox& inbox, std::vector<DisplayFrame> frames);
+  sc_core::sc_port<tile_inbox_if> in;  // the display's network endpoint
+
+  DisplayNode(sc_core::sc_module_name name, std::vector<DisplayFrame> frames);
 
   const std::vector<ImageRgba8>& sbps() const { return sbps_; }
   const std::vector<sc_core::sc_time>& completion_times() const { return done_at_; }
@@ -28,7 +30,6 @@ class DisplayNode : public sc_core::sc_module {
  private:
   void run();
 
-  TileMailbox& inbox_;
   std::vector<DisplayFrame> frames_;
   std::vector<ImageRgba8> sbps_;
   std::vector<sc_core::sc_time> done_at_;

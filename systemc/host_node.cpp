@@ -1,16 +1,37 @@
 #include "host_node.h"
 
+#include <cstdio>
+
+#include "board_regs.h"
+
 namespace sepia {
 
 HostNode::HostNode(sc_core::sc_module_name name, std::vector<HostFrame> frames,
-                   TileMailbox& board_local, const HostTiming& timing)
-    : sc_module(name),
-      csr_out("csr_out"),
-      frames_(std::move(frames)),
-      board_local_(board_local),
-      timing_(timing) {
+                   const HostTiming& timing)
+    : sc_module(name), board("board"), frames_(std::move(frames)), timing_(timing) {
   SC_HAS_PROCESS(HostNode);
   SC_THREAD(run);
+}
+
+void HostNode::write(uint64_t addr, const uint32_t* words, size_t n, sc_core::sc_time& delay) {
+  tlm::tlm_generic_payload p;
+  p.set_command(tlm::TLM_WRITE_COMMAND);
+  p.set_address(addr);
+  // The payload only reads through the pointer on a write.
+  p.set_data_ptr(reinterpret_cast<unsigned char*>(const_cast<uint32_t*>(words)));
+  p.set_data_length(static_cast<unsigned>(4 * n));
+  p.set_streaming_width(static_cast<unsigned>(4 * n));
+  p.set_byte_enable_ptr(nullptr);
+  p.set_dmi_allowed(false);
+  p.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  board->b_transport(p, delay);
+  if (p.is_response_error()) {
+    char a[32];
+    std::snprintf(a, sizeof a, "0x%llx", static_cast<unsigned long long>(addr));
+    SC_REPORT_ERROR(name(), ("the board answered a write to " + std::string(a) + " with " +
+                             p.get_response_string())
+                                .c_str());
+  }
 }
 
 void HostNode::run() {
@@ -18,20 +39,22 @@ void HostNode::run() {
     const sc_core::sc_time tick = timing_.frame_period * static_cast<double>(f);
     if (sc_core::sc_time_stamp() < tick) wait(tick - sc_core::sc_time_stamp());
     HostFrame& hf = frames_[f];
-    wait(timing_.csr_write);
-    csr_out.write(hf.config);
+    // The configuration's writes take csr_write in all (the board syncs to it before the
+    // frame starts).
+    sc_core::sc_time delay = timing_.csr_write;
+    for (const regs::Write& w : regs::frame_writes(*hf.config)) {
+      write(w.addr, w.words.data(), w.words.size(), delay);
+    }
+    if (delay > sc_core::SC_ZERO_TIME) wait(delay);
     // The base plane is complete only when the last slice is composited.
     const sc_core::sc_time render(static_cast<double>(hf.samples) / timing_.samples_per_second,
                                   sc_core::SC_SEC);
     render_busy_ += render;
     wait(render);
-    for (TilePtr& t : hf.local_tiles) {
-      const sc_core::sc_time dma =
-          timing_.dma_setup +
-          sc_core::sc_time(4.0 * static_cast<double>(t->px.size()) / timing_.pci_bytes_per_second,
-                           sc_core::SC_SEC);
-      wait(dma);
-      board_local_.post(std::move(t), sc_core::sc_time_stamp());
+    for (const TilePtr& t : hf.local_tiles) {
+      sc_core::sc_time dma = dma_time(t->px.size());
+      write(regs::local_tile_addr(t->tile_id), t->px.data(), t->px.size(), dma);
+      if (dma > sc_core::SC_ZERO_TIME) wait(dma);
     }
     hf.local_tiles.clear();
   }

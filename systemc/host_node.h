@@ -4,14 +4,23 @@
 // renders the node's subvolume (its time modeled from the samples it resamples at the
 // VolumePro 500's rate, not taken from the wall clock), then the driver DMAs the local
 // tiles over 64-bit/66 MHz PCI, each burst paying a set-up latency.
+//
+// The driver talks to its board through a TLM-2.0 initiator socket (`board`, bound to the
+// board's `host` target socket): the frame's configuration is written as board_regs.h's
+// tile table and CSRs, the whole annotated with csr_write; each local tile is a DMA write
+// to the board's local-tile port annotated with its PCI time. A board answering with an
+// error response stops the run (SC_REPORT_ERROR).
 #pragma once
 
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <string>
 #include <systemc>
+#include <tlm>
 #include <vector>
 
 #include "frame_scene.h"
 #include "tile.h"
-#include "tile_mailbox.h"
 
 namespace sepia {
 
@@ -32,18 +41,25 @@ struct HostFrame {
 
 class HostNode : public sc_core::sc_module {
  public:
-  sc_core::sc_fifo_out<FrameConfigPtr> csr_out;
+  tlm_utils::simple_initiator_socket<HostNode> board;
 
-  HostNode(sc_core::sc_module_name name, std::vector<HostFrame> frames, TileMailbox& board_local,
-           const HostTiming& timing);
+  HostNode(sc_core::sc_module_name name, std::vector<HostFrame> frames, const HostTiming& timing);
+
+  // The PCI time of one local tile's DMA: a burst's set-up, then 4 bytes a pixel.
+  sc_core::sc_time dma_time(size_t pixels) const {
+    return timing_.dma_setup +
+           sc_core::sc_time(4.0 * static_cast<double>(pixels) / timing_.pci_bytes_per_second,
+                            sc_core::SC_SEC);
+  }
 
   sc_core::sc_time render_busy() const { return render_busy_; }
 
  private:
   void run();
+  // One write to the board, annotated with `delay` (which the board may consume).
+  void write(uint64_t addr, const uint32_t* words, size_t n, sc_core::sc_time& delay);
 
   std::vector<HostFrame> frames_;
-  TileMailbox& board_local_;
   HostTiming timing_;
   sc_core::sc_time render_busy_ = sc_core::SC_ZERO_TIME;
 };

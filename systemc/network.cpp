@@ -21,7 +21,7 @@ long set_digit(long v, int i, int k, int d) {
 }  // namespace
 
 Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& cfg)
-    : sc_module(name), cfg_(cfg), endpoints_(boards + 1) {
+    : sc_module(name), inbox("inbox"), cfg_(cfg), endpoints_(boards + 1) {
   if (boards < 1) throw std::invalid_argument("network: need at least one board");
   if (cfg_.switched) {
     long capacity = cfg_.ports_down;
@@ -30,8 +30,10 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
       ++levels_;
     }
   }
+  inbox.init(static_cast<size_t>(endpoints_));
   for (int e = 0; e < endpoints_; ++e) {
-    inboxes_.push_back(std::make_unique<TileMailbox>(("inbox" + std::to_string(e)).c_str()));
+    mailboxes_.push_back(std::make_unique<TileMailbox>(("mailbox" + std::to_string(e)).c_str()));
+    inbox[static_cast<size_t>(e)].bind(*mailboxes_.back());
   }
 }
 
@@ -95,7 +97,7 @@ void Network::send(int src, int dst, TilePtr tile) {
   const int switches = static_cast<int>(path.size()) - 1;
   const sc_core::sc_time setup =
       cfg_.switched ? cfg_.switch_latency * static_cast<double>(switches) : cfg_.switch_latency;
-  inbox(dst).post(std::move(tile), start + ser + setup);
+  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), start + ser + setup);
   sc_core::wait(start + ser - now);
 }
 

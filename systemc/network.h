@@ -8,6 +8,9 @@
 // worm spans the path), so packets that share a link wait for it: contention. Arrival =
 // start + serialisation + per-switch path set-up. The sender's thread is held until its
 // packet has left (link-level flow control back to the board's transmitter).
+//
+// A channel: senders call network_if::send through an sc_port; endpoint e's receiver binds
+// its sc_port<tile_inbox_if> to the export inbox[e].
 #pragma once
 
 #include <map>
@@ -17,6 +20,7 @@
 #include <tuple>
 #include <vector>
 
+#include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
 
@@ -29,13 +33,13 @@ struct NetworkConfig {
   int ports_down = 6;  // of a 12-port switch
 };
 
-class Network : public sc_core::sc_module {
+class Network : public sc_core::sc_module, public network_if {
  public:
+  sc_core::sc_vector<sc_core::sc_export<tile_inbox_if>> inbox;  // by endpoint
+
   Network(sc_core::sc_module_name name, int boards, const NetworkConfig& cfg);
 
-  // Called from the sender's thread: returns when the packet has left the sender.
-  void send(int src, int dst, TilePtr tile);
-  TileMailbox& inbox(int endpoint) { return *inboxes_.at(static_cast<size_t>(endpoint)); }
+  void send(int src, int dst, TilePtr tile) override;
 
   int levels() const { return levels_; }
   // Busy time of the busiest link.
@@ -55,7 +59,7 @@ class Network : public sc_core::sc_module {
   NetworkConfig cfg_;
   int endpoints_;
   int levels_ = 1;
-  std::vector<std::unique_ptr<TileMailbox>> inboxes_;
+  std::vector<std::unique_ptr<TileMailbox>> mailboxes_;  // behind inbox[]
   std::map<LinkKey, Link> links_;
   uint64_t packets_ = 0, contention_waits_ = 0;
 };

@@ -30,6 +30,7 @@ struct FrameConfig {
   int tile_size = 32;                                   // edge of a full tile
   bool local_front = false;                             // local tile in front of the stream
   int next_hop = 0;                                     // network node the result goes to
+  int node = 0;                                         // the board this config is for
 };
 using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 
