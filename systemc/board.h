@@ -15,14 +15,15 @@
 // what a board model must pass; board_factory.h is how a cluster chooses one per board.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <string>
 #include <systemc>
 #include <tlm>
+// clang-format off: tlm_utils needs <systemc> and <tlm> first
+#include <tlm_utils/simple_target_socket.h>
+// clang-format on
 #include <vector>
 
 #include "board_regs.h"

@@ -20,12 +20,13 @@
 // which needs SystemC's time to have caught up.
 #pragma once
 
-#include <tlm_utils/tlm_quantumkeeper.h>
-
 #include <memory>
 #include <string>
 #include <systemc>
 #include <tlm>
+// clang-format off: tlm_utils needs <systemc> and <tlm> first
+#include <tlm_utils/tlm_quantumkeeper.h>
+// clang-format on
 
 #include "board.h"
 #include "board_driver.h"

@@ -12,11 +12,12 @@
 // error response stops the run (SC_REPORT_ERROR).
 #pragma once
 
-#include <tlm_utils/simple_initiator_socket.h>
-
 #include <string>
 #include <systemc>
 #include <tlm>
+// clang-format off: tlm_utils needs <systemc> and <tlm> first
+#include <tlm_utils/simple_initiator_socket.h>
+// clang-format on
 #include <vector>
 
 #include "frame_scene.h"
