@@ -1,8 +1,15 @@
 #include "cluster_top.h"
 
-#include <algorithm>
+#include <stdexcept>
 
 namespace sepia {
+
+std::string ClusterConfig::board_model(int n) const {
+  const size_t i = static_cast<size_t>(n);
+  if (i < traces.size() && !traces[i].path.empty()) return "rtl";
+  if (i < board_models.size() && !board_models[i].empty()) return board_models[i];
+  return i < board_is_rtl.size() && board_is_rtl[i] ? "rtl" : "model";
+}
 
 ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
                        const ClusterConfig& cfg)
@@ -12,34 +19,24 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
 
   for (int n = 0; n < nodes; ++n) {
-    const std::string id = std::to_string(n);
-    const BoardTrace trace =
-        n < static_cast<int>(cfg.traces.size()) ? cfg.traces[static_cast<size_t>(n)] : BoardTrace{};
-    const bool rtl = !trace.path.empty() ||
-                     (n < static_cast<int>(cfg.board_is_rtl.size()) && cfg.board_is_rtl[n]);
-    if (rtl) {
-      boards_.push_back(
-          std::make_unique<BoardRtl>(("board" + id).c_str(), n, *network_, cfg.board, trace));
-    } else {
-      boards_.push_back(
-          std::make_unique<BoardModel>(("board" + id).c_str(), n, *network_, cfg.board));
-    }
+    BoardSpec spec;
+    spec.id = n;
+    spec.timing = cfg.board;
+    if (n < static_cast<int>(cfg.traces.size())) spec.trace = cfg.traces[static_cast<size_t>(n)];
+    boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
+    Board& b = *boards_.back();
+    b.net(*network_);
+    b.net_in(network_->inbox[static_cast<size_t>(n)]);
   }
 
   for (int n = 0; n < nodes; ++n) {
-    const std::string id = std::to_string(n);
-    // A host may write later frames' CSRs before its board has taken this one's; it would
-    // wait only if its board fell 64 frames behind.
-    csr_links_.push_back(std::make_unique<sc_core::sc_fifo<FrameConfigPtr>>(
-        ("csr" + id).c_str(), std::min(frames.frame_count(), 64)));
-    hosts_.push_back(std::make_unique<HostNode>(
-        ("host" + id).c_str(), n, boards_[static_cast<size_t>(n)]->local_inbox(), cfg.host));
-    hosts_.back()->csr_out(*csr_links_.back());
+    hosts_.push_back(
+        std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
+    hosts_.back()->board.bind(boards_[static_cast<size_t>(n)]->host);
     hosts_.back()->frames(frames);
-    boards_[static_cast<size_t>(n)]->csr_in(*csr_links_.back());
   }
-  display_ =
-      std::make_unique<DisplayNode>("display", network_->inbox(display_id), cfg.host.frame_period);
+  display_ = std::make_unique<DisplayNode>("display", cfg.host.frame_period);
+  display_->in(network_->inbox[static_cast<size_t>(display_id)]);
   display_->frames(frames);
   display_->sink(sink);
 }

@@ -2,9 +2,8 @@
 
 namespace sepia {
 
-DisplayNode::DisplayNode(sc_core::sc_module_name name, TileMailbox& inbox,
-                         const sc_core::sc_time& frame_period)
-    : sc_module(name), frames("frames"), sink("sink"), inbox_(inbox), period_(frame_period) {
+DisplayNode::DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& frame_period)
+    : sc_module(name), in("in"), frames("frames"), sink("sink"), period_(frame_period) {
   SC_HAS_PROCESS(DisplayNode);
   SC_THREAD(run);
 }
@@ -17,7 +16,7 @@ void DisplayNode::run() {
     const TileGrid& grid = cf->scene.grid;
     ImageRgba8 sbp(grid.width, grid.height, 0);
     for (int id : *cf->active) {
-      const TilePtr t = inbox_.take(cf->scene.frame, id);
+      const TilePtr t = in->take(cf->scene.frame, id);
       paste_tile_pixels(sbp, grid, id, t->px);
     }
     done_at_.push_back(sc_core::sc_time_stamp());
