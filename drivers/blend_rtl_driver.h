@@ -3,11 +3,12 @@
 //
 // It streams pixel pairs (src, dst; for "over" src is in front) into the core's valid/ready
 // input with an operator (golden::BlendOp code: one for the run, or one per pixel) and
-// optional depth words, and collects its output,
-// optionally inserting random idle cycles on the source and random backpressure on the
-// sink, and checks the handshake rules on the output every cycle. It is resumable
-// (begin(), then run() in batches of cycles). The board wrapper and the simulation-speed
-// anchor clock the whole board top instead (BoardDriver, board_driver.h).
+// optional depth words, and collects its output, through the valid/ready harness
+// (stream_harness.h): a source with random idle cycles, a sink with random backpressure
+// that checks the handshake rules on the output every cycle. It is resumable (begin(),
+// then run() in batches of cycles). Its user is the blend core's test
+// (tests/test_rtl_blend_core.cpp); the board wrapper and the simulation-speed anchor clock
+// the whole board top instead (BoardDriver, board_driver.h).
 #pragma once
 
 #include <verilated.h>
@@ -16,11 +17,20 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
-#include "blend_rtl.h"
+#include "golden_blend.h"
 #include "stall_rng.h"
+#include "stream_harness.h"
 
 namespace sepia {
+
+// Random idle and backpressure, in percent of cycles; 0/0 is the stall-free run.
+struct StallPattern {
+  unsigned idle_percent = 0;
+  unsigned backpressure_percent = 0;
+  uint64_t seed = 1;
+};
 
 template <class Model>
 class BlendRtlDriver {
@@ -54,8 +64,9 @@ class BlendRtlDriver {
   }
 
   void set_stalls(const StallPattern& s) {
-    stalls_ = s;
     rng_.seed(s.seed);
+    src_.set_pause_generator(stream::Pause(&rng_, s.idle_percent));
+    sink_.set_pause_generator(stream::Pause(&rng_, s.backpressure_percent));
   }
 
   // The operator for every pixel of the next begin() (default over), or one per pixel
@@ -76,7 +87,7 @@ class BlendRtlDriver {
     out_ = out;
     n_ = n;
     in_pos_ = out_pos_ = 0;
-    offering_ = false;
+    src_.reset();
   }
 
   bool done() const { return out_pos_ == n_; }
@@ -90,8 +101,8 @@ class BlendRtlDriver {
   }
 
   uint64_t cycles() const { return cycles_; }
-  uint64_t handshake_violations() const { return violations_; }
-  uint64_t stall_cycles() const { return stall_cycles_; }
+  uint64_t handshake_violations() const { return sink_.violations(); }
+  uint64_t stall_cycles() const { return sink_.stall_cycles(); }
 
  private:
   // Verilator 5 records $stop in the thread's current context: make it this model's.
@@ -115,66 +126,53 @@ class BlendRtlDriver {
   }
 
   void cycle() {
-    // A source may go idle only between transfers: once valid, it holds until accepted.
-    if (!offering_ && in_pos_ < n_ && !rng_.chance(stalls_.idle_percent)) offering_ = true;
-    m_->in_valid_i = offering_;
-    if (offering_) {
+    // The source may go idle only between transfers: once valid, it holds until accepted.
+    // Its idle and the sink's backpressure draw from one rng_, source first.
+    const bool offer = src_.drive(in_pos_ < n_);
+    m_->in_valid_i = offer;
+    if (offer) {
       m_->in_src_i = front_[in_pos_];
       m_->in_dst_i = back_[in_pos_];
       m_->in_op_i = ops_ ? ops_[in_pos_] : op_;
       if (src_z_) m_->in_src_depth_i = src_z_[in_pos_];
       if (dst_z_) m_->in_dst_depth_i = dst_z_[in_pos_];
     }
-    const bool accept = !rng_.chance(stalls_.backpressure_percent);
-    m_->out_ready_i = accept;
+    m_->out_ready_i = sink_.drive();
     m_->clk_i = 0;
     eval();
 
-    const bool out_valid = m_->out_valid_o;
     const uint64_t out_data = m_->out_data_o;
     const uint32_t out_depth = m_->out_depth_o;
-    if (held_valid_ && (!out_valid || out_data != held_data_ || out_depth != held_depth_))
-      ++violations_;
-    held_valid_ = out_valid && !accept;
-    held_data_ = out_data;
-    held_depth_ = out_depth;
-    if (out_valid && accept) {
+    if (sink_.take(m_->out_valid_o, {out_data, out_depth})) {
       if (out_pos_ >= n_)
         throw std::logic_error("blend core produced more pixels than it was given");
       if (out_z_) out_z_[out_pos_] = out_depth;
       out_[out_pos_++] = out_data;
     }
-    if (out_valid && !accept) ++stall_cycles_;
-    const bool in_fire = offering_ && m_->in_ready_o;
+    src_.fire(m_->in_ready_o);
 
     m_->clk_i = 1;
     eval();
     check_stopped();
-    if (in_fire) {
-      ++in_pos_;
-      offering_ = false;
-    }
+    if (src_.advance()) ++in_pos_;
     ++cycles_;
   }
 
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Model> m_;
-  StallPattern stalls_;
   StallRng rng_;
+  stream::Source src_;
+  stream::Sink<std::pair<uint64_t, uint32_t>> sink_;  // {out_data, out_depth}
   const uint64_t* front_ = nullptr;
   const uint64_t* back_ = nullptr;
   uint64_t* out_ = nullptr;
-  unsigned op_ = 3;  // golden::BlendOp::kOver
+  unsigned op_ = static_cast<unsigned>(golden::BlendOp::kOver);
   const uint8_t* ops_ = nullptr;
   const uint32_t* src_z_ = nullptr;
   const uint32_t* dst_z_ = nullptr;
   uint32_t* out_z_ = nullptr;
   size_t n_ = 0, in_pos_ = 0, out_pos_ = 0;
-  bool offering_ = false;
-  bool held_valid_ = false;
-  uint64_t held_data_ = 0;
-  uint32_t held_depth_ = 0;
-  uint64_t cycles_ = 0, violations_ = 0, stall_cycles_ = 0;
+  uint64_t cycles_ = 0;
 };
 
 }  // namespace sepia

@@ -5,11 +5,16 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "Vsepia_board_top.h"
 #include "Vsepia_board_top_traced.h"
 
 namespace sepia {
+
+static_assert(sizeof(decltype(Vsepia_board_top::csr_addr_i)) * 8 == csr::kAddrBits &&
+                  sizeof(decltype(Vsepia_board_top::csr_wdata_i)) * 8 == csr::kDataBits,
+              "the register bus ports are csr::kAddrBits and csr::kDataBits wide");
 
 // The ports of either model, by pointer, so one cycle loop drives both.
 struct BoardDriver::Model {
@@ -129,7 +134,11 @@ void BoardDriver::reset() {
   tx_cur_.clear();
   rx_pos_ = loc_pos_ = 0;
   rx_credits_ = kSlots;
-  rx_in_packet_ = rx_uncredited_ = loc_offering_ = loc_held_ = tx_held_ = false;
+  rx_in_packet_ = rx_uncredited_ = false;
+  rx_src_.reset();
+  loc_src_.reset();
+  loc_check_.reset();
+  tx_sink_.reset();
   tx_credit_return_ = 0;
   *m_->rst_ni = 0;
   *m_->csr_we = 0;
@@ -144,6 +153,13 @@ void BoardDriver::reset() {
 void BoardDriver::set_stalls(const BoardStalls& s) {
   stalls_ = s;
   rng_.seed(s.seed);
+  rx_src_.set_pause_generator(stream::Pause(&rng_, s.rx_idle_percent));
+  loc_src_.set_pause_generator(stream::Pause(&rng_, s.local_idle_percent));
+  tx_sink_.set_pause_generator(stream::Pause(&rng_, s.tx_backpressure_percent));
+}
+
+void BoardDriver::set_faulty_dma(bool on) {
+  loc_src_.set_withdraw(on ? stream::Pause(&rng_, 50) : stream::Pause());
 }
 
 void BoardDriver::write_csr(unsigned addr, uint32_t value) {
@@ -161,12 +177,12 @@ uint32_t BoardDriver::read_csr(unsigned addr) {
 }
 
 void BoardDriver::configure_frame(const golden::BoardFrameConfig& c) {
-  write_csr(csr::kOp, static_cast<uint32_t>(c.op) | (c.local_front ? 0x100u : 0u));
-  write_csr(csr::kNode, c.node | (uint32_t{c.next_hop} << 8));
+  write_csr(csr::kOp, static_cast<uint32_t>(c.op) | (c.local_front ? csr::kOpLocalFront : 0u));
+  write_csr(csr::kNode, c.node | (uint32_t{c.next_hop} << csr::kNodeNextHopShift));
   write_csr(csr::kFrame, c.frame);
   write_csr(csr::kTileWords, c.tile_words);
   write_csr(csr::kTileIds, c.tile_ids);
-  write_csr(csr::kTileCount, c.net_tiles | (uint32_t{c.local_tiles} << 16));
+  write_csr(csr::kTileCount, c.net_tiles | (uint32_t{c.local_tiles} << csr::kTileCountLocalShift));
   write_csr(csr::kCtrl, csr::kCtrlStart);
 }
 
@@ -175,15 +191,30 @@ void BoardDriver::end_network() { write_csr(csr::kCtrl, csr::kCtrlNetEnd); }
 BoardStatus BoardDriver::status() {
   BoardStatus s;
   const uint32_t st = read_csr(csr::kStatus);
-  s.frame_active = st & 1;
-  s.frame_done = st & 2;
-  s.tx_credits = (st >> 4) & 15;
-  uint32_t* f[] = {
-      &s.net_in,    &s.tiles_out,  &s.crc_errors, &s.header_errors,   &s.length_errors,
-      &s.overflows, &s.rx_drops,   &s.stale,      &s.net_bad,         &s.local_bad,
-      &s.blended,   &s.pass_net,   &s.pass_local, &s.tx_stall_cycles, &s.credit_wait_cycles,
-      &s.cycles,    &s.frames_done};
-  for (unsigned i = 0; i < sizeof(f) / sizeof(f[0]); ++i) *f[i] = read_csr(csr::kNetIn + i);
+  s.frame_active = st & csr::kStatusActive;
+  s.frame_done = st & csr::kStatusDone;
+  s.tx_credits = (st >> csr::kStatusCreditsShift) & csr::kStatusCreditsMask;
+  // Each counter by its name in the map: the order is csr::'s (held to rtl/sepia_defs.vh).
+  const std::pair<uint32_t*, unsigned> f[] = {
+      {&s.net_in, csr::kNetIn},
+      {&s.tiles_out, csr::kTilesOut},
+      {&s.crc_errors, csr::kCrcErrors},
+      {&s.header_errors, csr::kHeaderErrors},
+      {&s.length_errors, csr::kLengthErrors},
+      {&s.overflows, csr::kOverflows},
+      {&s.rx_drops, csr::kRxDrops},
+      {&s.stale, csr::kStale},
+      {&s.net_bad, csr::kNetBad},
+      {&s.local_bad, csr::kLocalBad},
+      {&s.blended, csr::kBlended},
+      {&s.pass_net, csr::kPassNet},
+      {&s.pass_local, csr::kPassLocal},
+      {&s.tx_stall_cycles, csr::kTxStallCycles},
+      {&s.credit_wait_cycles, csr::kCreditWaitCycles},
+      {&s.cycles, csr::kCycles},
+      {&s.frames_done, csr::kFramesDone}};
+  static_assert(sizeof(f) / sizeof(f[0]) == csr::kCounters, "a counter without a field");
+  for (const auto& [field, addr] : f) *field = read_csr(addr);
   return s;
 }
 
@@ -224,16 +255,15 @@ uint64_t BoardDriver::run(uint64_t max_cycles) {
 
 void BoardDriver::cycle() {
   Model& m = *m_;
-  // rx source: a packet starts only with a credit; idle only between words.
-  bool rx_offer = false;
-  if (!rx_q_.empty() && *m.rst_ni) {
-    if (!rx_in_packet_ && (rx_credits_ > 0 || ignore_rx_credits_)) {
-      rx_in_packet_ = true;
-      rx_uncredited_ = rx_credits_ == 0;
-      if (rx_credits_ > 0) --rx_credits_;
-    }
-    if (rx_in_packet_ && !rng_.chance(stalls_.rx_idle_percent)) rx_offer = true;
+  // rx source: a packet starts only with a credit; idle only between words. The pause
+  // generators all draw from rng_, in this order: rx, DMA, tx (a seed replays a run).
+  if (!rx_q_.empty() && *m.rst_ni && !rx_in_packet_ &&
+      (rx_credits_ > 0 || ignore_rx_credits_)) {
+    rx_in_packet_ = true;
+    rx_uncredited_ = rx_credits_ == 0;
+    if (rx_credits_ > 0) --rx_credits_;
   }
+  const bool rx_offer = rx_src_.drive(!rx_q_.empty() && *m.rst_ni && rx_in_packet_);
   *m.rx_tvalid = rx_offer;
   if (rx_offer) {
     const auto& w = rx_q_.front();
@@ -243,23 +273,14 @@ void BoardDriver::cycle() {
     *m.rx_tlast = 0;
   }
   // DMA source: once valid, holds until accepted (unless set_faulty_dma(true)).
-  if (!loc_offering_ && !loc_q_.empty() && *m.rst_ni && !rng_.chance(stalls_.local_idle_percent))
-    loc_offering_ = true;
-  else if (loc_offering_ && faulty_dma_ && rng_.chance(50))
-    loc_offering_ = false;
-  *m.loc_valid = loc_offering_;
-  if (loc_offering_) {
+  const bool loc_offer = loc_src_.drive(!loc_q_.empty() && *m.rst_ni);
+  *m.loc_valid = loc_offer;
+  if (loc_offer) {
     *m.loc_data = loc_q_.front().px[loc_pos_];
     *m.loc_tile = loc_q_.front().tile;
   }
-  // The board only drives loc_ready_o, which may do anything; the rules are the source's
-  // (this driver's): a word offered and not taken stays offered, unchanged.
-  if (loc_held_ &&
-      (!*m.loc_valid || *m.loc_data != loc_held_data_ || *m.loc_tile != loc_held_tile_))
-    ++violations_;
   // tx sink
-  const bool accept = !rng_.chance(stalls_.tx_backpressure_percent);
-  *m.tx_tready = accept;
+  *m.tx_tready = tx_sink_.drive();
   *m.tx_credit = tx_credit_return_ > 0;
   if (tx_credit_return_ > 0) --tx_credit_return_;
 
@@ -267,14 +288,10 @@ void BoardDriver::cycle() {
   m.eval();
   if (m.tracing) m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_);
 
-  const bool tv = *m.tx_tvalid;
+  // The board's tx rules, checked by the sink.
   const uint32_t td = *m.tx_tdata;
   const bool tl = *m.tx_tlast;
-  if (tx_held_ && (!tv || td != tx_held_data_ || tl != tx_held_last_)) ++violations_;
-  tx_held_ = tv && !accept;
-  tx_held_data_ = td;
-  tx_held_last_ = tl;
-  if (tv && accept) {
+  if (tx_sink_.take(*m.tx_tvalid, {td, tl})) {
     tx_cur_.push_back(td);
     if (tl) {
       TxPacket p;
@@ -285,13 +302,14 @@ void BoardDriver::cycle() {
       if (tx_auto_credit_) ++tx_credit_return_;
     }
   }
-  if (rx_offer && !*m.rx_tready) ++violations_;   // the link never waits
-  if (rx_offer && rx_uncredited_) ++violations_;  // a word of a packet sent without credit
+  if (rx_offer && !*m.rx_tready) ++rx_violations_;   // the link never waits
+  if (rx_offer && rx_uncredited_) ++rx_violations_;  // a word of a packet sent without credit
+  rx_src_.fire(true);  // the word goes: the link does not wait for tready
   const bool rx_credit = *m.rx_credit;
-  const bool loc_fire = loc_offering_ && *m.loc_ready;
-  loc_held_ = loc_offering_ && !loc_fire;
-  loc_held_data_ = *m.loc_data;
-  loc_held_tile_ = *m.loc_tile;
+  // The board only drives loc_ready_o, which may do anything; the rules are the source's
+  // (this driver's): a word offered and not taken stays offered, unchanged.
+  loc_check_.check(*m.loc_valid, *m.loc_ready, {*m.loc_data, *m.loc_tile});
+  loc_src_.fire(*m.loc_ready);
 
   *m.clk = 1;
   m.eval();
@@ -303,18 +321,17 @@ void BoardDriver::cycle() {
                              " ($stop or $finish: the assertion printed above)");
 
   if (rx_credit && *m.rst_ni) {
-    if (rx_credits_ >= kSlots && !ignore_rx_credits_) ++violations_;  // more than it had
+    if (rx_credits_ >= kSlots && !ignore_rx_credits_) ++rx_violations_;  // more than it had
     ++rx_credits_;
   }
-  if (rx_offer) {
+  if (rx_src_.advance()) {
     if (++rx_pos_ == rx_q_.front().size()) {
       rx_q_.pop_front();
       rx_pos_ = 0;
       rx_in_packet_ = false;
     }
   }
-  if (loc_fire) {
-    loc_offering_ = false;
+  if (loc_src_.advance()) {
     if (++loc_pos_ == loc_q_.front().px.size()) {
       loc_q_.pop_front();
       loc_pos_ = 0;

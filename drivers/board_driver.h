@@ -69,13 +69,17 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "golden_board.h"
 #include "stall_rng.h"
+#include "stream_harness.h"
 
 namespace sepia {
 
+// The CSR map of rtl/sepia_csr.v. The values are rtl/sepia_defs.vh's; the test
+// tests/test_rtl_contract.cpp holds each one here against that header.
 namespace csr {
 enum : unsigned {
   kCtrl = 0,
@@ -104,7 +108,15 @@ enum : unsigned {
   kCycles = 23,
   kFramesDone = 24,
 };
-constexpr uint32_t kCtrlStart = 1, kCtrlNetEnd = 2, kCtrlClear = 4;
+constexpr unsigned kCounters = 17;                   // kNetIn .. kFramesDone
+constexpr unsigned kAddrBits = 8, kDataBits = 32;    // the register bus
+constexpr uint32_t kCtrlStart = 1, kCtrlNetEnd = 2, kCtrlClear = 4;  // CTRL bits
+constexpr uint32_t kOpLocalFront = 0x100;            // OP: local tile in front (src)
+constexpr unsigned kNodeNextHopShift = 8;            // NODE: [7:0] node, [15:8] next hop
+constexpr unsigned kTileCountLocalShift = 16;        // TILE_COUNT: [15:0] net, [31:16] local
+constexpr uint32_t kStatusActive = 1, kStatusDone = 2;  // STATUS bits
+constexpr unsigned kStatusCreditsShift = 4;          // STATUS: [7:4] tx credits
+constexpr uint32_t kStatusCreditsMask = 15;
 }  // namespace csr
 
 struct BoardStatus {
@@ -154,13 +166,15 @@ class BoardDriver {
   size_t local_pending() const { return loc_q_.size(); }
   void set_ignore_rx_credits(bool ignore) { ignore_rx_credits_ = ignore; }
   void set_tx_auto_credit(bool on) { tx_auto_credit_ = on; }
-  void set_faulty_dma(bool on) { faulty_dma_ = on; }
+  void set_faulty_dma(bool on);
 
   void set_stalls(const BoardStalls& s);
   uint64_t run(uint64_t max_cycles);
   bool quiescent();
   uint64_t cycles() const { return cycles_; }
-  uint64_t handshake_violations() const { return violations_; }
+  uint64_t handshake_violations() const {
+    return rx_violations_ + loc_check_.violations() + tx_sink_.violations();
+  }
   bool traced() const;
 
   void open_trace(const std::string& path);
@@ -175,35 +189,33 @@ class BoardDriver {
 
   std::unique_ptr<Model> m_;
   BoardStalls stalls_;
-  StallRng rng_;
-  // rx source (the upstream transmitter)
+  StallRng rng_;  // one sequence for every stall: rx idle, DMA idle, tx backpressure
+  // rx source (the upstream transmitter): a packet starts only with a credit, idles
+  // only between words; the link never waits (its word goes whether taken or not)
   std::deque<std::vector<uint32_t>> rx_q_;
   size_t rx_pos_ = 0;  // next word of rx_q_.front()
+  stream::Source rx_src_;
   unsigned rx_credits_ = kSlots;
   bool ignore_rx_credits_ = false;
   bool rx_in_packet_ = false;
   bool rx_uncredited_ = false;  // the packet being sent started without a credit
-  // DMA source
+  // DMA source, and the check of its rules (the board drives only loc_ready_o)
   struct LocalTile {
     uint16_t tile;
     std::vector<uint32_t> px;
   };
   std::deque<LocalTile> loc_q_;
   size_t loc_pos_ = 0;
-  bool loc_offering_ = false;
-  bool faulty_dma_ = false;
-  bool loc_held_ = false;  // offered and not taken last cycle: must stay, unchanged
-  uint32_t loc_held_data_ = 0;
-  uint16_t loc_held_tile_ = 0;
-  // tx sink (the next hop)
+  stream::Source loc_src_;
+  stream::Checker<std::pair<uint32_t, uint16_t>> loc_check_;  // {loc_data, loc_tile}
+  // tx sink (the next hop), which checks the board's tx rules
   std::vector<uint32_t> tx_cur_;
   std::deque<TxPacket> tx_done_;
   unsigned tx_credit_return_ = 0;
   bool tx_auto_credit_ = false;
-  bool tx_held_ = false;
-  uint32_t tx_held_data_ = 0;
-  bool tx_held_last_ = false;
-  uint64_t cycles_ = 0, violations_ = 0;
+  stream::Sink<std::pair<uint32_t, bool>> tx_sink_;  // {tdata, tlast}
+  uint64_t cycles_ = 0;
+  uint64_t rx_violations_ = 0;  // the rx link's own rules (credits, tready)
   uint64_t trace_base_ps_ = 0, trace_base_cycle_ = 0, trace_period_ps_ = 15152;
 };
 

@@ -5,28 +5,47 @@ add_library(sepia_rtl STATIC)
 # and --assert); a failing one runs $stop, which the C++ drivers turn into an exception.
 set(SEPIA_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast --assert -DSEPIA_ASSERT
     -I${CMAKE_CURRENT_SOURCE_DIR})
-set(SEPIA_CHECK_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/sepia_stream_check.v)
+
+# The board's sources: rtl/sepia_board.f, the one file list that the lint and synthesis
+# scripts read as well. sepia_rtl_source(VAR name.v) sets VAR to that file's path, so that
+# a module verilated alone is one named in the list.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sepia_board.f SEPIA_BOARD_F)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/sepia_board.f)
+set(SEPIA_BOARD_SOURCES)
+foreach(line ${SEPIA_BOARD_F})
+  string(REGEX REPLACE "//.*$" "" line "${line}")
+  string(STRIP "${line}" line)
+  if(line)
+    list(APPEND SEPIA_BOARD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${line})
+  endif()
+endforeach()
+function(sepia_rtl_source var name)
+  set(path ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  if(NOT path IN_LIST SEPIA_BOARD_SOURCES)
+    message(FATAL_ERROR "rtl/CMakeLists.txt: ${name} is not in rtl/sepia_board.f")
+  endif()
+  set(${var} ${path} PARENT_SCOPE)
+endfunction()
+sepia_rtl_source(SEPIA_CHECK_SOURCE sepia_stream_check.v)
+sepia_rtl_source(SEPIA_BLEND_SOURCE sepia_blend_core.v)
+sepia_rtl_source(SEPIA_TX_SOURCE sepia_net_tx.v)
+sepia_rtl_source(SEPIA_RX_SOURCE sepia_net_rx.v)
+sepia_rtl_source(SEPIA_CRC_SOURCE sepia_crc32.v)
+sepia_rtl_source(SEPIA_ALIGN_SOURCE sepia_tile_align.v)
+sepia_rtl_source(SEPIA_CSR_SOURCE sepia_csr.v)
 
 # The full blend core (every operator, depth compare) at each channel width.
 foreach(width 8 12 16)
   verilate(sepia_rtl
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v ${SEPIA_CHECK_SOURCE}
+    SOURCES ${SEPIA_BLEND_SOURCE} ${SEPIA_CHECK_SOURCE}
     TOP_MODULE sepia_blend_core
     PREFIX Vsepia_blend_core${width}
     VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
 endforeach()
 
 # The board top at 8-bit channels, twice: plain (fastest) and with FST tracing, so that
-# tracing can be switched on at run time for chosen boards only (systemc/board_driver.h).
-set(SEPIA_BOARD_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_board_top.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_csr.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_rx.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_tx.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_tile_align.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/sepia_blend_core.v
-  ${SEPIA_CHECK_SOURCE})
+# tracing can be switched on at run time for chosen boards only (drivers/board_driver.h).
 verilate(sepia_rtl
   SOURCES ${SEPIA_BOARD_SOURCES}
   TOP_MODULE sepia_board_top
@@ -41,17 +60,36 @@ verilate(sepia_rtl
 # The link's two ends alone, for tests/test_rtl_net.cpp (a transmitter talking to a
 # receiver over a delayed link).
 verilate(sepia_rtl
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_tx.v ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
-          ${SEPIA_CHECK_SOURCE}
+  SOURCES ${SEPIA_TX_SOURCE} ${SEPIA_CRC_SOURCE} ${SEPIA_CHECK_SOURCE}
   TOP_MODULE sepia_net_tx
   PREFIX Vsepia_net_tx8
   VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
 verilate(sepia_rtl
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sepia_net_rx.v ${CMAKE_CURRENT_SOURCE_DIR}/sepia_crc32.v
-          ${SEPIA_CHECK_SOURCE}
+  SOURCES ${SEPIA_RX_SOURCE} ${SEPIA_CRC_SOURCE} ${SEPIA_CHECK_SOURCE}
   TOP_MODULE sepia_net_rx
   PREFIX Vsepia_net_rx8
   VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -GSlotWords=64)
+# The board's other units alone, each for its own test: the tile aligner
+# (tests/test_rtl_tile_align.cpp), the CSRs (tests/test_rtl_csr.cpp), and the CRC step at
+# every word width its parameter allows (tests/test_rtl_crc32.cpp; the link uses 32, 48 and
+# 64 bits, 4 x the channel width).
+verilate(sepia_rtl
+  SOURCES ${SEPIA_ALIGN_SOURCE} ${SEPIA_CHECK_SOURCE}
+  TOP_MODULE sepia_tile_align
+  PREFIX Vsepia_tile_align8
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
+verilate(sepia_rtl
+  SOURCES ${SEPIA_CSR_SOURCE}
+  TOP_MODULE sepia_csr
+  PREFIX Vsepia_csr
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS})
+foreach(bits 8 16 24 32 40 48 56 64)
+  verilate(sepia_rtl
+    SOURCES ${SEPIA_CRC_SOURCE}
+    TOP_MODULE sepia_crc32
+    PREFIX Vsepia_crc32_w${bits}
+    VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GDataWidth=${bits})
+endforeach()
 target_include_directories(sepia_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # `cmake --build build --target lint` runs verilator -Wall over every module.

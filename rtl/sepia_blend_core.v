@@ -1,5 +1,6 @@
 `default_nettype none
 `include "sepia_assert.vh"
+`include "sepia_defs.vh"
 // sepia_blend_core: the Sepia-2 blend core. Premultiplied RGBA src and dst pixels (plus a depth
 // word each) in, one blended pixel out, operator chosen per pixel by in_op_i (the board
 // holds it constant for a frame). Bit-exact with host/golden_blend.h blend_depth():
@@ -28,7 +29,7 @@ module sepia_blend_core #(
   input  wire                  rst_ni,
   input  wire                  in_valid_i,
   output wire                  in_ready_o,
-  input  wire [4:0]            in_op_i,
+  input  wire [`SEPIA_OP_W-1:0] in_op_i,
   input  wire [4*Width-1:0]    in_src_i,
   input  wire [DepthWidth-1:0] in_src_depth_i,
   input  wire [4*Width-1:0]    in_dst_i,
@@ -40,7 +41,7 @@ module sepia_blend_core #(
 );
   localparam integer PixW    = 4 * Width;
   localparam integer ProdW   = 2 * Width;
-  localparam integer CarryW  = 5 + 2 * PixW + 2 * DepthWidth;  // {op, src, dst, sz, dz}
+  localparam integer CarryW  = `SEPIA_OP_W + 2 * PixW + 2 * DepthWidth;  // {op, src, dst, sz, dz}
   localparam integer Stages  = Width + 1;                      // carry stages 0 .. Width
   localparam integer Latency = Width + 2;
   localparam integer DivW    = 3 * Width;                      // {remainder, quotient}
@@ -50,11 +51,13 @@ module sepia_blend_core #(
   // a*b + 2^(W-1) < 2^(2W) for a, b <= M, so the rounded product needs no carry bit.
   localparam [ProdW-1:0] Half = {{(ProdW - Width){1'b0}}, 1'b1, {(Width - 1){1'b0}}};
 
-  localparam [4:0] OpClear = 5'd0, OpSrc = 5'd1, OpDst = 5'd2, OpOver = 5'd3,
-                   OpOverReverse = 5'd4, OpIn = 5'd5, OpInReverse = 5'd6, OpOut = 5'd7,
-                   OpOutReverse = 5'd8, OpAtop = 5'd9, OpAtopReverse = 5'd10, OpXor = 5'd11,
-                   OpAdd = 5'd12, OpSaturate = 5'd13, OpMax = 5'd14, OpMin = 5'd15,
-                   OpDepth = 5'd16;
+  localparam [`SEPIA_OP_W-1:0] OpClear = `SEPIA_OP_CLEAR, OpSrc = `SEPIA_OP_SRC,
+      OpDst = `SEPIA_OP_DST, OpOver = `SEPIA_OP_OVER, OpOverReverse = `SEPIA_OP_OVER_REVERSE,
+      OpIn = `SEPIA_OP_IN, OpInReverse = `SEPIA_OP_IN_REVERSE, OpOut = `SEPIA_OP_OUT,
+      OpOutReverse = `SEPIA_OP_OUT_REVERSE, OpAtop = `SEPIA_OP_ATOP,
+      OpAtopReverse = `SEPIA_OP_ATOP_REVERSE, OpXor = `SEPIA_OP_XOR, OpAdd = `SEPIA_OP_ADD,
+      OpSaturate = `SEPIA_OP_SATURATE, OpMax = `SEPIA_OP_MAX, OpMin = `SEPIA_OP_MIN,
+      OpDepth = `SEPIA_OP_DEPTH;
 
   // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
   if (Width < 4 || Width > 16) begin : g_check_width
@@ -79,8 +82,8 @@ module sepia_blend_core #(
   wire [CarryW-1:0] in_carry = {in_op_i, in_src_i, in_dst_i, in_src_depth_i, in_dst_depth_i};
 
   // Operand fields of carry stage st.
-  function automatic [4:0] stage_op(input integer st);
-    stage_op = carry_q[CarryW*st + CarryW-1 -: 5];
+  function automatic [`SEPIA_OP_W-1:0] stage_op(input integer st);
+    stage_op = carry_q[CarryW*st + CarryW-1 -: `SEPIA_OP_W];
   endfunction
   function automatic [PixW-1:0] stage_src(input integer st);
     stage_src = carry_q[CarryW*st + 2*DepthWidth + PixW +: PixW];
@@ -91,7 +94,7 @@ module sepia_blend_core #(
 
   // Stage 1: the products, with the Porter-Duff factors for the op (saturate: the
   // divider's dividend terms sc*(M-da) and dc*sa).
-  wire [4:0]       m_op  = stage_op(0);
+  wire [`SEPIA_OP_W-1:0] m_op = stage_op(0);
   wire [PixW-1:0]  m_src = stage_src(0);
   wire [PixW-1:0]  m_dst = stage_dst(0);
   wire [Width-1:0] m_sa  = m_src[3*Width +: Width];
@@ -166,7 +169,7 @@ module sepia_blend_core #(
   // Output stage, from stage Width: the last quotient bit; pick the op's result.
   wire [PixW-1:0]       o_src   = stage_src(Width);
   wire [PixW-1:0]       o_dst   = stage_dst(Width);
-  wire [4:0]            o_op    = stage_op(Width);
+  wire [`SEPIA_OP_W-1:0] o_op  = stage_op(Width);
   wire [DepthWidth-1:0] o_sz    = carry_q[CarryW*Width + DepthWidth +: DepthWidth];
   wire [DepthWidth-1:0] o_dz    = carry_q[CarryW*Width +: DepthWidth];
   wire [ResW-1:0]       o_res   = res_q[ResW*(Width-2) +: ResW];

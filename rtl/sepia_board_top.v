@@ -1,4 +1,5 @@
 `default_nettype none
+`include "sepia_defs.vh"
 // sepia_board_top: one Sepia-2 board, nominally clocked at 66 MHz.
 //
 //   network rx (AXI-Stream, credits) -> sepia_net_rx (CRC/header checks, Slots-tile
@@ -23,10 +24,10 @@ module sepia_board_top #(
   input  wire               clk_i,
   input  wire               rst_ni,
   // register bus
-  input  wire [7:0]         csr_addr_i,
-  input  wire [31:0]        csr_wdata_i,
+  input  wire [`SEPIA_CSR_ADDR_W-1:0] csr_addr_i,
+  input  wire [`SEPIA_CSR_DATA_W-1:0] csr_wdata_i,
   input  wire               csr_we_i,
-  output wire [31:0]        csr_rdata_o,
+  output wire [`SEPIA_CSR_DATA_W-1:0] csr_rdata_o,
   // network in
   input  wire               net_rx_tvalid_i,
   output wire               net_rx_tready_o,
@@ -43,33 +44,33 @@ module sepia_board_top #(
   input  wire               loc_valid_i,
   output wire               loc_ready_o,
   input  wire [4*Width-1:0] loc_data_i,
-  input  wire [15:0]        loc_tile_i,
+  input  wire [`SEPIA_TILE_W-1:0] loc_tile_i,
   // frame done (CSR STATUS bit 1), for an interrupt
   output wire               frame_done_o
 );
   localparam integer PixW = 4 * Width;
 
   wire        start, net_end, cfg_local_front;
-  wire [4:0]  cfg_op;
-  wire [7:0]  cfg_node_id, cfg_next_hop;
-  wire [31:0] cfg_frame;
-  wire [15:0] cfg_tile_words, cfg_tile_ids, cfg_net_tiles, cfg_local_tiles;
+  wire [`SEPIA_OP_W-1:0] cfg_op;
+  wire [`SEPIA_NODE_W-1:0] cfg_node_id, cfg_next_hop;
+  wire [`SEPIA_FRAME_W-1:0] cfg_frame;
+  wire [`SEPIA_LEN_W-1:0] cfg_tile_words, cfg_tile_ids, cfg_net_tiles, cfg_local_tiles;
   wire        frame_active;
-  wire [3:0]  tx_credits;
+  wire [`SEPIA_CREDIT_W-1:0] tx_credits;
 
   wire            rxo_valid, rxo_ready, rxo_last;
   wire [PixW-1:0] rxo_data;
-  wire [31:0]     rxo_frame;
-  wire [15:0]     rxo_tile;
+  wire [`SEPIA_FRAME_W-1:0] rxo_frame;
+  wire [`SEPIA_TILE_W-1:0] rxo_tile;
   wire ev_good, ev_overflow, ev_header, ev_length, ev_crc;
 
   wire            bl_valid, bl_ready;
-  wire [4:0]      bl_op;
+  wire [`SEPIA_OP_W-1:0] bl_op;
   wire [PixW-1:0] bl_src, bl_dst;
   wire            desc_valid, desc_ready;
-  wire [31:0]     desc_frame;
-  wire [15:0]     desc_tile, desc_len;
-  wire [7:0]      desc_dst;
+  wire [`SEPIA_FRAME_W-1:0] desc_frame;
+  wire [`SEPIA_TILE_W-1:0] desc_tile, desc_len;
+  wire [`SEPIA_NODE_W-1:0] desc_dst;
   wire ev_blend, ev_pass_net, ev_pass_local, ev_stale, ev_net_bad, ev_local_bad;
 
   wire            px_valid, px_ready;

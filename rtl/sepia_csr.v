@@ -1,7 +1,9 @@
 `default_nettype none
+`include "sepia_defs.vh"
 // sepia_csr: the board's control and status registers on a simple register bus (word
 // addresses; a write when csr_we_i is high at the clock edge; csr_rdata_o is the register
-// at csr_addr_i, combinationally). The map (systemc/board_driver.h names them):
+// at csr_addr_i, combinationally). The map (addresses and fields: rtl/sepia_defs.vh; the
+// C++ names: drivers/board_driver.h csr::):
 //   0 CTRL        W  bit0 start frame, bit1 network end (no more network tiles this
 //                    frame), bit2 clear the status counters; reads 0
 //   1 OP          RW [4:0] operator (golden::BlendOp code), [8] local in front
@@ -25,26 +27,26 @@
 module sepia_csr (
   input  wire        clk_i,
   input  wire        rst_ni,
-  input  wire [7:0]  csr_addr_i,
-  input  wire [31:0] csr_wdata_i,
-  input  wire        csr_we_i,
-  output reg  [31:0] csr_rdata_o,
+  input  wire [`SEPIA_CSR_ADDR_W-1:0] csr_addr_i,
+  input  wire [`SEPIA_CSR_DATA_W-1:0] csr_wdata_i,
+  input  wire                         csr_we_i,
+  output reg  [`SEPIA_CSR_DATA_W-1:0] csr_rdata_o,
   // configuration out
-  output wire        start_o,
-  output wire        net_end_o,
-  output reg  [4:0]  cfg_op_o,
-  output reg         cfg_local_front_o,
-  output reg  [7:0]  cfg_node_id_o,
-  output reg  [7:0]  cfg_next_hop_o,
-  output reg  [31:0] cfg_frame_o,
-  output reg  [15:0] cfg_tile_words_o,
-  output reg  [15:0] cfg_tile_ids_o,
-  output reg  [15:0] cfg_net_tiles_o,
-  output reg  [15:0] cfg_local_tiles_o,
+  output wire                         start_o,
+  output wire                         net_end_o,
+  output reg  [`SEPIA_OP_W-1:0]       cfg_op_o,
+  output reg                          cfg_local_front_o,
+  output reg  [`SEPIA_NODE_W-1:0]     cfg_node_id_o,
+  output reg  [`SEPIA_NODE_W-1:0]     cfg_next_hop_o,
+  output reg  [`SEPIA_FRAME_W-1:0]    cfg_frame_o,
+  output reg  [`SEPIA_LEN_W-1:0]      cfg_tile_words_o,
+  output reg  [`SEPIA_TILE_W-1:0]     cfg_tile_ids_o,
+  output reg  [`SEPIA_TILE_W-1:0]     cfg_net_tiles_o,
+  output reg  [`SEPIA_TILE_W-1:0]     cfg_local_tiles_o,
   // status in
-  input  wire        frame_active_i,
-  input  wire        frame_done_i,
-  input  wire [3:0]  tx_credits_i,
+  input  wire                         frame_active_i,
+  input  wire                         frame_done_i,
+  input  wire [`SEPIA_CREDIT_W-1:0]   tx_credits_i,
   input  wire        ev_net_in_i,
   input  wire        ev_tile_out_i,
   input  wire        ev_crc_i,
@@ -60,22 +62,38 @@ module sepia_csr (
   input  wire        ev_tx_stall_i,
   input  wire        ev_credit_wait_i
 );
-  localparam integer NumCounters = 17;  // addresses 8 .. 24
-  localparam [7:0] CntEnd = 8'd25;
+  localparam integer NumCounters = `SEPIA_CSR_COUNTERS;
+  localparam integer CntBase = `SEPIA_CSR_NET_IN;
+  localparam [`SEPIA_CSR_ADDR_W-1:0] CntFirst = `SEPIA_CSR_NET_IN;
+  localparam [`SEPIA_CSR_ADDR_W-1:0] CntEnd = `SEPIA_CSR_NET_IN + `SEPIA_CSR_COUNTERS;
 
-  wire ctrl_we = csr_we_i && csr_addr_i == 8'd0;
-  assign start_o   = ctrl_we && csr_wdata_i[0];
-  assign net_end_o = ctrl_we && csr_wdata_i[1];
-  wire clear = ctrl_we && csr_wdata_i[2];
+  wire ctrl_we = csr_we_i && csr_addr_i == `SEPIA_CSR_CTRL;
+  assign start_o   = ctrl_we && csr_wdata_i[`SEPIA_CTRL_START_BIT];
+  assign net_end_o = ctrl_we && csr_wdata_i[`SEPIA_CTRL_NET_END_BIT];
+  wire clear = ctrl_we && csr_wdata_i[`SEPIA_CTRL_CLEAR_BIT];
 
   reg         done_q;
   wire        frame_done_rise = frame_done_i && !done_q;
-  wire [NumCounters-1:0] ev = {frame_done_rise, 1'b1, ev_credit_wait_i, ev_tx_stall_i,
-                               ev_pass_local_i, ev_pass_net_i, ev_blend_i, ev_local_bad_i,
-                               ev_net_bad_i, ev_stale_i,
-                               ev_overflow_i || ev_header_i || ev_length_i || ev_crc_i,
-                               ev_overflow_i, ev_length_i, ev_header_i, ev_crc_i,
-                               ev_tile_out_i, ev_net_in_i};
+  // Counter k counts event ev[k] and reads at CntBase + k: each event at its address.
+  wire [NumCounters-1:0] ev;
+  assign ev[`SEPIA_CSR_NET_IN - CntBase]             = ev_net_in_i;
+  assign ev[`SEPIA_CSR_TILES_OUT - CntBase]          = ev_tile_out_i;
+  assign ev[`SEPIA_CSR_CRC_ERRORS - CntBase]         = ev_crc_i;
+  assign ev[`SEPIA_CSR_HEADER_ERRORS - CntBase]      = ev_header_i;
+  assign ev[`SEPIA_CSR_LENGTH_ERRORS - CntBase]      = ev_length_i;
+  assign ev[`SEPIA_CSR_OVERFLOWS - CntBase]          = ev_overflow_i;
+  assign ev[`SEPIA_CSR_RX_DROPS - CntBase]           =
+      ev_overflow_i || ev_header_i || ev_length_i || ev_crc_i;
+  assign ev[`SEPIA_CSR_STALE - CntBase]              = ev_stale_i;
+  assign ev[`SEPIA_CSR_NET_BAD - CntBase]            = ev_net_bad_i;
+  assign ev[`SEPIA_CSR_LOCAL_BAD - CntBase]          = ev_local_bad_i;
+  assign ev[`SEPIA_CSR_BLENDED - CntBase]            = ev_blend_i;
+  assign ev[`SEPIA_CSR_PASS_NET - CntBase]           = ev_pass_net_i;
+  assign ev[`SEPIA_CSR_PASS_LOCAL - CntBase]         = ev_pass_local_i;
+  assign ev[`SEPIA_CSR_TX_STALL_CYCLES - CntBase]    = ev_tx_stall_i;
+  assign ev[`SEPIA_CSR_CREDIT_WAIT_CYCLES - CntBase] = ev_credit_wait_i;
+  assign ev[`SEPIA_CSR_CYCLES - CntBase]             = 1'b1;
+  assign ev[`SEPIA_CSR_FRAMES_DONE - CntBase]        = frame_done_rise;
   reg [32*NumCounters-1:0] cnt_q;
 
   integer i;
@@ -92,7 +110,7 @@ module sepia_csr (
   always @(posedge clk_i) begin
     if (!rst_ni) begin
       done_q            <= 1'b0;
-      cfg_op_o          <= 5'd3;  // over
+      cfg_op_o          <= `SEPIA_OP_OVER;
       cfg_local_front_o <= 1'b0;
       cfg_node_id_o     <= 8'd0;
       cfg_next_hop_o    <= 8'd0;
@@ -105,20 +123,20 @@ module sepia_csr (
       done_q <= frame_done_i;
       if (csr_we_i) begin
         case (csr_addr_i)
-          8'd1: begin
-            cfg_op_o          <= csr_wdata_i[4:0];
-            cfg_local_front_o <= csr_wdata_i[8];
+          `SEPIA_CSR_OP: begin
+            cfg_op_o          <= csr_wdata_i[`SEPIA_OP_W-1:0];
+            cfg_local_front_o <= csr_wdata_i[`SEPIA_OP_FRONT_BIT];
           end
-          8'd2: begin
-            cfg_node_id_o  <= csr_wdata_i[7:0];
-            cfg_next_hop_o <= csr_wdata_i[15:8];
+          `SEPIA_CSR_NODE: begin
+            cfg_node_id_o  <= csr_wdata_i[`SEPIA_NODE_W-1:0];
+            cfg_next_hop_o <= csr_wdata_i[`SEPIA_NODE_HOP_LSB +: `SEPIA_NODE_W];
           end
-          8'd3: cfg_frame_o      <= csr_wdata_i;
-          8'd4: cfg_tile_words_o <= csr_wdata_i[15:0];
-          8'd5: cfg_tile_ids_o   <= csr_wdata_i[15:0];
-          8'd6: begin
-            cfg_net_tiles_o   <= csr_wdata_i[15:0];
-            cfg_local_tiles_o <= csr_wdata_i[31:16];
+          `SEPIA_CSR_FRAME:      cfg_frame_o      <= csr_wdata_i[`SEPIA_FRAME_W-1:0];
+          `SEPIA_CSR_TILE_WORDS: cfg_tile_words_o <= csr_wdata_i[`SEPIA_LEN_W-1:0];
+          `SEPIA_CSR_TILE_IDS:   cfg_tile_ids_o   <= csr_wdata_i[`SEPIA_TILE_W-1:0];
+          `SEPIA_CSR_TILE_COUNT: begin
+            cfg_net_tiles_o   <= csr_wdata_i[`SEPIA_TILE_W-1:0];
+            cfg_local_tiles_o <= csr_wdata_i[`SEPIA_COUNT_LOCAL_LSB +: `SEPIA_TILE_W];
           end
           default: ;
         endcase
@@ -126,20 +144,33 @@ module sepia_csr (
     end
   end
 
+  // Read-back: each field at the bit position the map gives it, zeros elsewhere.
   always @(*) begin
+    csr_rdata_o = {`SEPIA_CSR_DATA_W{1'b0}};
     case (csr_addr_i)
-      8'd1:    csr_rdata_o = {23'd0, cfg_local_front_o, 3'd0, cfg_op_o};
-      8'd2:    csr_rdata_o = {16'd0, cfg_next_hop_o, cfg_node_id_o};
-      8'd3:    csr_rdata_o = cfg_frame_o;
-      8'd4:    csr_rdata_o = {16'd0, cfg_tile_words_o};
-      8'd5:    csr_rdata_o = {16'd0, cfg_tile_ids_o};
-      8'd6:    csr_rdata_o = {cfg_local_tiles_o, cfg_net_tiles_o};
-      8'd7:    csr_rdata_o = {24'd0, tx_credits_i, 2'd0, frame_done_i, frame_active_i};
+      `SEPIA_CSR_OP: begin
+        csr_rdata_o[`SEPIA_OP_W-1:0]      = cfg_op_o;
+        csr_rdata_o[`SEPIA_OP_FRONT_BIT] = cfg_local_front_o;
+      end
+      `SEPIA_CSR_NODE: begin
+        csr_rdata_o[`SEPIA_NODE_W-1:0]                    = cfg_node_id_o;
+        csr_rdata_o[`SEPIA_NODE_HOP_LSB +: `SEPIA_NODE_W] = cfg_next_hop_o;
+      end
+      `SEPIA_CSR_FRAME:      csr_rdata_o[`SEPIA_FRAME_W-1:0] = cfg_frame_o;
+      `SEPIA_CSR_TILE_WORDS: csr_rdata_o[`SEPIA_LEN_W-1:0]   = cfg_tile_words_o;
+      `SEPIA_CSR_TILE_IDS:   csr_rdata_o[`SEPIA_TILE_W-1:0]  = cfg_tile_ids_o;
+      `SEPIA_CSR_TILE_COUNT: begin
+        csr_rdata_o[`SEPIA_TILE_W-1:0]                       = cfg_net_tiles_o;
+        csr_rdata_o[`SEPIA_COUNT_LOCAL_LSB +: `SEPIA_TILE_W] = cfg_local_tiles_o;
+      end
+      `SEPIA_CSR_STATUS: begin
+        csr_rdata_o[`SEPIA_STATUS_ACTIVE_BIT]                       = frame_active_i;
+        csr_rdata_o[`SEPIA_STATUS_DONE_BIT]                         = frame_done_i;
+        csr_rdata_o[`SEPIA_STATUS_CREDITS_LSB +: `SEPIA_CREDIT_W] = tx_credits_i;
+      end
       default: begin
-        if (csr_addr_i >= 8'd8 && csr_addr_i < CntEnd)
-          csr_rdata_o = cnt_q[32*(csr_addr_i - 8'd8) +: 32];
-        else
-          csr_rdata_o = 32'd0;
+        if (csr_addr_i >= CntFirst && csr_addr_i < CntEnd)
+          csr_rdata_o = cnt_q[32*(csr_addr_i - CntFirst) +: 32];
       end
     endcase
   end

@@ -1,5 +1,6 @@
 `default_nettype none
 `include "sepia_assert.vh"
+`include "sepia_defs.vh"
 // sepia_net_rx: the board's network receiver. Takes packets (host/sepia_packet.h) from the
 // link as an AXI-Stream (one word a beat, tlast on the CRC trailer), checks them, stores
 // good payloads in a buffer of Slots tiles and hands them on in arrival order as a pixel
@@ -29,8 +30,8 @@ module sepia_net_rx #(
 ) (
   input  wire              clk_i,
   input  wire              rst_ni,
-  input  wire [7:0]        cfg_node_id_i,
-  input  wire [15:0]       cfg_tile_words_i,
+  input  wire [`SEPIA_NODE_W-1:0] cfg_node_id_i,
+  input  wire [`SEPIA_LEN_W-1:0] cfg_tile_words_i,
   // network edge (AXI-Stream)
   input  wire              rx_tvalid_i,
   output wire              rx_tready_o,
@@ -42,8 +43,8 @@ module sepia_net_rx #(
   input  wire              out_ready_i,
   output wire [4*Width-1:0] out_data_o,
   output wire              out_last_o,
-  output wire [31:0]       out_frame_o,
-  output wire [15:0]       out_tile_o,
+  output wire [`SEPIA_FRAME_W-1:0] out_frame_o,
+  output wire [`SEPIA_TILE_W-1:0] out_tile_o,
   // one-cycle event pulses for the status counters
   output reg               ev_good_o,
   output reg               ev_overflow_o,
@@ -57,7 +58,7 @@ module sepia_net_rx #(
   localparam integer CntW  = SlotW + 1;
   localparam [2:0] SH0 = 3'd0, SH1 = 3'd1, SH2 = 3'd2, SPay = 3'd3, SCrc = 3'd4, SSkip = 3'd5;
   localparam [2:0] ENone = 3'd0, EOverflow = 3'd1, EHeader = 3'd2, ELength = 3'd3, ECrc = 3'd4;
-  localparam [7:0] Magic = 8'h5E, Version = 8'h01;
+  localparam [7:0] Magic = `SEPIA_PKT_MAGIC, Version = `SEPIA_PKT_VERSION;
 
   // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
   if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width

@@ -1,5 +1,6 @@
 `default_nettype none
 `include "sepia_assert.vh"
+`include "sepia_defs.vh"
 // sepia_net_tx: the board's network transmitter. For each tile descriptor (frame, tile id,
 // length, destination) it waits for a credit from the downstream receiver, sends the three
 // header words (host/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i), then `length`
@@ -21,14 +22,14 @@ module sepia_net_tx #(
 ) (
   input  wire               clk_i,
   input  wire               rst_ni,
-  input  wire [7:0]         cfg_node_id_i,
+  input  wire [`SEPIA_NODE_W-1:0] cfg_node_id_i,
   // tile descriptors
   input  wire               desc_valid_i,
   output wire               desc_ready_o,
-  input  wire [31:0]        desc_frame_i,
-  input  wire [15:0]        desc_tile_i,
-  input  wire [15:0]        desc_len_i,
-  input  wire [7:0]         desc_dst_i,   // destination node (the frame's next hop)
+  input  wire [`SEPIA_FRAME_W-1:0] desc_frame_i,
+  input  wire [`SEPIA_TILE_W-1:0] desc_tile_i,
+  input  wire [`SEPIA_LEN_W-1:0] desc_len_i,
+  input  wire [`SEPIA_NODE_W-1:0] desc_dst_i,   // destination node (the frame's next hop)
   // payload pixels, in order
   input  wire               px_valid_i,
   output wire               px_ready_o,
@@ -40,14 +41,14 @@ module sepia_net_tx #(
   output reg                tx_tlast_o,
   input  wire               tx_credit_i,
   // status
-  output wire [3:0]         credits_o,
+  output wire [`SEPIA_CREDIT_W-1:0] credits_o,
   output wire               ev_sent_o,   // a packet's trailer accepted
   output wire               ev_stall_o,       // tvalid && !tready this cycle
   output wire               ev_credit_wait_o  // a tile queued, no credit this cycle
 );
   localparam integer PixW = 4 * Width;
   localparam [2:0] SIdle = 3'd0, SH0 = 3'd1, SH1 = 3'd2, SH2 = 3'd3, SPay = 3'd4, SCrc = 3'd5;
-  localparam [7:0] Magic = 8'h5E, Version = 8'h01;
+  localparam [7:0] Magic = `SEPIA_PKT_MAGIC, Version = `SEPIA_PKT_VERSION;
   localparam [31:0] Credits32 = Credits;
   localparam [3:0] MaxCredits = Credits32[3:0];
 

@@ -1,5 +1,6 @@
 `default_nettype none
 `include "sepia_assert.vh"
+`include "sepia_defs.vh"
 // sepia_tile_align: pairs the tiles arriving from the network (checked by sepia_net_rx)
 // with the local tiles arriving by DMA from the host, for the frame configured in the
 // CSRs, and feeds the blend core one pixel pair a clock with the operator to apply.
@@ -34,39 +35,39 @@ module sepia_tile_align #(
   // frame configuration (sepia_csr)
   input  wire               start_i,
   input  wire               net_end_i,
-  input  wire [31:0]        cfg_frame_i,
-  input  wire [4:0]         cfg_op_i,
-  input  wire [7:0]         cfg_next_hop_i,
+  input  wire [`SEPIA_FRAME_W-1:0] cfg_frame_i,
+  input  wire [`SEPIA_OP_W-1:0] cfg_op_i,
+  input  wire [`SEPIA_NODE_W-1:0] cfg_next_hop_i,
   input  wire               cfg_local_front_i,
-  input  wire [15:0]        cfg_tile_ids_i,
-  input  wire [15:0]        cfg_net_tiles_i,
-  input  wire [15:0]        cfg_local_tiles_i,
-  input  wire [15:0]        cfg_tile_words_i,
+  input  wire [`SEPIA_TILE_W-1:0] cfg_tile_ids_i,
+  input  wire [`SEPIA_TILE_W-1:0] cfg_net_tiles_i,
+  input  wire [`SEPIA_TILE_W-1:0] cfg_local_tiles_i,
+  input  wire [`SEPIA_LEN_W-1:0] cfg_tile_words_i,
   // network tiles (sepia_net_rx)
   input  wire               net_valid_i,
   output reg                net_ready_o,
   input  wire [4*Width-1:0] net_data_i,
   input  wire               net_last_i,
-  input  wire [31:0]        net_frame_i,
-  input  wire [15:0]        net_tile_i,
+  input  wire [`SEPIA_FRAME_W-1:0] net_frame_i,
+  input  wire [`SEPIA_TILE_W-1:0] net_tile_i,
   // local tiles (host DMA): cfg_tile_words_i pixels a tile, loc_tile_i alongside
   input  wire               loc_valid_i,
   output reg                loc_ready_o,
   input  wire [4*Width-1:0] loc_data_i,
-  input  wire [15:0]        loc_tile_i,
+  input  wire [`SEPIA_TILE_W-1:0] loc_tile_i,
   // to the blend core
   output reg                bl_valid_o,
   input  wire               bl_ready_i,
-  output reg  [4:0]         bl_op_o,
+  output reg  [`SEPIA_OP_W-1:0] bl_op_o,
   output reg  [4*Width-1:0] bl_src_o,
   output reg  [4*Width-1:0] bl_dst_o,
   // one descriptor a tile sent on (sepia_net_tx)
   output reg                desc_valid_o,
   input  wire               desc_ready_i,
-  output wire [31:0]        desc_frame_o,
-  output reg  [15:0]        desc_tile_o,
-  output wire [15:0]        desc_len_o,
-  output wire [7:0]         desc_dst_o,
+  output wire [`SEPIA_FRAME_W-1:0] desc_frame_o,
+  output reg  [`SEPIA_TILE_W-1:0] desc_tile_o,
+  output wire [`SEPIA_LEN_W-1:0] desc_len_o,
+  output wire [`SEPIA_NODE_W-1:0] desc_dst_o,
   // status and one-cycle event pulses
   output wire               frame_active_o,
   output wire               frame_done_o,
@@ -80,7 +81,7 @@ module sepia_tile_align #(
   localparam integer PixW = 4 * Width;
   localparam [2:0] SIdle = 3'd0, SBlend = 3'd1, SPassNet = 3'd2, SPassLoc = 3'd3,
                    SDropNet = 3'd4, SDropLoc = 3'd5;
-  localparam [4:0] OpSrc = 5'd1;
+  localparam [`SEPIA_OP_W-1:0] OpSrc = `SEPIA_OP_SRC;
 
   // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
   if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width

@@ -19,9 +19,11 @@ else
   trap 'rc=$?; [ "$rc" -eq 0 ] && rm -rf "$dir"; exit "$rc"' EXIT  # kept when yosys fails
 fi
 mkdir -p "$dir"
+# the board's file list (rtl/sepia_board.f: one file a line, relative to rtl/, "//" comments)
+sources=$(sed -e 's|//.*||' -e 's/[[:space:]]//g' -e '/^$/d' -e "s|^|$PWD/rtl/|" rtl/sepia_board.f | tr '\n' ' ')
 rows=()
 for w in $widths; do
-  sed -e "s|@WIDTH@|$w|" -e "s|@RTL@|$PWD/rtl|g" rtl/synth/synth_board.ys.in > "$dir/board_w$w.ys"
+  sed -e "s|@WIDTH@|$w|" -e "s|@SOURCES@|$sources|" rtl/synth/synth_board.ys.in > "$dir/board_w$w.ys"
   if ! yosys -q -l "$dir/board_w$w.log" -s "$dir/board_w$w.ys" > /dev/null 2>&1; then
     echo "synth_report: yosys failed for width $w, see $dir/board_w$w.log" >&2
     exit 1

@@ -12,7 +12,6 @@
 #include "Vsepia_blend_core12.h"
 #include "Vsepia_blend_core16.h"
 #include "Vsepia_blend_core8.h"
-#include "blend_rtl.h"
 #include "blend_rtl_driver.h"
 #include "golden_blend.h"
 
@@ -139,6 +138,24 @@ void check_stalls(unsigned w) {
   CHECK(mismatches_vs_golden(w, v, reference) == 0);
 }
 
+// One operator for a whole run (set_op, no per-pixel ops), four runs on one driver.
+template <class Model>
+void check_run_op(unsigned w) {
+  BlendRtlDriver<Model> rtl;
+  const Vectors v = make_vectors(w, 0, 1);
+  for (const BlendOp op : {BlendOp::kOver, BlendOp::kXor, BlendOp::kSaturate, BlendOp::kMax}) {
+    std::vector<uint64_t> out(v.size());
+    rtl.set_op(static_cast<unsigned>(op));
+    rtl.begin(v.src.data(), v.dst.data(), out.data(), out.size());
+    rtl.run(1u << 22);
+    REQUIRE(rtl.done());
+    size_t bad = 0;
+    for (size_t i = 0; i < out.size(); ++i) bad += out[i] != golden::blend(op, v.src[i], v.dst[i], w);
+    CHECK(bad == 0);
+  }
+  CHECK(rtl.handshake_violations() == 0);
+}
+
 }  // namespace
 
 TEST_CASE("blend core, 8 bit: every op, RTL equals golden on corners + 3.4 M random", "[rtl]") {
@@ -167,26 +184,10 @@ TEST_CASE("blend core, 16 bit: random idle and backpressure change nothing", "[r
   check_stalls<Vsepia_blend_core16>(16);
 }
 
-TEST_CASE("blend core: make_blend_core_rtl widths, latency and the per-run operator", "[rtl]") {
-  CHECK_THROWS_AS(make_blend_core_rtl(10), std::invalid_argument);
-  CHECK(make_blend_core_rtl(8)->latency_cycles() == 10);
-  for (unsigned w : {8u, 12u, 16u}) {
-    auto rtl = make_blend_core_rtl(w);
-    CHECK(rtl->latency_cycles() == w + 2);
-    const Vectors v = make_vectors(w, 0, 1);
-    for (const BlendOp op : {BlendOp::kOver, BlendOp::kXor, BlendOp::kSaturate, BlendOp::kMax}) {
-      std::vector<uint64_t> out(v.size());
-      rtl->set_op(static_cast<unsigned>(op));
-      rtl->begin(v.src.data(), v.dst.data(), out.data(), out.size());
-      rtl->run(1u << 22);
-      REQUIRE(rtl->done());
-      size_t bad = 0;
-      for (size_t i = 0; i < out.size(); ++i)
-        bad += out[i] != golden::blend(op, v.src[i], v.dst[i], w);
-      CHECK(bad == 0);
-    }
-    CHECK(rtl->handshake_violations() == 0);
-  }
+TEST_CASE("blend core: the per-run operator, at every width", "[rtl]") {
+  check_run_op<Vsepia_blend_core8>(8);
+  check_run_op<Vsepia_blend_core12>(12);
+  check_run_op<Vsepia_blend_core16>(16);
 }
 
 TEST_CASE("blend core: 3 x 3 * 10^7 random pixels with stalls", "[rtl][slow]") {

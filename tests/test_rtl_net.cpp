@@ -1,17 +1,22 @@
 // The network link on its own: a Verilated transmitter (rtl/sepia_net_tx.v) talking to a
 // Verilated receiver (rtl/sepia_net_rx.v, 2 slots) over a link that delays words and
 // credits by several cycles, with random idle on every source and random backpressure on
-// every sink. What goes in comes out, in order, once; the packets on the wire are the
-// golden ones (host/sepia_packet.h, CRC by zlib); the receiver never overflows.
+// every sink (drivers/stream_harness.h: sources and sinks with pause generators, and the
+// sinks check the handshake of the transmitter's link output and the receiver's tile
+// output). What goes in comes out, in order, once; the packets on the wire are the golden
+// ones (golden/sepia_packet.h, CRC by zlib); the receiver never overflows.
 #include <catch2/catch.hpp>
 #include <deque>
 #include <random>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "Vsepia_net_rx8.h"
 #include "Vsepia_net_tx8.h"
 #include "sepia_packet.h"
+#include "stream_harness.h"
 
 using namespace sepia;
 
@@ -50,8 +55,15 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
   std::deque<std::pair<uint64_t, std::pair<uint32_t, bool>>> words;  // arrival cycle, word
   std::deque<uint64_t> credits;                                      // arrival cycles
   size_t desc_pos = 0, px_tile = 0, px_pos = 0;
-  bool desc_offer = false, px_offer = false, held = false;
-  uint32_t held_data = 0;
+  // The pause generators draw from one engine in this order: descriptors, pixels, link,
+  // receiver output.
+  stream::Source desc_src, px_src;
+  desc_src.set_pause_generator(stream::Pause([&] { return chance(k.desc_idle); }));
+  px_src.set_pause_generator(stream::Pause([&] { return chance(k.px_idle); }));
+  stream::Sink<std::pair<uint32_t, bool>> link;  // {tdata, tlast} of the transmitter
+  link.set_pause_generator(stream::Pause([&] { return chance(k.link_busy); }));
+  stream::Sink<std::tuple<uint32_t, bool, uint32_t, uint16_t>> out;  // the receiver's tiles
+  out.set_pause_generator(stream::Pause([&] { return chance(k.out_busy); }));
   std::vector<uint64_t> cur;
   Tile rx_cur{0, 0, {}};
   // A $stop (an RTL assertion) only sets gotFinish in the thread's current context, which
@@ -75,19 +87,16 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
   tx.rst_ni = rx.rst_ni = 1;
   for (uint64_t c = 0; c < 200000 && r.out.size() < tiles.size(); ++c) {
     // transmitter's sources: descriptors and pixels, held until taken
-    if (!desc_offer && desc_pos < tiles.size() && !chance(k.desc_idle)) desc_offer = true;
-    tx.desc_valid_i = desc_offer;
-    if (desc_offer) {
+    tx.desc_valid_i = desc_src.drive(desc_pos < tiles.size());
+    if (desc_src.offering()) {
       tx.desc_frame_i = tiles[desc_pos].frame;
       tx.desc_tile_i = tiles[desc_pos].tile;
       tx.desc_len_i = len;
       tx.desc_dst_i = 5;
     }
-    if (!px_offer && px_tile < tiles.size() && !chance(k.px_idle)) px_offer = true;
-    tx.px_valid_i = px_offer;
-    if (px_offer) tx.px_data_i = tiles[px_tile].px[px_pos];
-    const bool link_ready = !chance(k.link_busy);
-    tx.tx_tready_i = link_ready;
+    tx.px_valid_i = px_src.drive(px_tile < tiles.size());
+    if (px_src.offering()) tx.px_data_i = tiles[px_tile].px[px_pos];
+    tx.tx_tready_i = link.drive();
     tx.tx_credit_i = !credits.empty() && credits.front() <= c;
     if (tx.tx_credit_i) credits.pop_front();
     // receiver's input: the word due this cycle, if any
@@ -100,14 +109,10 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
     } else {
       rx.rx_tlast_i = 0;
     }
-    const bool out_ready = !chance(k.out_busy);
-    rx.out_ready_i = out_ready;
+    rx.out_ready_i = out.drive();
     both(0);
     // sample
-    if (held && (!tx.tx_tvalid_o || tx.tx_tdata_o != held_data)) ++r.violations;
-    held = tx.tx_tvalid_o && !link_ready;
-    held_data = tx.tx_tdata_o;
-    if (tx.tx_tvalid_o && link_ready) {
+    if (link.take(tx.tx_tvalid_o, {tx.tx_tdata_o, tx.tx_tlast_o != 0})) {
       words.push_back({c + k.word_delay, {tx.tx_tdata_o, tx.tx_tlast_o != 0}});
       cur.push_back(tx.tx_tdata_o);
       if (tx.tx_tlast_o) {
@@ -116,7 +121,8 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
       }
     }
     if (rx.rx_credit_o) credits.push_back(c + k.credit_delay);
-    if (rx.out_valid_o && out_ready) {
+    if (out.take(rx.out_valid_o,
+                 {rx.out_data_o, rx.out_last_o != 0, rx.out_frame_o, rx.out_tile_o})) {
       if (rx_cur.px.empty()) {
         rx_cur.frame = rx.out_frame_o;
         rx_cur.tile = rx.out_tile_o;
@@ -127,23 +133,20 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
         rx_cur = Tile{0, 0, {}};
       }
     }
-    const bool desc_fire = desc_offer && tx.desc_ready_o;
-    const bool px_fire = px_offer && tx.px_ready_o;
+    desc_src.fire(tx.desc_ready_o);
+    px_src.fire(tx.px_ready_o);
     r.overflows += rx.ev_overflow_o;
     r.errors += rx.ev_header_o + rx.ev_length_o + rx.ev_crc_o;
     r.max_credits = std::max<uint64_t>(r.max_credits, tx.credits_o);
     both(1);
-    if (desc_fire) {
-      desc_offer = false;
-      ++desc_pos;
-    }
-    if (px_fire) {
-      px_offer = false;
+    if (desc_src.advance()) ++desc_pos;
+    if (px_src.advance()) {
       if (++px_pos == len) {
         px_pos = 0;
         ++px_tile;
       }
     }
+    r.violations = link.violations() + out.violations();
     r.cycles = c;
   }
   return r;
