@@ -195,24 +195,23 @@ BoardStatus BoardDriver::status() {
   s.frame_done = st & csr::kStatusDone;
   s.tx_credits = (st >> csr::kStatusCreditsShift) & csr::kStatusCreditsMask;
   // Each counter by its name in the map: the order is csr::'s (held to rtl/sepia_defs.vh).
-  const std::pair<uint32_t*, unsigned> f[] = {
-      {&s.net_in, csr::kNetIn},
-      {&s.tiles_out, csr::kTilesOut},
-      {&s.crc_errors, csr::kCrcErrors},
-      {&s.header_errors, csr::kHeaderErrors},
-      {&s.length_errors, csr::kLengthErrors},
-      {&s.overflows, csr::kOverflows},
-      {&s.rx_drops, csr::kRxDrops},
-      {&s.stale, csr::kStale},
-      {&s.net_bad, csr::kNetBad},
-      {&s.local_bad, csr::kLocalBad},
-      {&s.blended, csr::kBlended},
-      {&s.pass_net, csr::kPassNet},
-      {&s.pass_local, csr::kPassLocal},
-      {&s.tx_stall_cycles, csr::kTxStallCycles},
-      {&s.credit_wait_cycles, csr::kCreditWaitCycles},
-      {&s.cycles, csr::kCycles},
-      {&s.frames_done, csr::kFramesDone}};
+  const std::pair<uint32_t*, unsigned> f[] = {{&s.net_in, csr::kNetIn},
+                                              {&s.tiles_out, csr::kTilesOut},
+                                              {&s.crc_errors, csr::kCrcErrors},
+                                              {&s.header_errors, csr::kHeaderErrors},
+                                              {&s.length_errors, csr::kLengthErrors},
+                                              {&s.overflows, csr::kOverflows},
+                                              {&s.rx_drops, csr::kRxDrops},
+                                              {&s.stale, csr::kStale},
+                                              {&s.net_bad, csr::kNetBad},
+                                              {&s.local_bad, csr::kLocalBad},
+                                              {&s.blended, csr::kBlended},
+                                              {&s.pass_net, csr::kPassNet},
+                                              {&s.pass_local, csr::kPassLocal},
+                                              {&s.tx_stall_cycles, csr::kTxStallCycles},
+                                              {&s.credit_wait_cycles, csr::kCreditWaitCycles},
+                                              {&s.cycles, csr::kCycles},
+                                              {&s.frames_done, csr::kFramesDone}};
   static_assert(sizeof(f) / sizeof(f[0]) == csr::kCounters, "a counter without a field");
   for (const auto& [field, addr] : f) *field = read_csr(addr);
   return s;
@@ -257,8 +256,7 @@ void BoardDriver::cycle() {
   Model& m = *m_;
   // rx source: a packet starts only with a credit; idle only between words. The pause
   // generators all draw from rng_, in this order: rx, DMA, tx (a seed replays a run).
-  if (!rx_q_.empty() && *m.rst_ni && !rx_in_packet_ &&
-      (rx_credits_ > 0 || ignore_rx_credits_)) {
+  if (!rx_q_.empty() && *m.rst_ni && !rx_in_packet_ && (rx_credits_ > 0 || ignore_rx_credits_)) {
     rx_in_packet_ = true;
     rx_uncredited_ = rx_credits_ == 0;
     if (rx_credits_ > 0) --rx_credits_;

@@ -108,14 +108,14 @@ enum : unsigned {
   kCycles = 23,
   kFramesDone = 24,
 };
-constexpr unsigned kCounters = 17;                   // kNetIn .. kFramesDone
-constexpr unsigned kAddrBits = 8, kDataBits = 32;    // the register bus
+constexpr unsigned kCounters = 17;                                   // kNetIn .. kFramesDone
+constexpr unsigned kAddrBits = 8, kDataBits = 32;                    // the register bus
 constexpr uint32_t kCtrlStart = 1, kCtrlNetEnd = 2, kCtrlClear = 4;  // CTRL bits
-constexpr uint32_t kOpLocalFront = 0x100;            // OP: local tile in front (src)
-constexpr unsigned kNodeNextHopShift = 8;            // NODE: [7:0] node, [15:8] next hop
-constexpr unsigned kTileCountLocalShift = 16;        // TILE_COUNT: [15:0] net, [31:16] local
+constexpr uint32_t kOpLocalFront = 0x100;               // OP: local tile in front (src)
+constexpr unsigned kNodeNextHopShift = 8;               // NODE: [7:0] node, [15:8] next hop
+constexpr unsigned kTileCountLocalShift = 16;           // TILE_COUNT: [15:0] net, [31:16] local
 constexpr uint32_t kStatusActive = 1, kStatusDone = 2;  // STATUS bits
-constexpr unsigned kStatusCreditsShift = 4;          // STATUS: [7:4] tx credits
+constexpr unsigned kStatusCreditsShift = 4;             // STATUS: [7:4] tx credits
 constexpr uint32_t kStatusCreditsMask = 15;
 }  // namespace csr
 

@@ -63,8 +63,7 @@ module sepia_csr (
   input  wire        ev_credit_wait_i
 );
   localparam integer NumCounters = `SEPIA_CSR_COUNTERS;
-  localparam integer CntBase = `SEPIA_CSR_NET_IN;
-  localparam [`SEPIA_CSR_ADDR_W-1:0] CntFirst = `SEPIA_CSR_NET_IN;
+  // (no more localparams than these: the traced board's FST keeps its signal set)
   localparam [`SEPIA_CSR_ADDR_W-1:0] CntEnd = `SEPIA_CSR_NET_IN + `SEPIA_CSR_COUNTERS;
 
   wire ctrl_we = csr_we_i && csr_addr_i == `SEPIA_CSR_CTRL;
@@ -74,26 +73,27 @@ module sepia_csr (
 
   reg         done_q;
   wire        frame_done_rise = frame_done_i && !done_q;
-  // Counter k counts event ev[k] and reads at CntBase + k: each event at its address.
+  // Counter k counts event ev[k] and reads at SEPIA_CSR_NET_IN + k: each event at its
+  // address.
   wire [NumCounters-1:0] ev;
-  assign ev[`SEPIA_CSR_NET_IN - CntBase]             = ev_net_in_i;
-  assign ev[`SEPIA_CSR_TILES_OUT - CntBase]          = ev_tile_out_i;
-  assign ev[`SEPIA_CSR_CRC_ERRORS - CntBase]         = ev_crc_i;
-  assign ev[`SEPIA_CSR_HEADER_ERRORS - CntBase]      = ev_header_i;
-  assign ev[`SEPIA_CSR_LENGTH_ERRORS - CntBase]      = ev_length_i;
-  assign ev[`SEPIA_CSR_OVERFLOWS - CntBase]          = ev_overflow_i;
-  assign ev[`SEPIA_CSR_RX_DROPS - CntBase]           =
+  assign ev[`SEPIA_CSR_NET_IN - `SEPIA_CSR_NET_IN]             = ev_net_in_i;
+  assign ev[`SEPIA_CSR_TILES_OUT - `SEPIA_CSR_NET_IN]          = ev_tile_out_i;
+  assign ev[`SEPIA_CSR_CRC_ERRORS - `SEPIA_CSR_NET_IN]         = ev_crc_i;
+  assign ev[`SEPIA_CSR_HEADER_ERRORS - `SEPIA_CSR_NET_IN]      = ev_header_i;
+  assign ev[`SEPIA_CSR_LENGTH_ERRORS - `SEPIA_CSR_NET_IN]      = ev_length_i;
+  assign ev[`SEPIA_CSR_OVERFLOWS - `SEPIA_CSR_NET_IN]          = ev_overflow_i;
+  assign ev[`SEPIA_CSR_RX_DROPS - `SEPIA_CSR_NET_IN]           =
       ev_overflow_i || ev_header_i || ev_length_i || ev_crc_i;
-  assign ev[`SEPIA_CSR_STALE - CntBase]              = ev_stale_i;
-  assign ev[`SEPIA_CSR_NET_BAD - CntBase]            = ev_net_bad_i;
-  assign ev[`SEPIA_CSR_LOCAL_BAD - CntBase]          = ev_local_bad_i;
-  assign ev[`SEPIA_CSR_BLENDED - CntBase]            = ev_blend_i;
-  assign ev[`SEPIA_CSR_PASS_NET - CntBase]           = ev_pass_net_i;
-  assign ev[`SEPIA_CSR_PASS_LOCAL - CntBase]         = ev_pass_local_i;
-  assign ev[`SEPIA_CSR_TX_STALL_CYCLES - CntBase]    = ev_tx_stall_i;
-  assign ev[`SEPIA_CSR_CREDIT_WAIT_CYCLES - CntBase] = ev_credit_wait_i;
-  assign ev[`SEPIA_CSR_CYCLES - CntBase]             = 1'b1;
-  assign ev[`SEPIA_CSR_FRAMES_DONE - CntBase]        = frame_done_rise;
+  assign ev[`SEPIA_CSR_STALE - `SEPIA_CSR_NET_IN]              = ev_stale_i;
+  assign ev[`SEPIA_CSR_NET_BAD - `SEPIA_CSR_NET_IN]            = ev_net_bad_i;
+  assign ev[`SEPIA_CSR_LOCAL_BAD - `SEPIA_CSR_NET_IN]          = ev_local_bad_i;
+  assign ev[`SEPIA_CSR_BLENDED - `SEPIA_CSR_NET_IN]            = ev_blend_i;
+  assign ev[`SEPIA_CSR_PASS_NET - `SEPIA_CSR_NET_IN]           = ev_pass_net_i;
+  assign ev[`SEPIA_CSR_PASS_LOCAL - `SEPIA_CSR_NET_IN]         = ev_pass_local_i;
+  assign ev[`SEPIA_CSR_TX_STALL_CYCLES - `SEPIA_CSR_NET_IN]    = ev_tx_stall_i;
+  assign ev[`SEPIA_CSR_CREDIT_WAIT_CYCLES - `SEPIA_CSR_NET_IN] = ev_credit_wait_i;
+  assign ev[`SEPIA_CSR_CYCLES - `SEPIA_CSR_NET_IN]             = 1'b1;
+  assign ev[`SEPIA_CSR_FRAMES_DONE - `SEPIA_CSR_NET_IN]        = frame_done_rise;
   reg [32*NumCounters-1:0] cnt_q;
 
   integer i;
@@ -169,8 +169,8 @@ module sepia_csr (
         csr_rdata_o[`SEPIA_STATUS_CREDITS_LSB +: `SEPIA_CREDIT_W] = tx_credits_i;
       end
       default: begin
-        if (csr_addr_i >= CntFirst && csr_addr_i < CntEnd)
-          csr_rdata_o = cnt_q[32*(csr_addr_i - CntFirst) +: 32];
+        if (csr_addr_i >= `SEPIA_CSR_NET_IN && csr_addr_i < CntEnd)
+          csr_rdata_o = cnt_q[32*(csr_addr_i - `SEPIA_CSR_NET_IN) +: 32];
       end
     endcase
   end

@@ -56,6 +56,8 @@ def normalized(report, root):
     def rel(v):
         if isinstance(v, str) and v.startswith(root):
             return os.path.relpath(v, root)
+        if isinstance(v, str) and root in v:  # a path inside text (the 'config' TOML)
+            return v.replace(root, "<out>")
         if isinstance(v, list):
             return [rel(x) for x in v]
         if isinstance(v, dict):

@@ -150,7 +150,8 @@ void check_run_op(unsigned w) {
     rtl.run(1u << 22);
     REQUIRE(rtl.done());
     size_t bad = 0;
-    for (size_t i = 0; i < out.size(); ++i) bad += out[i] != golden::blend(op, v.src[i], v.dst[i], w);
+    for (size_t i = 0; i < out.size(); ++i)
+      bad += out[i] != golden::blend(op, v.src[i], v.dst[i], w);
     CHECK(bad == 0);
   }
   CHECK(rtl.handshake_violations() == 0);

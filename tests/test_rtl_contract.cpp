@@ -4,8 +4,8 @@
 // golden/sepia_packet.h, golden/golden_board.h's field types. A value changed on either
 // side, a define with no C++ counterpart here, or one of this table's names missing from
 // the header fails.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -148,7 +148,8 @@ std::map<std::string, uint64_t> cpp_contract() {
 
 }  // namespace
 
-TEST_CASE("contract: every define of rtl/sepia_defs.vh equals its C++ constant", "[rtl][contract]") {
+TEST_CASE("contract: every define of rtl/sepia_defs.vh equals its C++ constant",
+          "[rtl][contract]") {
   const auto vh = read_defines(SEPIA_DEFS_VH);
   const auto cpp = cpp_contract();
   for (const auto& [name, value] : vh) {
@@ -181,7 +182,8 @@ TEST_CASE("contract: the opcodes' names, the packet's field types and the counte
   CHECK(8 * sizeof(h.tile) == vh.at("SEPIA_TILE_W"));
   CHECK(8 * sizeof(h.length) == vh.at("SEPIA_LEN_W"));
   // The counters are one block from NET_IN, in the order the status struct reads them.
-  CHECK(vh.at("SEPIA_CSR_FRAMES_DONE") + 1 - vh.at("SEPIA_CSR_NET_IN") == vh.at("SEPIA_CSR_COUNTERS"));
+  CHECK(vh.at("SEPIA_CSR_FRAMES_DONE") + 1 - vh.at("SEPIA_CSR_NET_IN") ==
+        vh.at("SEPIA_CSR_COUNTERS"));
   CHECK(vh.at("SEPIA_CSR_NET_IN") == vh.at("SEPIA_CSR_STATUS") + 1);
 }
 

@@ -53,7 +53,8 @@ void check_width(unsigned bits, uint64_t seed) {
     const uint64_t w = rng() & mask;
     const uint32_t got = rtl_step(m, reg, w), want = zlib_step(reg, w, bits);
     if (got != want && bad < 5)
-      UNSCOPED_INFO(std::hex << "reg " << reg << " word " << w << " rtl " << got << " zlib " << want);
+      UNSCOPED_INFO(std::hex << "reg " << reg << " word " << w << " rtl " << got << " zlib "
+                             << want);
     bad += got != want;
   }
   CHECK(bad == 0);
@@ -64,7 +65,8 @@ void check_width(unsigned bits, uint64_t seed) {
     for (int k = 1 + static_cast<int>(rng() % 300); k > 0; --k) {
       const uint64_t w = rng() & mask;
       reg = rtl_step(m, reg, w);
-      for (unsigned i = 0; i < bits / 8; ++i) bytes.push_back(static_cast<unsigned char>(w >> (8 * i)));
+      for (unsigned i = 0; i < bits / 8; ++i)
+        bytes.push_back(static_cast<unsigned char>(w >> (8 * i)));
     }
     CHECK(~reg == crc32(0, bytes.data(), static_cast<uInt>(bytes.size())));
   }
@@ -88,6 +90,7 @@ TEST_CASE("crc32: the standard check value", "[rtl][crc]") {
   VerilatedContext ctx;
   Vsepia_crc32_w8 m(&ctx);
   uint32_t reg = 0xffffffffu;
-  for (const char c : std::string("123456789")) reg = rtl_step(m, reg, static_cast<unsigned char>(c));
+  for (const char c : std::string("123456789"))
+    reg = rtl_step(m, reg, static_cast<unsigned char>(c));
   CHECK(~reg == 0xCBF43926u);
 }

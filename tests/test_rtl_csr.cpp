@@ -145,20 +145,20 @@ TEST_CASE("csr: CTRL pulses and STATUS", "[rtl][csr]") {
         c.m.tx_credits_i = static_cast<uint8_t>(credits);
         c.m.frame_active_i = static_cast<uint8_t>(active);
         c.m.frame_done_i = static_cast<uint8_t>(done);
-        CHECK(c.read(csr::kStatus) == ((active ? csr::kStatusActive : 0u) |
-                                       (done ? csr::kStatusDone : 0u) |
-                                       (credits << csr::kStatusCreditsShift)));
+        CHECK(c.read(csr::kStatus) ==
+              ((active ? csr::kStatusActive : 0u) | (done ? csr::kStatusDone : 0u) |
+               (credits << csr::kStatusCreditsShift)));
       }
 }
 
-TEST_CASE("csr: each counter counts its event at its address; clear zeroes them",
-          "[rtl][csr]") {
+TEST_CASE("csr: each counter counts its event at its address; clear zeroes them", "[rtl][csr]") {
   Csr c;
   std::mt19937_64 rng(2);
   for (const Event& e : kEvents) {
     INFO("event " << e.name);
     const auto before = counters(c);
-    const unsigned n = 1 + static_cast<unsigned>(rng() % 40), gaps = static_cast<unsigned>(rng() % 10);
+    const unsigned n = 1 + static_cast<unsigned>(rng() % 40),
+                   gaps = static_cast<unsigned>(rng() % 10);
     for (unsigned k = 0; k < n; ++k) {
       e.input(c.m) = 1;
       c.clock();

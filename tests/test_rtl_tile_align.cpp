@@ -67,11 +67,10 @@ Frame make_frame(std::mt19937_64& rng, uint32_t frame) {
       if (!net && &t == &s.back()) break;
       const unsigned how = rng() % 16;
       if (how == 0) out.push_back(make_tile(rng, frame, t.tile, w));  // duplicate id
-      if (how == 1 && t.tile > 0)                                      // out of order
+      if (how == 1 && t.tile > 0)                                     // out of order
         out.push_back(make_tile(rng, frame, static_cast<uint16_t>(rng() % t.tile), w));
       if (how == 2)  // out of range
-        out.push_back(
-            make_tile(rng, frame, static_cast<uint16_t>(f.cfg.tile_ids + rng() % 5), w));
+        out.push_back(make_tile(rng, frame, static_cast<uint16_t>(f.cfg.tile_ids + rng() % 5), w));
       if (how == 3 && net && frame > 0)  // an older frame's
         out.push_back(make_tile(rng, frame - 1 - static_cast<uint32_t>(rng() % 3),
                                 static_cast<uint16_t>(rng() % f.cfg.tile_ids), w));
@@ -165,8 +164,7 @@ Result run_frame(Aligner& a, const Frame& f, size_t want_tiles) {
     m.desc_ready_i = a.desc.drive();
     m.clk_i = 0;
     m.eval();
-    if (a.desc.take(m.desc_valid_o,
-                    {m.desc_frame_o, m.desc_tile_o, m.desc_len_o, m.desc_dst_o})) {
+    if (a.desc.take(m.desc_valid_o, {m.desc_frame_o, m.desc_tile_o, m.desc_len_o, m.desc_dst_o})) {
       r.bad_desc += m.desc_frame_o != f.cfg.frame || m.desc_len_o != f.cfg.tile_words ||
                     m.desc_dst_o != f.cfg.next_hop;
       r.out.push_back(BoardTile{m.desc_frame_o, m.desc_tile_o, {}});
@@ -203,8 +201,8 @@ Result run_frame(Aligner& a, const Frame& f, size_t want_tiles) {
     }
     m.eval();
     r.done = m.frame_done_o;
-    const bool finished = ni == f.net.size() && li == f.local.size() &&
-                          px_in_tile == want_tiles && r.out.size() == want_tiles && r.done;
+    const bool finished = ni == f.net.size() && li == f.local.size() && px_in_tile == want_tiles &&
+                          r.out.size() == want_tiles && r.done;
     if (finished) ++extra;
   }
   r.violations = a.bl.violations() + a.desc.violations();
@@ -218,8 +216,8 @@ void check_frames(const Stalls& s, int frames, uint64_t seed) {
     const Frame f = make_frame(rng, 10 + static_cast<uint32_t>(k));
     const golden::BoardResult want = golden::board_frame(f.cfg, f.net, f.local, kWidth);
     INFO("frame " << k << ": op " << golden::blend_op_name(f.cfg.op) << ", local front "
-                  << f.cfg.local_front << ", " << f.net.size() << " network / "
-                  << f.local.size() << " local tiles");
+                  << f.cfg.local_front << ", " << f.net.size() << " network / " << f.local.size()
+                  << " local tiles");
     REQUIRE(want.done);  // the frames are built to finish
     const Result r = run_frame(a, f, want.out.size());
     CHECK(r.out == want.out);
@@ -232,9 +230,7 @@ void check_frames(const Stalls& s, int frames, uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("tile align: the golden merge, stall-free", "[rtl][align]") {
-  check_frames({}, 60, 1);
-}
+TEST_CASE("tile align: the golden merge, stall-free", "[rtl][align]") { check_frames({}, 60, 1); }
 
 TEST_CASE("tile align: the golden merge under random idle and backpressure", "[rtl][align]") {
   std::mt19937_64 rng(2);
@@ -245,8 +241,8 @@ TEST_CASE("tile align: the golden merge under random idle and backpressure", "[r
     s.bl_busy = static_cast<unsigned>(rng() % 80);
     s.desc_busy = static_cast<unsigned>(rng() % 80);
     s.seed = rng();
-    INFO("round " << round << ": idle " << s.net_idle << "/" << s.loc_idle << ", busy "
-                  << s.bl_busy << "/" << s.desc_busy);
+    INFO("round " << round << ": idle " << s.net_idle << "/" << s.loc_idle << ", busy " << s.bl_busy
+                  << "/" << s.desc_busy);
     check_frames(s, 20, 100 + static_cast<uint64_t>(round));
   }
 }
