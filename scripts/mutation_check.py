@@ -121,7 +121,8 @@ def main():
         if m["test"] not in tests:
             tests.append(m["test"])
     for t in tests:
-        rc, out = run(t, bdir, a.timeout)
+        # A Catch2 filter that matches nothing passes: make that a failure.
+        rc, out = run(t + (["-w", "NoTests"] if t[0].startswith("tests/") else []), bdir, a.timeout)
         if rc != 0:
             sys.exit(f"mutation_check: unmutated, the test fails ({rc}): {' '.join(t)}\n{out[-4000:]}")
     print(f"mutation_check: {len(tests)} tests pass unmutated", flush=True)
