@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     times.golden_wall_seconds = shown.golden_wall_seconds;
     const nlohmann::json report =
         sepia::make_report(opt, scene, r, shown, trace_paths, speed, times);
-    sepia::write_report(opt, report, r, shown, times);
+    sepia::write_report(opt, scene, report, r, shown, times);
     return shown.bitexact ? 0 : 1;
   } catch (const sc_core::sc_report& e) {
     // An exception out of a SystemC process (a frame the topology cannot composite)

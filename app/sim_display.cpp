@@ -10,6 +10,15 @@
 
 namespace sepia {
 
+FrameDisplay::FrameDisplay(const SimOptions& opt, const RunScene& scene)
+    : opt_(opt), scene_(scene) {
+  // A few bytes a frame, reserved once: a long run grows by nothing else.
+  const size_t n = static_cast<size_t>(opt.frames);
+  d_.active_tiles.reserve(n);
+  if (scene.is_volume()) d_.principal_axis.reserve(n);
+  if (scene.is_volume() && opt.reference) d_.psnr_db.reserve(n);
+}
+
 void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time&) {
   namespace fs = std::filesystem;
   const int f = cf.scene.frame;
@@ -36,7 +45,6 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
   }
   const auto& vv = *std::static_pointer_cast<const VolumeView>(cf.host_data);
   d_.principal_axis.push_back("xyz"[vv.geometry.axis]);
-  d_.yaw_deg.push_back(vv.view.yaw_deg);
   const ImageRgba8 final_image = warp_to_final(sbp, vv.geometry, opt_.width, opt_.height);
   if (save) {
     write_png_over_black(final_image, out_path("frame"));

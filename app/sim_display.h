@@ -20,13 +20,12 @@ struct DisplayResult {
   std::vector<double> psnr_db;       // per frame, against the reference (empty without one)
   std::vector<int> active_tiles;     // per frame
   std::vector<char> principal_axis;  // per frame, 'x', 'y' or 'z' (volumes only)
-  std::vector<double> yaw_deg;       // per frame (volumes only)
   double golden_wall_seconds = 0;    // the pixel-wise golden composition of every frame
 };
 
 class FrameDisplay final : public FrameSink {
  public:
-  FrameDisplay(const SimOptions& opt, const RunScene& scene) : opt_(opt), scene_(scene) {}
+  FrameDisplay(const SimOptions& opt, const RunScene& scene);
   // Throws if a PNG cannot be written; names a frame that differs on stderr.
   void frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time& done) override;
   const DisplayResult& result() const { return d_; }

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <stdexcept>
 
 #include "speed_anchor.h"
@@ -59,18 +61,9 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["image_paths"] = d.images;
   report["reference_paths"] = d.references;
   report["psnr_vs_reference_db"] = d.psnr_db.empty() ? json(nullptr) : json(worst(d.psnr_db));
-  report["psnr_vs_reference_db_per_frame"] = d.psnr_db;
   report["bitexact_vs_golden"] = d.bitexact;
-  // per frame
-  json active = json::array();
-  for (int n : d.active_tiles) active.push_back(n);
-  report["active_tiles_per_frame"] = active;
-  json axes = json::array();
-  for (char a : d.principal_axis) axes.push_back(std::string(1, a));
-  report["principal_axis_per_frame"] = axes;
-  json yaws = json::array();
-  for (double y : d.yaw_deg) yaws.push_back(y);
-  report["yaw_deg_per_frame"] = yaws;
+  // per frame (active_tiles_per_frame, principal_axis_per_frame, yaw_deg_per_frame,
+  // psnr_vs_reference_db_per_frame, frame_latency_ms): streamed by write_report
   // the simulation's cost
   report["board_cycles"] = r.board_cycles;
   report["rtl_board_cycles"] = r.rtl_board_cycles;
@@ -92,7 +85,6 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
     report["board_busy_cycles_max"] = r.board_busy_cycles_max;
     report["busiest_resource"] = r.busiest_resource;
     report["tick_bound"] = r.tick_bound;
-    report["frame_latency_ms"] = r.latency_ms;
     report["link_utilization_max"] = r.link_utilization_max;
     report["network_levels"] = r.network_levels;
     report["packets"] = r.packets;
@@ -102,18 +94,88 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   } else {
     report["simulated_fps"] = nullptr;
     report["simulated_fps_measured"] = false;
-    report["frame_latency_ms"] = nullptr;
+    report["frame_latency_ms"] = nullptr;  // (at golden: no timing, so not streamed)
     report["link_utilization_max"] = nullptr;
   }
   return report;
 }
 
-std::string write_report(const SimOptions& opt, const nlohmann::json& report,
-                         const ClusterResult& r, const DisplayResult& d, const RunTimes& times) {
+namespace {
+
+// A per-frame array written element by element: a long run keeps only its compact
+// vectors, never a JSON tree (or text) of them.
+using ArrayWriter = std::function<void(std::ostream&)>;
+
+template <class V, class F>
+ArrayWriter array_of(const V& v, F element) {
+  return [&v, element](std::ostream& out) {
+    if (v.empty()) {
+      out << "[]";
+      return;
+    }
+    out << "[";
+    for (size_t i = 0; i < v.size(); ++i) {
+      out << (i ? ",\n    " : "\n    ") << nlohmann::json(element(v[i], i)).dump();
+    }
+    out << "\n  ]";
+  };
+}
+
+// The report's keys in order (as nlohmann::json::dump(2) would), the per-frame arrays
+// among them.
+void write_object(std::ostream& out, const nlohmann::json& small,
+                  const std::map<std::string, ArrayWriter>& arrays) {
+  std::vector<std::string> keys;
+  for (auto it = small.begin(); it != small.end(); ++it) keys.push_back(it.key());
+  for (const auto& [k, w] : arrays) {
+    if (!small.contains(k)) keys.push_back(k);
+  }
+  std::sort(keys.begin(), keys.end());
+  out << "{";
+  for (size_t i = 0; i < keys.size(); ++i) {
+    out << (i ? ",\n  " : "\n  ") << nlohmann::json(keys[i]).dump() << ": ";
+    const auto a = arrays.find(keys[i]);
+    if (a != arrays.end() && !small.contains(keys[i])) {
+      a->second(out);
+    } else {
+      std::string v = small[keys[i]].dump(2);
+      for (size_t p = v.find('\n'); p != std::string::npos; p = v.find('\n', p + 3)) {
+        v.insert(p + 1, "  ");
+      }
+      out << v;
+    }
+  }
+  out << "\n}\n";
+}
+
+}  // namespace
+
+std::string write_report(const SimOptions& opt, const RunScene& scene,
+                         const nlohmann::json& report, const ClusterResult& r,
+                         const DisplayResult& d, const RunTimes& times) {
   const std::string path = (std::filesystem::path(opt.out_dir) / "report.json").string();
+  std::vector<char> yaw_frames;  // a view's yaw is the orbit's: first + step x frame
+  if (scene.is_volume()) yaw_frames.resize(d.principal_axis.size());
+  std::map<std::string, ArrayWriter> arrays{
+      {"active_tiles_per_frame", array_of(d.active_tiles, [](int n, size_t) { return n; })},
+      {"principal_axis_per_frame",
+       array_of(d.principal_axis, [](char a, size_t) { return std::string(1, a); })},
+      {"yaw_deg_per_frame", array_of(yaw_frames,
+                                     [&](char, size_t f) {
+                                       return orbit_view(OrbitSpec{ViewParams{opt.yaw_deg,
+                                                                              opt.pitch_deg},
+                                                                   opt.orbit_deg, opt.frames},
+                                                         static_cast<int>(f))
+                                           .yaw_deg;
+                                     })},
+      {"psnr_vs_reference_db_per_frame", array_of(d.psnr_db, [](double x, size_t) { return x; })},
+  };
+  if (opt.fidelity != Fidelity::Golden) {
+    arrays.emplace("frame_latency_ms", array_of(r.latency_ms, [](double x, size_t) { return x; }));
+  }
   {
     std::ofstream out(path);
-    out << report.dump(2) << "\n";
+    write_object(out, report, arrays);
     out.close();
     if (!out) throw std::runtime_error("cannot write " + path);
   }

@@ -11,15 +11,13 @@ namespace sepia {
 
 namespace {
 
-ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nframes) {
+ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   const sc_core::sc_time period = cfg.host.frame_period;
-  const auto& disp = top.display();
+  auto& disp = top.display();
   ClusterResult r;
-  std::vector<double> done_s;  // simulated time each frame completed
-  for (int f = 0; f < nframes; ++f) {
-    done_s.push_back(disp.completion_times()[static_cast<size_t>(f)].to_seconds());
-    r.latency_ms.push_back((done_s.back() - period.to_seconds() * f) * 1e3);
-  }
+  r.latency_ms = std::move(disp.latency_ms());
+  const double first_done = disp.first_done().to_seconds();
+  const double last_done = disp.last_done().to_seconds();
 
   // Busy time of each kind of resource over the run; the busiest bounds the rate.
   double board_busy = 0, render_busy = 0;
@@ -45,7 +43,7 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   // With several frames the rate is measured from the completion times; with one, it is
   // the frame tick's unless a resource is busier than a frame period.
   if (nframes >= 2) {
-    const double span = done_s.back() - done_s.front();
+    const double span = last_done - first_done;
     r.simulated_fps = span > 0 ? (nframes - 1) / span : 0;
     r.simulated_fps_measured = true;
   } else {
@@ -53,7 +51,7 @@ ClusterResult measure(const ClusterTop& top, const ClusterConfig& cfg, int nfram
   }
   r.tick_bound = r.simulated_fps >= 0.99 / period.to_seconds();
   // Utilisation over the time the frames occupy: at least one frame period each.
-  const double span = std::max(done_s.back(), nframes * period.to_seconds());
+  const double span = std::max(last_done, nframes * period.to_seconds());
   r.link_utilization_max = span > 0 ? link_busy / span : 0;
   r.packets = top.network().packets_sent();
   r.contention_waits = top.network().contention_waits();
@@ -93,8 +91,8 @@ std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jo
     const auto now = std::chrono::steady_clock::now();
     if (progress && now - last_print > std::chrono::seconds(1)) {
       last_print = now;
-      std::fprintf(stderr, "sepia-sim: %zu/%d frames at %.1f ms simulated, %.1f s wall\n",
-                   tops[0]->display().completion_times().size(), nframes,
+      std::fprintf(stderr, "sepia-sim: %d/%d frames at %.1f ms simulated, %.1f s wall\n",
+                   tops[0]->display().completed(), nframes,
                    sc_time_stamp().to_seconds() * 1e3,
                    std::chrono::duration<double>(now - t0).count());
     }
@@ -104,7 +102,7 @@ std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jo
     if (!tops[i]->display().complete()) {
       throw std::runtime_error(
           "simulation stopped at " + sc_time_stamp().to_string() + " with the display holding " +
-          std::to_string(tops[i]->display().completion_times().size()) + " of " +
+          std::to_string(tops[i]->display().completed()) + " of " +
           std::to_string(jobs[i].frames->frame_count()) + " frames (a hang or a lost tile)");
     }
   }

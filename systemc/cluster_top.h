@@ -39,6 +39,7 @@ class ClusterTop : public sc_core::sc_module {
              const ClusterConfig& cfg);
 
   const DisplayNode& display() const { return *display_; }
+  DisplayNode& display() { return *display_; }
   const Network& network() const { return *network_; }
   const std::vector<std::unique_ptr<Board>>& boards() const { return boards_; }
   const std::vector<std::unique_ptr<HostNode>>& hosts() const { return hosts_; }

@@ -9,6 +9,7 @@ DisplayNode::DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& f
 }
 
 void DisplayNode::run() {
+  latency_ms_.reserve(static_cast<size_t>(frames->frame_count()));
   for (int f = 0; f < frames->frame_count(); ++f) {
     const sc_core::sc_time tick = period_ * static_cast<double>(f);
     if (sc_core::sc_time_stamp() < tick) wait(tick - sc_core::sc_time_stamp());
@@ -19,8 +20,11 @@ void DisplayNode::run() {
       const TilePtr t = in->take(cf->scene.frame, id);
       paste_tile_pixels(sbp, grid, id, t->px);
     }
-    done_at_.push_back(sc_core::sc_time_stamp());
-    sink->frame_done(*cf, std::move(sbp), done_at_.back());
+    const sc_core::sc_time done = sc_core::sc_time_stamp();
+    if (f == 0) first_done_ = done;
+    last_done_ = done;
+    latency_ms_.push_back((done.to_seconds() - period_.to_seconds() * f) * 1e3);
+    sink->frame_done(*cf, std::move(sbp), done);
   }
 }
 

@@ -20,14 +20,20 @@ class DisplayNode : public sc_core::sc_module {
   // A frame is never complete before its own tick, f x frame_period (an empty one is then).
   DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& frame_period);
 
-  const std::vector<sc_core::sc_time>& completion_times() const { return done_at_; }
-  bool complete() const { return static_cast<int>(done_at_.size()) == frames->frame_count(); }
+  int completed() const { return static_cast<int>(latency_ms_.size()); }
+  bool complete() const { return completed() == frames->frame_count(); }
+  // Per frame: its tick to its last tile here, in ms (8 bytes a frame: all a run keeps).
+  std::vector<double>& latency_ms() { return latency_ms_; }
+  // When the first and the last completed frame completed.
+  const sc_core::sc_time& first_done() const { return first_done_; }
+  const sc_core::sc_time& last_done() const { return last_done_; }
 
  private:
   void run();
 
   sc_core::sc_time period_;
-  std::vector<sc_core::sc_time> done_at_;
+  std::vector<double> latency_ms_;
+  sc_core::sc_time first_done_, last_done_;
 };
 
 }  // namespace sepia
