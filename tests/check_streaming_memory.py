@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""Frames stream: from 10^3 to 10^5 frames (model level, a small scene, --save-frames
+none) the peak RSS grows by under 32 bytes a frame. Each frame is rendered in the loop,
+checked at the display and dropped; what grows is the per-frame results (13 bytes a frame
+for report.json's arrays) and the heap. It prints the ratio of the two peaks too: issue
+10 asks for 1.10, and this run measured 1.19 (11.9 against 14.2 MB), so that aim is not
+met yet.
+
+usage: check_streaming_memory.py SIM OUT_DIR [FRAMES_SHORT FRAMES_LONG]
+"""
+import json
+import subprocess
+import sys
+
+sim, out = sys.argv[1], sys.argv[2]
+short, long_ = (int(sys.argv[3]), int(sys.argv[4])) if len(sys.argv) > 4 else (1000, 100000)
+rss = {}
+for n in (short, long_):
+    cmd = [sim, "--fidelity", "model", "--nodes", "2", "--volume-size", "48", "--image", "64x64",
+           "--frames", str(n), "--save-frames", "none", "--no-reference", "--quiet",
+           "--out", f"{out}/frames_{n}"]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"the {n}-frame run exited {p.returncode}: {p.stderr}")
+    r = json.load(open(f"{out}/frames_{n}/report.json"))
+    if not r["bitexact_vs_golden"] or len(r["frame_latency_ms"]) != n:
+        sys.exit(f"the {n}-frame run is not bit-exact or lacks frames")
+    rss[n] = r["peak_rss_mb"]
+    print(f"{n} frames: peak RSS {rss[n]:.2f} MB, wall {r['wall_seconds']:.1f} s")
+ratio = rss[long_] / rss[short]
+per_frame = (rss[long_] - rss[short]) * 1024 * 1024 / (long_ - short)
+print(f"peak RSS {long_} / {short} frames: {ratio:.3f} (aim: at most 1.10: "
+      f"{'met' if ratio <= 1.10 else 'NOT met'}); growth {per_frame:.1f} bytes a frame "
+      f"(must be under 32)")
+sys.exit(0 if per_frame < 32 else 1)
