@@ -128,8 +128,7 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
         SC_REPORT_ERROR(
             name(), ("tile " + std::to_string(id_net) + " of frame " + std::to_string(cfg.frame) +
                      ": network and local tiles differ in size")
-                        .c_str());
-        return;
+                        .c_str());  // throws: SystemC's action for errors
       }
       const auto& front = cfg.local_front ? loc.tile->px : net.tile->px;
       const auto& back = cfg.local_front ? net.tile->px : loc.tile->px;

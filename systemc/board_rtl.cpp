@@ -56,8 +56,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   if (words > BoardDriver::kSlotWords) {
     SC_REPORT_ERROR(name(), ("tile of " + std::to_string(words) + " pixels exceeds the board's " +
                              std::to_string(BoardDriver::kSlotWords) + "-word receive slot")
-                                .c_str());
-    return;
+                                .c_str());  // throws: SystemC's action for errors
   }
   if (!trace_.path.empty()) {
     board_.trace(cfg.frame >= trace_.first_frame && cfg.frame <= trace_.last_frame);
@@ -132,8 +131,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
         // A board that sends a broken packet is a bug the run must stop on.
         SC_REPORT_ERROR(
             name(),
-            (std::string("board sent a bad packet: ") + packet::error_name(parsed.error)).c_str());
-        return;
+            (std::string("board sent a bad packet: ") + packet::error_name(parsed.error))
+                .c_str());  // throws: SystemC's action for errors
       }
       auto t = std::make_shared<Tile>();
       t->frame = cfg.frame;
@@ -155,8 +154,10 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       wait(net_inbox().arrival_event() | local_inbox().arrival_event());
     }
     if (spent > kFrameCycleLimit) {
-      SC_REPORT_ERROR(name(), "board hung: a frame did not finish within the cycle limit");
-      return;
+      SC_REPORT_ERROR(
+          name(),
+          "board hung: a frame did not finish within the cycle limit");  // throws: SystemC's action
+                                                                         // for errors
     }
   }
 }

@@ -12,8 +12,7 @@ void TileMailbox::post(TilePtr tile, const sc_core::sc_time& arrival) {
     // Every sender posts a (frame, tile) once: a second one would be paired twice.
     SC_REPORT_ERROR(name(), ("tile " + std::to_string(key.second) + " of frame " +
                              std::to_string(key.first) + " posted twice")
-                                .c_str());
-    return;
+                                .c_str());  // throws: SystemC's action for errors
   }
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   const sc_core::sc_time at = arrival > now ? arrival : now;

@@ -60,7 +60,8 @@ TEST_CASE("rendered frames: the next frame is rendered ahead, while the caller w
   });
   frames.frame(0);
   // Frame 1 renders without being asked for.
-  for (int i = 0; i < 500 && made < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  for (int i = 0; i < 500 && made < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   CHECK(made >= 2);
 }
 
