@@ -94,9 +94,12 @@ int main(int argc, char** argv) {
     } else {
       const sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
       r = sepia::run_cluster(frames, display, cfg, !opt.quiet);
-      // The SystemC run's own time: less the waits for the renderer (in the loop).
+      // The SystemC run's own time: less the waits for the renderer and the display's
+      // work, which run in the loop.
       r.render_wait_seconds = frames.wait_seconds();
-      r.sim_wall_seconds = std::max(0.0, r.sim_wall_seconds - r.render_wait_seconds);
+      r.display_wall_seconds = display.result().wall_seconds;
+      r.sim_wall_seconds = std::max(
+          0.0, r.sim_wall_seconds - r.render_wait_seconds - r.display_wall_seconds);
     }
 
     sepia::write_wave_saves(opt, trace_paths, r);

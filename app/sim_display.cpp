@@ -20,6 +20,14 @@ FrameDisplay::FrameDisplay(const SimOptions& opt, const RunScene& scene)
 }
 
 void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time&) {
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Timer {  // the display's time, however frame_done returns
+    std::chrono::steady_clock::time_point t0;
+    double& total;
+    ~Timer() {
+      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } timer{t0, d_.wall_seconds};
   namespace fs = std::filesystem;
   const int f = cf.scene.frame;
   auto out_path = [&](const char* stem) {

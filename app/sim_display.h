@@ -21,6 +21,7 @@ struct DisplayResult {
   std::vector<int> active_tiles;     // per frame
   std::vector<char> principal_axis;  // per frame, 'x', 'y' or 'z' (volumes only)
   double golden_wall_seconds = 0;    // the pixel-wise golden composition of every frame
+  double wall_seconds = 0;           // all of the display's work (checks, warps, PNGs, reference)
 };
 
 class FrameDisplay final : public FrameSink {

@@ -75,6 +75,7 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   getrusage(RUSAGE_SELF, &ru);
   report["peak_rss_mb"] = static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: kilobytes
   report["render_wait_seconds"] = r.render_wait_seconds;
+  report["display_wall_seconds"] = r.display_wall_seconds;
   report["simulation_speed"] = speed;
   report["golden_wall_seconds"] = times.golden_wall_seconds;
   // the simulated machine's timing (golden has none)

@@ -28,6 +28,7 @@ struct ClusterResult {
   uint64_t handshake_violations = 0;  // AXI-Stream and credit rules the rtl boards broke
   double sim_wall_seconds = 0;        // wall time of the SystemC run alone
   double render_wait_seconds = 0;     // of the run's wall time, waiting for frames to render
+  double display_wall_seconds = 0;  // of it, the display sink's work (checks, PNGs)
   int network_levels = 0;
 };
 
