@@ -3,7 +3,7 @@
 `include "sepia_defs.vh"
 // sepia_blend_core: the Sepia-2 blend core. Premultiplied RGBA src and dst pixels (plus a depth
 // word each) in, one blended pixel out, operator chosen per pixel by in_op_i (the board
-// holds it constant for a frame). Bit-exact with host/golden_blend.h blend_depth():
+// holds it constant for a frame). Bit-exact with golden/golden_blend.h blend_depth():
 //
 //   Porter-Duff (op 0..12, the X Render / pixman codes, see golden::BlendOp):
 //     out = sat(mul(sc, Fa) + mul(dc, Fb)), Fa in {0, M, da, M-da}, Fb in {0, M, sa, M-sa}
@@ -252,7 +252,7 @@ module sepia_blend_core #(
     end
   endfunction
 
-  // (t + (t >> W)) >> W, the exact rounding of a*b/M (host/golden_blend.h), written as
+  // (t + (t >> W)) >> W, the exact rounding of a*b/M (golden/golden_blend.h), written as
   // hi + carry(lo + hi) with t = {hi, lo}, so that no adder bit is left unused.
   function automatic [Width-1:0] round_shift(input [ProdW-1:0] t);
     reg [Width-1:0] hi;

@@ -1,7 +1,7 @@
 `default_nettype none
 // sepia_crc32: one step of the standard CRC-32 (zlib's crc32(): reflected polynomial
 // 0xEDB88320) over a DataWidth-bit word taken least significant bit first, which is the
-// word's bytes least significant first (host/sepia_packet.h). Purely combinational: crc_o
+// word's bytes least significant first (golden/sepia_packet.h). Purely combinational: crc_o
 // is the register value after the word; start from 32'hFFFFFFFF and invert at the end.
 module sepia_crc32 #(
   parameter integer DataWidth = 32  // word width in bits, 8..64, a multiple of 8

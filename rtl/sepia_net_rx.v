@@ -1,7 +1,7 @@
 `default_nettype none
 `include "sepia_assert.vh"
 `include "sepia_defs.vh"
-// sepia_net_rx: the board's network receiver. Takes packets (host/sepia_packet.h) from the
+// sepia_net_rx: the board's network receiver. Takes packets (golden/sepia_packet.h) from the
 // link as an AXI-Stream (one word a beat, tlast on the CRC trailer), checks them, stores
 // good payloads in a buffer of Slots tiles and hands them on in arrival order as a pixel
 // stream with the tile's frame and tile id alongside.

@@ -3,7 +3,7 @@
 `include "sepia_defs.vh"
 // sepia_net_tx: the board's network transmitter. For each tile descriptor (frame, tile id,
 // length, destination) it waits for a credit from the downstream receiver, sends the three
-// header words (host/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i), then `length`
+// header words (golden/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i), then `length`
 // payload words taken from the pixel stream, then the CRC-32 trailer with tlast.
 //
 // Credits: the counter starts at Credits (the receiver's slot count), a packet's header

@@ -3,7 +3,7 @@
 // through BoardDriver and clocked in batches.
 //
 // Per frame the wrapper writes the CSRs, then feeds the board the network tiles (as
-// ServerNet-II packets, host/sepia_packet.h) and the local tiles (DMA) as they arrive in
+// ServerNet-II packets, golden/sepia_packet.h) and the local tiles (DMA) as they arrive in
 // simulated time, clocks it `quantum_cycles` at a time with SystemC time advancing by as
 // many clock periods between batches (temporal decoupling), and sends the packets it
 // transmits on to the next hop. Tiles are padded to the full tile_size^2 words the board

@@ -34,7 +34,7 @@ struct FrameConfig {
 };
 using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 
-// Bytes a tile occupies on the wire: the packet of host/sepia_packet.h (header words,
+// Bytes a tile occupies on the wire: the packet of golden/sepia_packet.h (header words,
 // one word a pixel, the CRC-32 trailer word) at 8-bit channels.
 inline uint64_t wire_bytes(const Tile& t) {
   return packet::word_bytes(8) * (packet::kHeaderWords + t.px.size() + 1);

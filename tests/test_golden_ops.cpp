@@ -1,4 +1,4 @@
-// The golden model's operators (host/golden_blend.h) at widths 8, 12 and 16 against
+// The golden model's operators (golden/golden_blend.h) at widths 8, 12 and 16 against
 // independent definitions: exact rational rounding of the Porter-Duff terms, the X Render
 // factor table, and the compare operators' rules.
 #include <catch2/catch.hpp>

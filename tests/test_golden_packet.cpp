@@ -1,4 +1,4 @@
-// The golden link (host/sepia_packet.h): CRC-32 equals zlib's crc32() on the packet's
+// The golden link (golden/sepia_packet.h): CRC-32 equals zlib's crc32() on the packet's
 // bytes, build/parse round trip at every width, and every damage class is reported.
 #include <zlib.h>
 

@@ -1,6 +1,6 @@
 // The Verilated board (rtl/sepia_board_top.v: net rx, tile alignment, blend core, net tx,
-// CSRs) through systemc/board_driver.h, against the golden board (host/golden_board.h)
-// and the golden link (host/sepia_packet.h, CRC by zlib), bit for bit.
+// CSRs) through drivers/board_driver.h, against the golden board (golden/golden_board.h)
+// and the golden link (golden/sepia_packet.h, CRC by zlib), bit for bit.
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
