@@ -18,6 +18,7 @@
 #include <string>
 
 #include "blend_rtl.h"
+#include "rtl_coverage.h"
 #include "stall_rng.h"
 
 namespace sepia {
@@ -36,6 +37,7 @@ class BlendRtlDriver {
   // Verilator 5 frees a model's scopes through the thread's current context, so make it
   // this model's: cores may be destroyed in any order.
   ~BlendRtlDriver() {
+    write_rtl_coverage(*ctx_);  // only under SEPIA_RTL_COVERAGE (rtl_coverage.h)
     Verilated::threadContextp(ctx_.get());
     m_.reset();
   }

@@ -8,6 +8,7 @@
 
 #include "Vsepia_board_top.h"
 #include "Vsepia_board_top_traced.h"
+#include "rtl_coverage.h"
 
 namespace sepia {
 
@@ -65,6 +66,7 @@ struct ModelImpl final : BoardDriver::Model {
   // this model's: boards may be destroyed in any order.
   ~ModelImpl() override {
     close_trace();
+    write_rtl_coverage(ctx);  // only under SEPIA_RTL_COVERAGE (rtl_coverage.h)
     Verilated::threadContextp(&ctx);
     v.reset();
   }

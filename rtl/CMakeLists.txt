@@ -6,6 +6,14 @@ add_library(sepia_rtl STATIC)
 set(SEPIA_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast --assert -DSEPIA_ASSERT
     -I${CMAKE_CURRENT_SOURCE_DIR})
 set(SEPIA_CHECK_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/sepia_stream_check.v)
+# Line and toggle coverage (scripts/rtl_coverage.sh, a build dir of its own): each model
+# writes its counts when destroyed (drivers/rtl_coverage.h). Here, not at the end of the
+# file, because it must come before the verilate() calls that take the arguments.
+option(SEPIA_RTL_COVERAGE "Verilate the RTL with line and toggle coverage" OFF)
+if(SEPIA_RTL_COVERAGE)
+  list(APPEND SEPIA_VERILATOR_ARGS --coverage-line --coverage-toggle)
+  target_compile_definitions(sepia_rtl PUBLIC SEPIA_RTL_COVERAGE)
+endif()
 
 # The full blend core (every operator, depth compare) at each channel width.
 foreach(width 8 12 16)

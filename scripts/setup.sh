@@ -15,6 +15,8 @@ PACKAGES=(
   libpixman-1-dev      # Porter-Duff reference in the tests
   libvolpack1-dev      # the shear-warp reference in the benchmark, and brainsmall.den
   yosys                # synthesis counts of the RTL
+  z3                   # SMT solver of the formal proofs (scripts/formal.sh, via yosys-smtbmc):
+                       # Debian's boolector (1.5, 2013) rejects smtbmc's set-option; yices is not packaged
   gnuplot-nox          # charts
   gtkwave              # fst2vcd reads traces in the tests; gtkwave views them
 )

@@ -70,3 +70,4 @@ add_test(NAME cli.config_from_report_repeats_the_run
 sepia_bad_flag(missing_config "config" --config /no/such/dir/run.toml)
 # A bad RTL parameter stops verilator and yosys with the check's message.
 include(${CMAKE_CURRENT_SOURCE_DIR}/rtl_param_checks.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/formal_tests.cmake)  # formal proofs (label formal)

@@ -11,6 +11,7 @@
 
 #include "Vsepia_net_rx8.h"
 #include "Vsepia_net_tx8.h"
+#include "rtl_coverage.h"
 #include "sepia_packet.h"
 
 using namespace sepia;
@@ -40,6 +41,7 @@ Result run_link(const std::vector<Tile>& tiles, const Knobs& k) {
   VerilatedContext ctx_tx, ctx_rx;
   Vsepia_net_tx8 tx(&ctx_tx);
   Vsepia_net_rx8 rx(&ctx_rx);
+  sepia::RtlCoverageWriter cov_tx(ctx_tx), cov_rx(ctx_rx);  // under SEPIA_RTL_COVERAGE only
   std::mt19937_64 rng(k.seed);
   auto chance = [&](unsigned p) { return p && rng() % 100 < p; };
   Result r;
