@@ -23,8 +23,8 @@ inline void write_rtl_coverage(VerilatedContext& ctx) {
 #ifdef SEPIA_RTL_COVERAGE
   static std::atomic<unsigned> n{0};
   const char* dir = std::getenv("SEPIA_COV_DIR");
-  const std::string path = std::string(dir ? dir : ".") + "/cov-" + std::to_string(getpid()) +
-                           "-" + std::to_string(n++) + ".dat";
+  const std::string path = std::string(dir ? dir : ".") + "/cov-" + std::to_string(getpid()) + "-" +
+                           std::to_string(n++) + ".dat";
   ctx.coveragep()->write(path.c_str());
 #else
   (void)ctx;

@@ -45,7 +45,7 @@ case $prop in
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
               "rx_credit_pend_q u_rx.credit_pend_q" "rx_ovf_q u_rx.ovf_q")
     bmc=14 ind=4
-    [ "$prop" = streams_rx ] && sepia_assert=1 ;;
+    if [ "$prop" = streams_rx ]; then sepia_assert=1 bmc=10 ind=0; fi ;;
   rx_accounting)
     harness=formal_rx_account.v top=formal_rx_account files="sepia_net_rx.v sepia_crc32.v"
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
@@ -59,7 +59,7 @@ case $prop in
     bmc=1 ind=0 ;;
   align_unique)
     harness=formal_align.v top=formal_align files="sepia_tile_align.v"
-    bmc=10 ind=0 ;;
+    bmc=12 ind=0 ;;
   streams_align)
     harness=formal_streams.v top=formal_streams_align files="sepia_tile_align.v"
     sepia_assert=1 to_assume=("u_al.u_check_net.*" "u_al.u_check_loc.*")

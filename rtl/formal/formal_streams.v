@@ -56,7 +56,6 @@ endmodule
 // less credits returned), after any delay.
 module formal_streams_tx (
   input wire        clk_i,
-  input wire [7:0]  cfg_node_id_i,
   input wire        desc_valid_i,
   input wire [31:0] desc_frame_i,
   input wire [15:0] desc_tile_i,
@@ -71,6 +70,9 @@ module formal_streams_tx (
   reg f_init = 1'b1;
   always @(posedge clk_i) f_init <= 1'b0;
   wire rst_ni = !f_init;
+  // The node id is a CSR, constant while the link runs: the header's first word carries
+  // it combinationally, so changing it under a stalled header word would break the rule.
+  (* anyconst *) reg [7:0] cfg_node_id_i;
   wire tx_tvalid;
   sepia_net_tx #(.Width(8), .Credits(2)) u_tx (
     .clk_i(clk_i), .rst_ni(rst_ni), .cfg_node_id_i(cfg_node_id_i),
