@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <malloc.h>
 #include <nlohmann/json.hpp>
 
 #include "cluster_run.h"
@@ -57,6 +58,12 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
 
 int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
+  // Frames are made on the renderer's worker thread and freed on SystemC's: with glibc's
+  // per-thread arenas the freed memory is not reused and a long run's heap creeps up by
+  // some 20 bytes a frame (measured at 10^4 frames; 6 with one arena). One arena keeps a
+  // 10^5-frame run's peak within 10% of a 10^3-frame run's; the renderer's threads keep
+  // their scratch from frame to frame, so they seldom allocate.
+  mallopt(M_ARENA_MAX, 1);
   sepia::SimOptions opt;
   if (const int rc = sepia::parse_sim_options(argc, argv, opt); rc >= 0) return rc;
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);

@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "golden_blend.h"
+#include "rtl_coverage.h"
 #include "stall_rng.h"
 #include "stream_harness.h"
 
@@ -46,6 +47,7 @@ class BlendRtlDriver {
   // Verilator 5 frees a model's scopes through the thread's current context, so make it
   // this model's: cores may be destroyed in any order.
   ~BlendRtlDriver() {
+    write_rtl_coverage(*ctx_);  // only under SEPIA_RTL_COVERAGE (rtl_coverage.h)
     Verilated::threadContextp(ctx_.get());
     m_.reset();
   }

@@ -34,6 +34,14 @@ sepia_rtl_source(SEPIA_RX_SOURCE sepia_net_rx.v)
 sepia_rtl_source(SEPIA_CRC_SOURCE sepia_crc32.v)
 sepia_rtl_source(SEPIA_ALIGN_SOURCE sepia_tile_align.v)
 sepia_rtl_source(SEPIA_CSR_SOURCE sepia_csr.v)
+# Line and toggle coverage (scripts/rtl_coverage.sh, a build dir of its own): each model
+# writes its counts when destroyed (drivers/rtl_coverage.h). Here, not at the end of the
+# file, because it must come before the verilate() calls that take the arguments.
+option(SEPIA_RTL_COVERAGE "Verilate the RTL with line and toggle coverage" OFF)
+if(SEPIA_RTL_COVERAGE)
+  list(APPEND SEPIA_VERILATOR_ARGS --coverage-line --coverage-toggle)
+  target_compile_definitions(sepia_rtl PUBLIC SEPIA_RTL_COVERAGE)
+endif()
 
 # The full blend core (every operator, depth compare) at each channel width.
 foreach(width 8 12 16)

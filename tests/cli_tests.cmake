@@ -77,3 +77,4 @@ add_test(NAME cli.streaming_memory_bounded
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_streaming_memory.py ${SIM}
                  ${CLI_OUT}/streaming)
 set_tests_properties(cli.streaming_memory_bounded PROPERTIES LABELS slow TIMEOUT 1800)
+include(${CMAKE_CURRENT_SOURCE_DIR}/formal_tests.cmake)  # formal proofs (label formal)
