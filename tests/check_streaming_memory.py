@@ -1,10 +1,9 @@
 #!/usr/bin/env python3
-"""Frames stream: from 10^3 to 10^5 frames (model level, a small scene, --save-frames
-none) the peak RSS grows by under 32 bytes a frame. Each frame is rendered in the loop,
-checked at the display and dropped; what grows is the per-frame results (13 bytes a frame
-for report.json's arrays) and the heap. It prints the ratio of the two peaks too: issue
-10 asks for 1.10, and this run measured 1.19 (11.9 against 14.2 MB), so that aim is not
-met yet.
+"""Frames stream: a run of 10^5 frames peaks at no more than 10% above the resident memory
+of a run of 10^3 (model level, a small scene, --save-frames none). Each frame is rendered
+in the loop, checked at the display and dropped; what grows is a few bytes a frame of
+per-frame results (report.json's arrays). Measured 2026-12-15: 13.84 against 13.96 MB,
+1.009, 1.3 bytes a frame.
 
 usage: check_streaming_memory.py SIM OUT_DIR [FRAMES_SHORT FRAMES_LONG]
 """
@@ -29,7 +28,6 @@ for n in (short, long_):
     print(f"{n} frames: peak RSS {rss[n]:.2f} MB, wall {r['wall_seconds']:.1f} s")
 ratio = rss[long_] / rss[short]
 per_frame = (rss[long_] - rss[short]) * 1024 * 1024 / (long_ - short)
-print(f"peak RSS {long_} / {short} frames: {ratio:.3f} (aim: at most 1.10: "
-      f"{'met' if ratio <= 1.10 else 'NOT met'}); growth {per_frame:.1f} bytes a frame "
-      f"(must be under 32)")
-sys.exit(0 if per_frame < 32 else 1)
+print(f"peak RSS {long_} / {short} frames: {ratio:.3f} (must be at most 1.10); "
+      f"growth {per_frame:.1f} bytes a frame")
+sys.exit(0 if ratio <= 1.10 else 1)

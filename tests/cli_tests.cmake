@@ -71,8 +71,8 @@ sepia_bad_flag(missing_config "config" --config /no/such/dir/run.toml)
 # A bad RTL parameter stops verilator and yosys with the check's message.
 include(${CMAKE_CURRENT_SOURCE_DIR}/rtl_param_checks.cmake)
 
-# Frames stream: from 10^3 to 10^5 frames the peak RSS grows under 32 bytes a frame. About a
-# minute and a half on 2 cores, so labelled slow: ctest -R streaming -L slow.
+# Frames stream: 10^5 frames peak within 10% of 10^3 frames' resident memory. Two to three
+# minutes on 2 cores, so labelled slow: ctest -R streaming -L slow.
 add_test(NAME cli.streaming_memory_bounded
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_streaming_memory.py ${SIM}
                  ${CLI_OUT}/streaming)
