@@ -12,6 +12,17 @@ endif()
 # SystemC's headers are outside our control and get no -Werror).
 set(SEPIA_WARNINGS -Wall -Wextra)
 
+# -DSEPIA_SANITIZE=address,undefined (a list for -fsanitize=) builds every target with the
+# sanitizers: the project's code, the Verilated models and Verilator's runtime (all are
+# compiled in this tree), and links them into every program. scripts/sanitize.sh runs
+# the default tests so. Frame pointers keep the reports' stacks whole.
+set(SEPIA_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (e.g. address,undefined); empty: none")
+if(SEPIA_SANITIZE)
+  add_compile_options(-fsanitize=${SEPIA_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SEPIA_SANITIZE})
+  message(STATUS "sepia: sanitizers on: ${SEPIA_SANITIZE}")
+endif()
+
 find_package(verilator 5.0 REQUIRED HINTS /usr/share/verilator)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
@@ -32,6 +43,11 @@ add_subdirectory(drivers)
 add_subdirectory(systemc)
 add_subdirectory(app)
 add_subdirectory(tests)
+# -DSEPIA_FUZZ=ON adds the libFuzzer harnesses (fuzz/; clang only: scripts/fuzz.sh).
+option(SEPIA_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang)" OFF)
+if(SEPIA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

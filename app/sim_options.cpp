@@ -1,9 +1,11 @@
 #include "sim_options.h"
 
-#include "board_driver.h"
-
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
+#include <sstream>
+
+#include "board_driver.h"
 
 namespace sepia {
 namespace {
@@ -33,6 +35,29 @@ std::string parse_image_size(const std::string& s, int& w, int& h) {
   return {};
 }
 
+// A floating-point flag's check: a whole number in [lo, hi]. CLI11 reads "nan" and "inf"
+// into a double, and a NaN passes CLI::Range (every comparison with it is false), so this
+// rejects both before conversion, with the flag's name (CLI11 prefixes it).
+CLI::Validator finite_in(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  return CLI::Validator(
+      [lo, hi, range = range.str()](std::string& s) -> std::string {
+        double v = 0.0;
+        size_t used = 0;
+        try {
+          v = std::stod(s, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != s.size() || !std::isfinite(v))
+          return "'" + s + "' is not a finite number";
+        if (v < lo || v > hi) return s + " is out of range " + range;
+        return {};
+      },
+      "FLOAT in " + range.str());
+}
+
 }  // namespace
 
 int parse_sim_options(int argc, char** argv, SimOptions& opts) {
@@ -60,9 +85,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Transfer function (JSON file); default: the volume's own");
   app.add_option("--partition", opts.partition, "Subvolumes: slabs (along z) or bricks")
       ->check(CLI::IsMember({"slabs", "bricks"}));
-  app.add_option("--yaw", opts.yaw_deg, "View yaw of the first frame, degrees");
-  app.add_option("--pitch", opts.pitch_deg, "View pitch, degrees");
-  app.add_option("--orbit-deg", opts.orbit_deg, "Yaw added per frame, degrees");
+  app.add_option("--yaw", opts.yaw_deg, "View yaw of the first frame, degrees")
+      ->check(finite_in(-360.0, 360.0));
+  app.add_option("--pitch", opts.pitch_deg, "View pitch, degrees")->check(finite_in(-360.0, 360.0));
+  app.add_option("--orbit-deg", opts.orbit_deg, "Yaw added per frame, degrees")
+      ->check(finite_in(-360.0, 360.0));
   app.add_option("--render-mode", opts.render_mode,
                  "Software VolumePro arithmetic: float, or fixed (VolumePro-like widths)")
       ->check(CLI::IsMember({"float", "fixed"}));
@@ -96,12 +123,13 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "of 12-port ServerNet-II-like crossbars")
       ->check(CLI::IsMember({"chain", "switched"}));
   app.add_option("--frame-hz", opts.frame_hz, "Renderer frame rate (frame ticks per second)")
-      ->check(CLI::Range(0.1, 1000.0));
+      ->check(finite_in(0.1, 1000.0));
   app.add_flag("--quiet", opts.quiet, "No progress line");
   std::string trace_frames;
-  app.add_option("--trace", opts.trace_path,
-                 "Write waveforms (FST) of the traced boards (the whole board top) to this file; with "
-                 "several boards, FILE.fst becomes FILE.b<N>.fst");
+  app.add_option(
+      "--trace", opts.trace_path,
+      "Write waveforms (FST) of the traced boards (the whole board top) to this file; with "
+      "several boards, FILE.fst becomes FILE.b<N>.fst");
   app.add_option("--trace-frames", trace_frames,
                  "Frames to trace, A:B inclusive (default: all); needs --trace");
   app.add_option("--trace-boards", opts.trace_boards,
@@ -157,8 +185,8 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   while ((max_tile + 1) * (max_tile + 1) <= static_cast<int>(BoardDriver::kSlotWords)) ++max_tile;
   if (err.empty() && any_rtl && opts.tile_size > max_tile) {
     err = "--tile " + std::to_string(opts.tile_size) + ": rtl boards take tiles of at most " +
-          std::to_string(max_tile) + "x" + std::to_string(max_tile) + " (their receive slot holds " +
-          std::to_string(BoardDriver::kSlotWords) + " pixels)";
+          std::to_string(max_tile) + "x" + std::to_string(max_tile) +
+          " (their receive slot holds " + std::to_string(BoardDriver::kSlotWords) + " pixels)";
   }
   if (!opts.rtl_boards.empty() && opts.fidelity == "golden" && err.empty()) {
     err = "--rtl-boards needs --fidelity model or rtl (golden runs no boards)";

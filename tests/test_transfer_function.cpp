@@ -37,7 +37,10 @@ TEST_CASE("transfer function JSON and its errors", "[transfer_function]") {
        {"not json", R"({"pts": []})", R"({"points": []})", R"({"points": [[0, 1, 1]]})",
         R"({"points": [[0, 1, 1, 1, 2]]})", R"({"points": [[0, 1, 1, 1, "x"]]})",
         R"({"points": [[0, 1, 1, 1, 1]], "gradient_opacity": {"low": 1, "high": 0}})",
-        R"({"points": [[0, 1, 1, 1, 1]], "min_opacity": 3})"}) {
+        R"({"points": [[0, 1, 1, 1, 1]], "min_opacity": 3})",
+        // found by fuzz/fuzz_transfer_function: low < high as doubles, not as floats
+        R"({"points": [[0, 1, 1, 1, 1]], "gradient_opacity": {"low": 1e-50, "high": 2e-50}})",
+        R"({"points": [[0, 1, 1, 1, 1]], "gradient_opacity": {"low": 0, "high": 1e300}})"}) {
     INFO(bad);
     try {
       parse_transfer_function(bad, "tf.json");

@@ -102,7 +102,7 @@ void expect_error(const fs::path& p, const std::string& fragment) {
   try {
     load_volume(p.string());
     FAIL("no exception");
-  } catch (const std::runtime_error& e) {
+  } catch (const VolumeFileError& e) {  // volume_io.h's contract, not just any runtime_error
     const std::string msg = e.what();
     INFO("message: " << msg);
     CHECK(msg.find(p.string()) != std::string::npos);

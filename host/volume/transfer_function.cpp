@@ -1,7 +1,9 @@
 #include "transfer_function.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -58,12 +60,19 @@ TransferFunction parse_transfer_function(const std::string& text, const std::str
   TransferFunction tf = make_piecewise_linear(pts);
   if (j.contains("gradient_opacity")) {
     const auto& g = j["gradient_opacity"];
-    if (!g.is_object() || !g.contains("low") || !g.contains("high") || !g["low"].is_number() ||
-        !g["high"].is_number() || !(g["high"].get<double>() > g["low"].get<double>()))
+    // Checked as stored, in float (classification divides by high - low): 1e-50 < 2e-50
+    // both round to 0, and 1e300 does not fit.
+    auto as_float = [](const nlohmann::json& x, float* f) {
+      if (!x.is_number() || !(std::fabs(x.get<double>()) <= std::numeric_limits<float>::max()))
+        return false;
+      *f = static_cast<float>(x.get<double>());
+      return true;
+    };
+    if (!g.is_object() || !g.contains("low") || !g.contains("high") ||
+        !as_float(g["low"], &tf.gradient_low) || !as_float(g["high"], &tf.gradient_high) ||
+        !(tf.gradient_high > tf.gradient_low))
       throw std::runtime_error(what + ": gradient_opacity needs numbers low < high");
     tf.gradient_modulation = true;
-    tf.gradient_low = g["low"].get<float>();
-    tf.gradient_high = g["high"].get<float>();
   }
   if (j.contains("min_opacity")) {
     const auto& m = j["min_opacity"];

@@ -19,6 +19,16 @@ namespace {
   throw VolumeFileError(path + ": " + what);
 }
 
+// volume.h's check throws std::runtime_error; this file promises VolumeFileError (found by
+// fuzz/fuzz_volume).
+void check_dims(int64_t nx, int64_t ny, int64_t nz, const std::string& path) {
+  try {
+    check_volume_dims(nx, ny, nz, path);
+  } catch (const std::runtime_error& e) {
+    throw VolumeFileError(e.what());
+  }
+}
+
 bool ends_with(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
   return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
@@ -203,7 +213,7 @@ Volume nifti_volume(const std::string& path, const std::vector<uint8_t>& bytes, 
   for (int i = 4; i <= ndim; ++i) {
     if (d[i] <= 0) fail(path, "bad NIfTI dim[" + std::to_string(i) + "] = " + std::to_string(d[i]));
   }
-  check_volume_dims(d[1], d[2], d[3], path);
+  check_dims(d[1], d[2], d[3], path);
   SampleType t;
   if (!nifti_type(datatype, &t)) {
     fail(path, "unsupported NIfTI datatype " + std::to_string(datatype) +
@@ -324,7 +334,7 @@ Volume load_den(const std::string& path) {
   // map_len is shorts 25..27 counting map_version as 0.
   const int64_t nx = sh(25), ny = sh(26), nz = sh(27);
   const int64_t map_length = load_raw<int32_t>(bytes.data() + 58, swap);
-  check_volume_dims(nx, ny, nz, path);
+  check_dims(nx, ny, nz, path);
   if (map_length != nx * ny * nz) {
     fail(path, "inconsistent .den header: map_length " + std::to_string(map_length) + " is not " +
                    std::to_string(nx) + "*" + std::to_string(ny) + "*" + std::to_string(nz));
@@ -482,7 +492,7 @@ Volume load_nrrd(const std::string& path) {
       }
     }
   }
-  check_volume_dims(size[0], size[1], size[2], path);
+  check_dims(size[0], size[1], size[2], path);
   std::string encoding = need("encoding");
   std::transform(encoding.begin(), encoding.end(), encoding.begin(),
                  [](unsigned char c) { return std::tolower(c); });

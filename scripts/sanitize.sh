@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds the whole tree with AddressSanitizer and UBSan (-DSEPIA_SANITIZE=address,undefined:
+# the project's code, the Verilated models and Verilator's runtime) in build-asan/, and runs
+# the default tests under them; the first report ends the test that made it
+# (halt_on_error=1). tests/ubsan.supp holds the one third-party suppression.
+# Usage: scripts/sanitize.sh [extra cmake configure arguments, e.g. a compiler launcher]
+# Environment: SEPIA_ASAN_BUILD (build folder, default build-asan).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${SEPIA_ASAN_BUILD:-build-asan}
+run() {
+  echo "sanitize: + $*"
+  "$@"
+}
+start=$(date +%s)
+export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$PWD/tests/ubsan.supp
+echo "sanitize: ASAN_OPTIONS=$ASAN_OPTIONS"
+echo "sanitize: UBSAN_OPTIONS=$UBSAN_OPTIONS"
+run cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEPIA_SANITIZE=address,undefined "$@"
+run cmake --build "$BUILD" -j2
+run ctest --test-dir "$BUILD" -LE slow -j2 --output-on-failure
+echo "sanitize: the default tests pass under address,undefined ($(($(date +%s) - start)) s)"
