@@ -1,11 +1,11 @@
 #include "sim_options.h"
 
+#include "board_driver.h"
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <sstream>
-
-#include "board_driver.h"
 
 namespace sepia {
 namespace {
@@ -126,10 +126,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       ->check(finite_in(0.1, 1000.0));
   app.add_flag("--quiet", opts.quiet, "No progress line");
   std::string trace_frames;
-  app.add_option(
-      "--trace", opts.trace_path,
-      "Write waveforms (FST) of the traced boards (the whole board top) to this file; with "
-      "several boards, FILE.fst becomes FILE.b<N>.fst");
+  app.add_option("--trace", opts.trace_path,
+                 "Write waveforms (FST) of the traced boards (the whole board top) to this file; with "
+                 "several boards, FILE.fst becomes FILE.b<N>.fst");
   app.add_option("--trace-frames", trace_frames,
                  "Frames to trace, A:B inclusive (default: all); needs --trace");
   app.add_option("--trace-boards", opts.trace_boards,
@@ -185,8 +184,8 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   while ((max_tile + 1) * (max_tile + 1) <= static_cast<int>(BoardDriver::kSlotWords)) ++max_tile;
   if (err.empty() && any_rtl && opts.tile_size > max_tile) {
     err = "--tile " + std::to_string(opts.tile_size) + ": rtl boards take tiles of at most " +
-          std::to_string(max_tile) + "x" + std::to_string(max_tile) +
-          " (their receive slot holds " + std::to_string(BoardDriver::kSlotWords) + " pixels)";
+          std::to_string(max_tile) + "x" + std::to_string(max_tile) + " (their receive slot holds " +
+          std::to_string(BoardDriver::kSlotWords) + " pixels)";
   }
   if (!opts.rtl_boards.empty() && opts.fidelity == "golden" && err.empty()) {
     err = "--rtl-boards needs --fidelity model or rtl (golden runs no boards)";

@@ -39,9 +39,8 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
   for (int a = 0; a < 4096; ++a) {
     // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
     const float x = len * log1m[a];
-    t.alpha[a] = x > -1.0f / 64.0f
-                     ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
-                     : 1.0f - std::exp(x);
+    t.alpha[a] = x > -1.0f / 64.0f ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
+                                   : 1.0f - std::exp(x);
   }
   t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
   // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
@@ -127,8 +126,8 @@ struct FloatMode {
     uint32_t rgbx;
     std::memcpy(&rgbx, &v.r, 4);
     const __m128i zero = _mm_setzero_si128();
-    const __m128i c32 = _mm_unpacklo_epi16(
-        _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(rgbx)), zero), zero);
+    const __m128i c32 =
+        _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(rgbx)), zero), zero);
     __m128 c = _mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(c32), _mm_set1_ps(sh.x)), _mm_set1_ps(sh.y));
     c = _mm_min_ps(c, _mm_set1_ps(1.0f));
     // alpha lane: 1, so that the product below is (c a, a)
@@ -214,7 +213,8 @@ struct FixedMode {
     const uint32_t inv = 65535u - acc.a;
     for (int c = 0; c < 4; ++c) {
       const uint32_t s16 = (static_cast<uint32_t>(s[c]) << 4) | (s[c] >> 8);
-      acc[c] = static_cast<uint16_t>(golden::add_sat(acc[c], golden::mul_round(inv, s16, 16), 16));
+      acc[c] = static_cast<uint16_t>(
+          golden::add_sat(acc[c], golden::mul_round(inv, s16, 16), 16));
     }
     return acc.a >= threshold;
   }
