@@ -27,7 +27,7 @@ bool parse_int_pair(const std::string& s, char sep, int& a, int& b) {
 // "WxH" with both in [1, 8192].
 std::string parse_image_size(const std::string& s, int& w, int& h) {
   if (!parse_int_pair(s, 'x', w, h)) {
-    return "--image: '" + s + "' is not WIDTHxHEIGHT (e.g. 256x256)";
+    return "--image: '" + s + "' is not WIDTHxHEIGHT, each side 1..8192 (e.g. 256x256)";
   }
   if (w < 1 || h < 1 || w > 8192 || h > 8192) {
     return "--image: " + s + " is out of range (each side 1..8192)";
@@ -35,7 +35,7 @@ std::string parse_image_size(const std::string& s, int& w, int& h) {
   return {};
 }
 
-// A floating-point flag's check: a whole number in [lo, hi]. CLI11 reads "nan" and "inf"
+// A floating-point flag's check: a finite number in [lo, hi]. CLI11 reads "nan" and "inf"
 // into a double, and a NaN passes CLI::Range (every comparison with it is false), so this
 // rejects both before conversion, with the flag's name (CLI11 prefixes it).
 CLI::Validator finite_in(double lo, double hi) {

@@ -17,6 +17,10 @@ PACKAGES=(
   yosys                # synthesis counts of the RTL
   gnuplot-nox          # charts
   gtkwave              # fst2vcd reads traces in the tests; gtkwave views them
+  clang-14             # the libFuzzer harnesses (fuzz/, scripts/fuzz.sh)
+  libclang-rt-14-dev   # clang's sanitizer and -fsanitize=fuzzer runtimes, FuzzedDataProvider.h
+                       #   (only recommended by clang-14, and this installs no recommends)
+  libfuzzer-14-dev     # Debian's libFuzzer package (libFuzzer.a); -fsanitize=fuzzer links the copy in libclang-rt-14-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

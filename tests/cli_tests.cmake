@@ -58,3 +58,29 @@ set_tests_properties(mutation.check PROPERTIES LABELS "mutation;slow" TIMEOUT 72
 add_test(NAME waveforms.trace_time_and_frames
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/trace_time
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_trace_time.cmake)
+# A NaN, an infinity or an out-of-range number on any flag: one line naming the flag (a
+# NaN passes a plain range check, and once ended in "cannot create std::vector larger
+# than max_size()").
+foreach(flag yaw pitch orbit-deg frame-hz)
+  sepia_bad_flag(nan_${flag} "--${flag}: 'nan' is not a finite number" --${flag} nan)
+  sepia_bad_flag(inf_${flag} "--${flag}: 'inf' is not a finite number" --${flag} inf)
+  sepia_bad_flag(minus_inf_${flag} "--${flag}: '-inf' is not a finite number" --${flag} -inf)
+  sepia_bad_flag(huge_${flag} "--${flag}: '1e999' is not a finite number" --${flag} 1e999)
+endforeach()
+sepia_bad_flag(out_of_range_yaw "--yaw: 400 is out of range" --yaw 400)
+sepia_bad_flag(out_of_range_pitch "--pitch: -1000 is out of range" --pitch -1000)
+sepia_bad_flag(out_of_range_orbit "--orbit-deg: 1e6 is out of range" --orbit-deg 1e6)
+sepia_bad_flag(out_of_range_frame_hz "--frame-hz: 0 is out of range" --frame-hz 0)
+sepia_bad_flag(int_overflow_nodes "--nodes" --nodes 99999999999)
+sepia_bad_flag(int_overflow_frames "--frames" --frames 4294967297)
+sepia_bad_flag(out_of_range_frames "--frames" --frames 100001)
+sepia_bad_flag(out_of_range_volume_size "--volume-size" --volume-size 2)
+sepia_bad_flag(out_of_range_tile "--tile" --tile 0)
+sepia_bad_flag(out_of_range_quantum "--quantum" --quantum 0)
+sepia_bad_flag(negative_quantum "--quantum" --quantum -1)
+sepia_bad_flag(int_overflow_quantum "--quantum" --quantum 99999999999999999999)
+sepia_bad_flag(negative_rtl_board "--rtl-boards" --rtl-boards -1)
+sepia_bad_flag(int_overflow_trace_board "--trace-boards" --trace /tmp/x.fst --trace-boards 99999999999)
+sepia_bad_flag(int_overflow_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 0:99999999999)
+sepia_bad_flag(int_overflow_image "--image" --image 99999999999x4)
+sepia_bad_flag(nan_nodes "--nodes" --nodes nan)
