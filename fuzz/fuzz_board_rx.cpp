@@ -13,6 +13,7 @@
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -125,6 +126,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     packets.push_back(std::move(w));
   }
 
+  // A fresh model for each input, so that a finding replays from its input alone.
   BoardDriver b;
   b.set_tx_auto_credit(true);
   b.configure_frame(cfg);
