@@ -1,6 +1,7 @@
 #include "sim_options.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -62,12 +63,35 @@ bool parse_int_pair(const std::string& s, char sep, int& a, int& b) {
 // "WxH" with both in [1, 8192].
 std::string parse_image_size(const std::string& s, int& w, int& h) {
   if (!parse_int_pair(s, 'x', w, h)) {
-    return "--image: '" + s + "' is not WIDTHxHEIGHT (e.g. 256x256)";
+    return "--image: '" + s + "' is not WIDTHxHEIGHT, each side 1..8192 (e.g. 256x256)";
   }
   if (w < 1 || h < 1 || w > 8192 || h > 8192) {
     return "--image: " + s + " is out of range (each side 1..8192)";
   }
   return {};
+}
+
+// A floating-point flag's check: a finite number in [lo, hi]. CLI11 reads "nan" and "inf"
+// into a double, and a NaN passes CLI::Range (every comparison with it is false), so this
+// rejects both before conversion, with the flag's name (CLI11 prefixes it).
+CLI::Validator finite_in(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  return CLI::Validator(
+      [lo, hi, range = range.str()](std::string& s) -> std::string {
+        double v = 0.0;
+        size_t used = 0;
+        try {
+          v = std::stod(s, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != s.size() || !std::isfinite(v))
+          return "'" + s + "' is not a finite number";
+        if (v < lo || v > hi) return s + " is out of range " + range;
+        return {};
+      },
+      "FLOAT in " + range.str());
 }
 
 }  // namespace
@@ -98,9 +122,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   std::string partition = to_string(opts.partition);
   app.add_option("--partition", partition, "Subvolumes: slabs (along z) or bricks")
       ->check(CLI::IsMember(names(kPartitions)));
-  app.add_option("--yaw", opts.yaw_deg, "View yaw of the first frame, degrees");
-  app.add_option("--pitch", opts.pitch_deg, "View pitch, degrees");
-  app.add_option("--orbit-deg", opts.orbit_deg, "Yaw added per frame, degrees");
+  app.add_option("--yaw", opts.yaw_deg, "View yaw of the first frame, degrees")
+      ->check(finite_in(-360.0, 360.0));
+  app.add_option("--pitch", opts.pitch_deg, "View pitch, degrees")->check(finite_in(-360.0, 360.0));
+  app.add_option("--orbit-deg", opts.orbit_deg, "Yaw added per frame, degrees")
+      ->check(finite_in(-360.0, 360.0));
   std::string render_mode = to_string(opts.render_mode);
   app.add_option("--render-mode", render_mode,
                  "Software VolumePro arithmetic: float, or fixed (VolumePro-like widths)")
@@ -140,7 +166,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "of 12-port ServerNet-II-like crossbars")
       ->check(CLI::IsMember(names(kTopologies)));
   app.add_option("--frame-hz", opts.frame_hz, "Renderer frame rate (frame ticks per second)")
-      ->check(CLI::Range(0.1, 1000.0));
+      ->check(finite_in(0.1, 1000.0));
   app.add_flag("--quiet", opts.quiet, "No progress line");
   std::string trace_frames;
   app.add_option(

@@ -653,6 +653,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
             e = std::max(e, x.e);
           }
         }
+        if (b >= e) continue;  // no shaded run in rows r, r + 1 (b, e still the sentinels)
         ub = std::max(uA, b - 1 - di);
         ue = std::min(uB, e - di);
         if (ub >= ue) continue;
