@@ -68,6 +68,8 @@ def run(cmd, cwd, timeout=None, quiet=True):
 
 
 def build(build_dir, targets, jobs):
+    if not targets:  # a test that builds nothing (a formal proof reads the RTL itself)
+        return True, ""
     rc, out = run(["cmake", "--build", build_dir, "-j", str(jobs), "--target", *targets], ROOT)
     return rc == 0, out
 
