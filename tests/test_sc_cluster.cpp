@@ -22,22 +22,19 @@ struct Case {
 
 ClusterResult run_case(const Case& c) {
   const int w = 67, h = 45;  // not multiples of the tile: edge tiles are clipped
-  std::vector<FrameScene> frames;
-  std::vector<PipelinePlan> plans;
-  std::vector<ImageRgba8> golden;
+  std::vector<FrameScene> scenes;
   for (int f = 0; f < c.frames; ++f) {
-    FrameScene s = layer_frame_scene(c.nodes, w, h, 16, f);
-    if (c.reverse_order) std::reverse(s.order.begin(), s.order.end());
-    plans.push_back(plan_pipeline(s, !c.switched));
-    golden.push_back(golden_compose_sbp(s, plans.back()));
-    frames.push_back(std::move(s));
+    scenes.push_back(layer_frame_scene(c.nodes, w, h, 16, f));
+    if (c.reverse_order) std::reverse(scenes.back().order.begin(), scenes.back().order.end());
   }
+  const PlannedFrames p = plan_frames(std::move(scenes), !c.switched);
+  const auto& golden = p.golden;
   ClusterConfig cfg;
   cfg.network.switched = c.switched;
   cfg.board.quantum_cycles = c.quantum;
   cfg.network.link_bytes_per_second = c.link_bytes_per_second;
   cfg.board_is_rtl = c.rtl;
-  ClusterResult r = run_cluster(frames, plans, cfg, false);
+  ClusterResult r = run_cluster(p.frames, p.plans, cfg, false);
   REQUIRE(r.sbps.size() == golden.size());
   for (size_t f = 0; f < golden.size(); ++f) {
     INFO("frame " << f);

@@ -10,11 +10,7 @@ using namespace sepia;
 
 namespace {
 
-struct Scaled {
-  std::vector<FrameScene> frames;
-  std::vector<PipelinePlan> plans;
-  std::vector<ImageRgba8> golden;
-};
+using Scaled = PlannedFrames;
 
 Scaled make(int nodes) {
   static const PreparedScene scene = [] {
@@ -25,14 +21,12 @@ Scaled make(int nodes) {
   RenderSettings rs;
   rs.image_width = rs.image_height = 128;
   rs.threads = 1;
-  Scaled s;
   OrbitSpec orbit{ViewParams{20.0, 15.0}, 10.0, 4};
+  std::vector<FrameScene> scenes;
   for (auto& vf : render_volume_frames(scene, orbit, {PartitionKind::Bricks, nodes}, rs, 16)) {
-    s.plans.push_back(plan_pipeline(vf.scene, false));
-    s.golden.push_back(golden_compose_sbp(vf.scene, s.plans.back()));
-    s.frames.push_back(std::move(vf.scene));
+    scenes.push_back(std::move(vf.scene));
   }
-  return s;
+  return plan_frames(std::move(scenes), false);
 }
 
 std::vector<ClusterResult> run_all(const std::vector<int>& counts, bool rtl,

@@ -16,14 +16,10 @@ void levels_agree(const PreparedScene& scene, PartitionSpec part, int image, int
   rs.image_width = rs.image_height = image;
   rs.threads = 1;
   OrbitSpec orbit{ViewParams{30.0, 20.0}, 40.0, 3};
-  std::vector<FrameScene> frames;
-  std::vector<PipelinePlan> plans;
-  std::vector<ImageRgba8> golden;
-  for (auto& vf : render_volume_frames(scene, orbit, part, rs, 16)) {
-    plans.push_back(plan_pipeline(vf.scene, false));
-    golden.push_back(golden_compose_sbp(vf.scene, plans.back()));
-    frames.push_back(std::move(vf.scene));
-  }
+  std::vector<FrameScene> scenes;
+  for (auto& vf : render_volume_frames(scene, orbit, part, rs, 16)) scenes.push_back(vf.scene);
+  const PlannedFrames p = plan_frames(std::move(scenes), false);
+  const auto& golden = p.golden;
   ClusterConfig rtl, model;
   // The least a frame with a tile can take: the CSR writes, one DMA set-up, one tile
   // through a board (CSR cycles, then decision, core latency, the tile's pixels padded to
@@ -35,13 +31,13 @@ void levels_agree(const PreparedScene& scene, PartitionSpec part, int image, int
           rtl.board.clock_period.to_seconds() * 1e3;
   for (int n = 0; n < part.nodes; ++n) rtl.board_is_rtl.push_back(n % rtl_every == 0);
   rtl.board.quantum_cycles = 1;
-  const auto r = run_clusters_lockstep(frames, plans, {rtl, model}, false);
+  const auto r = run_clusters_lockstep(p.frames, p.plans, {rtl, model}, false);
   for (size_t f = 0; f < golden.size(); ++f) {
     INFO("frame " << f);
     CHECK(r[0].sbps[f].px == golden[f].px);
     CHECK(r[1].sbps[f].px == golden[f].px);
     // No tile at all: the frame is complete at its tick.
-    if (active_tiles(frames[f]).empty()) {
+    if (active_tiles(p.frames[f]).empty()) {
       CHECK(r[0].latency_ms[f] == 0.0);
     } else {
       CHECK(r[0].latency_ms[f] >= min_ms);

@@ -37,6 +37,16 @@ PipelinePlan plan_pipeline(const FrameScene& scene, bool daisy_chain) {
   return plan;
 }
 
+PlannedFrames plan_frames(std::vector<FrameScene> scenes, bool daisy_chain) {
+  PlannedFrames p;
+  for (FrameScene& s : scenes) {
+    p.plans.push_back(plan_pipeline(s, daisy_chain));
+    p.golden.push_back(golden_compose_sbp(s, p.plans.back()));
+    p.frames.push_back(std::move(s));
+  }
+  return p;
+}
+
 NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples) {
   int x_lo = sbp.width, y_lo = sbp.height, x_hi = -1, y_hi = -1;
   for (int y = 0; y < sbp.height; ++y) {

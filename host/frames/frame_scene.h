@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "golden_sbp.h"
 
@@ -11,6 +12,15 @@ namespace sepia {
 // Throws std::invalid_argument (naming the reason) when a chain cannot composite the
 // frame's visibility order.
 PipelinePlan plan_pipeline(const FrameScene& scene, bool daisy_chain);
+
+// Frames planned for a topology, each with the golden composition it is held against: the
+// setup every cluster run shares.
+struct PlannedFrames {
+  std::vector<FrameScene> frames;
+  std::vector<PipelinePlan> plans;
+  std::vector<ImageRgba8> golden;
+};
+PlannedFrames plan_frames(std::vector<FrameScene> scenes, bool daisy_chain);
 
 // A node's full-SBP render cropped to the bounding box of its non-transparent pixels:
 // tiles outside it are neither sent nor blended (the scene's touched region).

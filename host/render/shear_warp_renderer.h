@@ -68,13 +68,6 @@ struct ShearWarpOptions {
   RenderCounters* counters = nullptr;  // if set, the render adds its counts here
 };
 
-struct VoxelBox {
-  glm::ivec3 lo{0};
-  glm::ivec3 hi{0};  // exclusive
-};
-
-inline VoxelBox whole_volume(glm::ivec3 dims) { return {glm::ivec3(0), dims}; }
-
 // Whether ShearWarpOptions::simd runs vector code on this CPU (else the scalar code).
 bool render_simd_available();
 

@@ -42,6 +42,14 @@ constexpr uint64_t kMaxVoxels = uint64_t{1} << 31;
 // Throws std::runtime_error naming `what` if the dimensions are zero, negative or absurd.
 void check_volume_dims(int64_t nx, int64_t ny, int64_t nz, const std::string& what);
 
+// A box of voxels [lo, hi) of a volume: a node's subvolume, or the whole volume.
+struct VoxelBox {
+  glm::ivec3 lo{0};
+  glm::ivec3 hi{0};  // exclusive
+};
+
+inline VoxelBox whole_volume(glm::ivec3 dims) { return {glm::ivec3(0), dims}; }
+
 // The axis-aligned sub-box [lo, hi) of a volume (a copy; spacing and bits kept).
 Volume extract_subvolume(const Volume& v, glm::ivec3 lo, glm::ivec3 hi);
 
