@@ -1,6 +1,7 @@
 #include "sim_frames.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "layer_scene.h"
 
@@ -26,6 +27,14 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
                 builtin ? opt.scene : std::filesystem::path(opt.volume_path).stem().string());
   prepared_ = std::make_unique<PreparedScene>(prepare_scene(std::move(v), tf, rs_));
   partition_ = make_partition(prepared_->volume.dims(), PartitionSpec{opt.partition, opt.nodes});
+  // Said before anything runs: bricks cut along more than one axis have no monotone
+  // visibility order for a chain to follow (plan_pipeline would refuse every frame).
+  const glm::ivec3 g = partition_.grid;
+  if (opt.topology == Topology::Chain && (g.x > 1) + (g.y > 1) + (g.z > 1) > 1) {
+    throw std::invalid_argument(
+        "a daisy chain can only composite a monotone visibility order (slabs along one "
+        "axis); use the switched topology for bricks");
+  }
   orbit_.first_view.yaw_deg = opt.yaw_deg;
   orbit_.first_view.pitch_deg = opt.pitch_deg;
   orbit_.orbit_deg = opt.orbit_deg;

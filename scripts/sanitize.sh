@@ -15,7 +15,10 @@ run() {
   "$@"
 }
 start=$(date +%s)
-export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1
+# No leak detection: at exit LeakSanitizer stops every thread and reads its stack, and on
+# SystemC's coroutine stacks (its thread processes) its tracer crashes with a SIGSEGV
+# after the test itself has passed.
+export ASAN_OPTIONS=halt_on_error=1:detect_leaks=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$PWD/tests/ubsan.supp
 echo "sanitize: ASAN_OPTIONS=$ASAN_OPTIONS"
 echo "sanitize: UBSAN_OPTIONS=$UBSAN_OPTIONS"

@@ -87,6 +87,7 @@ ClusterFramePtr RenderedFrames::frame(int f) {
     throw std::out_of_range("RenderedFrames: no frame " + std::to_string(f));
   }
   std::unique_lock<std::mutex> lock(mu_);
+  if (error_) std::rethrow_exception(error_);  // a frame that failed is never in the cache
   if (f < next_ && f != rendering_ && !cache_.count(f)) {
     throw std::logic_error("RenderedFrames: frame " + std::to_string(f) +
                            " asked for after every taker had it");
