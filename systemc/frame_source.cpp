@@ -75,6 +75,7 @@ void RenderedFrames::render_loop() {
     rendering_ = -1;
     if (err) {
       error_ = err;
+      error_frame_ = f;
     } else {
       cache_[f].frame = std::move(cf);
     }
@@ -87,7 +88,9 @@ ClusterFramePtr RenderedFrames::frame(int f) {
     throw std::out_of_range("RenderedFrames: no frame " + std::to_string(f));
   }
   std::unique_lock<std::mutex> lock(mu_);
-  if (error_) std::rethrow_exception(error_);  // a frame that failed is never in the cache
+  // A frame that failed to render (and every later one) is never in the cache.
+  const auto failed = [&] { return error_ && f >= error_frame_; };
+  if (failed()) std::rethrow_exception(error_);
   if (f < next_ && f != rendering_ && !cache_.count(f)) {
     throw std::logic_error("RenderedFrames: frame " + std::to_string(f) +
                            " asked for after every taker had it");
@@ -97,9 +100,9 @@ ClusterFramePtr RenderedFrames::frame(int f) {
     cv_.notify_all();
   }
   const auto t0 = std::chrono::steady_clock::now();
-  cv_.wait(lock, [&] { return error_ || (cache_.count(f) && cache_[f].frame); });
+  cv_.wait(lock, [&] { return failed() || (cache_.count(f) && cache_[f].frame); });
   waited_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (error_) std::rethrow_exception(error_);
+  if (failed()) std::rethrow_exception(error_);
   auto it = cache_.find(f);
   ClusterFramePtr cf = it->second.frame;
   if (++it->second.taken == takers_) cache_.erase(it);

@@ -96,7 +96,8 @@ class RenderedFrames final : public FrameSource {
   int next_ = 0;        // the next frame to render
   int rendering_ = -1;  // the frame the worker is rendering, if any
   bool stop_ = false;
-  std::exception_ptr error_;
+  std::exception_ptr error_;  // what rendering error_frame_ threw
+  int error_frame_ = 0;
   double waited_ = 0;
   std::thread worker_;
 };
