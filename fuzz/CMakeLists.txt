@@ -30,7 +30,7 @@ sepia_fuzzer(fuzz_transfer_function sepia_host)
 sepia_fuzzer(fuzz_packet sepia_golden)
 sepia_fuzzer(fuzz_board_rx sepia_drivers)
 # sepia-sim's option parser alone (app/sim_options.cpp; the rest of app/ needs SystemC).
-sepia_fuzzer(fuzz_sim_options sepia_drivers CLI11::CLI11)
+sepia_fuzzer(fuzz_sim_options sepia_drivers sepia_host CLI11::CLI11)
 target_sources(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app/sim_options.cpp)
 target_include_directories(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app)
 add_custom_target(fuzzers DEPENDS fuzz_volume fuzz_transfer_function fuzz_packet fuzz_board_rx

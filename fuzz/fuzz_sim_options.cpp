@@ -61,7 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (o.trace_first < 0 || o.trace_last < o.trace_first) finding("bad trace frame window");
   const bool any_rtl =
-      o.fidelity == "rtl" || o.fidelity == "auto" || !o.rtl_boards.empty() || !o.trace_path.empty();
+      o.fidelity == sepia::Fidelity::Rtl || o.fidelity == sepia::Fidelity::Auto ||
+      !o.rtl_boards.empty() || !o.trace_path.empty();
   if (any_rtl && static_cast<unsigned>(o.tile_size * o.tile_size) > sepia::BoardDriver::kSlotWords)
     finding("a tile larger than an rtl board's receive slot");
   return 0;
