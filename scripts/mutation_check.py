@@ -55,7 +55,7 @@ def copy_tree(dst):
         os.makedirs(os.path.dirname(b), exist_ok=True)
         # Copy only what changed, so a second run rebuilds little.
         if not os.path.exists(b) or open(a, "rb").read() != open(b, "rb").read():
-            shutil.copy2(a, b)
+            shutil.copy(a, b)  # a fresh mtime, so make rebuilds what it changed
     return src
 
 
