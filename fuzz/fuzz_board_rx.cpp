@@ -19,6 +19,7 @@
 
 #include "board_driver.h"
 #include "golden_board.h"
+#include "rx_verdict.h"
 #include "sepia_packet.h"
 
 using namespace sepia;
@@ -27,23 +28,12 @@ using golden::BoardTile;
 
 namespace {
 
-enum Kind { kGood, kHeader, kLength, kCrc };
-
-// The receiver's classification (rtl/sepia_net_rx.v priority: header, then length, then
-// CRC), as tests/test_rtl_board_top.cpp states it.
-Kind classify(const std::vector<uint32_t>& w, const BoardFrameConfig& cfg) {
-  const size_t n = w.size();
-  bool hdr = (w[0] >> 24) != packet::kMagic || ((w[0] >> 8) & 0xff) != cfg.node ||
-             (w[0] & 0xff) != packet::kVersion;
-  if (n >= 3) {
-    const uint32_t len = w[2] & 0xffff;
-    hdr = hdr || len != cfg.tile_words || len == 0 || len > BoardDriver::kSlotWords;
-  }
-  if (hdr) return kHeader;
-  if (n != packet::kHeaderWords + cfg.tile_words + 1) return kLength;
-  const std::vector<uint64_t> w64(w.begin(), w.end());
-  return packet::crc(w64.data(), n - 1, 8) == w.back() ? kGood : kCrc;
-}
+using rx::classify;
+using rx::kCrc;
+using rx::kGood;
+using rx::kHeader;
+using rx::Kind;
+using rx::kLength;
 
 [[noreturn]] void finding(const char* what) {
   std::fprintf(stderr, "fuzz_board_rx: %s\n", what);

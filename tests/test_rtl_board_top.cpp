@@ -10,6 +10,7 @@
 
 #include "board_driver.h"
 #include "golden_board.h"
+#include "rx_verdict.h"
 #include "sepia_packet.h"
 
 using namespace sepia;
@@ -274,21 +275,12 @@ TEST_CASE("board: random idle and backpressure on rx, DMA and tx change nothing"
 }
 
 TEST_CASE("board: corrupted packets are detected, counted and never blended", "[rtl][board]") {
-  // Classifies a damaged packet as the receiver must (rtl/sepia_net_rx.v priority).
-  enum Kind { kGood, kHeader, kLength, kCrc };
-  auto classify = [](const std::vector<uint32_t>& w, const BoardFrameConfig& cfg) {
-    const size_t n = w.size();
-    bool hdr = (w[0] >> 24) != packet::kMagic || ((w[0] >> 8) & 0xff) != cfg.node ||
-               (w[0] & 0xff) != packet::kVersion;
-    if (n >= 3) {
-      const uint32_t len = w[2] & 0xffff;
-      hdr = hdr || len != cfg.tile_words || len == 0 || len > BoardDriver::kSlotWords;
-    }
-    if (hdr) return kHeader;
-    if (n != packet::kHeaderWords + cfg.tile_words + 1) return kLength;
-    const std::vector<uint64_t> w64(w.begin(), w.end());
-    return packet::crc(w64.data(), n - 1, 8) == w.back() ? kGood : kCrc;
-  };
+  using rx::classify;  // what the receiver must do with each packet (drivers/rx_verdict.h)
+  using rx::kCrc;
+  using rx::kGood;
+  using rx::kHeader;
+  using rx::Kind;
+  using rx::kLength;
   std::mt19937_64 rng(4);
   size_t totals[4] = {0, 0, 0, 0};
   for (int round = 0; round < 24; ++round) {
