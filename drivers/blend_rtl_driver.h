@@ -20,9 +20,9 @@
 #include <utility>
 
 #include "golden_blend.h"
-#include "rtl_coverage.h"
 #include "stall_rng.h"
 #include "stream_harness.h"
+#include "verilated_model.h"
 
 namespace sepia {
 
@@ -36,21 +36,8 @@ struct StallPattern {
 template <class Model>
 class BlendRtlDriver {
  public:
-  BlendRtlDriver()
-      : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(ctx_.get())) {
-    // $stop (an RTL assertion) then only prints and sets gotFinish, which cycle() turns
-    // into an exception, instead of aborting the process.
-    ctx_->fatalOnError(false);
-    reset();
-  }
+  BlendRtlDriver() { reset(); }
 
-  // Verilator 5 frees a model's scopes through the thread's current context, so make it
-  // this model's: cores may be destroyed in any order.
-  ~BlendRtlDriver() {
-    write_rtl_coverage(*ctx_);  // only under SEPIA_RTL_COVERAGE (rtl_coverage.h)
-    Verilated::threadContextp(ctx_.get());
-    m_.reset();
-  }
   BlendRtlDriver(const BlendRtlDriver&) = delete;
   BlendRtlDriver& operator=(const BlendRtlDriver&) = delete;
 
@@ -107,14 +94,10 @@ class BlendRtlDriver {
   uint64_t stall_cycles() const { return sink_.stall_cycles(); }
 
  private:
-  // Verilator 5 records $stop in the thread's current context: make it this model's.
-  void eval() {
-    Verilated::threadContextp(ctx_.get());
-    m_->eval();
-  }
+  void eval() { m_.eval(); }
 
   void check_stopped() const {
-    if (ctx_->gotFinish())
+    if (m_.stopped())
       throw std::runtime_error("blend core RTL stopped at cycle " + std::to_string(cycles_) +
                                " ($stop or $finish: the assertion printed above)");
   }
@@ -160,8 +143,7 @@ class BlendRtlDriver {
     ++cycles_;
   }
 
-  std::unique_ptr<VerilatedContext> ctx_;
-  std::unique_ptr<Model> m_;
+  VerilatedModel<Model> m_;  // its own context; $stop is turned into an exception
   StallRng rng_;
   stream::Source src_;
   stream::Sink<std::pair<uint64_t, uint32_t>> sink_;  // {out_data, out_depth}

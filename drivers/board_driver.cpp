@@ -9,7 +9,7 @@
 
 #include "Vsepia_board_top.h"
 #include "Vsepia_board_top_traced.h"
-#include "rtl_coverage.h"
+#include "verilated_model.h"
 
 namespace sepia {
 
@@ -39,12 +39,7 @@ namespace {
 
 template <class V, bool kTraced>
 struct ModelImpl final : BoardDriver::Model {
-  ModelImpl() {
-    if (kTraced) ctx.traceEverOn(true);
-    // $stop (an RTL assertion) then only prints and sets gotFinish, which cycle() turns
-    // into an exception, instead of aborting the process.
-    ctx.fatalOnError(false);
-    v = std::make_unique<V>(&ctx);
+  ModelImpl() : v(kTraced) {
     clk = &v->clk_i;
     rst_ni = &v->rst_ni;
     csr_addr = &v->csr_addr_i;
@@ -67,20 +62,9 @@ struct ModelImpl final : BoardDriver::Model {
     loc_tile = &v->loc_tile_i;
     frame_done = &v->frame_done_o;
   }
-  // Verilator 5 frees a model's scopes through the thread's current context, so make it
-  // this model's: boards may be destroyed in any order.
-  ~ModelImpl() override {
-    close_trace();
-    write_rtl_coverage(ctx);  // only under SEPIA_RTL_COVERAGE (rtl_coverage.h)
-    Verilated::threadContextp(&ctx);
-    v.reset();
-  }
-  // Verilator 5 records $stop in the thread's current context: make it this model's.
-  void eval() override {
-    Verilated::threadContextp(&ctx);
-    v->eval();
-  }
-  bool stopped() const override { return ctx.gotFinish(); }
+  ~ModelImpl() override { close_trace(); }  // the trace before the model (v's destructor)
+  void eval() override { v.eval(); }
+  bool stopped() const override { return v.stopped(); }
   bool traced() const override { return kTraced; }
   void open_trace(const std::string& path) override {
     if constexpr (!kTraced) {
@@ -110,8 +94,7 @@ struct ModelImpl final : BoardDriver::Model {
     }
   }
 
-  VerilatedContext ctx;
-  std::unique_ptr<V> v;
+  VerilatedModel<V> v;  // its own context; $stop is turned into an exception by cycle()
   std::unique_ptr<VerilatedFstC> fst;
 };
 
