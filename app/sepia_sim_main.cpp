@@ -4,12 +4,13 @@
 //
 // The program has its own main() rather than libsystemc's, so that the command line is
 // checked (and --help printed) before SystemC initialises and prints its banner.
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <malloc.h>
 #include <nlohmann/json.hpp>
 
 #include "cluster_run.h"
@@ -33,6 +34,7 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
   sepia::ClusterConfig cfg;
   cfg.network.switched = opt.topology == sepia::Topology::Switched;
   cfg.board.quantum_cycles = opt.quantum_cycles;
+  cfg.threads = opt.threads;
   cfg.host.frame_period = sc_core::sc_time(1.0 / opt.frame_hz, sc_core::SC_SEC);
   cfg.board_is_rtl.assign(static_cast<size_t>(opt.nodes), opt.fidelity == sepia::Fidelity::Rtl);
   for (int b : opt.rtl_boards) cfg.board_is_rtl[static_cast<size_t>(b)] = true;
@@ -105,8 +107,8 @@ int main(int argc, char** argv) {
       // work, which run in the loop.
       r.render_wait_seconds = frames.wait_seconds();
       r.display_wall_seconds = display.result().wall_seconds;
-      r.sim_wall_seconds = std::max(
-          0.0, r.sim_wall_seconds - r.render_wait_seconds - r.display_wall_seconds);
+      r.sim_wall_seconds =
+          std::max(0.0, r.sim_wall_seconds - r.render_wait_seconds - r.display_wall_seconds);
     }
 
     sepia::write_wave_saves(opt, trace_paths, r);

@@ -186,6 +186,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--quantum", opts.quantum_cycles,
                  "Cycles the RTL runs between SystemC synchronisations (temporal decoupling)")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 30));
+  app.add_option("--threads", opts.threads,
+                 "Threads that clock the rtl boards between synchronisations, SystemC's "
+                 "included (1: SystemC's alone; 0: one a hardware thread). Results are the "
+                 "same for every count")
+      ->check(CLI::Range(0, 256));
   app.set_config("--config", "",
                  "Read options from a TOML or INI file (report.json's 'config' is one: any "
                  "run can be repeated from its report); flags on the command line win");

@@ -35,6 +35,7 @@ struct SimOptions {
   std::vector<int> rtl_boards;  // boards at rtl whatever the default
   Topology topology = Topology::Switched;
   uint64_t quantum_cycles = 256;
+  int threads = 0;  // clocking the rtl boards, SystemC's included; 0: one a hardware thread
   double frame_hz = 30.0;
   bool quiet = false;
   std::string trace_path;  // FST file; empty: no waveforms

@@ -44,11 +44,26 @@ void BoardRtl::advance(uint64_t k) {
   qk_.sync();
 }
 
+BoardRtl::~BoardRtl() {
+  if (!batch_) return;
+  try {
+    pool_->join(batch_);
+  } catch (...) {
+    // The run already stopped on an error; this batch's does not matter any more.
+  }
+}
+
 void BoardRtl::clock(uint64_t max_cycles) {
+  // A quiescent board clocks nothing (run() stops before its first cycle): no batch and no
+  // delta, so an idle board reaches its clock gate in the same delta as without threads.
+  if (max_cycles == 0 || board_.quiescent()) return;
   sync_trace_time();
-  const uint64_t k = board_.run(max_cycles);
-  cycles_ += k;
-  advance(k);
+  batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run(max_cycles); });
+  wait(sc_core::SC_ZERO_TIME);  // the other boards due now submit theirs
+  const BatchPool::Ticket t = std::move(batch_);
+  pool_->join(t);
+  cycles_ += batch_cycles_;
+  advance(batch_cycles_);
 }
 
 void BoardRtl::run_frame(const FrameConfig& cfg) {

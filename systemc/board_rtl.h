@@ -13,6 +13,13 @@
 // started runs to its end. When the board has had nothing to do for a drain window, its
 // clock is gated: the wrapper waits for the next arrival instead of clocking idle cycles.
 //
+// Batches on worker threads (batch_pool.h): clock() hands the batch to the cluster's pool
+// and yields a delta, in which every other board due at this time submits its own, then
+// joins it. The batch touches only board_ and batch_cycles_, and nothing else touches
+// them until it is joined; everything SystemC (waits, inboxes, sends, the trace's time)
+// stays on the kernel's thread. The yield happens whatever the thread count, so results
+// are the same for every count.
+//
 // The board's local time runs ahead of SystemC's in a tlm_utils::tlm_quantumkeeper; the
 // wrapper syncs after every batch. It does not ask need_sync() against
 // tlm_global_quantum: that quantum is one per simulation, and lockstep runs give each
@@ -28,6 +35,7 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 // clang-format on
 
+#include "batch_pool.h"
 #include "board.h"
 #include "board_driver.h"
 
@@ -44,6 +52,9 @@ class BoardRtl final : public Board {
  public:
   BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
            const BoardTrace& trace = {});
+  ~BoardRtl() override;  // joins a batch still in flight (a run stopped by an error)
+  // The pool that clocks the batches; by default one of its own, with no worker.
+  void set_batch_pool(std::shared_ptr<BatchPool> pool) { pool_ = std::move(pool); }
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
 
@@ -58,6 +69,9 @@ class BoardRtl final : public Board {
   BoardTrace trace_;
   BoardDriver board_;
   tlm_utils::tlm_quantumkeeper qk_;
+  std::shared_ptr<BatchPool> pool_ = std::make_shared<BatchPool>(1);
+  BatchPool::Ticket batch_;    // the batch in flight, if any
+  uint64_t batch_cycles_ = 0;  // what it clocked (written by it, read after the join)
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang
 };
 

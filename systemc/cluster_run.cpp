@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "board_rtl.h"
+#include "worker_pool.h"
 
 namespace sepia {
 
@@ -65,10 +66,14 @@ std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jo
   using namespace sc_core;
   std::vector<std::unique_ptr<ClusterTop>> tops;
   int nframes = 0;
+  // One pool for every cluster, as many threads as the most any asks for.
+  int threads = 1;
+  for (const StreamJob& j : jobs) threads = std::max(threads, resolve_threads(j.cfg.threads));
+  const auto pool = std::make_shared<BatchPool>(threads);
   for (size_t i = 0; i < jobs.size(); ++i) {
     const std::string name = jobs.size() == 1 ? "cluster" : "cluster" + std::to_string(i);
-    tops.push_back(
-        std::make_unique<ClusterTop>(name.c_str(), *jobs[i].frames, *jobs[i].sink, jobs[i].cfg));
+    tops.push_back(std::make_unique<ClusterTop>(name.c_str(), *jobs[i].frames, *jobs[i].sink,
+                                                jobs[i].cfg, pool));
     nframes = std::max(nframes, jobs[i].frames->frame_count());
   }
   auto all_done = [&] {
@@ -92,8 +97,7 @@ std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jo
     if (progress && now - last_print > std::chrono::seconds(1)) {
       last_print = now;
       std::fprintf(stderr, "sepia-sim: %d/%d frames at %.1f ms simulated, %.1f s wall\n",
-                   tops[0]->display().completed(), nframes,
-                   sc_time_stamp().to_seconds() * 1e3,
+                   tops[0]->display().completed(), nframes, sc_time_stamp().to_seconds() * 1e3,
                    std::chrono::duration<double>(now - t0).count());
     }
   } while (!all_done() && sc_time_stamp() < limit && sc_pending_activity());

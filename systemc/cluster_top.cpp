@@ -12,8 +12,9 @@ std::string ClusterConfig::board_model(int n) const {
 }
 
 ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
-                       const ClusterConfig& cfg)
+                       const ClusterConfig& cfg, std::shared_ptr<BatchPool> pool)
     : sc_module(name) {
+  if (!pool) pool = std::make_shared<BatchPool>(cfg.threads);
   const int nodes = frames.node_count();
   const int display_id = nodes;
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
@@ -25,13 +26,13 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     if (n < static_cast<int>(cfg.traces.size())) spec.trace = cfg.traces[static_cast<size_t>(n)];
     boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
     Board& b = *boards_.back();
+    if (auto* rtl = dynamic_cast<BoardRtl*>(&b)) rtl->set_batch_pool(pool);
     b.net(*network_);
     b.net_in(network_->inbox[static_cast<size_t>(n)]);
   }
 
   for (int n = 0; n < nodes; ++n) {
-    hosts_.push_back(
-        std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
+    hosts_.push_back(std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
     hosts_.back()->board.bind(boards_[static_cast<size_t>(n)]->host);
     hosts_.back()->frames(frames);
   }

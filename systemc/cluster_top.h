@@ -9,6 +9,7 @@
 #include <systemc>
 #include <vector>
 
+#include "batch_pool.h"
 #include "board.h"
 #include "board_factory.h"
 #include "board_rtl.h"
@@ -28,15 +29,20 @@ struct ClusterConfig {
   // By node id: a board model registered in board_factory.h ("model", "rtl", or your own);
   // an entry left empty (or missing) goes by board_is_rtl.
   std::vector<std::string> board_models;
+  // Threads that clock the rtl boards' batches, SystemC's included (batch_pool.h): 0 one a
+  // hardware thread, 1 none besides SystemC's. Results are the same for every count.
+  int threads = 0;
   std::string board_model(int node) const;  // the one node `node` gets
 };
 
 class ClusterTop : public sc_core::sc_module {
  public:
   // frames.node_count() hosts and boards; the hosts and the display take their frames from
-  // `frames`, and the display hands each completed one to `sink`.
+  // `frames`, and the display hands each completed one to `sink`. The rtl boards clock
+  // their batches on `pool` (clusters in one simulation share one), or on a pool of
+  // cfg.threads of their own.
   ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
-             const ClusterConfig& cfg);
+             const ClusterConfig& cfg, std::shared_ptr<BatchPool> pool = nullptr);
 
   const DisplayNode& display() const { return *display_; }
   DisplayNode& display() { return *display_; }
