@@ -8,8 +8,8 @@ namespace sepia {
 
 struct BatchPool::Task {
   std::function<void()> fn;
-  bool claimed = false, done = false;  // guarded by the pool's mutex_
-  std::exception_ptr error;            // written by the runner before done
+  bool claimed = false, done = false, by_worker = false;  // guarded by the pool's mutex_
+  std::exception_ptr error;                               // written by the runner before done
 };
 
 BatchPool::BatchPool(int threads) {
@@ -50,7 +50,7 @@ void BatchPool::run_claimed(Task& t) {
   done_.notify_all();
 }
 
-void BatchPool::join(const Ticket& t) {
+bool BatchPool::join(const Ticket& t) {
   std::unique_lock<std::mutex> lk(mutex_);
   if (!t->claimed) {
     t->claimed = true;
@@ -75,8 +75,10 @@ void BatchPool::join(const Ticket& t) {
       done_.wait(lk);
     }
   }
+  const bool by_worker = t->by_worker;
   lk.unlock();
   if (t->error) std::rethrow_exception(t->error);
+  return by_worker;
 }
 
 void BatchPool::work() {
@@ -87,7 +89,7 @@ void BatchPool::work() {
     Ticket t = std::move(queue_.front());
     queue_.pop_front();
     if (t->claimed) continue;
-    t->claimed = true;
+    t->claimed = t->by_worker = true;
     lk.unlock();
     run_claimed(*t);
     lk.lock();

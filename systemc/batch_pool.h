@@ -34,8 +34,9 @@ class BatchPool {
   // Queues fn for a worker.
   Ticket submit(std::function<void()> fn);
   // Returns once fn has run: here, if no worker has taken it yet; while a worker runs it,
-  // this thread runs other queued tasks, or waits. Rethrows what fn threw.
-  void join(const Ticket& t);
+  // this thread runs other queued tasks, or waits. Rethrows what fn threw. True if a
+  // worker ran it (which depends on the machine's load, never on a result).
+  bool join(const Ticket& t);
 
  private:
   void work();

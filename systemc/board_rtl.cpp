@@ -61,7 +61,7 @@ void BoardRtl::clock(uint64_t max_cycles) {
   batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run(max_cycles); });
   wait(sc_core::SC_ZERO_TIME);  // the other boards due now submit theirs
   const BatchPool::Ticket t = std::move(batch_);
-  pool_->join(t);
+  worker_batches_ += pool_->join(t);
   cycles_ += batch_cycles_;
   advance(batch_cycles_);
 }

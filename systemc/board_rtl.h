@@ -55,6 +55,8 @@ class BoardRtl final : public Board {
   ~BoardRtl() override;  // joins a batch still in flight (a run stopped by an error)
   // The pool that clocks the batches; by default one of its own, with no worker.
   void set_batch_pool(std::shared_ptr<BatchPool> pool) { pool_ = std::move(pool); }
+  // Batches a worker thread clocked: a measure of the machine, not of the simulation.
+  uint64_t worker_batches() const { return worker_batches_; }
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
 
@@ -72,6 +74,7 @@ class BoardRtl final : public Board {
   std::shared_ptr<BatchPool> pool_ = std::make_shared<BatchPool>(1);
   BatchPool::Ticket batch_;    // the batch in flight, if any
   uint64_t batch_cycles_ = 0;  // what it clocked (written by it, read after the join)
+  uint64_t worker_batches_ = 0;
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang
 };
 

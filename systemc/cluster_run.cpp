@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include "board_rtl.h"
@@ -25,6 +26,9 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   for (const auto& b : top.boards()) {
     r.board_cycles += b->cycles();
     if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
+    if (const auto* rtl = dynamic_cast<const BoardRtl*>(b.get())) {
+      r.worker_batches += rtl->worker_batches();
+    }
     r.handshake_violations += b->handshake_violations();
     r.board_busy_cycles += b->busy_cycles();
     r.board_busy_cycles_max = std::max(r.board_busy_cycles_max, b->busy_cycles());
@@ -66,12 +70,13 @@ std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jo
   using namespace sc_core;
   std::vector<std::unique_ptr<ClusterTop>> tops;
   int nframes = 0;
-  // One pool for every cluster, as many threads as the most any asks for.
-  int threads = 1;
-  for (const StreamJob& j : jobs) threads = std::max(threads, resolve_threads(j.cfg.threads));
-  const auto pool = std::make_shared<BatchPool>(threads);
+  // Clusters that ask for the same thread count share a pool (so a lockstep run can
+  // compare counts).
+  std::map<int, std::shared_ptr<BatchPool>> pools;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const std::string name = jobs.size() == 1 ? "cluster" : "cluster" + std::to_string(i);
+    auto& pool = pools[resolve_threads(jobs[i].cfg.threads)];
+    if (!pool) pool = std::make_shared<BatchPool>(jobs[i].cfg.threads);
     tops.push_back(std::make_unique<ClusterTop>(name.c_str(), *jobs[i].frames, *jobs[i].sink,
                                                 jobs[i].cfg, pool));
     nframes = std::max(nframes, jobs[i].frames->frame_count());

@@ -26,8 +26,11 @@ struct ClusterResult {
   uint64_t rtl_board_cycles = 0;       // of those, clocked in the Verilated RTL
   uint64_t packets = 0, contention_waits = 0;
   uint64_t handshake_violations = 0;  // AXI-Stream and credit rules the rtl boards broke
-  double sim_wall_seconds = 0;        // wall time of the SystemC run alone
-  double render_wait_seconds = 0;     // of the run's wall time, waiting for frames to render
+  // Of the rtl boards' batches, those a worker thread clocked (--threads): depends on the
+  // machine's load, so it is no result of the simulation.
+  uint64_t worker_batches = 0;
+  double sim_wall_seconds = 0;      // wall time of the SystemC run alone
+  double render_wait_seconds = 0;   // of the run's wall time, waiting for frames to render
   double display_wall_seconds = 0;  // of it, the display sink's work (checks, PNGs)
   int network_levels = 0;
 };
