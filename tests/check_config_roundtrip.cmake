@@ -2,13 +2,17 @@
 # only --out changed) gives the same frames byte for byte and the same simulated figures.
 file(REMOVE_RECURSE ${OUT})
 set(args --fidelity model --rtl-boards 1 --partition slabs --topology chain --nodes 3
-         --frames 2 --orbit-deg 25 --yaw 10 --volume-size 48 --image 96x96 --no-reference --quiet)
+         --frames 2 --orbit-deg 25 --yaw 10 --volume-size 48 --image 96x96 --no-reference --quiet
+         --threads 2)
 execute_process(COMMAND ${SIM} ${args} --out ${OUT}/first RESULT_VARIABLE rc TIMEOUT 120)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "first run exited ${rc}")
 endif()
 file(READ ${OUT}/first/report.json first)
 string(JSON config GET "${first}" config)
+if(NOT config MATCHES "(^|\n)threads=2\n")
+  message(FATAL_ERROR "report.json's config does not record --threads 2:\n${config}")
+endif()
 file(WRITE ${OUT}/config.toml "${config}")
 execute_process(COMMAND ${SIM} --config ${OUT}/config.toml --out ${OUT}/again
                 RESULT_VARIABLE rc TIMEOUT 120)

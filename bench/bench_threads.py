@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""The speed-up from threads (--threads) on one rtl scene.
+
+  bench/bench_threads.py [--sim build/sepia-sim] [--runs 3] [--threads 1,2] [-- FLAGS...]
+
+Runs sepia-sim on the same scene at each thread count, --runs times, interleaved (1, 2, 1,
+2, ...: a load that comes and goes hits every count alike), and prints, per count, the
+median wall time per frame of the SystemC run (report.json's sim_wall_seconds: the part
+that threads clock; the renderer's and the display's work in the loop are left out) and of
+the whole process, the range over the runs, and the speed-up against the first count.
+It also checks that every run gave the same pixels and figures (report.json but for its
+wall-clock keys and the config) and exits non-zero if one did not.
+
+Default scene: 16 nodes at rtl, 256x256, switched, 6 frames (the phantom, 30 degrees of
+orbit a frame), no reference render, no PNGs.
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+DEFAULT_FLAGS = ["--nodes", "16", "--image", "256x256", "--fidelity", "rtl", "--frames", "6",
+                 "--orbit-deg", "30", "--no-reference", "--save-frames", "none"]
+# report.json keys that measure the host machine (scripts/behaviour_snapshot.py's list),
+# and the config, which holds --threads.
+WALL_KEYS = {"wall_seconds", "sim_wall_seconds", "golden_wall_seconds",
+             "sim_board_cycles_per_second", "simulation_speed", "render_wait_seconds",
+             "peak_rss_mb", "display_wall_seconds", "config", "image_paths", "reference_paths"}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--sim", default="build/sepia-sim")
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--threads", default="1,2", help="thread counts, the first the baseline")
+    ap.add_argument("flags", nargs="*", help="sepia-sim flags instead of the default scene")
+    a = ap.parse_args()
+    counts = [int(t) for t in a.threads.split(",")]
+    flags = a.flags or DEFAULT_FLAGS
+    sim = os.path.abspath(a.sim)
+    if not os.access(sim, os.X_OK):
+        sys.exit(f"bench_threads: no sepia-sim at {sim} (build it: cmake --build build --target sepia-sim)")
+    print(f"bench_threads: {os.path.basename(sim)} {' '.join(flags)}; {a.runs} runs a count, interleaved",
+          flush=True)
+    sim_s = {t: [] for t in counts}
+    proc_s = {t: [] for t in counts}
+    figures = None
+    with tempfile.TemporaryDirectory() as tmp:
+        for run in range(a.runs):
+            for t in counts:
+                out = os.path.join(tmp, f"t{t}_r{run}")
+                cmd = [sim, "--quiet", "--out", out, "--threads", str(t)] + flags
+                p = subprocess.run(cmd, capture_output=True, text=True)
+                if p.returncode != 0:
+                    sys.exit(f"bench_threads: exit {p.returncode}: {' '.join(cmd)}\n{p.stderr}")
+                with open(os.path.join(out, "report.json")) as f:
+                    r = json.load(f)
+                frames = r["frames"]
+                sim_s[t].append(r["sim_wall_seconds"] / frames)
+                proc_s[t].append(r["wall_seconds"] / frames)
+                same = {k: v for k, v in r.items() if k not in WALL_KEYS}
+                if figures is None:
+                    figures = same
+                elif same != figures:
+                    diff = sorted(k for k in set(same) | set(figures) if same.get(k) != figures.get(k))
+                    sys.exit(f"bench_threads: --threads {t} run {run} differs in {', '.join(diff)}")
+                print(f"  run {run + 1}, {t} thread(s): SystemC run {sim_s[t][-1] * 1e3:.0f} ms/frame, "
+                      f"process {proc_s[t][-1] * 1e3:.0f} ms/frame", flush=True)
+    base = counts[0]
+    print(f"rtl board cycles {figures.get('rtl_board_cycles')}, same figures and pixels on every run")
+    print("threads  SystemC run ms/frame (median, range)  process ms/frame (median)  speed-up (SystemC run)")
+    for t in counts:
+        med = statistics.median(sim_s[t])
+        print(f"{t:7d}  {med * 1e3:8.0f} ({min(sim_s[t]) * 1e3:.0f}-{max(sim_s[t]) * 1e3:.0f})"
+              f"{'':18s}{statistics.median(proc_s[t]) * 1e3:8.0f}"
+              f"{'':19s}{statistics.median(sim_s[base]) / med:5.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
