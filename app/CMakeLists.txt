@@ -1,6 +1,6 @@
 # app/: the sepia-sim program: its command line (CLI11), the run's frames, the display's
 # checks and report.json (nlohmann-json): the library sepia_app, which tests named
-# test_app_* link too, and main(). Only these link CLI11.
+# test_app_* link too, and main(). Only these and bench/ link CLI11.
 file(GLOB SEPIA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The standard waveform views (waveforms/*.gtkw), built in: sepia-sim writes each beside a
 # trace, opened on the traced frames (sim_waves.h). A changed view re-runs CMake.

@@ -16,18 +16,30 @@ namespace sepia {
 
 nlohmann::json measure_simulation_speed(const SimOptions& opt, const ClusterResult& r) {
   if (r.rtl_board_cycles == 0 || r.sim_wall_seconds <= 0) return nullptr;
+  // A bounded sample, whatever the run's length: 2^18 cycles, 3 times each, of the build
+  // the run's (untraced) rtl boards use.
+  constexpr uint64_t kCycles = uint64_t{1} << 18;
+  constexpr BoardBuild build = BoardRtl::kUntracedBuild;
   const double cosim = r.rtl_board_cycles / r.sim_wall_seconds;
   const double loop = plain_loop_cycles_per_second(
-      std::min<uint64_t>(std::max<uint64_t>(r.rtl_board_cycles, 1u << 18), 1u << 22),
-      static_cast<unsigned>(opt.tile_size * opt.tile_size));
+      kCycles, static_cast<unsigned>(opt.tile_size * opt.tile_size), 3, build);
+  const double bare = bare_cycles_per_second(kCycles, 3, build);
   const double ratio = loop > 0 ? cosim / loop : 0.0;
+  const double loop_vs_bare = bare > 0 ? loop / bare : 0.0;
   std::printf(
-      "  simulation speed: co-sim %.2f M rtl cycles/s, plain C++ loop %.2f M/s, ratio %.2f\n",
-      cosim / 1e6, loop / 1e6, ratio);
-  return {{"cosim_rtl_cycles_per_second", cosim},
+      "  simulation speed (M rtl cycles/s): bare model %.2f, plain C++ loop %.2f, co-sim %.2f;"
+      " co-sim/loop %.2f, loop/bare %.2f\n",
+      bare / 1e6, loop / 1e6, cosim / 1e6, ratio, loop_vs_bare);
+  return {{"board_build", to_string(build)},
+          {"bare_cycles_per_second", bare},
           {"plain_loop_cycles_per_second", loop},
+          {"cosim_rtl_cycles_per_second", cosim},
           {"ratio", ratio},
-          {"note", "cosim counts only rtl boards' cycles over the SystemC run's wall time"}};
+          {"plain_loop_vs_bare", loop_vs_bare},
+          {"anchor_cycles", kCycles},
+          {"note",
+           "cosim counts only rtl boards' cycles over the SystemC run's wall time; bare and plain "
+           "loop are the median of 3 samples of anchor_cycles each, timed after the run"}};
 }
 
 namespace {
@@ -151,9 +163,8 @@ void write_object(std::ostream& out, const nlohmann::json& small,
 
 }  // namespace
 
-std::string write_report(const SimOptions& opt, const RunScene& scene,
-                         const nlohmann::json& report, const ClusterResult& r,
-                         const DisplayResult& d, const RunTimes& times) {
+std::string write_report(const SimOptions& opt, const RunScene& scene, const nlohmann::json& report,
+                         const ClusterResult& r, const DisplayResult& d, const RunTimes& times) {
   const std::string path = (std::filesystem::path(opt.out_dir) / "report.json").string();
   std::vector<char> yaw_frames;  // a view's yaw is the orbit's: first + step x frame
   if (scene.is_volume()) yaw_frames.resize(d.principal_axis.size());
@@ -163,10 +174,10 @@ std::string write_report(const SimOptions& opt, const RunScene& scene,
        array_of(d.principal_axis, [](char a, size_t) { return std::string(1, a); })},
       {"yaw_deg_per_frame", array_of(yaw_frames,
                                      [&](char, size_t f) {
-                                       return orbit_view(OrbitSpec{ViewParams{opt.yaw_deg,
-                                                                              opt.pitch_deg},
-                                                                   opt.orbit_deg, opt.frames},
-                                                         static_cast<int>(f))
+                                       return orbit_view(
+                                                  OrbitSpec{ViewParams{opt.yaw_deg, opt.pitch_deg},
+                                                            opt.orbit_deg, opt.frames},
+                                                  static_cast<int>(f))
                                            .yaw_deg;
                                      })},
       {"psnr_vs_reference_db_per_frame", array_of(d.psnr_db, [](double x, size_t) { return x; })},

@@ -16,3 +16,8 @@ else()
   message(STATUS "VolPack (libvolpack1-dev) not found: bench_volpack not built")
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweeps.cmake)
+# bench_board_speed: the Verilated board top's cycles/s, bare and in BoardDriver's loop,
+# for each build (bench/README.md).
+add_executable(bench_board_speed bench_board_speed.cpp)
+target_compile_options(bench_board_speed PRIVATE ${SEPIA_WARNINGS})
+target_link_libraries(bench_board_speed PRIVATE sepia_drivers CLI11::CLI11)

@@ -3,11 +3,13 @@
 #include <verilated.h>
 #include <verilated_fst_c.h>
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "Vsepia_board_top.h"
+#include "Vsepia_board_top_over.h"
 #include "Vsepia_board_top_traced.h"
 #include "verilated_model.h"
 
@@ -100,12 +102,52 @@ struct ModelImpl final : BoardDriver::Model {
 
 }  // namespace
 
-BoardDriver::BoardDriver(bool traced) {
-  if (traced)
-    m_ = std::make_unique<ModelImpl<Vsepia_board_top_traced, true>>();
-  else
-    m_ = std::make_unique<ModelImpl<Vsepia_board_top, false>>();
+namespace {
+
+std::unique_ptr<BoardDriver::Model> make_model(bool traced, BoardBuild build) {
+  if (traced) return std::make_unique<ModelImpl<Vsepia_board_top_traced, true>>();
+  if (build == BoardBuild::kOver)
+    return std::make_unique<ModelImpl<Vsepia_board_top_over, false>>();
+  return std::make_unique<ModelImpl<Vsepia_board_top, false>>();
+}
+
+}  // namespace
+
+const char* to_string(BoardBuild b) { return b == BoardBuild::kOver ? "over" : "full"; }
+
+uint32_t BoardDriver::build_ops(BoardBuild b) {
+  using golden::BlendOp;
+  if (b == BoardBuild::kOver) {
+    return (1u << static_cast<unsigned>(BlendOp::kSrc)) |
+           (1u << static_cast<unsigned>(BlendOp::kOver));  // rtl/CMakeLists.txt: OpMask=10
+  }
+  return (1u << golden::kBlendOpCount) - 1;
+}
+
+BoardDriver::BoardDriver(bool traced, BoardBuild build)
+    : build_(build), m_(make_model(traced, build)) {
   reset();
+}
+
+double BoardDriver::bare_cycles_per_second(BoardBuild b, uint64_t cycles) {
+  const std::unique_ptr<Model> m = make_model(false, b);
+  *m->rst_ni = 0;
+  *m->csr_we = *m->rx_tvalid = *m->loc_valid = *m->tx_credit = 0;
+  *m->tx_tready = 1;
+  for (int i = 0; i < 4; ++i) {
+    *m->clk = i & 1;
+    m->eval();
+  }
+  *m->rst_ni = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (uint64_t k = 0; k < cycles; ++k) {
+    *m->clk = 0;
+    m->eval();
+    *m->clk = 1;
+    m->eval();
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s > 0 ? cycles / s : 0;
 }
 
 BoardDriver::~BoardDriver() = default;
@@ -162,6 +204,11 @@ uint32_t BoardDriver::read_csr(unsigned addr) {
 }
 
 void BoardDriver::configure_frame(const golden::BoardFrameConfig& c) {
+  if (!(build_ops(build_) >> static_cast<unsigned>(c.op) & 1u)) {
+    throw std::invalid_argument(std::string("configure_frame: the '") + to_string(build_) +
+                                "' board build has no operator " +
+                                std::to_string(static_cast<unsigned>(c.op)));
+  }
   write_csr(csr::kOp, static_cast<uint32_t>(c.op) | (c.local_front ? csr::kOpLocalFront : 0u));
   write_csr(csr::kNode, c.node | (uint32_t{c.next_hop} << csr::kNodeNextHopShift));
   write_csr(csr::kFrame, c.frame);

@@ -4,15 +4,26 @@
 //
 // API (all calls are between cycles; nothing runs unless run() is called):
 //
-//   BoardDriver(bool traced = false)   the plain model (Vsepia_board_top), or the one built
-//                                      with FST tracing (Vsepia_board_top_traced), reset
+//   BoardDriver(bool traced = false, BoardBuild build = BoardBuild::kFull)
+//                                      the plain model (Vsepia_board_top), the one built
+//                                      with FST tracing (Vsepia_board_top_traced), or the
+//                                      one with only over's operators
+//                                      (Vsepia_board_top_over, BoardBuild::kOver), reset.
+//                                      There is one traced build, the full one: traced,
+//                                      kOver gives it (cycle-exact with kOver on its ops)
+//   BoardBuild build() const; static uint32_t build_ops(BoardBuild)   the operators a
+//                                      build has, bit k for golden::BlendOp k
+//   static double bare_cycles_per_second(BoardBuild, uint64_t cycles)   the model's own
+//                                      speed: out of reset, inputs idle, only the clock
+//                                      toggled, `cycles` times (the ceiling for any driver)
 //   void     reset()                   2 cycles of rst_ni low; queues and counts cleared
 //   -- registers (rtl/sepia_csr.v map; csr:: names below) --
 //   void     write_csr(unsigned addr, uint32_t value)   one clock cycle
 //   uint32_t read_csr(unsigned addr)                    combinational, no clock
 //   void     configure_frame(const golden::BoardFrameConfig&)
 //                                      writes OP, NODE, FRAME, TILE_WORDS, TILE_IDS,
-//                                      TILE_COUNT, then CTRL.start (7 cycles)
+//                                      TILE_COUNT, then CTRL.start (7 cycles);
+//                                      std::invalid_argument if the build lacks cfg.op
 //   void     end_network()             CTRL.net_end: no more network tiles this frame
 //   BoardStatus status()               STATUS and every counter
 //   -- streams: queued here, fed to the RTL by run() --
@@ -135,6 +146,12 @@ struct BoardStalls {
   uint64_t seed = 1;
 };
 
+// The builds of the board top (rtl/CMakeLists.txt): every operator, or only src and over
+// (sepia_board_top's OpMask = 10), enough for front-to-back compositing; an operator a build
+// lacks blends to zero, so configure_frame refuses it.
+enum class BoardBuild { kFull, kOver };
+const char* to_string(BoardBuild b);
+
 struct TxPacket {
   std::vector<uint32_t> words;
   uint8_t destination = 0;
@@ -146,7 +163,10 @@ class BoardDriver {
   static constexpr unsigned kSlots = 2;  // rx buffer tiles = credits
   static constexpr unsigned kSlotWords = 256;
 
-  explicit BoardDriver(bool traced = false);
+  explicit BoardDriver(bool traced = false, BoardBuild build = BoardBuild::kFull);
+  BoardBuild build() const { return build_; }
+  static uint32_t build_ops(BoardBuild b);
+  static double bare_cycles_per_second(BoardBuild b, uint64_t cycles);
   ~BoardDriver();
   BoardDriver(const BoardDriver&) = delete;
   BoardDriver& operator=(const BoardDriver&) = delete;
@@ -187,6 +207,7 @@ class BoardDriver {
  private:
   void cycle();
 
+  BoardBuild build_;
   std::unique_ptr<Model> m_;
   BoardStalls stalls_;
   StallRng rng_;  // one sequence for every stall: rx idle, DMA idle, tx backpressure

@@ -5,12 +5,12 @@
 #include <random>
 #include <vector>
 
-#include "board_driver.h"
 #include "sepia_packet.h"
 
 namespace sepia {
 
-double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int repeats) {
+double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int repeats,
+                                    BoardBuild build) {
   constexpr unsigned kTiles = 16;
   std::mt19937_64 rng(42);
   std::vector<std::vector<uint64_t>> net(kTiles);
@@ -23,7 +23,7 @@ double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int re
   }
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) {
-    BoardDriver board;
+    BoardDriver board(false, build);
     board.set_tx_auto_credit(true);
     const auto t0 = std::chrono::steady_clock::now();
     const uint64_t c0 = board.cycles();
@@ -54,6 +54,14 @@ double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int re
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rates.push_back(s > 0 ? (board.cycles() - c0) / s : 0);
   }
+  std::sort(rates.begin(), rates.end());
+  return rates[rates.size() / 2];
+}
+
+double bare_cycles_per_second(uint64_t cycles, int repeats, BoardBuild build) {
+  std::vector<double> rates;
+  for (int r = 0; r < repeats; ++r)
+    rates.push_back(BoardDriver::bare_cycles_per_second(build, cycles));
   std::sort(rates.begin(), rates.end());
   return rates[rates.size() / 2];
 }

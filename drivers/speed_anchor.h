@@ -1,17 +1,25 @@
-// The ceiling for simulation speed: the same Verilated board top clocked by a plain C++
-// loop (BoardDriver), with no SystemC, no network model and no mailboxes. sepia-sim runs
-// it in the same process as the co-simulation, so the two cycles/s figures are measured
-// on the same machine under the same load, and their ratio is what the co-simulation's
-// overhead costs.
+// The ceilings for simulation speed, timed in the same process as the co-simulation (so
+// on the same machine under the same load; their ratios are what each layer costs):
+//   bare:       the Verilated board top alone, inputs idle, only its clock toggled;
+//   plain loop: the same model streaming tiles through BoardDriver, a plain C++ loop with
+//               no SystemC, no network model and no mailboxes.
+// co-sim / plain loop is then SystemC's and the cluster model's cost, plain loop / bare the
+// driver's.
 #pragma once
 
 #include <cstdint>
 
+#include "board_driver.h"
+
 namespace sepia {
 
-// Streams frames of `tiles` network tiles blended with as many local tiles of
-// tile_words pixels through the board, flat out, until at least `cycles` cycles have
-// been clocked, `repeats` times; returns the median cycles per wall-clock second.
-double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int repeats = 3);
+// Streams frames of 16 network tiles blended with as many local tiles of tile_words
+// pixels through the board, flat out, until at least `cycles` cycles have been clocked,
+// `repeats` times; returns the median cycles per wall-clock second.
+double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int repeats = 3,
+                                    BoardBuild build = BoardBuild::kFull);
+// BoardDriver::bare_cycles_per_second, `repeats` times: the median.
+double bare_cycles_per_second(uint64_t cycles, int repeats = 3,
+                              BoardBuild build = BoardBuild::kFull);
 
 }  // namespace sepia

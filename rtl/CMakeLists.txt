@@ -52,13 +52,21 @@ foreach(width 8 12 16)
     VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
 endforeach()
 
-# The board top at 8-bit channels, twice: plain (fastest) and with FST tracing, so that
-# tracing can be switched on at run time for chosen boards only (drivers/board_driver.h).
+# The board top at 8-bit channels, three times: plain, with FST tracing (so that tracing
+# can be switched on at run time for chosen boards only), and built with only the
+# operators "over" compositing uses, src (pass-through tiles) and over: OpMask bits 1 and 3,
+# 10. The blend core then has no saturate divider and simulates several times faster;
+# drivers/board_driver.h picks the build (BoardBuild) at run time.
 verilate(sepia_rtl
   SOURCES ${SEPIA_BOARD_SOURCES}
   TOP_MODULE sepia_board_top
   PREFIX Vsepia_board_top
   VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
+verilate(sepia_rtl
+  SOURCES ${SEPIA_BOARD_SOURCES}
+  TOP_MODULE sepia_board_top
+  PREFIX Vsepia_board_top_over
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 "-GOpMask=17'd10")
 verilate(sepia_rtl
   SOURCES ${SEPIA_BOARD_SOURCES}
   TOP_MODULE sepia_board_top

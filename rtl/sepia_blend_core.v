@@ -15,6 +15,13 @@
 //   max (14), min (15): per channel.  depth (16): the pixel with the smaller depth wins, src
 //   on a tie.  Every op: out_depth_o = min(src depth, dst depth).  Codes 17..31: all zero.
 //
+// OpMask (bit k: operator k is built) leaves operators out at elaboration: a code whose
+// bit is clear blends as 17..31 do (all zero), and without saturate the divider pipeline
+// is not built at all. The latency and the handshake are the same for every mask, so a
+// pruned core is cycle-exact with the full one on the operators it keeps; it exists for
+// speed ("model no more than a scene needs": a Verilated core evaluates every operator on
+// every cycle, and saturate's divider is most of that).
+//
 // Pixel bus: channel c (0 R, 1 G, 2 B, 3 A) at bits [Width*c +: Width].
 // Latency: Width + 2 cycles (input register, products, round/add and the first divider
 // step, Width - 2 divider stages, the last divider step and output). Throughput: one pixel per clock. The whole pipeline
@@ -23,7 +30,8 @@
 // (rst_ni low, synchronous) empties the pipeline; data registers are not reset.
 module sepia_blend_core #(
   parameter integer Width      = 8,  // channel width in bits, 4..16
-  parameter integer DepthWidth = 24  // depth word width in bits, 1..32
+  parameter integer DepthWidth = 24,  // depth word width in bits, 1..32
+  parameter [`SEPIA_OP_COUNT-1:0] OpMask = {`SEPIA_OP_COUNT{1'b1}}  // the operators built
 ) (
   input  wire                  clk_i,
   input  wire                  rst_ni,
@@ -66,6 +74,16 @@ module sepia_blend_core #(
   if (DepthWidth < 1 || DepthWidth > 32) begin : g_check_depth_width
     $error("sepia_blend_core: DepthWidth must be in 1..32");
   end
+  if (OpMask == {`SEPIA_OP_COUNT{1'b0}}) begin : g_check_op_mask
+    $error("sepia_blend_core: OpMask must keep at least one operator");
+  end
+  localparam HasSaturate = OpMask[OpSaturate];
+
+  // The op a stage computes: its own code if that operator is built, else 31 (no
+  // operator, all zero), so the result muxes below never select a pruned operator.
+  function automatic [`SEPIA_OP_W-1:0] kept(input [`SEPIA_OP_W-1:0] op);
+    kept = (op < `SEPIA_OP_COUNT && OpMask[op]) ? op : {`SEPIA_OP_W{1'b1}};
+  endfunction
 
   wire advance = !out_valid_o || out_ready_i;
   assign in_ready_o = advance;
@@ -75,7 +93,6 @@ module sepia_blend_core #(
   reg [4*ProdW-1:0]            prod_s_q;  // stage 1: sc*Fa per channel
   reg [4*ProdW-1:0]            prod_d_q;  // stage 1: dc*Fb per channel
   reg [ResW*(Width-1)-1:0]     res_q;     // stages 2..Width at [ResW*(s-2) +: ResW]
-  reg [4*DivW*(Width-1)-1:0]   div_q;     // stages 2..Width: divider state, 4 channels
   reg [PixW-1:0]               data_q;
   reg [DepthWidth-1:0]         depth_q;
 
@@ -94,7 +111,7 @@ module sepia_blend_core #(
 
   // Stage 1: the products, with the Porter-Duff factors for the op (saturate: the
   // divider's dividend terms sc*(M-da) and dc*sa).
-  wire [`SEPIA_OP_W-1:0] m_op = stage_op(0);
+  wire [`SEPIA_OP_W-1:0] m_op = kept(stage_op(0));
   wire [PixW-1:0]  m_src = stage_src(0);
   wire [PixW-1:0]  m_dst = stage_dst(0);
   wire [Width-1:0] m_sa  = m_src[3*Width +: Width];
@@ -129,15 +146,13 @@ module sepia_blend_core #(
     end
   end
 
-  // Stage 2: the rounded Porter-Duff sum; for saturate the dividend N = sc*(M-da) + dc*sa,
-  // big = N >= M*sa (the result is M), and the divider's first step on {N, 0} when it
-  // divides.
+  // Stage 2: the rounded Porter-Duff sum; for saturate the dividend N = sc*(M-da) + dc*sa
+  // and big = N >= M*sa (the result is M).
   wire [Width-1:0]  r_sa  = stage_sa(1);
   wire [Width-1:0]  r_da  = carry_q[CarryW + 2*DepthWidth + 3*Width +: Width];
   wire              r_sat = r_sa > MaxVal - r_da;
   wire [ProdW-1:0]  r_div = {r_sa, Zero} - {Zero, r_sa};  // M * sa
   reg  [ResW-1:0]   res_d;
-  reg  [4*DivW-1:0] div0_d;
   reg  [ProdW:0]    num;
   integer k;
   always @(*) begin
@@ -147,45 +162,64 @@ module sepia_blend_core #(
                                         round_shift(prod_d_q[k*ProdW +: ProdW] + Half));
       num = {1'b0, prod_s_q[k*ProdW +: ProdW]} + {1'b0, prod_d_q[k*ProdW +: ProdW]};
       res_d[PixW+k] = num >= {1'b0, r_div};
-      div0_d[k*DivW +: DivW] = div_step((r_sat && !res_d[PixW+k]) ? {num[ProdW-1:0], Zero}
-                                                                  : {DivW{1'b0}}, r_sa, 1);
-    end
-  end
-
-  // Stages 3..Width: one quotient bit a stage, most significant first (stage st holds
-  // st - 1 bits).
-  reg [4*DivW*(Width-1)-1:0] div_d;
-  integer s, ch;
-  always @(*) begin
-    div_d[0 +: 4*DivW] = div0_d;
-    for (s = 1; s < Width - 1; s = s + 1) begin
-      for (ch = 0; ch < 4; ch = ch + 1) begin
-        div_d[(4*s+ch)*DivW +: DivW] = div_step(div_q[(4*(s-1)+ch)*DivW +: DivW],
-                                                stage_sa(s + 1), s + 1);
-      end
     end
   end
 
   // Output stage, from stage Width: the last quotient bit; pick the op's result.
   wire [PixW-1:0]       o_src   = stage_src(Width);
   wire [PixW-1:0]       o_dst   = stage_dst(Width);
-  wire [`SEPIA_OP_W-1:0] o_op  = stage_op(Width);
+  wire [`SEPIA_OP_W-1:0] o_op  = kept(stage_op(Width));
   wire [DepthWidth-1:0] o_sz    = carry_q[CarryW*Width + DepthWidth +: DepthWidth];
   wire [DepthWidth-1:0] o_dz    = carry_q[CarryW*Width +: DepthWidth];
   wire [ResW-1:0]       o_res   = res_q[ResW*(Width-2) +: ResW];
-  wire [Width-1:0]      o_sa    = o_src[3*Width +: Width];
   wire                  o_src_nearer = o_sz <= o_dz;
+
+  // Saturate's divider, stages 2..Width: its first step on {N, 0} in stage 2 when it
+  // divides, then one quotient bit a stage, most significant first (stage st holds st - 1
+  // bits); the output stage takes the last bit. Not built when OpMask leaves saturate out.
+  wire [PixW-1:0] quot;  // the 4 channels' quotients at the output stage
+  generate
+    if (HasSaturate) begin : g_div
+      reg [4*DivW*(Width-1)-1:0] div_q;
+      reg [4*DivW*(Width-1)-1:0] div_d;
+      reg [ProdW-1:0]            n;  // N mod 2^(2W): when the divider runs, N < M*sa
+      wire [Width-1:0]           o_sa = o_src[3*Width +: Width];
+      integer s, ch;
+      always @(*) begin
+        for (ch = 0; ch < 4; ch = ch + 1) begin
+          n = prod_s_q[ch*ProdW +: ProdW] + prod_d_q[ch*ProdW +: ProdW];
+          div_d[ch*DivW +: DivW] = div_step((r_sat && !res_d[PixW+ch]) ? {n, Zero}
+                                                                       : {DivW{1'b0}}, r_sa, 1);
+        end
+        for (s = 1; s < Width - 1; s = s + 1) begin
+          for (ch = 0; ch < 4; ch = ch + 1) begin
+            div_d[(4*s+ch)*DivW +: DivW] = div_step(div_q[(4*(s-1)+ch)*DivW +: DivW],
+                                                    stage_sa(s + 1), s + 1);
+          end
+        end
+      end
+      always @(posedge clk_i) begin
+        if (advance) div_q <= div_d;
+      end
+      genvar g;
+      for (g = 0; g < 4; g = g + 1) begin : g_last
+        assign quot[g*Width +: Width] = div_last(div_q[(4*(Width-2)+g)*DivW +: DivW], o_sa);
+      end
+    end else begin : g_no_div
+      assign quot = {PixW{1'b0}};
+    end
+  endgenerate
+
   reg  [PixW-1:0]       data_d;
-  reg  [Width-1:0]      sc, dc, q;
+  reg  [Width-1:0]      sc, dc;
   integer j;
   always @(*) begin
     for (j = 0; j < 4; j = j + 1) begin
       sc = o_src[j*Width +: Width];
       dc = o_dst[j*Width +: Width];
-      q  = div_last(div_q[(4*(Width-2)+j)*DivW +: DivW], o_sa);
       case (o_op)
         OpSaturate: data_d[j*Width +: Width] = !o_res[PixW+4] ? sat_add(sc, dc) :
-                                               o_res[PixW+j] ? MaxVal : q;
+                                               o_res[PixW+j] ? MaxVal : quot[j*Width +: Width];
         OpMax:      data_d[j*Width +: Width] = sc > dc ? sc : dc;
         OpMin:      data_d[j*Width +: Width] = sc < dc ? sc : dc;
         OpDepth:    data_d[j*Width +: Width] = o_src_nearer ? sc : dc;
@@ -208,7 +242,6 @@ module sepia_blend_core #(
       prod_s_q <= prod_s_d;
       prod_d_q <= prod_d_d;
       res_q    <= {res_q[ResW*(Width-2)-1:0], res_d};
-      div_q    <= div_d;
       data_q   <= data_d;
       depth_q  <= o_src_nearer ? o_sz : o_dz;
     end

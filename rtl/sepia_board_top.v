@@ -19,7 +19,10 @@
 module sepia_board_top #(
   parameter integer Width     = 8,    // channel width in bits: 8, 12 or 16
   parameter integer SlotWords = 256,  // the rx buffer's tile size limit, a power of 2
-  parameter integer Slots     = 2     // rx buffer tiles = credits a sender holds
+  parameter integer Slots     = 2,    // rx buffer tiles = credits a sender holds
+  // The blend core's operators (sepia_blend_core's OpMask): a board verilated with fewer
+  // is cycle-exact on those it keeps and faster to simulate. Pass-through tiles use src.
+  parameter [`SEPIA_OP_COUNT-1:0] OpMask = {`SEPIA_OP_COUNT{1'b1}}
 ) (
   input  wire               clk_i,
   input  wire               rst_ni,
@@ -188,7 +191,8 @@ module sepia_board_top #(
 
   sepia_blend_core #(
     .Width      (Width),
-    .DepthWidth (1)
+    .DepthWidth (1),
+    .OpMask     (OpMask)
   ) u_blend (
     .clk_i          (clk_i),
     .rst_ni         (rst_ni),

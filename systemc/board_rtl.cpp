@@ -21,7 +21,7 @@ std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
 
 BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
                    const BoardTrace& trace)
-    : Board(name, id, timing), trace_(trace), board_(!trace.path.empty()) {
+    : Board(name, id, timing), trace_(trace), board_(!trace.path.empty(), kUntracedBuild) {
   board_.set_tx_auto_credit(true);  // the wrapper's tx queue holds the board's credits
   if (!trace_.path.empty()) {
     board_.open_trace(trace_.path);

@@ -44,6 +44,10 @@ class BoardRtl final : public Board {
  public:
   BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
            const BoardTrace& trace = {});
+  // The co-simulation blends "over" only (front-to-back), so an untraced board is the
+  // board top built with over's operators alone, cycle-exact with the full build on them
+  // and faster; a traced board is the full build (the only one with tracing).
+  static constexpr BoardBuild kUntracedBuild = BoardBuild::kOver;
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
 

@@ -524,3 +524,68 @@ TEST_CASE("board: the next frame configured while this one drains keeps each its
   CHECK(out_a == golden::board_frame(a.cfg, a.net, a.local, 8).out);
   CHECK(out_c == golden::board_frame(c.cfg, c.net, c.local, 8).out);
 }
+
+// The over build (sepia_board_top with OpMask = src | over, BoardBuild::kOver) is the full
+// board on the operators it keeps: the same packets, counters and cycle counts, frame by
+// frame, under random stalls; an operator it lacks blends to zero, so the driver refuses it.
+TEST_CASE("board: the over build is cycle-exact with the full build on src and over",
+          "[rtl][board][build]") {
+  BoardDriver full(false, BoardBuild::kFull), over(false, BoardBuild::kOver);
+  CHECK(over.build() == BoardBuild::kOver);
+  CHECK(BoardDriver::build_ops(BoardBuild::kOver) ==
+        ((1u << static_cast<unsigned>(BlendOp::kSrc)) |
+         (1u << static_cast<unsigned>(BlendOp::kOver))));
+  const BoardStalls stalls{20, 20, 20, 9};
+  full.set_stalls(stalls);
+  over.set_stalls(stalls);
+  std::mt19937_64 rng(11);
+  uint32_t frame = 1;
+  for (int i = 0; i < 12; ++i) {
+    const BlendOp op = i % 3 == 2 ? BlendOp::kSrc : BlendOp::kOver;
+    const Scenario s = make_scenario(rng, frame++, op, i % 2 == 0, 6, 64);
+    full.write_csr(csr::kCtrl, csr::kCtrlClear);  // the counters count this frame only
+    over.write_csr(csr::kCtrl, csr::kCtrlClear);
+    const Run a = run_scenario(full, s), b = run_scenario(over, s);
+    check_against_golden(s, s.net, b);
+    REQUIRE(a.out.size() == b.out.size());
+    for (size_t k = 0; k < a.out.size(); ++k) CHECK(a.out[k] == b.out[k]);
+    CHECK(a.cycles == b.cycles);
+    CHECK(a.st.cycles == b.st.cycles);
+    CHECK(a.st.tx_stall_cycles == b.st.tx_stall_cycles);
+  }
+  golden::BoardFrameConfig cfg;
+  cfg.op = BlendOp::kMax;
+  cfg.tile_words = 16;
+  cfg.tile_ids = 1;
+  CHECK_THROWS_WITH(over.configure_frame(cfg), Catch::Contains("no operator 14"));
+  CHECK_NOTHROW(full.configure_frame(cfg));
+}
+
+// The over build's pruned operators blend as the unused codes do, to transparent black
+// (written to the OP register directly: the driver would refuse them).
+TEST_CASE("board: the over build blends an operator it lacks to zero", "[rtl][board][build]") {
+  BoardDriver over(false, BoardBuild::kOver);
+  std::mt19937_64 rng(12);
+  for (const BlendOp op : {BlendOp::kAdd, BlendOp::kSaturate, BlendOp::kMax, BlendOp::kIn}) {
+    Scenario s =
+        make_scenario(rng, 50 + static_cast<uint32_t>(op), BlendOp::kOver, false, 4, 16, 1.0, 1.0);
+    over.configure_frame(s.cfg);
+    over.write_csr(csr::kOp, static_cast<uint32_t>(op));
+    over.write_csr(csr::kCtrl, csr::kCtrlStart);
+    for (const auto& t : s.net) over.push_rx_packet(packet_of(s.cfg, t));
+    for (const auto& t : s.local) over.push_local_tile(t.tile, to32(t.px));
+    over.set_tx_auto_credit(true);
+    for (int g = 0; g < 100 && !over.quiescent(); ++g) over.run(1024);
+    REQUIRE(over.quiescent());
+    size_t packets = 0, nonzero = 0;
+    TxPacket p;
+    while (over.pop_tx_packet(&p)) {
+      const auto q = packet::parse(std::vector<uint64_t>(p.words.begin(), p.words.end()), 8);
+      REQUIRE(q.error == packet::Error::kNone);
+      ++packets;
+      for (const auto w : q.payload) nonzero += w != 0;
+    }
+    CHECK(packets == 4);
+    CHECK(nonzero == 0);
+  }
+}
