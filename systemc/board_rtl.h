@@ -57,6 +57,10 @@ class BoardRtl final : public Board {
   void set_batch_pool(std::shared_ptr<BatchPool> pool) { pool_ = std::move(pool); }
   // Batches a worker thread clocked: a measure of the machine, not of the simulation.
   uint64_t worker_batches() const { return worker_batches_; }
+  // The co-simulation blends "over" only (front-to-back), so an untraced board is the
+  // board top built with over's operators alone, cycle-exact with the full build on them
+  // and faster; a traced board is the full build (the only one with tracing).
+  static constexpr BoardBuild kUntracedBuild = BoardBuild::kOver;
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
 
