@@ -4,12 +4,13 @@
 //
 // The program has its own main() rather than libsystemc's, so that the command line is
 // checked (and --help printed) before SystemC initialises and prints its banner.
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <malloc.h>
 #include <nlohmann/json.hpp>
 
 #include "cluster_run.h"
@@ -40,6 +41,7 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
   if (opt.fidelity == sepia::Fidelity::Auto && opt.rtl_boards.empty() && opt.trace_boards.empty()) {
     cfg.board_is_rtl[0] = true;
   }
+  cfg.timeline_path = opt.timeline_path;
   cfg.traces.resize(static_cast<size_t>(opt.nodes));
   for (int b : opt.trace_boards) {
     const fs::path p(opt.trace_path);
@@ -105,8 +107,8 @@ int main(int argc, char** argv) {
       // work, which run in the loop.
       r.render_wait_seconds = frames.wait_seconds();
       r.display_wall_seconds = display.result().wall_seconds;
-      r.sim_wall_seconds = std::max(
-          0.0, r.sim_wall_seconds - r.render_wait_seconds - r.display_wall_seconds);
+      r.sim_wall_seconds =
+          std::max(0.0, r.sim_wall_seconds - r.render_wait_seconds - r.display_wall_seconds);
     }
 
     sepia::write_wave_saves(opt, trace_paths, r);

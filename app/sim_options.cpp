@@ -179,6 +179,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Boards to trace, comma-separated (default: 0); they run at rtl; needs --trace")
       ->delimiter(',')
       ->check(CLI::Range(0, 4095));
+  app.add_option("--timeline", opts.timeline_path,
+                 "Write the run's busy intervals in simulated time to this JSON file, in the "
+                 "Chrome trace-event format (open it in ui.perfetto.dev or chrome://tracing): "
+                 "each host's render and DMA, each board's frames and packets out, each link, "
+                 "the display; one track each");
   std::string save_frames = "all";
   app.add_option("--save-frames", save_frames,
                  "Frames whose final and reference PNGs are written: all, none, or A:B "
@@ -231,6 +236,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   if (err.empty() && opts.trace_path.empty() &&
       (!trace_frames.empty() || !opts.trace_boards.empty())) {
     err = "--trace-frames and --trace-boards need --trace FILE.fst";
+  }
+  if (err.empty() && !opts.timeline_path.empty() && opts.fidelity == Fidelity::Golden) {
+    err = "--timeline needs --fidelity model or rtl (golden runs no simulated time)";
   }
   if (err.empty() && !opts.trace_path.empty()) {
     if (opts.fidelity == Fidelity::Golden)

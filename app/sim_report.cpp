@@ -68,6 +68,8 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["pixels"] = static_cast<uint64_t>(opt.width) * opt.height;
   report["full_sbp"] = opt.full_sbp;
   report["trace_paths"] = trace_paths;
+  report["timeline_path"] =
+      opt.timeline_path.empty() ? nlohmann::json() : nlohmann::json(opt.timeline_path);
   report["config"] = opt.config_toml;
   // the display's checks
   report["image_paths"] = d.images;
@@ -204,6 +206,10 @@ std::string write_report(const SimOptions& opt, const RunScene& scene, const nlo
   std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
               static_cast<unsigned long long>(r.board_cycles), times.wall_seconds,
               r.sim_wall_seconds);
+  if (!opt.timeline_path.empty()) {
+    std::printf("  timeline (simulated time) in %s: open it in ui.perfetto.dev\n",
+                opt.timeline_path.c_str());
+  }
   if (!d.psnr_db.empty())
     std::printf("  PSNR vs float64 reference: %.2f dB (worst frame)\n", worst(d.psnr_db));
   std::printf("  bit-exact vs golden: %s\n  wrote %zu PNG(s) and %s\n", d.bitexact ? "yes" : "NO",

@@ -4,4 +4,5 @@ file(GLOB SEPIA_SC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sepia_systemc STATIC ${SEPIA_SC_SOURCES})
 target_include_directories(sepia_systemc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sepia_systemc PRIVATE ${SEPIA_WARNINGS})
-target_link_libraries(sepia_systemc PUBLIC sepia_host sepia_drivers PkgConfig::SYSTEMC)
+target_link_libraries(sepia_systemc PUBLIC sepia_host sepia_drivers PkgConfig::SYSTEMC
+                      PRIVATE nlohmann_json::nlohmann_json)  # timeline.cpp

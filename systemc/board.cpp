@@ -43,6 +43,27 @@ void Board::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   if (r.local_tile) local_.post(std::move(r.local_tile), sc_core::sc_time_stamp());
 }
 
+void Board::set_timeline(Timeline* t) {
+  timeline_ = t;
+  if (!t) return;
+  frame_track_ = t->track(Timeline::kBoards, "board " + std::to_string(id_));
+  tx_track_ = t->track(Timeline::kBoards, "board " + std::to_string(id_) + " tx");
+}
+
+void Board::send(const FrameConfig& cfg, TilePtr t, const sc_core::sc_time& ready) {
+  if (timeline_) {
+    // The packet's words leave one a clock, the last at `ready` (or now).
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    const sc_core::sc_time end = ready > now ? ready : now;
+    const uint64_t words =
+        static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size + timing_.packet_overhead_cycles;
+    const sc_core::sc_time len = timing_.clock_period * static_cast<double>(words);
+    timeline_->span(tx_track_, "packet out", end > len ? end - len : sc_core::SC_ZERO_TIME, end,
+                    cfg.frame, t->tile_id);
+  }
+  tx_.write({cfg.next_hop, std::move(t), ready});
+}
+
 void Board::transmit() {
   for (;;) {
     Outgoing o = tx_.read();
@@ -58,7 +79,9 @@ void Board::run() {
     }
     const FrameConfigPtr cfg = std::move(started_.front().first);
     started_.pop_front();
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     run_frame(*cfg);
+    if (timeline_) timeline_->span(frame_track_, "frame", t0, sc_core::sc_time_stamp(), cfg->frame);
     regs_.frame_done();
   }
 }

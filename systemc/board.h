@@ -15,8 +15,6 @@
 // what a board model must pass; board_factory.h is how a cluster chooses one per board.
 #pragma once
 
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <string>
 #include <systemc>
@@ -30,6 +28,7 @@
 #include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
+#include "timeline.h"
 
 namespace sepia {
 
@@ -68,6 +67,8 @@ class Board : public sc_core::sc_module {
   virtual uint64_t handshake_violations() const { return 0; }
   // Why the host socket last answered with an error response.
   const std::string& last_error() const { return last_error_; }
+  // Record this board's frames and transmitted tiles (--timeline); null: none.
+  void set_timeline(Timeline* t);
 
  protected:
   // One frame, from the CSR writes to the last tile sent.
@@ -83,12 +84,7 @@ class Board : public sc_core::sc_module {
   // finished transmitting it); blocks while kTxCredits tiles wait behind the one being
   // sent (kTxCredits + 1 not yet on the wire: the board's output credits).
   void send(const FrameConfig& cfg, TilePtr t,
-            const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME) {
-    if (std::getenv("SEPIA_DBG"))
-      std::printf("SEND %s %d f%d t%d %.1f\n", fidelity(), id_, cfg.frame, t->tile_id,
-                  sc_core::sc_time_stamp().to_seconds() / 15.152e-12);
-    tx_.write({cfg.next_hop, std::move(t), ready});
-  }
+            const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME);
   static constexpr int kTxCredits = 2;
   tile_inbox_if& net_inbox() { return *net_in.operator->(); }
   TileMailbox& local_inbox() { return local_; }
@@ -111,6 +107,8 @@ class Board : public sc_core::sc_module {
   friend std::ostream& operator<<(std::ostream& os, const Outgoing& o) { return os << o.tile; }
 
   int id_;
+  Timeline* timeline_ = nullptr;
+  int frame_track_ = 0, tx_track_ = 0;
   regs::RegisterFile regs_;
   std::string last_error_;
   // Frames started and not yet run, each with the delta it was started in: run() takes one

@@ -16,7 +16,9 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     : sc_module(name) {
   const int nodes = frames.node_count();
   const int display_id = nodes;
+  if (!cfg.timeline_path.empty()) timeline_ = std::make_unique<Timeline>(cfg.timeline_path);
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
+  network_->set_timeline(timeline_.get());
 
   for (int n = 0; n < nodes; ++n) {
     BoardSpec spec;
@@ -25,20 +27,22 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     if (n < static_cast<int>(cfg.traces.size())) spec.trace = cfg.traces[static_cast<size_t>(n)];
     boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
     Board& b = *boards_.back();
+    b.set_timeline(timeline_.get());
     b.net(*network_);
     b.net_in(network_->inbox[static_cast<size_t>(n)]);
   }
 
   for (int n = 0; n < nodes; ++n) {
-    hosts_.push_back(
-        std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
+    hosts_.push_back(std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
     hosts_.back()->board.bind(boards_[static_cast<size_t>(n)]->host);
     hosts_.back()->frames(frames);
+    hosts_.back()->set_timeline(timeline_.get());
   }
   display_ = std::make_unique<DisplayNode>("display", cfg.host.frame_period);
   display_->in(network_->inbox[static_cast<size_t>(display_id)]);
   display_->frames(frames);
   display_->sink(sink);
+  display_->set_timeline(timeline_.get());
 }
 
 }  // namespace sepia

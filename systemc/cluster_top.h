@@ -16,6 +16,7 @@
 #include "frame_source.h"
 #include "host_node.h"
 #include "network.h"
+#include "timeline.h"
 
 namespace sepia {
 
@@ -29,6 +30,8 @@ struct ClusterConfig {
   // an entry left empty (or missing) goes by board_is_rtl.
   std::vector<std::string> board_models;
   std::string board_model(int node) const;  // the one node `node` gets
+  // Write the run's busy intervals to this Chrome trace-event file (timeline.h); empty: none.
+  std::string timeline_path;
 };
 
 class ClusterTop : public sc_core::sc_module {
@@ -45,6 +48,7 @@ class ClusterTop : public sc_core::sc_module {
   const std::vector<std::unique_ptr<HostNode>>& hosts() const { return hosts_; }
 
  private:
+  std::unique_ptr<Timeline> timeline_;  // before the modules that hold it
   std::unique_ptr<Network> network_;
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;

@@ -8,6 +8,11 @@ DisplayNode::DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& f
   SC_THREAD(run);
 }
 
+void DisplayNode::set_timeline(Timeline* t) {
+  timeline_ = t;
+  if (t) track_ = t->track(Timeline::kDisplay, "display (tick to last tile)");
+}
+
 void DisplayNode::run() {
   latency_ms_.reserve(static_cast<size_t>(frames->frame_count()));
   for (int f = 0; f < frames->frame_count(); ++f) {
@@ -24,6 +29,7 @@ void DisplayNode::run() {
     if (f == 0) first_done_ = done;
     last_done_ = done;
     latency_ms_.push_back((done.to_seconds() - period_.to_seconds() * f) * 1e3);
+    if (timeline_) timeline_->span(track_, "frame", tick, done, cf->scene.frame);
     sink->frame_done(*cf, std::move(sbp), done);
   }
 }

@@ -8,6 +8,7 @@
 
 #include "frame_source.h"
 #include "interfaces.h"
+#include "timeline.h"
 
 namespace sepia {
 
@@ -27,6 +28,8 @@ class DisplayNode : public sc_core::sc_module {
   // When the first and the last completed frame completed.
   const sc_core::sc_time& first_done() const { return first_done_; }
   const sc_core::sc_time& last_done() const { return last_done_; }
+  // Record each frame, its tick to its last tile here (--timeline); null: none.
+  void set_timeline(Timeline* t);
 
  private:
   void run();
@@ -34,6 +37,8 @@ class DisplayNode : public sc_core::sc_module {
   sc_core::sc_time period_;
   std::vector<double> latency_ms_;
   sc_core::sc_time first_done_, last_done_;
+  Timeline* timeline_ = nullptr;
+  int track_ = 0;
 };
 
 }  // namespace sepia

@@ -59,6 +59,13 @@ void HostNode::write(uint64_t addr, const uint32_t* words, size_t n, sc_core::sc
   }
 }
 
+void HostNode::set_timeline(Timeline* t) {
+  timeline_ = t;
+  if (!t) return;
+  render_track_ = t->track(Timeline::kHosts, "host " + std::to_string(node_) + " render");
+  dma_track_ = t->track(Timeline::kHosts, "host " + std::to_string(node_) + " DMA");
+}
+
 void HostNode::run() {
   const int display_id = frames->node_count();
   for (int f = 0; f < frames->frame_count(); ++f) {
@@ -76,11 +83,17 @@ void HostNode::run() {
     const sc_core::sc_time render(static_cast<double>(hf.samples) / timing_.samples_per_second,
                                   sc_core::SC_SEC);
     render_busy_ += render;
+    const sc_core::sc_time r0 = sc_core::sc_time_stamp();
     wait(render);
+    if (timeline_) timeline_->span(render_track_, "render", r0, sc_core::sc_time_stamp(), f);
+    const sc_core::sc_time d0 = sc_core::sc_time_stamp();
     for (const TilePtr& t : hf.local_tiles) {
       sc_core::sc_time dma = dma_time(t->px.size());
       write(regs::local_tile_addr(t->tile_id), t->px.data(), t->px.size(), dma);
       if (dma > sc_core::SC_ZERO_TIME) wait(dma);
+    }
+    if (timeline_ && !hf.local_tiles.empty()) {
+      timeline_->span(dma_track_, "DMA", d0, sc_core::sc_time_stamp(), f);
     }
   }
 }

@@ -23,6 +23,7 @@
 
 #include "frame_source.h"
 #include "tile.h"
+#include "timeline.h"
 
 namespace sepia {
 
@@ -59,6 +60,8 @@ class HostNode : public sc_core::sc_module {
   }
 
   sc_core::sc_time render_busy() const { return render_busy_; }
+  // Record this host's rendering and DMA (--timeline); null: none.
+  void set_timeline(Timeline* t);
 
  private:
   void run();
@@ -68,6 +71,8 @@ class HostNode : public sc_core::sc_module {
   int node_;
   HostTiming timing_;
   sc_core::sc_time render_busy_ = sc_core::SC_ZERO_TIME;
+  Timeline* timeline_ = nullptr;
+  int render_track_ = 0, dma_track_ = 0;
 };
 
 }  // namespace sepia

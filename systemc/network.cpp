@@ -92,6 +92,10 @@ void Network::send(int src, int dst, TilePtr tile) {
     Link& l = links_[key];
     l.free_at = start + ser;
     l.busy += ser;
+    if (timeline_) {
+      if (l.track < 0) l.track = timeline_->track(Timeline::kLinks, link_name(key));
+      timeline_->span(l.track, "packet", start, start + ser, tile->frame, tile->tile_id);
+    }
   }
   ++packets_;
   const int switches = static_cast<int>(path.size()) - 1;
@@ -99,6 +103,24 @@ void Network::send(int src, int dst, TilePtr tile) {
       cfg_.switched ? cfg_.switch_latency * static_cast<double>(switches) : cfg_.switch_latency;
   mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), start + ser + setup);
   sc_core::wait(start + ser - now);
+}
+
+std::string Network::link_name(const LinkKey& key) {
+  const auto& [kind, level, word, port] = key;
+  switch (kind) {
+    case kEndpointUp:
+      return "endpoint " + std::to_string(word) + " up";
+    case kEndpointDown:
+      return "endpoint " + std::to_string(word) + " down";
+    case kSwitchUp:
+      return "switch L" + std::to_string(level) + "." + std::to_string(word) + " up port " +
+             std::to_string(port);
+    case kSwitchDown:
+      return "switch L" + std::to_string(level) + "." + std::to_string(word) + " down port " +
+             std::to_string(port);
+    default:
+      return "cable " + std::to_string(word);
+  }
 }
 
 sc_core::sc_time Network::busiest_link_time() const {

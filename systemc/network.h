@@ -23,6 +23,7 @@
 #include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
+#include "timeline.h"
 
 namespace sepia {
 
@@ -46,6 +47,8 @@ class Network : public sc_core::sc_module, public network_if {
   sc_core::sc_time busiest_link_time() const;
   uint64_t packets_sent() const { return packets_; }
   uint64_t contention_waits() const { return contention_waits_; }
+  // Record each link's packets (--timeline); null: none.
+  void set_timeline(Timeline* t) { timeline_ = t; }
 
  private:
   // (kind, level, switch word or endpoint, port)
@@ -53,7 +56,9 @@ class Network : public sc_core::sc_module, public network_if {
   struct Link {
     sc_core::sc_time free_at;
     sc_core::sc_time busy;
+    int track = -1;  // its timeline track, made on its first packet
   };
+  static std::string link_name(const LinkKey& key);
   std::vector<LinkKey> route(int src, int dst) const;
 
   NetworkConfig cfg_;
@@ -62,6 +67,7 @@ class Network : public sc_core::sc_module, public network_if {
   std::vector<std::unique_ptr<TileMailbox>> mailboxes_;  // behind inbox[]
   std::map<LinkKey, Link> links_;
   uint64_t packets_ = 0, contention_waits_ = 0;
+  Timeline* timeline_ = nullptr;
 };
 
 }  // namespace sepia

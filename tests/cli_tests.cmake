@@ -104,3 +104,11 @@ sepia_bad_flag(int_overflow_trace_board "--trace-boards" --trace /tmp/x.fst --tr
 sepia_bad_flag(int_overflow_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 0:99999999999)
 sepia_bad_flag(int_overflow_image "--image" --image 99999999999x4)
 sepia_bad_flag(nan_nodes "--nodes" --nodes nan)
+
+# --timeline: a Chrome trace-event file whose spans agree with report.json, at rtl and model.
+foreach(level rtl model)
+  add_test(NAME cli.timeline_matches_report_${level}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_timeline.py ${SIM}
+                   ${CLI_OUT}/timeline_${level} ${level})
+endforeach()
+sepia_bad_flag(timeline_golden "--timeline" --timeline t.json --fidelity golden)
