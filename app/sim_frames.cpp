@@ -15,6 +15,10 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   rs_.image_width = opt.width;
   rs_.image_height = opt.height;
   rs_.mode = opt.render_mode;
+  rs_.early_termination = opt.early_termination;
+  rs_.shading = opt.shading;
+  rs_.supersample = opt.supersample;
+  rs_.empty_space_skipping = opt.skip;
   // The volume is classified once, with --tf's table or the volume's own.
   const bool builtin = opt.volume_path.empty();
   name_ = builtin ? opt.scene : opt.volume_path;

@@ -131,6 +131,17 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--render-mode", render_mode,
                  "Software VolumePro arithmetic: float, or fixed (VolumePro-like widths)")
       ->check(CLI::IsMember(names(kRenderModes)));
+  app.add_option("--early-termination", opts.early_termination,
+                 "Ray opacity that ends a ray (early ray termination); 1 turns it off")
+      ->check(finite_in(0.5, 1.0));
+  std::string shading = opts.shading ? "on" : "off", skip = opts.skip ? "on" : "off";
+  app.add_option("--shading", shading, "Phong shading with one directional light, or unlit")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--supersample", opts.supersample,
+                 "Sample planes per volume slice (trilinear between slices when > 1)")
+      ->check(CLI::Range(1, 8));
+  app.add_option("--skip", skip, "Empty-space skipping (same image, less work)")
+      ->check(CLI::IsMember({"on", "off"}));
   bool no_reference = !opts.reference;  // a plain flag: a negated one reads back inverted
   app.add_flag("--no-reference", no_reference,
                "Skip the float64 reference render (and psnr_vs_reference_db)");
@@ -217,6 +228,8 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   opts.fidelity = kFidelities.at(fidelity);
   opts.topology = kTopologies.at(topology);
   opts.reference = !no_reference;
+  opts.shading = shading == "on";
+  opts.skip = skip == "on";
   std::string err = parse_image_size(image, opts.width, opts.height);
   if (err.empty() && !trace_frames.empty() &&
       (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||

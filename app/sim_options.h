@@ -25,6 +25,11 @@ struct SimOptions {
   PartitionKind partition = PartitionKind::Bricks;
   double yaw_deg = 30.0, pitch_deg = 20.0, orbit_deg = 0.0;
   RenderMode render_mode = RenderMode::Float;
+  // The software VolumePro's settings (host/frames/scene_render.h RenderSettings).
+  double early_termination = 0.99;  // ray opacity that ends a ray; 1 turns it off
+  bool shading = true;
+  int supersample = 1;    // sample planes per slice
+  bool skip = true;       // empty-space skipping
   bool reference = true;  // float64 reference render and PSNR per frame
   int nodes = 4;
   int frames = 1;

@@ -5,6 +5,9 @@
 
 #include "cluster_run.h"
 #include "frame_scene.h"
+#include "golden_compose.h"
+#include "image_metrics.h"
+#include "scene_render.h"
 #include "sim_frames.h"
 
 using namespace sepia;
@@ -42,4 +45,36 @@ TEST_CASE("cluster timing, default scene: rtl and model agree on the busiest res
   CHECK(std::abs(busy(r[1]) - busy(r[2])) <= 0.001 * busy(r[2]));
   CHECK(std::abs(busy(r[0]) - busy(r[2])) <= 0.1 * busy(r[2]));
   CHECK_FALSE(r[0].simulated_fps_measured);  // one frame: derived from the frame tick
+}
+
+// sepia-sim's default renderer settings keep the cluster's image within kMinPsnrDb of the
+// one-node image on a real MRI scan at oblique views (issue 11): brainsmall.den, pitch 45
+// degrees, 1 node against 7 bricks, the final (warped) images as the display makes them.
+// Each brick's rays terminate on their own, so early ray termination is what separates
+// them; at the default (0.99) the difference is the 8-bit rounding of each brick's partial
+// base plane.
+TEST_CASE("default renderer settings: 7 bricks within 45 dB of 1 node, brainsmall, pitch 45",
+          "[app][renderer]") {
+  constexpr double kMinPsnrDb = 45.0;
+  SimOptions opt;
+  opt.volume_path = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
+  opt.pitch_deg = 45;
+  opt.reference = false;
+  auto final_image = [](const SimOptions& o) {
+    const RunScene scene(o);
+    const ClusterFramePtr cf = scene.make_frame(0);
+    const auto& vv = *std::static_pointer_cast<const VolumeView>(cf->host_data);
+    return warp_to_final(golden_compose_sbp(cf->scene, cf->plan), vv.geometry, o.width, o.height);
+  };
+  for (const double yaw : {30.0, 120.0, 250.0}) {
+    opt.yaw_deg = yaw;
+    opt.nodes = 1;
+    const ImageRgba8 one = final_image(opt);
+    opt.nodes = 7;
+    const ImageRgba8 seven = final_image(opt);
+    const double db = psnr(seven, one);
+    INFO("yaw " << yaw << ": 7 bricks vs 1 node " << db << " dB, max " << max_abs_diff(seven, one)
+                << " LSB (early termination " << opt.early_termination << ")");
+    CHECK(db >= kMinPsnrDb);
+  }
 }
