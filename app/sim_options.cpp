@@ -131,6 +131,17 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--render-mode", render_mode,
                  "Software VolumePro arithmetic: float, or fixed (VolumePro-like widths)")
       ->check(CLI::IsMember(names(kRenderModes)));
+  app.add_option("--early-termination", opts.early_termination,
+                 "Ray opacity that ends a ray (early ray termination); 1 turns it off")
+      ->check(finite_in(0.5, 1.0));
+  std::string shading = opts.shading ? "on" : "off", skip = opts.skip ? "on" : "off";
+  app.add_option("--shading", shading, "Phong shading with one directional light, or unlit")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--supersample", opts.supersample,
+                 "Sample planes per volume slice (trilinear between slices when > 1)")
+      ->check(CLI::Range(1, 8));
+  app.add_option("--skip", skip, "Empty-space skipping (same image, less work)")
+      ->check(CLI::IsMember({"on", "off"}));
   bool no_reference = !opts.reference;  // a plain flag: a negated one reads back inverted
   app.add_flag("--no-reference", no_reference,
                "Skip the float64 reference render (and psnr_vs_reference_db)");
@@ -179,6 +190,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Boards to trace, comma-separated (default: 0); they run at rtl; needs --trace")
       ->delimiter(',')
       ->check(CLI::Range(0, 4095));
+  app.add_option("--timeline", opts.timeline_path,
+                 "Write the run's busy intervals in simulated time to this JSON file, in the "
+                 "Chrome trace-event format (open it in ui.perfetto.dev or chrome://tracing): "
+                 "each host's render and DMA, each board's frames and packets out, each link, "
+                 "the display; one track each");
   std::string save_frames = "all";
   app.add_option("--save-frames", save_frames,
                  "Frames whose final and reference PNGs are written: all, none, or A:B "
@@ -217,6 +233,8 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   opts.fidelity = kFidelities.at(fidelity);
   opts.topology = kTopologies.at(topology);
   opts.reference = !no_reference;
+  opts.shading = shading == "on";
+  opts.skip = skip == "on";
   std::string err = parse_image_size(image, opts.width, opts.height);
   if (err.empty() && !trace_frames.empty() &&
       (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||
@@ -236,6 +254,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   if (err.empty() && opts.trace_path.empty() &&
       (!trace_frames.empty() || !opts.trace_boards.empty())) {
     err = "--trace-frames and --trace-boards need --trace FILE.fst";
+  }
+  if (err.empty() && !opts.timeline_path.empty() && opts.fidelity == Fidelity::Golden) {
+    err = "--timeline needs --fidelity model or rtl (golden runs no simulated time)";
   }
   if (err.empty() && !opts.trace_path.empty()) {
     if (opts.fidelity == Fidelity::Golden)

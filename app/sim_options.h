@@ -25,6 +25,11 @@ struct SimOptions {
   PartitionKind partition = PartitionKind::Bricks;
   double yaw_deg = 30.0, pitch_deg = 20.0, orbit_deg = 0.0;
   RenderMode render_mode = RenderMode::Float;
+  // The software VolumePro's settings (host/frames/scene_render.h RenderSettings).
+  double early_termination = 0.99;  // ray opacity that ends a ray; 1 turns it off
+  bool shading = true;
+  int supersample = 1;    // sample planes per slice
+  bool skip = true;       // empty-space skipping
   bool reference = true;  // float64 reference render and PSNR per frame
   int nodes = 4;
   int frames = 1;
@@ -41,6 +46,7 @@ struct SimOptions {
   std::string trace_path;  // FST file; empty: no waveforms
   int trace_first = 0, trace_last = 1 << 30;
   std::vector<int> trace_boards;            // default with --trace: board 0
+  std::string timeline_path;                // Chrome trace-event JSON; empty: none
   int save_first = 0, save_last = 1 << 30;  // frames whose PNGs are written (none: 1 > 0)
   // The whole resolved configuration as a --config file (TOML) would give it.
   std::string config_toml;

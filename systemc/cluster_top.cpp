@@ -17,7 +17,9 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   if (!pool) pool = std::make_shared<BatchPool>(cfg.threads);
   const int nodes = frames.node_count();
   const int display_id = nodes;
+  if (!cfg.timeline_path.empty()) timeline_ = std::make_unique<Timeline>(cfg.timeline_path);
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
+  network_->set_timeline(timeline_.get());
 
   for (int n = 0; n < nodes; ++n) {
     BoardSpec spec;
@@ -27,6 +29,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
     Board& b = *boards_.back();
     if (auto* rtl = dynamic_cast<BoardRtl*>(&b)) rtl->set_batch_pool(pool);
+    b.set_timeline(timeline_.get());
     b.net(*network_);
     b.net_in(network_->inbox[static_cast<size_t>(n)]);
   }
@@ -35,11 +38,13 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     hosts_.push_back(std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
     hosts_.back()->board.bind(boards_[static_cast<size_t>(n)]->host);
     hosts_.back()->frames(frames);
+    hosts_.back()->set_timeline(timeline_.get());
   }
   display_ = std::make_unique<DisplayNode>("display", cfg.host.frame_period);
   display_->in(network_->inbox[static_cast<size_t>(display_id)]);
   display_->frames(frames);
   display_->sink(sink);
+  display_->set_timeline(timeline_.get());
 }
 
 }  // namespace sepia

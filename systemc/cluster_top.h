@@ -17,6 +17,7 @@
 #include "frame_source.h"
 #include "host_node.h"
 #include "network.h"
+#include "timeline.h"
 
 namespace sepia {
 
@@ -33,14 +34,16 @@ struct ClusterConfig {
   // hardware thread, 1 none besides SystemC's. Results are the same for every count.
   int threads = 0;
   std::string board_model(int node) const;  // the one node `node` gets
+  // Write the run's busy intervals to this Chrome trace-event file (timeline.h); empty: none.
+  std::string timeline_path;
 };
 
 class ClusterTop : public sc_core::sc_module {
  public:
   // frames.node_count() hosts and boards; the hosts and the display take their frames from
   // `frames`, and the display hands each completed one to `sink`. The rtl boards clock
-  // their batches on `pool` (clusters in one simulation share one), or on a pool of
-  // cfg.threads of their own.
+  // their batches on `pool` (a lockstep run gives the clusters of one thread count one),
+  // or on a pool of cfg.threads of their own.
   ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
              const ClusterConfig& cfg, std::shared_ptr<BatchPool> pool = nullptr);
 
@@ -51,6 +54,7 @@ class ClusterTop : public sc_core::sc_module {
   const std::vector<std::unique_ptr<HostNode>>& hosts() const { return hosts_; }
 
  private:
+  std::unique_ptr<Timeline> timeline_;  // before the modules that hold it
   std::unique_ptr<Network> network_;
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;
