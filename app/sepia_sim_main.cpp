@@ -18,6 +18,7 @@
 #include "sim_frames.h"
 #include "sim_options.h"
 #include "sim_report.h"
+#include "sim_rerun.h"
 #include "sim_waves.h"
 
 // libsystemc.so references sc_main; this program's main() does not call it.
@@ -99,7 +100,8 @@ int main(int argc, char** argv) {
       r.sim_wall_seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
     } else {
-      const sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
+      sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
+      cfg.tap = &display.tap();
       r = sepia::run_cluster(frames, display, cfg, !opt.quiet);
       // The SystemC run's own time: less the waits for the renderer and the display's
       // work, which run in the loop.
@@ -109,8 +111,8 @@ int main(int argc, char** argv) {
           0.0, r.sim_wall_seconds - r.render_wait_seconds - r.display_wall_seconds);
     }
 
-    sepia::write_wave_saves(opt, trace_paths, r);
     const sepia::DisplayResult& shown = display.result();
+    sepia::write_wave_saves(opt, trace_paths, r, shown.first_mismatch);
     const nlohmann::json speed = sepia::measure_simulation_speed(opt, r);
     sepia::RunTimes times;
     // Everything but writing report.json itself: parsing, rendering, the run, the
@@ -118,8 +120,15 @@ int main(int argc, char** argv) {
     times.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     times.golden_wall_seconds = shown.golden_wall_seconds;
-    const nlohmann::json report =
-        sepia::make_report(opt, scene, r, shown, trace_paths, speed, times);
+    nlohmann::json report = sepia::make_report(opt, scene, r, shown, trace_paths, speed, times);
+    if (opt.trace_on_mismatch && shown.first_mismatch && shown.first_mismatch->board >= 0) {
+      const sepia::MismatchTrace t = sepia::trace_mismatch(opt, *shown.first_mismatch, r);
+      report["first_mismatch"]["trace"] = {{"fst", t.trace},
+                                           {"save_files", t.save_files},
+                                           {"log", t.log},
+                                           {"frames", t.frames},
+                                           {"same_in_rerun", t.same}};
+    }
     sepia::write_report(opt, scene, report, r, shown, times);
     return shown.bitexact ? 0 : 1;
   } catch (const sc_core::sc_report& e) {

@@ -42,6 +42,11 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
   const bool same = sbp.px == golden.px;
   d_.bitexact = d_.bitexact && same;
   if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden model\n";
+  if (!same && !d_.first_mismatch) {
+    d_.first_mismatch = locator_.locate(cf, sbp, golden);
+    std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
+  }
+  locator_.forget(f);  // a frame's tiles are kept only until it is checked
   d_.active_tiles.push_back(static_cast<int>(cf.active->size()));
   const bool save = f >= opt_.save_first && f <= opt_.save_last;
   if (!scene_.is_volume()) {  // 'layers': the SBP is the image

@@ -4,11 +4,13 @@
 // of the same view. Nothing but a few numbers a frame is kept.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "frame_source.h"
 #include "sim_frames.h"
+#include "sim_mismatch.h"
 #include "sim_options.h"
 
 namespace sepia {
@@ -22,19 +24,24 @@ struct DisplayResult {
   std::vector<char> principal_axis;  // per frame, 'x', 'y' or 'z' (volumes only)
   double golden_wall_seconds = 0;    // the pixel-wise golden composition of every frame
   double wall_seconds = 0;           // all of the display's work (checks, warps, PNGs, reference)
+  std::optional<Mismatch> first_mismatch;  // the first frame that differs: where it went wrong
 };
 
 class FrameDisplay final : public FrameSink {
  public:
   FrameDisplay(const SimOptions& opt, const RunScene& scene);
-  // Throws if a PNG cannot be written; names a frame that differs on stderr.
+  // Throws if a PNG cannot be written; names a frame that differs on stderr, and for the
+  // first such frame where it first went wrong (the board, tile, pixel and cycle).
   void frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time& done) override;
   const DisplayResult& result() const { return d_; }
+  // Bind to every board's tap (ClusterConfig::tap): their tiles, for locating a mismatch.
+  tile_tap_if& tap() { return locator_; }
 
  private:
   const SimOptions& opt_;
   const RunScene& scene_;
   DisplayResult d_;
+  MismatchLocator locator_;
 };
 
 }  // namespace sepia

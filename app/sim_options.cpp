@@ -179,6 +179,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Boards to trace, comma-separated (default: 0); they run at rtl; needs --trace")
       ->delimiter(',')
       ->check(CLI::Range(0, 4095));
+  app.add_flag("--trace-on-mismatch", opts.trace_on_mismatch,
+               "If a frame differs from golden: run it again with the board where it first "
+               "diverged traced (a child sepia-sim, same options), writing under --out "
+               "mismatch/frameF.boardB.fst and its .gtkw save files, with a marker at the cycle "
+               "the wrong tile left that board; prints the gtkwave command that opens them");
   std::string save_frames = "all";
   app.add_option("--save-frames", save_frames,
                  "Frames whose final and reference PNGs are written: all, none, or A:B "
@@ -242,6 +247,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
               std::to_string(opts.nodes) + ")";
       }
     }
+  }
+  if (err.empty() && opts.trace_on_mismatch && opts.fidelity == Fidelity::Golden) {
+    err = "--trace-on-mismatch needs --fidelity model or rtl (golden runs no boards)";
   }
   for (int b : opts.rtl_boards) {
     if (err.empty() && b >= opts.nodes) {

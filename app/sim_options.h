@@ -40,6 +40,7 @@ struct SimOptions {
   std::string trace_path;  // FST file; empty: no waveforms
   int trace_first = 0, trace_last = 1 << 30;
   std::vector<int> trace_boards;            // default with --trace: board 0
+  bool trace_on_mismatch = false;           // re-run the first wrong frame with its board traced
   int save_first = 0, save_last = 1 << 30;  // frames whose PNGs are written (none: 1 > 0)
   // The whole resolved configuration as a --config file (TOML) would give it.
   std::string config_toml;

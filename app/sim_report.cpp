@@ -62,6 +62,7 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["reference_paths"] = d.references;
   report["psnr_vs_reference_db"] = d.psnr_db.empty() ? json(nullptr) : json(worst(d.psnr_db));
   report["bitexact_vs_golden"] = d.bitexact;
+  report["first_mismatch"] = to_json(d.first_mismatch);
   // per frame (active_tiles_per_frame, principal_axis_per_frame, yaw_deg_per_frame,
   // psnr_vs_reference_db_per_frame, frame_latency_ms): streamed by write_report
   // the simulation's cost

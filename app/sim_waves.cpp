@@ -63,14 +63,19 @@ std::string wave_save_text(const WaveView& view, const std::string& dump_path,
     << "[savefile] \"" << fs::absolute(save_path).string() << "\"\n"
     << "[timestart] " << start
     << "\n"
-    // Zoom, primary marker, then the named markers A, B, ... at the frame ticks.
-    << "*-" << n << ".000000 " << w.start_ps;
-  const size_t named = std::min<size_t>(w.ticks_ps.size(), 26);
+    // Zoom, primary marker (the mismatch's, if any), then the named markers A, B, ... at
+    // the frame ticks, and the mismatch's.
+    << "*-" << n << ".000000 " << (w.has_mismatch ? w.mismatch_ps : w.start_ps);
+  const size_t named = std::min<size_t>(w.ticks_ps.size(), w.has_mismatch ? 25 : 26);
   for (size_t i = 0; i < named; ++i) s << " " << w.ticks_ps[i];
+  if (w.has_mismatch) s << " " << w.mismatch_ps;
   s << "\n";
   for (size_t i = 0; i < named; ++i) {
     s << "[markername] " << static_cast<char>('A' + i) << "frame " << w.first_frame + i
       << " tick\n";
+  }
+  if (w.has_mismatch) {
+    s << "[markername] " << static_cast<char>('A' + named) << w.mismatch_label << "\n";
   }
   // The view's own lines, less those the run's replace and its comments.
   std::istringstream in(view.text);
@@ -86,7 +91,8 @@ std::string wave_save_text(const WaveView& view, const std::string& dump_path,
 
 std::vector<std::string> write_wave_saves(const SimOptions& opt,
                                           const std::vector<std::string>& trace_paths,
-                                          const ClusterResult& r) {
+                                          const ClusterResult& r,
+                                          const std::optional<Mismatch>& mismatch) {
   std::vector<std::string> written;
   if (trace_paths.empty()) return written;
   TraceWindow w;
@@ -95,7 +101,17 @@ std::vector<std::string> write_wave_saves(const SimOptions& opt,
               << ", the run has " << opt.frames << "\n";
     return written;
   }
-  for (const std::string& trace : trace_paths) {
+  for (size_t i = 0; i < trace_paths.size(); ++i) {
+    const std::string& trace = trace_paths[i];
+    TraceWindow tw = w;
+    if (mismatch && mismatch->board >= 0 && i < opt.trace_boards.size() &&
+        opt.trace_boards[i] == mismatch->board && mismatch->frame >= w.first_frame &&
+        mismatch->frame <= w.last_frame) {
+      tw.has_mismatch = true;
+      tw.mismatch_ps = mismatch->time_ps;
+      tw.mismatch_label = "mismatch: tile " + std::to_string(mismatch->tile) + " out at cycle " +
+                          std::to_string(mismatch->cycle);
+    }
     std::ostringstream line;  // not std::cout's own format, which later output uses
     line << "  trace " << trace << ", frames " << w.first_frame << " to " << w.last_frame << " ("
          << std::fixed << std::setprecision(3) << w.start_ps * 1e-9 << " to " << w.end_ps * 1e-9
@@ -104,7 +120,7 @@ std::vector<std::string> write_wave_saves(const SimOptions& opt,
     for (const WaveView& v : wave_views()) {
       const std::string path = save_path(trace, v.name);
       std::ofstream f(path);
-      f << wave_save_text(v, trace, path, w);
+      f << wave_save_text(v, trace, path, tw);
       f.close();
       if (!f) throw std::runtime_error("cannot write the save file " + path);
       std::cout << "    gtkwave " << path << "\n";

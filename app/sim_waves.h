@@ -9,10 +9,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cluster_run.h"
+#include "sim_mismatch.h"
 #include "sim_options.h"
 
 namespace sepia {
@@ -31,6 +33,11 @@ struct TraceWindow {
   uint64_t start_ps = 0;           // the first traced frame's tick
   uint64_t end_ps = 0;             // the display's last tile of the last traced frame
   std::vector<uint64_t> ticks_ps;  // each traced frame's tick
+  // A trace of the board where a frame first went wrong: a marker (the primary one, and
+  // a named one after the ticks) where the wrong tile left it.
+  bool has_mismatch = false;
+  uint64_t mismatch_ps = 0;
+  std::string mismatch_label;
 };
 
 // The traced frames of this run (--trace-frames clipped to --frames); false if none is.
@@ -47,10 +54,12 @@ constexpr int kWaveAreaPixels = 600;
 std::string wave_save_text(const WaveView& view, const std::string& dump_path,
                            const std::string& save_path, const TraceWindow& w);
 
-// Writes every view's save file beside each trace and prints how to open them. A failed
-// write throws std::runtime_error. Returns the paths written.
+// Writes every view's save file beside each trace and prints how to open them; the trace
+// of the board a mismatch names (trace_paths are in opt.trace_boards' order) gets its
+// marker. A failed write throws std::runtime_error. Returns the paths written.
 std::vector<std::string> write_wave_saves(const SimOptions& opt,
                                           const std::vector<std::string>& trace_paths,
-                                          const ClusterResult& r);
+                                          const ClusterResult& r,
+                                          const std::optional<Mismatch>& mismatch = std::nullopt);
 
 }  // namespace sepia

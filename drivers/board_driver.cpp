@@ -280,6 +280,7 @@ void BoardDriver::cycle() {
       TxPacket p;
       p.words = std::move(tx_cur_);
       p.destination = static_cast<uint8_t>(p.words[0] >> 8);
+      p.cycle = cycles_;
       tx_done_.push_back(std::move(p));
       tx_cur_.clear();
       if (tx_auto_credit_) ++tx_credit_return_;

@@ -138,6 +138,7 @@ struct BoardStalls {
 struct TxPacket {
   std::vector<uint32_t> words;
   uint8_t destination = 0;
+  uint64_t cycle = 0;  // cycles() during the cycle whose rising edge took its last word
 };
 
 class BoardDriver {

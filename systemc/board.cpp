@@ -14,6 +14,7 @@ Board::Board(sc_core::sc_module_name name, int id, const BoardTiming& timing)
       host("host"),
       net("net"),
       net_in("net_in"),
+      tap("tap"),
       timing_(timing),
       id_(id),
       regs_(id),
@@ -161,7 +162,8 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
     const sc_time out_real = tx_end + stopped_;
     if (out_real > sc_core::sc_time_stamp()) wait(out_real - sc_core::sc_time_stamp());
     const sc_time call = sc_core::sc_time_stamp();
-    send(cfg, std::move(out));
+    send(cfg, std::move(out),
+         TileLeft{static_cast<uint64_t>(tx_end / timing_.clock_period + 0.5), call});
     const sc_time held = sc_core::sc_time_stamp() - call;
     if (held > sc_core::SC_ZERO_TIME) {
       stops_.push_back({call, held});

@@ -15,8 +15,6 @@
 // what a board model must pass; board_factory.h is how a cluster chooses one per board.
 #pragma once
 
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <string>
 #include <systemc>
@@ -30,6 +28,7 @@
 #include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
+#include "tile_tap.h"
 
 namespace sepia {
 
@@ -53,6 +52,8 @@ class Board : public sc_core::sc_module {
   tlm_utils::simple_target_socket<Board> host;  // CSRs, tile table, local-tile DMA
   sc_core::sc_port<network_if> net;             // packets out, to the next hop
   sc_core::sc_port<tile_inbox_if> net_in;       // packets in: this endpoint's inbox
+  // Every tile sent, as it leaves (tile_tap.h); unbound: no one listens.
+  sc_core::sc_port<tile_tap_if, 1, sc_core::SC_ZERO_OR_MORE_BOUND> tap;
 
   Board(sc_core::sc_module_name name, int id, const BoardTiming& timing);
 
@@ -81,13 +82,16 @@ class Board : public sc_core::sc_module {
   TilePtr take_local_if_arrived(int frame, int id) { return local_.try_take(frame, id); }
   // Queues a tile for the next hop, to leave no earlier than `ready` (when the board has
   // finished transmitting it); blocks while kTxCredits tiles wait behind the one being
-  // sent (kTxCredits + 1 not yet on the wire: the board's output credits).
-  void send(const FrameConfig& cfg, TilePtr t,
+  // sent (kTxCredits + 1 not yet on the wire: the board's output credits). `left` is when
+  // it left the board, for the tap.
+  void send(const FrameConfig& cfg, TilePtr t, const TileLeft& left,
             const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME) {
-    if (std::getenv("SEPIA_DBG"))
-      std::printf("SEND %s %d f%d t%d %.1f\n", fidelity(), id_, cfg.frame, t->tile_id,
-                  sc_core::sc_time_stamp().to_seconds() / 15.152e-12);
+    if (tap.size() > 0) tap->tile_sent(id_, t, left);
     tx_.write({cfg.next_hop, std::move(t), ready});
+  }
+  // A board that stamps nothing: it left at the board's cycle count, now.
+  void send(const FrameConfig& cfg, TilePtr t) {
+    send(cfg, std::move(t), TileLeft{cycles_, sc_core::sc_time_stamp()});
   }
   static constexpr int kTxCredits = 2;
   tile_inbox_if& net_inbox() { return *net_in.operator->(); }

@@ -46,6 +46,8 @@ void BoardRtl::advance(uint64_t k) {
 
 void BoardRtl::clock(uint64_t max_cycles) {
   sync_trace_time();
+  batch_time_ = sc_core::sc_time_stamp();
+  batch_cycle_ = board_.cycles();
   const uint64_t k = board_.run(max_cycles);
   cycles_ += k;
   advance(k);
@@ -142,7 +144,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       for (size_t i = 0; i < n; ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
       sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
-      send(cfg, std::move(t));
+      const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;
+      send(cfg, std::move(t), TileLeft{p.cycle, batch_time_ + timing_.clock_period * edge});
       ++sent;
       out = true;
     }

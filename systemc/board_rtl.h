@@ -56,6 +56,10 @@ class BoardRtl final : public Board {
   void sync_trace_time();         // traced boards: the next cycles are dumped at SystemC's time
 
   BoardTrace trace_;
+  // The batch being clocked began at this SystemC time and board cycle: a packet out of
+  // it left at its own cycle's rising edge, that many periods later (as the trace shows).
+  sc_core::sc_time batch_time_;
+  uint64_t batch_cycle_ = 0;
   BoardDriver board_;
   tlm_utils::tlm_quantumkeeper qk_;
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang

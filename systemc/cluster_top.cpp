@@ -27,6 +27,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     Board& b = *boards_.back();
     b.net(*network_);
     b.net_in(network_->inbox[static_cast<size_t>(n)]);
+    if (cfg.tap) b.tap(*cfg.tap);
   }
 
   for (int n = 0; n < nodes; ++n) {

@@ -29,6 +29,7 @@ struct ClusterConfig {
   // an entry left empty (or missing) goes by board_is_rtl.
   std::vector<std::string> board_models;
   std::string board_model(int node) const;  // the one node `node` gets
+  tile_tap_if* tap = nullptr;  // if set, bound to every board's tap (each tile it sends)
 };
 
 class ClusterTop : public sc_core::sc_module {

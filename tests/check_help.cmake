@@ -6,7 +6,7 @@ endif()
 foreach(flag --out --scene --volume --volume-size --tf --partition --yaw --pitch --orbit-deg
              --render-mode --no-reference --nodes --frames --image --tile --fidelity
              --full-sbp --rtl-boards --topology --frame-hz --quantum --quiet --trace
-             --trace-frames --trace-boards --help)
+             --trace-frames --trace-boards --trace-on-mismatch --help)
   # An option entry: a line that starts with the flag (after CLI11's two-space indent and
   # an optional short name, as in "  -h,--help"), the whole flag, not a prefix of a longer
   # one (--trace of --trace-frames) nor a mention in another flag's description.

@@ -42,6 +42,7 @@ add_test(NAME waveforms.save_files_match_trace
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_waveforms.cmake)
 sepia_bad_flag(trace_frames_without_trace "--trace" --trace-frames 1:2)
 sepia_bad_flag(bad_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 3:1)
+sepia_bad_flag(trace_on_mismatch_golden "--trace-on-mismatch" --fidelity golden --trace-on-mismatch)
 sepia_bad_flag(trace_board_out_of_range "--trace-boards" --trace /tmp/x.fst --trace-boards 9)
 
 # A write that fails ends the run: report.json cannot be written over a directory.
@@ -104,3 +105,4 @@ sepia_bad_flag(int_overflow_trace_board "--trace-boards" --trace /tmp/x.fst --tr
 sepia_bad_flag(int_overflow_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 0:99999999999)
 sepia_bad_flag(int_overflow_image "--image" --image 99999999999x4)
 sepia_bad_flag(nan_nodes "--nodes" --nodes nan)
+include(${CMAKE_CURRENT_SOURCE_DIR}/mismatch_tests.cmake)  # a mutated board: --trace-on-mismatch

@@ -1,0 +1,136 @@
+#include "sim_mismatch.h"
+
+#include <cstdio>
+
+#include "golden_blend.h"
+
+namespace sepia {
+
+void MismatchLocator::tile_sent(int board, const TilePtr& tile, const TileLeft& left) {
+  const std::lock_guard<std::mutex> lock(mu_);
+  sent_[tile->frame][board][tile->tile_id] = Sent{tile, left};
+}
+
+void MismatchLocator::forget(int frame) {
+  const std::lock_guard<std::mutex> lock(mu_);
+  sent_.erase(frame);
+}
+
+size_t MismatchLocator::held_tiles() const {
+  const std::lock_guard<std::mutex> lock(mu_);
+  size_t n = 0;
+  for (const auto& [f, boards] : sent_) {
+    for (const auto& [b, tiles] : boards) n += tiles.size();
+  }
+  return n;
+}
+
+Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
+                                 const ImageRgba8& golden) const {
+  const std::lock_guard<std::mutex> lock(mu_);
+  const TileGrid& g = cf.scene.grid;
+  Mismatch m;
+  m.frame = cf.scene.frame;
+  m.stages = static_cast<int>(cf.stages.size());
+  auto at_pixel = [&](int id, size_t i) {
+    const int tw = g.tile_width(id);
+    m.tile = id;
+    m.pixel_index = static_cast<int>(i);
+    m.x = g.x0(id) + static_cast<int>(i) % tw;
+    m.y = g.y0(id) + static_cast<int>(i) / tw;
+  };
+  const auto frame_it = sent_.find(m.frame);
+  // The golden stream after each stage, by tile id: what golden_compose_sbp computes over
+  // the whole SBP, kept per tile and stopped after each stage (a tile the stage does not
+  // touch passes through it unchanged).
+  std::map<int, std::vector<uint32_t>> acc;
+  for (size_t k = 0; k < cf.stages.size(); ++k) {
+    const PipelineStage& s = cf.stages[k];
+    const NodeBasePlane& bp = cf.scene.nodes.at(static_cast<size_t>(s.node));
+    for (int id : s.local_tiles) {
+      std::vector<uint32_t>& a = acc[id];
+      const std::vector<uint32_t> local = bp_tile_pixels(bp, g, id);
+      a.resize(local.size(), 0);
+      for (size_t i = 0; i < local.size(); ++i) {
+        a[i] = cf.plan.local_front ? golden::over8(local[i], a[i]) : golden::over8(a[i], local[i]);
+      }
+    }
+    if (frame_it == sent_.end()) continue;
+    const auto board_it = frame_it->second.find(s.node);
+    if (board_it == frame_it->second.end()) continue;  // a board no tap saw
+    for (const auto& [id, want] : acc) {               // ascending: the order the board sends them
+      const auto t = board_it->second.find(id);
+      if (t == board_it->second.end()) continue;
+      const std::vector<uint32_t>& got = t->second.tile->px;
+      for (size_t i = 0; i < want.size(); ++i) {
+        const uint32_t actual = i < got.size() ? got[i] : 0;
+        if (actual == want[i]) continue;
+        at_pixel(id, i);
+        m.board = s.node;
+        m.stage = static_cast<int>(k);
+        m.expected = want[i];
+        m.actual = actual;
+        m.cycle = t->second.left.cycle;
+        m.time_ps =
+            static_cast<uint64_t>(t->second.left.time / sc_core::sc_time(1, sc_core::SC_PS));
+        return m;
+      }
+    }
+  }
+  // Every board's output was right (or none was seen): the display's SBP is what differs.
+  for (size_t p = 0; p < golden.px.size(); ++p) {
+    if (p < sbp.px.size() && sbp.px[p] == golden.px[p]) continue;
+    const int x = static_cast<int>(p) % g.width, y = static_cast<int>(p) / g.width;
+    const int id = (y / g.tile_size) * g.cols() + x / g.tile_size;
+    at_pixel(id, static_cast<size_t>((y - g.y0(id)) * g.tile_width(id) + (x - g.x0(id))));
+    m.expected = golden.px[p];
+    m.actual = p < sbp.px.size() ? sbp.px[p] : 0;
+    break;
+  }
+  return m;
+}
+
+nlohmann::json to_json(const std::optional<Mismatch>& m) {
+  if (!m) return nullptr;
+  nlohmann::json j;
+  j["frame"] = m->frame;
+  j["board"] = m->board >= 0 ? nlohmann::json(m->board) : nlohmann::json(nullptr);
+  j["stage"] = m->board >= 0 ? nlohmann::json(m->stage) : nlohmann::json(nullptr);
+  j["tile"] = m->tile;
+  j["pixel"] = {m->x, m->y};
+  j["pixel_index"] = m->pixel_index;
+  j["expected"] = m->expected;
+  j["actual"] = m->actual;
+  j["cycle"] = m->board >= 0 ? nlohmann::json(m->cycle) : nlohmann::json(nullptr);
+  j["time_ns"] = m->board >= 0 ? nlohmann::json(static_cast<double>(m->time_ps) * 1e-3)
+                               : nlohmann::json(nullptr);
+  j["time_ps"] = m->board >= 0 ? nlohmann::json(m->time_ps) : nlohmann::json(nullptr);
+  return j;
+}
+
+std::string describe(const Mismatch& m) {
+  auto rgba = [](uint32_t p) {
+    char s[40];
+    std::snprintf(s, sizeof s, "rgba(%u,%u,%u,%u)", channel8(p, 0), channel8(p, 1), channel8(p, 2),
+                  channel8(p, 3));
+    return std::string(s);
+  };
+  char where[160];
+  std::snprintf(where, sizeof where, "tile %d, pixel (%d, %d) (index %d in the tile)", m.tile, m.x,
+                m.y, m.pixel_index);
+  const std::string values = "expected " + rgba(m.expected) + ", got " + rgba(m.actual);
+  if (m.board < 0) {
+    return std::string(
+               "every board's output matches its stage's golden output; the display's "
+               "SBP differs first at ") +
+           where + ": " + values;
+  }
+  char left[160];
+  std::snprintf(left, sizeof left, "; the tile left board %d at its cycle %llu (%.3f ns simulated)",
+                m.board, static_cast<unsigned long long>(m.cycle), m.time_ps * 1e-3);
+  return "first divergence at board " + std::to_string(m.board) + " (stage " +
+         std::to_string(m.stage + 1) + " of " + std::to_string(m.stages) + "), " + where + ": " +
+         values + left;
+}
+
+}  // namespace sepia

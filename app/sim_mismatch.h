@@ -1,0 +1,61 @@
+// Where a wrong frame first went wrong. Every board's sent tiles reach the locator through
+// the boards' tap (tile_tap.h); it holds a frame's tiles (shared, not copied) only until
+// the display has checked that frame. When the frame differs from golden, each stage's
+// output, in pipeline order, is held against the golden output of that stage (the golden
+// composition of the nodes up to it, tile by tile): the first board whose output differs
+// is the one that made the error, since its input (the stage before's output) was right.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frame_source.h"
+#include "tile_tap.h"
+
+namespace sepia {
+
+struct Mismatch {
+  int frame = 0;
+  int board = -1;  // the first board whose output differs; -1: every board's was right
+  int stage = -1;  // its place in the frame's pipeline (0: the head)
+  int stages = 0;
+  int tile = 0;
+  int x = 0, y = 0;       // the pixel, in SBP coordinates
+  int pixel_index = 0;    // the pixel, row-major in the tile
+  uint32_t expected = 0;  // premultiplied RGBA8, as image.h packs it
+  uint32_t actual = 0;
+  uint64_t cycle = 0;  // the board's clock cycle at which the tile left it (tile_tap.h)
+  uint64_t time_ps = 0;
+};
+
+// {frame, board, stage, tile, pixel: [x, y], pixel_index, expected, actual, cycle, time_ns,
+// time_ps} or null; board (and stage, cycle, time) null when every board was right and
+// the display's SBP was not.
+nlohmann::json to_json(const std::optional<Mismatch>& m);
+// One line: the board, tile, pixel, both values and the cycle.
+std::string describe(const Mismatch& m);
+
+class MismatchLocator final : public tile_tap_if {
+ public:
+  void tile_sent(int board, const TilePtr& tile, const TileLeft& left) override;
+  // Frame cf, whose SBP (as the display assembled it) differs from golden: the first
+  // divergence. Call before forget(frame).
+  Mismatch locate(const ClusterFrame& cf, const ImageRgba8& sbp, const ImageRgba8& golden) const;
+  void forget(int frame);  // the display has checked it
+  size_t held_tiles() const;
+
+ private:
+  struct Sent {
+    TilePtr tile;
+    TileLeft left;
+  };
+  mutable std::mutex mu_;  // boards may send from more than one thread
+  std::map<int, std::map<int, std::map<int, Sent>>> sent_;  // frame -> board -> tile id
+};
+
+}  // namespace sepia
