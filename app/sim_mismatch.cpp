@@ -1,6 +1,8 @@
 #include "sim_mismatch.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
 
 #include "golden_blend.h"
 
@@ -8,21 +10,19 @@ namespace sepia {
 
 void MismatchLocator::tile_sent(int board, const TilePtr& tile, const TileLeft& left) {
   const std::lock_guard<std::mutex> lock(mu_);
-  sent_[tile->frame][board][tile->tile_id] = Sent{tile, left};
+  sent_.push_back(Sent{board, tile, left});
 }
 
 void MismatchLocator::forget(int frame) {
   const std::lock_guard<std::mutex> lock(mu_);
-  sent_.erase(frame);
+  sent_.erase(std::remove_if(sent_.begin(), sent_.end(),
+                             [frame](const Sent& s) { return s.tile->frame == frame; }),
+              sent_.end());
 }
 
 size_t MismatchLocator::held_tiles() const {
   const std::lock_guard<std::mutex> lock(mu_);
-  size_t n = 0;
-  for (const auto& [f, boards] : sent_) {
-    for (const auto& [b, tiles] : boards) n += tiles.size();
-  }
-  return n;
+  return sent_.size();
 }
 
 Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
@@ -39,7 +39,11 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
     m.x = g.x0(id) + static_cast<int>(i) % tw;
     m.y = g.y0(id) + static_cast<int>(i) / tw;
   };
-  const auto frame_it = sent_.find(m.frame);
+  // This frame's tiles, by board and tile id.
+  std::map<int, std::map<int, const Sent*>> by_board;
+  for (const Sent& x : sent_) {
+    if (x.tile->frame == m.frame) by_board[x.board][x.tile->tile_id] = &x;
+  }
   // The golden stream after each stage, by tile id: what golden_compose_sbp computes over
   // the whole SBP, kept per tile and stopped after each stage (a tile the stage does not
   // touch passes through it unchanged).
@@ -55,13 +59,12 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
         a[i] = cf.plan.local_front ? golden::over8(local[i], a[i]) : golden::over8(a[i], local[i]);
       }
     }
-    if (frame_it == sent_.end()) continue;
-    const auto board_it = frame_it->second.find(s.node);
-    if (board_it == frame_it->second.end()) continue;  // a board no tap saw
-    for (const auto& [id, want] : acc) {               // ascending: the order the board sends them
+    const auto board_it = by_board.find(s.node);
+    if (board_it == by_board.end()) continue;  // a board no tap saw
+    for (const auto& [id, want] : acc) {       // ascending: the order the board sends them
       const auto t = board_it->second.find(id);
       if (t == board_it->second.end()) continue;
-      const std::vector<uint32_t>& got = t->second.tile->px;
+      const std::vector<uint32_t>& got = t->second->tile->px;
       for (size_t i = 0; i < want.size(); ++i) {
         const uint32_t actual = i < got.size() ? got[i] : 0;
         if (actual == want[i]) continue;
@@ -70,9 +73,9 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
         m.stage = static_cast<int>(k);
         m.expected = want[i];
         m.actual = actual;
-        m.cycle = t->second.left.cycle;
+        m.cycle = t->second->left.cycle;
         m.time_ps =
-            static_cast<uint64_t>(t->second.left.time / sc_core::sc_time(1, sc_core::SC_PS));
+            static_cast<uint64_t>(t->second->left.time / sc_core::sc_time(1, sc_core::SC_PS));
         return m;
       }
     }

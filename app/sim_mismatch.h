@@ -7,7 +7,6 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -51,11 +50,14 @@ class MismatchLocator final : public tile_tap_if {
 
  private:
   struct Sent {
+    int board;
     TilePtr tile;
     TileLeft left;
   };
   mutable std::mutex mu_;  // boards may send from more than one thread
-  std::map<int, std::map<int, std::map<int, Sent>>> sent_;  // frame -> board -> tile id
+  // In the order sent: appending costs no allocation once a frame's worth is reserved,
+  // and forget() drops a frame's tiles in one pass over the few frames in flight.
+  std::vector<Sent> sent_;
 };
 
 }  // namespace sepia
