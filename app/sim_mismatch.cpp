@@ -129,8 +129,9 @@ std::string describe(const Mismatch& m) {
            where + ": " + values;
   }
   char left[160];
-  std::snprintf(left, sizeof left, "; the tile left board %d at its cycle %llu (%.3f ns simulated)",
-                m.board, static_cast<unsigned long long>(m.cycle), m.time_ps * 1e-3);
+  std::snprintf(left, sizeof left, "; the tile left board %d at its cycle %llu, %llu ps simulated",
+                m.board, static_cast<unsigned long long>(m.cycle),
+                static_cast<unsigned long long>(m.time_ps));
   return "first divergence at board " + std::to_string(m.board) + " (stage " +
          std::to_string(m.stage + 1) + " of " + std::to_string(m.stages) + "), " + where + ": " +
          values + left;
