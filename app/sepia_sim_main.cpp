@@ -11,6 +11,7 @@
 #include <iostream>
 #include <malloc.h>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "cluster_run.h"
 #include "frame_scene.h"
@@ -122,12 +123,18 @@ int main(int argc, char** argv) {
     times.golden_wall_seconds = shown.golden_wall_seconds;
     nlohmann::json report = sepia::make_report(opt, scene, r, shown, trace_paths, speed, times);
     if (opt.trace_on_mismatch && shown.first_mismatch && shown.first_mismatch->board >= 0) {
-      const sepia::MismatchTrace t = sepia::trace_mismatch(opt, *shown.first_mismatch, r);
-      report["first_mismatch"]["trace"] = {{"fst", t.trace},
-                                           {"save_files", t.save_files},
-                                           {"log", t.log},
-                                           {"frames", t.frames},
-                                           {"same_in_rerun", t.same}};
+      // A re-run that fails is said, and the run's own report is still written.
+      try {
+        const sepia::MismatchTrace t = sepia::trace_mismatch(opt, *shown.first_mismatch, r);
+        report["first_mismatch"]["trace"] = {{"fst", t.trace},
+                                             {"save_files", t.save_files},
+                                             {"log", t.log},
+                                             {"frames", t.frames},
+                                             {"same_in_rerun", t.same}};
+      } catch (const std::runtime_error& e) {
+        std::cerr << "sepia-sim: error: --trace-on-mismatch: " << e.what() << "\n";
+        report["first_mismatch"]["trace"] = nullptr;
+      }
     }
     sepia::write_report(opt, scene, report, r, shown, times);
     return shown.bitexact ? 0 : 1;
