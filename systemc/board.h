@@ -29,6 +29,7 @@
 #include "tile.h"
 #include "tile_mailbox.h"
 #include "timeline.h"
+#include "tile_tap.h"
 
 namespace sepia {
 
@@ -52,6 +53,8 @@ class Board : public sc_core::sc_module {
   tlm_utils::simple_target_socket<Board> host;  // CSRs, tile table, local-tile DMA
   sc_core::sc_port<network_if> net;             // packets out, to the next hop
   sc_core::sc_port<tile_inbox_if> net_in;       // packets in: this endpoint's inbox
+  // Every tile sent, as it leaves (tile_tap.h); unbound: no one listens.
+  sc_core::sc_port<tile_tap_if, 1, sc_core::SC_ZERO_OR_MORE_BOUND> tap;
 
   Board(sc_core::sc_module_name name, int id, const BoardTiming& timing);
 
@@ -82,9 +85,14 @@ class Board : public sc_core::sc_module {
   TilePtr take_local_if_arrived(int frame, int id) { return local_.try_take(frame, id); }
   // Queues a tile for the next hop, to leave no earlier than `ready` (when the board has
   // finished transmitting it); blocks while kTxCredits tiles wait behind the one being
-  // sent (kTxCredits + 1 not yet on the wire: the board's output credits).
-  void send(const FrameConfig& cfg, TilePtr t,
+  // sent (kTxCredits + 1 not yet on the wire: the board's output credits). `left` is when
+  // it left the board, for the tap.
+  void send(const FrameConfig& cfg, TilePtr t, const TileLeft& left,
             const sc_core::sc_time& ready = sc_core::SC_ZERO_TIME);
+  // A board that stamps nothing: it left at the board's cycle count, now.
+  void send(const FrameConfig& cfg, TilePtr t) {
+    send(cfg, std::move(t), TileLeft{cycles_, sc_core::sc_time_stamp()});
+  }
   static constexpr int kTxCredits = 2;
   tile_inbox_if& net_inbox() { return *net_in.operator->(); }
   TileMailbox& local_inbox() { return local_; }

@@ -36,6 +36,7 @@ struct ClusterConfig {
   std::string board_model(int node) const;  // the one node `node` gets
   // Write the run's busy intervals to this Chrome trace-event file (timeline.h); empty: none.
   std::string timeline_path;
+  tile_tap_if* tap = nullptr;  // if set, bound to every board's tap (each tile it sends)
 };
 
 class ClusterTop : public sc_core::sc_module {
