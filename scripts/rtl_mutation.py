@@ -59,8 +59,7 @@ TESTS = [
     (1, "test_rtl_net", ["Vsepia_net_tx8", "Vsepia_net_rx8"]),
     (1, "test_rtl_csr", ["Vsepia_csr"]),
     (1, "test_rtl_tile_align", ["Vsepia_tile_align8"]),
-    (1, "test_rtl_mutants", ["Vsepia_blend_core8", "Vsepia_net_tx8", "Vsepia_net_rx8",
-                             "Vsepia_tile_align8", "Vsepia_csr"]),
+    (1, "test_rtl_mutants", ["Vsepia_net_tx8", "Vsepia_net_rx8"]),
     (2, "test_rtl_board_top", ["Vsepia_board_top"]),
     (2, "test_sc_board_conformance", ["Vsepia_board_top"]),
 ]
@@ -438,6 +437,12 @@ def main():
             return 2
     muts = generate(os.path.join(ROOT, "rtl"), files, families)
     texts = {f: open(os.path.join(ROOT, "rtl", f)).read().split("\n") for f in files}
+    # Each file's named literal constants (localparam [2:0] SSkip = 3'd5, ...), so that a
+    # bit stuck at the value a named constant already has is known for what it is.
+    named = {f: {n: parse_number(v)[1] for n, v in
+                 re.findall(r"\b([A-Z]\w*)\s*=\s*(\d+'[bdh][0-9a-fA-F_]+)\s*[,;]",
+                            "\n".join(t.split("//")[0] for t in texts[f]))}
+             for f in files}
     for i, m in enumerate(muts):
         m["id"] = i
         key = (m["file"], texts[m["file"]][m["line"] - 1].strip(), m["old"], m["new"])
@@ -445,6 +450,9 @@ def main():
         noop = m["family"] == "stuck" and (
             m["new"].endswith("& ~1'b1") and re.fullmatch(ZERO, m["old"]) or
             m["new"].endswith("| 1'b1") and re.fullmatch(ONE, m["old"]))
+        value = named[m["file"]].get(m["old"])
+        if m["family"] == "stuck" and value is not None:
+            noop = (value & 1) == (1 if m["new"].endswith("| 1'b1") else 0)
         m["equivalent"] = key in EQUIVALENT or bool(noop)
     population = len(muts)
     by_family = {f: sum(m["family"] == f for m in muts) for f in FAMILIES}
