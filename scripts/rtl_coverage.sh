@@ -41,31 +41,49 @@ dats=("$out"/dat/*.dat)
 verilator_coverage --write "$out/merged.dat" "${dats[@]}" >/dev/null
 # Points by kind: each record names its page, v_line/... (line, branch, block) or
 # v_toggle/...; a point is covered when its count is nonzero.
-# Per source file too (the record's f field): a module's points summed over every model
-# that holds it (the blend core at 8, 12, 16 bits and inside the board top).
-python3 - "$out/merged.dat" <<'PY'
+# Per module (source file): a point is a source point (file, line, column, kind, signal
+# bit), covered when any model holding it covered it (the blend core at 8, 12 and 16 bits
+# alone and inside the board top; the rx, tx and aligner alone and in the board). The
+# toggle bits never toggled are written to uncovered_toggles.txt, per module and signal.
+python3 - "$out/merged.dat" "$out/uncovered_toggles.txt" <<'PY'
 import os, re, sys
-tot = {}; hit = {}
+points, paths = {}, {}
 for line in open(sys.argv[1], encoding="latin-1"):
     m = re.match(r"C '(.*)' (\d+)$", line.strip())
     if not m:
         continue
-    fields = dict(kv.split("\x02", 1) for kv in m.group(1).split("\x01") if "\x02" in kv)
-    kind = "toggle" if fields.get("page", "").startswith("v_toggle") else "line"
-    for key in ((kind, "all"), (kind, os.path.basename(fields.get("f", "?")))):
+    fl = dict(kv.split("\x02", 1) for kv in m.group(1).split("\x01") if "\x02" in kv)
+    kind = fl.get("page", "").split("/")[0]  # v_line, v_branch, v_toggle
+    key = (os.path.basename(fl.get("f", "?")), fl.get("l"), fl.get("n"), kind, fl.get("o"))
+    paths[key[0]] = fl.get("f")
+    points[key] = points.get(key, 0) + int(m.group(2))
+tot, hit, cold = {}, {}, {}
+for (f, l, n, kind, o), count in points.items():
+    k = "toggle" if kind == "v_toggle" else "line"
+    for key in ((k, "all"), (k, f)):
         tot[key] = tot.get(key, 0) + 1
-        hit[key] = hit.get(key, 0) + (int(m.group(2)) > 0)
-files = sorted({f for _, f in tot if f != "all"})
-for f in ["all"] + files:
+        hit[key] = hit.get(key, 0) + (count > 0)
+    if k == "line" and count == 0:
+        cold.setdefault("lines", set()).add((f, int(l), kind[2:], o, paths.get(f)))
+    if k == "toggle" and count == 0:
+        sig = re.sub(r"\[\d+\]$", "", o or "?")
+        cold.setdefault(f, {}).setdefault(sig, []).append(o)
+for f in ["all"] + sorted({f for _, f in tot if f != "all"}):
     row = []
     for kind in ("line", "toggle"):
         t, h = tot.get((kind, f), 0), hit.get((kind, f), 0)
-        row.append(f"{kind} {h}/{t} ({100.0 * h / t if t else 0:.1f}%)")
+        row.append(f"{kind} {h}/{t} ({100.0 * h / t if t else 100:.1f}%)")
     print(f"rtl_coverage: {f}: " + ", ".join(row))
+# The source lines holding a line or branch point never reached (every model's count 0).
+print("rtl_coverage: line/branch points not covered (file:line: kind: source):")
+for f, l, kind, o, path in sorted(cold.pop("lines", ())):
+    src = open(path).read().split("\n")[l - 1].strip() if path and os.path.exists(path) else ""
+    print(f"  {f}:{l}: {kind} {o}: {src}")
+with open(sys.argv[2], "w") as out:
+    for f in sorted(cold):
+        for sig, bits in sorted(cold[f].items()):
+            out.write(f"{f}: {sig}: {len(bits)} bit(s) never toggled\n")
+print(f"rtl_coverage: toggle bits never toggled, per signal: {sys.argv[2]}")
 PY
+# Annotated sources (uncovered points marked '%000000'), to read beside the list above.
 verilator_coverage --annotate "$out/annotated" --annotate-min 1 "$out/merged.dat" | tail -n 1
-# The lines with a point never reached: verilator_coverage marks them with '%' in column 1.
-echo "rtl_coverage: lines with an uncovered point (file:line: count and source):"
-for f in "$out"/annotated/*.v; do
-  grep -n '^%' "$f" | sed "s|^|$(basename "$f"):|" || true
-done

@@ -77,8 +77,10 @@ struct Tx {
 // ev_credit_wait_o's `qn_q != 2'd0` made `!= 2'd1`: the credit count read out follows each
 // packet sent and each credit returned, and the credit-wait event is high exactly while a
 // tile is queued with no credit.
-TEST_CASE("net tx: credits_o counts down per packet and up per credit; credit wait only with a tile queued",
-          "[net][rtl]") {
+TEST_CASE(
+    "net tx: credits_o counts down per packet and up per credit; credit wait only with a tile "
+    "queued",
+    "[net][rtl]") {
   Tx tx;
   tx.m.eval();
   CHECK(tx.m->credits_o == 2);
