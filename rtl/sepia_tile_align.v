@@ -14,8 +14,10 @@
 // A stream is finished when it has given its configured count of tiles for the frame
 // (cfg_net_tiles_i, cfg_local_tiles_i), or, for the network, when its buffer is empty
 // after net_end_i (the host's way to close a frame whose network tiles were lost: tiles
-// already received still count). frame_done_o = both finished and the last tile wholly
-// issued to the core.
+// already received still count). Finished stays finished: a network tile of the frame
+// that arrives after that is late and dropped, counted as net_bad (a local tile of its id
+// may have been passed alone already; taking it too would send the id twice).
+// frame_done_o = both finished and the last tile wholly issued to the core.
 // Never mis-paired: a network tile of an older frame (stale), one whose id is not above
 // the last taken (duplicate or out of order), out of range (>= cfg_tile_ids_i) or beyond
 // the frame's count is dropped and counted; likewise a local tile that is out of order or
@@ -91,6 +93,7 @@ module sepia_tile_align #(
   reg  [2:0]  state_q, state_d;
   reg         active_q;
   reg         net_end_q;
+  reg         net_fin_q;  // finished by net_end_i: the buffer was empty after it
   reg  [15:0] net_cnt_q, loc_cnt_q;
   // A tile taken this frame: last_*_q holds its id. Equal to the count being nonzero,
   // but the flip-flops are cheaper: testing the counts instead cost 62 more LUTs for 2
@@ -103,12 +106,12 @@ module sepia_tile_align #(
 
   // After net_end_i the network is finished once its buffer is empty.
   wire        net_count_done = net_cnt_q == cfg_net_tiles_i;
-  wire        net_done = net_count_done || (net_end_q && !net_valid_i);
+  wire        net_done = net_count_done || net_fin_q || (net_end_q && !net_valid_i);
   wire        loc_done = loc_cnt_q == cfg_local_tiles_i;
   wire [31:0] frame_diff = net_frame_i - cfg_frame_i;
   wire        n_stale = net_valid_i && frame_diff[31];
   wire        n_cur   = net_valid_i && frame_diff == 32'd0;
-  wire        n_bad   = n_cur && (net_count_done || net_tile_i >= cfg_tile_ids_i ||
+  wire        n_bad   = n_cur && (net_count_done || net_fin_q || net_tile_i >= cfg_tile_ids_i ||
                                   (net_seen_q && net_tile_i <= last_net_q));
   wire        n_ok    = n_cur && !n_bad;
   wire        l_live  = loc_valid_i && !loc_done;
@@ -214,13 +217,16 @@ module sepia_tile_align #(
       state_q   <= SIdle;
       active_q  <= 1'b0;
       net_end_q <= 1'b0;
+      net_fin_q <= 1'b0;
     end else begin
       state_q <= state_d;
       if (start_i) begin
         active_q  <= 1'b1;
         net_end_q <= 1'b0;
-      end else if (net_end_i) begin
-        net_end_q <= 1'b1;
+        net_fin_q <= 1'b0;
+      end else begin
+        if (net_end_i) net_end_q <= 1'b1;
+        if (net_end_q && !net_valid_i) net_fin_q <= 1'b1;
       end
     end
   end

@@ -13,7 +13,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 rtl=${SEPIA_RTL_DIR:-$here/rtl}
 fdir=$here/rtl/formal
 
-list="rx_overflow rx_accounting crc_detect crc_linear align_unique streams_rx streams_align streams_tx streams_blend"
+list="rx_overflow rx_accounting crc_linear crc_burst crc_rx align_unique streams_rx streams_align streams_tx streams_blend"
 if [ "${1:-}" = "--list" ]; then
   echo "$list"
   exit 0
@@ -38,6 +38,7 @@ done
 # bounded only).
 connects=()
 to_assume=()
+engine=smtbmc
 sepia_assert=0
 case $prop in
   rx_overflow | streams_rx)
@@ -51,12 +52,13 @@ case $prop in
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
               "rx_ovf_q u_rx.ovf_q")
     bmc=14 ind=4 ;;
-  crc_detect)
-    harness=formal_crc.v top=formal_crc files="sepia_net_rx.v sepia_crc32.v"
-    bmc=12 ind=0 ;;
-  crc_linear)
-    harness=formal_crc.v top=formal_crc_linear files="sepia_net_rx.v sepia_crc32.v"
-    bmc=1 ind=0 ;;
+  crc_linear | crc_burst)  # combinational lemmas: SAT sweeping in abc (engine abc)
+    harness=formal_crc.v top=formal_$prop files="sepia_crc32.v" engine=abc
+    bmc=0 ind=0 ;;
+  crc_rx)
+    harness=formal_crc.v top=formal_crc_rx files="sepia_net_rx.v sepia_crc32.v"
+    connects=("rx_state_q u_rx.state_q" "rx_crc_q u_rx.crc_q")
+    bmc=8 ind=2 ;;
   align_unique)
     harness=formal_align.v top=formal_align files="sepia_tile_align.v"
     bmc=12 ind=0 ;;
@@ -78,7 +80,7 @@ case $prop in
     exit 2 ;;
 esac
 
-for tool in yosys yosys-smtbmc z3; do
+for tool in yosys yosys-smtbmc z3 yosys-abc; do
   command -v $tool >/dev/null || { echo "formal.sh: $tool not found (scripts/setup.sh)" >&2; exit 2; }
 done
 
@@ -95,12 +97,32 @@ fi
 ys="read_verilog -sv -formal ${defs[*]:-} -I$rtl $srcs; hierarchy -check -top $top; proc; flatten"
 for c in "${connects[@]}"; do ys="$ys; connect -set $c"; done
 for a in "${to_assume[@]}"; do ys="$ys; chformal -assert2assume c:$a"; done
-ys="$ys; prep -top $top; async2sync; dffunmap; write_smt2 -wires $work/$prop.smt2"
-
+ys="$ys; prep -top $top; async2sync; dffunmap"
+if [ $engine = abc ]; then
+  # Bit-blasted to an AIG whose outputs are the assertions' failures (write_aiger); an x
+  # bit becomes a free input (setundef -anyseq: more behaviours, so still a proof).
+  ys="$ys; setundef -anyseq; opt -fast; techmap; opt -fast; aigmap; opt_clean; write_aiger -map $work/$prop.aim $work/$prop.aig"
+else
+  ys="$ys; write_smt2 -wires $work/$prop.smt2"
+fi
 t0=$(date +%s)
 if ! yosys -q -l "$work/$prop.yosys.log" -p "$ys" >/dev/null 2>&1; then
   echo "formal.sh: $prop: yosys failed ($work/$prop.yosys.log):" >&2
   grep -m3 ERROR "$work/$prop.yosys.log" >&2 || true
+  exit 1
+fi
+if [ $engine = abc ]; then
+  # A combinational lemma (no flip-flops): abc's SAT sweeping (iprove: fraiging, which
+  # merges the equal internal nodes of the copies of the CRC step) proves every output
+  # constant 0. z3 and minisat (yosys sat) each ran over 5 minutes on crc_linear's miter.
+  nassert=$(head -1 "$work/$prop.aig" | cut -d' ' -f7)  # aig M I L O A B: B, bad states
+  if yosys-abc -c "read_aiger $work/$prop.aig; strash; orpos; iprove" >"$work/$prop.abc.log" 2>&1 &&
+      grep -q UNSATISFIABLE "$work/$prop.abc.log"; then
+    echo "formal.sh: $prop: PASSED (combinational, SAT (abc iprove); $nassert assertions; $(( $(date +%s) - t0 )) s)"
+    exit 0
+  fi
+  echo "formal.sh: $prop: FAILED:" >&2
+  tail -3 "$work/$prop.abc.log" >&2
   exit 1
 fi
 nassert=$(grep -c '^; yosys-smt2-assert ' "$work/$prop.smt2" || true)

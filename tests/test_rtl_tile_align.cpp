@@ -246,3 +246,64 @@ TEST_CASE("tile align: the golden merge under random idle and backpressure", "[r
     check_frames(s, 20, 100 + static_cast<uint64_t>(round));
   }
 }
+
+// net_end_i's late tile (found by scripts/formal.sh align_unique): after net_end_i the
+// network is finished once its buffer is empty, and a local tile with no network partner
+// then goes on alone. A network tile of the frame arriving after that must be dropped and
+// counted as net_bad: taking it would send its tile id a second time.
+TEST_CASE("tile align: a network tile late after net_end_i is dropped, its id not sent twice",
+          "[rtl][align]") {
+  Aligner a({});
+  auto& m = a.m;
+  m.cfg_frame_i = 5;
+  m.cfg_op_i = static_cast<uint8_t>(BlendOp::kOver);
+  m.cfg_next_hop_i = 1;
+  m.cfg_local_front_i = 0;
+  m.cfg_tile_ids_i = 2;
+  m.cfg_net_tiles_i = 2;  // the network's count is never reached: only net_end_i ends it
+  m.cfg_local_tiles_i = 1;
+  m.cfg_tile_words_i = 1;
+  m.bl_ready_i = m.desc_ready_i = 1;
+  unsigned desc_tile0 = 0, pass_net = 0, pass_local = 0, net_bad = 0;
+  bool net_taken = false, loc_taken = false;
+  // One clock: outputs sampled before the edge, as the harness's consumers see them.
+  auto cycle = [&] {
+    m.clk_i = 0;
+    m.eval();
+    desc_tile0 += m.desc_valid_o && m.desc_ready_i && m.desc_tile_o == 0;
+    pass_net += m.ev_pass_net_o;
+    pass_local += m.ev_pass_local_o;
+    net_bad += m.ev_net_bad_o;
+    const bool net_fire = m.net_valid_i && m.net_ready_o;
+    const bool loc_fire = m.loc_valid_i && m.loc_ready_o;
+    m.clk_i = 1;
+    m.eval();
+    if (a.ctx.gotFinish()) throw std::runtime_error("tile align RTL stopped (assertion above)");
+    if (net_fire) net_taken = true, m.net_valid_i = 0;
+    if (loc_fire) loc_taken = true, m.loc_valid_i = 0;
+  };
+  m.start_i = 1;
+  cycle();
+  m.start_i = 0;
+  m.net_end_i = 1;  // the host closes the network side: nothing has arrived
+  cycle();
+  m.net_end_i = 0;
+  m.loc_valid_i = 1;  // local tile 0: passed alone, the network being finished
+  m.loc_data_i = 0x11223344;
+  m.loc_tile_i = 0;
+  for (int c = 0; c < 20; ++c) cycle();
+  REQUIRE(loc_taken);
+  REQUIRE(pass_local == 1);
+  CHECK(m.frame_done_o);
+  m.net_valid_i = 1;  // then network tile 0 of the same frame, late
+  m.net_data_i = 0x55667788;
+  m.net_last_i = 1;
+  m.net_frame_i = 5;
+  m.net_tile_i = 0;
+  for (int c = 0; c < 20; ++c) cycle();
+  CHECK(net_taken);  // taken off the buffer (dropped), not left blocking it
+  CHECK(desc_tile0 == 1);
+  CHECK(pass_net == 0);
+  CHECK(net_bad == 1);
+  CHECK(m.frame_done_o);
+}
