@@ -52,13 +52,13 @@ case $prop in
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
               "rx_ovf_q u_rx.ovf_q")
     bmc=14 ind=4 ;;
-  crc_linear | crc_burst)  # combinational lemmas: SAT sweeping in abc (engine abc)
+  crc_linear | crc_burst)  # combinational lemmas
     harness=formal_crc.v top=formal_$prop files="sepia_crc32.v" engine=abc
     bmc=0 ind=0 ;;
   crc_rx)
     harness=formal_crc.v top=formal_crc_rx files="sepia_net_rx.v sepia_crc32.v"
     connects=("rx_state_q u_rx.state_q" "rx_crc_q u_rx.crc_q")
-    bmc=8 ind=2 ;;
+    engine=abc bmc=0 ind=0 ;;
   align_unique)
     harness=formal_align.v top=formal_align files="sepia_tile_align.v"
     bmc=12 ind=0 ;;
@@ -80,6 +80,8 @@ case $prop in
     exit 2 ;;
 esac
 
+engine=${FORMAL_ENGINE:-$engine}  # abc or smtbmc: the property's own unless told
+case $engine in abc | smtbmc) ;; *) echo "formal.sh: FORMAL_ENGINE must be abc or smtbmc" >&2; exit 2 ;; esac
 for tool in yosys yosys-smtbmc z3 yosys-abc; do
   command -v $tool >/dev/null || { echo "formal.sh: $tool not found (scripts/setup.sh)" >&2; exit 2; }
 done
@@ -99,9 +101,12 @@ for c in "${connects[@]}"; do ys="$ys; connect -set $c"; done
 for a in "${to_assume[@]}"; do ys="$ys; chformal -assert2assume c:$a"; done
 ys="$ys; prep -top $top; async2sync; dffunmap"
 if [ $engine = abc ]; then
-  # Bit-blasted to an AIG whose outputs are the assertions' failures (write_aiger); an x
-  # bit becomes a free input (setundef -anyseq: more behaviours, so still a proof).
-  ys="$ys; setundef -anyseq; opt -fast; techmap; opt -fast; aigmap; opt_clean; write_aiger -map $work/$prop.aim $work/$prop.aig"
+  # Bit-blasted to an AIG (write_aiger): the assertions' failures are its bad-state
+  # outputs, the assumptions its constraints; a flip-flop with no initial value gets a free
+  # input for it (-zinit), and an x bit becomes a free input (setundef -anyseq): more
+  # behaviours, so still a proof.
+  ys="$ys; memory_map; opt -fast; setundef -anyseq; techmap; opt -fast; dffunmap; aigmap"
+  ys="$ys; opt_clean; write_aiger -zinit $work/$prop.aig"
 else
   ys="$ys; write_smt2 -wires $work/$prop.smt2"
 fi
@@ -112,17 +117,19 @@ if ! yosys -q -l "$work/$prop.yosys.log" -p "$ys" >/dev/null 2>&1; then
   exit 1
 fi
 if [ $engine = abc ]; then
-  # A combinational lemma (no flip-flops): abc's SAT sweeping (iprove: fraiging, which
-  # merges the equal internal nodes of the copies of the CRC step) proves every output
-  # constant 0. z3 and minisat (yosys sat) each ran over 5 minutes on crc_linear's miter.
-  nassert=$(head -1 "$work/$prop.aig" | cut -d' ' -f7)  # aig M I L O A B: B, bad states
-  if yosys-abc -c "read_aiger $work/$prop.aig; strash; orpos; iprove" >"$work/$prop.abc.log" 2>&1 &&
-      grep -q UNSATISFIABLE "$work/$prop.abc.log"; then
-    echo "formal.sh: $prop: PASSED (combinational, SAT (abc iprove); $nassert assertions; $(( $(date +%s) - t0 )) s)"
+  # abc's dprove: constraints folded in, the bad outputs ORed, then SAT sweeping
+  # (fraiging: merges the equal nodes of two copies of a CRC step, where z3 and minisat
+  # ran over 5 minutes on crc_linear's miter and crc_rx's BMC), and for a sequential
+  # design induction and PDR (IC3): an unbounded proof, no depth, no invariant needed.
+  nassert=$(head -1 "$work/$prop.aig" | cut -d' ' -f7)  # aig M I L O A B C: B bad states
+  nassume=$(head -1 "$work/$prop.aig" | cut -d' ' -f8)
+  (cd "$work" && yosys-abc -c "read_aiger $prop.aig; fold; strash; orpos; dprove") >"$work/$prop.abc.log" 2>&1 || true
+  if grep -qE 'UNSATISFIABLE|Networks are equivalent' "$work/$prop.abc.log"; then
+    echo "formal.sh: $prop: PASSED (unbounded, abc dprove; $nassert assertions, $nassume assumptions; $(( $(date +%s) - t0 )) s)"
     exit 0
   fi
-  echo "formal.sh: $prop: FAILED:" >&2
-  tail -3 "$work/$prop.abc.log" >&2
+  echo "formal.sh: $prop: FAILED ($work/$prop.abc.log):" >&2
+  grep -E 'SATISFIABLE|Networks|UNDECIDED|rror' "$work/$prop.abc.log" | head -3 >&2
   exit 1
 fi
 nassert=$(grep -c '^; yosys-smt2-assert ' "$work/$prop.smt2" || true)

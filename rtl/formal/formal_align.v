@@ -9,11 +9,10 @@
 // out-of-range tiles all occur. The host's rules: the configuration changes only with
 // start_i, and start_i comes only while no frame is active or the last is done. Small: at
 // most 4 tile ids, tiles of 1 or 2 words; start_i, net_end_i, bl_ready, desc_ready free.
-// One rule of the host is assumed (net_end_i's contract, sepia_tile_align's header): once
-// the network is finished after net_end_i (its buffer empty), no further network tile of
-// that frame arrives. Without it (-DFORMAL_LATE_NET) a late tile is sent twice: BMC shows
-// a local tile passed alone once the network looked finished, then the network's tile of
-// the same id.
+// A network tile of the frame may arrive after net_end_i, even once the network is
+// finished (its buffer empty after it): the aligner drops it (net_bad). Before that fix
+// the host had to promise no such tile (-DFORMAL_NET_END_CONTRACT assumes it): without
+// the promise BMC showed a local tile passed alone, then the late network tile of its id.
 // Reset: rst_ni is low at the first step only.
 module formal_align (
   input wire        clk_i,
@@ -58,13 +57,16 @@ module formal_align (
     .ev_pass_local_o(), .ev_stale_o(), .ev_net_bad_o(), .ev_local_bad_o());
 
   // ---- environment ----
-  reg        net_held, loc_held, cfg_seen, net_end_seen, net_finished;
+  reg        net_held, loc_held, cfg_seen;
   reg [31:0] net_frame_q;
   reg [15:0] net_tile_q, loc_tile_q;
   reg [31:0] net_data_q, loc_data_q;
   reg        net_last_q;
   reg [31:0] cfg_frame_q;
   reg [15:0] cfg_ids_q, cfg_net_q, cfg_loc_q, cfg_words_q;
+`ifdef FORMAL_NET_END_CONTRACT
+  reg        net_end_seen, net_finished;
+`endif
   always @(posedge clk_i) begin
     net_held    <= rst_ni && net_valid_i && !net_ready;
     loc_held    <= rst_ni && loc_valid_i && !loc_ready;
@@ -80,6 +82,7 @@ module formal_align (
     cfg_net_q   <= cfg_net_tiles_i;
     cfg_loc_q   <= cfg_local_tiles_i;
     cfg_words_q <= cfg_tile_words_i;
+`ifdef FORMAL_NET_END_CONTRACT
     if (!rst_ni || start_i) begin
       net_end_seen <= 1'b0;
       net_finished <= 1'b0;
@@ -87,6 +90,7 @@ module formal_align (
       if (net_end_i) net_end_seen <= 1'b1;
       if (net_end_seen && !net_valid_i) net_finished <= 1'b1;
     end
+`endif
   end
   always @(*) begin
     if (rst_ni) begin
@@ -101,7 +105,7 @@ module formal_align (
       if (start_i) assume (!active || done);  // the host starts a frame once the last is done
       assume (cfg_tile_ids_i <= 16'd4);
       assume (cfg_tile_words_i == 16'd1 || cfg_tile_words_i == 16'd2);
-`ifndef FORMAL_LATE_NET
+`ifdef FORMAL_NET_END_CONTRACT
       if (net_finished) assume (!net_valid_i || net_frame_i != cfg_frame_i);
 `endif
     end
