@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Formal proofs of the RTL (rtl/README.md, "Formal proofs"): yosys 0.23 reads a harness of
-# rtl/formal/ with the real modules, writes SMT-LIB2, and yosys-smtbmc proves it with z3,
-# bounded (BMC to a depth) and, where it closes, by k-induction.
+# rtl/formal/ with the real modules; engine smtbmc writes SMT-LIB2 and yosys-smtbmc proves
+# it with z3, bounded (BMC to a depth) and, where it closes, by k-induction; engine abc
+# writes an AIG and abc's dprove proves it unbounded (SAT sweeping, induction, PDR).
 #   scripts/formal.sh PROPERTY [-DNAME ...]    exit 0 = proved, 1 = failed or error
 #   scripts/formal.sh --list                   the properties
 # -D defines go to read_verilog (mutant switches of a harness, say). Environment:
-# FORMAL_MODE=bmc or induction runs one half only;
+# FORMAL_MODE=bmc or induction runs one half only (engine smtbmc);
+# FORMAL_ENGINE=abc or smtbmc overrides the property's engine;
 # SEPIA_RTL_DIR reads the RTL from another directory (a mutated copy); FORMAL_DIR keeps
-# the .smt2 files, the logs and a counterexample trace (.vcd) there.
+# the .smt2/.aig files, the logs and a counterexample trace (.vcd, smtbmc) there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 rtl=${SEPIA_RTL_DIR:-$here/rtl}
@@ -46,7 +48,7 @@ case $prop in
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
               "rx_credit_pend_q u_rx.credit_pend_q" "rx_ovf_q u_rx.ovf_q")
     bmc=14 ind=4
-    if [ "$prop" = streams_rx ]; then sepia_assert=1 bmc=10 ind=0; fi ;;
+    if [ "$prop" = streams_rx ]; then sepia_assert=1 engine=abc; fi ;;
   rx_accounting)
     harness=formal_rx_account.v top=formal_rx_account files="sepia_net_rx.v sepia_crc32.v"
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
@@ -74,7 +76,7 @@ case $prop in
   streams_blend)
     harness=formal_streams.v top=formal_streams_blend files="sepia_blend_core.v"
     sepia_assert=1 to_assume=("u_core.u_check_in.*")
-    bmc=16 ind=0 ;;
+    engine=abc bmc=0 ind=0 ;;
   *)
     echo "formal.sh: unknown property '$prop' (one of: $list)" >&2
     exit 2 ;;
@@ -128,8 +130,9 @@ if [ $engine = abc ]; then
     echo "formal.sh: $prop: PASSED (unbounded, abc dprove; $nassert assertions, $nassume assumptions; $(( $(date +%s) - t0 )) s)"
     exit 0
   fi
-  echo "formal.sh: $prop: FAILED ($work/$prop.abc.log):" >&2
+  echo "formal.sh: $prop: FAILED:" >&2
   grep -E 'SATISFIABLE|Networks|UNDECIDED|rror' "$work/$prop.abc.log" | head -3 >&2
+  [ -n "${FORMAL_DIR:-}" ] && echo "  log: $work/$prop.abc.log" >&2
   exit 1
 fi
 nassert=$(grep -c '^; yosys-smt2-assert ' "$work/$prop.smt2" || true)
