@@ -81,8 +81,11 @@ module sepia_blend_core #(
 
   // The op a stage computes: its own code if that operator is built, else 31 (no
   // operator, all zero), so the result muxes below never select a pruned operator.
+  // (The mask widened to every code, so that no select is out of range: yosys would read
+  // one as x.)
+  localparam [(1 << `SEPIA_OP_W)-1:0] OpMaskAll = {{((1 << `SEPIA_OP_W) - `SEPIA_OP_COUNT){1'b0}}, OpMask};
   function automatic [`SEPIA_OP_W-1:0] kept(input [`SEPIA_OP_W-1:0] op);
-    kept = (op < `SEPIA_OP_COUNT && OpMask[op]) ? op : {`SEPIA_OP_W{1'b1}};
+    kept = OpMaskAll[op] ? op : {`SEPIA_OP_W{1'b1}};
   endfunction
 
   wire advance = !out_valid_o || out_ready_i;
