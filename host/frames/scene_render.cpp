@@ -28,6 +28,8 @@ FrameGeometry factorize(const PreparedScene& scene, const ViewParams& view,
 ShearWarpOptions shear_warp_options(const RenderSettings& rs) {
   ShearWarpOptions o;
   o.mode = rs.mode;
+  o.composite = rs.composite;
+  o.minip_threshold = rs.minip_threshold;
   o.early_termination = rs.early_termination;
   o.supersample = rs.supersample;
   o.empty_space_skipping = rs.empty_space_skipping;
@@ -60,10 +62,57 @@ std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const Frame
   return out;
 }
 
+golden::BlendOp board_op(Composite c) {
+  switch (c) {
+    case Composite::Mip:
+      return golden::BlendOp::kMax;
+    case Composite::Minip:
+      return golden::BlendOp::kMin;
+    case Composite::Over:
+      break;
+  }
+  return golden::BlendOp::kOver;
+}
+
+uint32_t composite_identity(Composite c) { return c == Composite::Minip ? 0xFFFFFFFFu : 0u; }
+
+ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<int>& order,
+                        Composite c) {
+  if (c == Composite::Over) return compose_front_to_back(sbps, order);
+  if (sbps.empty()) throw std::invalid_argument("compose_sbps: no layers");
+  std::vector<int> seq = order;
+  if (seq.empty())
+    for (size_t n = 0; n < sbps.size(); ++n) seq.push_back(static_cast<int>(n));
+  ImageRgba8 out(sbps[0].width, sbps[0].height, composite_identity(c));
+  const golden::BlendOp op = board_op(c);
+  for (int n : seq) {
+    if (n < 0 || static_cast<size_t>(n) >= sbps.size())
+      throw std::invalid_argument("compose_sbps: order names a missing layer");
+    const ImageRgba8& l = sbps[static_cast<size_t>(n)];
+    if (l.width != out.width || l.height != out.height)
+      throw std::invalid_argument("compose_sbps: layers differ in size");
+    for (size_t i = 0; i < out.px.size(); ++i)
+      out.px[i] = static_cast<uint32_t>(golden::blend(op, l.px[i], out.px[i], 8));
+  }
+  return out;
+}
+
+void finish_sbp(ImageRgba8& sbp, Composite c) {
+  if (c != Composite::Minip) return;
+  for (uint32_t& p : sbp.px)
+    if (p == composite_identity(c)) p = 0;
+}
+
 ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
                         const RenderSettings& rs) {
   const FrameGeometry g = factorize(scene, view, rs);
   const ShearWarpOptions opt = shear_warp_options(rs, scene);
+  if (rs.composite != Composite::Over) {
+    // through the 8-bit SBP, as the boards see it: the image 1 node and N nodes give
+    ImageRgba8 sbp = render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, opt);
+    finish_sbp(sbp, rs.composite);
+    return warp_to_final(sbp, g, rs.image_width, rs.image_height, rs.threads, opt.pool);
+  }
   if (rs.mode == RenderMode::Float) {
     const ImageRgbaF sbp =
         render_sbp_float(scene.classified, g, whole_volume(g.dims), scene.shading, opt);
@@ -78,6 +127,9 @@ ImageRgba8 reference_image(const PreparedScene& scene, const ViewParams& view,
   ReferenceOptions ro;
   ro.step = rs.reference_step;
   ro.threads = rs.threads;
+  ro.composite = rs.composite;
+  ro.minip_threshold = rs.minip_threshold;
+  ro.supersample = rs.supersample;
   return to_rgba8(reference_render(scene.volume, scene.tf, scene.shading, view, rs.image_width,
                                    rs.image_height, ro));
 }

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "classified_volume.h"
+#include "golden_blend.h"
 #include "golden_compose.h"
 #include "image.h"
 #include "image_metrics.h"
@@ -51,7 +52,11 @@ struct RenderSettings {
   int image_width = 256;
   int image_height = 256;
   RenderMode mode = RenderMode::Float;  // or RenderMode::Fixed (VolumePro-like widths)
-  double early_termination = 0.95;      // ray opacity that ends a ray; >= 1 disables
+  // over (front to back), mip or minip (shear_warp_renderer.h); the boards compose the
+  // node SBPs with board_op(composite)
+  Composite composite = Composite::Over;
+  double minip_threshold = 0.02;  // Minip: the least sample alpha (0..1) that counts
+  double early_termination = 0.95;      // ray opacity that ends a ray; >= 1 disables; over only
   int supersample = 1;                  // sample planes per slice (trilinear when > 1)
   bool shading = true;                  // Phong with one directional light, else unlit
   bool empty_space_skipping = true;
@@ -91,7 +96,24 @@ std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const ViewP
 std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const FrameGeometry& g,
                                          const Partition& p, const RenderSettings& rs);
 
-// The one-volume final image (SBP of the whole volume, warped).
+// The board operator that composes node SBPs in this mode: kOver (front to back, in
+// visibility order), kMax (mip), kMin (minip); max and min are commutative and
+// associative, so any order gives the same SBP bit for bit.
+golden::BlendOp board_op(Composite c);
+// The SBP pixel of a ray without samples, the identity of board_op(c): 0 (transparent) for
+// over and mip, 0xFFFFFFFF (white, opaque) for minip. The boards' accumulator starts at it;
+// node SBPs hold it where the node has no samples.
+uint32_t composite_identity(Composite c);
+// Node SBPs composed as the boards do: over -> compose_front_to_back(sbps, order); mip,
+// minip -> golden::blend(board_op(c)) of every SBP into composite_identity(c) (`order`,
+// if given, only sets the sequence, which does not change the result). Not finished.
+ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<int>& order,
+                        Composite c);
+// After the last composition, before the warp: minip pixels still at the identity (no
+// sample on the ray) become transparent; over and mip are left as they are.
+void finish_sbp(ImageRgba8& sbp, Composite c);
+
+// The one-volume final image (SBP of the whole volume, finished, warped).
 ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
                         const RenderSettings& rs);
 

@@ -21,13 +21,19 @@ struct VolumeFrame {
   FrameScene scene;
   FrameGeometry geometry;
   ViewParams view;
+  // rs.composite: the boards compose the nodes with board_op(composite), starting from
+  // composite_identity(composite), and the display applies finish_sbp() before the warp.
+  // For minip each node's base plane is cropped to its pixels that differ from the
+  // identity (0xFFFFFFFF), and the pixels outside a crop count as the identity.
+  Composite composite = Composite::Over;
 };
 
 // The view of frame f.
 ViewParams orbit_view(const OrbitSpec& orbit, int f);
 
 // Frame `frame` of the view: every node's subvolume rendered into its base plane (cropped
-// to the pixels it touches) and the visibility order of the subvolumes.
+// to the pixels it touches) and the visibility order of the subvolumes (which only over
+// needs; mip and minip give the same SBP in any order).
 VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& partition,
                                 const ViewParams& view, int frame, const RenderSettings& rs,
                                 int tile_size);

@@ -1,6 +1,8 @@
 #include "reference_raycaster.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <utility>
 #include <cmath>
 #include <vector>
 
@@ -8,19 +10,42 @@
 
 namespace sepia {
 
-ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
-                            const ShadingParams& shading, const ViewParams& view, int width,
-                            int height, const ReferenceOptions& opt) {
-  const FrameGeometry g = factorize(v.dims(), v.spacing, view, width, height);
-  const glm::dvec3 inv_spacing = 1.0 / g.spacing;
-  // Shaded, premultiplied voxels in double, padded by one zero voxel on every side.
-  const int px = v.nx + 2, py = v.ny + 2, pz = v.nz + 2;
-  std::vector<glm::dvec4> vox(static_cast<size_t>(px) * py * pz, glm::dvec4(0.0));
-  auto pidx = [&](int x, int y, int z) {
+namespace {
+
+// Shaded, premultiplied voxels in double, padded by one zero voxel on every side, and
+// their trilinear interpolation.
+struct Grid {
+  int nx, ny, nz, px, py, pz;
+  std::vector<glm::dvec4> vox;
+  size_t pidx(int x, int y, int z) const {
     return static_cast<size_t>(x + 1) +
            static_cast<size_t>(px) * ((y + 1) + static_cast<size_t>(py) * (z + 1));
-  };
-  parallel_tasks(v.nz, opt.threads, nullptr, [&](int z) {
+  }
+  glm::dvec4 sample(const glm::dvec3& p) const {
+    const glm::dvec3 f = glm::floor(p);
+    if (!(f.x >= -2 && f.y >= -2 && f.z >= -2 && f.x <= nx && f.y <= ny && f.z <= nz))
+      return glm::dvec4(0.0);  // outside the padded grid (also: no int overflow)
+    const glm::ivec3 i(f);
+    const glm::dvec3 w = p - f;
+    glm::dvec4 acc(0.0);
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const int x = i.x + dx, y = i.y + dy, z = i.z + dz;
+          if (x < -1 || y < -1 || z < -1 || x > nx || y > ny || z > nz) continue;
+          const double wt = (dx ? w.x : 1 - w.x) * (dy ? w.y : 1 - w.y) * (dz ? w.z : 1 - w.z);
+          acc += wt * vox[pidx(x, y, z)];
+        }
+    return acc;
+  }
+};
+
+Grid make_grid(const Volume& v, const TransferFunction& tf, const ShadingParams& shading,
+               const FrameGeometry& g, int threads) {
+  const glm::dvec3 inv_spacing = 1.0 / g.spacing;
+  Grid gr{v.nx, v.ny, v.nz, v.nx + 2, v.ny + 2, v.nz + 2, {}};
+  gr.vox.assign(static_cast<size_t>(gr.px) * gr.py * gr.pz, glm::dvec4(0.0));
+  parallel_tasks(v.nz, threads, nullptr, [&](int z) {
     for (int y = 0; y < v.ny; ++y)
       for (int x = 0; x < v.nx; ++x) {
         const glm::dvec4 e(tf.lut[tf_index(v.at(x, y, z), v.bits)]);
@@ -32,30 +57,60 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
         const glm::dvec3 n = gl > 0.0 ? g.world_to_eye * (-grad / gl) : glm::dvec3(0.0);
         const glm::dvec2 f = phong_factors(n, shading);
         const glm::dvec3 c = glm::min(glm::dvec3(e) * f.x + f.y, glm::dvec3(1.0));
-        vox[pidx(x, y, z)] = glm::dvec4(c * a, a);
+        gr.vox[gr.pidx(x, y, z)] = glm::dvec4(c * a, a);
       }
   });
-  auto sample = [&](const glm::dvec3& p) {
-    const glm::dvec3 f = glm::floor(p);
-    const glm::ivec3 i(f);
-    const glm::dvec3 w = p - f;
-    glm::dvec4 acc(0.0);
-    for (int dz = 0; dz < 2; ++dz)
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          const int x = i.x + dx, y = i.y + dy, z = i.z + dz;
-          if (x < -1 || y < -1 || z < -1 || x > v.nx || y > v.ny || z > v.nz) continue;
-          const double wt = (dx ? w.x : 1 - w.x) * (dy ? w.y : 1 - w.y) * (dz ? w.z : 1 - w.z);
-          acc += wt * vox[pidx(x, y, z)];
-        }
-    return acc;
-  };
+  return gr;
+}
+
+// Mip / Minip of the samples at(m) for the sample planes m in [-s, n s): (value, any
+// sample counted); Minip starts at 1 (its identity).
+template <class At>
+std::pair<glm::dvec4, bool> extremum(const ReferenceOptions& opt, int nc, At at) {
+  const int ss = std::max(1, opt.supersample);
+  const bool mip = opt.composite == Composite::Mip;
+  glm::dvec4 acc(mip ? 0.0 : 1.0);
+  bool any = false;
+  for (int m = -ss; m < nc * ss; ++m) {
+    const glm::dvec4 s = at(static_cast<double>(m) / ss);
+    if (mip) {
+      acc = glm::max(acc, s);
+      any = true;
+    } else if (s.a > 0.0 && s.a >= opt.minip_threshold) {
+      acc = glm::min(acc, s);
+      any = true;
+    }
+  }
+  return {acc, any};
+}
+
+}  // namespace
+
+ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
+                            const ShadingParams& shading, const ViewParams& view, int width,
+                            int height, const ReferenceOptions& opt) {
+  const FrameGeometry g = factorize(v.dims(), v.spacing, view, width, height);
+  const Grid grid = make_grid(v, tf, shading, g, opt.threads);
+  auto sample = [&](const glm::dvec3& p) { return grid.sample(p); };
   const glm::dmat4 inv = glm::inverse(g.object_to_image);
   // Eye z is a length in world units, so a unit of z along the ray is one unit of length.
   const glm::dvec3 dir = glm::dvec3(inv * glm::dvec4(0.0, 0.0, -1.0, 0.0));
   const glm::dvec3 lo(-1.0), hi = glm::dvec3(v.dims());
   const double step = opt.step;
   ImageRgbaF out(width, height);
+  if (opt.composite != Composite::Over) {
+    const int c = g.axis;
+    parallel_tasks(height, opt.threads, nullptr, [&](int y) {
+      for (int x = 0; x < width; ++x) {
+        const glm::dvec3 o = glm::dvec3(inv * glm::dvec4(x + 0.5, y + 0.5, 0.0, 1.0));
+        // the ray's crossing with the plane of object coordinate c = z
+        const auto r = extremum(opt, v.dims()[c],
+                                [&](double z) { return sample(o + ((z - o[c]) / dir[c]) * dir); });
+        out.at(x, y) = r.second ? glm::vec4(r.first) : glm::vec4(0.0f);
+      }
+    });
+    return out;
+  }
   parallel_tasks(height, opt.threads, nullptr, [&](int y) {
       for (int x = 0; x < width; ++x) {
         const glm::dvec3 o = glm::dvec3(inv * glm::dvec4(x + 0.5, y + 0.5, 0.0, 1.0));
@@ -80,6 +135,31 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
         }
         out.at(x, y) = glm::vec4(acc);
       }
+  });
+  return out;
+}
+
+}  // namespace sepia
+
+namespace sepia {
+
+ImageRgbaF reference_sbp(const Volume& v, const TransferFunction& tf, const ShadingParams& shading,
+                         const FrameGeometry& g, const ReferenceOptions& opt) {
+  if (opt.composite == Composite::Over)
+    throw std::invalid_argument("reference_sbp: mip or minip only");
+  if (g.dims != v.dims()) throw std::invalid_argument("reference_sbp: geometry is for another volume");
+  const Grid grid = make_grid(v, tf, shading, g, opt.threads);
+  ImageRgbaF out(g.sbp_width, g.sbp_height);
+  parallel_tasks(g.sbp_height, opt.threads, nullptr, [&](int y) {
+    for (int x = 0; x < g.sbp_width; ++x) {
+      const auto r = extremum(opt, g.dims[g.axis], [&](double k) {
+        const glm::dvec3 ijk(x - (g.shear_i * k + g.trans_i), y - (g.shear_j * k + g.trans_j), k);
+        glm::dvec3 p;
+        for (int t = 0; t < 3; ++t) p[g.perm[t]] = ijk[t];
+        return grid.sample(p);
+      });
+      out.at(x, y) = glm::vec4(r.first);  // Minip without samples: the identity, 1
+    }
   });
   return out;
 }

@@ -6,11 +6,21 @@
 // and shaded colour c; along each pixel's ray, samples every `step` units of length of
 // the trilinear interpolation of the zero-padded grid of (a c, a); each sample composited
 // front to back with opacity 1 - (1 - a)^step and colour c.
+//
+// Mip and Minip (shear_warp_renderer.h's Composite): the per-channel maximum / minimum of
+// the same field's (a c, a), without opacity correction, sampled where the pixel's ray
+// crosses the sample planes of the principal axis (object coordinate m / supersample for
+// every integer m over the volume and its zero border), the samples the VolumePro's rays
+// take. Each sample is the trilinear interpolation of the double grid at the exact
+// crossing, so the differences to the renderer are its 12-bit voxels (and 8-bit weights in
+// fixed mode), the 8-bit base plane and the 2D warp. Minip takes the samples of alpha at
+// least minip_threshold (and above 0); a ray with none is transparent.
 #pragma once
 
 #include "image_float.h"
 #include "shading.h"
 #include "shear_warp.h"
+#include "shear_warp_renderer.h"
 #include "transfer_function.h"
 #include "volume.h"
 
@@ -20,10 +30,22 @@ struct ReferenceOptions {
   double step = 0.25;           // units of length (smallest voxel spacing) between samples
   double termination = 0.9999;  // rays end once this opaque (changes pixels < 0.03 LSB)
   int threads = 0;
+  Composite composite = Composite::Over;
+  double minip_threshold = 0.02;  // Minip: the least sample alpha that counts
+  int supersample = 1;            // Mip, Minip: sample planes per slice
 };
 
 ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
                             const ShadingParams& shading, const ViewParams& view, int width,
                             int height, const ReferenceOptions& opt = {});
+
+// Mip and Minip only (std::invalid_argument for Over): the base plane (g.sbp_width x
+// g.sbp_height) of the same samples in double. Base-plane pixel (u, v)'s ray takes, at
+// sample plane k = m / supersample, the trilinear sample at (i, j, k) = (u - shear_i k -
+// trans_i, v - shear_j k - trans_j, k) (shear_warp.h), the sample the renderer takes in
+// exact arithmetic. A Minip ray without samples is the identity (1, 1, 1, 1), as in the
+// renderer's unfinished base plane.
+ImageRgbaF reference_sbp(const Volume& v, const TransferFunction& tf, const ShadingParams& shading,
+                         const FrameGeometry& g, const ReferenceOptions& opt);
 
 }  // namespace sepia

@@ -28,7 +28,10 @@ struct FrameTables {
   std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
 };
 
-FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int supersample) {
+// correct: the opacity correction for the sample distance (Over); else the classified
+// opacity as it is (Mip, Minip: extrema of the field's values, not an integral).
+FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int supersample,
+                        bool correct) {
   FrameTables t;
   // Both tables are rebuilt every frame (VolPack's vpShadeTable does the same), so they are
   // built in float, in loops over the entries that the compiler vectorizes.
@@ -49,6 +52,8 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
                      : 1.0f - std::exp(x);
   }
   t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
+  if (!correct)
+    for (int a = 0; a < 4096; ++a) t.alpha[a] = static_cast<float>(a / 4095.0);
   // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
   // the 2^14 normals) are rotated into world space: n_eye . l = n_world . (R^T l). Then per
   // normal two dot products and a power (by squaring for whole-number shininess).
@@ -179,7 +184,13 @@ struct FloatMode {
     return acc.a >= threshold;
   }
 #endif
+  static void mip(Acc& acc, const Vox& s) { acc = glm::max(acc, s); }
+  static void minip(Acc& acc, const Vox& s, float sel) {
+    if (s.a > 0.0f && s.a >= sel) acc = glm::min(acc, s);
+  }
   static float threshold(double t) { return static_cast<float>(t); }
+  static float select(double t) { return static_cast<float>(t); }
+  static Acc identity(Composite c) { return Acc(c == Composite::Minip ? 1.0f : 0.0f); }
 };
 
 struct FixedMode {
@@ -226,6 +237,20 @@ struct FixedMode {
   static uint32_t threshold(double t) {
     return t >= 1.0 ? 65536u : static_cast<uint32_t>(std::lround(std::max(0.0, t) * 65535.0));
   }
+  // 12-bit sample to the accumulator's 16 bits, as over() widens it
+  static uint16_t widen(uint16_t x) { return static_cast<uint16_t>((x << 4) | (x >> 8)); }
+  static void mip(Acc& acc, const Vox& s) {
+    for (int c = 0; c < 4; ++c) acc[c] = std::max(acc[c], widen(s[c]));
+  }
+  static void minip(Acc& acc, const Vox& s, uint32_t sel) {
+    if (s.a < sel) return;
+    for (int c = 0; c < 4; ++c) acc[c] = std::min(acc[c], widen(s[c]));
+  }
+  // the least 12-bit sample alpha that counts for Minip (at least 1: alpha above 0)
+  static uint32_t select(double t) {
+    return std::max(1u, static_cast<uint32_t>(std::ceil(std::clamp(t, 0.0, 1.0) * 4095.0)));
+  }
+  static Acc identity(Composite c) { return Acc(c == Composite::Minip ? 65535 : 0); }
 };
 
 // One base-plane row's compositing over the pixels [b, e), all open: slice buffer rows
@@ -282,14 +307,21 @@ struct Span {
   typename Mode::W w;
   decltype(Mode::threshold(0.0)) thr;
   bool ert;
+  decltype(Mode::select(0.0)) sel;  // Minip: the least sample alpha that counts
 };
 
-template <class Mode>
+template <class Mode, Composite C = Composite::Over>
 void composite_scalar(const Span<Mode>& sp, int b, int e) {
   for (int u = b; u < e; ++u) {
     typename Mode::Vox s = Mode::bilerp(sp.a0 + u, sp.a1 + u, sp.w);
     if (sp.b0) s = Mode::lerp_k(s, Mode::bilerp(sp.b0 + u, sp.b1 + u, sp.w), sp.w);
-    if (Mode::over(sp.acc[u], s, sp.thr) && sp.ert) close(sp.closed, u);
+    if constexpr (C == Composite::Mip) {
+      Mode::mip(sp.acc[u], s);
+    } else if constexpr (C == Composite::Minip) {
+      Mode::minip(sp.acc[u], s, sp.sel);
+    } else {
+      if (Mode::over(sp.acc[u], s, sp.thr) && sp.ert) close(sp.closed, u);
+    }
   }
 }
 
@@ -476,9 +508,12 @@ ShadeFn<Mode> shade_function(bool simd) {
 template <class Mode>
 using SpanFn = void (*)(const Span<Mode>&, int, int);
 
-// The compositing function of a frame: scalar, or the vector code where the CPU has it.
+// The compositing function of a frame: scalar, or the vector code where the CPU has it
+// (Over only: Mip and Minip are scalar).
 template <class Mode>
-SpanFn<Mode> span_function(bool simd, bool two) {
+SpanFn<Mode> span_function(bool simd, bool two, Composite comp) {
+  if (comp == Composite::Mip) return composite_scalar<Mode, Composite::Mip>;
+  if (comp == Composite::Minip) return composite_scalar<Mode, Composite::Minip>;
 #if defined(SEPIA_AVX2)
   if (simd && cpu_has_avx2()) {
     if constexpr (std::is_same_v<Mode, FloatMode>)
@@ -505,7 +540,9 @@ struct Job {
   int s;
   bool ess;
   bool simd;
-  double threshold;
+  double threshold;  // early termination (>= 1: off, as for Mip and Minip)
+  Composite comp;
+  double minip_threshold;
 };
 
 template <class Mode>
@@ -599,6 +636,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   sc.closed.assign(static_cast<size_t>(band) * cw, 0);
   for (int r = 0; r < band; ++r) sc.closed[static_cast<size_t>(r) * cw] = ~uint64_t{0};
   const auto thr = Mode::threshold(job.threshold);
+  const auto sel = Mode::select(job.minip_threshold);
   const bool ert = job.threshold < 1.0;
   uint64_t samples = 0;  // a local, so the compositing loop keeps it in a register
   const int m_lo = job.lo.z * job.s, m_hi = job.hi.z * job.s;  // planes [m_lo, m_hi)
@@ -635,7 +673,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
     if (!any) continue;
-    const SpanFn<Mode> composite = span_function<Mode>(job.simd, two);
+    const SpanFn<Mode> composite = span_function<Mode>(job.simd, two, job.comp);
     for (int v = vA; v < vB; ++v) {
       const int r = v - vA;  // buffer rows r and r + 1
       // The pixels [ub, ue) that read any shaded voxel: voxel i feeds pixels i - di - 1 and
@@ -664,7 +702,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       const Vox* a1 = a0 + W2;
       const Vox* b0 = two ? sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di : nullptr;
       const Vox* b1 = two ? b0 + W2 : nullptr;
-      const Span<Mode> sp{orow, closed, a0, a1, b0, b1, w, thr, ert};
+      const Span<Mode> sp{orow, closed, a0, a1, b0, b1, w, thr, ert, sel};
       if (!ert) {
         composite(sp, ub, ue);
         samples += static_cast<uint64_t>(ue - ub);
@@ -699,12 +737,15 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
   if (opt.supersample < 1 || opt.supersample > 8)
     throw std::invalid_argument("render_sbp: supersample must be 1..8");
+  if (!(opt.minip_threshold >= 0.0 && opt.minip_threshold <= 1.0))
+    throw std::invalid_argument("render_sbp: minip_threshold must be 0..1");
   const int W = g.sbp_width, H = g.sbp_height;
-  std::vector<typename Mode::Acc> out(static_cast<size_t>(W) * H, typename Mode::Acc(0));
+  std::vector<typename Mode::Acc> out(static_cast<size_t>(W) * H, Mode::identity(opt.composite));
   if (glm::any(glm::lessThan(box.lo, glm::ivec3(0))) || glm::any(glm::greaterThan(box.hi, g.dims)))
     throw std::invalid_argument("render_sbp: box outside the volume");
   if (glm::any(glm::lessThanEqual(box.hi, box.lo))) return out;
-  const FrameTables tab = make_tables(g, shading, opt.supersample);
+  const bool over = opt.composite == Composite::Over;
+  const FrameTables tab = make_tables(g, shading, opt.supersample, over);
   Job job;
   job.ax = &cv.axes[g.axis];
   job.g = &g;
@@ -717,7 +758,9 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   job.s = opt.supersample;
   job.ess = opt.empty_space_skipping;
   job.simd = opt.simd;
-  job.threshold = opt.early_termination;
+  job.threshold = over ? opt.early_termination : 1.0;  // every sample counts for an extremum
+  job.comp = opt.composite;
+  job.minip_threshold = opt.minip_threshold;
   const int threads = resolve_threads(opt.threads);
   const int band_h = std::max(4, std::min(32, H / (4 * threads) + 1));
   const int bands = (H + band_h - 1) / band_h;
@@ -740,6 +783,24 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
 }
 
 }  // namespace
+
+const char* to_string(Composite c) {
+  switch (c) {
+    case Composite::Over:
+      return "over";
+    case Composite::Mip:
+      return "mip";
+    case Composite::Minip:
+      return "minip";
+  }
+  return "?";
+}
+
+Composite parse_composite(const std::string& name) {
+  for (Composite c : {Composite::Over, Composite::Mip, Composite::Minip})
+    if (name == to_string(c)) return c;
+  throw std::invalid_argument("unknown compositing mode '" + name + "' (valid: over, mip, minip)");
+}
 
 bool render_simd_available() {
 #if defined(SEPIA_AVX2)

@@ -31,6 +31,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "classified_volume.h"
 #include "image.h"
@@ -43,6 +44,29 @@ namespace sepia {
 
 enum class RenderMode { Float, Fixed };
 
+// What a ray makes of its samples (each the bilinear, or with supersampling trilinear,
+// sample of the classified, shaded, premultiplied RGBA at the ray's crossing with a sample
+// plane of the principal axis).
+//   Over: front-to-back "over" of the opacity-corrected samples (direct volume rendering).
+//   Mip: the per-channel maximum of the samples (colour and alpha each their own maximum),
+//     without opacity correction (a projection, not an integral over the ray's length).
+//     The base plane of an empty ray is transparent (0), max's identity.
+//   Minip: the per-channel minimum of the samples whose alpha is at least
+//     minip_threshold (and above 0: transparent samples are not part of the ray), no
+//     opacity correction. The base plane of a ray with no such sample is 0xFFFFFFFF (white,
+//     opaque), min's identity; finish_sbp() (scene_render.h) turns it back to transparent
+//     after the last composition.
+// Per channel, so that the boards' golden::BlendOp::kMax / kMin of the nodes' base planes
+// is the extremum over the whole ray exactly: each sample belongs to one node and rounding
+// to 8 bits is monotone, so it commutes with max and min. Early ray termination does not
+// apply to Mip and Minip (every sample counts); empty-space skipping is exact for both
+// (skipped samples are transparent: max's identity, and excluded from the minimum).
+enum class Composite { Over, Mip, Minip };
+
+const char* to_string(Composite c);
+// "over", "mip", "minip"; throws std::invalid_argument naming the valid ones otherwise.
+Composite parse_composite(const std::string& name);
+
 // What a render did, for tests that show a switch changes the work (skipping, early
 // termination, supersampling). A render adds its counts to these.
 struct RenderCounters {
@@ -52,7 +76,9 @@ struct RenderCounters {
 
 struct ShearWarpOptions {
   RenderMode mode = RenderMode::Float;
-  double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables
+  Composite composite = Composite::Over;
+  double minip_threshold = 0.02;  // Minip: the least alpha (0..1) of a sample that counts
+  double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables; Over only
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
   int threads = 0;  // 0: all hardware threads
