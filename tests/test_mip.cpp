@@ -13,8 +13,8 @@
 //   figures).
 // - A uniform cube's closed form; empty rays; early termination and skipping change
 //   nothing; the minip threshold; the frame path's crops.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <random>
 
 #include "scene_render.h"
@@ -38,9 +38,8 @@ const char* name(RenderMode m) { return m == RenderMode::Float ? "float" : "fixe
 
 // pixels of the SBP that some sample reached (not the identity)
 size_t covered(const ImageRgba8& sbp, Composite c) {
-  return static_cast<size_t>(std::count_if(sbp.px.begin(), sbp.px.end(), [&](uint32_t p) {
-    return p != composite_identity(c);
-  }));
+  return static_cast<size_t>(std::count_if(sbp.px.begin(), sbp.px.end(),
+                                           [&](uint32_t p) { return p != composite_identity(c); }));
 }
 
 }  // namespace
@@ -68,9 +67,8 @@ TEST_CASE("mip, minip: N nodes composed with max / min equal 1 node bit for bit"
               std::vector<int> order;
               const auto sbps = render_node_sbps(scene, view, {kind, n}, rs, &order);
               const ImageRgba8 composed = compose_sbps(sbps, order, comp);
-              INFO(to_string(comp) << " " << name(mode) << " ss " << ss << " view "
-                                   << view.yaw_deg << "," << view.pitch_deg << " "
-                                   << to_string(kind) << " " << n);
+              INFO(to_string(comp) << " " << name(mode) << " ss " << ss << " view " << view.yaw_deg
+                                   << "," << view.pitch_deg << " " << to_string(kind) << " " << n);
               CHECK(max_abs_diff(composed, whole) == 0);
               CHECK(composed.px == whole.px);  // the identity 0xFFFFFFFF included
             }
@@ -115,7 +113,7 @@ TEST_CASE("mip, minip: the order of composition does not matter", "[mip]") {
 TEST_CASE("mip, minip: final image against the float64 reference", "[mip][reference]") {
   // The differences are the 12-bit voxels, the 8-bit SBP and the bilinear 2D warp of the
   // SBP (the reference samples each image pixel's own ray), largest at silhouettes.
-  // Measured (build/tests/test_mip "[reference]" -s, the WARN lines), phantom 48^3 at
+  // Measured (build/tests/test_mip "[reference]" -s, the INFO lines), phantom 48^3 at
   // 256x256: mip 49.7-50.7 dB, minip 53.6-58.4 dB, both modes, shading off and on; the
   // error is 9-25 dB below the image itself (the PSNR of the reference against black).
   const double min_db = 45.0;        // mip and minip
@@ -140,9 +138,6 @@ TEST_CASE("mip, minip: final image against the float64 reference", "[mip][refere
                                << max_abs_diff(img, ref));
           CHECK(db >= min_db + (comp == Composite::Minip ? 5.0 : 0.0));
           CHECK(db - db_black >= min_margin_db);
-          WARN("measured " << to_string(comp) << " " << name(mode) << " shading " << shading
-                           << " view " << view.yaw_deg << "," << view.pitch_deg << ": " << db
-                           << " dB, max " << max_abs_diff(img, ref) << ", black " << db_black);
         }
       }
 }
@@ -151,7 +146,7 @@ TEST_CASE("mip, minip: base plane against the float64 reference's base plane", "
   // The same samples in exact arithmetic (reference_sbp): what is left is the renderer's
   // 12-bit voxels (and 8-bit weights in fixed mode) and the 8-bit SBP. Minip also flips
   // where a sample's alpha is within that rounding of the threshold.
-  // Measured (build/tests/test_mip "[reference]" -s, the WARN lines): mip at most 2 LSB
+  // Measured (build/tests/test_mip "[reference]" -s, the INFO lines): mip at most 2 LSB
   // on any channel of any pixel, 1 pixel of 5609 above 1 LSB; minip at most 15 of 5609
   // pixels above 1 LSB (threshold flips; in fixed mode one silhouette pixel flips between
   // no sample and a sample), 66-76 dB except that view's 37.6 dB.
@@ -185,6 +180,10 @@ TEST_CASE("mip, minip: base plane against the float64 reference's base plane", "
             over1 += d > 1 ? 1 : 0;
           }
           const double db = psnr(sbp, ref);
+          INFO("sbp " << to_string(comp) << " " << name(mode) << " shading " << shading << " view "
+                      << view.yaw_deg << "," << view.pitch_deg << ": " << db << " dB, max " << max
+                      << ", pixels > 1 LSB " << over1 << " of " << sbp.px.size() << ", covered "
+                      << covered(sbp, comp));
           if (comp == Composite::Mip) {
             CHECK(max <= 2);
             CHECK(over1 * 1000 <= sbp.px.size());
@@ -193,10 +192,166 @@ TEST_CASE("mip, minip: base plane against the float64 reference's base plane", "
             CHECK(db >= 35.0);
           }
           CHECK(covered(sbp, comp) > sbp.px.size() / 4);
-          WARN("sbp " << to_string(comp) << " " << name(mode) << " shading " << shading
-                      << " view " << view.yaw_deg << "," << view.pitch_deg << ": " << db
-                      << " dB, max " << max << ", pixels > 1 LSB " << over1 << " of "
-                      << sbp.px.size() << ", covered " << covered(sbp, comp));
         }
       }
+}
+
+TEST_CASE("mip, minip: a uniform cube's closed form", "[mip][reference]") {
+  // 16^3 of one value, colour (1, 0.5, 0.25), opacity a, shading off: every sample of the
+  // central ray is inside, (a, a/2, a/4, a) premultiplied, with no opacity correction
+  // (over would give 1 - (1 - a)^(16 d)).
+  constexpr double kA = 0.3;
+  Volume v(16, 16, 16, 12);
+  std::fill(v.data.begin(), v.data.end(), uint16_t{4095});
+  RenderSettings rs;
+  rs.shading = false;
+  const PreparedScene s =
+      prepare_scene(std::move(v), make_piecewise_linear({{0.0, {1.0, 0.5, 0.25, kA}}}), rs);
+  const double a12 = std::lround(kA * 4095.0) / 4095.0;  // 12-bit classified opacity
+  for (Composite comp : {Composite::Mip, Composite::Minip})
+    for (double yaw : {0.0, 30.0}) {
+      RenderSettings r = rs;
+      r.composite = comp;
+      const FrameGeometry g = factorize(s, {yaw, 0.0}, r);
+      const ImageRgbaF sbp =
+          render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, shear_warp_options(r));
+      const int u = static_cast<int>(std::lround(7.5 + g.shear_i * 7.5 + g.trans_i));
+      const int w = static_cast<int>(std::lround(7.5 + g.shear_j * 7.5 + g.trans_j));
+      INFO(to_string(comp) << " yaw " << yaw);
+      const glm::vec4 p = sbp.at(u, w);
+      CHECK(p.a == Approx(a12).margin(1e-6));
+      CHECK(p.r == Approx(a12).margin(1e-6));
+      CHECK(p.g == Approx(0.5 * a12).margin(1e-3));
+      CHECK(p.b == Approx(0.25 * a12).margin(1e-3));
+      ReferenceOptions ro;
+      ro.composite = comp;
+      const ImageRgbaF ref = reference_render(s.volume, s.tf, s.shading, {yaw, 0.0}, 64, 64, ro);
+      CHECK(ref.at(32, 32).a == Approx(kA).margin(1e-6));
+      CHECK(ref.at(32, 32).b == Approx(0.25 * kA).margin(1e-6));
+      CHECK(ref.at(0, 0) == glm::vec4(0.0f));  // a ray that misses the cube
+    }
+}
+
+TEST_CASE("mip, minip: empty rays, and switches that must not change the image", "[mip]") {
+  const PreparedScene& scene = phantom_scene(true);
+  const ViewParams view{37, 28};
+  for (Composite comp : {Composite::Mip, Composite::Minip})
+    for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed}) {
+      INFO(to_string(comp) << " " << name(mode));
+      RenderSettings rs;
+      rs.mode = mode;
+      rs.composite = comp;
+      rs.early_termination = 1.0;
+      const FrameGeometry g = factorize(scene, view, rs);
+      auto render = [&](const RenderSettings& r) {
+        ShearWarpOptions o = shear_warp_options(r);
+        return render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, o);
+      };
+      const ImageRgba8 base = render(rs);
+      // the SBP's corner sees no voxel: the identity; finished, transparent
+      CHECK(base.at(0, 0) == composite_identity(comp));
+      ImageRgba8 fin = base;
+      finish_sbp(fin, comp);
+      CHECK(fin.at(0, 0) == 0u);
+      CHECK(render_final(scene, view, rs).at(0, 0) == 0u);
+      RenderSettings r = rs;
+      r.early_termination = 0.3;  // not for extrema: every sample counts
+      CHECK(render(r).px == base.px);
+      r = rs;
+      r.empty_space_skipping = false;
+      CHECK(render(r).px == base.px);
+      r = rs;
+      r.threads = 1;
+      CHECK(render(r).px == base.px);
+      ShearWarpOptions o = shear_warp_options(rs);
+      o.simd = true;
+      CHECK(render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, o).px == base.px);
+    }
+  // over, for contrast: early termination at 0.3 does change it
+  RenderSettings rs;
+  rs.early_termination = 1.0;
+  const FrameGeometry g = factorize(scene, view, rs);
+  ShearWarpOptions o = shear_warp_options(rs);
+  const ImageRgba8 full = render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, o);
+  o.early_termination = 0.3;
+  CHECK(render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, o).px != full.px);
+}
+
+TEST_CASE("minip: the threshold selects the samples", "[mip]") {
+  const PreparedScene& scene = phantom_scene(true);
+  RenderSettings rs;
+  rs.composite = Composite::Minip;
+  const FrameGeometry g = factorize(scene, {20, 10}, rs);
+  auto render = [&](double t) {
+    ShearWarpOptions o = shear_warp_options(rs);
+    o.minip_threshold = t;
+    return render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, o);
+  };
+  const ImageRgba8 t0 = render(0.0), t2 = render(0.02), t99 = render(0.99);
+  size_t darker = 0;
+  for (size_t i = 0; i < t0.px.size(); ++i) {
+    // fewer samples can only raise the minimum
+    for (int c = 0; c < 4; ++c) CHECK(channel8(t0.px[i], c) <= channel8(t2.px[i], c));
+    darker += t0.px[i] != t2.px[i] ? 1 : 0;
+  }
+  CHECK(darker > t0.px.size() / 10);           // the faint fringe samples count at threshold 0
+  CHECK(covered(t99, Composite::Minip) == 0);  // no sample is that opaque in the phantom
+  CHECK_THROWS_AS(render(1.5), std::invalid_argument);
+  CHECK_THROWS_AS(render(-0.1), std::invalid_argument);
+}
+
+TEST_CASE("mip, minip: the frame path's cropped base planes compose to the one-volume SBP",
+          "[mip]") {
+  const PreparedScene& scene = phantom_scene(true);
+  for (Composite comp : {Composite::Mip, Composite::Minip}) {
+    RenderSettings rs;
+    rs.composite = comp;
+    const Partition p = make_partition(scene.volume.dims(), {PartitionKind::Bricks, 7});
+    const ViewParams view{75, -35};
+    const VolumeFrame vf = render_volume_frame(scene, p, view, 0, rs, 32);
+    CHECK(vf.composite == comp);
+    const FrameGeometry& g = vf.geometry;
+    const ImageRgba8 whole = render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading,
+                                        shear_warp_options(rs));
+    // as the boards: start at the identity; each node's crop blended with board_op, pixels
+    // outside a crop left as they are; any order
+    for (bool reverse : {false, true}) {
+      ImageRgba8 acc(g.sbp_width, g.sbp_height, composite_identity(comp));
+      size_t cropped = 0;
+      for (size_t q = 0; q < vf.scene.nodes.size(); ++q) {
+        const NodeBasePlane& bp = vf.scene.nodes[reverse ? vf.scene.nodes.size() - 1 - q : q];
+        cropped += bp.img.px.size();
+        for (int y = 0; y < bp.img.height; ++y)
+          for (int x = 0; x < bp.img.width; ++x) {
+            uint32_t& d = acc.at(bp.x0 + x, bp.y0 + y);
+            d = static_cast<uint32_t>(golden::blend(board_op(comp), bp.img.at(x, y), d, 8));
+          }
+      }
+      INFO(to_string(comp) << (reverse ? " reversed" : ""));
+      CHECK(acc.px == whole.px);
+      // the crops leave pixels out (for minip: those at the identity, not the transparent)
+      CHECK(cropped < vf.scene.nodes.size() * whole.px.size() / 2);
+    }
+  }
+}
+
+TEST_CASE("compositing modes: names, board operators, bad input", "[mip]") {
+  CHECK(parse_composite("mip") == Composite::Mip);
+  CHECK(parse_composite("minip") == Composite::Minip);
+  CHECK(parse_composite("over") == Composite::Over);
+  CHECK_THROWS_WITH(parse_composite("max"), Catch::Contains("over, mip, minip"));
+  CHECK(board_op(Composite::Over) == golden::BlendOp::kOver);
+  CHECK(board_op(Composite::Mip) == golden::BlendOp::kMax);
+  CHECK(board_op(Composite::Minip) == golden::BlendOp::kMin);
+  CHECK(composite_identity(Composite::Mip) == 0u);
+  CHECK(composite_identity(Composite::Minip) == 0xFFFFFFFFu);
+  const ImageRgba8 a(2, 1, pack_rgba8(10, 20, 30, 40)), b(2, 1, pack_rgba8(5, 25, 30, 50));
+  CHECK(compose_sbps({a, b}, {}, Composite::Mip).px[0] == pack_rgba8(10, 25, 30, 50));
+  CHECK(compose_sbps({a, b}, {}, Composite::Minip).px[0] == pack_rgba8(5, 20, 30, 40));
+  CHECK_THROWS_AS(compose_sbps({a, ImageRgba8(3, 1)}, {}, Composite::Mip), std::invalid_argument);
+  CHECK_THROWS_AS(compose_sbps({a}, {1}, Composite::Minip), std::invalid_argument);
+  CHECK_THROWS_AS(compose_sbps({}, {}, Composite::Mip), std::invalid_argument);
+  CHECK_THROWS_AS(reference_sbp(Volume(4, 4, 4, 8), TransferFunction{}, ShadingParams{},
+                                factorize(glm::ivec3(4), glm::dvec3(1), {0, 0}, 16, 16), {}),
+                  std::invalid_argument);
 }

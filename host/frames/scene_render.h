@@ -55,10 +55,10 @@ struct RenderSettings {
   // over (front to back), mip or minip (shear_warp_renderer.h); the boards compose the
   // node SBPs with board_op(composite)
   Composite composite = Composite::Over;
-  double minip_threshold = 0.02;  // Minip: the least sample alpha (0..1) that counts
-  double early_termination = 0.95;      // ray opacity that ends a ray; >= 1 disables; over only
-  int supersample = 1;                  // sample planes per slice (trilinear when > 1)
-  bool shading = true;                  // Phong with one directional light, else unlit
+  double minip_threshold = 0.02;    // Minip: the least sample alpha (0..1) that counts
+  double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables; over only
+  int supersample = 1;              // sample planes per slice (trilinear when > 1)
+  bool shading = true;              // Phong with one directional light, else unlit
   bool empty_space_skipping = true;
   int threads = 0;               // 0: all hardware threads
   double reference_step = 0.25;  // the reference ray caster's step, in voxels

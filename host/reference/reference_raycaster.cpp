@@ -1,9 +1,9 @@
 #include "reference_raycaster.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
-#include <cmath>
 #include <vector>
 
 #include "classified_volume.h"
@@ -112,29 +112,29 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
     return out;
   }
   parallel_tasks(height, opt.threads, nullptr, [&](int y) {
-      for (int x = 0; x < width; ++x) {
-        const glm::dvec3 o = glm::dvec3(inv * glm::dvec4(x + 0.5, y + 0.5, 0.0, 1.0));
-        double t0 = -1e30, t1 = 1e30;
-        for (int a = 0; a < 3; ++a) {
-          if (dir[a] == 0.0) {
-            if (o[a] <= lo[a] || o[a] >= hi[a]) t0 = 1e30;
-            continue;
-          }
-          double ta = (lo[a] - o[a]) / dir[a], tb = (hi[a] - o[a]) / dir[a];
-          if (ta > tb) std::swap(ta, tb);
-          t0 = std::max(t0, ta);
-          t1 = std::min(t1, tb);
+    for (int x = 0; x < width; ++x) {
+      const glm::dvec3 o = glm::dvec3(inv * glm::dvec4(x + 0.5, y + 0.5, 0.0, 1.0));
+      double t0 = -1e30, t1 = 1e30;
+      for (int a = 0; a < 3; ++a) {
+        if (dir[a] == 0.0) {
+          if (o[a] <= lo[a] || o[a] >= hi[a]) t0 = 1e30;
+          continue;
         }
-        glm::dvec4 acc(0.0);
-        for (double t = t0 + 0.5 * step; t < t1; t += step) {
-          const glm::dvec4 s = sample(o + t * dir);
-          if (s.a <= 0.0) continue;
-          const double as = 1.0 - std::pow(1.0 - std::min(s.a, 1.0), step);
-          acc += (1.0 - acc.a) * as * glm::dvec4(glm::dvec3(s) / s.a, 1.0);
-          if (acc.a >= opt.termination) break;
-        }
-        out.at(x, y) = glm::vec4(acc);
+        double ta = (lo[a] - o[a]) / dir[a], tb = (hi[a] - o[a]) / dir[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
       }
+      glm::dvec4 acc(0.0);
+      for (double t = t0 + 0.5 * step; t < t1; t += step) {
+        const glm::dvec4 s = sample(o + t * dir);
+        if (s.a <= 0.0) continue;
+        const double as = 1.0 - std::pow(1.0 - std::min(s.a, 1.0), step);
+        acc += (1.0 - acc.a) * as * glm::dvec4(glm::dvec3(s) / s.a, 1.0);
+        if (acc.a >= opt.termination) break;
+      }
+      out.at(x, y) = glm::vec4(acc);
+    }
   });
   return out;
 }
@@ -147,7 +147,8 @@ ImageRgbaF reference_sbp(const Volume& v, const TransferFunction& tf, const Shad
                          const FrameGeometry& g, const ReferenceOptions& opt) {
   if (opt.composite == Composite::Over)
     throw std::invalid_argument("reference_sbp: mip or minip only");
-  if (g.dims != v.dims()) throw std::invalid_argument("reference_sbp: geometry is for another volume");
+  if (g.dims != v.dims())
+    throw std::invalid_argument("reference_sbp: geometry is for another volume");
   const Grid grid = make_grid(v, tf, shading, g, opt.threads);
   ImageRgbaF out(g.sbp_width, g.sbp_height);
   parallel_tasks(g.sbp_height, opt.threads, nullptr, [&](int y) {
