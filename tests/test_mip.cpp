@@ -15,6 +15,7 @@
 //   nothing; the minip threshold; the frame path's crops.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <random>
 
 #include "scene_render.h"
@@ -354,4 +355,61 @@ TEST_CASE("compositing modes: names, board operators, bad input", "[mip]") {
   CHECK_THROWS_AS(reference_sbp(Volume(4, 4, 4, 8), TransferFunction{}, ShadingParams{},
                                 factorize(glm::ivec3(4), glm::dvec3(1), {0, 0}, 16, 16), {}),
                   std::invalid_argument);
+}
+
+TEST_CASE("mip, minip on a real MRI scan (brainsmall.den): 7 bricks = 1 node, and the reference",
+          "[mip][reference]") {
+  const char* path = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
+  REQUIRE(std::filesystem::exists(path));
+  RenderSettings rs;
+  rs.image_width = rs.image_height = 128;
+  rs.shading = false;  // MIP is usually looked at unlit
+  const PreparedScene scene =
+      prepare_scene(load_volume(path), default_transfer_function("brainsmall"), rs);
+  // Measured (build/tests/test_mip "[reference]" -s, the INFO lines), 128x128: partition
+  // bit-identical; SBP against reference_sbp: mip at most 1-2 LSB, minip a few threshold
+  // flips; final image against the reference: mip 36.5-38.8 dB, minip 36.3-37.1 dB. The
+  // final-image error is the warp: this transfer function makes the head nearly binary
+  // (opacity 1 above 24/255), so a mip image is a white disc whose edge the bilinear
+  // warp of the SBP resamples, and a minip image is the fringe's thresholded minimum,
+  // which varies from ray to ray. Asserted: 35 dB, and the SBP bounds of the phantom.
+  for (Composite comp : {Composite::Mip, Composite::Minip})
+    for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed})
+      for (const ViewParams& view : {ViewParams{30, 45}, ViewParams{-60, 45}}) {
+        RenderSettings r = rs;
+        r.composite = comp;
+        r.mode = mode;
+        const FrameGeometry g = factorize(scene, view, r);
+        const ImageRgba8 whole = render_sbp(scene.classified, g, whole_volume(g.dims),
+                                            scene.shading, shear_warp_options(r));
+        std::vector<int> order;
+        const auto sbps = render_node_sbps(scene, view, {PartitionKind::Bricks, 7}, r, &order);
+        INFO("brainsmall " << to_string(comp) << " " << name(mode) << " view " << view.yaw_deg
+                           << "," << view.pitch_deg);
+        CHECK(compose_sbps(sbps, order, comp).px == whole.px);
+        CHECK(covered(whole, comp) > whole.px.size() / 5);
+        if (mode == RenderMode::Fixed) continue;  // the reference: float mode (time)
+        ReferenceOptions ro;
+        ro.composite = comp;
+        ro.minip_threshold = r.minip_threshold;
+        const ImageRgba8 ref_sbp =
+            to_rgba8(reference_sbp(scene.volume, scene.tf, scene.shading, g, ro));
+        size_t over1 = 0;
+        for (size_t i = 0; i < whole.px.size(); ++i)
+          for (int c = 0; c < 4; ++c)
+            if (std::abs(static_cast<int>(channel8(whole.px[i], c)) -
+                         static_cast<int>(channel8(ref_sbp.px[i], c))) > 1) {
+              ++over1;
+              break;
+            }
+        const ImageRgba8 img = render_final(scene, view, r);
+        const ImageRgba8 ref = reference_image(scene, view, r);
+        const double db = psnr(img, ref);
+        INFO("final " << db << " dB (reference vs black "
+                      << psnr(ImageRgba8(img.width, img.height), ref) << " dB), max "
+                      << max_abs_diff(img, ref) << "; SBP: max " << max_abs_diff(whole, ref_sbp)
+                      << ", pixels > 1 LSB " << over1 << " of " << whole.px.size());
+        CHECK(db >= 35.0);
+        CHECK(over1 * (comp == Composite::Mip ? 1000 : 200) <= whole.px.size());
+      }
 }
