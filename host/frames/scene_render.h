@@ -17,6 +17,12 @@
 //   double db = psnr(final_image, truth);                    // image_metrics.h
 // clang-format on
 //
+// MIP / MINIP: rs.composite = Composite::Mip (or Minip) before render_node_sbps, then
+//   ImageRgba8 sbp = compose_sbps(sbps, order, rs.composite);  // golden kMax / kMin
+//   finish_sbp(sbp, rs.composite);                             // minip: identity -> 0
+//   ImageRgba8 final_image = warp_to_final(sbp, g, rs.image_width, rs.image_height);
+// N nodes equal 1 node bit for bit, in any order (tests/test_mip.cpp).
+//
 // Every SBP is premultiplied RGBA8 in the frame's common SBP coordinates
 // (g.sbp_width x g.sbp_height), transparent where its node has no data. `order` is the
 // front-to-back visibility order of the nodes (node n = sbps[n], box partition(...).boxes[n]).
