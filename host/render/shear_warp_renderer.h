@@ -98,7 +98,8 @@ struct ShearWarpOptions {
 bool render_simd_available();
 
 // Base plane of the box's samples in common SBP coordinates (g.sbp_width x g.sbp_height),
-// transparent where the box has no samples. Float mode only.
+// transparent where the box has no samples (Minip: the identity, (1, 1, 1, 1)). Float mode
+// only.
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                             const ShadingParams& shading, const ShearWarpOptions& opt);
 
