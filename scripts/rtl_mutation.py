@@ -23,8 +23,9 @@ stages, cheapest first, and a mutant is killed by the first failing stage:
   1. the unit tests of the mutated file's own models (test_rtl_blend_core, _net, _crc32,
      _csr, _tile_align, _mutants: the one whose models hold the file),
   2. the board: test_rtl_board_top and test_sc_board_conformance (rtl vs golden), on
-     Vsepia_board_top rebuilt (the FST-traced copy stays unmutated: only the tracing case
-     uses it).
+     Vsepia_board_top and Vsepia_board_top_over rebuilt (the co-simulation's rtl boards
+     are the over build; the FST-traced copy stays unmutated: only the tracing case uses
+     it).
 Every test runs its default cases (`~[slow]`), as ctest's default run does. A test that
 runs past --timeout seconds kills the mutant ("killed (timeout)"). A mutant that verilator
 or the C++ compiler rejects is counted apart ("rejected"), as are mutants whose text is
@@ -52,7 +53,8 @@ FAMILIES = ("op", "const", "stuck", "round", "handshake")
 LINT_OFF = "".join(f"/*verilator lint_off {w}*/" for w in
                    ("UNUSED", "UNDRIVEN", "WIDTH", "CMPCONST", "UNSIGNED", "UNOPTFLAT"))
 # Models each test uses (stage 1 = unit, 2 = board). A test whose models hold the mutated
-# file runs; test_rtl_board_top also holds Vsepia_board_top_traced, left unmutated.
+# file runs; test_rtl_board_top also holds Vsepia_board_top_traced, left unmutated (its
+# over-build cases use Vsepia_board_top_over).
 TESTS = [
     (1, "test_rtl_blend_core", ["Vsepia_blend_core8", "Vsepia_blend_core12", "Vsepia_blend_core16"]),
     (1, "test_rtl_crc32", [f"Vsepia_crc32_w{b}" for b in range(8, 65, 8)]),
@@ -60,8 +62,9 @@ TESTS = [
     (1, "test_rtl_csr", ["Vsepia_csr"]),
     (1, "test_rtl_tile_align", ["Vsepia_tile_align8"]),
     (1, "test_rtl_mutants", ["Vsepia_net_tx8", "Vsepia_net_rx8"]),
-    (2, "test_rtl_board_top", ["Vsepia_board_top"]),
-    (2, "test_sc_board_conformance", ["Vsepia_board_top"]),
+    (2, "test_rtl_board_top", ["Vsepia_board_top", "Vsepia_board_top_over"]),
+    # The co-simulation's untraced rtl boards are the over build (BoardRtl::kUntracedBuild).
+    (2, "test_sc_board_conformance", ["Vsepia_board_top_over"]),
 ]
 # A test's cheap first try on a mutant: only some of its models rebuilt and the cases that
 # use only those run. Most mutants die there; the rest get every model and every case.
