@@ -35,6 +35,7 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
   cfg.network.switched = opt.topology == sepia::Topology::Switched;
   cfg.board.quantum_cycles = opt.quantum_cycles;
   cfg.threads = opt.threads;
+  cfg.board_ops = sepia::board_ops(opt.blend_op);
   cfg.host.frame_period = sc_core::sc_time(1.0 / opt.frame_hz, sc_core::SC_SEC);
   cfg.board_is_rtl.assign(static_cast<size_t>(opt.nodes), opt.fidelity == sepia::Fidelity::Rtl);
   for (int b : opt.rtl_boards) cfg.board_is_rtl[static_cast<size_t>(b)] = true;
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
               << opt.nodes << " nodes (" << sepia::to_string(opt.partition) << "), " << opt.width
               << "x" << opt.height << ", " << opt.frames << " frame(s), "
               << sepia::to_string(opt.topology) << " network, fidelity "
-              << sepia::to_string(opt.fidelity);
+              << sepia::to_string(opt.fidelity) << ", blend " << opt.blend;
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 

@@ -34,7 +34,8 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   // Said before anything runs: bricks cut along more than one axis have no monotone
   // visibility order for a chain to follow (plan_pipeline would refuse every frame).
   const glm::ivec3 g = partition_.grid;
-  if (opt.topology == Topology::Chain && (g.x > 1) + (g.y > 1) + (g.z > 1) > 1) {
+  if (opt.topology == Topology::Chain && !order_free(opt.blend_op) &&
+      (g.x > 1) + (g.y > 1) + (g.z > 1) > 1) {
     throw std::invalid_argument(
         "a daisy chain can only composite a monotone visibility order (slabs along one "
         "axis); use the switched topology for bricks");
@@ -56,8 +57,16 @@ ClusterFramePtr RunScene::make_frame(int f) const {
     scene = std::move(vf.scene);
     view = std::make_shared<const VolumeView>(VolumeView{vf.view, vf.geometry});
   }
-  if (opt_.full_sbp) widen_to_full_sbp(scene);
-  PipelinePlan plan = plan_pipeline(scene, opt_.topology == Topology::Chain);
+  if (sends_full_sbp(opt_)) widen_to_full_sbp(scene);
+  PipelinePlan plan;
+  if (order_free(opt_.blend_op) && opt_.topology == Topology::Chain) {
+    // max and min do not depend on the order: the chain streams 0 -> N-1, whatever the
+    // visibility order (any BP side would do; the local one goes behind).
+    for (int n = 0; n < static_cast<int>(scene.nodes.size()); ++n) plan.chain.push_back(n);
+  } else {
+    plan = plan_pipeline(scene, opt_.topology == Topology::Chain);
+  }
+  plan.op = opt_.blend_op;
   return make_cluster_frame(std::move(scene), std::move(plan), std::move(view));
 }
 

@@ -29,8 +29,11 @@ class RunScene {
   const PreparedScene& prepared() const { return *prepared_; }
   const RenderSettings& settings() const { return rs_; }
 
-  // Frame f rendered (or, for 'layers', drawn), widened with --full-sbp and planned for
-  // the topology. Throws when the topology cannot composite it. Thread-safe.
+  // Frame f rendered (or, for 'layers', drawn), widened to the whole SBP when
+  // sends_full_sbp(), and planned for the topology with --blend's operator (max and min,
+  // order-free: on a chain, nodes 0 -> N-1 whatever the view; on the switched network,
+  // the visibility order, which they do not depend on). Throws when the topology cannot
+  // composite it. Thread-safe.
   ClusterFramePtr make_frame(int f) const;
 
  private:

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "board_driver.h"
+#include "golden_sbp.h"
 
 namespace sepia {
 
@@ -38,6 +39,16 @@ const std::map<std::string, Fidelity> kFidelities{{"golden", Fidelity::Golden},
                                                   {"auto", Fidelity::Auto}};
 const std::map<std::string, Topology> kTopologies{{"chain", Topology::Chain},
                                                   {"switched", Topology::Switched}};
+
+// The names --blend takes, in --help's order.
+std::string blend_help() {
+  std::string s;
+  for (const auto& [name, op] : blend_modes()) {
+    if (!s.empty()) s += ", ";
+    s += name;
+  }
+  return s;
+}
 
 template <class E>
 std::vector<std::string> names(const std::map<std::string, E>& m) {
@@ -95,6 +106,26 @@ CLI::Validator finite_in(double lo, double hi) {
 }
 
 }  // namespace
+
+const std::vector<std::pair<std::string, golden::BlendOp>>& blend_modes() {
+  static const std::vector<std::pair<std::string, golden::BlendOp>> modes = [] {
+    using golden::BlendOp;
+    std::vector<std::pair<std::string, BlendOp>> m{{"over", BlendOp::kOver},
+                                                   {"under", BlendOp::kOverReverse},
+                                                   {"mip", BlendOp::kMax},
+                                                   {"minip", BlendOp::kMin}};
+    for (unsigned k = 0; k < golden::kBlendOpCount; ++k) {
+      const auto op = static_cast<BlendOp>(k);
+      if (op != BlendOp::kOver) m.emplace_back(golden::blend_op_name(op), op);
+    }
+    return m;
+  }();
+  return modes;
+}
+
+bool sends_full_sbp(const SimOptions& opts) {
+  return opts.full_sbp || !transparent_is_identity(opts.blend_op);
+}
 
 int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   CLI::App app{
@@ -167,6 +198,21 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                "that every node sends and every board blends every SBP tile, not only those "
                "the scene touches (the rendering is unchanged; same pixels, more work: for "
                "measuring what the default saves)");
+  std::vector<std::string> blend_names;
+  for (const auto& m : blend_modes()) blend_names.push_back(m.first);
+  app.add_option("--blend", opts.blend,
+                 "The boards' operator, op(src, dst) with src the stream in front: over (front to "
+                 "back in visibility order); under = over_reverse along the same order (the "
+                 "back-most layer ends up in front); mip = max, minip = min (per channel, alpha "
+                 "included; order-free, so a chain streams nodes 0..N-1 whatever the view); or "
+                 "any operator of the core by its golden name. The first node's tiles start the "
+                 "composition (they pass its board unchanged) and each later node's blend in: "
+                 "pixman compositing the layers in the stream's sequence. Operators whose "
+                 "identity is not a transparent pixel (clear, src, dst, in, out, atop and their "
+                 "reverses, min) send every SBP tile, as --full-sbp. Volumes: over only for now; "
+                 "depth needs depth words, which packets do not carry. One of: " +
+                     blend_help())
+      ->check(CLI::IsMember(blend_names));
   app.add_option("--rtl-boards", opts.rtl_boards,
                  "Boards (comma-separated ids) simulated at rtl whatever --fidelity says")
       ->delimiter(',')
@@ -235,7 +281,19 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   opts.reference = !no_reference;
   opts.shading = shading == "on";
   opts.skip = skip == "on";
+  for (const auto& [name, op] : blend_modes()) {
+    if (name == opts.blend) opts.blend_op = op;
+  }
   std::string err = parse_image_size(image, opts.width, opts.height);
+  if (err.empty() && opts.blend_op == golden::BlendOp::kDepth) {
+    err = "--blend depth: depth compare needs a depth word per pixel, and packets carry none";
+  }
+  if (err.empty() && opts.blend_op != golden::BlendOp::kOver &&
+      !(opts.volume_path.empty() && opts.scene == "layers")) {
+    err = "--blend " + opts.blend +
+          ": a volume is rendered front to back with over only (MIP/MINIP rendering is not "
+          "built yet); use --scene layers";
+  }
   if (err.empty() && !trace_frames.empty() &&
       (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||
        opts.trace_first < 0 || opts.trace_last < opts.trace_first)) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "golden_blend.h"
 #include "partition.h"
 #include "shear_warp_renderer.h"
 
@@ -36,7 +37,11 @@ struct SimOptions {
   int width = 256, height = 256;
   int tile_size = 16;  // the board's receive slot holds 256 pixels
   Fidelity fidelity = Fidelity::Rtl;
-  bool full_sbp = false;        // send every SBP tile, not just the touched ones
+  bool full_sbp = false;  // send every SBP tile, not just the touched ones
+  // The boards' operator (--blend): its name as given (over, under, mip, minip or a
+  // golden::BlendOp name) and the operator it is.
+  std::string blend = "over";
+  golden::BlendOp blend_op = golden::BlendOp::kOver;
   std::vector<int> rtl_boards;  // boards at rtl whatever the default
   Topology topology = Topology::Switched;
   uint64_t quantum_cycles = 256;
@@ -56,5 +61,14 @@ struct SimOptions {
 // the command line wins). Returns -1 to go on, else the exit code to return now (0 after
 // --help; 2 after one "sepia-sim: error: ..." line on stderr).
 int parse_sim_options(int argc, char** argv, SimOptions& opts);
+
+// --blend's names and the operators they are: over (the default), under (over_reverse),
+// mip (max), minip (min), then every golden::BlendOp by its golden name.
+const std::vector<std::pair<std::string, golden::BlendOp>>& blend_modes();
+
+// Every node sends every SBP tile: --full-sbp, or an operator whose identity is not a
+// transparent pixel (a tile only one stream has passes the board unchanged, which is then
+// not the tile blended with transparent; golden_sbp.h transparent_is_identity).
+bool sends_full_sbp(const SimOptions& opts);
 
 }  // namespace sepia

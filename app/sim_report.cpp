@@ -19,7 +19,7 @@ nlohmann::json measure_simulation_speed(const SimOptions& opt, const ClusterResu
   // A bounded sample, whatever the run's length: 2^18 cycles, 3 times each, of the build
   // the run's (untraced) rtl boards use.
   constexpr uint64_t kCycles = uint64_t{1} << 18;
-  constexpr BoardBuild build = BoardRtl::kUntracedBuild;
+  const BoardBuild build = BoardRtl::untraced_build(board_ops(opt.blend_op));
   const double cosim = r.rtl_board_cycles / r.sim_wall_seconds;
   const double loop = plain_loop_cycles_per_second(
       kCycles, static_cast<unsigned>(opt.tile_size * opt.tile_size), 3, build);
@@ -66,7 +66,9 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["image_height"] = opt.height;
   report["tile_size"] = opt.tile_size;
   report["pixels"] = static_cast<uint64_t>(opt.width) * opt.height;
-  report["full_sbp"] = opt.full_sbp;
+  report["full_sbp"] = sends_full_sbp(opt);  // --full-sbp, or forced by --blend
+  report["blend"] = opt.blend;
+  report["blend_op"] = golden::blend_op_name(opt.blend_op);
   report["trace_paths"] = trace_paths;
   report["timeline_path"] =
       opt.timeline_path.empty() ? nlohmann::json() : nlohmann::json(opt.timeline_path);

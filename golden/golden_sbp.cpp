@@ -86,7 +86,7 @@ ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& pl
                        padded(bp_tile_pixels(bp, g, id))});
     }
     golden::BoardFrameConfig cfg;
-    cfg.op = golden::BlendOp::kOver;
+    cfg.op = plan.op;
     cfg.local_front = plan.local_front;
     cfg.frame = static_cast<uint32_t>(scene.frame);
     cfg.tile_words = static_cast<uint16_t>(words);
@@ -106,20 +106,37 @@ ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& pl
 }
 
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan) {
-  ImageRgba8 sbp(scene.grid.width, scene.grid.height, 0);
-  // Pixels outside a BP are transparent, and over with transparent is exact on either
-  // side, so only BP pixels need visiting.
+  const TileGrid& g = scene.grid;
+  ImageRgba8 sbp(g.width, g.height, 0);
+  std::vector<uint8_t> started(sbp.px.size(), 0);  // a node's tile has reached the pixel
+  const golden::BlendOp op = plan.op;
+  auto blend = [op](uint32_t src, uint32_t dst) {
+    return op == golden::BlendOp::kOver ? golden::over8(src, dst)
+                                        : static_cast<uint32_t>(golden::blend(op, src, dst, 8));
+  };
   for (int n : plan.chain) {
     const NodeBasePlane& bp = scene.nodes.at(static_cast<size_t>(n));
-    for (int y = 0; y < bp.img.height; ++y) {
-      const int sy = bp.y0 + y;
-      if (sy < 0 || sy >= sbp.height) continue;
-      for (int x = 0; x < bp.img.width; ++x) {
-        const int sx = bp.x0 + x;
-        if (sx < 0 || sx >= sbp.width) continue;
-        uint32_t& acc = sbp.at(sx, sy);
-        acc = plan.local_front ? golden::over8(bp.img.at(x, y), acc)
-                               : golden::over8(acc, bp.img.at(x, y));
+    if (bp.img.width <= 0 || bp.img.height <= 0) continue;
+    // The BP's pixels in the SBP, then the whole tiles they fall in.
+    const int x_lo = std::max(bp.x0, 0), y_lo = std::max(bp.y0, 0);
+    const int x_hi = std::min(bp.x0 + bp.img.width, g.width) - 1;
+    const int y_hi = std::min(bp.y0 + bp.img.height, g.height) - 1;
+    if (x_hi < x_lo || y_hi < y_lo) continue;
+    const int tx0 = x_lo / g.tile_size * g.tile_size, ty0 = y_lo / g.tile_size * g.tile_size;
+    const int tx1 = std::min((x_hi / g.tile_size + 1) * g.tile_size, g.width);
+    const int ty1 = std::min((y_hi / g.tile_size + 1) * g.tile_size, g.height);
+    for (int sy = ty0; sy < ty1; ++sy) {
+      for (int sx = tx0; sx < tx1; ++sx) {
+        const bool in = sx >= x_lo && sx <= x_hi && sy >= y_lo && sy <= y_hi;
+        const uint32_t v = in ? bp.img.at(sx - bp.x0, sy - bp.y0) : 0;
+        const size_t i = static_cast<size_t>(sy) * g.width + sx;
+        uint32_t& acc = sbp.px[i];
+        if (!started[i]) {
+          acc = v;  // the first stream's tile passes the board unchanged
+          started[i] = 1;
+        } else {
+          acc = plan.local_front ? blend(v, acc) : blend(acc, v);
+        }
       }
     }
   }

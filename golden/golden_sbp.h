@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "golden_blend.h"
 #include "image.h"
 
 namespace sepia {
@@ -50,10 +51,42 @@ std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& gr
 // goes. A switched network streams in visibility order with the local BP behind; a fixed
 // daisy chain 0 -> N-1 can only do that when the visibility order is monotone (slabs),
 // streaming back to front with the local BP in front when it is descending.
+//
+// The operator: each board computes op(src, dst) with src the stream in front (the local
+// BP when local_front, else the incoming stream) and dst the one behind, so the result
+// is a left fold front to back (switched, ascending chain: (v0 op v1) op v2 ...) or a
+// right fold (descending chain: v0 op (v1 op v2) ...); the two agree for associative
+// operators (over, over_reverse, add, max, min).
 struct PipelinePlan {
   std::vector<int> chain;    // node ids in stream order
   bool local_front = false;  // every board: local in front of the incoming stream
+  golden::BlendOp op = golden::BlendOp::kOver;
 };
+
+// A transparent pixel is op's identity on both sides (op(x, 0) == op(0, x) == x for every
+// premultiplied x): then a tile only one stream has, which the board passes unchanged,
+// is the same as that tile blended with a transparent one, and the touched tiles alone
+// give the whole-SBP composition. True for over, over_reverse, xor, add, saturate and max;
+// false for clear, src, dst, in, out, atop (and their reverses), min and depth, whose
+// frames must send every SBP tile from every node (widen the BPs to the whole SBP) for
+// the boards to compose every layer.
+constexpr bool transparent_is_identity(golden::BlendOp op) {
+  using golden::BlendOp;
+  return op == BlendOp::kOver || op == BlendOp::kOverReverse || op == BlendOp::kXor ||
+         op == BlendOp::kAdd || op == BlendOp::kSaturate || op == BlendOp::kMax;
+}
+
+// op(a, op(b, c)) == op(op(a, b), c) and op(a, b) == op(b, a) exactly: the result does not
+// depend on the order of the nodes, so a plan may stream them in any order (max, min).
+constexpr bool order_free(golden::BlendOp op) {
+  return op == golden::BlendOp::kMax || op == golden::BlendOp::kMin;
+}
+
+// The operators a plan's boards run: the plan's op and src, the board's pass-through
+// (bit k for golden::BlendOp k; what picks a board build, BoardDriver::build_ops).
+constexpr uint32_t board_ops(golden::BlendOp op) {
+  return (1u << static_cast<unsigned>(op)) | (1u << static_cast<unsigned>(golden::BlendOp::kSrc));
+}
 
 // One stage of the plan: what the node's board gets and where its result goes. The stream
 // into stage k carries the tiles that stages 0..k-1 touch.
@@ -65,14 +98,18 @@ struct PipelineStage {
 };
 std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePlan& plan);
 
-// The golden composition along the plan: acc = acc over bp (local behind) or bp over acc
-// (local in front), node by node, with golden::over8, pixel by pixel over the whole SBP.
-// The board path must match it bit for bit.
+// The golden composition along the plan, pixel by pixel, as the boards define it: at a
+// pixel, the composition starts with the first node in the chain whose BP touches the
+// pixel's tile (its pixel, or transparent where the BP has none: the tile's padding), and
+// each later node touching that tile blends in with plan.op at 8 bits: acc = op(acc, bp)
+// (local behind) or op(bp, acc) (local in front). Pixels of tiles no node touches are
+// transparent. For operators whose identity is transparent this is the composition of
+// every BP over the whole SBP. The board path must match it bit for bit.
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan);
 
 // The same frame made as the boards make it, with no time (fidelity `golden`): stage by
 // stage, golden::board_frame merges the stream with the node's tiles (padded to full
-// tiles, as the boards take them) using the operator table's "over" at 8 bits, and the
+// tiles, as the boards take them) using the operator table's plan.op at 8 bits, and the
 // last stage's tiles are pasted into the SBP. It shares no code with golden_compose_sbp
 // but the rounding contract, so holding one against the other checks the tile merge,
 // the stage lists, the padding and the operator.

@@ -159,7 +159,9 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
       t->frame = cfg.frame;
       t->tile_id = id_net;
       t->px.resize(front.size());
-      for (size_t k = 0; k < front.size(); ++k) t->px[k] = golden::over8(front[k], back[k]);
+      for (size_t k = 0; k < front.size(); ++k) {
+        t->px[k] = static_cast<uint32_t>(golden::blend(cfg.op, front[k], back[k], 8));
+      }
       out = t;
       first_in = std::min(net.fed, loc.fed);
       net = Head{};

@@ -14,7 +14,7 @@ std::map<std::string, BoardMaker>& registry() {
        }},
       {"rtl",
        [](const char* name, const BoardSpec& s) -> std::unique_ptr<Board> {
-         return std::make_unique<BoardRtl>(name, s.id, s.timing, s.trace);
+         return std::make_unique<BoardRtl>(name, s.id, s.timing, s.trace, s.ops);
        }},
   };
   return r;

@@ -18,6 +18,9 @@ struct BoardSpec {
   int id = 0;  // the board's network endpoint (and NODE register)
   BoardTiming timing;
   BoardTrace trace;  // rtl: its waveforms, if any (others ignore it)
+  // The operators the run's frames use, bit k for golden::BlendOp k (rtl: picks the
+  // build; others ignore it).
+  uint32_t ops = BoardDriver::build_ops(BoardBuild::kOver);
 };
 using BoardMaker = std::function<std::unique_ptr<Board>(const char* name, const BoardSpec&)>;
 

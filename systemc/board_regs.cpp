@@ -18,7 +18,7 @@ std::vector<Write> frame_writes(const FrameConfig& cfg) {
   for (int t : cfg.local_tiles) table.words.at(static_cast<size_t>(t)) |= kTableLocal;
   if (ids) w.push_back(std::move(table));
   auto reg = [&](unsigned r, uint32_t v) { w.push_back(Write{csr_addr(r), {v}}); };
-  reg(csr::kOp, static_cast<uint32_t>(golden::BlendOp::kOver) | (cfg.local_front ? 0x100u : 0u));
+  reg(csr::kOp, static_cast<uint32_t>(cfg.op) | (cfg.local_front ? 0x100u : 0u));
   reg(csr::kNode, static_cast<uint32_t>(cfg.node & 0xffff) |
                       (static_cast<uint32_t>(cfg.next_hop & 0xffff) << 16));
   reg(csr::kFrame, static_cast<uint32_t>(cfg.frame));
@@ -102,9 +102,12 @@ RegisterFile::Result RegisterFile::csr(tlm::tlm_generic_payload& p, unsigned reg
 RegisterFile::Result RegisterFile::start() {
   auto c = std::make_shared<FrameConfig>();
   const uint32_t op = csr_[csr::kOp];
-  if ((op & 0xff) != static_cast<uint32_t>(golden::BlendOp::kOver)) {
-    return fail(tlm::TLM_GENERIC_ERROR_RESPONSE, "OP: only over is modeled");
+  if ((op & 0xff) >= golden::kBlendOpCount) {
+    return fail(tlm::TLM_GENERIC_ERROR_RESPONSE,
+                "OP: code " + std::to_string(op & 0xff) + " is no operator (0.." +
+                    std::to_string(golden::kBlendOpCount - 1) + ", golden::BlendOp)");
   }
+  c->op = static_cast<golden::BlendOp>(op & 0xff);
   c->local_front = op & 0x100;
   c->node = static_cast<int>(csr_[csr::kNode] & 0xffff);
   c->next_hop = static_cast<int>(csr_[csr::kNode] >> 16);

@@ -20,8 +20,8 @@ std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
 }  // namespace
 
 BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
-                   const BoardTrace& trace)
-    : Board(name, id, timing), trace_(trace), board_(!trace.path.empty(), kUntracedBuild) {
+                   const BoardTrace& trace, uint32_t ops)
+    : Board(name, id, timing), trace_(trace), board_(!trace.path.empty(), untraced_build(ops)) {
   board_.set_tx_auto_credit(true);  // the wrapper's tx queue holds the board's credits
   if (!trace_.path.empty()) {
     board_.open_trace(trace_.path);
@@ -77,7 +77,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     board_.trace(cfg.frame >= trace_.first_frame && cfg.frame <= trace_.last_frame);
   }
   golden::BoardFrameConfig bc;
-  bc.op = golden::BlendOp::kOver;
+  bc.op = cfg.op;
   bc.local_front = cfg.local_front;
   bc.node = static_cast<uint8_t>(id() & 0xff);
   bc.next_hop = static_cast<uint8_t>(cfg.next_hop & 0xff);

@@ -51,16 +51,23 @@ struct BoardTrace {
 class BoardRtl final : public Board {
  public:
   BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
-           const BoardTrace& trace = {});
+           const BoardTrace& trace = {}, uint32_t ops = BoardDriver::build_ops(BoardBuild::kOver));
   ~BoardRtl() override;  // joins a batch still in flight (a run stopped by an error)
   // The pool that clocks the batches; by default one of its own, with no worker.
   void set_batch_pool(std::shared_ptr<BatchPool> pool) { pool_ = std::move(pool); }
   // Batches a worker thread clocked: a measure of the machine, not of the simulation.
   uint64_t worker_batches() const { return worker_batches_; }
-  // The co-simulation blends "over" only (front-to-back), so an untraced board is the
-  // board top built with over's operators alone, cycle-exact with the full build on them
-  // and faster; a traced board is the full build (the only one with tracing).
+  // A run that blends "over" (the default, front-to-back) gets, untraced, the board top
+  // built with over's operators alone, cycle-exact with the full build on them and
+  // faster; any other operator gets the full build, and so does a traced board (the only
+  // build with tracing).
   static constexpr BoardBuild kUntracedBuild = BoardBuild::kOver;
+  // The untraced build for a run whose frames use the operators `ops` (bit k for
+  // golden::BlendOp k): the over build when it has them all, else the full one.
+  static BoardBuild untraced_build(uint32_t ops) {
+    return (ops & ~BoardDriver::build_ops(kUntracedBuild)) == 0 ? kUntracedBuild
+                                                                : BoardBuild::kFull;
+  }
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
 

@@ -25,6 +25,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     BoardSpec spec;
     spec.id = n;
     spec.timing = cfg.board;
+    spec.ops = cfg.board_ops;
     if (n < static_cast<int>(cfg.traces.size())) spec.trace = cfg.traces[static_cast<size_t>(n)];
     boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
     Board& b = *boards_.back();

@@ -36,6 +36,9 @@ struct ClusterConfig {
   std::string board_model(int node) const;  // the one node `node` gets
   // Write the run's busy intervals to this Chrome trace-event file (timeline.h); empty: none.
   std::string timeline_path;
+  // The operators the run's frames use (bit k for golden::BlendOp k: PipelinePlan::op and
+  // src, board_ops()); the rtl boards' build has them (BoardRtl::untraced_build).
+  uint32_t board_ops = BoardDriver::build_ops(BoardBuild::kOver);
 };
 
 class ClusterTop : public sc_core::sc_module {

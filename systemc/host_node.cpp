@@ -17,6 +17,7 @@ HostFrame host_frame(const ClusterFrame& cf, int node, int display_id) {
   c->tile_pixels = cf.tile_pixels;
   c->tile_size = cf.scene.grid.tile_size;
   c->local_front = cf.plan.local_front;
+  c->op = cf.plan.op;
   c->next_hop = st.next_hop < 0 ? display_id : st.next_hop;
   c->node = node;
   HostFrame hf;

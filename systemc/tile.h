@@ -6,6 +6,7 @@
 #include <ostream>
 #include <vector>
 
+#include "golden_blend.h"
 #include "sepia_packet.h"
 
 namespace sepia {
@@ -29,6 +30,7 @@ struct FrameConfig {
   std::shared_ptr<const std::vector<int>> tile_pixels;  // by tile id: pixels in the tile
   int tile_size = 32;                                   // edge of a full tile
   bool local_front = false;                             // local tile in front of the stream
+  golden::BlendOp op = golden::BlendOp::kOver;          // op(src, dst), src the one in front
   int next_hop = 0;                                     // network node the result goes to
   int node = 0;                                         // the board this config is for
 };

@@ -5,7 +5,7 @@ if(NOT rc EQUAL 0)
 endif()
 foreach(flag --out --scene --volume --volume-size --tf --partition --yaw --pitch --orbit-deg
              --render-mode --no-reference --nodes --frames --image --tile --fidelity
-             --full-sbp --rtl-boards --topology --frame-hz --quantum --threads --quiet --trace
+             --full-sbp --blend --rtl-boards --topology --frame-hz --quantum --threads --quiet --trace
              --trace-frames --trace-boards --help)
   # An option entry: a line that starts with the flag (after CLI11's two-space indent and
   # an optional short name, as in "  -h,--help"), the whole flag, not a prefix of a longer

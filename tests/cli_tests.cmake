@@ -29,6 +29,9 @@ sepia_bad_flag(missing_volume "no-such-file" --volume /no/such/dir/no-such-file.
 sepia_bad_flag(bad_partition "--partition" --partition cubes)
 sepia_bad_flag(bad_scene "--scene" --scene teapot)
 sepia_bad_flag(rtl_board_out_of_range "--rtl-boards" --nodes 2 --rtl-boards 5)
+sepia_bad_flag(bad_blend "--blend" --scene layers --blend multiply)
+sepia_bad_flag(blend_depth "--blend depth: depth compare needs a depth word" --scene layers --blend depth)
+sepia_bad_flag(blend_on_volume "--blend mip: a volume is rendered front to back with over only" --blend mip)
 sepia_bad_flag(chain_with_bricks "daisy chain" --topology chain --partition bricks --nodes 8 --no-reference)
 
 # verilator --lint-only -Wall is clean on every module in rtl/.
