@@ -39,7 +39,7 @@ message(STATUS "repeated from its config: same frames and figures")
 
 # --blend: the layers scene with an operator whose identity is not transparent (so every
 # tile is sent), repeated from its config.
-set(args --scene layers --blend atop_reverse --fidelity model --nodes 3 --frames 2
+set(args --scene layers --blend atop_reverse --fidelity rtl --nodes 3 --frames 2
          --image 48x48 --quiet)
 execute_process(COMMAND ${SIM} ${args} --out ${OUT}/blend RESULT_VARIABLE rc TIMEOUT 120)
 if(NOT rc EQUAL 0)
@@ -64,6 +64,11 @@ foreach(key blend blend_op full_sbp bitexact_vs_golden active_tiles_per_frame bo
     message(FATAL_ERROR "report.json '${key}' differs: ${a} then ${b}")
   endif()
 endforeach()
+# the rtl boards are the full build (the over build lacks atop_reverse)
+string(JSON build GET "${first}" simulation_speed board_build)
+if(NOT build STREQUAL "full")
+  message(FATAL_ERROR "--blend atop_reverse ran the '${build}' board build")
+endif()
 string(JSON full GET "${first}" full_sbp)
 if(NOT full)
   message(FATAL_ERROR "--blend atop_reverse did not send every tile (full_sbp ${full})")

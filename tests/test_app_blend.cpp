@@ -121,6 +121,7 @@ Run make_run(BlendOp op, bool reversed) {
     const ClusterFramePtr cf = rs.make_frame(f);
     FrameScene s = cf->scene;
     PipelinePlan p = cf->plan;
+    CHECK(p.op == op);  // the planner carries --blend's operator
     if (reversed) {
       std::reverse(s.order.begin(), s.order.end());
       p = plan_pipeline(s, true);
@@ -135,7 +136,7 @@ Run make_run(BlendOp op, bool reversed) {
 
 }  // namespace
 
-TEST_CASE("--blend names: under is over_reverse, mip max, minip min, and every operator",
+TEST_CASE("blend names: under is over_reverse, mip max, minip min, and every operator",
           "[app][blend]") {
   std::map<std::string, BlendOp> m(blend_modes().begin(), blend_modes().end());
   CHECK(m.at("over") == BlendOp::kOver);
@@ -169,6 +170,28 @@ TEST_CASE("transparent_is_identity: op(x, 0) == op(0, x) == x exactly for the op
     }
     INFO(golden::blend_op_name(op));
     CHECK(identity == transparent_is_identity(op));
+  }
+}
+
+TEST_CASE("planner: an order-free operator streams a chain of bricks 0 -> N-1", "[app][blend]") {
+  SimOptions opt;
+  opt.scene = "phantom";
+  opt.volume_size = 24;
+  opt.width = opt.height = 32;
+  opt.nodes = 8;
+  opt.partition = PartitionKind::Bricks;
+  opt.topology = Topology::Chain;
+  opt.reference = false;
+  // over needs the visibility order, which bricks do not keep monotone on a chain
+  CHECK_THROWS_AS(RunScene(opt), std::invalid_argument);
+  for (const BlendOp op : {BlendOp::kMax, BlendOp::kMin}) {
+    opt.blend_op = op;
+    const RunScene rs(opt);
+    const ClusterFramePtr cf = rs.make_frame(0);
+    CHECK(cf->plan.chain == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7});
+    CHECK_FALSE(cf->plan.local_front);
+    CHECK(cf->plan.op == op);
+    CHECK(cf->scene.order != cf->plan.chain);  // the view's order is not the chain's
   }
 }
 
