@@ -40,16 +40,6 @@ const std::map<std::string, Fidelity> kFidelities{{"golden", Fidelity::Golden},
 const std::map<std::string, Topology> kTopologies{{"chain", Topology::Chain},
                                                   {"switched", Topology::Switched}};
 
-// The names --blend takes, in --help's order.
-std::string blend_help() {
-  std::string s;
-  for (const auto& [name, op] : blend_modes()) {
-    if (!s.empty()) s += ", ";
-    s += name;
-  }
-  return s;
-}
-
 template <class E>
 std::vector<std::string> names(const std::map<std::string, E>& m) {
   std::vector<std::string> v;
@@ -210,8 +200,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "pixman compositing the layers in the stream's sequence. Operators whose "
                  "identity is not a transparent pixel (clear, src, dst, in, out, atop and their "
                  "reverses, min) send every SBP tile, as --full-sbp. Volumes: over only for now; "
-                 "depth needs depth words, which packets do not carry. One of: " +
-                     blend_help())
+                 "depth needs depth words, which packets do not carry")
       ->check(CLI::IsMember(blend_names));
   app.add_option("--rtl-boards", opts.rtl_boards,
                  "Boards (comma-separated ids) simulated at rtl whatever --fidelity says")
