@@ -19,6 +19,7 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   rs_.shading = opt.shading;
   rs_.supersample = opt.supersample;
   rs_.empty_space_skipping = opt.skip;
+  if (opt.blend_op == golden::BlendOp::kMax) rs_.composite = Composite::Mip;
   // The volume is classified once, with --tf's table or the volume's own.
   const bool builtin = opt.volume_path.empty();
   name_ = builtin ? opt.scene : opt.volume_path;

@@ -282,11 +282,21 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   if (err.empty() && opts.blend_op == golden::BlendOp::kDepth) {
     err = "--blend depth: depth compare needs a depth word per pixel, and packets carry none";
   }
-  if (err.empty() && opts.blend_op != golden::BlendOp::kOver &&
-      !(opts.volume_path.empty() && opts.scene == "layers")) {
+  // A volume is rendered front to back with over, or as a maximum intensity projection
+  // (--blend mip: the renderer's per-channel max, composited with the boards' max).
+  // MINIP needs each node's empty pixels to be min's identity (white, opaque) in the tiles
+  // it sends, where the cluster pads with transparent pixels: not built yet.
+  const bool volume = !(opts.volume_path.empty() && opts.scene == "layers");
+  if (err.empty() && volume && opts.blend_op == golden::BlendOp::kMin) {
+    err =
+        "--blend minip: on a volume it needs tiles padded with min's identity, which the "
+        "cluster does not do yet (MINIP renders in host/, see README); use --scene layers";
+  }
+  if (err.empty() && volume && opts.blend_op != golden::BlendOp::kOver &&
+      opts.blend_op != golden::BlendOp::kMax) {
     err = "--blend " + opts.blend +
-          ": a volume is rendered front to back with over only (MIP/MINIP rendering is not "
-          "built yet); use --scene layers";
+          ": a volume is rendered front to back with over, or with mip; other operators need "
+          "--scene layers";
   }
   if (err.empty() && !trace_frames.empty() &&
       (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||

@@ -31,7 +31,14 @@ sepia_bad_flag(bad_scene "--scene" --scene teapot)
 sepia_bad_flag(rtl_board_out_of_range "--rtl-boards" --nodes 2 --rtl-boards 5)
 sepia_bad_flag(bad_blend "--blend" --scene layers --blend multiply)
 sepia_bad_flag(blend_depth "--blend depth: depth compare needs a depth word" --scene layers --blend depth)
-sepia_bad_flag(blend_on_volume "--blend mip: a volume is rendered front to back with over only" --blend mip)
+sepia_bad_flag(blend_on_volume "--blend atop: a volume is rendered front to back with over, or with mip" --blend atop)
+sepia_bad_flag(minip_on_volume "--blend minip: on a volume" --blend minip)
+# MIP of a volume through the cluster: 7 bricks at rtl, two orbiting frames, every frame
+# bit-exact with golden (sepia-sim exits non-zero otherwise).
+add_test(NAME cli.mip_volume_bitexact_rtl
+         COMMAND ${SIM} --blend mip --nodes 7 --frames 2 --orbit-deg 40 --pitch 45
+                 --volume-size 64 --image 128x128 --fidelity rtl --quiet --save-frames none
+                 --out ${CLI_OUT}/mip)
 sepia_bad_flag(chain_with_bricks "daisy chain" --topology chain --partition bricks --nodes 8 --no-reference)
 
 # verilator --lint-only -Wall is clean on every module in rtl/.

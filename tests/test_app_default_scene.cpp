@@ -1,5 +1,6 @@
 // sepia-sim's application layer (app/) against the cluster: its default scene, built the
 // way the program builds it.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -76,5 +77,34 @@ TEST_CASE("default renderer settings: 7 bricks within 45 dB of 1 node, brainsmal
     INFO("yaw " << yaw << ": 7 bricks vs 1 node " << db << " dB, max " << max_abs_diff(seven, one)
                 << " LSB (early termination " << opt.early_termination << ")");
     CHECK(db >= kMinPsnrDb);
+  }
+}
+
+// --blend mip on a volume: the renderer's per-channel maximum, composited by the boards'
+// max, is exact: 7 bricks give the 1-node image bit for bit (the max of the bricks' maxima
+// is the ray's), whatever the order; brainsmall.den at pitch 45.
+TEST_CASE("mip: 7 bricks equal 1 node bit for bit, brainsmall, pitch 45", "[app][renderer]") {
+  SimOptions opt;
+  opt.volume_path = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
+  opt.pitch_deg = 45;
+  opt.reference = false;
+  opt.blend = "mip";
+  opt.blend_op = golden::BlendOp::kMax;
+  auto final_image = [](const SimOptions& o) {
+    const RunScene scene(o);
+    const ClusterFramePtr cf = scene.make_frame(0);
+    REQUIRE(cf->plan.op == golden::BlendOp::kMax);
+    const auto& vv = *std::static_pointer_cast<const VolumeView>(cf->host_data);
+    return warp_to_final(golden_compose_sbp(cf->scene, cf->plan), vv.geometry, o.width, o.height);
+  };
+  for (const double yaw : {30.0, 250.0}) {
+    opt.yaw_deg = yaw;
+    opt.nodes = 1;
+    const ImageRgba8 one = final_image(opt);
+    opt.nodes = 7;
+    const ImageRgba8 seven = final_image(opt);
+    INFO("yaw " << yaw << ": max " << max_abs_diff(seven, one) << " LSB");
+    CHECK(seven.px == one.px);
+    CHECK(std::count(one.px.begin(), one.px.end(), 0u) < static_cast<long>(one.px.size()));
   }
 }
