@@ -589,3 +589,22 @@ TEST_CASE("board: the over build blends an operator it lacks to zero", "[rtl][bo
     CHECK(nonzero == 0);
   }
 }
+
+// Frame ids are 32 bits and wrap: every bit of the id is carried through the receive
+// buffer's slots and compared (the aligner's frame difference is modulo 2^32), so frames
+// across 2^31 and across the wrap to 0 blend as any others.
+TEST_CASE("board: frame ids across 2^31 and across the 32-bit wrap", "[rtl][board]") {
+  BoardDriver b;
+  b.set_stalls(BoardStalls{30, 30, 30, 4});
+  std::mt19937_64 rng(21);
+  for (const uint32_t first : {0x7ffffffeu, 0xfffffffdu}) {
+    for (uint32_t k = 0; k < 5; ++k) {
+      const Scenario s = make_scenario(rng, first + k, BlendOp::kOver, k % 2 == 1, 5, 64);
+      b.write_csr(csr::kCtrl, csr::kCtrlClear);
+      const Run r = run_scenario(b, s);
+      INFO("frame 0x" << std::hex << s.cfg.frame);
+      check_against_golden(s, s.net, r);
+      for (const auto& t : r.out) CHECK(t.frame == s.cfg.frame);
+    }
+  }
+}
