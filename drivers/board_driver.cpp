@@ -3,14 +3,20 @@
 #include <verilated.h>
 #include <verilated_fst_c.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "Vsepia_board_top.h"
+#include "Vsepia_board_top___024root.h"
 #include "Vsepia_board_top_over.h"
+#include "Vsepia_board_top_over___024root.h"
 #include "Vsepia_board_top_traced.h"
+#include "Vsepia_board_top_traced___024root.h"
 #include "verilated_model.h"
 
 namespace sepia {
@@ -29,6 +35,11 @@ struct BoardDriver::Model {
   virtual void dump(uint64_t time) = 0;
   // True once the RTL ran $stop, $fatal or $finish (an assertion under SEPIA_ASSERT).
   virtual bool stopped() const = 0;
+  // The model's whole state (every register, net and port: Verilator's root), as bytes,
+  // and the bytes of it that are the waveform writer's bookkeeping, not the design's.
+  virtual const unsigned char* state() const = 0;
+  virtual size_t state_size() const = 0;
+  virtual std::pair<size_t, size_t> trace_bookkeeping() const = 0;  // offset, size
   bool tracing = false;
 
   uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;
@@ -63,10 +74,23 @@ struct ModelImpl final : BoardDriver::Model {
     loc_data = &v->loc_data_i;
     loc_tile = &v->loc_tile_i;
     frame_done = &v->frame_done_o;
+    root = v->rootp;
   }
   ~ModelImpl() override { close_trace(); }  // the trace before the model (v's destructor)
   void eval() override { v.eval(); }
   bool stopped() const override { return v.stopped(); }
+  const unsigned char* state() const override {
+    return reinterpret_cast<const unsigned char*>(root);
+  }
+  size_t state_size() const override { return sizeof(*root); }
+  std::pair<size_t, size_t> trace_bookkeeping() const override {
+    if constexpr (kTraced) {
+      const auto& a = root->__Vm_traceActivity;
+      return {static_cast<size_t>(reinterpret_cast<const unsigned char*>(&a) - state()), sizeof(a)};
+    } else {
+      return {0, 0};
+    }
+  }
   bool traced() const override { return kTraced; }
   void open_trace(const std::string& path) override {
     if constexpr (!kTraced) {
@@ -97,6 +121,7 @@ struct ModelImpl final : BoardDriver::Model {
   }
 
   VerilatedModel<V> v;  // its own context; $stop is turned into an exception by cycle()
+  const std::remove_pointer_t<decltype(std::declval<V>().rootp)>* root = nullptr;
   std::unique_ptr<VerilatedFstC> fst;
 };
 
@@ -126,6 +151,20 @@ uint32_t BoardDriver::build_ops(BoardBuild b) {
 
 BoardDriver::BoardDriver(bool traced, BoardBuild build)
     : build_(build), m_(make_model(traced, build)) {
+  // Once per model class: every board of a build has the same layout.
+  static std::vector<std::pair<size_t, size_t>> found[2][2];
+  static bool done[2][2] = {};
+  const int b = build == BoardBuild::kOver ? 1 : 0, t = traced ? 1 : 0;
+  if (!done[t][b]) {
+    found[t][b] = free_running_state(traced, build);
+    done[t][b] = true;
+  }
+  free_running_ = found[t][b];
+  std::sort(free_running_.begin(), free_running_.end());
+  // More than the counter, the read port and a temporary or two: the layout is not what
+  // this was written for, so never claim rest (the board is then clocked every cycle).
+  layout_known_ = free_running_.size() <= (traced ? 5u : 4u);
+  rest_snap_.resize(m_->state_size());
   reset();
 }
 
@@ -167,6 +206,7 @@ void BoardDriver::reset() {
   loc_check_.reset();
   tx_sink_.reset();
   tx_credit_return_ = 0;
+  unrest();
   *m_->rst_ni = 0;
   *m_->csr_we = 0;
   *m_->rx_tvalid = 0;
@@ -179,6 +219,10 @@ void BoardDriver::reset() {
 
 void BoardDriver::set_stalls(const BoardStalls& s) {
   stalls_ = s;
+  // Random stalls draw from rng_ on idle cycles too: a board with them is never at rest.
+  stalls_quiet_ =
+      s.rx_idle_percent == 0 && s.local_idle_percent == 0 && s.tx_backpressure_percent == 0;
+  unrest();
   rng_.seed(s.seed);
   rx_src_.set_pause_generator(stream::Pause(&rng_, s.rx_idle_percent));
   loc_src_.set_pause_generator(stream::Pause(&rng_, s.local_idle_percent));
@@ -187,12 +231,15 @@ void BoardDriver::set_stalls(const BoardStalls& s) {
 
 void BoardDriver::set_faulty_dma(bool on) {
   loc_src_.set_withdraw(on ? stream::Pause(&rng_, 50) : stream::Pause());
+  faulty_dma_ = on;
+  unrest();
 }
 
 void BoardDriver::write_csr(unsigned addr, uint32_t value) {
   *m_->csr_addr = static_cast<uint8_t>(addr);
   *m_->csr_wdata = value;
   *m_->csr_we = 1;
+  unrest();
   cycle();
   *m_->csr_we = 0;
 }
@@ -252,18 +299,23 @@ BoardStatus BoardDriver::status() {
 void BoardDriver::push_rx_packet(std::vector<uint32_t> words) {
   if (words.empty()) throw std::invalid_argument("push_rx_packet: empty packet");
   rx_q_.push_back(std::move(words));
+  unrest();
 }
 
 void BoardDriver::push_local_tile(uint16_t tile, std::vector<uint32_t> px) {
   if (px.empty()) throw std::invalid_argument("push_local_tile: empty tile");
   loc_q_.push_back({tile, std::move(px)});
+  unrest();
 }
 
 bool BoardDriver::pop_tx_packet(TxPacket* p) {
   if (tx_done_.empty()) return false;
   *p = std::move(tx_done_.front());
   tx_done_.pop_front();
-  if (!tx_auto_credit_) ++tx_credit_return_;
+  if (!tx_auto_credit_) {
+    ++tx_credit_return_;
+    unrest();
+  }
   return true;
 }
 
@@ -368,6 +420,108 @@ void BoardDriver::cycle() {
     }
   }
   ++cycles_;
+}
+
+// The bytes of a model's state that change on every cycle of a board at rest: the CYCLES
+// counter (free-running, read only through the register bus), the register read port
+// (which shows it, with csr_addr at CYCLES) and Verilator's temporaries of them. Found on a
+// board of the same build sitting out of reset with idle inputs, as aligned 32-bit words;
+// the waveform writer's bookkeeping is left out too. Found once per build.
+std::vector<std::pair<size_t, size_t>> BoardDriver::free_running_state(bool traced,
+                                                                       BoardBuild build) {
+  const std::unique_ptr<Model> m = make_model(traced, build);
+  auto tick = [&] {
+    *m->clk = 0;
+    m->eval();
+    *m->clk = 1;
+    m->eval();
+  };
+  *m->rst_ni = 0;
+  *m->csr_we = *m->rx_tvalid = *m->loc_valid = *m->tx_credit = *m->rx_tlast = 0;
+  *m->rx_tdata = *m->loc_data = *m->csr_wdata = 0;
+  *m->loc_tile = 0;
+  *m->tx_tready = 1;
+  *m->csr_addr = csr::kCycles;
+  for (int i = 0; i < 2; ++i) tick();
+  *m->rst_ni = 1;
+  for (int i = 0; i < 16; ++i) tick();  // out of reset: the board settles
+  const size_t n = m->state_size() / 4;
+  std::vector<bool> runs(n, false);
+  std::vector<unsigned char> before(m->state(), m->state() + m->state_size());
+  for (int c = 0; c < 4; ++c) {
+    tick();
+    for (size_t w = 0; w < n; ++w) {
+      if (std::memcmp(before.data() + 4 * w, m->state() + 4 * w, 4) != 0) runs[w] = true;
+    }
+    std::memcpy(before.data(), m->state(), before.size());
+  }
+  std::vector<std::pair<size_t, size_t>> r;
+  for (size_t w = 0; w < n; ++w) {
+    if (runs[w]) r.emplace_back(4 * w, 4);
+  }
+  const auto tb = m->trace_bookkeeping();
+  if (tb.second) r.push_back(tb);
+  return r;
+}
+
+BoardDriver::DriverState BoardDriver::driver_state() const {
+  return DriverState{rx_q_.size(),       rx_pos_,          rx_credits_, rx_in_packet_,
+                     rx_src_.offering(), loc_q_.size(),    loc_pos_,    loc_src_.offering(),
+                     tx_cur_.size(),     tx_credit_return_};
+}
+
+void BoardDriver::unrest() {
+  at_rest_ = false;
+  rest_snap_valid_ = false;
+}
+
+bool BoardDriver::same_as_snapshot() const {
+  // Compare between the free-running words (sorted, disjoint ranges).
+  const unsigned char* now = m_->state();
+  size_t pos = 0;
+  for (const auto& [off, len] : free_running_) {
+    if (std::memcmp(now + pos, rest_snap_.data() + pos, off - pos) != 0) return false;
+    pos = off + len;
+  }
+  return std::memcmp(now + pos, rest_snap_.data() + pos, rest_snap_.size() - pos) == 0;
+}
+
+void BoardDriver::snapshot() {
+  std::memcpy(rest_snap_.data(), m_->state(), rest_snap_.size());
+  rest_snap_valid_ = true;
+}
+
+uint64_t BoardDriver::run_to_rest(uint64_t max_cycles) {
+  uint64_t k = 0;
+  while (k < max_cycles && !at_rest_) {
+    const DriverState before = driver_state();
+    cycle();
+    ++k;
+    if (!rest_detectable()) continue;
+    if (!(driver_state() == before)) {
+      rest_snap_valid_ = false;  // a word moved, a credit went: not at rest
+      continue;
+    }
+    if (rest_snap_valid_ && same_as_snapshot()) {
+      at_rest_ = true;
+    } else {
+      snapshot();
+    }
+  }
+  return k;
+}
+
+void BoardDriver::run_at_rest(uint64_t cycles) {
+  if (!at_rest_) throw std::logic_error("run_at_rest: the board is not at rest");
+  if (!rest_snap_valid_) snapshot();
+  for (uint64_t k = 0; k < cycles; ++k) {
+    const DriverState before = driver_state();
+    cycle();
+    if (!(driver_state() == before) || !same_as_snapshot()) {
+      throw std::logic_error("run_at_rest: the board changed at cycle " + std::to_string(cycles_) +
+                             " after it was found at rest");
+    }
+  }
 }
 
 void BoardDriver::open_trace(const std::string& path) { m_->open_trace(path); }

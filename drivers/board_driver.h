@@ -49,6 +49,23 @@
 //   uint64_t run(uint64_t max_cycles)  clocks up to max_cycles, stopping early once
 //                                      quiescent() (tested every 64 cycles, so up to 63
 //                                      idle cycles may follow); returns the cycles clocked
+//   uint64_t run_to_rest(uint64_t max_cycles)   clocks up to max_cycles, stopping after the
+//                                      cycle that leaves the board at rest; returns the
+//                                      cycles clocked (0 if at rest already)
+//   bool     at_rest() const           nothing can change in the board until an input does:
+//                                      a cycle moved no word and no credit, after a cycle
+//                                      that moved none either, and left the model's whole
+//                                      state (every register and net, Verilator's root) as
+//                                      the one before left it, but for the free-running
+//                                      CYCLES counter. Such a cycle repeats until a push, a
+//                                      pop that returns a credit or a CSR write, which end
+//                                      rest. Never true with random stalls (they draw from
+//                                      the RNG on idle cycles too) or set_faulty_dma(true).
+//                                      Only run_to_rest() finds rest
+//   void     run_at_rest(uint64_t cycles)   clocks a board at rest, checking every cycle that
+//                                      nothing changed (std::logic_error if it did): what
+//                                      a gated clock skips, clocked
+//   bool     rest_detectable() const   the model's layout was recognised and no stalls
 //   bool     quiescent()               frame done, every queue fed, every tile started
 //                                      has left as a packet
 //   uint64_t cycles() const
@@ -190,6 +207,10 @@ class BoardDriver {
 
   void set_stalls(const BoardStalls& s);
   uint64_t run(uint64_t max_cycles);
+  uint64_t run_to_rest(uint64_t max_cycles);
+  bool at_rest() const { return at_rest_; }
+  void run_at_rest(uint64_t cycles);
+  bool rest_detectable() const { return layout_known_ && stalls_quiet_ && !faulty_dma_; }
   bool quiescent();
   uint64_t cycles() const { return cycles_; }
   uint64_t handshake_violations() const {
@@ -238,6 +259,33 @@ class BoardDriver {
   uint64_t cycles_ = 0;
   uint64_t rx_violations_ = 0;  // the rx link's own rules (credits, tready)
   uint64_t trace_base_ps_ = 0, trace_base_cycle_ = 0, trace_period_ps_ = 15152;
+  // Rest (run_to_rest): the driver's part of the state, which sets the model's inputs...
+  struct DriverState {
+    size_t rx_q, rx_pos;
+    unsigned rx_credits;
+    bool rx_in_packet, rx_offering;
+    size_t loc_q, loc_pos;
+    bool loc_offering;
+    size_t tx_cur;
+    unsigned tx_credit_return;
+    bool operator==(const DriverState& o) const {
+      return rx_q == o.rx_q && rx_pos == o.rx_pos && rx_credits == o.rx_credits &&
+             rx_in_packet == o.rx_in_packet && rx_offering == o.rx_offering && loc_q == o.loc_q &&
+             loc_pos == o.loc_pos && loc_offering == o.loc_offering && tx_cur == o.tx_cur &&
+             tx_credit_return == o.tx_credit_return;
+    }
+  };
+  DriverState driver_state() const;
+  // ... and the model's, as bytes after the last cycle that moved nothing, compared but for
+  // the free-running words (offset, size; sorted)
+  static std::vector<std::pair<size_t, size_t>> free_running_state(bool traced, BoardBuild b);
+  bool same_as_snapshot() const;
+  void snapshot();
+  void unrest();
+  std::vector<std::pair<size_t, size_t>> free_running_;
+  std::vector<unsigned char> rest_snap_;
+  bool rest_snap_valid_ = false, at_rest_ = false;
+  bool layout_known_ = false, stalls_quiet_ = true, faulty_dma_ = false;
 };
 
 }  // namespace sepia

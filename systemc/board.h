@@ -45,6 +45,9 @@ struct BoardTiming {
   uint64_t pipeline_latency_cycles = 10;  // sepia_blend_core at 8 bits: width + 2 stages
   uint64_t packet_overhead_cycles = packet::kHeaderWords + 1;  // the header and CRC trailer
   uint64_t quantum_cycles = 256;  // rtl only: cycles between synchronisations
+  // rtl only: a board at rest (nothing can change before more input) is not clocked until
+  // its next arrival. Off, it clocks those cycles, to the same results (tests/test_sc_idle).
+  bool gate_idle_clock = true;
 };
 
 class Board : public sc_core::sc_module {
@@ -57,7 +60,7 @@ class Board : public sc_core::sc_module {
 
   int id() const { return id_; }
   virtual const char* fidelity() const = 0;
-  // rtl: cycles clocked (drain windows and quantum padding included); model: its busy
+  // rtl: cycles clocked (none while gated at rest: BoardRtl::gated_cycles); model: its busy
   // cycles, as it clocks nothing.
   uint64_t cycles() const { return cycles_; }
   // Cycles with a tile in the board (fed to it and not yet wholly sent) or a CSR write:

@@ -54,11 +54,10 @@ BoardRtl::~BoardRtl() {
 }
 
 void BoardRtl::clock(uint64_t max_cycles) {
-  // A quiescent board clocks nothing (run() stops before its first cycle): no batch and no
-  // delta, so an idle board reaches its clock gate in the same delta as without threads.
-  if (max_cycles == 0 || board_.quiescent()) return;
+  // A board at rest clocks nothing: no batch and no delta (run_frame gates it instead).
+  if (max_cycles == 0 || board_.at_rest()) return;
   sync_trace_time();
-  batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run(max_cycles); });
+  batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run_to_rest(max_cycles); });
   wait(sc_core::SC_ZERO_TIME);  // the other boards due now submit theirs
   const BatchPool::Ticket t = std::move(batch_);
   worker_batches_ += pool_->join(t);
@@ -98,12 +97,10 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   std::set_union(cfg.net_tiles.begin(), cfg.net_tiles.end(), cfg.local_tiles.begin(),
                  cfg.local_tiles.end(), std::back_inserter(out_tiles));
   const size_t expected = out_tiles.size();
-  const uint64_t drain = 2 * words + 64;  // cycles a fed tile needs to come out
   size_t fed_net = 0, fed_local = 0, sent = 0;
   size_t sent_net = 0, sent_local = 0;  // of the tiles sent, those with a network / local input
-  uint64_t idle = 0, spent = 0;         // cycles since the last tile out; cycles this frame
+  uint64_t spent = 0;                   // cycles clocked this frame
   while (sent < expected) {
-    bool fed = false;
     while (fed_net < cfg.net_tiles.size()) {
       const TilePtr t = net_inbox().try_take(cfg.frame, cfg.net_tiles[fed_net]);
       if (!t) break;
@@ -114,29 +111,42 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       h.tile = static_cast<uint16_t>(t->tile_id);
       h.length = bc.tile_words;
       const auto pkt = packet::build(h, padded<uint64_t>(*t, cfg), BoardDriver::kWidth);
-      board_.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));
+      board_.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));  // ends rest
       ++fed_net;
-      fed = true;
     }
     while (fed_local < cfg.local_tiles.size()) {
       const TilePtr t = take_local_if_arrived(cfg.frame, cfg.local_tiles[fed_local]);
       if (!t) break;
       board_.push_local_tile(static_cast<uint16_t>(t->tile_id), padded<uint32_t>(*t, cfg));
       ++fed_local;
-      fed = true;
     }
-    if (fed) idle = 0;
-    uint64_t clocked = 0;
-    if (idle < drain || board_.rx_pending() > 0 || board_.local_pending() > 0) {
-      const uint64_t before = board_.cycles();
-      // Busy: a tile is in the board (fed, not yet wholly sent), as BoardModel counts.
-      const bool in_flight = fed_net > sent_net || fed_local > sent_local;
-      clock(timing_.quantum_cycles);
-      clocked = board_.cycles() - before;
-      spent += clocked;
-      if (in_flight) busy_cycles_ += clocked;
+    // Busy: a tile is in the board (fed, not yet wholly sent), as BoardModel counts.
+    const bool in_flight = fed_net > sent_net || fed_local > sent_local;
+    if (board_.at_rest()) {
+      // Nothing can change in the board before more input arrives: gate its clock until
+      // then. The gap's cycles are skipped (gate_idle_clock) or clocked at rest, which
+      // changes nothing but the CYCLES counter (run_at_rest checks it), at the same
+      // SystemC time either way.
+      const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+      wait(net_inbox().arrival_event() | local_inbox().arrival_event());
+      const auto gap =
+          static_cast<uint64_t>((sc_core::sc_time_stamp() - t0) / timing_.clock_period);
+      if (in_flight) busy_cycles_ += gap;
+      if (timing_.gate_idle_clock) {
+        gated_cycles_ += gap;
+      } else {
+        board_.run_at_rest(gap);
+        cycles_ += gap;
+      }
+      continue;
     }
-    bool out = false;
+    // A batch stops early once the board is at rest: what the quantum has left would be
+    // idle cycles, and its packets go now.
+    const uint64_t before = board_.cycles();
+    clock(timing_.quantum_cycles);
+    const uint64_t clocked = board_.cycles() - before;
+    spent += clocked;
+    if (in_flight) busy_cycles_ += clocked;
     TxPacket p;
     while (board_.pop_tx_packet(&p)) {
       const std::vector<uint64_t> w(p.words.begin(), p.words.end());
@@ -159,14 +169,6 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
       send(cfg, std::move(t));
       ++sent;
-      out = true;
-    }
-    // A board that stopped by itself (quiescent) before the frame is out is idle too.
-    idle = out ? 0 : idle + (clocked ? clocked : drain);
-    if (sent < expected && idle >= drain && board_.rx_pending() == 0 &&
-        board_.local_pending() == 0) {
-      // Nothing in flight can come out before more input arrives: gate the clock.
-      wait(net_inbox().arrival_event() | local_inbox().arrival_event());
     }
     if (spent > kFrameCycleLimit) {
       SC_REPORT_ERROR(

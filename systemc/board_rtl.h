@@ -10,8 +10,11 @@
 // is configured for (transparent padding blends exactly) and cut back on the way out.
 //
 // Accuracy costs of the quantum: new input is fed only at batch boundaries, and a batch
-// started runs to its end. When the board has had nothing to do for a drain window, its
-// clock is gated: the wrapper waits for the next arrival instead of clocking idle cycles.
+// started runs to its end, or until the board is at rest (BoardDriver::at_rest: nothing in
+// it can change before more input; the cycle that finds it moved nothing), when its packets
+// go. A board at rest is gated: the wrapper waits for the next arrival, and the board runs
+// on from then, on the same cycle as if it had been clocked meanwhile. Its model is not
+// evaluated over the gap (gate_idle_clock), or is, at rest (off: the reference, checked).
 //
 // Batches on worker threads (batch_pool.h): clock() hands the batch to the cluster's pool
 // and yields a delta, in which every other board due at this time submits its own, then
@@ -57,6 +60,9 @@ class BoardRtl final : public Board {
   void set_batch_pool(std::shared_ptr<BatchPool> pool) { pool_ = std::move(pool); }
   // Batches a worker thread clocked: a measure of the machine, not of the simulation.
   uint64_t worker_batches() const { return worker_batches_; }
+  // Cycles the clock was gated at rest (gate_idle_clock), not evaluated: cycles() +
+  // gated_cycles() is what clocking every cycle from a frame's start to its end takes.
+  uint64_t gated_cycles() const { return gated_cycles_; }
   // The co-simulation blends "over" only (front-to-back), so an untraced board is the
   // board top built with over's operators alone, cycle-exact with the full build on them
   // and faster; a traced board is the full build (the only one with tracing).
@@ -79,6 +85,7 @@ class BoardRtl final : public Board {
   BatchPool::Ticket batch_;    // the batch in flight, if any
   uint64_t batch_cycles_ = 0;  // what it clocked (written by it, read after the join)
   uint64_t worker_batches_ = 0;
+  uint64_t gated_cycles_ = 0;
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang
 };
 

@@ -28,13 +28,15 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
     if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
     if (const auto* rtl = dynamic_cast<const BoardRtl*>(b.get())) {
       r.worker_batches += rtl->worker_batches();
+      r.board_gated_cycles += rtl->gated_cycles();
     }
     r.handshake_violations += b->handshake_violations();
     r.board_busy_cycles += b->busy_cycles();
     r.board_busy_cycles_max = std::max(r.board_busy_cycles_max, b->busy_cycles());
   }
-  // Busy cycles, not cycles clocked: an rtl board also clocks drain windows and quantum
-  // padding, which the model has not, and the busiest resource is the same at both levels.
+  // Busy cycles, not cycles clocked: an rtl board clocks only some of the cycles a tile
+  // waits in it (none at rest, with its clock gated), and the busiest resource is the same
+  // at both levels.
   board_busy = r.board_busy_cycles_max * cfg.board.clock_period.to_seconds();
   for (const auto& h : top.hosts()) {
     render_busy = std::max(render_busy, h->render_busy().to_seconds());

@@ -24,6 +24,9 @@ struct ClusterResult {
   uint64_t board_busy_cycles = 0;      // summed over boards: a tile in the board, or CSR writes
   uint64_t board_busy_cycles_max = 0;  // the busiest board's (what busiest_resource uses)
   uint64_t rtl_board_cycles = 0;       // of those, clocked in the Verilated RTL
+  // rtl: cycles a board sat at rest with its clock gated, not clocked (BoardTiming::
+  // gate_idle_clock); off, board_cycles holds them
+  uint64_t board_gated_cycles = 0;
   uint64_t packets = 0, contention_waits = 0;
   uint64_t handshake_violations = 0;  // AXI-Stream and credit rules the rtl boards broke
   // Of the rtl boards' batches, those a worker thread clocked (--threads): depends on the
