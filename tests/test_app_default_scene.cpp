@@ -39,7 +39,8 @@ TEST_CASE("cluster timing, default scene: rtl and model agree on the busiest res
                        << busy(r[0]) << ", " << busy(r[1]) << ", " << busy(r[2]));
   CHECK(r[0].busiest_resource == r[2].busiest_resource);
   CHECK(r[1].busiest_resource == r[2].busiest_resource);
-  CHECK(r[0].board_busy_cycles < r[0].board_cycles);
+  // Busy cycles are some of the frames' cycles, clocked or gated at rest.
+  CHECK(r[0].board_busy_cycles < r[0].board_cycles + r[0].board_gated_cycles);
   // Cycle-exact, busy cycles are the model's within the cycle grid; at quantum 256 a
   // batch clocked while a tile is in the board counts whole (measured 4% more).
   CHECK(std::abs(busy(r[1]) - busy(r[2])) <= 0.001 * busy(r[2]));

@@ -68,10 +68,11 @@ void check_levels_agree(const PreparedScene& scene, const RenderSettings& rs, Pa
   CHECK(m.rtl_board_cycles == 0);
   // Busy cycles (a tile in the board, or CSR writes) are one measure at both levels:
   // measured worst 0.03% apart (8 nodes), as the cycle grid shifts spans by a clock; the
-  // rtl's cycles clocked also hold drain windows, which busy cycles leave out.
+  // frames' cycles (clocked, or gated at rest) also hold idle ones, which busy cycles
+  // leave out.
   CHECK(std::abs(static_cast<double>(r.board_busy_cycles) -
                  static_cast<double>(m.board_busy_cycles)) <= 0.001 * r.board_busy_cycles);
-  CHECK(r.board_busy_cycles < r.board_cycles);
+  CHECK(r.board_busy_cycles < r.board_cycles + r.board_gated_cycles);
   CHECK(r.busiest_resource == m.busiest_resource);
   for (size_t f = 0; f < e.golden.size(); ++f) {
     INFO("frame " << f << ", view yaw " << e.frames[f].view.yaw_deg << " pitch "
