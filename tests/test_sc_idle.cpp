@@ -3,8 +3,8 @@
 // Gating off, the board clocks those cycles instead, and run_at_rest checks each of them
 // changed nothing. Gating must change nothing but the cycles evaluated: each case runs the
 // same frames with gating on and off, as clusters in one SystemC simulation (lockstep), on
-// 5 and 7 nodes, chain and switched, at several quanta, and compares pixels, every frame
-// latency, every span of the timeline (each packet's time on each link, each board's
+// 5 and 7 nodes (one board traced), chain and switched, at several quanta, and compares pixels,
+// every frame latency, every span of the timeline (each packet's time on each link, each board's
 // transmissions), packet counts, simulated fps and busy cycles exactly. The driver-level
 // cases hold the rest test itself: found within a few cycles of the last word, never while
 // a tile is in the pipeline, and a gap clocked at rest or skipped gives the same packets and
@@ -72,6 +72,12 @@ void same_gated_or_not(bool switched) {
         cfg.board.quantum_cycles = q;
         cfg.board.gate_idle_clock = gate;
         cfg.board_is_rtl.assign(static_cast<size_t>(node_counts[i]), true);
+        // On 7 nodes board 2 is traced: the traced build, dumping, rests and gates alike.
+        if (node_counts[i] == 7) {
+          cfg.traces.resize(7);
+          cfg.traces[2].path = "test_sc_idle_" + std::string(switched ? "sw" : "chain") + "_" +
+                               std::to_string(jobs.size()) + ".fst";
+        }
         cfg.timeline_path = "test_sc_idle_" + std::string(switched ? "sw" : "chain") + "_" +
                             std::to_string(jobs.size()) + ".json";
         timelines.push_back(cfg.timeline_path);
@@ -182,8 +188,14 @@ TEST_CASE("idle: rtl switched on 5 and 7 nodes at quanta 1 37 256: the same gate
 
 TEST_CASE("idle: rest is found within a few cycles and never with a tile in the board",
           "[sc][idle]") {
-  BoardDriver probe(false, BoardBuild::kOver);
-  REQUIRE(probe.rest_detectable());
+  // Every build's layout is recognised (else its boards would never rest, nor be gated).
+  for (bool traced : {false, true}) {
+    for (BoardBuild build : {BoardBuild::kFull, BoardBuild::kOver}) {
+      BoardDriver probe(traced, build);
+      INFO("traced " << traced << ", build " << to_string(build));
+      CHECK(probe.rest_detectable());
+    }
+  }
   const Run skipped = run_one(5000, false);
   const Run clocked = run_one(5000, true);
   // The local tile's first word is offered and held (no partner yet): rest within a few
