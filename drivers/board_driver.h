@@ -172,6 +172,7 @@ const char* to_string(BoardBuild b);
 struct TxPacket {
   std::vector<uint32_t> words;
   uint8_t destination = 0;
+  uint64_t cycle = 0;  // cycles() during the cycle whose rising edge took its last word
 };
 
 class BoardDriver {

@@ -1,19 +1,21 @@
 #!/usr/bin/env bash
 # Formal proofs of the RTL (rtl/README.md, "Formal proofs"): yosys 0.23 reads a harness of
-# rtl/formal/ with the real modules, writes SMT-LIB2, and yosys-smtbmc proves it with z3,
-# bounded (BMC to a depth) and, where it closes, by k-induction.
+# rtl/formal/ with the real modules; engine smtbmc writes SMT-LIB2 and yosys-smtbmc proves
+# it with z3, bounded (BMC to a depth) and, where it closes, by k-induction; engine abc
+# writes an AIG and abc's dprove proves it unbounded (SAT sweeping, induction, PDR).
 #   scripts/formal.sh PROPERTY [-DNAME ...]    exit 0 = proved, 1 = failed or error
 #   scripts/formal.sh --list                   the properties
 # -D defines go to read_verilog (mutant switches of a harness, say). Environment:
-# FORMAL_MODE=bmc or induction runs one half only;
+# FORMAL_MODE=bmc or induction runs one half only (engine smtbmc);
+# FORMAL_ENGINE=abc or smtbmc overrides the property's engine;
 # SEPIA_RTL_DIR reads the RTL from another directory (a mutated copy); FORMAL_DIR keeps
-# the .smt2 files, the logs and a counterexample trace (.vcd) there.
+# the .smt2/.aig files, the logs and a counterexample trace (.vcd, smtbmc) there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 rtl=${SEPIA_RTL_DIR:-$here/rtl}
 fdir=$here/rtl/formal
 
-list="rx_overflow rx_accounting crc_detect crc_linear align_unique streams_rx streams_align streams_tx streams_blend"
+list="rx_overflow rx_accounting crc_linear crc_burst crc_rx align_unique streams_rx streams_align streams_tx streams_blend"
 if [ "${1:-}" = "--list" ]; then
   echo "$list"
   exit 0
@@ -38,6 +40,7 @@ done
 # bounded only).
 connects=()
 to_assume=()
+engine=smtbmc
 sepia_assert=0
 case $prop in
   rx_overflow | streams_rx)
@@ -45,18 +48,19 @@ case $prop in
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
               "rx_credit_pend_q u_rx.credit_pend_q" "rx_ovf_q u_rx.ovf_q")
     bmc=14 ind=4
-    if [ "$prop" = streams_rx ]; then sepia_assert=1 bmc=10 ind=0; fi ;;
+    if [ "$prop" = streams_rx ]; then sepia_assert=1 engine=abc; fi ;;
   rx_accounting)
     harness=formal_rx_account.v top=formal_rx_account files="sepia_net_rx.v sepia_crc32.v"
     connects=("rx_state_q u_rx.state_q" "rx_kind_q u_rx.kind_q" "rx_full_q u_rx.full_q"
               "rx_ovf_q u_rx.ovf_q")
     bmc=14 ind=4 ;;
-  crc_detect)
-    harness=formal_crc.v top=formal_crc files="sepia_net_rx.v sepia_crc32.v"
-    bmc=12 ind=0 ;;
-  crc_linear)
-    harness=formal_crc.v top=formal_crc_linear files="sepia_net_rx.v sepia_crc32.v"
-    bmc=1 ind=0 ;;
+  crc_linear | crc_burst)  # combinational lemmas
+    harness=formal_crc.v top=formal_$prop files="sepia_crc32.v" engine=abc
+    bmc=0 ind=0 ;;
+  crc_rx)
+    harness=formal_crc.v top=formal_crc_rx files="sepia_net_rx.v sepia_crc32.v"
+    connects=("rx_state_q u_rx.state_q" "rx_crc_q u_rx.crc_q")
+    engine=abc bmc=0 ind=0 ;;
   align_unique)
     harness=formal_align.v top=formal_align files="sepia_tile_align.v"
     bmc=12 ind=0 ;;
@@ -72,13 +76,15 @@ case $prop in
   streams_blend)
     harness=formal_streams.v top=formal_streams_blend files="sepia_blend_core.v"
     sepia_assert=1 to_assume=("u_core.u_check_in.*")
-    bmc=16 ind=0 ;;
+    engine=abc bmc=0 ind=0 ;;
   *)
     echo "formal.sh: unknown property '$prop' (one of: $list)" >&2
     exit 2 ;;
 esac
 
-for tool in yosys yosys-smtbmc z3; do
+engine=${FORMAL_ENGINE:-$engine}  # abc or smtbmc: the property's own unless told
+case $engine in abc | smtbmc) ;; *) echo "formal.sh: FORMAL_ENGINE must be abc or smtbmc" >&2; exit 2 ;; esac
+for tool in yosys yosys-smtbmc z3 yosys-abc; do
   command -v $tool >/dev/null || { echo "formal.sh: $tool not found (scripts/setup.sh)" >&2; exit 2; }
 done
 
@@ -95,12 +101,38 @@ fi
 ys="read_verilog -sv -formal ${defs[*]:-} -I$rtl $srcs; hierarchy -check -top $top; proc; flatten"
 for c in "${connects[@]}"; do ys="$ys; connect -set $c"; done
 for a in "${to_assume[@]}"; do ys="$ys; chformal -assert2assume c:$a"; done
-ys="$ys; prep -top $top; async2sync; dffunmap; write_smt2 -wires $work/$prop.smt2"
-
+ys="$ys; prep -top $top; async2sync; dffunmap"
+if [ $engine = abc ]; then
+  # Bit-blasted to an AIG (write_aiger): the assertions' failures are its bad-state
+  # outputs, the assumptions its constraints; a flip-flop with no initial value gets a free
+  # input for it (-zinit), and an x bit becomes a free input (setundef -anyseq): more
+  # behaviours, so still a proof.
+  ys="$ys; memory_map; opt -fast; setundef -anyseq; techmap; opt -fast; dffunmap; aigmap"
+  ys="$ys; opt_clean; write_aiger -zinit $work/$prop.aig"
+else
+  ys="$ys; write_smt2 -wires $work/$prop.smt2"
+fi
 t0=$(date +%s)
 if ! yosys -q -l "$work/$prop.yosys.log" -p "$ys" >/dev/null 2>&1; then
   echo "formal.sh: $prop: yosys failed ($work/$prop.yosys.log):" >&2
   grep -m3 ERROR "$work/$prop.yosys.log" >&2 || true
+  exit 1
+fi
+if [ $engine = abc ]; then
+  # abc's dprove: constraints folded in, the bad outputs ORed, then SAT sweeping
+  # (fraiging: merges the equal nodes of two copies of a CRC step, where z3 and minisat
+  # ran over 5 minutes on crc_linear's miter and crc_rx's BMC), and for a sequential
+  # design induction and PDR (IC3): an unbounded proof, no depth, no invariant needed.
+  nassert=$(head -1 "$work/$prop.aig" | cut -d' ' -f7)  # aig M I L O A B C: B bad states
+  nassume=$(head -1 "$work/$prop.aig" | cut -d' ' -f8)
+  (cd "$work" && yosys-abc -c "read_aiger $prop.aig; fold; strash; orpos; dprove") >"$work/$prop.abc.log" 2>&1 || true
+  if grep -qE 'UNSATISFIABLE|Networks are equivalent' "$work/$prop.abc.log"; then
+    echo "formal.sh: $prop: PASSED (unbounded, abc dprove; $nassert assertions, $nassume assumptions; $(( $(date +%s) - t0 )) s)"
+    exit 0
+  fi
+  echo "formal.sh: $prop: FAILED:" >&2
+  grep -E 'SATISFIABLE|Networks|UNDECIDED|rror' "$work/$prop.abc.log" | head -3 >&2
+  [ -n "${FORMAL_DIR:-}" ] && echo "  log: $work/$prop.abc.log" >&2
   exit 1
 fi
 nassert=$(grep -c '^; yosys-smt2-assert ' "$work/$prop.smt2" || true)

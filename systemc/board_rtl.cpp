@@ -57,6 +57,8 @@ void BoardRtl::clock(uint64_t max_cycles) {
   // A board at rest clocks nothing: no batch and no delta (run_frame gates it instead).
   if (max_cycles == 0 || board_.at_rest()) return;
   sync_trace_time();
+  batch_time_ = sc_core::sc_time_stamp();
+  batch_cycle_ = board_.cycles();
   batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run_to_rest(max_cycles); });
   wait(sc_core::SC_ZERO_TIME);  // the other boards due now submit theirs
   const BatchPool::Ticket t = std::move(batch_);
@@ -167,7 +169,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       for (size_t i = 0; i < n; ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
       sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
-      send(cfg, std::move(t));
+      const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;
+      send(cfg, std::move(t), TileLeft{p.cycle, batch_time_ + timing_.clock_period * edge});
       ++sent;
     }
     if (spent > kFrameCycleLimit) {

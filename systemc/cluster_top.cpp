@@ -32,6 +32,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     b.set_timeline(timeline_.get());
     b.net(*network_);
     b.net_in(network_->inbox[static_cast<size_t>(n)]);
+    if (cfg.tap) b.tap(*cfg.tap);
   }
 
   for (int n = 0; n < nodes; ++n) {

@@ -42,6 +42,7 @@ add_test(NAME waveforms.save_files_match_trace
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_waveforms.cmake)
 sepia_bad_flag(trace_frames_without_trace "--trace" --trace-frames 1:2)
 sepia_bad_flag(bad_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-frames 3:1)
+sepia_bad_flag(trace_on_mismatch_golden "--trace-on-mismatch" --fidelity golden --trace-on-mismatch)
 sepia_bad_flag(trace_board_out_of_range "--trace-boards" --trace /tmp/x.fst --trace-boards 9)
 
 # A write that fails ends the run: report.json cannot be written over a directory.
@@ -117,3 +118,9 @@ sepia_bad_flag(timeline_golden "--timeline" --timeline t.json --fidelity golden)
 sepia_bad_flag(nan_early_termination "--early-termination" --early-termination nan)
 sepia_bad_flag(zero_supersample "--supersample" --supersample 0)
 sepia_bad_flag(bad_shading "--shading" --shading maybe)
+# A mutated board for --trace-on-mismatch: sepia-sim compiled again around another board
+# model. Not in the sanitizer build (scripts/sanitize.sh): its code is sepia-sim's, which
+# that build checks, and its second compile would cost CI minutes for nothing new.
+if(NOT SEPIA_SANITIZE)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/mismatch_tests.cmake)
+endif()
