@@ -6,17 +6,25 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
 
 #include "Vsepia_board_top.h"
-#include "Vsepia_board_top___024root.h"
 #include "Vsepia_board_top_over.h"
-#include "Vsepia_board_top_over___024root.h"
 #include "Vsepia_board_top_traced.h"
 #include "Vsepia_board_top_traced___024root.h"
+// The models' roots (their whole state, for BoardDriver::at_rest). A build that stands
+// one model in for another (tests/mismatch_tests.cmake: the traced mutant for all three)
+// has only the roots of the models it has.
+#if __has_include("Vsepia_board_top___024root.h")
+#include "Vsepia_board_top___024root.h"
+#endif
+#if __has_include("Vsepia_board_top_over___024root.h")
+#include "Vsepia_board_top_over___024root.h"
+#endif
 #include "verilated_model.h"
 
 namespace sepia {
@@ -49,6 +57,14 @@ struct BoardDriver::Model {
 };
 
 namespace {
+
+// A model verilated with tracing keeps, in its root, which signals changed since the last
+// dump: the waveform writer's bookkeeping, not the design's state.
+template <class R, class = void>
+struct HasTraceActivity : std::false_type {};
+template <class R>
+struct HasTraceActivity<R, std::void_t<decltype(std::declval<R&>().__Vm_traceActivity)>>
+    : std::true_type {};
 
 template <class V, bool kTraced>
 struct ModelImpl final : BoardDriver::Model {
@@ -84,7 +100,7 @@ struct ModelImpl final : BoardDriver::Model {
   }
   size_t state_size() const override { return sizeof(*root); }
   std::pair<size_t, size_t> trace_bookkeeping() const override {
-    if constexpr (kTraced) {
+    if constexpr (HasTraceActivity<Root>::value) {
       const auto& a = root->__Vm_traceActivity;
       return {static_cast<size_t>(reinterpret_cast<const unsigned char*>(&a) - state()), sizeof(a)};
     } else {
@@ -121,7 +137,8 @@ struct ModelImpl final : BoardDriver::Model {
   }
 
   VerilatedModel<V> v;  // its own context; $stop is turned into an exception by cycle()
-  const std::remove_pointer_t<decltype(std::declval<V>().rootp)>* root = nullptr;
+  using Root = std::remove_pointer_t<decltype(std::declval<V>().rootp)>;
+  const Root* root = nullptr;
   std::unique_ptr<VerilatedFstC> fst;
 };
 
@@ -151,19 +168,25 @@ uint32_t BoardDriver::build_ops(BoardBuild b) {
 
 BoardDriver::BoardDriver(bool traced, BoardBuild build)
     : build_(build), m_(make_model(traced, build)) {
-  // Once per model class: every board of a build has the same layout.
+  // Once per model class: every board of a build has the same layout. Boards may be made
+  // on several threads (benchmarks, tests).
+  static std::mutex mu;
   static std::vector<std::pair<size_t, size_t>> found[2][2];
   static bool done[2][2] = {};
   const int b = build == BoardBuild::kOver ? 1 : 0, t = traced ? 1 : 0;
-  if (!done[t][b]) {
-    found[t][b] = free_running_state(traced, build);
-    done[t][b] = true;
+  {
+    const std::lock_guard<std::mutex> lock(mu);
+    if (!done[t][b]) {
+      found[t][b] = free_running_state(traced, build);
+      done[t][b] = true;
+    }
+    free_running_ = found[t][b];
   }
-  free_running_ = found[t][b];
   std::sort(free_running_.begin(), free_running_.end());
   // More than the counter, the read port and a temporary or two: the layout is not what
   // this was written for, so never claim rest (the board is then clocked every cycle).
-  layout_known_ = free_running_.size() <= (traced ? 5u : 4u);
+  layout_known_ = std::count_if(free_running_.begin(), free_running_.end(),
+                                [](const auto& r) { return r.second == 4; }) <= 4;
   rest_snap_.resize(m_->state_size());
   reset();
 }
@@ -462,7 +485,18 @@ std::vector<std::pair<size_t, size_t>> BoardDriver::free_running_state(bool trac
   }
   const auto tb = m->trace_bookkeeping();
   if (tb.second) r.push_back(tb);
-  return r;
+  std::sort(r.begin(), r.end());
+  // Overlapping ranges (the bookkeeping over a free-running word) merged, for the compare.
+  std::vector<std::pair<size_t, size_t>> merged;
+  for (const auto& [off, len] : r) {
+    if (!merged.empty() && off <= merged.back().first + merged.back().second) {
+      const size_t end = std::max(merged.back().first + merged.back().second, off + len);
+      merged.back().second = end - merged.back().first;
+    } else {
+      merged.emplace_back(off, len);
+    }
+  }
+  return merged;
 }
 
 BoardDriver::DriverState BoardDriver::driver_state() const {
