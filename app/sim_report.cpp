@@ -101,6 +101,7 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
     report["simulated_fps_measured"] = r.simulated_fps_measured;
     report["board_busy_cycles"] = r.board_busy_cycles;
     report["board_busy_cycles_max"] = r.board_busy_cycles_max;
+    report["board_gated_cycles"] = r.board_gated_cycles;
     report["busiest_resource"] = r.busiest_resource;
     report["tick_bound"] = r.tick_bound;
     report["link_utilization_max"] = r.link_utilization_max;
