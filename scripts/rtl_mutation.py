@@ -95,6 +95,22 @@ EQUIVALENT = [
     # What the divider is loaded with when it is not needed: its quotient is read only for
     # a saturating pixel below the cap (r_sat && !res), the load condition itself.
     ("sepia_blend_core.v", ": {DivW{1'b0}}, r_sa, 1);", "1'b0", "1'b1"),
+    # big = N >= M*sa caps the pixel at M. At N == M*sa exactly, `>` leaves it to the
+    # divider, whose every step then finds 2N >= N: the quotient is all ones, M as well.
+    ("sepia_blend_core.v", "res_d[PixW+k] = num >= {1'b0, r_div};", ">=", ">"),
+    # A divider step sets quotient bit Width - st for st in 1..Width-1, never bit 0 (only
+    # div_last does), and the load has it clear: bit 0 of a step's output is always 0.
+    ("sepia_blend_core.v", "div_step = {t >= d ? r : t[ProdW-1:0], p[Width-1:0] | qb};",
+     "{t >= d ? r : t[ProdW-1:0], p[Width-1:0] | qb}",
+     "({t >= d ? r : t[ProdW-1:0], p[Width-1:0] | qb}) & ~1'b1"),
+    # The aligner's default dst reaches the core only with op src (every state that blends
+    # sets bl_dst_o): src multiplies dst by 0, so its value never shows.
+    ("sepia_tile_align.v", "bl_dst_o        = {PixW{1'b0}};", "1'b0", "1'b1"),
+    # Undetectable at the width the board is verilated (8 bits, PixW = 32): the header
+    # word's bits above 32 are zero by construction there; at 12 and 16 bits this check
+    # matters and a 12/16-bit receiver model would kill the mutant (not built yet).
+    ("sepia_net_rx.v", "wire             w_hi_zero = (rx_tdata_i >> 32) == {PixW{1'b0}};",
+     "(rx_tdata_i >> 32) == {PixW{1'b0}}", "((rx_tdata_i >> 32) == {PixW{1'b0}}) | 1'b1"),
 ]
 RTL_LIB = "rtl/CMakeFiles/sepia_rtl.dir"
 
