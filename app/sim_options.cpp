@@ -244,8 +244,8 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 30));
   app.add_option("--threads", opts.threads,
                  "Threads that clock the rtl boards between synchronisations, SystemC's "
-                 "included (1: SystemC's alone; 0: one a hardware thread). Results are the "
-                 "same for every count")
+                 "included (1, the default: SystemC's alone; 0: one a hardware thread). "
+                 "Results are the same for every count")
       ->check(CLI::Range(0, 256));
   app.set_config("--config", "",
                  "Read options from a TOML or INI file (report.json's 'config' is one: any "

@@ -45,7 +45,10 @@ struct SimOptions {
   std::vector<int> rtl_boards;  // boards at rtl whatever the default
   Topology topology = Topology::Switched;
   uint64_t quantum_cycles = 256;
-  int threads = 0;  // clocking the rtl boards, SystemC's included; 0: one a hardware thread
+  // Clocking the rtl boards, SystemC's included; 0: one a hardware thread. 1 by default:
+  // with idle boards gated, batches are short and a worker's handoff costs more than it
+  // saves (README, "Simulation speed").
+  int threads = 1;
   double frame_hz = 30.0;
   bool quiet = false;
   std::string trace_path;  // FST file; empty: no waveforms

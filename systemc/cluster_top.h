@@ -32,7 +32,7 @@ struct ClusterConfig {
   std::vector<std::string> board_models;
   // Threads that clock the rtl boards' batches, SystemC's included (batch_pool.h): 0 one a
   // hardware thread, 1 none besides SystemC's. Results are the same for every count.
-  int threads = 0;
+  int threads = 1;  // rtl boards' batch clocking threads, SystemC's included; 0: hardware's
   std::string board_model(int node) const;  // the one node `node` gets
   // Write the run's busy intervals to this Chrome trace-event file (timeline.h); empty: none.
   std::string timeline_path;
