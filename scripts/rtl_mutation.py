@@ -384,6 +384,7 @@ class Scratch:
     def rebuild(self, models):
         """Rebuilds those models' objects from the current sources and re-archives."""
         objs = sorted({o for p in models for o in self.objects[p]})
+        started = time.time()
         rc, out = run(["make", "-j", str(self.jobs), "-f", self.build_make, *objs], self.bdir)
         if rc != 0:
             return False, out
@@ -393,6 +394,12 @@ class Scratch:
             vdir = os.path.join(self.bdir, RTL_LIB, f"{p}.dir")
             have = {f for f in os.listdir(vdir) if f.endswith(".cpp")}
             known = {os.path.basename(o)[:-2] for o in self.objects[p]}
+            # A file an earlier mutant's verilator run wrote (a constant pool, say) stays
+            # behind: older than this rebuild, it is stale, not this mutant's; removed.
+            for f in sorted(have - known):
+                if os.path.getmtime(os.path.join(vdir, f)) < started:
+                    os.remove(os.path.join(vdir, f))
+                    have.discard(f)
             if have - known:
                 return False, f"verilator wrote files the build does not know: {have - known}"
         rc, out = run(f"rm -f libsepia_rtl.a && sh {RTL_LIB.split('/', 1)[1]}/link.txt",
