@@ -47,11 +47,11 @@ PlannedFrames plan_frames(std::vector<FrameScene> scenes, bool daisy_chain) {
   return p;
 }
 
-NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples) {
+NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t empty) {
   int x_lo = sbp.width, y_lo = sbp.height, x_hi = -1, y_hi = -1;
   for (int y = 0; y < sbp.height; ++y) {
     for (int x = 0; x < sbp.width; ++x) {
-      if (sbp.at(x, y) == 0) continue;
+      if (sbp.at(x, y) == empty) continue;
       x_lo = std::min(x_lo, x);
       x_hi = std::max(x_hi, x);
       y_lo = std::min(y_lo, y);

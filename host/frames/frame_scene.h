@@ -22,8 +22,9 @@ struct PlannedFrames {
 };
 PlannedFrames plan_frames(std::vector<FrameScene> scenes, bool daisy_chain);
 
-// A node's full-SBP render cropped to the bounding box of its non-transparent pixels:
-// tiles outside it are neither sent nor blended (the scene's touched region).
-NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples);
+// A node's full-SBP render cropped to the bounding box of its pixels other than `empty`
+// (transparent; for MINIP, min's identity): tiles outside it are neither sent nor blended
+// (the scene's touched region).
+NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t empty = 0);
 
 }  // namespace sepia

@@ -1,35 +1,7 @@
 #include "volume_frames.h"
 
-#include <algorithm>
 
 namespace sepia {
-namespace {
-
-// crop_to_content (frame_scene.h) with another empty pixel: the bounding box of the pixels
-// that differ from `empty`.
-NodeBasePlane crop_to_differing(const ImageRgba8& sbp, uint64_t samples, uint32_t empty) {
-  if (empty == 0) return crop_to_content(sbp, samples);
-  int x_lo = sbp.width, y_lo = sbp.height, x_hi = -1, y_hi = -1;
-  for (int y = 0; y < sbp.height; ++y)
-    for (int x = 0; x < sbp.width; ++x) {
-      if (sbp.at(x, y) == empty) continue;
-      x_lo = std::min(x_lo, x);
-      x_hi = std::max(x_hi, x);
-      y_lo = std::min(y_lo, y);
-      y_hi = std::max(y_hi, y);
-    }
-  NodeBasePlane bp;
-  bp.samples = samples;
-  if (x_hi < 0) return bp;
-  bp.x0 = x_lo;
-  bp.y0 = y_lo;
-  bp.img = ImageRgba8(x_hi - x_lo + 1, y_hi - y_lo + 1);
-  for (int y = y_lo; y <= y_hi; ++y)
-    for (int x = x_lo; x <= x_hi; ++x) bp.img.at(x - x_lo, y - y_lo) = sbp.at(x, y);
-  return bp;
-}
-
-}  // namespace
 
 ViewParams orbit_view(const OrbitSpec& orbit, int f) {
   ViewParams v = orbit.first_view;
@@ -52,7 +24,7 @@ VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& p,
     const glm::ivec3 size = p.boxes[n].hi - p.boxes[n].lo;
     const uint64_t samples =
         static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample);
-    vf.scene.nodes.push_back(crop_to_differing(sbps[n], samples, composite_identity(rs.composite)));
+    vf.scene.nodes.push_back(crop_to_content(sbps[n], samples, composite_identity(rs.composite)));
   }
   vf.scene.order = visibility_order(p, vf.geometry);
   return vf;
