@@ -17,30 +17,12 @@
 
 #include "board_driver.h"
 #include "cluster_run.h"
+#include "sc_small_orbit.h"
 #include "sepia_packet.h"
-#include "volume_frames.h"
 
 using namespace sepia;
 
 namespace {
-
-PlannedFrames make(int nodes, bool switched) {
-  static const PreparedScene scene = [] {
-    RenderSettings rs;
-    rs.image_width = rs.image_height = 80;
-    return prepare_builtin_scene("phantom", 32, rs);
-  }();
-  RenderSettings rs;
-  rs.image_width = rs.image_height = 80;
-  rs.threads = 1;
-  // A chain needs a monotone visibility order: slabs. Two frames, the orbit between them.
-  const PartitionSpec part{switched ? PartitionKind::Bricks : PartitionKind::Slabs, nodes};
-  std::vector<FrameScene> scenes;
-  for (auto& vf : render_volume_frames(scene, {ViewParams{25.0, 15.0}, 35.0, 2}, part, rs, 16)) {
-    scenes.push_back(std::move(vf.scene));
-  }
-  return plan_frames(std::move(scenes), !switched);
-}
 
 // The timeline's events, sorted, with the cluster's name (which differs between the
 // clusters of one lockstep run) taken out.
@@ -61,7 +43,7 @@ void same_gated_or_not(bool switched) {
   const std::vector<int> node_counts = {5, 7};
   const std::vector<uint64_t> quanta = {1, 37, 256};
   std::vector<PlannedFrames> planned;
-  for (int n : node_counts) planned.push_back(make(n, switched));
+  for (int n : node_counts) planned.push_back(small_orbit(n, switched));
   std::vector<ClusterJob> jobs;
   std::vector<std::string> timelines;
   for (size_t i = 0; i < node_counts.size(); ++i) {

@@ -6,31 +6,13 @@
 #include <catch2/catch.hpp>
 
 #include "cluster_run.h"
-#include "volume_frames.h"
+#include "sc_small_orbit.h"
 
 using namespace sepia;
 
 namespace {
 
 constexpr int kThreadCounts[] = {1, 2, 3};
-
-PlannedFrames make(int nodes, bool switched) {
-  static const PreparedScene scene = [] {
-    RenderSettings rs;
-    rs.image_width = rs.image_height = 80;
-    return prepare_builtin_scene("phantom", 32, rs);
-  }();
-  RenderSettings rs;
-  rs.image_width = rs.image_height = 80;
-  rs.threads = 1;
-  // A chain needs a monotone visibility order: slabs. Two frames, the orbit between them.
-  const PartitionSpec part{switched ? PartitionKind::Bricks : PartitionKind::Slabs, nodes};
-  std::vector<FrameScene> scenes;
-  for (auto& vf : render_volume_frames(scene, {ViewParams{25.0, 15.0}, 35.0, 2}, part, rs, 16)) {
-    scenes.push_back(std::move(vf.scene));
-  }
-  return plan_frames(std::move(scenes), !switched);
-}
 
 void check_same(const ClusterResult& a, const ClusterResult& b) {
   REQUIRE(a.sbps.size() == b.sbps.size());
@@ -55,7 +37,7 @@ void check_same(const ClusterResult& a, const ClusterResult& b) {
 void same_at_every_count(bool switched, bool rtl) {
   const std::vector<int> node_counts = {5, 7};
   std::vector<PlannedFrames> planned;
-  for (int n : node_counts) planned.push_back(make(n, switched));
+  for (int n : node_counts) planned.push_back(small_orbit(n, switched));
   std::vector<ClusterJob> jobs;
   for (size_t i = 0; i < node_counts.size(); ++i) {
     for (int threads : kThreadCounts) {
