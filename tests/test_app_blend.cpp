@@ -98,6 +98,18 @@ ImageRgba8 reference(const std::vector<ImageRgba8>& layers, const PipelinePlan& 
   return acc;
 }
 
+// sepia-sim's options for --scene layers --blend op on this test's cluster.
+SimOptions layers_options(BlendOp op, Topology topology) {
+  SimOptions opt;
+  opt.scene = "layers";
+  opt.nodes = kNodes;
+  opt.width = opt.height = kSize;
+  opt.tile_size = kTile;
+  opt.blend_op = op;
+  opt.topology = topology;
+  return opt;
+}
+
 struct Run {
   std::vector<FrameScene> scenes;
   std::vector<PipelinePlan> plans;
@@ -108,14 +120,7 @@ struct Run {
 // order reversed (node 4 in front) and planned for a daisy chain, which then streams
 // back to front with the local BP in front.
 Run make_run(BlendOp op, bool reversed) {
-  SimOptions opt;
-  opt.scene = "layers";
-  opt.nodes = kNodes;
-  opt.width = opt.height = kSize;
-  opt.tile_size = kTile;
-  opt.blend_op = op;
-  opt.topology = reversed ? Topology::Chain : Topology::Switched;
-  const RunScene rs(opt);
+  const RunScene rs(layers_options(op, reversed ? Topology::Chain : Topology::Switched));
   Run r;
   for (int f = 0; f < kFrames; ++f) {
     const ClusterFramePtr cf = rs.make_frame(f);
@@ -313,14 +318,7 @@ TEST_CASE("mip and minip: the SBP does not depend on the order of the chain", "[
   std::vector<Perm> perms;
   std::mt19937 rng(5);
   for (const BlendOp op : {BlendOp::kMax, BlendOp::kMin}) {
-    SimOptions opt;
-    opt.scene = "layers";
-    opt.nodes = kNodes;
-    opt.width = opt.height = kSize;
-    opt.tile_size = kTile;
-    opt.blend_op = op;
-    opt.topology = Topology::Chain;
-    const RunScene rs(opt);
+    const RunScene rs(layers_options(op, Topology::Chain));
     for (int variant = 0; variant < 5; ++variant) {
       Perm p{op, {}, {}};
       for (int f = 0; f < kFrames; ++f) {
