@@ -1,3 +1,5 @@
+# Helpers of the trace checks (check_trace_time, check_waveforms, check_mismatch).
+
 # trace_times(FST PREFIX) sets PREFIX_first and PREFIX_last (the first and last timestamp
 # of the trace, in ps) and PREFIX_count (how many timestamps it has), through fst2vcd
 # (Debian's gtkwave package). Stops the test unless the trace's time unit is 1 ps.
@@ -37,4 +39,23 @@ function(ms_to_ps text var)
   string(REGEX REPLACE "^0+([0-9])" "\\1" frac ${frac})  # not octal to math()
   math(EXPR ps "${whole} * 1000000000 + ${frac} + 1")
   set(${var} ${ps} PARENT_SCOPE)
+endfunction()
+
+# per_run_save(SAVE FST PRINTED VAR): a per-run GTKWave save file sepia-sim wrote exists,
+# the run printed the gtkwave command that opens it, and it names FST as its dump file;
+# sets VAR to its text.
+function(per_run_save save fst printed var)
+  if(NOT EXISTS ${save})
+    message(FATAL_ERROR "no per-run save file ${save}")
+  endif()
+  string(FIND "${printed}" "    gtkwave ${save}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "sepia-sim did not print the command to open ${save}")
+  endif()
+  file(READ ${save} text)
+  string(FIND "${text}" "\n[dumpfile] \"${fst}\"\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${save} does not name ${fst} as its dump file")
+  endif()
+  set(${var} "${text}" PARENT_SCOPE)
 endfunction()
