@@ -23,22 +23,22 @@ const char* group_name(Timeline::Group g) {
 
 double us(const sc_core::sc_time& t) { return t.to_seconds() * 1e6; }
 
+// A metadata ("M") event naming or ordering a process (tid < 0) or a track.
+std::string metadata(const char* name, int pid, int tid, nlohmann::json args) {
+  nlohmann::json e{{"ph", "M"}, {"name", name}, {"pid", pid}, {"args", std::move(args)}};
+  if (tid >= 0) e["tid"] = tid;
+  return e.dump();
+}
+
 }  // namespace
 
 Timeline::Timeline(const std::string& path) : path_(path), out_(path) {
   if (!out_) throw std::runtime_error("cannot write timeline " + path);
   out_ << "[";
   for (const Group g : {kHosts, kBoards, kLinks, kDisplay}) {
-    event(nlohmann::json{{"ph", "M"},
-                         {"name", "process_name"},
-                         {"pid", static_cast<int>(g)},
-                         {"args", {{"name", group_name(g)}}}}
-              .dump());
-    event(nlohmann::json{{"ph", "M"},
-                         {"name", "process_sort_index"},
-                         {"pid", static_cast<int>(g)},
-                         {"args", {{"sort_index", static_cast<int>(g)}}}}
-              .dump());
+    const int pid = static_cast<int>(g);
+    event(metadata("process_name", pid, -1, {{"name", group_name(g)}}));
+    event(metadata("process_sort_index", pid, -1, {{"sort_index", pid}}));
   }
 }
 
@@ -59,18 +59,8 @@ int Timeline::track(Group group, const std::string& name) {
   const int id = static_cast<int>(tracks_.size()) + 1;
   tracks_.emplace(key, id);
   group_of_[id] = static_cast<int>(group);
-  event(nlohmann::json{{"ph", "M"},
-                       {"name", "thread_name"},
-                       {"pid", static_cast<int>(group)},
-                       {"tid", id},
-                       {"args", {{"name", name}}}}
-            .dump());
-  event(nlohmann::json{{"ph", "M"},
-                       {"name", "thread_sort_index"},
-                       {"pid", static_cast<int>(group)},
-                       {"tid", id},
-                       {"args", {{"sort_index", id}}}}
-            .dump());
+  event(metadata("thread_name", static_cast<int>(group), id, {{"name", name}}));
+  event(metadata("thread_sort_index", static_cast<int>(group), id, {{"sort_index", id}}));
   return id;
 }
 
