@@ -36,6 +36,7 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
   sepia::ClusterConfig cfg;
   cfg.network.switched = opt.topology == sepia::Topology::Switched;
   cfg.board.quantum_cycles = opt.quantum_cycles;
+  cfg.board.set_channel_bits(opt.channel_bits);
   cfg.threads = opt.threads;
   cfg.board_ops = sepia::board_ops(opt.blend_op);
   cfg.host.frame_period = sc_core::sc_time(1.0 / opt.frame_hz, sc_core::SC_SEC);
@@ -99,8 +100,13 @@ int main(int argc, char** argv) {
       const auto b0 = std::chrono::steady_clock::now();
       for (int f = 0; f < opt.frames; ++f) {
         const sepia::ClusterFramePtr cf = frames.frame(f);
-        display.frame_done(*cf, sepia::golden_board_pipeline(cf->scene, cf->plan),
-                           sc_core::SC_ZERO_TIME);
+        if (cf->scene.channel_bits == 8) {
+          display.frame_done(*cf, sepia::golden_board_pipeline(cf->scene, cf->plan),
+                             sc_core::SC_ZERO_TIME);
+        } else {
+          display.frame_done_wide(*cf, sepia::golden_board_pipeline_wide(cf->scene, cf->plan),
+                                  sc_core::SC_ZERO_TIME);
+        }
       }
       r.sim_wall_seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();

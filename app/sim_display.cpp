@@ -28,13 +28,7 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
       total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
   } timer{t0, d_.wall_seconds};
-  namespace fs = std::filesystem;
   const int f = cf.scene.frame;
-  auto out_path = [&](const char* stem) {
-    char name[40];
-    std::snprintf(name, sizeof name, "%s_%04d.png", stem, f);
-    return (fs::path(opt_.out_dir) / name).string();
-  };
   const auto g0 = std::chrono::steady_clock::now();
   const ImageRgba8 golden = golden_compose_sbp(cf.scene, cf.plan);
   d_.golden_wall_seconds +=
@@ -47,6 +41,46 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
     std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
   }
   locator_.forget(f);  // a frame's tiles are kept only until it is checked
+  show(cf, sbp);
+}
+
+void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp,
+                                   const sc_core::sc_time&) {
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Timer {  // the display's time, however frame_done_wide returns
+    std::chrono::steady_clock::time_point t0;
+    double& total;
+    ~Timer() {
+      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } timer{t0, d_.wall_seconds};
+  const int f = cf.scene.frame;
+  const auto g0 = std::chrono::steady_clock::now();
+  const ImageWide golden = golden_compose_sbp_wide(cf.scene, cf.plan);
+  d_.golden_wall_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+  const bool same = sbp.bits == golden.bits && sbp.px == golden.px;
+  d_.bitexact = d_.bitexact && same;
+  if (!same) {
+    // The board-by-board locator is 8-bit; at a wider width the first pixel that differs.
+    size_t p = 0;
+    while (p < golden.px.size() && p < sbp.px.size() && sbp.px[p] == golden.px[p]) ++p;
+    std::cerr << "sepia-sim: frame " << f << " differs from the golden model at "
+              << cf.scene.channel_bits << " bits, first at SBP pixel (" << p % golden.width
+              << ", " << p / golden.width << ")\n";
+  }
+  locator_.forget(f);
+  show(cf, to_rgba8(sbp));
+}
+
+void FrameDisplay::show(const ClusterFrame& cf, const ImageRgba8& sbp) {
+  namespace fs = std::filesystem;
+  const int f = cf.scene.frame;
+  auto out_path = [&](const char* stem) {
+    char name[40];
+    std::snprintf(name, sizeof name, "%s_%04d.png", stem, f);
+    return (fs::path(opt_.out_dir) / name).string();
+  };
   d_.active_tiles.push_back(static_cast<int>(cf.active->size()));
   const bool save = f >= opt_.save_first && f <= opt_.save_last;
   if (!scene_.is_volume()) {  // 'layers': the SBP is the image

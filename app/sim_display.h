@@ -33,6 +33,10 @@ class FrameDisplay final : public FrameSink {
   // Throws if a PNG cannot be written; names a frame that differs on stderr, and for the
   // first such frame where it first went wrong (the board, tile, pixel and cycle).
   void frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time& done) override;
+  // --channel-bits 12|16: checked against golden at the width, then shown (warped, PNG,
+  // reference) as its 8-bit rounding.
+  void frame_done_wide(const ClusterFrame& cf, ImageWide sbp,
+                       const sc_core::sc_time& done) override;
   const DisplayResult& result() const { return d_; }
   // Bind to every board's tap (ClusterConfig::tap): their tiles, for locating a mismatch.
   tile_tap_if& tap() { return locator_; }
@@ -42,6 +46,8 @@ class FrameDisplay final : public FrameSink {
   const RunScene& scene_;
   DisplayResult d_;
   MismatchLocator locator_;
+  // The 8-bit part of a frame's handling: the image, its PNG and the reference.
+  void show(const ClusterFrame& cf, const ImageRgba8& sbp);
 };
 
 }  // namespace sepia

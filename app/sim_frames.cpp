@@ -19,6 +19,7 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   rs_.shading = opt.shading;
   rs_.supersample = opt.supersample;
   rs_.empty_space_skipping = opt.skip;
+  rs_.channel_bits = opt.channel_bits;
   if (opt.blend_op == golden::BlendOp::kMax) rs_.composite = Composite::Mip;
   // The volume is classified once, with --tf's table or the volume's own.
   const bool builtin = opt.volume_path.empty();
@@ -74,10 +75,15 @@ ClusterFramePtr RunScene::make_frame(int f) const {
 void widen_to_full_sbp(FrameScene& s) {
   for (auto& bp : s.nodes) {
     ImageRgba8 full(s.grid.width, s.grid.height, 0);
+    std::vector<uint64_t> wide(bp.wide.empty() ? 0 : full.px.size(), 0);
     for (int y = 0; y < bp.img.height; ++y) {
-      for (int x = 0; x < bp.img.width; ++x) full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
+      for (int x = 0; x < bp.img.width; ++x) {
+        full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
+        if (!wide.empty()) wide[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] = bp_pixel(bp, x, y);
+      }
     }
     bp.img = std::move(full);
+    bp.wide = std::move(wide);
     bp.x0 = bp.y0 = 0;
   }
 }

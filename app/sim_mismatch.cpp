@@ -64,9 +64,9 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
     for (const auto& [id, want] : acc) {       // ascending: the order the board sends them
       const auto t = board_it->second.find(id);
       if (t == board_it->second.end()) continue;
-      const std::vector<uint32_t>& got = t->second->tile->px;
+      const std::vector<uint64_t>& got = t->second->tile->px;
       for (size_t i = 0; i < want.size(); ++i) {
-        const uint32_t actual = i < got.size() ? got[i] : 0;
+        const uint32_t actual = i < got.size() ? static_cast<uint32_t>(got[i]) : 0;
         if (actual == want[i]) continue;
         at_pixel(id, i);
         m.board = s.node;

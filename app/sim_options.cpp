@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "board_driver.h"
+#include "channel_bits_auto.h"
 #include "golden_sbp.h"
 
 namespace sepia {
@@ -202,6 +203,14 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "reverses, min) send every SBP tile, as --full-sbp. Volumes: over only for now; "
                  "depth needs depth words, which packets do not carry")
       ->check(CLI::IsMember(blend_names));
+  app.add_option("--channel-bits", opts.channel_bits_arg,
+                 "The boards' channel width: 8, 12 or 16 bits (the renderer's base planes are "
+                 "quantized to it, packets carry 4 x that many bits a pixel, the rtl boards are "
+                 "the board top built at it, the display checks against golden at it); auto: "
+                 "the cheapest width that keeps 40 dB at --nodes pipeline stages, from chart 2's "
+                 "measured table (report.json says which and why). Above 8: volumes only, the "
+                 "float renderer, untraced boards")
+      ->check(CLI::IsMember({"8", "12", "16", "auto"}));
   app.add_option("--rtl-boards", opts.rtl_boards,
                  "Boards (comma-separated ids) simulated at rtl whatever --fidelity says")
       ->delimiter(',')
@@ -297,6 +306,24 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     err = "--blend " + opts.blend +
           ": a volume is rendered front to back with over, or with mip; other operators need "
           "--scene layers";
+  }
+  if (opts.channel_bits_arg == "auto") {
+    const ChannelBitsChoice c = auto_channel_bits(opts.nodes);
+    opts.channel_bits = c.bits;
+    opts.channel_bits_reason = c.reason;
+  } else {
+    opts.channel_bits = static_cast<unsigned>(std::stoi(opts.channel_bits_arg));
+  }
+  if (err.empty() && opts.channel_bits != 8) {
+    const std::string w = "--channel-bits " + std::to_string(opts.channel_bits);
+    if (!volume) {
+      err = w + ": the layers scene is 8-bit (pixman's reference); use a volume";
+    } else if (opts.render_mode != RenderMode::Float) {
+      err = w + ": base planes wider than 8 bits come from the float renderer (--render-mode "
+                "float)";
+    } else if (!opts.trace_path.empty() || opts.trace_on_mismatch) {
+      err = w + ": only the 8-bit board top is built with tracing (--trace, --trace-on-mismatch)";
+    }
   }
   if (err.empty() && !trace_frames.empty() &&
       (!parse_int_pair(trace_frames, ':', opts.trace_first, opts.trace_last) ||

@@ -42,6 +42,12 @@ struct SimOptions {
   // golden::BlendOp name) and the operator it is.
   std::string blend = "over";
   golden::BlendOp blend_op = golden::BlendOp::kOver;
+  // The boards' channel width (--channel-bits 8|12|16|auto), resolved: auto picks the
+  // cheapest width that keeps 40 dB at the run's pipeline depth (channel_bits_auto.h),
+  // and channel_bits_reason says why (empty unless auto).
+  std::string channel_bits_arg = "8";
+  unsigned channel_bits = 8;
+  std::string channel_bits_reason;
   std::vector<int> rtl_boards;  // boards at rtl whatever the default
   Topology topology = Topology::Switched;
   uint64_t quantum_cycles = 256;

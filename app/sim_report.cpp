@@ -19,7 +19,7 @@ nlohmann::json measure_simulation_speed(const SimOptions& opt, const ClusterResu
   // A bounded sample, whatever the run's length: 2^18 cycles, 3 times each, of the build
   // the run's (untraced) rtl boards use.
   constexpr uint64_t kCycles = uint64_t{1} << 18;
-  const BoardBuild build = BoardRtl::untraced_build(board_ops(opt.blend_op));
+  const BoardBuild build = BoardRtl::untraced_build(board_ops(opt.blend_op), opt.channel_bits);
   const double cosim = r.rtl_board_cycles / r.sim_wall_seconds;
   const double loop = plain_loop_cycles_per_second(
       kCycles, static_cast<unsigned>(opt.tile_size * opt.tile_size), 3, build);
@@ -69,6 +69,8 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["full_sbp"] = sends_full_sbp(opt);  // --full-sbp, or forced by --blend
   report["blend"] = opt.blend;
   report["blend_op"] = golden::blend_op_name(opt.blend_op);
+  report["channel_bits"] = opt.channel_bits;
+  if (!opt.channel_bits_reason.empty()) report["channel_bits_reason"] = opt.channel_bits_reason;
   report["trace_paths"] = trace_paths;
   report["timeline_path"] =
       opt.timeline_path.empty() ? nlohmann::json() : nlohmann::json(opt.timeline_path);

@@ -16,6 +16,8 @@
 #include "Vsepia_board_top_over.h"
 #include "Vsepia_board_top_traced.h"
 #include "Vsepia_board_top_traced___024root.h"
+#include "Vsepia_board_top_w12.h"
+#include "Vsepia_board_top_w16.h"
 // The models' roots (their whole state, for BoardDriver::at_rest). A build that stands
 // one model in for another (tests/mismatch_tests.cmake: the traced mutant for all three)
 // has only the roots of the models it has.
@@ -24,6 +26,12 @@
 #endif
 #if __has_include("Vsepia_board_top_over___024root.h")
 #include "Vsepia_board_top_over___024root.h"
+#endif
+#if __has_include("Vsepia_board_top_w12___024root.h")
+#include "Vsepia_board_top_w12___024root.h"
+#endif
+#if __has_include("Vsepia_board_top_w16___024root.h")
+#include "Vsepia_board_top_w16___024root.h"
 #endif
 #include "verilated_model.h"
 
@@ -52,7 +60,24 @@ struct BoardDriver::Model {
 
   uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;
   uint8_t *tx_tvalid, *tx_tready, *tx_tlast, *tx_credit, *loc_valid, *loc_ready, *frame_done;
-  uint32_t *csr_wdata, *csr_rdata, *rx_tdata, *tx_tdata, *loc_data;
+  uint32_t *csr_wdata, *csr_rdata;
+  // A pixel-wide port (4 x the channel width): 32 bits at 8-bit channels, Verilator's
+  // 64-bit QData at 12 and 16.
+  struct Word {
+    uint32_t* p32 = nullptr;
+    uint64_t* p64 = nullptr;
+    void bind(uint32_t* p) { p32 = p; }
+    void bind(uint64_t* p) { p64 = p; }
+    uint64_t get() const { return p64 ? *p64 : *p32; }
+    void set(uint64_t v) {
+      if (p64) {
+        *p64 = v;
+      } else {
+        *p32 = static_cast<uint32_t>(v);
+      }
+    }
+  };
+  Word rx_tdata, tx_tdata, loc_data;
   uint16_t* loc_tile;
 };
 
@@ -77,17 +102,17 @@ struct ModelImpl final : BoardDriver::Model {
     csr_rdata = &v->csr_rdata_o;
     rx_tvalid = &v->net_rx_tvalid_i;
     rx_tready = &v->net_rx_tready_o;
-    rx_tdata = &v->net_rx_tdata_i;
+    rx_tdata.bind(&v->net_rx_tdata_i);
     rx_tlast = &v->net_rx_tlast_i;
     rx_credit = &v->net_rx_credit_o;
     tx_tvalid = &v->net_tx_tvalid_o;
     tx_tready = &v->net_tx_tready_i;
-    tx_tdata = &v->net_tx_tdata_o;
+    tx_tdata.bind(&v->net_tx_tdata_o);
     tx_tlast = &v->net_tx_tlast_o;
     tx_credit = &v->net_tx_credit_i;
     loc_valid = &v->loc_valid_i;
     loc_ready = &v->loc_ready_o;
-    loc_data = &v->loc_data_i;
+    loc_data.bind(&v->loc_data_i);
     loc_tile = &v->loc_tile_i;
     frame_done = &v->frame_done_o;
     root = v->rootp;
@@ -144,9 +169,21 @@ struct ModelImpl final : BoardDriver::Model {
 
 }  // namespace
 
+const char* to_string(BoardBuild b) { return b == BoardBuild::kOver ? "over" : "full"; }
+
 namespace {
 
-std::unique_ptr<BoardDriver::Model> make_model(bool traced, BoardBuild build) {
+std::unique_ptr<BoardDriver::Model> make_model(bool traced, BoardBuild build, unsigned width) {
+  if (width != 8) {
+    // 12 and 16 bits: one build each, untraced with every operator (rtl/CMakeLists.txt).
+    if (traced || build != BoardBuild::kFull || (width != 12 && width != 16)) {
+      throw std::invalid_argument("BoardDriver: no " + std::string(traced ? "traced " : "") +
+                                  to_string(build) + " board build at " + std::to_string(width) +
+                                  "-bit channels (12 and 16 bits: untraced, full only)");
+    }
+    if (width == 12) return std::make_unique<ModelImpl<Vsepia_board_top_w12, false>>();
+    return std::make_unique<ModelImpl<Vsepia_board_top_w16, false>>();
+  }
   if (traced) return std::make_unique<ModelImpl<Vsepia_board_top_traced, true>>();
   if (build == BoardBuild::kOver)
     return std::make_unique<ModelImpl<Vsepia_board_top_over, false>>();
@@ -154,8 +191,6 @@ std::unique_ptr<BoardDriver::Model> make_model(bool traced, BoardBuild build) {
 }
 
 }  // namespace
-
-const char* to_string(BoardBuild b) { return b == BoardBuild::kOver ? "over" : "full"; }
 
 uint32_t BoardDriver::build_ops(BoardBuild b) {
   using golden::BlendOp;
@@ -166,21 +201,22 @@ uint32_t BoardDriver::build_ops(BoardBuild b) {
   return (1u << golden::kBlendOpCount) - 1;
 }
 
-BoardDriver::BoardDriver(bool traced, BoardBuild build)
-    : build_(build), m_(make_model(traced, build)) {
+BoardDriver::BoardDriver(bool traced, BoardBuild build, unsigned width)
+    : build_(build), width_(width), m_(make_model(traced, build, width)) {
   // Once per model class: every board of a build has the same layout. Boards may be made
   // on several threads (benchmarks, tests).
   static std::mutex mu;
-  static std::vector<std::pair<size_t, size_t>> found[2][2];
-  static bool done[2][2] = {};
+  static std::vector<std::pair<size_t, size_t>> found[3][2][2];
+  static bool done[3][2][2] = {};
   const int b = build == BoardBuild::kOver ? 1 : 0, t = traced ? 1 : 0;
+  const int w = width == 8 ? 0 : width == 12 ? 1 : 2;
   {
     const std::lock_guard<std::mutex> lock(mu);
-    if (!done[t][b]) {
-      found[t][b] = free_running_state(traced, build);
-      done[t][b] = true;
+    if (!done[w][t][b]) {
+      found[w][t][b] = free_running_state(traced, build, width);
+      done[w][t][b] = true;
     }
-    free_running_ = found[t][b];
+    free_running_ = found[w][t][b];
   }
   std::sort(free_running_.begin(), free_running_.end());
   // More than the counter, the read port and a temporary or two: the layout is not what
@@ -192,7 +228,7 @@ BoardDriver::BoardDriver(bool traced, BoardBuild build)
 }
 
 double BoardDriver::bare_cycles_per_second(BoardBuild b, uint64_t cycles) {
-  const std::unique_ptr<Model> m = make_model(false, b);
+  const std::unique_ptr<Model> m = make_model(false, b, 8);
   *m->rst_ni = 0;
   *m->csr_we = *m->rx_tvalid = *m->loc_valid = *m->tx_credit = 0;
   *m->tx_tready = 1;
@@ -320,12 +356,20 @@ BoardStatus BoardDriver::status() {
 }
 
 void BoardDriver::push_rx_packet(std::vector<uint32_t> words) {
+  push_rx_packet(std::vector<uint64_t>(words.begin(), words.end()));
+}
+
+void BoardDriver::push_rx_packet(std::vector<uint64_t> words) {
   if (words.empty()) throw std::invalid_argument("push_rx_packet: empty packet");
   rx_q_.push_back(std::move(words));
   unrest();
 }
 
 void BoardDriver::push_local_tile(uint16_t tile, std::vector<uint32_t> px) {
+  push_local_tile(tile, std::vector<uint64_t>(px.begin(), px.end()));
+}
+
+void BoardDriver::push_local_tile(uint16_t tile, std::vector<uint64_t> px) {
   if (px.empty()) throw std::invalid_argument("push_local_tile: empty tile");
   loc_q_.push_back({tile, std::move(px)});
   unrest();
@@ -372,7 +416,7 @@ void BoardDriver::cycle() {
   *m.rx_tvalid = rx_offer;
   if (rx_offer) {
     const auto& w = rx_q_.front();
-    *m.rx_tdata = w[rx_pos_];
+    m.rx_tdata.set(w[rx_pos_]);
     *m.rx_tlast = rx_pos_ + 1 == w.size();
   } else {
     *m.rx_tlast = 0;
@@ -381,7 +425,7 @@ void BoardDriver::cycle() {
   const bool loc_offer = loc_src_.drive(!loc_q_.empty() && *m.rst_ni);
   *m.loc_valid = loc_offer;
   if (loc_offer) {
-    *m.loc_data = loc_q_.front().px[loc_pos_];
+    m.loc_data.set(loc_q_.front().px[loc_pos_]);
     *m.loc_tile = loc_q_.front().tile;
   }
   // tx sink
@@ -394,7 +438,7 @@ void BoardDriver::cycle() {
   if (m.tracing) m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_);
 
   // The board's tx rules, checked by the sink.
-  const uint32_t td = *m.tx_tdata;
+  const uint64_t td = m.tx_tdata.get();
   const bool tl = *m.tx_tlast;
   if (tx_sink_.take(*m.tx_tvalid, {td, tl})) {
     tx_cur_.push_back(td);
@@ -414,7 +458,7 @@ void BoardDriver::cycle() {
   const bool rx_credit = *m.rx_credit;
   // The board only drives loc_ready_o, which may do anything; the rules are the source's
   // (this driver's): a word offered and not taken stays offered, unchanged.
-  loc_check_.check(*m.loc_valid, *m.loc_ready, {*m.loc_data, *m.loc_tile});
+  loc_check_.check(*m.loc_valid, *m.loc_ready, {m.loc_data.get(), *m.loc_tile});
   loc_src_.fire(*m.loc_ready);
 
   *m.clk = 1;
@@ -452,8 +496,9 @@ void BoardDriver::cycle() {
 // board of the same build sitting out of reset with idle inputs, as aligned 32-bit words;
 // the waveform writer's bookkeeping is left out too. Found once per build.
 std::vector<std::pair<size_t, size_t>> BoardDriver::free_running_state(bool traced,
-                                                                       BoardBuild build) {
-  const std::unique_ptr<Model> m = make_model(traced, build);
+                                                                       BoardBuild build,
+                                                                       unsigned width) {
+  const std::unique_ptr<Model> m = make_model(traced, build, width);
   auto tick = [&] {
     *m->clk = 0;
     m->eval();
@@ -462,7 +507,9 @@ std::vector<std::pair<size_t, size_t>> BoardDriver::free_running_state(bool trac
   };
   *m->rst_ni = 0;
   *m->csr_we = *m->rx_tvalid = *m->loc_valid = *m->tx_credit = *m->rx_tlast = 0;
-  *m->rx_tdata = *m->loc_data = *m->csr_wdata = 0;
+  m->rx_tdata.set(0);
+  m->loc_data.set(0);
+  *m->csr_wdata = 0;
   *m->loc_tile = 0;
   *m->tx_tready = 1;
   *m->csr_addr = csr::kCycles;

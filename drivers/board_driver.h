@@ -1,16 +1,21 @@
-// A plain C++ driver for the Verilated Sepia-2 board (rtl/sepia_board_top.v, 8-bit
-// channels): no SystemC and no Verilator headers in here, so a SystemC board wrapper (or a
+// A plain C++ driver for the Verilated Sepia-2 board (rtl/sepia_board_top.v, at 8, 12
+// or 16-bit channels): no SystemC and no Verilator headers in here, so a SystemC board wrapper (or a
 // test, or a benchmark) owns one and clocks it in batches of cycles.
 //
 // API (all calls are between cycles; nothing runs unless run() is called):
 //
-//   BoardDriver(bool traced = false, BoardBuild build = BoardBuild::kFull)
+//   BoardDriver(bool traced = false, BoardBuild build = BoardBuild::kFull, unsigned width = 8)
 //                                      the plain model (Vsepia_board_top), the one built
 //                                      with FST tracing (Vsepia_board_top_traced), or the
 //                                      one with only over's operators
 //                                      (Vsepia_board_top_over, BoardBuild::kOver), reset.
 //                                      There is one traced build, the full one: traced,
-//                                      kOver gives it (cycle-exact with kOver on its ops)
+//                                      kOver gives it (cycle-exact with kOver on its ops).
+//                                      width: the channel width, 8, 12 or 16; at 12 and 16
+//                                      the one build is untraced and full
+//                                      (Vsepia_board_top_w12/_w16), anything else throws
+//                                      std::invalid_argument. Link and DMA words are 4 x
+//                                      width bits, in uint64_t (tile.h's pixel packing)
 //   BoardBuild build() const; static uint32_t build_ops(BoardBuild)   the operators a
 //                                      build has, bit k for golden::BlendOp k
 //   static double bare_cycles_per_second(BoardBuild, uint64_t cycles)   the model's own
@@ -27,14 +32,14 @@
 //   void     end_network()             CTRL.net_end: no more network tiles this frame
 //   BoardStatus status()               STATUS and every counter
 //   -- streams: queued here, fed to the RTL by run() --
-//   void     push_rx_packet(std::vector<uint32_t> words)
+//   void     push_rx_packet(std::vector<uint64_t> words)   (uint32_t: 8-bit boards)
 //                                      one packet as link words (packet::build), tlast on
 //                                      its last word. Sent only while the driver holds a
 //                                      credit from the board's receiver (it models the
 //                                      upstream transmitter: Slots credits at reset, one
 //                                      back per net_rx_credit_o pulse), unless
 //                                      set_ignore_rx_credits(true)
-//   void     push_local_tile(uint16_t tile, std::vector<uint32_t> px)   host DMA
+//   void     push_local_tile(uint16_t tile, std::vector<uint64_t> px)   host DMA (or uint32_t)
 //   bool     pop_tx_packet(TxPacket* p) a packet the board sent (words, destination);
 //                                      popping returns its credit to the board's
 //                                      transmitter (the next hop took it)
@@ -170,19 +175,21 @@ enum class BoardBuild { kFull, kOver };
 const char* to_string(BoardBuild b);
 
 struct TxPacket {
-  std::vector<uint32_t> words;
+  std::vector<uint64_t> words;
   uint8_t destination = 0;
   uint64_t cycle = 0;  // cycles() during the cycle whose rising edge took its last word
 };
 
 class BoardDriver {
  public:
-  static constexpr unsigned kWidth = 8;  // channel width of the verilated board
+  static constexpr unsigned kWidth = 8;  // the default channel width (width())
   static constexpr unsigned kSlots = 2;  // rx buffer tiles = credits
   static constexpr unsigned kSlotWords = 256;
 
-  explicit BoardDriver(bool traced = false, BoardBuild build = BoardBuild::kFull);
+  explicit BoardDriver(bool traced = false, BoardBuild build = BoardBuild::kFull,
+                       unsigned width = kWidth);
   BoardBuild build() const { return build_; }
+  unsigned width() const { return width_; }
   static uint32_t build_ops(BoardBuild b);
   static double bare_cycles_per_second(BoardBuild b, uint64_t cycles);
   ~BoardDriver();
@@ -197,7 +204,9 @@ class BoardDriver {
   BoardStatus status();
 
   void push_rx_packet(std::vector<uint32_t> words);
+  void push_rx_packet(std::vector<uint64_t> words);
   void push_local_tile(uint16_t tile, std::vector<uint32_t> px);
+  void push_local_tile(uint16_t tile, std::vector<uint64_t> px);
   bool pop_tx_packet(TxPacket* p);
   size_t tx_packets() const { return tx_done_.size(); }
   size_t rx_pending() const { return rx_q_.size(); }
@@ -230,12 +239,13 @@ class BoardDriver {
   void cycle();
 
   BoardBuild build_;
+  unsigned width_;
   std::unique_ptr<Model> m_;
   BoardStalls stalls_;
   StallRng rng_;  // one sequence for every stall: rx idle, DMA idle, tx backpressure
   // rx source (the upstream transmitter): a packet starts only with a credit, idles
   // only between words; the link never waits (its word goes whether taken or not)
-  std::deque<std::vector<uint32_t>> rx_q_;
+  std::deque<std::vector<uint64_t>> rx_q_;
   size_t rx_pos_ = 0;  // next word of rx_q_.front()
   stream::Source rx_src_;
   unsigned rx_credits_ = kSlots;
@@ -245,18 +255,18 @@ class BoardDriver {
   // DMA source, and the check of its rules (the board drives only loc_ready_o)
   struct LocalTile {
     uint16_t tile;
-    std::vector<uint32_t> px;
+    std::vector<uint64_t> px;
   };
   std::deque<LocalTile> loc_q_;
   size_t loc_pos_ = 0;
   stream::Source loc_src_;
-  stream::Checker<std::pair<uint32_t, uint16_t>> loc_check_;  // {loc_data, loc_tile}
+  stream::Checker<std::pair<uint64_t, uint16_t>> loc_check_;  // {loc_data, loc_tile}
   // tx sink (the next hop), which checks the board's tx rules
-  std::vector<uint32_t> tx_cur_;
+  std::vector<uint64_t> tx_cur_;
   std::deque<TxPacket> tx_done_;
   unsigned tx_credit_return_ = 0;
   bool tx_auto_credit_ = false;
-  stream::Sink<std::pair<uint32_t, bool>> tx_sink_;  // {tdata, tlast}
+  stream::Sink<std::pair<uint64_t, bool>> tx_sink_;  // {tdata, tlast}
   uint64_t cycles_ = 0;
   uint64_t rx_violations_ = 0;  // the rx link's own rules (credits, tready)
   uint64_t trace_base_ps_ = 0, trace_base_cycle_ = 0, trace_period_ps_ = 15152;
@@ -279,7 +289,8 @@ class BoardDriver {
   DriverState driver_state() const;
   // ... and the model's, as bytes after the last cycle that moved nothing, compared but for
   // the free-running words (offset, size; sorted)
-  static std::vector<std::pair<size_t, size_t>> free_running_state(bool traced, BoardBuild b);
+  static std::vector<std::pair<size_t, size_t>> free_running_state(bool traced, BoardBuild b,
+                                                                   unsigned width);
   bool same_as_snapshot() const;
   void snapshot();
   void unrest();

@@ -1,8 +1,10 @@
 #include "golden_sbp.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "golden_blend.h"
 #include "golden_board.h"
@@ -50,6 +52,41 @@ std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& gr
   return px;
 }
 
+std::vector<uint64_t> bp_tile_words(const NodeBasePlane& bp, const TileGrid& grid, int id) {
+  const int tw = grid.tile_width(id), th = grid.tile_height(id);
+  const int tx0 = grid.x0(id), ty0 = grid.y0(id);
+  std::vector<uint64_t> px(static_cast<size_t>(tw) * th, 0);
+  for (int y = 0; y < th; ++y) {
+    const int by = ty0 + y - bp.y0;
+    if (by < 0 || by >= bp.img.height) continue;
+    for (int x = 0; x < tw; ++x) {
+      const int bx = tx0 + x - bp.x0;
+      if (bx >= 0 && bx < bp.img.width) px[static_cast<size_t>(y) * tw + x] = bp_pixel(bp, bx, by);
+    }
+  }
+  return px;
+}
+
+uint32_t to_rgba8(uint64_t px, unsigned bits) {
+  if (bits == 8) return static_cast<uint32_t>(px);
+  const uint32_t m = golden::channel_max(bits);
+  uint32_t c[4];
+  for (int k = 0; k < 4; ++k) c[k] = (golden::channel(px, k, bits) * 255u + m / 2) / m;
+  return pack_rgba8(c[0], c[1], c[2], c[3]);
+}
+
+ImageRgba8 to_rgba8(const ImageWide& img) {
+  ImageRgba8 out(img.width, img.height);
+  for (size_t i = 0; i < img.px.size(); ++i) out.px[i] = to_rgba8(img.px[i], img.bits);
+  return out;
+}
+
+ImageWide to_wide(const ImageRgba8& img) {
+  ImageWide out(img.width, img.height, 8);
+  std::copy(img.px.begin(), img.px.end(), out.px.begin());
+  return out;
+}
+
 std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePlan& plan) {
   std::vector<PipelineStage> stages;
   std::set<int> carried;
@@ -66,13 +103,18 @@ std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePl
 }
 
 ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& plan) {
+  return to_rgba8(golden_board_pipeline_wide(scene, plan));
+}
+
+ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan& plan) {
   const TileGrid& g = scene.grid;
+  const unsigned bits = scene.channel_bits;
   const size_t words = static_cast<size_t>(g.tile_size) * g.tile_size;
   if (g.count() > 0xffff || words > 0xffff) {
     throw std::invalid_argument(
         "golden_board_pipeline: more tiles or tile pixels than a board's 16-bit CSRs hold");
   }
-  auto padded = [&](std::vector<uint32_t> px) {
+  auto padded = [&](std::vector<uint64_t> px) {
     std::vector<uint64_t> w(words, 0);
     std::copy(px.begin(), px.end(), w.begin());
     return w;
@@ -83,7 +125,7 @@ ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& pl
     std::vector<golden::BoardTile> local;
     for (int id : s.local_tiles) {
       local.push_back({static_cast<uint32_t>(scene.frame), static_cast<uint16_t>(id),
-                       padded(bp_tile_pixels(bp, g, id))});
+                       padded(bp_tile_words(bp, g, id))});
     }
     golden::BoardFrameConfig cfg;
     cfg.op = plan.op;
@@ -93,26 +135,35 @@ ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& pl
     cfg.tile_ids = static_cast<uint16_t>(g.count());
     cfg.net_tiles = static_cast<uint16_t>(s.net_tiles.size());
     cfg.local_tiles = static_cast<uint16_t>(s.local_tiles.size());
-    golden::BoardResult r = golden::board_frame(cfg, stream, local, 8);
+    golden::BoardResult r = golden::board_frame(cfg, stream, local, bits);
     if (!r.done) throw std::logic_error("golden_board_pipeline: a stage did not finish");
     stream = std::move(r.out);
   }
-  ImageRgba8 sbp(g.width, g.height, 0);
+  ImageWide sbp(g.width, g.height, bits, 0);
   for (const golden::BoardTile& t : stream) {
     const size_t n = static_cast<size_t>(g.tile_width(t.tile)) * g.tile_height(t.tile);
-    paste_tile_pixels(sbp, g, t.tile, std::vector<uint32_t>(t.px.begin(), t.px.begin() + n));
+    paste_tile_pixels(sbp, g, t.tile, std::vector<uint64_t>(t.px.begin(), t.px.begin() + n));
   }
   return sbp;
 }
 
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan) {
+  return to_rgba8(golden_compose_sbp_wide(scene, plan));
+}
+
+ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& plan) {
   const TileGrid& g = scene.grid;
-  ImageRgba8 sbp(g.width, g.height, 0);
+  const unsigned bits = scene.channel_bits;
+  if (!valid_channel_bits(bits)) {
+    throw std::invalid_argument("golden_compose_sbp: channel width " + std::to_string(bits) +
+                                " is not 8, 12 or 16");
+  }
+  ImageWide sbp(g.width, g.height, bits, 0);
   std::vector<uint8_t> started(sbp.px.size(), 0);  // a node's tile has reached the pixel
   const golden::BlendOp op = plan.op;
-  auto blend = [op](uint32_t src, uint32_t dst) {
-    return op == golden::BlendOp::kOver ? golden::over8(src, dst)
-                                        : static_cast<uint32_t>(golden::blend(op, src, dst, 8));
+  auto blend = [op, bits](uint64_t src, uint64_t dst) {
+    return op == golden::BlendOp::kOver ? golden::over(src, dst, bits)
+                                        : golden::blend(op, src, dst, bits);
   };
   for (int n : plan.chain) {
     const NodeBasePlane& bp = scene.nodes.at(static_cast<size_t>(n));
@@ -128,9 +179,9 @@ ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan)
     for (int sy = ty0; sy < ty1; ++sy) {
       for (int sx = tx0; sx < tx1; ++sx) {
         const bool in = sx >= x_lo && sx <= x_hi && sy >= y_lo && sy <= y_hi;
-        const uint32_t v = in ? bp.img.at(sx - bp.x0, sy - bp.y0) : 0;
+        const uint64_t v = in ? bp_pixel(bp, sx - bp.x0, sy - bp.y0) : 0;
         const size_t i = static_cast<size_t>(sy) * g.width + sx;
-        uint32_t& acc = sbp.px[i];
+        uint64_t& acc = sbp.px[i];
         if (!started[i]) {
           acc = v;  // the first stream's tile passes the board unchanged
           started[i] = 1;
@@ -145,6 +196,16 @@ ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan)
 
 void paste_tile_pixels(ImageRgba8& sbp, const TileGrid& grid, int id,
                        const std::vector<uint32_t>& px) {
+  const int tw = grid.tile_width(id), th = grid.tile_height(id);
+  for (int y = 0; y < th; ++y) {
+    for (int x = 0; x < tw; ++x) {
+      sbp.at(grid.x0(id) + x, grid.y0(id) + y) = px[static_cast<size_t>(y) * tw + x];
+    }
+  }
+}
+
+void paste_tile_pixels(ImageWide& sbp, const TileGrid& grid, int id,
+                       const std::vector<uint64_t>& px) {
   const int tw = grid.tile_width(id), th = grid.tile_height(id);
   for (int y = 0; y < th; ++y) {
     for (int x = 0; x < tw; ++x) {

@@ -12,12 +12,45 @@
 
 namespace sepia {
 
+// Premultiplied RGBA at a channel width W of 8, 12 or 16 bits, each pixel a 64-bit word
+// packed as the RTL's pixel bus and the link's payload words (golden::pack: channel c,
+// 0 R .. 3 A, at bits [W*c + W-1 : W*c], the bits above 4W zero). At W = 8 a word's low
+// 32 bits are ImageRgba8's pixel.
+struct ImageWide {
+  int width = 0, height = 0;
+  unsigned bits = 8;
+  std::vector<uint64_t> px;  // row-major
+  ImageWide() = default;
+  ImageWide(int w, int h, unsigned b, uint64_t fill = 0)
+      : width(w), height(h), bits(b), px(static_cast<size_t>(w) * static_cast<size_t>(h), fill) {}
+  uint64_t& at(int x, int y) { return px[static_cast<size_t>(y) * width + x]; }
+  uint64_t at(int x, int y) const { return px[static_cast<size_t>(y) * width + x]; }
+};
+
+// The channel widths the boards are built at (rtl/CMakeLists.txt).
+constexpr bool valid_channel_bits(unsigned bits) { return bits == 8 || bits == 12 || bits == 16; }
+
+// Each channel of a W-bit pixel to 8 bits, rounded to nearest (c * 255 / M): the display's
+// 8-bit image of a wider SBP. At W = 8 the pixels as they are.
+uint32_t to_rgba8(uint64_t px, unsigned bits);
+ImageRgba8 to_rgba8(const ImageWide& img);
+ImageWide to_wide(const ImageRgba8& img);  // the same pixels at W = 8
+
 // A node's rendered base plane: a rectangle of the SBP.
 struct NodeBasePlane {
   int x0 = 0, y0 = 0;    // offset in the SBP
   ImageRgba8 img;        // premultiplied RGBA8; may be empty (0x0): the node sees nothing
   uint64_t samples = 0;  // resampled voxels, for the renderer's modeled time
+  // At FrameScene::channel_bits > 8: the same pixels at that width (golden::pack words,
+  // row-major, img's size), what the node DMAs and the boards blend; img then holds
+  // them rounded to 8 bits (to_rgba8). Empty at 8 bits: img is the BP.
+  std::vector<uint64_t> wide;
 };
+// A BP's pixel (x, y) at the scene's width.
+inline uint64_t bp_pixel(const NodeBasePlane& bp, int x, int y) {
+  const size_t i = static_cast<size_t>(y) * bp.img.width + x;
+  return bp.wide.empty() ? bp.img.px[i] : bp.wide[i];
+}
 
 struct TileGrid {
   int width = 0, height = 0, tile_size = 32;
@@ -35,6 +68,8 @@ struct FrameScene {
   TileGrid grid;                     // the SBP and its tiles
   std::vector<NodeBasePlane> nodes;  // index = node id
   std::vector<int> order;            // node ids, front-most first
+  // The boards' channel width (--channel-bits): 8, or 12 / 16 with every BP's `wide`.
+  unsigned channel_bits = 8;
 };
 
 // The tile ids a BP touches, ascending.
@@ -46,6 +81,8 @@ std::vector<int> active_tiles(const FrameScene& scene);
 
 // Tile `id` of the BP, in SBP coordinates (transparent where the BP has no pixel).
 std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& grid, int id);
+// The same at the BP's width (bp_pixel): what its node DMAs to the board.
+std::vector<uint64_t> bp_tile_words(const NodeBasePlane& bp, const TileGrid& grid, int id);
 
 // The order in which the SBP stream visits the nodes, and on which side each node's BP
 // goes. A switched network streams in visibility order with the local BP behind; a fixed
@@ -101,22 +138,28 @@ std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePl
 // The golden composition along the plan, pixel by pixel, as the boards define it: at a
 // pixel, the composition starts with the first node in the chain whose BP touches the
 // pixel's tile (its pixel, or transparent where the BP has none: the tile's padding), and
-// each later node touching that tile blends in with plan.op at 8 bits: acc = op(acc, bp)
+// each later node touching that tile blends in with plan.op at scene.channel_bits: acc = op(acc, bp)
 // (local behind) or op(bp, acc) (local in front). Pixels of tiles no node touches are
 // transparent. For operators whose identity is transparent this is the composition of
 // every BP over the whole SBP. The board path must match it bit for bit.
+// At scene.channel_bits: the _wide form; the 8-bit one is for scenes at 8 bits (at a
+// wider width it returns the wide result rounded to 8 bits, to_rgba8).
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan);
+ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& plan);
 
 // The same frame made as the boards make it, with no time (fidelity `golden`): stage by
 // stage, golden::board_frame merges the stream with the node's tiles (padded to full
-// tiles, as the boards take them) using the operator table's plan.op at 8 bits, and the
+// tiles, as the boards take them) using the operator table's plan.op at scene.channel_bits, and the
 // last stage's tiles are pasted into the SBP. It shares no code with golden_compose_sbp
 // but the rounding contract, so holding one against the other checks the tile merge,
 // the stage lists, the padding and the operator.
 ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& plan);
+ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan& plan);
 
 // Writes a tile's pixels into an SBP image.
 void paste_tile_pixels(ImageRgba8& sbp, const TileGrid& grid, int id,
                        const std::vector<uint32_t>& px);
+void paste_tile_pixels(ImageWide& sbp, const TileGrid& grid, int id,
+                       const std::vector<uint64_t>& px);
 
 }  // namespace sepia

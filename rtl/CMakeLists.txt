@@ -73,6 +73,16 @@ verilate(sepia_rtl
   PREFIX Vsepia_board_top_traced
   TRACE_FST
   VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
+# The board top at 12 and 16-bit channels (--channel-bits 12|16): untraced, every
+# operator, one build a width (BoardDriver picks it by the width, drivers/board_driver.h).
+# Their link and DMA words are 48 and 64 bits (4 x the width), Verilator's 64-bit ports.
+foreach(width 12 16)
+  verilate(sepia_rtl
+    SOURCES ${SEPIA_BOARD_SOURCES}
+    TOP_MODULE sepia_board_top
+    PREFIX Vsepia_board_top_w${width}
+    VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
+endforeach()
 # The link's two ends alone, for tests/test_rtl_net.cpp (a transmitter talking to a
 # receiver over a delayed link).
 verilate(sepia_rtl

@@ -17,7 +17,7 @@ Board::Board(sc_core::sc_module_name name, int id, const BoardTiming& timing)
       tap("tap"),
       timing_(timing),
       id_(id),
-      regs_(id),
+      regs_(id, timing.channel_bits),
       local_("local"),
       tx_("tx", kTxCredits) {
   SC_HAS_PROCESS(Board);
@@ -150,10 +150,11 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
     const int id_loc = loc.tile ? loc.tile->tile_id : INT32_MAX;
     TilePtr out;
     if (id_net == id_loc) {
-      if (net.tile->px.size() != loc.tile->px.size()) {
+      if (net.tile->px.size() != loc.tile->px.size() ||
+          net.tile->bits != timing_.channel_bits || loc.tile->bits != timing_.channel_bits) {
         SC_REPORT_ERROR(
             name(), ("tile " + std::to_string(id_net) + " of frame " + std::to_string(cfg.frame) +
-                     ": network and local tiles differ in size")
+                     ": network and local tiles differ in size or channel width")
                         .c_str());  // throws: SystemC's action for errors
       }
       const auto& front = cfg.local_front ? loc.tile->px : net.tile->px;
@@ -161,9 +162,10 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
       auto t = std::make_shared<Tile>();
       t->frame = cfg.frame;
       t->tile_id = id_net;
+      t->bits = timing_.channel_bits;
       t->px.resize(front.size());
       for (size_t k = 0; k < front.size(); ++k) {
-        t->px[k] = static_cast<uint32_t>(golden::blend(cfg.op, front[k], back[k], 8));
+        t->px[k] = golden::blend(cfg.op, front[k], back[k], timing_.channel_bits);
       }
       out = t;
       first_in = std::min(net.fed, loc.fed);

@@ -44,6 +44,13 @@ struct BoardTiming {
   // sepia_tile_align: one cycle of decision once both heads are present.
   uint64_t decision_cycles = 1;
   uint64_t pipeline_latency_cycles = 10;  // sepia_blend_core at 8 bits: width + 2 stages
+  // The channel width the board is built at (8, 12, 16: --channel-bits); set it with
+  // set_channel_bits, which sets the core's latency with it.
+  unsigned channel_bits = 8;
+  void set_channel_bits(unsigned w) {
+    channel_bits = w;
+    pipeline_latency_cycles = w + 2;
+  }
   uint64_t packet_overhead_cycles = packet::kHeaderWords + 1;  // the header and CRC trailer
   uint64_t quantum_cycles = 256;  // rtl only: cycles between synchronisations
   // rtl only: a board at rest (nothing can change before more input) is not clocked until

@@ -159,15 +159,23 @@ RegisterFile::Result RegisterFile::dma(tlm::tlm_generic_payload& p, int tile_id)
                                                      std::to_string(c.frame));
   }
   const size_t n = static_cast<size_t>((*c.tile_pixels)[static_cast<size_t>(tile_id)]);
-  if (p.get_data_length() != 4 * n) {
+  const unsigned bpp = dma_bytes_per_pixel(bits_);
+  if (p.get_data_length() != bpp * n) {
     return fail(tlm::TLM_BURST_ERROR_RESPONSE,
                 "DMA tile " + std::to_string(tile_id) + ": length is not its pixels");
   }
   auto t = std::make_shared<Tile>();
   t->frame = c.frame;
   t->tile_id = tile_id;
+  t->bits = bits_;
   t->px.resize(n);
-  std::memcpy(t->px.data(), p.get_data_ptr(), 4 * n);
+  if (bpp == sizeof(uint64_t)) {
+    std::memcpy(t->px.data(), p.get_data_ptr(), bpp * n);
+  } else {
+    std::vector<uint32_t> w(n);
+    std::memcpy(w.data(), p.get_data_ptr(), bpp * n);
+    std::copy(w.begin(), w.end(), t->px.begin());
+  }
   Result r;
   r.local_tile = std::move(t);
   return r;

@@ -61,7 +61,10 @@ std::vector<Write> frame_writes(const FrameConfig& cfg);
 // The board's side: a register file that decodes transactions into frames.
 class RegisterFile {
  public:
-  explicit RegisterFile(int node) : node_(node) {}
+  // `bits`: the board's channel width. A DMA pixel is a 32-bit word at 8 bits, a 64-bit
+  // one (tile.h's packing) at 12 and 16 (dma_bytes_per_pixel).
+  explicit RegisterFile(int node, unsigned bits = 8) : node_(node), bits_(bits) {}
+  static unsigned dma_bytes_per_pixel(unsigned bits) { return bits == 8 ? 4 : 8; }
 
   struct Result {
     tlm::tlm_response_status status = tlm::TLM_OK_RESPONSE;
@@ -78,6 +81,7 @@ class RegisterFile {
   Result dma(tlm::tlm_generic_payload& p, int tile_id);
 
   int node_;
+  unsigned bits_;
   uint32_t csr_[kCsrCount] = {};
   std::vector<uint32_t> table_;
   FrameConfigPtr current_;  // the frame last started

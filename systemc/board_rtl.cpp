@@ -21,7 +21,9 @@ std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
 
 BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
                    const BoardTrace& trace, uint32_t ops)
-    : Board(name, id, timing), trace_(trace), board_(!trace.path.empty(), untraced_build(ops)) {
+    : Board(name, id, timing),
+      trace_(trace),
+      board_(!trace.path.empty(), untraced_build(ops, timing.channel_bits), timing.channel_bits) {
   board_.set_tx_auto_credit(true);  // the wrapper's tx queue holds the board's credits
   if (!trace_.path.empty()) {
     board_.open_trace(trace_.path);
@@ -112,14 +114,13 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       h.frame = bc.frame;
       h.tile = static_cast<uint16_t>(t->tile_id);
       h.length = bc.tile_words;
-      const auto pkt = packet::build(h, padded<uint64_t>(*t, cfg), BoardDriver::kWidth);
-      board_.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));  // ends rest
+      board_.push_rx_packet(packet::build(h, padded<uint64_t>(*t, cfg), board_.width()));  // ends rest
       ++fed_net;
     }
     while (fed_local < cfg.local_tiles.size()) {
       const TilePtr t = take_local_if_arrived(cfg.frame, cfg.local_tiles[fed_local]);
       if (!t) break;
-      board_.push_local_tile(static_cast<uint16_t>(t->tile_id), padded<uint32_t>(*t, cfg));
+      board_.push_local_tile(static_cast<uint16_t>(t->tile_id), padded<uint64_t>(*t, cfg));
       ++fed_local;
     }
     // Busy: a tile is in the board (fed, not yet wholly sent), as BoardModel counts.
@@ -151,8 +152,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     if (in_flight) busy_cycles_ += clocked;
     TxPacket p;
     while (board_.pop_tx_packet(&p)) {
-      const std::vector<uint64_t> w(p.words.begin(), p.words.end());
-      const packet::Parsed parsed = packet::parse(w, BoardDriver::kWidth);
+      const packet::Parsed parsed = packet::parse(p.words, board_.width());
       if (parsed.error != packet::Error::kNone || parsed.header.frame != bc.frame ||
           sent >= expected || parsed.header.tile != out_tiles[sent]) {
         // A board that sends a broken packet is a bug the run must stop on.
@@ -165,8 +165,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       t->frame = cfg.frame;
       t->tile_id = parsed.header.tile;
       const size_t n = static_cast<size_t>((*cfg.tile_pixels)[t->tile_id]);
-      t->px.resize(n);
-      for (size_t i = 0; i < n; ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
+      t->bits = board_.width();
+      t->px.assign(parsed.payload.begin(), parsed.payload.begin() + static_cast<std::ptrdiff_t>(n));
       sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
       const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;

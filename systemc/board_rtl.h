@@ -70,9 +70,11 @@ class BoardRtl final : public Board {
   static constexpr BoardBuild kUntracedBuild = BoardBuild::kOver;
   // The untraced build for a run whose frames use the operators `ops` (bit k for
   // golden::BlendOp k): the over build when it has them all, else the full one.
-  static BoardBuild untraced_build(uint32_t ops) {
-    return (ops & ~BoardDriver::build_ops(kUntracedBuild)) == 0 ? kUntracedBuild
-                                                                : BoardBuild::kFull;
+  // At 12 and 16-bit channels the full build is the only one.
+  static BoardBuild untraced_build(uint32_t ops, unsigned channel_bits = 8) {
+    return channel_bits == 8 && (ops & ~BoardDriver::build_ops(kUntracedBuild)) == 0
+               ? kUntracedBuild
+               : BoardBuild::kFull;
   }
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }

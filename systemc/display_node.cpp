@@ -1,5 +1,7 @@
 #include "display_node.h"
 
+#include <algorithm>
+
 namespace sepia {
 
 DisplayNode::DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& frame_period)
@@ -20,7 +22,7 @@ void DisplayNode::run() {
     if (sc_core::sc_time_stamp() < tick) wait(tick - sc_core::sc_time_stamp());
     const ClusterFramePtr cf = frames->frame(f);
     const TileGrid& grid = cf->scene.grid;
-    ImageRgba8 sbp(grid.width, grid.height, 0);
+    ImageWide sbp(grid.width, grid.height, cf->scene.channel_bits, 0);
     for (int id : *cf->active) {
       const TilePtr t = in->take(cf->scene.frame, id);
       paste_tile_pixels(sbp, grid, id, t->px);
@@ -30,7 +32,13 @@ void DisplayNode::run() {
     last_done_ = done;
     latency_ms_.push_back((done.to_seconds() - period_.to_seconds() * f) * 1e3);
     if (timeline_) timeline_->span(track_, "frame", tick, done, cf->scene.frame);
-    sink->frame_done(*cf, std::move(sbp), done);
+    if (sbp.bits == 8) {
+      ImageRgba8 sbp8(grid.width, grid.height);
+      std::copy(sbp.px.begin(), sbp.px.end(), sbp8.px.begin());  // the low 32 bits: RGBA8
+      sink->frame_done(*cf, std::move(sbp8), done);
+    } else {
+      sink->frame_done_wide(*cf, std::move(sbp), done);
+    }
   }
 }
 

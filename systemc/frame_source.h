@@ -48,6 +48,11 @@ class FrameSink : public virtual sc_core::sc_interface {
  public:
   // Frame f's SBP as the display assembled it, at `done` in simulated time.
   virtual void frame_done(const ClusterFrame& f, ImageRgba8 sbp, const sc_core::sc_time& done) = 0;
+  // The same for a frame at scene.channel_bits > 8 (at 8 the display calls frame_done).
+  // By default its 8-bit rounding (to_rgba8) goes to frame_done.
+  virtual void frame_done_wide(const ClusterFrame& f, ImageWide sbp, const sc_core::sc_time& done) {
+    frame_done(f, to_rgba8(sbp), done);
+  }
 };
 
 // Frames made beforehand (tests): all of them held, none rendered in the loop.
@@ -106,10 +111,17 @@ class RenderedFrames final : public FrameSource {
 class FrameCollector final : public FrameSink {
  public:
   void frame_done(const ClusterFrame& f, ImageRgba8 sbp, const sc_core::sc_time&) override;
+  // Wide frames are kept as they are (take_wide); take() has their 8-bit rounding.
+  void frame_done_wide(const ClusterFrame& f, ImageWide sbp, const sc_core::sc_time& t) override {
+    wide_.push_back(sbp);
+    frame_done(f, to_rgba8(sbp), t);
+  }
   std::vector<ImageRgba8> take() { return std::move(sbps_); }
+  std::vector<ImageWide> take_wide() { return std::move(wide_); }
 
  private:
   std::vector<ImageRgba8> sbps_;
+  std::vector<ImageWide> wide_;
 };
 
 }  // namespace sepia

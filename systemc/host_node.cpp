@@ -26,7 +26,8 @@ HostFrame host_frame(const ClusterFrame& cf, int node, int display_id) {
     auto tile = std::make_shared<Tile>();
     tile->frame = cf.scene.frame;
     tile->tile_id = t;
-    tile->px = bp_tile_pixels(bp, cf.scene.grid, t);
+    tile->px = bp_tile_words(bp, cf.scene.grid, t);
+    tile->bits = cf.scene.channel_bits;
     hf.local_tiles.push_back(tile);
   }
   hf.config = c;
@@ -89,8 +90,16 @@ void HostNode::run() {
     if (timeline_) timeline_->span(render_track_, "render", r0, sc_core::sc_time_stamp(), f);
     const sc_core::sc_time d0 = sc_core::sc_time_stamp();
     for (const TilePtr& t : hf.local_tiles) {
-      sc_core::sc_time dma = dma_time(t->px.size());
-      write(regs::local_tile_addr(t->tile_id), t->px.data(), t->px.size(), dma);
+      // The DMA's words: 32 bits a pixel at 8-bit channels, 64 above (board_regs.h).
+      const size_t n32 = t->px.size() * regs::RegisterFile::dma_bytes_per_pixel(t->bits) / 4;
+      sc_core::sc_time dma = dma_time(n32);
+      if (t->bits == 8) {
+        const std::vector<uint32_t> w(t->px.begin(), t->px.end());
+        write(regs::local_tile_addr(t->tile_id), w.data(), n32, dma);
+      } else {  // each 64-bit word as its two 32-bit halves, low first (little-endian)
+        write(regs::local_tile_addr(t->tile_id), reinterpret_cast<const uint32_t*>(t->px.data()),
+              n32, dma);
+      }
       if (dma > sc_core::SC_ZERO_TIME) wait(dma);
     }
     if (timeline_ && !hf.local_tiles.empty()) {

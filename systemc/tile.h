@@ -12,10 +12,17 @@
 namespace sepia {
 
 // One SBP tile of one frame (its geometry is the frame's TileGrid's).
+//
+// Pixels: premultiplied RGBA at the run's channel width W (--channel-bits: 8, 12 or 16),
+// one 64-bit word a pixel, row-major, packed as the board's pixel bus (golden::pack):
+// channel c (0 R, 1 G, 2 B, 3 A) at bits [W*c + W-1 : W*c], the bits above 4W zero. On the
+// links a pixel is one packet payload word of 4W bits (golden/sepia_packet.h: 32, 48 or
+// 64); the host DMAs it as a 32-bit word at W = 8, else as a 64-bit word (board_regs.h).
 struct Tile {
   int frame = 0;
   int tile_id = 0;
-  std::vector<uint32_t> px;  // premultiplied RGBA8, row-major
+  std::vector<uint64_t> px;
+  unsigned bits = 8;  // W
 };
 using TilePtr = std::shared_ptr<const Tile>;
 
@@ -37,9 +44,9 @@ struct FrameConfig {
 using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 
 // Bytes a tile occupies on the wire: the packet of golden/sepia_packet.h (header words,
-// one word a pixel, the CRC-32 trailer word) at 8-bit channels.
+// one word a pixel, the CRC-32 trailer word), each word 4W bits.
 inline uint64_t wire_bytes(const Tile& t) {
-  return packet::word_bytes(8) * (packet::kHeaderWords + t.px.size() + 1);
+  return packet::word_bytes(t.bits) * (packet::kHeaderWords + t.px.size() + 1);
 }
 
 }  // namespace sepia

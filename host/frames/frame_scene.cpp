@@ -70,4 +70,33 @@ NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t 
   return bp;
 }
 
+NodeBasePlane crop_to_content(const ImageWide& sbp, uint64_t samples, uint64_t empty) {
+  int x_lo = sbp.width, y_lo = sbp.height, x_hi = -1, y_hi = -1;
+  for (int y = 0; y < sbp.height; ++y) {
+    for (int x = 0; x < sbp.width; ++x) {
+      if (sbp.at(x, y) == empty) continue;
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+      y_lo = std::min(y_lo, y);
+      y_hi = std::max(y_hi, y);
+    }
+  }
+  NodeBasePlane bp;
+  bp.samples = samples;
+  if (x_hi < 0) return bp;
+  bp.x0 = x_lo;
+  bp.y0 = y_lo;
+  const int w = x_hi - x_lo + 1, h = y_hi - y_lo + 1;
+  bp.img = ImageRgba8(w, h);
+  bp.wide.resize(static_cast<size_t>(w) * h);
+  for (int y = y_lo; y <= y_hi; ++y) {
+    for (int x = x_lo; x <= x_hi; ++x) {
+      const size_t i = static_cast<size_t>(y - y_lo) * w + (x - x_lo);
+      bp.wide[i] = sbp.at(x, y);
+      bp.img.px[i] = to_rgba8(sbp.at(x, y), sbp.bits);
+    }
+  }
+  return bp;
+}
+
 }  // namespace sepia

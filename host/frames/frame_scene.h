@@ -26,5 +26,8 @@ PlannedFrames plan_frames(std::vector<FrameScene> scenes, bool daisy_chain);
 // (transparent; for MINIP, min's identity): tiles outside it are neither sent nor blended
 // (the scene's touched region).
 NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t empty = 0);
+// The same for a base plane wider than 8 bits: the BP's `wide` pixels, its img their
+// 8-bit rounding (to_rgba8).
+NodeBasePlane crop_to_content(const ImageWide& sbp, uint64_t samples, uint64_t empty = 0);
 
 }  // namespace sepia

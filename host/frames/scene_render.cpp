@@ -1,5 +1,6 @@
 #include "scene_render.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace sepia {
@@ -60,6 +61,38 @@ std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const Frame
   for (const VoxelBox& b : p.boxes)
     out.push_back(render_sbp(scene.classified, g, b, scene.shading, opt));
   return out;
+}
+
+ImageWide quantize_sbp(const ImageRgbaF& img, unsigned bits) {
+  ImageWide out(img.width, img.height, bits);
+  const float m = static_cast<float>(golden::channel_max(bits));
+  for (size_t i = 0; i < img.px.size(); ++i) {
+    const glm::vec4 p = glm::clamp(img.px[i], 0.0f, 1.0f) * m + 0.5f;
+    const uint32_t a = static_cast<uint32_t>(p.a);
+    auto q = [&](float c) { return std::min(a, static_cast<uint32_t>(c)); };
+    out.px[i] = golden::pack(q(p.r), q(p.g), q(p.b), a, bits);
+  }
+  return out;
+}
+
+std::vector<ImageWide> render_node_sbps_wide(const PreparedScene& scene, const FrameGeometry& g,
+                                             const Partition& p, const RenderSettings& rs) {
+  if (rs.mode != RenderMode::Float) {
+    throw std::invalid_argument("base planes wider than 8 bits need the float renderer");
+  }
+  const ShearWarpOptions opt = shear_warp_options(rs, scene);
+  std::vector<ImageWide> out;
+  out.reserve(p.boxes.size());
+  for (const VoxelBox& b : p.boxes) {
+    out.push_back(quantize_sbp(render_sbp_float(scene.classified, g, b, scene.shading, opt),
+                               rs.channel_bits));
+  }
+  return out;
+}
+
+uint64_t composite_identity(Composite c, unsigned bits) {
+  const uint32_t m = golden::channel_max(bits);
+  return c == Composite::Minip ? golden::pack(m, m, m, m, bits) : 0;
 }
 
 golden::BlendOp board_op(Composite c) {

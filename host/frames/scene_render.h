@@ -38,6 +38,7 @@
 #include "classified_volume.h"
 #include "golden_blend.h"
 #include "golden_compose.h"
+#include "golden_sbp.h"
 #include "image.h"
 #include "image_metrics.h"
 #include "partition.h"
@@ -68,6 +69,9 @@ struct RenderSettings {
   bool empty_space_skipping = true;
   int threads = 0;               // 0: all hardware threads
   double reference_step = 0.25;  // the reference ray caster's step, in voxels
+  // The base planes' channel width (the boards', --channel-bits): 8, render_sbp's RGBA8;
+  // 12 or 16, the float render quantized to it (quantize_sbp; float mode only).
+  unsigned channel_bits = 8;
 };
 
 // A volume with its transfer function, classified once for many frames.
@@ -118,6 +122,16 @@ ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<i
 // After the last composition, before the warp: minip pixels still at the identity (no
 // sample on the ray) become transparent; over and mip are left as they are.
 void finish_sbp(ImageRgba8& sbp, Composite c);
+
+// A float base plane at W bits: each channel of clamp(x, 0, 1) * (2^W - 1) rounded to
+// nearest (half up), colour capped at alpha (a valid premultiplied pixel), as to_rgba8
+// does at 8 bits; packed as golden::pack.
+ImageWide quantize_sbp(const ImageRgbaF& img, unsigned bits);
+// The float renders of the partition's nodes at rs.channel_bits (float mode only).
+std::vector<ImageWide> render_node_sbps_wide(const PreparedScene& scene, const FrameGeometry& g,
+                                             const Partition& p, const RenderSettings& rs);
+// composite_identity at a width: all ones for minip, else 0.
+uint64_t composite_identity(Composite c, unsigned bits);
 
 // The one-volume final image (SBP of the whole volume, finished, warped).
 ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
