@@ -136,7 +136,10 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& 
     streams.push_back(StreamJob{lists.back().get(), sinks.back().get(), j.cfg});
   }
   std::vector<ClusterResult> results = run_streams_lockstep(streams, progress);
-  for (size_t i = 0; i < results.size(); ++i) results[i].sbps = sinks[i]->take();
+  for (size_t i = 0; i < results.size(); ++i) {
+    results[i].sbps = sinks[i]->take();
+    results[i].wide_sbps = sinks[i]->take_wide();
+  }
   return results;
 }
 

@@ -1,0 +1,129 @@
+// --channel-bits 8|12|16 through the whole cluster: a phantom's frames made as sepia-sim
+// makes them (RunScene: the float render quantized to the width), on an odd node count,
+// as slabs (daisy chain) and bricks (switched network), over a 3-frame orbit, with over
+// and mip. In one SystemC run two clusters in lockstep, every board at rtl (the board top
+// verilated at that width, quantum 1) and every board at model level: every frame of both
+// equals the golden composition at that width, and the golden board path, word for word;
+// the model's frame latency is within a clock a node (plus one) of the rtl's, which holds
+// the model's core latency (width + 2) to the RTL's at each width. MINIP stays refused on
+// volumes (tests/cli_tests.cmake).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "channel_bits_auto.h"
+#include "cluster_run.h"
+#include "sim_frames.h"
+#include "sim_options.h"
+
+using namespace sepia;
+
+namespace {
+
+constexpr double kClockMs = 15.152e-6;  // a board clock at 66 MHz
+
+SimOptions options(unsigned bits, bool mip, bool bricks) {
+  SimOptions o;
+  o.scene = "phantom";
+  o.volume_size = 32;
+  o.width = o.height = 64;
+  o.nodes = bricks ? 5 : 3;
+  o.partition = bricks ? PartitionKind::Bricks : PartitionKind::Slabs;
+  o.topology = bricks ? Topology::Switched : Topology::Chain;
+  o.frames = 3;
+  o.orbit_deg = 40.0;
+  o.tile_size = 16;
+  o.channel_bits = bits;
+  o.blend = mip ? "mip" : "over";
+  o.blend_op = mip ? golden::BlendOp::kMax : golden::BlendOp::kOver;
+  o.threads = 1;
+  return o;
+}
+
+void check_width(unsigned bits, bool mip, bool bricks) {
+  const SimOptions opt = options(bits, mip, bricks);
+  const RunScene scene(opt);
+  std::vector<FrameScene> scenes;
+  std::vector<PipelinePlan> plans;
+  for (int f = 0; f < opt.frames; ++f) {
+    const ClusterFramePtr cf = scene.make_frame(f);
+    scenes.push_back(cf->scene);
+    plans.push_back(cf->plan);
+  }
+  // The base planes are at the width: at 12 and 16 bits some channel is above 255 and
+  // not the 8-bit value scaled (a wide word is not an 8-bit one in disguise).
+  size_t above_255 = 0, off_8bit_grid = 0;
+  for (const FrameScene& s : scenes) {
+    REQUIRE(s.channel_bits == bits);
+    for (const NodeBasePlane& bp : s.nodes) {
+      REQUIRE(bp.wide.size() == (bits == 8 ? 0 : bp.img.px.size()));
+      for (uint64_t w : bp.wide) {
+        for (int c = 0; c < 4; ++c) {
+          const uint32_t v = golden::channel(w, c, bits);
+          above_255 += v > 255;
+          const uint32_t m = golden::channel_max(bits);
+          const uint32_t back = (golden::channel(to_rgba8(w, bits), c, 8) * m + 127) / 255;
+          off_8bit_grid += v != back;
+        }
+      }
+    }
+  }
+  if (bits > 8) {
+    CHECK(above_255 > 0);
+    CHECK(off_8bit_grid > 0);
+  }
+  ClusterConfig rtl, model;
+  rtl.network.switched = model.network.switched = bricks;
+  rtl.board.set_channel_bits(bits);
+  model.board.set_channel_bits(bits);
+  rtl.board_ops = model.board_ops = board_ops(opt.blend_op);
+  rtl.board_is_rtl.assign(static_cast<size_t>(opt.nodes), true);
+  rtl.board.quantum_cycles = 1;  // cycle-exact: the timing the model is held against
+  const auto results = run_clusters_lockstep(scenes, plans, {rtl, model}, false);
+  const ClusterResult& r = results[0];
+  const ClusterResult& m = results[1];
+  CHECK(r.rtl_board_cycles == r.board_cycles);
+  CHECK(r.rtl_board_cycles > 0);
+  CHECK(r.handshake_violations == 0);
+  REQUIRE(r.sbps.size() == scenes.size());
+  REQUIRE(m.sbps.size() == scenes.size());
+  REQUIRE(r.wide_sbps.size() == (bits == 8 ? 0 : scenes.size()));
+  REQUIRE(m.wide_sbps.size() == r.wide_sbps.size());
+  for (size_t f = 0; f < scenes.size(); ++f) {
+    INFO("frame " << f);
+    const ImageWide golden = golden_compose_sbp_wide(scenes[f], plans[f]);
+    REQUIRE(golden.bits == bits);
+    CHECK(golden_board_pipeline_wide(scenes[f], plans[f]).px == golden.px);
+    if (bits == 8) {
+      CHECK(r.sbps[f].px == golden_compose_sbp(scenes[f], plans[f]).px);
+      CHECK(m.sbps[f].px == golden_compose_sbp(scenes[f], plans[f]).px);
+    } else {
+      CHECK(r.wide_sbps[f].bits == bits);
+      CHECK(r.wide_sbps[f].px == golden.px);
+      CHECK(m.wide_sbps[f].px == golden.px);
+      CHECK(r.sbps[f].px == to_rgba8(golden).px);  // the display's 8-bit image of it
+    }
+    CHECK(std::abs(r.latency_ms[f] - m.latency_ms[f]) <= (opt.nodes + 1) * kClockMs);
+  }
+}
+
+}  // namespace
+
+// One SystemC simulation per process: one test case per width, mode and partition.
+#define WIDTH_CASE(bits, mode, mip, kind, bricks)                                        \
+  TEST_CASE("widths: " #bits " bits, " #mode ", " #kind ": rtl = model = golden",       \
+            "[widths]") {                                                                \
+    check_width(bits, mip, bricks);                                                      \
+  }
+WIDTH_CASE(8, over, false, slabs, false)
+WIDTH_CASE(8, over, false, bricks, true)
+WIDTH_CASE(8, mip, true, slabs, false)
+WIDTH_CASE(8, mip, true, bricks, true)
+WIDTH_CASE(12, over, false, slabs, false)
+WIDTH_CASE(12, over, false, bricks, true)
+WIDTH_CASE(12, mip, true, slabs, false)
+WIDTH_CASE(12, mip, true, bricks, true)
+WIDTH_CASE(16, over, false, slabs, false)
+WIDTH_CASE(16, over, false, bricks, true)
+WIDTH_CASE(16, mip, true, slabs, false)
+WIDTH_CASE(16, mip, true, bricks, true)
