@@ -1,10 +1,12 @@
 #include "sim_display.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "fog_column.h"
 #include "png_io.h"
 #include "scene_render.h"
 
@@ -92,6 +94,12 @@ void FrameDisplay::show(const ClusterFrame& cf, const ImageRgba8& sbp) {
   }
   const auto& vv = *std::static_pointer_cast<const VolumeView>(cf.host_data);
   d_.principal_axis.push_back("xyz"[vv.geometry.axis]);
+  if (scene_.name() == "fog-column") {
+    const SbpAccuracy a =
+        sbp_accuracy(sbp, float_truth_sbp(scene_.prepared(), vv.geometry, scene_.settings()));
+    d_.sbp_psnr_db.push_back(a.psnr_db);
+    d_.sbp_max_abs_err = std::max(d_.sbp_max_abs_err, a.max_abs_err);
+  }
   const ImageRgba8 final_image = warp_to_final(sbp, vv.geometry, opt_.width, opt_.height);
   if (save) {
     write_png_over_black(final_image, out_path("frame"));

@@ -22,6 +22,11 @@ struct DisplayResult {
   std::vector<double> psnr_db;       // per frame, against the reference (empty without one)
   std::vector<int> active_tiles;     // per frame
   std::vector<char> principal_axis;  // per frame, 'x', 'y' or 'z' (volumes only)
+  // --scene fog-column: per frame, chart 2's measure of the SBP (fog_column.h
+  // sbp_accuracy: rounded to 8 bits, against the float one-volume base plane), and the
+  // worst frame's largest channel error.
+  std::vector<double> sbp_psnr_db;
+  int sbp_max_abs_err = 0;
   double golden_wall_seconds = 0;    // the pixel-wise golden composition of every frame
   double wall_seconds = 0;           // all of the display's work (checks, warps, PNGs, reference)
   std::optional<Mismatch> first_mismatch;  // the first frame that differs: where it went wrong

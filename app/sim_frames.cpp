@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "fog_column.h"
 #include "layer_scene.h"
 
 namespace sepia {
@@ -24,12 +25,15 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   // The volume is classified once, with --tf's table or the volume's own.
   const bool builtin = opt.volume_path.empty();
   name_ = builtin ? opt.scene : opt.volume_path;
-  Volume v =
-      builtin ? make_builtin_volume(opt.scene, opt.volume_size) : load_volume(opt.volume_path);
+  // fog-column: chart 2's scene (fog_column.h), its size fixed.
+  const bool fog = builtin && opt.scene == "fog-column";
+  Volume v = fog       ? fog_column_volume()
+             : builtin ? make_builtin_volume(opt.scene, opt.volume_size)
+                       : load_volume(opt.volume_path);
   TransferFunction tf =
-      !opt.transfer_function.empty()
-          ? load_transfer_function(opt.transfer_function)
-          : default_transfer_function(
+      !opt.transfer_function.empty() ? load_transfer_function(opt.transfer_function)
+      : fog                          ? fog_column_transfer_function()
+                                     : default_transfer_function(
                 builtin ? opt.scene : std::filesystem::path(opt.volume_path).stem().string());
   prepared_ = std::make_unique<PreparedScene>(prepare_scene(std::move(v), tf, rs_));
   partition_ = make_partition(prepared_->volume.dims(), PartitionSpec{opt.partition, opt.nodes});

@@ -132,8 +132,10 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--out", opts.out_dir, "Output folder for frame PNGs and report.json");
   app.add_option("--scene", opts.scene,
                  "Built-in scene: phantom (nested spheres), marschner-lobb (the reconstruction "
-                 "test signal), layers (flat translucent discs, no renderer)")
-      ->check(CLI::IsMember({"phantom", "marschner-lobb", "layers"}));
+                 "test signal), layers (flat translucent discs, no renderer), fog-column (chart "
+                 "2's 48x48x1024 translucent column, seen along its length at --yaw 0 --pitch "
+                 "0; --volume-size does not apply; report.json gains sbp_psnr_vs_float_db)")
+      ->check(CLI::IsMember({"phantom", "marschner-lobb", "layers", "fog-column"}));
   app.add_option("--volume", opts.volume_path,
                  "Volume file instead of a built-in scene: .nii, .nii.gz, .den (VolPack), "
                  ".nhdr/.nrrd");

@@ -80,6 +80,10 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["reference_paths"] = d.references;
   report["psnr_vs_reference_db"] = d.psnr_db.empty() ? json(nullptr) : json(worst(d.psnr_db));
   report["bitexact_vs_golden"] = d.bitexact;
+  if (!d.sbp_psnr_db.empty()) {  // --scene fog-column: chart 2's measure, worst frame
+    report["sbp_psnr_vs_float_db"] = worst(d.sbp_psnr_db);
+    report["sbp_max_abs_err"] = d.sbp_max_abs_err;
+  }
   report["first_mismatch"] = to_json(d.first_mismatch);
   // per frame (active_tiles_per_frame, principal_axis_per_frame, yaw_deg_per_frame,
   // psnr_vs_reference_db_per_frame, frame_latency_ms): streamed by write_report

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Writes app/channel_bits_table.h, --channel-bits auto's table, from chart 2's CSV
-# (nodes,width,psnr_db,max_abs_err: scripts/sweep.sh's blend_depth.csv, from sepia-sim runs).
+# (nodes,width,psnr_db,max_abs_err: scripts/sweep_blend_depth.sh's blend_depth.csv, from
+# sepia-sim runs; committed as docs/blend_depth.csv).
+#   scripts/sweep_blend_depth.sh build build/sweep && cp build/sweep/blend_depth.csv docs/
 #   scripts/channel_bits_table.sh CSV > app/channel_bits_table.h
 set -euo pipefail
 CSV=${1:?usage: channel_bits_table.sh blend_depth.csv}
@@ -10,16 +12,20 @@ cat <<HDR
 // width, the fog column through sepia-sim --partition slabs --fidelity model.
 #pragma once
 
+#include <limits>
+
 namespace sepia {
 
 struct BlendDepthRow {
   int nodes;
   unsigned bits;
-  double psnr_db;
+  double psnr_db;  // infinity: the composition equals the truth
 };
+inline constexpr double kNoError = std::numeric_limits<double>::infinity();
 inline constexpr BlendDepthRow kBlendDepthTable[] = {
 HDR
-tail -n +2 "$CSV" | awk -F, '{printf "    {%d, %d, %.3f},\n", $1, $2, $3}'
+tail -n +2 "$CSV" | awk -F, '{ if ($3 == "inf") printf "    {%d, %d, kNoError},\n", $1, $2;
+                                 else printf "    {%d, %d, %.3f},\n", $1, $2, $3 }'
 cat <<FTR
 };
 

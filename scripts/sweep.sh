@@ -4,8 +4,9 @@
 #   1. renderer.csv / renderer_pareto.png: time per frame against PSNR vs the float64
 #      reference, per renderer mode, on the phantom and the MRI head;
 #   2. blend_depth.csv / blend_depth.png: PSNR of an N-stage blend against the one-volume
-#      image for N = 1..1024 and channel widths 8, 12, 16, with the board's yosys
-#      resources per width (synth.csv) beside it;
+#      image for N = 1..1024 and channel widths 8, 12, 16, from sepia-sim runs of the
+#      cluster (scripts/sweep_blend_depth.sh: model level, and rtl up to 64 stages), with
+#      the board's yosys resources per width (synth.csv) beside it;
 #   3. simulation.csv / simulation.png: wall time per frame against timing error (frame
 #      latency against rtl at quantum 1) per fidelity level and quantum, and what the
 #      automatic fidelity and the touched SBP region save;
@@ -28,8 +29,8 @@ log() { echo "sweep: $*" >&2; }
 log "1/4 renderer modes (phantom and brainsmall, 256x256, 5 views)"
 "$BUILD/bench/sweep_renderer" > "$OUT/renderer.csv"
 
-log "2/4 blending depth, N = 1..1024, widths 8/12/16"
-"$BUILD/bench/sweep_blend_depth" > "$OUT/blend_depth.csv"
+log "2/4 blending depth: sepia-sim --scene fog-column, N = 1..1024 slabs, widths 8/12/16"
+scripts/sweep_blend_depth.sh "$BUILD" "$OUT"
 if scripts/synth_report.sh "$OUT/synth.csv" > "$OUT/synth.txt" 2>&1; then
   log "    yosys resources per width: $(tail -n +2 "$OUT/synth.csv" | tr '\n' ' ')"
 else

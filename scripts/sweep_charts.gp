@@ -16,18 +16,32 @@ plot out."/renderer.csv" using (strcol(1) eq "phantom" ? $3 : 1/0):4:(strcol(2))
      '' using (strcol(1) eq "brainsmall" ? $3 : 1/0):4 with points pt 5 ps 1.3 title "brainsmall.den"
 unset logscale x
 
-# 2. Blending depth: PSNR against pipeline depth per channel width, resources beside.
+# 2. Blending depth: PSNR against pipeline depth per channel width, resources in the key.
+# The key inside and a two-line title, so that nothing is cut off at 900 pixels; each
+# width's rows filtered by awk so that its points are joined (a 1/0 filter breaks lines);
+# N = 1 at 8 and 16 bits is exact (no error, PSNR inf) and not drawn.
 set output out."/blend_depth.png"
-set title "Blending N stages at W bits against the one-volume image (".machine.")"
-set xlabel "pipeline stages N (slabs of a 48x48x1024 fog column, every ray crosses all N)"
+set title "Blending N stages at W bits against the one-volume image\nsepia-sim --scene fog-column --partition slabs --fidelity model (".machine.")"
+set xlabel "pipeline stages N (slabs of a 48x48x1024 fog column; every ray crosses all N)"
 set ylabel "PSNR (dB)"
 set logscale x 2
+set xrange [0.8:1300]
+set yrange [0:90]
+set key inside left bottom box opaque
+set lmargin 10
+set rmargin 4
 res(w) = system(sprintf("awk -F, '$1==%d {printf \"%%s LUT, %%s FF, %%s DSP\", $2, $3, $4}' %s/synth.csv", w, out))
+width_rows(w) = sprintf("< awk -F, '$2==%d && $3 != \"inf\"' %s/blend_depth.csv", w, out)
 plot 40 with lines dt 2 lc rgb "gray" title "40 dB", \
-     out."/blend_depth.csv" using ($2==8 ? $1 : 1/0):3 with linespoints pt 7 title "8 bit: ".res(8), \
-     '' using ($2==12 ? $1 : 1/0):3 with linespoints pt 5 title "12 bit: ".res(12), \
-     '' using ($2==16 ? $1 : 1/0):3 with linespoints pt 9 title "16 bit: ".res(16)
+     width_rows(8) using 1:3 with linespoints pt 7 title "8 bit: ".res(8), \
+     width_rows(12) using 1:3 with linespoints pt 5 title "12 bit: ".res(12), \
+     width_rows(16) using 1:3 with linespoints pt 9 title "16 bit: ".res(16)
 unset logscale x
+set autoscale x
+set autoscale y
+set key outside right top nobox noopaque
+unset lmargin
+unset rmargin
 
 # 3. Simulation: wall time against timing error.
 set output out."/simulation.png"

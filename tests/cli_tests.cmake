@@ -40,6 +40,16 @@ add_test(NAME cli.mip_volume_bitexact_rtl
                  --volume-size 64 --image 128x128 --fidelity rtl --quiet --save-frames none
                  --out ${CLI_OUT}/mip)
 sepia_bad_flag(chain_with_bricks "daisy chain" --topology chain --partition bricks --nodes 8 --no-reference)
+# --channel-bits: the combinations that cannot work (tests/test_widths*.cpp prove the rest)
+sepia_bad_flag(bad_channel_bits "--channel-bits" --channel-bits 10)
+sepia_bad_flag(channel_bits_layers "--channel-bits 16: the layers scene is 8-bit" --scene layers --channel-bits 16)
+sepia_bad_flag(channel_bits_fixed "--channel-bits 12: base planes wider than 8 bits come from the float renderer" --render-mode fixed --channel-bits 12)
+sepia_bad_flag(channel_bits_trace "--channel-bits 16: only the 8-bit board top is built with tracing" --trace /tmp/x.fst --channel-bits 16)
+sepia_bad_flag(minip_on_volume_wide "--blend minip: on a volume" --blend minip --channel-bits 12)
+# --channel-bits auto: report.json says which width and why (1024 stages: 16 bits)
+add_test(NAME cli.channel_bits_auto_reports_choice
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/channel_bits_auto
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_channel_bits_auto.cmake)
 
 # verilator --lint-only -Wall is clean on every module in rtl/.
 add_test(NAME rtl.lint_clean COMMAND ${CMAKE_SOURCE_DIR}/scripts/lint_rtl.sh)
