@@ -13,6 +13,8 @@ struct BlendDepthRow {
   double psnr_db;  // infinity: the composition equals the truth
 };
 inline constexpr double kNoError = std::numeric_limits<double>::infinity();
+// One row a line, as the CSV.
+// clang-format off
 inline constexpr BlendDepthRow kBlendDepthTable[] = {
     {1, 8, kNoError},
     {1, 12, 66.969},
@@ -48,5 +50,6 @@ inline constexpr BlendDepthRow kBlendDepthTable[] = {
     {1024, 12, 39.594},
     {1024, 16, 57.649},
 };
+// clang-format on
 
 }  // namespace sepia

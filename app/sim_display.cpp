@@ -46,8 +46,7 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
   show(cf, sbp);
 }
 
-void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp,
-                                   const sc_core::sc_time&) {
+void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const sc_core::sc_time&) {
   const auto t0 = std::chrono::steady_clock::now();
   struct Timer {  // the display's time, however frame_done_wide returns
     std::chrono::steady_clock::time_point t0;
@@ -68,8 +67,8 @@ void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp,
     size_t p = 0;
     while (p < golden.px.size() && p < sbp.px.size() && sbp.px[p] == golden.px[p]) ++p;
     std::cerr << "sepia-sim: frame " << f << " differs from the golden model at "
-              << cf.scene.channel_bits << " bits, first at SBP pixel (" << p % golden.width
-              << ", " << p / golden.width << ")\n";
+              << cf.scene.channel_bits << " bits, first at SBP pixel (" << p % golden.width << ", "
+              << p / golden.width << ")\n";
   }
   locator_.forget(f);
   show(cf, to_rgba8(sbp));

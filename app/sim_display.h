@@ -27,8 +27,8 @@ struct DisplayResult {
   // worst frame's largest channel error.
   std::vector<double> sbp_psnr_db;
   int sbp_max_abs_err = 0;
-  double golden_wall_seconds = 0;    // the pixel-wise golden composition of every frame
-  double wall_seconds = 0;           // all of the display's work (checks, warps, PNGs, reference)
+  double golden_wall_seconds = 0;  // the pixel-wise golden composition of every frame
+  double wall_seconds = 0;         // all of the display's work (checks, warps, PNGs, reference)
   std::optional<Mismatch> first_mismatch;  // the first frame that differs: where it went wrong
 };
 

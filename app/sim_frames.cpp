@@ -30,11 +30,12 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   Volume v = fog       ? fog_column_volume()
              : builtin ? make_builtin_volume(opt.scene, opt.volume_size)
                        : load_volume(opt.volume_path);
+  const std::string tf_name =
+      builtin ? opt.scene : std::filesystem::path(opt.volume_path).stem().string();
   TransferFunction tf =
-      !opt.transfer_function.empty() ? load_transfer_function(opt.transfer_function)
-      : fog                          ? fog_column_transfer_function()
-                                     : default_transfer_function(
-                builtin ? opt.scene : std::filesystem::path(opt.volume_path).stem().string());
+      !opt.transfer_function.empty()
+          ? load_transfer_function(opt.transfer_function)
+          : (fog ? fog_column_transfer_function() : default_transfer_function(tf_name));
   prepared_ = std::make_unique<PreparedScene>(prepare_scene(std::move(v), tf, rs_));
   partition_ = make_partition(prepared_->volume.dims(), PartitionSpec{opt.partition, opt.nodes});
   // Said before anything runs: bricks cut along more than one axis have no monotone
@@ -83,7 +84,8 @@ void widen_to_full_sbp(FrameScene& s) {
     for (int y = 0; y < bp.img.height; ++y) {
       for (int x = 0; x < bp.img.width; ++x) {
         full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
-        if (!wide.empty()) wide[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] = bp_pixel(bp, x, y);
+        if (!wide.empty())
+          wide[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] = bp_pixel(bp, x, y);
       }
     }
     bp.img = std::move(full);

@@ -321,8 +321,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     if (!volume) {
       err = w + ": the layers scene is 8-bit (pixman's reference); use a volume";
     } else if (opts.render_mode != RenderMode::Float) {
-      err = w + ": base planes wider than 8 bits come from the float renderer (--render-mode "
-                "float)";
+      err = w +
+            ": base planes wider than 8 bits come from the float renderer (--render-mode "
+            "float)";
     } else if (!opts.trace_path.empty() || opts.trace_on_mismatch) {
       err = w + ": only the 8-bit board top is built with tracing (--trace, --trace-on-mismatch)";
     }

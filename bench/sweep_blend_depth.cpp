@@ -21,7 +21,8 @@ int main() {
   rs.early_termination = 1.0;  // every node sees its whole ray: only blending differs
   rs.shading = false;
   rs.threads = 1;
-  const PreparedScene scene = prepare_scene(fog_column_volume(), fog_column_transfer_function(), rs);
+  const PreparedScene scene =
+      prepare_scene(fog_column_volume(), fog_column_transfer_function(), rs);
   const ViewParams view{0.0, 0.0};
   const FrameGeometry g = factorize(scene, view, rs);
   const ShearWarpOptions opt = shear_warp_options(rs);

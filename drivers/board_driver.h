@@ -1,6 +1,6 @@
 // A plain C++ driver for the Verilated Sepia-2 board (rtl/sepia_board_top.v, at 8, 12
-// or 16-bit channels): no SystemC and no Verilator headers in here, so a SystemC board wrapper (or a
-// test, or a benchmark) owns one and clocks it in batches of cycles.
+// or 16-bit channels): no SystemC and no Verilator headers in here, so a SystemC board wrapper (or
+// a test, or a benchmark) owns one and clocks it in batches of cycles.
 //
 // API (all calls are between cycles; nothing runs unless run() is called):
 //

@@ -138,8 +138,8 @@ std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePl
 // The golden composition along the plan, pixel by pixel, as the boards define it: at a
 // pixel, the composition starts with the first node in the chain whose BP touches the
 // pixel's tile (its pixel, or transparent where the BP has none: the tile's padding), and
-// each later node touching that tile blends in with plan.op at scene.channel_bits: acc = op(acc, bp)
-// (local behind) or op(bp, acc) (local in front). Pixels of tiles no node touches are
+// each later node touching that tile blends in with plan.op at scene.channel_bits: acc = op(acc,
+// bp) (local behind) or op(bp, acc) (local in front). Pixels of tiles no node touches are
 // transparent. For operators whose identity is transparent this is the composition of
 // every BP over the whole SBP. The board path must match it bit for bit.
 // At scene.channel_bits: the _wide form; the 8-bit one is for scenes at 8 bits (at a

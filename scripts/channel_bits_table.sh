@@ -22,12 +22,15 @@ struct BlendDepthRow {
   double psnr_db;  // infinity: the composition equals the truth
 };
 inline constexpr double kNoError = std::numeric_limits<double>::infinity();
+// One row a line, as the CSV.
+// clang-format off
 inline constexpr BlendDepthRow kBlendDepthTable[] = {
 HDR
 tail -n +2 "$CSV" | awk -F, '{ if ($3 == "inf") printf "    {%d, %d, kNoError},\n", $1, $2;
                                  else printf "    {%d, %d, %.3f},\n", $1, $2, $3 }'
 cat <<FTR
 };
+// clang-format on
 
 }  // namespace sepia
 FTR

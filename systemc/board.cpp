@@ -150,8 +150,8 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
     const int id_loc = loc.tile ? loc.tile->tile_id : INT32_MAX;
     TilePtr out;
     if (id_net == id_loc) {
-      if (net.tile->px.size() != loc.tile->px.size() ||
-          net.tile->bits != timing_.channel_bits || loc.tile->bits != timing_.channel_bits) {
+      if (net.tile->px.size() != loc.tile->px.size() || net.tile->bits != timing_.channel_bits ||
+          loc.tile->bits != timing_.channel_bits) {
         SC_REPORT_ERROR(
             name(), ("tile " + std::to_string(id_net) + " of frame " + std::to_string(cfg.frame) +
                      ": network and local tiles differ in size or channel width")

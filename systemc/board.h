@@ -28,8 +28,8 @@
 #include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
-#include "timeline.h"
 #include "tile_tap.h"
+#include "timeline.h"
 
 namespace sepia {
 

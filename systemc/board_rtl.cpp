@@ -114,7 +114,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       h.frame = bc.frame;
       h.tile = static_cast<uint16_t>(t->tile_id);
       h.length = bc.tile_words;
-      board_.push_rx_packet(packet::build(h, padded<uint64_t>(*t, cfg), board_.width()));  // ends rest
+      board_.push_rx_packet(
+          packet::build(h, padded<uint64_t>(*t, cfg), board_.width()));  // ends rest
       ++fed_net;
     }
     while (fed_local < cfg.local_tiles.size()) {

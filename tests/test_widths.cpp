@@ -110,10 +110,9 @@ void check_width(unsigned bits, bool mip, bool bricks) {
 }  // namespace
 
 // One SystemC simulation per process: one test case per width, mode and partition.
-#define WIDTH_CASE(bits, mode, mip, kind, bricks)                                        \
-  TEST_CASE("widths: " #bits " bits, " #mode ", " #kind ": rtl = model = golden",       \
-            "[widths]") {                                                                \
-    check_width(bits, mip, bricks);                                                      \
+#define WIDTH_CASE(bits, mode, mip, kind, bricks)                                               \
+  TEST_CASE("widths: " #bits " bits, " #mode ", " #kind ": rtl = model = golden", "[widths]") { \
+    check_width(bits, mip, bricks);                                                             \
   }
 WIDTH_CASE(8, over, false, slabs, false)
 WIDTH_CASE(8, over, false, bricks, true)

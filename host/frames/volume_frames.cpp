@@ -1,6 +1,5 @@
 #include "volume_frames.h"
 
-
 namespace sepia {
 
 ViewParams orbit_view(const OrbitSpec& orbit, int f) {
