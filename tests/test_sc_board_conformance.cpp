@@ -60,7 +60,7 @@ TilePtr make_tile(int frame, int id, std::vector<uint32_t> px) {
   auto t = std::make_shared<Tile>();
   t->frame = frame;
   t->tile_id = id;
-  t->px = std::move(px);
+  t->px.assign(px.begin(), px.end());  // 8-bit pixels in the tile's 64-bit words
   return t;
 }
 
@@ -177,7 +177,7 @@ struct Bench : sc_core::sc_module {
       CHECK(s.src == kBoard);
       CHECK(s.dst == kNextHop);
       CHECK(std::make_pair(s.tile->frame, s.tile->tile_id) == want->first);
-      CHECK(s.tile->px == want->second);
+      CHECK(s.tile->px == std::vector<uint64_t>(want->second.begin(), want->second.end()));
       CHECK(s.at >= last_input[want->first] + stream);
       ++want;
     }
