@@ -31,12 +31,14 @@ set key inside left bottom box opaque
 set lmargin 10
 set rmargin 4
 res(w) = system(sprintf("awk -F, '$1==%d {printf \"%%s LUT, %%s FF, %%s DSP\", $2, $3, $4}' %s/synth.csv", w, out))
+set label 2 "N = 1 at 8 and 16 bits: no error at all (PSNR infinite, not drawn)" at graph 0.02, graph 0.95 font ",9"
 width_rows(w) = sprintf("< awk -F, '$2==%d && $3 != \"inf\"' %s/blend_depth.csv", w, out)
 plot 40 with lines dt 2 lc rgb "gray" title "40 dB", \
      width_rows(8) using 1:3 with linespoints pt 7 title "8 bit: ".res(8), \
      width_rows(12) using 1:3 with linespoints pt 5 title "12 bit: ".res(12), \
      width_rows(16) using 1:3 with linespoints pt 9 title "16 bit: ".res(16)
 unset logscale x
+unset label 2
 set autoscale x
 set autoscale y
 set key outside right top nobox noopaque
