@@ -30,16 +30,22 @@ nlohmann::json measure_simulation_speed(const SimOptions& opt, const ClusterResu
       "  simulation speed (M rtl cycles/s): bare model %.2f, plain C++ loop %.2f, co-sim %.2f;"
       " co-sim/loop %.2f, loop/bare %.2f\n",
       bare / 1e6, loop / 1e6, cosim / 1e6, ratio, loop_vs_bare);
-  return {{"board_build", to_string(build)},
-          {"bare_cycles_per_second", bare},
-          {"plain_loop_cycles_per_second", loop},
-          {"cosim_rtl_cycles_per_second", cosim},
-          {"ratio", ratio},
-          {"plain_loop_vs_bare", loop_vs_bare},
-          {"anchor_cycles", kCycles},
-          {"note",
-           "cosim counts only rtl boards' cycles over the SystemC run's wall time; bare and plain "
-           "loop are the median of 3 samples of anchor_cycles each, timed after the run"}};
+  return {
+      {"board_build", to_string(build)},
+      {"bare_cycles_per_second", bare},
+      {"plain_loop_cycles_per_second", loop},
+      {"cosim_rtl_cycles_per_second", cosim},
+      {"ratio", ratio},
+      {"plain_loop_vs_bare", loop_vs_bare},
+      {"anchor_cycles", kCycles},
+      {"note",
+       std::string("cosim counts only rtl boards' cycles over the SystemC run's wall time; bare "
+                   "and plain loop are the median of 3 samples of anchor_cycles each, timed "
+                   "after the run") +
+           (opt.channel_bits == 8 ? ""
+                                  : "; the anchor clocks the 8-bit board of that build, not "
+                                    "the run's " +
+                                        std::to_string(opt.channel_bits) + "-bit one")}};
 }
 
 namespace {

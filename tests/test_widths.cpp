@@ -13,6 +13,7 @@
 
 #include "channel_bits_auto.h"
 #include "cluster_run.h"
+#include "sim_display.h"
 #include "sim_frames.h"
 #include "sim_options.h"
 
@@ -126,3 +127,28 @@ WIDTH_CASE(16, over, false, slabs, false)
 WIDTH_CASE(16, over, false, bricks, true)
 WIDTH_CASE(16, mip, true, slabs, false)
 WIDTH_CASE(16, mip, true, bricks, true)
+
+// The display's check works at the width: a wide SBP equal to golden passes, one that
+// differs from it by one LSB of the width in one channel of one pixel (invisible at 8 bits
+// once rounded, for most values) fails the run.
+TEST_CASE("widths: the display checks a 16-bit SBP against golden at 16 bits", "[widths]") {
+  SimOptions opt = options(16, false, true);
+  opt.frames = 1;
+  opt.reference = false;
+  opt.save_first = 1;  // no PNGs
+  opt.save_last = 0;
+  const RunScene scene(opt);
+  const ClusterFramePtr cf = scene.make_frame(0);
+  const ImageWide golden = golden_compose_sbp_wide(cf->scene, cf->plan);
+  FrameDisplay good(opt, scene);
+  good.frame_done_wide(*cf, golden, sc_core::SC_ZERO_TIME);
+  CHECK(good.result().bitexact);
+  ImageWide off = golden;
+  size_t i = 0;
+  while (i < off.px.size() && golden::channel(off.px[i], 0, 16) == 0) ++i;  // some red
+  REQUIRE(i < off.px.size());
+  off.px[i] -= 1;  // red one LSB lower: still a valid premultiplied pixel
+  FrameDisplay bad(opt, scene);
+  bad.frame_done_wide(*cf, off, sc_core::SC_ZERO_TIME);
+  CHECK_FALSE(bad.result().bitexact);
+}
