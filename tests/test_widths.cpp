@@ -152,3 +152,15 @@ TEST_CASE("widths: the display checks a 16-bit SBP against golden at 16 bits", "
   bad.frame_done_wide(*cf, off, sc_core::SC_ZERO_TIME);
   CHECK_FALSE(bad.result().bitexact);
 }
+
+// On the links a pixel is one payload word of 4W bits: a tile's packet (3 header words,
+// its pixels, the CRC word) takes 4, 6 or 8 bytes a word, which the network's link time
+// charges (systemc/network.cpp).
+TEST_CASE("widths: a tile's packet on the wire is 4W bits a word", "[widths]") {
+  for (unsigned bits : {8u, 12u, 16u}) {
+    Tile t;
+    t.bits = bits;
+    t.px.assign(256, 0);
+    CHECK(wire_bytes(t) == uint64_t{bits / 2} * (packet::kHeaderWords + 256 + 1));
+  }
+}
