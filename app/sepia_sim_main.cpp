@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
               << opt.nodes << " nodes (" << sepia::to_string(opt.partition) << "), " << opt.width
               << "x" << opt.height << ", " << opt.frames << " frame(s), "
               << sepia::to_string(opt.topology) << " network, fidelity "
-              << sepia::to_string(opt.fidelity) << ", blend " << opt.blend;
+              << sepia::to_string(opt.fidelity) << ", blend " << opt.blend << ", "
+              << opt.channel_bits << "-bit channels";
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
