@@ -9,7 +9,11 @@ mutation: applies it, rebuilds, runs the test (it must now fail: the mutant is "
 and restores the file. It prints one line a mutant and `killed K/N`, and exits non-zero
 if any mutant survives, does not build, or no longer applies to the code.
 
-usage: scripts/mutation_check.py [--scratch DIR] [--only NAME[,NAME...]] [--list] [-j N]
+usage: scripts/mutation_check.py [--scratch DIR] [--only NAME[,NAME...]] [--list] [--validate] [-j N]
+
+--validate only checks the list against the tree (every name once, every mutation's text
+in its file exactly once), with no build: the default test run does that, so a refactor
+that leaves a mutation behind fails at once rather than in the slow run.
 """
 import argparse
 import json
@@ -59,6 +63,19 @@ def copy_tree(dst):
     return src
 
 
+def check_applies(muts, tree, listing):
+    """Every mutation's text is in its file exactly once."""
+    for m in muts:
+        path = os.path.join(tree, m["file"])
+        if not os.path.isfile(path):
+            sys.exit(f"mutation_check: '{m['name']}': no file {m['file']}: "
+                     f"update {os.path.relpath(listing, ROOT)}")
+        n = open(path).read().count(m["old"])
+        if n != 1:
+            sys.exit(f"mutation_check: '{m['name']}': {m['file']} holds its text {n} times "
+                     f"(must be once): update {os.path.relpath(listing, ROOT)}")
+
+
 def run(cmd, cwd, timeout=None, quiet=True):
     try:
         p = subprocess.run(cmd, cwd=cwd, timeout=timeout, capture_output=quiet, text=True)
@@ -81,6 +98,8 @@ def main():
     ap.add_argument("--mutations", default=os.path.join(ROOT, "tests", "mutations.json"))
     ap.add_argument("--only", default="", help="comma-separated mutation names")
     ap.add_argument("--list", action="store_true", help="list the mutations and exit")
+    ap.add_argument("--validate", action="store_true",
+                    help="check that every mutation applies to the tree once, build nothing")
     ap.add_argument("-j", type=int, default=os.cpu_count() or 2, help="build jobs")
     ap.add_argument("--timeout", type=int, default=600, help="seconds a test may run")
     a = ap.parse_args()
@@ -97,6 +116,11 @@ def main():
             print(f"{m['name']}: {m['file']}: {m.get('why', '')}")
         return 0
 
+    if a.validate:
+        check_applies(muts, ROOT, a.mutations)
+        print(f"mutation_check: {len(muts)} mutations, each applies once")
+        return 0
+
     t0 = time.time()
     os.makedirs(a.scratch, exist_ok=True)
     src = copy_tree(a.scratch)
@@ -105,13 +129,7 @@ def main():
     if rc != 0:
         sys.exit(f"mutation_check: configuring the scratch copy failed:\n{out}")
 
-    # Every mutation still applies exactly once.
-    for m in muts:
-        text = open(os.path.join(src, m["file"])).read()
-        n = text.count(m["old"])
-        if n != 1:
-            sys.exit(f"mutation_check: '{m['name']}': {m['file']} holds its text {n} times "
-                     f"(must be once): update {os.path.relpath(a.mutations, ROOT)}")
+    check_applies(muts, src, a.mutations)
 
     targets = sorted({t for m in muts for t in m["targets"]})
     print(f"mutation_check: building {len(targets)} targets in {bdir}", flush=True)

@@ -79,6 +79,9 @@ add_test(NAME mutation.check
          COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/mutation_check.py
                  --scratch ${CMAKE_BINARY_DIR}/mutation)
 set_tests_properties(mutation.check PROPERTIES LABELS "mutation;slow" TIMEOUT 7200)
+# ... and every one of them still applies to the tree (no build: the default run).
+add_test(NAME mutation.list_applies
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/mutation_check.py --validate)
 # Trace time is simulated time, and --trace-frames traces only the frames it names.
 add_test(NAME waveforms.trace_time_and_frames
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/trace_time

@@ -47,51 +47,56 @@ PlannedFrames plan_frames(std::vector<FrameScene> scenes, bool daisy_chain) {
   return p;
 }
 
-NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t empty) {
-  int x_lo = sbp.width, y_lo = sbp.height, x_hi = -1, y_hi = -1;
+namespace {
+
+// The smallest rectangle holding every pixel that is not `empty`: x_hi < 0 if none is.
+struct ContentBox {
+  int x_lo, y_lo, x_hi = -1, y_hi = -1;
+};
+template <class Image, class Px>
+ContentBox content_box(const Image& sbp, Px empty) {
+  ContentBox b{sbp.width, sbp.height};
   for (int y = 0; y < sbp.height; ++y) {
     for (int x = 0; x < sbp.width; ++x) {
       if (sbp.at(x, y) == empty) continue;
-      x_lo = std::min(x_lo, x);
-      x_hi = std::max(x_hi, x);
-      y_lo = std::min(y_lo, y);
-      y_hi = std::max(y_hi, y);
+      b.x_lo = std::min(b.x_lo, x);
+      b.x_hi = std::max(b.x_hi, x);
+      b.y_lo = std::min(b.y_lo, y);
+      b.y_hi = std::max(b.y_hi, y);
     }
   }
+  return b;
+}
+
+}  // namespace
+
+NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t empty) {
+  const ContentBox b = content_box(sbp, empty);
   NodeBasePlane bp;
   bp.samples = samples;
-  if (x_hi < 0) return bp;
-  bp.x0 = x_lo;
-  bp.y0 = y_lo;
-  bp.img = ImageRgba8(x_hi - x_lo + 1, y_hi - y_lo + 1);
-  for (int y = y_lo; y <= y_hi; ++y) {
-    for (int x = x_lo; x <= x_hi; ++x) bp.img.at(x - x_lo, y - y_lo) = sbp.at(x, y);
+  if (b.x_hi < 0) return bp;
+  bp.x0 = b.x_lo;
+  bp.y0 = b.y_lo;
+  bp.img = ImageRgba8(b.x_hi - b.x_lo + 1, b.y_hi - b.y_lo + 1);
+  for (int y = b.y_lo; y <= b.y_hi; ++y) {
+    for (int x = b.x_lo; x <= b.x_hi; ++x) bp.img.at(x - b.x_lo, y - b.y_lo) = sbp.at(x, y);
   }
   return bp;
 }
 
 NodeBasePlane crop_to_content(const ImageWide& sbp, uint64_t samples, uint64_t empty) {
-  int x_lo = sbp.width, y_lo = sbp.height, x_hi = -1, y_hi = -1;
-  for (int y = 0; y < sbp.height; ++y) {
-    for (int x = 0; x < sbp.width; ++x) {
-      if (sbp.at(x, y) == empty) continue;
-      x_lo = std::min(x_lo, x);
-      x_hi = std::max(x_hi, x);
-      y_lo = std::min(y_lo, y);
-      y_hi = std::max(y_hi, y);
-    }
-  }
+  const ContentBox b = content_box(sbp, empty);
   NodeBasePlane bp;
   bp.samples = samples;
-  if (x_hi < 0) return bp;
-  bp.x0 = x_lo;
-  bp.y0 = y_lo;
-  const int w = x_hi - x_lo + 1, h = y_hi - y_lo + 1;
+  if (b.x_hi < 0) return bp;
+  bp.x0 = b.x_lo;
+  bp.y0 = b.y_lo;
+  const int w = b.x_hi - b.x_lo + 1, h = b.y_hi - b.y_lo + 1;
   bp.img = ImageRgba8(w, h);
   bp.wide.resize(static_cast<size_t>(w) * h);
-  for (int y = y_lo; y <= y_hi; ++y) {
-    for (int x = x_lo; x <= x_hi; ++x) {
-      const size_t i = static_cast<size_t>(y - y_lo) * w + (x - x_lo);
+  for (int y = b.y_lo; y <= b.y_hi; ++y) {
+    for (int x = b.x_lo; x <= b.x_hi; ++x) {
+      const size_t i = static_cast<size_t>(y - b.y_lo) * w + (x - b.x_lo);
       bp.wide[i] = sbp.at(x, y);
       bp.img.px[i] = to_rgba8(sbp.at(x, y), sbp.bits);
     }
