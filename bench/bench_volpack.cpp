@@ -188,6 +188,21 @@ ImageRgba8 opaque(const ImageRgba8& img) {
   return o;
 }
 
+// render_final's path (Over) with the renderer's and the warp's vector code on (simd) or
+// off (the scalar reference), so that both are timed in the same run.
+ImageRgba8 our_frame(const PreparedScene& s, const ViewParams& v, const RenderSettings& rs,
+                     bool simd) {
+  const FrameGeometry g = factorize(s, v, rs);
+  ShearWarpOptions o = shear_warp_options(rs, s);
+  o.simd = simd;
+  if (rs.mode == RenderMode::Float)
+    return warp_to_final_rgba8(
+        render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, o), g, rs.image_width,
+        rs.image_height, rs.threads, o.pool, simd);
+  return warp_to_final(render_sbp(s.classified, g, whole_volume(g.dims), s.shading, o), g,
+                       rs.image_width, rs.image_height, rs.threads, o.pool, simd);
+}
+
 // Part 2's volume: every voxel slightly opaque, so nothing is skipped and no ray ends.
 PreparedScene big_scene(const RenderSettings& rs) {
   Volume big(256, 256, 256, 8);
@@ -204,7 +219,7 @@ PreparedScene big_scene(const RenderSettings& rs) {
 // --profile: only our renders of one case, for valgrind --tool=callgrind (no VolPack, no
 // matching, no reference): brain (float) or brain-fixed renders the N views R times,
 // big renders part 2's frame R times.
-int run_profile(const std::string& what, int frames, int rounds, int threads) {
+int run_profile(const std::string& what, int frames, int rounds, int threads, bool simd) {
   RenderSettings rs;
   rs.image_width = rs.image_height = kImage;
   rs.early_termination = 0.95;
@@ -212,7 +227,7 @@ int run_profile(const std::string& what, int frames, int rounds, int threads) {
   if (what == "big") {
     rs.early_termination = 1.0;
     const PreparedScene s = big_scene(rs);
-    for (int r = 0; r < rounds; ++r) (void)render_final(s, ViewParams{20.0, 10.0}, rs);
+    for (int r = 0; r < rounds; ++r) (void)our_frame(s, ViewParams{20.0, 10.0}, rs, simd);
     return 0;
   }
   if (what == "brain-fixed") rs.mode = RenderMode::Fixed;
@@ -220,7 +235,7 @@ int run_profile(const std::string& what, int frames, int rounds, int threads) {
   s.shading = volpack_example_shading();
   for (int r = 0; r < rounds; ++r)
     for (int k = 0; k < frames; ++k)
-      (void)render_final(s, our_view(s.volume, 130.0 + 360.0 * k / frames, -15.0), rs);
+      (void)our_frame(s, our_view(s.volume, 130.0 + 360.0 * k / frames, -15.0), rs, simd);
   return 0;
 }
 
@@ -229,6 +244,7 @@ int run_profile(const std::string& what, int frames, int rounds, int threads) {
 int main(int argc, char** argv) {
   int frames = 36, rounds = 3, threads = 0;
   std::string out_dir, profile;
+  bool scalar = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -245,10 +261,12 @@ int main(int argc, char** argv) {
       out_dir = next();
     else if (a == "--profile")
       profile = next();
+    else if (a == "--scalar")
+      scalar = true;
     else {
       std::fprintf(stderr,
                    "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n"
-                   "                     [--profile brain|brain-fixed|big]\n");
+                   "                     [--profile brain|brain-fixed|big [--scalar]]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -258,7 +276,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (!profile.empty()) return run_profile(profile, frames, rounds, threads);
+    if (!profile.empty()) return run_profile(profile, frames, rounds, threads, !scalar);
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
     const Volume brain = load_volume(kBrain);
     std::printf(
@@ -388,12 +406,14 @@ int main(int argc, char** argv) {
     one.threads = 1;
     RenderSettings fx = rs;
     fx.mode = RenderMode::Fixed;
-    Timing tv, to, t1, tfx;
+    Timing tv, to, t1, tfx, tos, tfxs;
     for (int r = 0; r < rounds; ++r) {
       timed(tv, [&](const ViewParams& v) { vp.render(v); });
-      timed(to, [&](const ViewParams& v) { (void)render_final(scene, v, rs); });
-      timed(t1, [&](const ViewParams& v) { (void)render_final(scene, v, one); });
-      timed(tfx, [&](const ViewParams& v) { (void)render_final(scene, v, fx); });
+      timed(to, [&](const ViewParams& v) { (void)our_frame(scene, v, rs, true); });
+      timed(t1, [&](const ViewParams& v) { (void)our_frame(scene, v, one, true); });
+      timed(tfx, [&](const ViewParams& v) { (void)our_frame(scene, v, fx, true); });
+      timed(tos, [&](const ViewParams& v) { (void)our_frame(scene, v, rs, false); });
+      timed(tfxs, [&](const ViewParams& v) { (void)our_frame(scene, v, fx, false); });
     }
     const double vp_fps = frames / tv.wall;
     std::printf("classification (once): VolPack %.3f s, ours %.3f s\n", vp.classify_s,
@@ -408,6 +428,8 @@ int main(int argc, char** argv) {
     line(("ours, float, " + n_threads).c_str(), to);
     line("ours, float, 1 thread", t1);
     line(("ours, fixed, " + n_threads).c_str(), tfx);
+    line(("ours, float, scalar, " + n_threads).c_str(), tos);
+    line(("ours, fixed, scalar, " + n_threads).c_str(), tfxs);
 
     // accuracy against the float64 reference (grey, over black)
     double sum_ours = 0, sum_vp = 0, min_ours = 1e9, min_vp = 1e9;
@@ -415,7 +437,7 @@ int main(int argc, char** argv) {
     int n = 0;
     for (int k = 0; k < frames; k += step) {
       const ImageRgba8 ref = opaque(reference_image(scene, views[k], rs));
-      const ImageRgba8 ours = opaque(render_final(scene, views[k], rs));
+      const ImageRgba8 ours = opaque(our_frame(scene, views[k], rs, true));
       vp.render(views[k]);
       const ImageRgba8 vpi = vp.rgba(flip);
       const double po = psnr(ours, ref), pv = psnr(vpi, ref);
@@ -456,24 +478,28 @@ int main(int argc, char** argv) {
     const double big_prep = seconds_since(t0);
     const ViewParams bview{20.0, 10.0};
     const FrameGeometry g = factorize(bigscene, bview, bs);
-    double best_sbp = 1e30, best_frame = 1e30;
+    double best_sbp = 1e30, best_sbp_scalar = 1e30, best_frame = 1e30;
     for (int r = 0; r < std::max(2, rounds); ++r) {
+      for (bool simd : {true, false}) {
+        ShearWarpOptions o = shear_warp_options(bs, bigscene);
+        o.simd = simd;
+        t0 = Clock::now();
+        const ImageRgbaF sbp =
+            render_sbp_float(bigscene.classified, g, whole_volume(g.dims), bigscene.shading, o);
+        double& best = simd ? best_sbp : best_sbp_scalar;
+        best = std::min(best, seconds_since(t0));
+      }
       t0 = Clock::now();
-      const ImageRgbaF sbp = render_sbp_float(bigscene.classified, g, whole_volume(g.dims),
-                                              bigscene.shading, shear_warp_options(bs));
-      best_sbp = std::min(best_sbp, seconds_since(t0));
-      t0 = Clock::now();
-      (void)render_final(bigscene, bview, bs);
+      (void)our_frame(bigscene, bview, bs, true);
       best_frame = std::min(best_frame, seconds_since(t0));
     }
     const double samples = 256.0 * 256.0 * 256.0;
     std::printf(
         "256^3, nothing to skip (classification %.2f s once): SBP render %.1f ms = %.0f M "
-        "samples/s "
-        "(%.2f x VolumePro 500's 500 M samples/s), full frame %.1f ms = %.1f frames/s (VolumePro: "
-        "30)\n",
+        "samples/s (%.2f x VolumePro 500's 500 M samples/s; scalar %.0f M), full frame %.1f ms "
+        "= %.1f frames/s (VolumePro: 30)\n",
         big_prep, best_sbp * 1e3, samples / best_sbp / 1e6, samples / best_sbp / 500e6,
-        best_frame * 1e3, 1.0 / best_frame);
+        samples / best_sbp_scalar / 1e6, best_frame * 1e3, 1.0 / best_frame);
     // The second aim: 256^3 with nothing to skip at 1 G samples/s on 2 cores, twice the
     // VolumePro 500's 500 M.
     const double rate = samples / best_sbp;

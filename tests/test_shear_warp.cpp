@@ -380,3 +380,37 @@ TEST_CASE("vector compositing gives the scalar path's base planes bit for bit",
   }
   CHECK(planes == 80);
 }
+
+// The warp's vector code (the inner pixels, all four taps inside the SBP) against the
+// scalar code: the same final image bit for bit, from float and 8-bit SBPs, at the
+// geometry's size and scaled, over views of every principal axis.
+TEST_CASE("vector warp gives the scalar warp's images bit for bit", "[shear_warp][simd]") {
+  RenderSettings rs;
+  int images = 0;
+  for (const char* name : {"phantom", "marschner-lobb"}) {
+    const PreparedScene& s = scene(name);
+    for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{100, 40}, ViewParams{0, 45.5},
+                                   ViewParams{200, -60, 1.7, 9.5, -4.25}}) {
+      const FrameGeometry g = factorize(s, view, rs);
+      ShearWarpOptions o;
+      o.threads = 1;
+      const ImageRgbaF f = render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, o);
+      o.mode = RenderMode::Fixed;
+      const ImageRgba8 x = render_sbp(s.classified, g, whole_volume(g.dims), s.shading, o);
+      for (glm::ivec2 size : {glm::ivec2(256, 256), glm::ivec2(301, 177)}) {
+        INFO(name << " view " << view.yaw_deg << "," << view.pitch_deg << " size " << size.x);
+        const ImageRgba8 fv = warp_to_final_rgba8(f, g, size.x, size.y, 1, nullptr, true);
+        const ImageRgba8 fs = warp_to_final_rgba8(f, g, size.x, size.y, 1, nullptr, false);
+        const ImageRgba8 xv = warp_to_final(x, g, size.x, size.y, 1, nullptr, true);
+        const ImageRgba8 xs = warp_to_final(x, g, size.x, size.y, 1, nullptr, false);
+        CHECK(fv.px == fs.px);
+        CHECK(xv.px == xs.px);
+        size_t lit = 0;  // the images compared hold something
+        for (uint32_t p : xs.px) lit += channel8(p, 3) > 0;
+        CHECK(lit > 1000);
+        ++images;
+      }
+    }
+  }
+  CHECK(images == 16);
+}

@@ -350,8 +350,21 @@ SEPIA_TARGET_AVX2 inline f32x8 bilerp2(const glm::vec4* r0, const glm::vec4* r1,
   return s;
 }
 
+// Sets the closed bits of pixels u and u + 1 from bits 0 and 1 of `two` (either may be in
+// the next word): two ORs, no branch.
+inline void close2(uint64_t* closed, int u, uint64_t two) {
+  closed[u >> 6] |= (two & 1u) << (u & 63);
+  closed[(u + 1) >> 6] |= (two >> 1) << ((u + 1) & 63);
+}
+
+// The vector loops return where they stopped; their callers (compiled for the baseline)
+// finish the span in scalar code. The scalar tail must not run inside the AVX2 function:
+// GCC tail-calls it without vzeroupper, and on Intel cores every SSE instruction after
+// that (the tail, the rest of the band's loop) runs with dirty upper halves of the ymm
+// registers, each with a false dependency on them: this made the vector path slower than
+// the scalar one (bench/README.md, 2026-12-15).
 template <bool Two>
-SEPIA_TARGET_AVX2 void composite_float_avx2(const Span<FloatMode>& sp, int b, int e) {
+SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& sp, int b, int e) {
   const f32x8 w00 = f32x8{} + sp.w.w00, w10 = f32x8{} + sp.w.w10, w01 = f32x8{} + sp.w.w01,
               w11 = f32x8{} + sp.w.w11, wk = f32x8{} + sp.w.wk;
   int u = b;
@@ -363,10 +376,16 @@ SEPIA_TARGET_AVX2 void composite_float_avx2(const Span<FloatMode>& sp, int b, in
     a = a + (1.0f - aa) * s;
     std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
     if (sp.ert) {
-      if (a[3] >= sp.thr) close(sp.closed, u);
-      if (a[7] >= sp.thr) close(sp.closed, u + 1);
+      const int m = _mm256_movemask_ps(_mm256_cmp_ps(a, f32x8{} + sp.thr, _CMP_GE_OQ));
+      close2(sp.closed, u, static_cast<uint64_t>(((m >> 3) & 1) | ((m >> 6) & 2)));
     }
   }
+  return u;
+}
+
+template <bool Two>
+void composite_float_avx2(const Span<FloatMode>& sp, int b, int e) {
+  const int u = composite_float_avx2_part<Two>(sp, b, e);
   if (u < e) composite_scalar(sp, u, e);
 }
 
@@ -384,7 +403,7 @@ SEPIA_TARGET_AVX2 inline u32x8 bilerp2(const glm::u16vec4* r0, const glm::u16vec
 }
 
 template <bool Two>
-SEPIA_TARGET_AVX2 void composite_fixed_avx2(const Span<FixedMode>& sp, int b, int e) {
+SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& sp, int b, int e) {
   const FixedMode::W& w = sp.w;
   int u = b;
   for (; u + 2 <= e; u += 2) {
@@ -399,10 +418,16 @@ SEPIA_TARGET_AVX2 void composite_fixed_avx2(const Span<FixedMode>& sp, int b, in
     const u16x8 a16 = __builtin_convertvector(a, u16x8);
     std::memcpy(static_cast<void*>(sp.acc + u), &a16, sizeof a16);
     if (sp.ert) {
-      if (a[3] >= sp.thr) close(sp.closed, u);
-      if (a[7] >= sp.thr) close(sp.closed, u + 1);
+      const u32x8 ge = a >= sp.thr;  // all ones where the ray ends
+      close2(sp.closed, u, (ge[3] & 1u) | (ge[7] & 2u));
     }
   }
+  return u;
+}
+
+template <bool Two>
+void composite_fixed_avx2(const Span<FixedMode>& sp, int b, int e) {
+  const int u = composite_fixed_avx2_part<Two>(sp, b, e);
   if (u < e) composite_scalar(sp, u, e);
 }
 
@@ -441,8 +466,8 @@ SEPIA_TARGET_AVX2 inline __m256i q12(__m256 x) {
 }
 
 template <class Mode>
-SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
-                                  const FrameTables& t) {
+SEPIA_TARGET_AVX2 int shade_avx2_part(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
+                                      const FrameTables& t) {
   static_assert(sizeof(ClassifiedVoxel) == 8);
   const float* shade = &t.shade[0].x;
   int i = 0;
@@ -488,6 +513,12 @@ SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode
       _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
     }
   }
+  return i;
+}
+
+template <class Mode>
+void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst, const FrameTables& t) {
+  const int i = shade_avx2_part<Mode>(v, n, dst, t);
   shade_scalar<Mode>(v + i, n - i, dst + i, t);
 }
 #endif

@@ -84,10 +84,9 @@ struct ShearWarpOptions {
   int threads = 0;  // 0: all hardware threads
   // Vector code (AVX2, chosen at run time where the CPU has it) for shading and
   // compositing; false runs the scalar code, the reference. Both give the same base plane
-  // bit for bit in both modes (asserted in tests/test_shear_warp.cpp, "[simd]"). Off by
-  // default: on the machine of bench/README.md the vector path measured slower in float
-  // mode and no faster in fixed mode (see there).
-  bool simd = false;
+  // bit for bit in both modes (asserted in tests/test_shear_warp.cpp, "[simd]"). On by
+  // default: faster in both modes on the machine of bench/README.md (see there).
+  bool simd = true;
   // If set and of at least `threads` threads, its workers run the bands instead of new
   // threads (parallel_tasks).
   WorkerPool* pool = nullptr;

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <vector>
 
-
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -62,8 +61,8 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edg
       const int64_t dfu = std::llround(du.x * kOne), dfv = std::llround(du.y * kOne);
       auto inside = [&](int x) {
         const int64_t fu = fu0 + dfu * x, fv = fv0 + dfv * x;
-        return fu >= (int64_t{1} << 32) && fu < (int64_t{sw} << 32) &&
-               fv >= (int64_t{1} << 32) && fv < (int64_t{sh} << 32);
+        return fu >= (int64_t{1} << 32) && fu < (int64_t{sw} << 32) && fv >= (int64_t{1} << 32) &&
+               fv < (int64_t{sh} << 32);
       };
       auto [xi_begin, xi_end] = range(1.0, sw, 1.0, sh, -1);
       xi_begin = std::clamp(xi_begin, x_begin, x_end);
@@ -113,7 +112,8 @@ glm::vec4 bilinear(const Px& px, int sw, int sh, int u0, int v0, float wu, float
 }  // namespace
 
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                               int threads, WorkerPool* pool) {
+                               int threads, WorkerPool* pool, bool simd) {
+  (void)simd;  // without SSE2, scalar only
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
   const int sw = sbp.width, sh = sbp.height;
@@ -161,15 +161,17 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
     q = _mm_packus_epi16(q, q);
     out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
   };
-#else
-  const auto& inner = edge;
+  if (simd)
+    scan(sw, sh, g, out_w, out_h, edge, inner, threads, pool);
+  else
 #endif
-  scan(sw, sh, g, out_w, out_h, edge, inner, threads, pool);
+    scan(sw, sh, g, out_w, out_h, edge, edge, threads, pool);
   return out;
 }
 
 ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h,
-                         int threads, WorkerPool* pool) {
+                         int threads, WorkerPool* pool, bool simd) {
+  (void)simd;  // without SSE2, scalar only
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) {
     const uint32_t p = sbp.at(u, v);
@@ -182,7 +184,41 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
     const uint32_t a = q(c.a);
     out.at(x, y) = pack_rgba8(std::min(a, q(c.r)), std::min(a, q(c.g)), std::min(a, q(c.b)), a);
   };
-  scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, threads, pool);
+#if defined(__SSE2__)
+  // The same arithmetic as sample() on an inner pixel (bilinear in float, the bounds-free
+  // branch of bilinear(), then q()), four channels at a time; a pixel whose four taps are
+  // all zero stays zero, as sample() would leave it (0 * w sums to +0, rounds to 0).
+  const int sw = sbp.width;
+  const auto inner = [&](int x, int y, int u0, int v0, float wu, float wv) {
+    const uint32_t* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0];
+    const uint32_t* p1 = p0 + sw;
+    uint64_t t0, t1;
+    std::memcpy(&t0, p0, 8);
+    std::memcpy(&t1, p1, 8);
+    if ((t0 | t1) == 0) return;
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i r0 = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(t0)), zero);
+    const __m128i r1 = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(t1)), zero);
+    const __m128 c00 = _mm_cvtepi32_ps(_mm_unpacklo_epi16(r0, zero));
+    const __m128 c10 = _mm_cvtepi32_ps(_mm_unpackhi_epi16(r0, zero));
+    const __m128 c01 = _mm_cvtepi32_ps(_mm_unpacklo_epi16(r1, zero));
+    const __m128 c11 = _mm_cvtepi32_ps(_mm_unpackhi_epi16(r1, zero));
+    const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
+    const __m128 top = _mm_add_ps(_mm_mul_ps(c00, a), _mm_mul_ps(c10, b));
+    const __m128 bot = _mm_add_ps(_mm_mul_ps(c01, a), _mm_mul_ps(c11, b));
+    __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
+    c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(255.0f));
+    __m128i q = _mm_cvttps_epi32(_mm_add_ps(c, _mm_set1_ps(0.5f)));       // r g b a
+    q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
+    q = _mm_packs_epi32(q, q);
+    q = _mm_packus_epi16(q, q);
+    out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+  };
+  if (simd)
+    scan(sbp.width, sbp.height, g, out_w, out_h, sample, inner, threads, pool);
+  else
+#endif
+    scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, threads, pool);
   return out;
 }
 

@@ -11,11 +11,14 @@ namespace sepia {
 
 // out_w x out_h may differ from the geometry's image size: the final image is then the
 // same view scaled to that size. threads: 0 for all hardware threads (rows are split).
+// simd: the inner pixels (all four taps inside the SBP) in vector code, the same
+// operations in the same order as the scalar code (false), so the same image bit for bit
+// (asserted in tests/test_shear_warp.cpp, "[simd]").
 // Float SBP to an 8-bit final image: bilinear in float, then to_rgba8 of each pixel.
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                               int threads = 0, WorkerPool* pool = nullptr);
+                               int threads = 0, WorkerPool* pool = nullptr, bool simd = true);
 // 8-bit in and out: bilinear in float, rounded to nearest.
 ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h,
-                         int threads = 0, WorkerPool* pool = nullptr);
+                         int threads = 0, WorkerPool* pool = nullptr, bool simd = true);
 
 }  // namespace sepia
