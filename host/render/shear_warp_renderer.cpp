@@ -333,6 +333,9 @@ typedef float f32x8 __attribute__((vector_size(32)));
 typedef int32_t i32x8 __attribute__((vector_size(32)));
 typedef uint32_t u32x8 __attribute__((vector_size(32)));
 typedef uint16_t u16x8 __attribute__((vector_size(16)));
+typedef float f32x4 __attribute__((vector_size(16)));
+typedef uint32_t u32x4 __attribute__((vector_size(16)));
+typedef uint16_t u16x4 __attribute__((vector_size(8)));
 #define SEPIA_TARGET_AVX2 __attribute__((target("avx2")))
 
 // two RGBA float pixels (8 floats) from p, p + 1
@@ -340,6 +343,20 @@ SEPIA_TARGET_AVX2 inline f32x8 load2(const glm::vec4* p) {
   f32x8 v;
   std::memcpy(&v, p, sizeof v);
   return v;
+}
+// one RGBA float pixel, for a span's odd last pixel
+SEPIA_TARGET_AVX2 inline f32x4 load1(const glm::vec4* p) {
+  f32x4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+SEPIA_TARGET_AVX2 inline f32x4 bilerp1(const glm::vec4* r0, const glm::vec4* r1,
+                                       const FloatMode::W& w) {
+  f32x4 s = load1(r0) * w.w00;
+  s = s + load1(r0 + 1) * w.w10;
+  s = s + load1(r1) * w.w01;
+  s = s + load1(r1 + 1) * w.w11;
+  return s;
 }
 SEPIA_TARGET_AVX2 inline f32x8 bilerp2(const glm::vec4* r0, const glm::vec4* r1, f32x8 w00,
                                        f32x8 w10, f32x8 w01, f32x8 w11) {
@@ -380,6 +397,15 @@ SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& sp, int b
       close2(sp.closed, u, static_cast<uint64_t>(((m >> 3) & 1) | ((m >> 6) & 2)));
     }
   }
+  if (u < e) {  // the odd last pixel, the same operations four lanes wide
+    f32x4 s = bilerp1(sp.a0 + u, sp.a1 + u, sp.w);
+    if (Two) s = s + (bilerp1(sp.b0 + u, sp.b1 + u, sp.w) - s) * sp.w.wk;
+    f32x4 a = load1(sp.acc + u);
+    a = a + (1.0f - a[3]) * s;
+    std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
+    if (sp.ert && a[3] >= sp.thr) close(sp.closed, u);
+    ++u;
+  }
   return u;
 }
 
@@ -394,6 +420,17 @@ SEPIA_TARGET_AVX2 inline u32x8 load2(const glm::u16vec4* p) {
   u16x8 v;
   std::memcpy(&v, p, sizeof v);
   return __builtin_convertvector(v, u32x8);
+}
+SEPIA_TARGET_AVX2 inline u32x4 load1(const glm::u16vec4* p) {
+  u16x4 v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, u32x4);
+}
+SEPIA_TARGET_AVX2 inline u32x4 bilerp1(const glm::u16vec4* r0, const glm::u16vec4* r1,
+                                       const FixedMode::W& w) {
+  return (w.w00 * load1(r0) + w.w10 * load1(r0 + 1) + w.w01 * load1(r1) + w.w11 * load1(r1 + 1) +
+          32768u) >>
+         16;
 }
 SEPIA_TARGET_AVX2 inline u32x8 bilerp2(const glm::u16vec4* r0, const glm::u16vec4* r1,
                                        const FixedMode::W& w) {
@@ -421,6 +458,19 @@ SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& sp, int b
       const u32x8 ge = a >= sp.thr;  // all ones where the ray ends
       close2(sp.closed, u, (ge[3] & 1u) | (ge[7] & 2u));
     }
+  }
+  if (u < e) {  // the odd last pixel, the same operations four lanes wide
+    u32x4 s = bilerp1(sp.a0 + u, sp.a1 + u, w);
+    if (Two) s = ((256u - w.wk) * s + w.wk * bilerp1(sp.b0 + u, sp.b1 + u, w) + 128u) >> 8;
+    const u32x4 s16 = (s << 4) | (s >> 8);
+    u32x4 a = load1(sp.acc + u);
+    const u32x4 t = (65535u - a[3]) * s16 + 32768u;
+    a = a + ((t + (t >> 16)) >> 16);
+    a = a > 65535u ? u32x4{} + 65535u : a;
+    const u16x4 a16 = __builtin_convertvector(a, u16x4);
+    std::memcpy(static_cast<void*>(sp.acc + u), &a16, sizeof a16);
+    if (sp.ert && a[3] >= sp.thr) close(sp.closed, u);
+    ++u;
   }
   return u;
 }
@@ -465,13 +515,14 @@ SEPIA_TARGET_AVX2 inline __m256i q12(__m256 x) {
   return _mm256_sub_epi32(k, up);
 }
 
+// Eight voxels v[0..8) into dst[0..8).
 template <class Mode>
-SEPIA_TARGET_AVX2 int shade_avx2_part(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
-                                      const FrameTables& t) {
+SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mode::Vox* dst,
+                                           const FrameTables& t) {
   static_assert(sizeof(ClassifiedVoxel) == 8);
   const float* shade = &t.shade[0].x;
-  int i = 0;
-  for (; i + 8 <= n; i += 8) {
+  const int i = 0;
+  {
     // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
     const __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
     const __m256i x1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4));
@@ -513,13 +564,23 @@ SEPIA_TARGET_AVX2 int shade_avx2_part(const ClassifiedVoxel* v, int n, typename 
       _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
     }
   }
-  return i;
 }
 
+// All n voxels in vector code: the last (n % 8) through an 8-voxel copy padded with
+// transparent voxels (a run's voxels may end the array, so they are not read past), as
+// short runs are common (brainsmall: a scalar tail took 5 times the vector part's time).
 template <class Mode>
-void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst, const FrameTables& t) {
-  const int i = shade_avx2_part<Mode>(v, n, dst, t);
-  shade_scalar<Mode>(v + i, n - i, dst + i, t);
+SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
+                                  const FrameTables& t) {
+  int i = 0;
+  for (; i + 8 <= n; i += 8) shade8_block<Mode>(v + i, dst + i, t);
+  if (i < n) {
+    ClassifiedVoxel in[8] = {};
+    typename Mode::Vox out[8];
+    std::memcpy(static_cast<void*>(in), v + i, sizeof(ClassifiedVoxel) * static_cast<size_t>(n - i));
+    shade8_block<Mode>(in, out, t);
+    std::memcpy(static_cast<void*>(dst + i), out, sizeof(out[0]) * static_cast<size_t>(n - i));
+  }
 }
 #endif
 
