@@ -515,17 +515,30 @@ SEPIA_TARGET_AVX2 inline __m256i q12(__m256 x) {
   return _mm256_sub_epi32(k, up);
 }
 
-// Eight voxels v[0..8) into dst[0..8).
-template <class Mode>
+// lanes l of 8 with base + l / per < count: all ones, else zero (masked loads and stores)
+SEPIA_TARGET_AVX2 inline __m256i lanes_below(int count, int base, int per) {
+  const __m256i l = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i q = _mm256_add_epi32(_mm256_set1_epi32(base), _mm256_srli_epi32(l, per == 4 ? 2 : 1));
+  return _mm256_cmpgt_epi32(_mm256_set1_epi32(count), q);
+}
+
+// Voxels v[0..8) into dst[0..8); Tail: only the first `count` (masked loads and stores:
+// nothing past them is read or written, a run's voxels may end the array).
+template <class Mode, bool Tail = false>
 SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mode::Vox* dst,
-                                           const FrameTables& t) {
+                                           const FrameTables& t, int count = 8) {
   static_assert(sizeof(ClassifiedVoxel) == 8);
   const float* shade = &t.shade[0].x;
   const int i = 0;
   {
     // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
-    const __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
-    const __m256i x1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4));
+    const auto* src = reinterpret_cast<const int*>(v);
+    const __m256i x0 =
+        Tail ? _mm256_maskload_epi32(src, lanes_below(count, 0, 2))
+             : _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
+    const __m256i x1 =
+        Tail ? _mm256_maskload_epi32(src + 8, lanes_below(count, 4, 2))
+             : _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4));
     const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
     const __m256i y0 = _mm256_permutevar8x32_epi32(x0, order);  // lo 0-3 | hi 0-3
     const __m256i y1 = _mm256_permutevar8x32_epi32(x1, order);  // lo 4-7 | hi 4-7
@@ -550,37 +563,43 @@ SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mo
                          _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xee)};
     if constexpr (std::is_same_v<Mode, FloatMode>) {
       float* d = &dst[i].x;
-      _mm256_storeu_ps(d, _mm256_permute2f128_ps(p[0], p[1], 0x20));
-      _mm256_storeu_ps(d + 8, _mm256_permute2f128_ps(p[2], p[3], 0x20));
-      _mm256_storeu_ps(d + 16, _mm256_permute2f128_ps(p[0], p[1], 0x31));
-      _mm256_storeu_ps(d + 24, _mm256_permute2f128_ps(p[2], p[3], 0x31));
+      const __m256 o[4] = {
+          _mm256_permute2f128_ps(p[0], p[1], 0x20), _mm256_permute2f128_ps(p[2], p[3], 0x20),
+          _mm256_permute2f128_ps(p[0], p[1], 0x31), _mm256_permute2f128_ps(p[2], p[3], 0x31)};
+      for (int q = 0; q < 4; ++q)
+        if (Tail)
+          _mm256_maskstore_ps(d + 8 * q, lanes_below(count, 2 * q, 4), o[q]);
+        else
+          _mm256_storeu_ps(d + 8 * q, o[q]);
     } else {
       const __m256i A = _mm256_packus_epi32(q12(p[0]), q12(p[1]));  // pixels 0 1 | 4 5
       const __m256i B = _mm256_packus_epi32(q12(p[2]), q12(p[3]));  // pixels 2 3 | 6 7
-      auto* d = reinterpret_cast<__m128i*>(dst + i);
-      _mm_storeu_si128(d, _mm256_castsi256_si128(A));
-      _mm_storeu_si128(d + 1, _mm256_castsi256_si128(B));
-      _mm_storeu_si128(d + 2, _mm256_extracti128_si256(A, 1));
-      _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
+      if (Tail) {  // pixels 0 1 2 3 | 4 5 6 7 in two masked stores
+        int* d = reinterpret_cast<int*>(dst + i);
+        const __m256i lo4 = _mm256_permute2x128_si256(A, B, 0x20);
+        const __m256i hi4 = _mm256_permute2x128_si256(A, B, 0x31);
+        _mm256_maskstore_epi32(d, lanes_below(count, 0, 2), lo4);
+        _mm256_maskstore_epi32(d + 8, lanes_below(count, 4, 2), hi4);
+      } else {
+        auto* d = reinterpret_cast<__m128i*>(dst + i);
+        _mm_storeu_si128(d, _mm256_castsi256_si128(A));
+        _mm_storeu_si128(d + 1, _mm256_castsi256_si128(B));
+        _mm_storeu_si128(d + 2, _mm256_extracti128_si256(A, 1));
+        _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
+      }
     }
   }
 }
 
-// All n voxels in vector code: the last (n % 8) through an 8-voxel copy padded with
-// transparent voxels (a run's voxels may end the array, so they are not read past), as
-// short runs are common (brainsmall: a scalar tail took 5 times the vector part's time).
+// All n voxels in vector code, the last (n % 8) by masked loads and stores: short runs are
+// common (brainsmall: a scalar tail took 5 times the vector part's time, and a copy to a
+// padded block called memmove).
 template <class Mode>
 SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
                                   const FrameTables& t) {
   int i = 0;
   for (; i + 8 <= n; i += 8) shade8_block<Mode>(v + i, dst + i, t);
-  if (i < n) {
-    ClassifiedVoxel in[8] = {};
-    typename Mode::Vox out[8];
-    std::memcpy(static_cast<void*>(in), v + i, sizeof(ClassifiedVoxel) * static_cast<size_t>(n - i));
-    shade8_block<Mode>(in, out, t);
-    std::memcpy(static_cast<void*>(dst + i), out, sizeof(out[0]) * static_cast<size_t>(n - i));
-  }
+  if (i < n) shade8_block<Mode, true>(v + i, dst + i, t, n - i);
 }
 #endif
 
