@@ -26,6 +26,9 @@ int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 struct FrameTables {
   std::vector<float> alpha;      // 4096: corrected opacity of a 12-bit opacity
   std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
+  // the end of the principal axis's packed voxels: the vector shading reads whole blocks
+  // of 8 voxels past a run's end while they lie before it
+  const ClassifiedVoxel* voxels_end = nullptr;
 };
 
 // correct: the opacity correction for the sample distance (Over); else the classified
@@ -518,7 +521,8 @@ SEPIA_TARGET_AVX2 inline __m256i q12(__m256 x) {
 // lanes l of 8 with base + l / per < count: all ones, else zero (masked loads and stores)
 SEPIA_TARGET_AVX2 inline __m256i lanes_below(int count, int base, int per) {
   const __m256i l = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256i q = _mm256_add_epi32(_mm256_set1_epi32(base), _mm256_srli_epi32(l, per == 4 ? 2 : 1));
+  const __m256i q =
+      _mm256_add_epi32(_mm256_set1_epi32(base), _mm256_srli_epi32(l, per == 4 ? 2 : 1));
   return _mm256_cmpgt_epi32(_mm256_set1_epi32(count), q);
 }
 
@@ -533,12 +537,12 @@ SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mo
   {
     // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
     const auto* src = reinterpret_cast<const int*>(v);
-    const __m256i x0 =
-        Tail ? _mm256_maskload_epi32(src, lanes_below(count, 0, 2))
-             : _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
-    const __m256i x1 =
-        Tail ? _mm256_maskload_epi32(src + 8, lanes_below(count, 4, 2))
-             : _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4));
+    // (a masked load measured slow here: half the shading's time went to it)
+    const bool whole = !Tail || v + 8 <= t.voxels_end;
+    const __m256i x0 = whole ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i))
+                             : _mm256_maskload_epi32(src, lanes_below(count, 0, 2));
+    const __m256i x1 = whole ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4))
+                             : _mm256_maskload_epi32(src + 8, lanes_below(count, 4, 2));
     const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
     const __m256i y0 = _mm256_permutevar8x32_epi32(x0, order);  // lo 0-3 | hi 0-3
     const __m256i y1 = _mm256_permutevar8x32_epi32(x1, order);  // lo 4-7 | hi 4-7
@@ -729,6 +733,28 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
   }
 }
 
+// Prefetches the packed voxels of rows [j0, j0 + rows) of slice k (one contiguous range:
+// classify() stores the runs row by row, slice by slice). A band reads each slice's rows
+// once, in short stretches of a few KB far apart, which the hardware prefetcher does not
+// foresee: the first loads of a row's voxels were half the vector shading's time.
+inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
+#if defined(__SSE2__)
+  if (k < 0 || k >= ax.n.z) return;
+  const int ja = std::max(0, j0), jb = std::min(ax.n.y, j0 + rows);
+  if (ja >= jb) return;
+  const size_t base = static_cast<size_t>(ax.n.y) * k;
+  const uint32_t q0 = ax.row_first_run[base + ja], q1 = ax.row_first_run[base + jb];
+  if (q0 >= q1) return;
+  const VoxelRun& last = ax.runs[q1 - 1];
+  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.runs[q0].offset);
+  const char* e =
+      reinterpret_cast<const char*>(ax.packed.data() + last.offset + (last.end - last.begin));
+  for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T0);
+#else
+  (void)ax, (void)k, (void)j0, (void)rows;
+#endif
+}
+
 template <class Mode>
 void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                  BandScratch<Mode>& sc, RenderCounters& counts) {
@@ -772,6 +798,14 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     const int rows = vB - vA + 1;
     const int j_first = vA + dj;
     const int i_lo = std::max(0, uA + di), i_hi = std::min(ni - 1, uB + di);
+    if (step + 1 < count) {  // the next plane's slices (new ones), rows one more each side
+      const int mn = g.k_increasing ? m + 1 : m - 1;
+      const int kn = floor_div(mn, job.s);
+      const int kn2 = mn - kn * job.s != 0 ? kn + 1 : kn;  // the second slice, if any
+      for (int q : {kn, kn2})
+        if (q != k0 && !(two && q == k0 + 1) && (q == kn || kn2 != kn))
+          prefetch_rows(ax, q, j_first - 1, rows + 2);
+    }
     // shade slices into buffers
     int slices[2] = {have0 ? k0 : -1, two ? k0 + 1 : -1};
     bool any = false;
@@ -856,7 +890,8 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
     throw std::invalid_argument("render_sbp: box outside the volume");
   if (glm::any(glm::lessThanEqual(box.hi, box.lo))) return out;
   const bool over = opt.composite == Composite::Over;
-  const FrameTables tab = make_tables(g, shading, opt.supersample, over);
+  FrameTables tab = make_tables(g, shading, opt.supersample, over);
+  tab.voxels_end = cv.axes[g.axis].packed.data() + cv.axes[g.axis].packed.size();
   Job job;
   job.ax = &cv.axes[g.axis];
   job.g = &g;
