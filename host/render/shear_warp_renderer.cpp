@@ -749,7 +749,8 @@ inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
   const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.runs[q0].offset);
   const char* e =
       reinterpret_cast<const char*>(ax.packed.data() + last.offset + (last.end - last.begin));
-  for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T0);
+  // into L2 (a 256^3 band's slice rows are 50 KB, L1's size)
+  for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T1);
 #else
   (void)ax, (void)k, (void)j0, (void)rows;
 #endif
