@@ -971,8 +971,26 @@ ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const 
   if (opt.mode == RenderMode::Float) return to_rgba8(render_sbp_float(cv, g, box, shading, opt));
   const auto acc = render_impl<FixedMode>(cv, g, box, shading, opt);
   ImageRgba8 img(g.sbp_width, g.sbp_height);
+  static_assert(sizeof(acc[0]) == 8);
+  const uint16_t* a16 = &acc[0][0];
+  if (!opt.simd) {  // the reference: round(x * 255 / 65535) by division
+    for (size_t i = 0; i < acc.size(); ++i) {
+      auto q = [&](int c) {
+        return (static_cast<uint32_t>(a16[4 * i + c]) * 255u + 32767u) / 65535u;
+      };
+      const uint32_t a = q(3);
+      img.px[i] = pack_rgba8(std::min(a, q(0)), std::min(a, q(1)), std::min(a, q(2)), a);
+    }
+    return img;
+  }
+  // y / 65535 = (y + (y >> 16) + 1) >> 16 exactly for every y = x * 255 + 32767 of a
+  // 16-bit x (checked for all 65536; the [simd] test compares both), no division, so that
+  // the loop vectorizes
   for (size_t i = 0; i < acc.size(); ++i) {
-    auto q = [&](int c) { return (static_cast<uint32_t>(acc[i][c]) * 255u + 32767u) / 65535u; };
+    auto q = [&](int c) {
+      const uint32_t y = static_cast<uint32_t>(a16[4 * i + c]) * 255u + 32767u;
+      return (y + (y >> 16) + 1u) >> 16;
+    };
     const uint32_t a = q(3);
     img.px[i] = pack_rgba8(std::min(a, q(0)), std::min(a, q(1)), std::min(a, q(2)), a);
   }
