@@ -10,15 +10,35 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace sepia {
 namespace {
 
+// weights from the top 24 fraction bits (a float's precision), via int32 conversion
+constexpr float kFrac = 1.0f / 16777216.0f;
+inline int32_t frac(int64_t f) { return static_cast<int32_t>((f >> 8) & 0xffffff); }
+
+// An inner-span function (as scan() calls it) from a function of one pixel: for x in
+// [xa, xb), pixel(x, y, u0, v0, wu, wv) with the position stepped in 32.32 fixed point.
+template <class Pixel>
+auto per_pixel(Pixel pixel) {
+  return [pixel](int y, int xa, int xb, int64_t fu, int64_t fv, int64_t dfu, int64_t dfv) {
+    for (int x = xa; x < xb; ++x, fu += dfu, fv += dfv)
+      pixel(x, y, static_cast<int>(fu >> 32) - 1, static_cast<int>(fv >> 32) - 1,
+            static_cast<float>(frac(fu)) * kFrac, static_cast<float>(frac(fv)) * kFrac);
+  };
+}
+
 // Calls edge(x, y, u0, v0, wu, wv) for every output pixel whose bilinear footprint
-// touches the SBP border (u0, v0 in [-1, size)), and inner(...) with the same arguments
-// for those whose four taps all lie inside (u0 in [0, sw - 2], v0 in [0, sh - 2]), so that
-// the inner path needs no bounds tests. Other pixels are not visited (the output starts
-// transparent). The inverse warp is affine: (u, v) advances by a constant step along a row.
+// touches the SBP border (u0, v0 in [-1, size)), and inner(y, xa, xb, fu, fv, dfu, dfv)
+// for each row's span of those whose four taps all lie inside (u0 in [0, sw - 2], v0 in
+// [0, sh - 2]), so that the inner path needs no bounds tests: pixel x's position is
+// (fu + (x - xa) dfu, fv + (x - xa) dfv) in 32.32 fixed point, plus one (per_pixel()). Other pixels
+// are not visited (the output starts transparent). The inverse warp is affine: (u, v) advances by a
+// constant step along a row.
 template <class Edge, class Inner>
 void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edge, Inner inner,
           int threads, WorkerPool* pool) {
@@ -78,13 +98,8 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edg
         }
       };
       border(x_begin, xi_begin);
-      // weights from the top 24 fraction bits (a float's precision), via int32 conversion
-      constexpr float kFrac = 1.0f / 16777216.0f;
-      auto frac = [](int64_t f) { return static_cast<int32_t>((f >> 8) & 0xffffff); };
-      int64_t fu = fu0 + dfu * xi_begin, fv = fv0 + dfv * xi_begin;
-      for (int x = xi_begin; x < xi_end; ++x, fu += dfu, fv += dfv)
-        inner(x, y, static_cast<int>(fu >> 32) - 1, static_cast<int>(fv >> 32) - 1,
-              static_cast<float>(frac(fu)) * kFrac, static_cast<float>(frac(fv)) * kFrac);
+      if (xi_begin < xi_end)
+        inner(y, xi_begin, xi_end, fu0 + dfu * xi_begin, fv0 + dfv * xi_begin, dfu, dfv);
       border(xi_end, x_end);
     }
   };
@@ -108,6 +123,88 @@ glm::vec4 bilinear(const Px& px, int sw, int sh, int u0, int v0, float wu, float
   const glm::vec4 bot = at(u0, v0 + 1) * (1 - wu) + at(u0 + 1, v0 + 1) * wu;
   return top * (1 - wv) + bot * wv;
 }
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SEPIA_WARP_AVX2 1
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+// Rows v0, v0 + 1 of the SBP's non-zero spans lo/hi[v0 + 1], [v0 + 2] (see
+// warp_to_final_rgba8): whether all four taps of (u0, v0) are zero.
+inline bool transparent_at(const int* lo, const int* hi, int u0, int v0) {
+  return (u0 + 1 < lo[v0 + 1] || u0 > hi[v0 + 1]) && (u0 + 1 < lo[v0 + 2] || u0 > hi[v0 + 2]);
+}
+
+// The float warp's inner pixels [xa, xb) of one row, two pixels a step (one per 128-bit
+// lane), the same operations in the same order as the SSE inner pixel (and edge(): the
+// bounds-free bilinear, then to_rgba8), so the same bytes. A pair whose taps are all zero
+// is left as it is (zero); a transparent pixel computed with an open neighbour gives +0,
+// which rounds to 0, the same.
+__attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, int sw,
+                                                         const int* lo, const int* hi,
+                                                         uint32_t* out, int xa, int xb, int64_t fu,
+                                                         int64_t fv, int64_t dfu, int64_t dfv) {
+  const __m256 one = _mm256_set1_ps(1.0f), k255 = _mm256_set1_ps(255.0f),
+               half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps();
+  int x = xa;
+  for (; x + 2 <= xb; x += 2, fu += 2 * dfu, fv += 2 * dfv) {
+    const int64_t fu1 = fu + dfu, fv1 = fv + dfv;
+    const int ua = static_cast<int>(fu >> 32) - 1, va = static_cast<int>(fv >> 32) - 1;
+    const int ub = static_cast<int>(fu1 >> 32) - 1, vb = static_cast<int>(fv1 >> 32) - 1;
+    if (transparent_at(lo, hi, ua, va) && transparent_at(lo, hi, ub, vb)) continue;
+    const float wua = static_cast<float>(frac(fu)) * kFrac,
+                wva = static_cast<float>(frac(fv)) * kFrac;
+    const float wub = static_cast<float>(frac(fu1)) * kFrac,
+                wvb = static_cast<float>(frac(fv1)) * kFrac;
+    const float* pa = &sbp[static_cast<size_t>(va) * sw + ua].x;
+    const float* pb = &sbp[static_cast<size_t>(vb) * sw + ub].x;
+    const size_t row = 4 * static_cast<size_t>(sw);
+    const __m256 a0 = _mm256_loadu_ps(pa), a1 = _mm256_loadu_ps(pa + row);  // taps u0, u0 + 1
+    const __m256 b0 = _mm256_loadu_ps(pb), b1 = _mm256_loadu_ps(pb + row);
+    const __m256 c00 = _mm256_permute2f128_ps(a0, b0, 0x20),
+                 c10 = _mm256_permute2f128_ps(a0, b0, 0x31);
+    const __m256 c01 = _mm256_permute2f128_ps(a1, b1, 0x20),
+                 c11 = _mm256_permute2f128_ps(a1, b1, 0x31);
+    const __m256 wu = _mm256_setr_m128(_mm_set1_ps(wua), _mm_set1_ps(wub));
+    const __m256 wv = _mm256_setr_m128(_mm_set1_ps(wva), _mm_set1_ps(wvb));
+    const __m256 a = _mm256_sub_ps(one, wu), cv = _mm256_sub_ps(one, wv);
+    const __m256 top = _mm256_add_ps(_mm256_mul_ps(c00, a), _mm256_mul_ps(c10, wu));
+    const __m256 bot = _mm256_add_ps(_mm256_mul_ps(c01, a), _mm256_mul_ps(c11, wu));
+    __m256 c = _mm256_add_ps(_mm256_mul_ps(top, cv), _mm256_mul_ps(bot, wv));
+    c = _mm256_min_ps(_mm256_max_ps(c, zero), one);
+    c = _mm256_add_ps(_mm256_mul_ps(c, k255), half);
+    __m256i q = _mm256_cvttps_epi32(c);
+    q = _mm256_min_epi16(q, _mm256_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
+    q = _mm256_packs_epi32(q, q);
+    q = _mm256_packus_epi16(q, q);
+    out[x] = static_cast<uint32_t>(_mm256_extract_epi32(q, 0));
+    out[x + 1] = static_cast<uint32_t>(_mm256_extract_epi32(q, 4));
+  }
+  if (x < xb) {  // the odd last pixel, as the SSE inner pixel
+    const int u0 = static_cast<int>(fu >> 32) - 1, v0 = static_cast<int>(fv >> 32) - 1;
+    if (transparent_at(lo, hi, u0, v0)) return;
+    const float wu = static_cast<float>(frac(fu)) * kFrac,
+                wv = static_cast<float>(frac(fv)) * kFrac;
+    const float* p0 = &sbp[static_cast<size_t>(v0) * sw + u0].x;
+    const float* p1 = p0 + 4 * static_cast<size_t>(sw);
+    const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
+    const __m128 top =
+        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p0), a), _mm_mul_ps(_mm_loadu_ps(p0 + 4), b));
+    const __m128 bot =
+        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p1), a), _mm_mul_ps(_mm_loadu_ps(p1 + 4), b));
+    __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
+    c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    c = _mm_add_ps(_mm_mul_ps(c, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
+    __m128i q = _mm_cvttps_epi32(c);
+    q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));
+    q = _mm_packs_epi32(q, q);
+    q = _mm_packus_epi16(q, q);
+    out[x] = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+  }
+}
+#endif
 
 }  // namespace
 
@@ -161,11 +258,24 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
     q = _mm_packus_epi16(q, q);
     out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
   };
-  if (simd)
-    scan(sw, sh, g, out_w, out_h, edge, inner, threads, pool);
-  else
+  if (simd) {
+#if defined(SEPIA_WARP_AVX2)
+    if (cpu_has_avx2()) {
+      scan(
+          sw, sh, g, out_w, out_h, edge,
+          [&](int y, int xa, int xb, int64_t fu, int64_t fv, int64_t dfu, int64_t dfv) {
+            warp_row_float_avx2(sbp.px.data(), sw, lo.data(), hi.data(), &out.at(0, y), xa, xb, fu,
+                                fv, dfu, dfv);
+          },
+          threads, pool);
+      return out;
+    }
 #endif
-    scan(sw, sh, g, out_w, out_h, edge, edge, threads, pool);
+    scan(sw, sh, g, out_w, out_h, edge, per_pixel(inner), threads, pool);
+    return out;
+  }
+#endif
+  scan(sw, sh, g, out_w, out_h, edge, per_pixel(edge), threads, pool);
   return out;
 }
 
@@ -215,10 +325,10 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
     out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
   };
   if (simd)
-    scan(sbp.width, sbp.height, g, out_w, out_h, sample, inner, threads, pool);
+    scan(sbp.width, sbp.height, g, out_w, out_h, sample, per_pixel(inner), threads, pool);
   else
 #endif
-    scan(sbp.width, sbp.height, g, out_w, out_h, sample, sample, threads, pool);
+    scan(sbp.width, sbp.height, g, out_w, out_h, sample, per_pixel(sample), threads, pool);
   return out;
 }
 
