@@ -434,10 +434,13 @@ int main(int argc, char** argv) {
     // accuracy against the float64 reference (grey, over black)
     double sum_ours = 0, sum_vp = 0, min_ours = 1e9, min_vp = 1e9;
     const int step = std::max(1, frames / 12);
-    int n = 0;
+    int n = 0, differ = 0;  // views whose vector-code frame is not the scalar one's
     for (int k = 0; k < frames; k += step) {
       const ImageRgba8 ref = opaque(reference_image(scene, views[k], rs));
-      const ImageRgba8 ours = opaque(our_frame(scene, views[k], rs, true));
+      const ImageRgba8 fast = our_frame(scene, views[k], rs, true);
+      differ += fast.px != our_frame(scene, views[k], rs, false).px;
+      differ += our_frame(scene, views[k], fx, true).px != our_frame(scene, views[k], fx, false).px;
+      const ImageRgba8 ours = opaque(fast);
       vp.render(views[k]);
       const ImageRgba8 vpi = vp.rgba(flip);
       const double po = psnr(ours, ref), pv = psnr(vpi, ref);
@@ -456,6 +459,9 @@ int main(int argc, char** argv) {
         "PSNR vs float64 reference over %d views (mean / worst): ours %.2f / %.2f dB, VolPack %.2f "
         "/ %.2f dB\n",
         n, sum_ours / n, min_ours, sum_vp / n, min_vp);
+    std::printf(
+        "vector code against the scalar reference: %d of %d frames differ (float and fixed)\n",
+        differ, 2 * n);
     // The aim (issue 15), judged on this run: at least twice VolPack's frames/s with an
     // image no worse against the reference, ours at its fastest float setting (all threads
     // or one: on a shared machine the second core is not always free); per core for the
@@ -469,6 +475,11 @@ int main(int argc, char** argv) {
         "fixed mode %.2f x\n",
         met ? "met" : "NOT met", ratio, one_faster ? "1 thread" : n_threads.c_str(), per_core,
         sum_ours / n, sum_vp / n, (frames / tfx.wall) / vp_fps);
+    // Fixed mode (the VolumePro's widths) at no less than VolPack's frames/s.
+    const double fixed_ratio = (frames / tfx.wall) / vp_fps;
+    std::printf("aim (fixed mode >= VolPack in frames/s): %s: %.2f x (%s), %.2f x in CPU time\n",
+                fixed_ratio >= 1.0 ? "met" : "NOT met", fixed_ratio, n_threads.c_str(),
+                tv.cpu / tfx.cpu);
 
     // Part 2: 256^3 with nothing to skip
     RenderSettings bs = rs;
