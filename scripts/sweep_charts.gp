@@ -4,17 +4,35 @@ set datafile separator ","
 set key outside right top
 set grid
 
-# 1. Renderer: time against accuracy, per mode.
+# 1. Renderer: time against accuracy, per mode, one panel per scene (each its own PSNR
+# scale, so that the modes spread out). Labels are the modes' short names (termination
+# threshold, then what else differs), stacked downwards where points coincide; the line
+# is the Pareto front: the modes no other mode beats in both time and PSNR (sorted by
+# time, each of higher PSNR than every faster one).
 set output out."/renderer_pareto.png"
-set title "Software VolumePro: speed against accuracy, 256x256 (".machine.")"
+set terminal pngcairo size 1100,560 font "sans,11" noenhanced
+# the scene's rows with two more columns: a short label, and the height to print it at: the
+# point's own, lowered by 4.5% of the scene's PSNR span for each earlier point that lies
+# within 25% in time and 5% of the span in PSNR (coinciding modes stack their labels)
+labelled(scene) = '< awk -F, -v OFS=, -v s='.scene.' ''NR == FNR { if ($1 == s) { if (lo == "" || $4 < lo) lo = $4; if (hi == "" || $4 > hi) hi = $4 } next } $1 == s { m = $2; sub(/float ert=/, "", m); sub(/fixed ert=/, "fixed ", m); sub(/trilinear /, "", m); d = (hi - lo) + 1e-9; c = 0; for (i = 1; i <= n; i++) if (t[i] / $3 < 1.25 && $3 / t[i] < 1.25 && (p[i] - $4) ^ 2 < (0.05 * d) ^ 2) c++; n++; t[n] = $3; p[n] = $4; print $0, m, $4 - c * 0.045 * d }'' '.out.'/renderer.csv '.out.'/renderer.csv'
+pareto(scene) = sprintf("< awk -F, '$1 == \"%s\"' %s/renderer.csv | sort -t, -k3,3g | awk -F, 'BEGIN {b = -1e9} $4 > b {b = $4; print}'", scene, out)
+set multiplot layout 1,2 title "Software VolumePro: speed against accuracy, 256x256 (".machine.")"
+set key inside bottom right
+set logscale x
+set offsets graph 0.05, graph 0.3, graph 0.08, graph 0.08
 set xlabel "time per frame (ms, median of 5 views x 3)"
 set ylabel "PSNR vs float64 reference (dB)"
-set logscale x
-plot out."/renderer.csv" using (strcol(1) eq "phantom" ? $3 : 1/0):4:(strcol(2)) with labels left offset 0.5,0.3 font ",8" notitle, \
-     '' using (strcol(1) eq "phantom" ? $3 : 1/0):4 with points pt 7 ps 1.3 title "phantom 128^3", \
-     '' using (strcol(1) eq "brainsmall" ? $3 : 1/0):4:(strcol(2)) with labels left offset 0.5,-0.5 font ",8" notitle, \
-     '' using (strcol(1) eq "brainsmall" ? $3 : 1/0):4 with points pt 5 ps 1.3 title "brainsmall.den"
+do for [sc in "phantom brainsmall"] {
+  set title (sc eq "phantom" ? "phantom 128^3" : "brainsmall.den")
+  plot pareto(sc) using 3:4 with lines lw 2 lc rgb "#888888" title "Pareto front", \
+       labelled(sc) using 3:4 with points pt 7 ps 1.2 lc rgb "#1f77b4" title "modes (label: termination threshold)", \
+       '' using 3:6:5 with labels left offset 0.8,0 font ",9" notitle
+}
+unset multiplot
 unset logscale x
+set offsets 0, 0, 0, 0
+set key outside right top
+set terminal pngcairo size 900,560 font "sans,11" noenhanced
 
 # 2. Blending depth: PSNR against pipeline depth per channel width, resources beside.
 set output out."/blend_depth.png"

@@ -983,13 +983,13 @@ ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const 
     }
     return img;
   }
-  // y / 65535 = (y + (y >> 16) + 1) >> 16 exactly for every y = x * 255 + 32767 of a
-  // 16-bit x (checked for all 65536; the [simd] test compares both), no division, so that
-  // the loop vectorizes
+  // y / 65535 = (y + (y >> 16)) >> 16 exactly for every y = x * 255 + 32767 of a 16-bit
+  // x (checked for all 65536; y >> 16 alone is off by one for 128 of them; the [simd] test
+  // compares both), no division, so that the loop vectorizes
   for (size_t i = 0; i < acc.size(); ++i) {
     auto q = [&](int c) {
       const uint32_t y = static_cast<uint32_t>(a16[4 * i + c]) * 255u + 32767u;
-      return (y + (y >> 16) + 1u) >> 16;
+      return (y + (y >> 16)) >> 16;
     };
     const uint32_t a = q(3);
     img.px[i] = pack_rgba8(std::min(a, q(0)), std::min(a, q(1)), std::min(a, q(2)), a);
