@@ -16,6 +16,12 @@
 // classification, grey) is measured on every view; VolPack's grey image is matched to
 // the reference's orientation once (the flip with the best PSNR on view 0, reported).
 //
+// Ours is timed with the renderer's and the warp's vector code (the default) and with the
+// scalar reference (ShearWarpOptions::simd = false) in the same run; 24 frames (12 views,
+// float and fixed) are compared between the two, which must be equal byte for byte.
+// Aim lines (met / NOT met, issue 15): float >= 2 x VolPack's frames/s with an image no
+// worse; fixed mode >= VolPack's frames/s; 256^3 with nothing to skip >= 1 G samples/s.
+//
 // Part 2: a 256^3 volume with nothing to skip (every voxel slightly opaque, no ray
 // terminates) rendered at 256x256: samples/s = 256^3 / (time of one SBP render), set
 // against the VolumePro 500's 500 M samples/s (256^3 at 30 frames/s).

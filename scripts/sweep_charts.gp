@@ -13,8 +13,8 @@ set output out."/renderer_pareto.png"
 set terminal pngcairo size 1100,560 font "sans,11" noenhanced
 # the scene's rows with two more columns: a short label, and the height to print it at: the
 # point's own, lowered by 4.5% of the scene's PSNR span for each earlier point that lies
-# within 25% in time and 5% of the span in PSNR (coinciding modes stack their labels)
-labelled(scene) = '< awk -F, -v OFS=, -v s='.scene.' ''NR == FNR { if ($1 == s) { if (lo == "" || $4 < lo) lo = $4; if (hi == "" || $4 > hi) hi = $4 } next } $1 == s { m = $2; sub(/float ert=/, "", m); sub(/fixed ert=/, "fixed ", m); sub(/trilinear /, "", m); d = (hi - lo) + 1e-9; c = 0; for (i = 1; i <= n; i++) if (t[i] / $3 < 1.25 && $3 / t[i] < 1.25 && (p[i] - $4) ^ 2 < (0.05 * d) ^ 2) c++; n++; t[n] = $3; p[n] = $4; print $0, m, $4 - c * 0.045 * d }'' '.out.'/renderer.csv '.out.'/renderer.csv'
+# within a factor 2 in time and 5% of the span in PSNR (coinciding modes stack their labels)
+labelled(scene) = '< awk -F, -v OFS=, -v s='.scene.' ''NR == FNR { if ($1 == s) { if (lo == "" || $4 < lo) lo = $4; if (hi == "" || $4 > hi) hi = $4 } next } $1 == s { m = $2; sub(/float ert=/, "", m); sub(/fixed ert=/, "fixed ", m); sub(/trilinear /, "", m); d = (hi - lo) + 1e-9; c = 0; for (i = 1; i <= n; i++) if (t[i] / $3 < 2 && $3 / t[i] < 2 && (p[i] - $4) ^ 2 < (0.05 * d) ^ 2) c++; n++; t[n] = $3; p[n] = $4; print $0, m, $4 - c * 0.045 * d }'' '.out.'/renderer.csv '.out.'/renderer.csv'
 pareto(scene) = sprintf("< awk -F, '$1 == \"%s\"' %s/renderer.csv | sort -t, -k3,3g | awk -F, 'BEGIN {b = -1e9} $4 > b {b = $4; print}'", scene, out)
 set multiplot layout 1,2 title "Software VolumePro: speed against accuracy, 256x256 (".machine.")"
 set key inside bottom right
