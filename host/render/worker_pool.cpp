@@ -2,32 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace sepia {
-namespace {
-
-// Spins up to about 50 us for ready() before the caller blocks on a condition variable:
-// a frame runs the pool twice (bands, then the warp's rows), a brainsmall frame takes
-// well under a millisecond, and waking a sleeping thread through the kernel costs tens of
-// microseconds on a virtual machine. Bounded, so that an idle pool does not hold a core.
-template <class Ready>
-bool spin_for(Ready ready) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
-  for (int i = 0;; ++i) {
-    if (ready()) return true;
-#if defined(__SSE2__)
-    _mm_pause();
-#endif
-    if ((i & 63) == 63 && std::chrono::steady_clock::now() > until) return false;
-  }
-}
-
-}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   for (int w = 1; w < std::max(1, threads); ++w) workers_.emplace_back([this, w] { work(w); });
@@ -64,10 +40,8 @@ void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
   }
   // Every worker takes part in every generation, so none can still be in this one when
   // the next starts.
-  const int n = static_cast<int>(workers_.size());
-  spin_for([&] { return finished_.load(std::memory_order_acquire) == n; });
   std::unique_lock<std::mutex> lk(mutex_);
-  done_.wait(lk, [&] { return finished_ == n; });
+  done_.wait(lk, [&] { return finished_ == static_cast<int>(workers_.size()); });
   body_ = nullptr;
 }
 
@@ -75,11 +49,6 @@ void WorkerPool::work(int worker) {
   uint64_t seen = 0;
   std::unique_lock<std::mutex> lk(mutex_);
   for (;;) {
-    if (!stop_ && generation_ == seen) {
-      lk.unlock();
-      spin_for([&] { return generation_.load(std::memory_order_acquire) != seen; });
-      lk.lock();
-    }
     wake_.wait(lk, [&] { return stop_ || generation_ != seen; });
     if (stop_) return;
     seen = generation_;

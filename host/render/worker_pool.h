@@ -3,7 +3,6 @@
 // tenth of a brainsmall frame, so the renderer reuses these instead when it has one.
 #pragma once
 
-#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -37,9 +36,9 @@ class WorkerPool {
   std::condition_variable done_;
   const std::function<void(int, int)>* body_ = nullptr;
   int tasks_ = 0;
-  int next_ = 0;                         // guarded by mutex_
-  std::atomic<int> finished_{0};         // written under mutex_, spun on without it
-  std::atomic<uint64_t> generation_{0};  // the same
+  int next_ = 0;  // guarded by mutex_
+  int finished_ = 0;
+  uint64_t generation_ = 0;
   bool stop_ = false;
   std::vector<std::thread> workers_;
 };
@@ -50,6 +49,7 @@ int resolve_threads(int threads);
 // Calls body(task) for every task in [0, tasks) on `threads` threads (0: all hardware
 // threads): on the caller alone for one, on the pool's when it has at least that many,
 // else on threads started for the call. Tasks go out in order as threads free up.
-void parallel_tasks(int tasks, int threads, WorkerPool* pool, const std::function<void(int)>& body);
+void parallel_tasks(int tasks, int threads, WorkerPool* pool,
+                    const std::function<void(int)>& body);
 
 }  // namespace sepia
