@@ -384,9 +384,12 @@ inline void close2(uint64_t* closed, int u, uint64_t two) {
 // registers, each with a false dependency on them: this made the vector path slower than
 // the scalar one (bench/README.md, 2026-12-15).
 template <bool Two>
-SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& sp, int b, int e) {
+SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& span, int b, int e) {
+  // a local copy: the accumulator stores cannot alias it, so its pointers and flags stay
+  // in registers (through the reference they were reloaded every step)
+  const Span<FloatMode> sp = span;
   const f32x8 w00 = f32x8{} + sp.w.w00, w10 = f32x8{} + sp.w.w10, w01 = f32x8{} + sp.w.w01,
-              w11 = f32x8{} + sp.w.w11, wk = f32x8{} + sp.w.wk;
+              w11 = f32x8{} + sp.w.w11, wk = f32x8{} + sp.w.wk, thr = f32x8{} + sp.thr;
   int u = b;
   for (; u + 2 <= e; u += 2) {
     f32x8 s = bilerp2(sp.a0 + u, sp.a1 + u, w00, w10, w01, w11);
@@ -396,7 +399,7 @@ SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& sp, int b
     a = a + (1.0f - aa) * s;
     std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
     if (sp.ert) {
-      const int m = _mm256_movemask_ps(_mm256_cmp_ps(a, f32x8{} + sp.thr, _CMP_GE_OQ));
+      const int m = _mm256_movemask_ps(_mm256_cmp_ps(a, thr, _CMP_GE_OQ));
       close2(sp.closed, u, static_cast<uint64_t>(((m >> 3) & 1) | ((m >> 6) & 2)));
     }
   }
@@ -443,7 +446,10 @@ SEPIA_TARGET_AVX2 inline u32x8 bilerp2(const glm::u16vec4* r0, const glm::u16vec
 }
 
 template <bool Two>
-SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& sp, int b, int e) {
+SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& span, int b, int e) {
+  // a local copy: the accumulator stores cannot alias it, so its pointers and flags stay
+  // in registers (through the reference they were reloaded every step)
+  const Span<FixedMode> sp = span;
   const FixedMode::W& w = sp.w;
   int u = b;
   for (; u + 2 <= e; u += 2) {
