@@ -26,6 +26,9 @@ int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 struct FrameTables {
   std::vector<float> alpha;      // 4096: corrected opacity of a 12-bit opacity
   std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
+  // the end of the principal axis's packed voxels: the vector shading reads whole blocks
+  // of 8 voxels past a run's end while they lie before it
+  const ClassifiedVoxel* voxels_end = nullptr;
 };
 
 // correct: the opacity correction for the sample distance (Over); else the classified
@@ -333,6 +336,9 @@ typedef float f32x8 __attribute__((vector_size(32)));
 typedef int32_t i32x8 __attribute__((vector_size(32)));
 typedef uint32_t u32x8 __attribute__((vector_size(32)));
 typedef uint16_t u16x8 __attribute__((vector_size(16)));
+typedef float f32x4 __attribute__((vector_size(16)));
+typedef uint32_t u32x4 __attribute__((vector_size(16)));
+typedef uint16_t u16x4 __attribute__((vector_size(8)));
 #define SEPIA_TARGET_AVX2 __attribute__((target("avx2")))
 
 // two RGBA float pixels (8 floats) from p, p + 1
@@ -340,6 +346,20 @@ SEPIA_TARGET_AVX2 inline f32x8 load2(const glm::vec4* p) {
   f32x8 v;
   std::memcpy(&v, p, sizeof v);
   return v;
+}
+// one RGBA float pixel, for a span's odd last pixel
+SEPIA_TARGET_AVX2 inline f32x4 load1(const glm::vec4* p) {
+  f32x4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+SEPIA_TARGET_AVX2 inline f32x4 bilerp1(const glm::vec4* r0, const glm::vec4* r1,
+                                       const FloatMode::W& w) {
+  f32x4 s = load1(r0) * w.w00;
+  s = s + load1(r0 + 1) * w.w10;
+  s = s + load1(r1) * w.w01;
+  s = s + load1(r1 + 1) * w.w11;
+  return s;
 }
 SEPIA_TARGET_AVX2 inline f32x8 bilerp2(const glm::vec4* r0, const glm::vec4* r1, f32x8 w00,
                                        f32x8 w10, f32x8 w01, f32x8 w11) {
@@ -350,10 +370,26 @@ SEPIA_TARGET_AVX2 inline f32x8 bilerp2(const glm::vec4* r0, const glm::vec4* r1,
   return s;
 }
 
+// Sets the closed bits of pixels u and u + 1 from bits 0 and 1 of `two` (either may be in
+// the next word): two ORs, no branch.
+inline void close2(uint64_t* closed, int u, uint64_t two) {
+  closed[u >> 6] |= (two & 1u) << (u & 63);
+  closed[(u + 1) >> 6] |= (two >> 1) << ((u + 1) & 63);
+}
+
+// The vector loops return where they stopped; their callers (compiled for the baseline)
+// finish the span in scalar code. The scalar tail must not run inside the AVX2 function:
+// GCC tail-calls it without vzeroupper, and on Intel cores every SSE instruction after
+// that (the tail, the rest of the band's loop) runs with dirty upper halves of the ymm
+// registers, each with a false dependency on them: this made the vector path slower than
+// the scalar one (bench/README.md, 2026-12-15).
 template <bool Two>
-SEPIA_TARGET_AVX2 void composite_float_avx2(const Span<FloatMode>& sp, int b, int e) {
+SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& span, int b, int e) {
+  // a local copy: the accumulator stores cannot alias it, so its pointers and flags stay
+  // in registers (through the reference they were reloaded every step)
+  const Span<FloatMode> sp = span;
   const f32x8 w00 = f32x8{} + sp.w.w00, w10 = f32x8{} + sp.w.w10, w01 = f32x8{} + sp.w.w01,
-              w11 = f32x8{} + sp.w.w11, wk = f32x8{} + sp.w.wk;
+              w11 = f32x8{} + sp.w.w11, wk = f32x8{} + sp.w.wk, thr = f32x8{} + sp.thr;
   int u = b;
   for (; u + 2 <= e; u += 2) {
     f32x8 s = bilerp2(sp.a0 + u, sp.a1 + u, w00, w10, w01, w11);
@@ -363,10 +399,25 @@ SEPIA_TARGET_AVX2 void composite_float_avx2(const Span<FloatMode>& sp, int b, in
     a = a + (1.0f - aa) * s;
     std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
     if (sp.ert) {
-      if (a[3] >= sp.thr) close(sp.closed, u);
-      if (a[7] >= sp.thr) close(sp.closed, u + 1);
+      const int m = _mm256_movemask_ps(_mm256_cmp_ps(a, thr, _CMP_GE_OQ));
+      close2(sp.closed, u, static_cast<uint64_t>(((m >> 3) & 1) | ((m >> 6) & 2)));
     }
   }
+  if (u < e) {  // the odd last pixel, the same operations four lanes wide
+    f32x4 s = bilerp1(sp.a0 + u, sp.a1 + u, sp.w);
+    if (Two) s = s + (bilerp1(sp.b0 + u, sp.b1 + u, sp.w) - s) * sp.w.wk;
+    f32x4 a = load1(sp.acc + u);
+    a = a + (1.0f - a[3]) * s;
+    std::memcpy(static_cast<void*>(sp.acc + u), &a, sizeof a);
+    if (sp.ert && a[3] >= sp.thr) close(sp.closed, u);
+    ++u;
+  }
+  return u;
+}
+
+template <bool Two>
+void composite_float_avx2(const Span<FloatMode>& sp, int b, int e) {
+  const int u = composite_float_avx2_part<Two>(sp, b, e);
   if (u < e) composite_scalar(sp, u, e);
 }
 
@@ -376,6 +427,17 @@ SEPIA_TARGET_AVX2 inline u32x8 load2(const glm::u16vec4* p) {
   std::memcpy(&v, p, sizeof v);
   return __builtin_convertvector(v, u32x8);
 }
+SEPIA_TARGET_AVX2 inline u32x4 load1(const glm::u16vec4* p) {
+  u16x4 v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, u32x4);
+}
+SEPIA_TARGET_AVX2 inline u32x4 bilerp1(const glm::u16vec4* r0, const glm::u16vec4* r1,
+                                       const FixedMode::W& w) {
+  return (w.w00 * load1(r0) + w.w10 * load1(r0 + 1) + w.w01 * load1(r1) + w.w11 * load1(r1 + 1) +
+          32768u) >>
+         16;
+}
 SEPIA_TARGET_AVX2 inline u32x8 bilerp2(const glm::u16vec4* r0, const glm::u16vec4* r1,
                                        const FixedMode::W& w) {
   return (w.w00 * load2(r0) + w.w10 * load2(r0 + 1) + w.w01 * load2(r1) + w.w11 * load2(r1 + 1) +
@@ -384,7 +446,10 @@ SEPIA_TARGET_AVX2 inline u32x8 bilerp2(const glm::u16vec4* r0, const glm::u16vec
 }
 
 template <bool Two>
-SEPIA_TARGET_AVX2 void composite_fixed_avx2(const Span<FixedMode>& sp, int b, int e) {
+SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& span, int b, int e) {
+  // a local copy: the accumulator stores cannot alias it, so its pointers and flags stay
+  // in registers (through the reference they were reloaded every step)
+  const Span<FixedMode> sp = span;
   const FixedMode::W& w = sp.w;
   int u = b;
   for (; u + 2 <= e; u += 2) {
@@ -399,10 +464,29 @@ SEPIA_TARGET_AVX2 void composite_fixed_avx2(const Span<FixedMode>& sp, int b, in
     const u16x8 a16 = __builtin_convertvector(a, u16x8);
     std::memcpy(static_cast<void*>(sp.acc + u), &a16, sizeof a16);
     if (sp.ert) {
-      if (a[3] >= sp.thr) close(sp.closed, u);
-      if (a[7] >= sp.thr) close(sp.closed, u + 1);
+      const u32x8 ge = a >= sp.thr;  // all ones where the ray ends
+      close2(sp.closed, u, (ge[3] & 1u) | (ge[7] & 2u));
     }
   }
+  if (u < e) {  // the odd last pixel, the same operations four lanes wide
+    u32x4 s = bilerp1(sp.a0 + u, sp.a1 + u, w);
+    if (Two) s = ((256u - w.wk) * s + w.wk * bilerp1(sp.b0 + u, sp.b1 + u, w) + 128u) >> 8;
+    const u32x4 s16 = (s << 4) | (s >> 8);
+    u32x4 a = load1(sp.acc + u);
+    const u32x4 t = (65535u - a[3]) * s16 + 32768u;
+    a = a + ((t + (t >> 16)) >> 16);
+    a = a > 65535u ? u32x4{} + 65535u : a;
+    const u16x4 a16 = __builtin_convertvector(a, u16x4);
+    std::memcpy(static_cast<void*>(sp.acc + u), &a16, sizeof a16);
+    if (sp.ert && a[3] >= sp.thr) close(sp.closed, u);
+    ++u;
+  }
+  return u;
+}
+
+template <bool Two>
+void composite_fixed_avx2(const Span<FixedMode>& sp, int b, int e) {
+  const int u = composite_fixed_avx2_part<Two>(sp, b, e);
   if (u < e) composite_scalar(sp, u, e);
 }
 
@@ -440,16 +524,31 @@ SEPIA_TARGET_AVX2 inline __m256i q12(__m256 x) {
   return _mm256_sub_epi32(k, up);
 }
 
-template <class Mode>
-SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
-                                  const FrameTables& t) {
+// lanes l of 8 with base + l / per < count: all ones, else zero (masked loads and stores)
+SEPIA_TARGET_AVX2 inline __m256i lanes_below(int count, int base, int per) {
+  const __m256i l = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i q =
+      _mm256_add_epi32(_mm256_set1_epi32(base), _mm256_srli_epi32(l, per == 4 ? 2 : 1));
+  return _mm256_cmpgt_epi32(_mm256_set1_epi32(count), q);
+}
+
+// Voxels v[0..8) into dst[0..8); Tail: only the first `count` (masked loads and stores:
+// nothing past them is read or written, a run's voxels may end the array).
+template <class Mode, bool Tail = false>
+SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mode::Vox* dst,
+                                           const FrameTables& t, int count = 8) {
   static_assert(sizeof(ClassifiedVoxel) == 8);
   const float* shade = &t.shade[0].x;
-  int i = 0;
-  for (; i + 8 <= n; i += 8) {
+  const int i = 0;
+  {
     // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
-    const __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
-    const __m256i x1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4));
+    const auto* src = reinterpret_cast<const int*>(v);
+    // (a masked load measured slow here: half the shading's time went to it)
+    const bool whole = !Tail || v + 8 <= t.voxels_end;
+    const __m256i x0 = whole ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i))
+                             : _mm256_maskload_epi32(src, lanes_below(count, 0, 2));
+    const __m256i x1 = whole ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i + 4))
+                             : _mm256_maskload_epi32(src + 8, lanes_below(count, 4, 2));
     const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
     const __m256i y0 = _mm256_permutevar8x32_epi32(x0, order);  // lo 0-3 | hi 0-3
     const __m256i y1 = _mm256_permutevar8x32_epi32(x1, order);  // lo 4-7 | hi 4-7
@@ -474,21 +573,43 @@ SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode
                          _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xee)};
     if constexpr (std::is_same_v<Mode, FloatMode>) {
       float* d = &dst[i].x;
-      _mm256_storeu_ps(d, _mm256_permute2f128_ps(p[0], p[1], 0x20));
-      _mm256_storeu_ps(d + 8, _mm256_permute2f128_ps(p[2], p[3], 0x20));
-      _mm256_storeu_ps(d + 16, _mm256_permute2f128_ps(p[0], p[1], 0x31));
-      _mm256_storeu_ps(d + 24, _mm256_permute2f128_ps(p[2], p[3], 0x31));
+      const __m256 o[4] = {
+          _mm256_permute2f128_ps(p[0], p[1], 0x20), _mm256_permute2f128_ps(p[2], p[3], 0x20),
+          _mm256_permute2f128_ps(p[0], p[1], 0x31), _mm256_permute2f128_ps(p[2], p[3], 0x31)};
+      for (int q = 0; q < 4; ++q)
+        if (Tail)
+          _mm256_maskstore_ps(d + 8 * q, lanes_below(count, 2 * q, 4), o[q]);
+        else
+          _mm256_storeu_ps(d + 8 * q, o[q]);
     } else {
       const __m256i A = _mm256_packus_epi32(q12(p[0]), q12(p[1]));  // pixels 0 1 | 4 5
       const __m256i B = _mm256_packus_epi32(q12(p[2]), q12(p[3]));  // pixels 2 3 | 6 7
-      auto* d = reinterpret_cast<__m128i*>(dst + i);
-      _mm_storeu_si128(d, _mm256_castsi256_si128(A));
-      _mm_storeu_si128(d + 1, _mm256_castsi256_si128(B));
-      _mm_storeu_si128(d + 2, _mm256_extracti128_si256(A, 1));
-      _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
+      if (Tail) {  // pixels 0 1 2 3 | 4 5 6 7 in two masked stores
+        int* d = reinterpret_cast<int*>(dst + i);
+        const __m256i lo4 = _mm256_permute2x128_si256(A, B, 0x20);
+        const __m256i hi4 = _mm256_permute2x128_si256(A, B, 0x31);
+        _mm256_maskstore_epi32(d, lanes_below(count, 0, 2), lo4);
+        _mm256_maskstore_epi32(d + 8, lanes_below(count, 4, 2), hi4);
+      } else {
+        auto* d = reinterpret_cast<__m128i*>(dst + i);
+        _mm_storeu_si128(d, _mm256_castsi256_si128(A));
+        _mm_storeu_si128(d + 1, _mm256_castsi256_si128(B));
+        _mm_storeu_si128(d + 2, _mm256_extracti128_si256(A, 1));
+        _mm_storeu_si128(d + 3, _mm256_extracti128_si256(B, 1));
+      }
     }
   }
-  shade_scalar<Mode>(v + i, n - i, dst + i, t);
+}
+
+// All n voxels in vector code, the last (n % 8) by masked loads and stores: short runs are
+// common (brainsmall: a scalar tail took 5 times the vector part's time, and a copy to a
+// padded block called memmove).
+template <class Mode>
+SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
+                                  const FrameTables& t) {
+  int i = 0;
+  for (; i + 8 <= n; i += 8) shade8_block<Mode>(v + i, dst + i, t);
+  if (i < n) shade8_block<Mode, true>(v + i, dst + i, t, n - i);
 }
 #endif
 
@@ -618,6 +739,29 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
   }
 }
 
+// Prefetches the packed voxels of rows [j0, j0 + rows) of slice k (one contiguous range:
+// classify() stores the runs row by row, slice by slice). A band reads each slice's rows
+// once, in short stretches of a few KB far apart, which the hardware prefetcher does not
+// foresee: the first loads of a row's voxels were half the vector shading's time.
+inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
+#if defined(__SSE2__)
+  if (k < 0 || k >= ax.n.z) return;
+  const int ja = std::max(0, j0), jb = std::min(ax.n.y, j0 + rows);
+  if (ja >= jb) return;
+  const size_t base = static_cast<size_t>(ax.n.y) * k;
+  const uint32_t q0 = ax.row_first_run[base + ja], q1 = ax.row_first_run[base + jb];
+  if (q0 >= q1) return;
+  const VoxelRun& last = ax.runs[q1 - 1];
+  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.runs[q0].offset);
+  const char* e =
+      reinterpret_cast<const char*>(ax.packed.data() + last.offset + (last.end - last.begin));
+  // into L2 (a 256^3 band's slice rows are 50 KB, L1's size)
+  for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T1);
+#else
+  (void)ax, (void)k, (void)j0, (void)rows;
+#endif
+}
+
 template <class Mode>
 void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                  BandScratch<Mode>& sc, RenderCounters& counts) {
@@ -661,6 +805,14 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     const int rows = vB - vA + 1;
     const int j_first = vA + dj;
     const int i_lo = std::max(0, uA + di), i_hi = std::min(ni - 1, uB + di);
+    if (step + 1 < count) {  // the next plane's slices (new ones), rows one more each side
+      const int mn = g.k_increasing ? m + 1 : m - 1;
+      const int kn = floor_div(mn, job.s);
+      const int kn2 = mn - kn * job.s != 0 ? kn + 1 : kn;  // the second slice, if any
+      for (int q : {kn, kn2})
+        if (q != k0 && !(two && q == k0 + 1) && (q == kn || kn2 != kn))
+          prefetch_rows(ax, q, j_first - 1, rows + 2);
+    }
     // shade slices into buffers
     int slices[2] = {have0 ? k0 : -1, two ? k0 + 1 : -1};
     bool any = false;
@@ -745,7 +897,8 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
     throw std::invalid_argument("render_sbp: box outside the volume");
   if (glm::any(glm::lessThanEqual(box.hi, box.lo))) return out;
   const bool over = opt.composite == Composite::Over;
-  const FrameTables tab = make_tables(g, shading, opt.supersample, over);
+  FrameTables tab = make_tables(g, shading, opt.supersample, over);
+  tab.voxels_end = cv.axes[g.axis].packed.data() + cv.axes[g.axis].packed.size();
   Job job;
   job.ax = &cv.axes[g.axis];
   job.g = &g;
@@ -824,8 +977,26 @@ ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const 
   if (opt.mode == RenderMode::Float) return to_rgba8(render_sbp_float(cv, g, box, shading, opt));
   const auto acc = render_impl<FixedMode>(cv, g, box, shading, opt);
   ImageRgba8 img(g.sbp_width, g.sbp_height);
+  static_assert(sizeof(acc[0]) == 8);
+  const uint16_t* a16 = &acc[0][0];
+  if (!opt.simd) {  // the reference: round(x * 255 / 65535) by division
+    for (size_t i = 0; i < acc.size(); ++i) {
+      auto q = [&](int c) {
+        return (static_cast<uint32_t>(a16[4 * i + c]) * 255u + 32767u) / 65535u;
+      };
+      const uint32_t a = q(3);
+      img.px[i] = pack_rgba8(std::min(a, q(0)), std::min(a, q(1)), std::min(a, q(2)), a);
+    }
+    return img;
+  }
+  // y / 65535 = (y + (y >> 16)) >> 16 exactly for every y = x * 255 + 32767 of a 16-bit
+  // x (checked for all 65536; y >> 16 alone is off by one for 128 of them; the [simd] test
+  // compares both), no division, so that the loop vectorizes
   for (size_t i = 0; i < acc.size(); ++i) {
-    auto q = [&](int c) { return (static_cast<uint32_t>(acc[i][c]) * 255u + 32767u) / 65535u; };
+    auto q = [&](int c) {
+      const uint32_t y = static_cast<uint32_t>(a16[4 * i + c]) * 255u + 32767u;
+      return (y + (y >> 16)) >> 16;
+    };
     const uint32_t a = q(3);
     img.px[i] = pack_rgba8(std::min(a, q(0)), std::min(a, q(1)), std::min(a, q(2)), a);
   }
