@@ -35,6 +35,10 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
   namespace fs = std::filesystem;
   sepia::ClusterConfig cfg;
   cfg.network.switched = opt.topology == sepia::Topology::Switched;
+  cfg.network.faults.seed = opt.seed;
+  cfg.network.faults.link_ber = opt.link_ber;
+  cfg.network.faults.drop = opt.drop;
+  cfg.board.max_retries = opt.max_retries;
   cfg.board.quantum_cycles = opt.quantum_cycles;
   cfg.threads = opt.threads;
   cfg.board_ops = sepia::board_ops(opt.blend_op);

@@ -247,6 +247,21 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "included (1, the default: SystemC's alone; 0: one a hardware thread). "
                  "Results are the same for every count")
       ->check(CLI::Range(0, 256));
+  app.add_option("--seed", opts.seed,
+                 "Seed of every fault decision (--link-ber, --drop): the same seed gives the "
+                 "same faults at every fidelity level and thread count");
+  app.add_option("--link-ber", opts.link_ber,
+                 "Bit error rate of every link, per bit (0 to 0.01): a damaged packet fails "
+                 "its receiver's CRC check, is NACKed and resent")
+      ->check(finite_in(0.0, 0.01));
+  app.add_option("--drop", opts.drop,
+                 "Probability that a packet is lost whole (0 to 0.5): never answered, it is "
+                 "resent when the sender's timeout fires")
+      ->check(finite_in(0.0, 0.5));
+  app.add_option("--max-retries", opts.max_retries,
+                 "Resends of one packet (after a NACK or a timeout) before the transmitter "
+                 "gives it up (default 8)")
+      ->check(CLI::Range(0, 64));
   app.set_config("--config", "",
                  "Read options from a TOML or INI file (report.json's 'config' is one: any "
                  "run can be repeated from its report); flags on the command line win");

@@ -57,6 +57,11 @@ struct SimOptions {
   std::string timeline_path;                // Chrome trace-event JSON; empty: none
   bool trace_on_mismatch = false;           // re-run the first wrong frame with its board traced
   int save_first = 0, save_last = 1 << 30;  // frames whose PNGs are written (none: 1 > 0)
+  // Faults (README, "Faults"): deterministic for a seed.
+  uint64_t seed = 1;
+  double link_ber = 0;  // per bit, on every link
+  double drop = 0;      // per packet
+  int max_retries = 8;  // resends of a packet before it is given up
   // The whole resolved configuration as a --config file (TOML) would give it.
   std::string config_toml;
 };

@@ -110,6 +110,18 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
     report["contention_waits"] = r.contention_waits;
     report["handshake_violations"] = r.handshake_violations;
     report["quantum_cycles"] = opt.quantum_cycles;
+    // delivery and faults (README, "Faults"); the per-frame arrays: write_report
+    report["seed"] = opt.seed;
+    report["link_ber"] = opt.link_ber;
+    report["drop"] = opt.drop;
+    report["max_retries"] = opt.max_retries;
+    report["retries"] = r.delivery.retries;
+    report["crc_errors"] = r.delivery.crc_errors;
+    report["timeouts"] = r.delivery.timeouts;
+    report["failovers"] = r.delivery.failovers;
+    report["lost_tiles"] = r.delivery.lost_tiles;
+    report["acks"] = r.delivery.acks;
+    report["rtl_rx_errors"] = r.rtl_rx_errors;
   } else {
     report["simulated_fps"] = nullptr;
     report["simulated_fps_measured"] = false;
@@ -190,6 +202,15 @@ std::string write_report(const SimOptions& opt, const RunScene& scene, const nlo
   };
   if (opt.fidelity != Fidelity::Golden) {
     arrays.emplace("frame_latency_ms", array_of(r.latency_ms, [](double x, size_t) { return x; }));
+    const auto& dpf = r.delivery_per_frame;
+    arrays.emplace("retries_per_frame",
+                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.retries; }));
+    arrays.emplace("crc_errors_per_frame",
+                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.crc_errors; }));
+    arrays.emplace("timeouts_per_frame",
+                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.timeouts; }));
+    arrays.emplace("failovers_per_frame",
+                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.failovers; }));
   }
   {
     std::ofstream out(path);

@@ -71,7 +71,18 @@ void Board::transmit() {
   for (;;) {
     Outgoing o = tx_.read();
     if (o.ready > sc_core::sc_time_stamp()) wait(o.ready - sc_core::sc_time_stamp());
-    net->send(id_, o.dst, std::move(o.tile));
+    // The retransmit buffer: the packet stays here until it is acknowledged, and is sent
+    // again on a NACK or a timeout, up to max_retries times (then its tile is lost and the
+    // display's watchdog marks the frame).
+    for (int attempt = 0;; ++attempt) {
+      const TransferResult r = net->transfer(id_, o.dst, o.tile, attempt);
+      if (r.outcome == TransferResult::kAck) break;
+      if (attempt >= timing_.max_retries) {
+        ++lost_tiles_[o.tile->frame];
+        break;
+      }
+      if (r.answer_at > sc_core::sc_time_stamp()) wait(r.answer_at - sc_core::sc_time_stamp());
+    }
   }
 }
 

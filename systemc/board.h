@@ -16,6 +16,7 @@
 #pragma once
 
 #include <deque>
+#include <map>
 #include <string>
 #include <systemc>
 #include <tlm>
@@ -28,8 +29,8 @@
 #include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
-#include "timeline.h"
 #include "tile_tap.h"
+#include "timeline.h"
 
 namespace sepia {
 
@@ -49,6 +50,9 @@ struct BoardTiming {
   // rtl only: a board at rest (nothing can change before more input) is not clocked until
   // its next arrival. Off, it clocks those cycles, to the same results (tests/test_sc_idle).
   bool gate_idle_clock = true;
+  // The transmitter's retransmit buffer: resends of one packet (after a NACK or a timeout)
+  // before it gives the packet up (network.h: delivery).
+  int max_retries = 8;
 };
 
 class Board : public sc_core::sc_module {
@@ -75,6 +79,12 @@ class Board : public sc_core::sc_module {
   const std::string& last_error() const { return last_error_; }
   // Record this board's frames and transmitted tiles (--timeline); null: none.
   void set_timeline(Timeline* t);
+  // Packets the transmitter gave up after max_retries resends, by frame.
+  const std::map<int, uint64_t>& lost_tiles() const { return lost_tiles_; }
+  // rtl: packets its net_rx dropped (CRC, header and length errors, CSRs) and damaged
+  // packets fed to it; the model has no receiver of its own (0, 0).
+  virtual uint64_t rx_errors() { return 0; }
+  virtual uint64_t damaged_fed() const { return 0; }
 
  protected:
   // One frame, from the CSR writes to the last tile sent.
@@ -128,6 +138,7 @@ class Board : public sc_core::sc_module {
   sc_core::sc_event started_event_;
   TileMailbox local_;
   sc_core::sc_fifo<Outgoing> tx_;
+  std::map<int, uint64_t> lost_tiles_;
 };
 
 // The merge with golden pixels, timed as the Verilated board top runs it under BoardRtl at

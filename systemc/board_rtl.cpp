@@ -4,6 +4,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "fault_plan.h"
 #include "sepia_packet.h"
 
 namespace sepia {
@@ -67,6 +68,29 @@ void BoardRtl::clock(uint64_t max_cycles) {
   advance(batch_cycles_);
 }
 
+uint64_t BoardRtl::rx_errors() {
+  const BoardStatus s = board_.status();
+  return uint64_t{s.crc_errors} + s.header_errors + s.length_errors;
+}
+
+// The packet as the wrapper builds a good one (padded to the configured tile), with the
+// links' flips applied: a flip past the unpadded packet's end lands in the padding, which
+// the trailer's CRC covers just the same.
+void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc) {
+  for (const DamagedPacket& d : net->take_damaged(id())) {
+    packet::Header h;
+    h.source = 0;
+    h.destination = bc.node;
+    h.frame = static_cast<uint32_t>(d.tile->frame);
+    h.tile = static_cast<uint16_t>(d.tile->tile_id);
+    h.length = bc.tile_words;
+    auto pkt = packet::build(h, padded<uint64_t>(*d.tile, cfg), BoardDriver::kWidth);
+    apply_flips(pkt, d.flipped_bits);
+    board_.push_rx_packet(std::vector<uint32_t>(pkt.begin(), pkt.end()));  // ends rest
+    ++damaged_fed_;
+  }
+}
+
 void BoardRtl::run_frame(const FrameConfig& cfg) {
   const size_t words = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
   if (words > BoardDriver::kSlotWords) {
@@ -103,6 +127,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   size_t sent_net = 0, sent_local = 0;  // of the tiles sent, those with a network / local input
   uint64_t spent = 0;                   // cycles clocked this frame
   while (sent < expected) {
+    feed_damaged(cfg, bc);
     while (fed_net < cfg.net_tiles.size()) {
       const TilePtr t = net_inbox().try_take(cfg.frame, cfg.net_tiles[fed_net]);
       if (!t) break;

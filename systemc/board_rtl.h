@@ -76,6 +76,8 @@ class BoardRtl final : public Board {
   }
   const char* fidelity() const override { return "rtl"; }
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
+  uint64_t rx_errors() override;
+  uint64_t damaged_fed() const override { return damaged_fed_; }
 
  protected:
   void run_frame(const FrameConfig& cfg) override;
@@ -84,6 +86,8 @@ class BoardRtl final : public Board {
   void clock(uint64_t max_cycles);
   void advance(uint64_t cycles);  // the board clocked `cycles`: sync SystemC's time to it
   void sync_trace_time();         // traced boards: the next cycles are dumped at SystemC's time
+  // Damaged packets that reached this board's endpoint: into net_rx, which must drop them.
+  void feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc);
 
   BoardTrace trace_;
   // The batch being clocked began at this SystemC time and board cycle: a packet out of
@@ -97,6 +101,7 @@ class BoardRtl final : public Board {
   uint64_t batch_cycles_ = 0;  // what it clocked (written by it, read after the join)
   uint64_t worker_batches_ = 0;
   uint64_t gated_cycles_ = 0;
+  uint64_t damaged_fed_ = 0;
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang
 };
 

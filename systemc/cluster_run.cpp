@@ -63,6 +63,20 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   r.packets = top.network().packets_sent();
   r.contention_waits = top.network().contention_waits();
   r.network_levels = top.network().levels();
+  r.delivery_per_frame.assign(static_cast<size_t>(nframes), DeliveryCounts{});
+  for (const auto& [f, c] : top.network().frame_counts()) {
+    if (f >= 0 && f < nframes) r.delivery_per_frame[static_cast<size_t>(f)] += c;
+  }
+  for (const auto& b : top.boards()) {
+    for (const auto& [f, n] : b->lost_tiles()) {
+      if (f >= 0 && f < nframes) r.delivery_per_frame[static_cast<size_t>(f)].lost_tiles += n;
+    }
+    if (std::string(b->fidelity()) == "rtl") {
+      r.rtl_rx_errors += b->rx_errors();
+      r.rtl_damaged += top.network().damaged_to(b->id());
+    }
+  }
+  for (const auto& c : r.delivery_per_frame) r.delivery += c;
   return r;
 }
 

@@ -36,6 +36,12 @@ struct ClusterResult {
   double render_wait_seconds = 0;   // of the run's wall time, waiting for frames to render
   double display_wall_seconds = 0;  // of it, the display sink's work (checks, PNGs)
   int network_levels = 0;
+  // Delivery (network.h): by frame, and in all; lost_tiles from the transmitters.
+  std::vector<DeliveryCounts> delivery_per_frame;
+  DeliveryCounts delivery;
+  // rtl boards: packets their net_rx dropped (CSRs), and the damaged packets the links
+  // brought them; equal when the RTL rejects every packet the golden check rejects.
+  uint64_t rtl_rx_errors = 0, rtl_damaged = 0;
 };
 
 // Frames rendered in the loop (frame_source.h): the hosts take each from `frames` at its

@@ -7,16 +7,45 @@
 #pragma once
 
 #include <systemc>
+#include <vector>
 
 #include "tile.h"
 
 namespace sepia {
+
+// What became of one attempt to deliver a packet (network.h: delivery).
+struct TransferResult {
+  enum Outcome { kAck, kNack, kTimeout } outcome = kAck;
+  sc_core::sc_time answer_at;  // NACK: when it reached the sender; timeout: when it fires
+};
+
+// A damaged packet that reached a receiver, which must reject it (network.h): the tile it
+// carried and the bits the links flipped in its words.
+struct DamagedPacket {
+  sc_core::sc_time arrival;
+  int src = 0;
+  TilePtr tile;
+  std::vector<uint64_t> flipped_bits;
+};
 
 class network_if : public virtual sc_core::sc_interface {
  public:
   // Called from the sender's thread: returns when the packet has left the sender (the
   // link's flow control holds a sender whose route is busy).
   virtual void send(int src, int dst, TilePtr tile) = 0;
+  // One attempt (0 the first, then resends) to deliver a packet: returns when it has left
+  // the sender, with the receiver's answer. A channel without faults delivers every one.
+  virtual TransferResult transfer(int src, int dst, TilePtr tile, int attempt) {
+    (void)attempt;
+    send(src, dst, std::move(tile));
+    return TransferResult{TransferResult::kAck, sc_core::sc_time_stamp()};
+  }
+  // Damaged packets that reached `endpoint` by now, oldest first (removed): an rtl
+  // receiver feeds them to its net_rx, which must drop and count each.
+  virtual std::vector<DamagedPacket> take_damaged(int endpoint) {
+    (void)endpoint;
+    return {};
+  }
 };
 
 class tile_inbox_if : public virtual sc_core::sc_interface {

@@ -2,10 +2,12 @@
 
 #include <stdexcept>
 
+#include "sepia_packet.h"
+
 namespace sepia {
 namespace {
 
-enum LinkKind { kEndpointUp, kEndpointDown, kSwitchUp, kSwitchDown, kCable };
+enum LinkKind { kEndpointUp, kEndpointDown, kSwitchUp, kSwitchDown, kCable, kCableBack };
 
 int digit(long v, int i, int k) {
   for (int j = 0; j < i; ++j) v /= k;
@@ -35,6 +37,10 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
     mailboxes_.push_back(std::make_unique<TileMailbox>(("mailbox" + std::to_string(e)).c_str()));
     inbox[static_cast<size_t>(e)].bind(*mailboxes_.back());
   }
+  damaged_.resize(static_cast<size_t>(endpoints_));
+  damaged_total_.assign(static_cast<size_t>(endpoints_), 0);
+  SC_HAS_PROCESS(Network);
+  SC_THREAD(ack_loop);
 }
 
 // Endpoint p has n base-k digits d0..d(n-1); its leaf switch's word is d1..d(n-1). Going
@@ -72,7 +78,46 @@ std::vector<Network::LinkKey> Network::route(int src, int dst) const {
   return path;
 }
 
-void Network::send(int src, int dst, TilePtr tile) {
+// A chain's cables are full duplex: an answer goes back on the cable's other direction.
+std::vector<Network::LinkKey> Network::ack_route(int src, int dst) const {
+  if (!cfg_.switched) return {LinkKey(kCableBack, 0, dst, 0)};
+  return route(src, dst);
+}
+
+sc_core::sc_time Network::reserve(const std::vector<LinkKey>& path, const sc_core::sc_time& at,
+                                  const sc_core::sc_time& ser, const char* what, int frame,
+                                  int tile) {
+  sc_core::sc_time start = at;
+  for (const auto& key : path) {
+    const Link& l = links_[key];
+    if (l.free_at > start) start = l.free_at;
+  }
+  for (const auto& key : path) {
+    Link& l = links_[key];
+    l.free_at = start + ser;
+    l.busy += ser;
+    if (timeline_) {
+      if (l.track < 0) l.track = timeline_->track(Timeline::kLinks, link_name(key));
+      timeline_->span(l.track, what, start, start + ser, frame, tile);
+    }
+  }
+  return start;
+}
+
+sc_core::sc_time Network::setup(const std::vector<LinkKey>& path) const {
+  const int switches = static_cast<int>(path.size()) - 1;
+  return cfg_.switched ? cfg_.switch_latency * static_cast<double>(switches) : cfg_.switch_latency;
+}
+
+// An answer is a packet of a header and the CRC trailer, no payload.
+sc_core::sc_time Network::ack_ser() const {
+  const double bytes = static_cast<double>(packet::word_bytes(8) * (packet::kHeaderWords + 1));
+  return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
+}
+
+void Network::send(int src, int dst, TilePtr tile) { transfer(src, dst, std::move(tile), 0); }
+
+TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   if (src < 0 || src >= endpoints_ || dst < 0 || dst >= endpoints_ || src == dst) {
     throw std::logic_error("network: bad route " + std::to_string(src) + " -> " +
                            std::to_string(dst));
@@ -82,27 +127,100 @@ void Network::send(int src, int dst, TilePtr tile) {
   const sc_core::sc_time ser(static_cast<double>(bytes) / cfg_.link_bytes_per_second,
                              sc_core::SC_SEC);
   const sc_core::sc_time now = sc_core::sc_time_stamp();
-  sc_core::sc_time start = now;
-  for (const auto& key : path) {
-    const Link& l = links_[key];
-    if (l.free_at > start) start = l.free_at;
-  }
+  const sc_core::sc_time start = reserve(path, now, ser, "packet", tile->frame, tile->tile_id);
   if (start > now) ++contention_waits_;
-  for (const auto& key : path) {
-    Link& l = links_[key];
-    l.free_at = start + ser;
-    l.busy += ser;
-    if (timeline_) {
-      if (l.track < 0) l.track = timeline_->track(Timeline::kLinks, link_name(key));
-      timeline_->span(l.track, "packet", start, start + ser, tile->frame, tile->tile_id);
-    }
+  DeliveryCounts& c = counts_[tile->frame];
+  ++c.attempts;
+  if (attempt > 0) ++c.retries;
+  const sc_core::sc_time arrival = start + ser + setup(path);
+  const LinkFault fault =
+      link_fault(cfg_.faults, src, dst, tile->frame, tile->tile_id, attempt, bytes * 8);
+  TransferResult r;
+  if (fault.dropped) {
+    ++c.timeouts;
+    r.outcome = TransferResult::kTimeout;
+    r.answer_at = start + cfg_.faults.ack_timeout;
+    sc_core::wait(start + ser - now);
+    return r;
   }
+  if (!fault.flipped_bits.empty()) {
+    // The receiver checks the packet as the links left it.
+    packet::Header h;
+    h.source = static_cast<uint8_t>(src);
+    h.destination = static_cast<uint8_t>(dst);
+    h.frame = static_cast<uint32_t>(tile->frame);
+    h.tile = static_cast<uint16_t>(tile->tile_id);
+    h.length = static_cast<uint16_t>(tile->px.size());
+    std::vector<uint64_t> words =
+        packet::build(h, std::vector<uint64_t>(tile->px.begin(), tile->px.end()), 8);
+    apply_flips(words, fault.flipped_bits);
+    const packet::Parsed parsed = packet::parse(words, 8);
+    if (parsed.error != packet::Error::kNone) {
+      ++c.crc_errors;
+      damaged_[static_cast<size_t>(dst)].push_back({arrival, src, tile, fault.flipped_bits});
+      ++damaged_total_[static_cast<size_t>(dst)];
+      // The sender waits for the NACK, which leaves the receiver once the packet's trailer
+      // is checked (its arrival).
+      sc_core::wait(arrival - now);
+      ++c.acks;
+      r.outcome = TransferResult::kNack;
+      if (cfg_.acks) {
+        const auto back = ack_route(dst, src);
+        const sc_core::sc_time a =
+            reserve(back, arrival, ack_ser(), "nack", tile->frame, tile->tile_id);
+        r.answer_at = a + ack_ser() + setup(back);
+      } else {
+        r.answer_at = arrival;
+      }
+      return r;
+    }
+    // CRC-32 missed it (about 2^-32 of multi-bit errors): delivered as the links left it.
+    auto t = std::make_shared<Tile>(*tile);
+    for (size_t i = 0; i < t->px.size(); ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
+    tile = t;
+  }
+  ++c.packets;
+  ++c.acks;
   ++packets_;
-  const int switches = static_cast<int>(path.size()) - 1;
-  const sc_core::sc_time setup =
-      cfg_.switched ? cfg_.switch_latency * static_cast<double>(switches) : cfg_.switch_latency;
-  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), start + ser + setup);
+  if (cfg_.acks) {
+    pending_acks_.emplace(arrival, std::make_pair(dst, src));
+    ack_event_.notify(sc_core::SC_ZERO_TIME);
+  }
+  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
+  r.answer_at = arrival;
   sc_core::wait(start + ser - now);
+  return r;
+}
+
+// The ACKs of good packets: the sender does not wait for them (it keeps the packet until
+// the answer comes, and a good packet's answer always comes), but they take their links.
+void Network::ack_loop() {
+  for (;;) {
+    if (pending_acks_.empty()) {
+      sc_core::wait(ack_event_);
+      continue;
+    }
+    const auto it = pending_acks_.begin();
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    if (it->first > now) {
+      sc_core::wait(it->first - now, ack_event_);
+      continue;
+    }
+    const auto [from, to] = it->second;
+    pending_acks_.erase(it);
+    reserve(ack_route(from, to), now, ack_ser(), "ack", -1, -1);
+  }
+}
+
+std::vector<DamagedPacket> Network::take_damaged(int endpoint) {
+  auto& q = damaged_.at(static_cast<size_t>(endpoint));
+  std::vector<DamagedPacket> out;
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  size_t n = 0;
+  while (n < q.size() && q[n].arrival <= now) ++n;
+  out.assign(q.begin(), q.begin() + static_cast<long>(n));
+  q.erase(q.begin(), q.begin() + static_cast<long>(n));
+  return out;
 }
 
 std::string Network::link_name(const LinkKey& key) {
@@ -118,6 +236,8 @@ std::string Network::link_name(const LinkKey& key) {
     case kSwitchDown:
       return "switch L" + std::to_string(level) + "." + std::to_string(word) + " down port " +
              std::to_string(port);
+    case kCableBack:
+      return "cable " + std::to_string(word) + " back";
     default:
       return "cable " + std::to_string(word);
   }

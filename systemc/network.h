@@ -9,6 +9,15 @@
 // start + serialisation + per-switch path set-up. The sender's thread is held until its
 // packet has left (link-level flow control back to the board's transmitter).
 //
+// Delivery (ServerNet-II style): every data packet is answered by the receiving network
+// interface with a short acknowledgement packet (header + CRC: 16 bytes) back to the sender,
+// ACK if its check passed, NACK if not; the answers cost their bytes on the reverse path's
+// links. The check is golden/sepia_packet's parse() on the packet's words as the links
+// left them (fault_plan.h decides the flips and drops); a damaged packet is also queued
+// for its receiver (take_damaged), so an rtl board's Verilated net_rx sees and drops it.
+// A packet lost whole is never answered: the sender's timeout fires. The retry policy is
+// the transmitter's (Board::transmit).
+//
 // A channel: senders call network_if::send through an sc_port; endpoint e's receiver binds
 // its sc_port<tile_inbox_if> to the export inbox[e].
 #pragma once
@@ -20,6 +29,7 @@
 #include <tuple>
 #include <vector>
 
+#include "fault_plan.h"
 #include "interfaces.h"
 #include "tile.h"
 #include "tile_mailbox.h"
@@ -32,6 +42,10 @@ struct NetworkConfig {
   double link_bytes_per_second = 125e6;  // ServerNet-II payload rate, each way per port
   sc_core::sc_time switch_latency = sc_core::sc_time(300, sc_core::SC_NS);
   int ports_down = 6;  // of a 12-port switch
+  FaultConfig faults;  // none by default
+  // Acknowledgement packets on the links (header + CRC words); off: answers are free and
+  // instant (the delivery before acknowledgements, for comparison).
+  bool acks = true;
 };
 
 class Network : public sc_core::sc_module, public network_if {
@@ -41,6 +55,14 @@ class Network : public sc_core::sc_module, public network_if {
   Network(sc_core::sc_module_name name, int boards, const NetworkConfig& cfg);
 
   void send(int src, int dst, TilePtr tile) override;
+  TransferResult transfer(int src, int dst, TilePtr tile, int attempt) override;
+  std::vector<DamagedPacket> take_damaged(int endpoint) override;
+  // Delivery counts by frame (all zero but packets, attempts and acks without faults).
+  const std::map<int, DeliveryCounts>& frame_counts() const { return counts_; }
+  // Damaged packets queued for each endpoint so far (what its net_rx must have dropped).
+  uint64_t damaged_to(int endpoint) const {
+    return damaged_total_.at(static_cast<size_t>(endpoint));
+  }
 
   int levels() const { return levels_; }
   // Busy time of the busiest link.
@@ -60,6 +82,14 @@ class Network : public sc_core::sc_module, public network_if {
   };
   static std::string link_name(const LinkKey& key);
   std::vector<LinkKey> route(int src, int dst) const;
+  std::vector<LinkKey> ack_route(int src, int dst) const;  // from the receiver src back to dst
+  // Books `path` for `ser` from the first time at or after `at` when all its links are free;
+  // returns that start.
+  sc_core::sc_time reserve(const std::vector<LinkKey>& path, const sc_core::sc_time& at,
+                           const sc_core::sc_time& ser, const char* what, int frame, int tile);
+  sc_core::sc_time setup(const std::vector<LinkKey>& path) const;
+  sc_core::sc_time ack_ser() const;
+  void ack_loop();  // sends the ACKs of delivered packets at their times
 
   NetworkConfig cfg_;
   int endpoints_;
@@ -68,6 +98,11 @@ class Network : public sc_core::sc_module, public network_if {
   std::map<LinkKey, Link> links_;
   uint64_t packets_ = 0, contention_waits_ = 0;
   Timeline* timeline_ = nullptr;
+  std::map<int, DeliveryCounts> counts_;
+  std::vector<std::vector<DamagedPacket>> damaged_;  // by endpoint, oldest first
+  std::vector<uint64_t> damaged_total_;
+  std::multimap<sc_core::sc_time, std::pair<int, int>> pending_acks_;  // time -> (from, to)
+  sc_core::sc_event ack_event_;
 };
 
 }  // namespace sepia

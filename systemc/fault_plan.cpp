@@ -1,0 +1,60 @@
+#include "fault_plan.h"
+
+#include <cmath>
+
+namespace sepia {
+namespace {
+
+uint64_t splitmix(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// A small generator seeded from the decision's whole key: the same key, the same draws.
+struct KeyRng {
+  uint64_t s;
+  KeyRng(uint64_t seed, std::initializer_list<int64_t> key) : s(splitmix(seed)) {
+    for (int64_t k : key) s = splitmix(s ^ static_cast<uint64_t>(k));
+  }
+  double uniform() {  // in (0, 1]
+    s = splitmix(s);
+    return (static_cast<double>(s >> 11) + 1.0) * 0x1.0p-53;
+  }
+};
+
+}  // namespace
+
+LinkFault link_fault(const FaultConfig& f, int src, int dst, int frame, int tile, int attempt,
+                     uint64_t bits) {
+  LinkFault lf;
+  if (!f.active()) return lf;
+  KeyRng rng(f.seed, {0 /* data packet */, src, dst, frame, tile, attempt});
+  if (f.drop > 0 && rng.uniform() <= f.drop) {
+    lf.dropped = true;
+    return lf;
+  }
+  if (f.link_ber <= 0) return lf;
+  if (f.link_ber >= 1) {
+    for (uint64_t b = 0; b < bits; ++b) lf.flipped_bits.push_back(b);
+    return lf;
+  }
+  // Gaps between flipped bits are geometric: skip = floor(log(u) / log(1 - p)).
+  const double l1p = std::log1p(-f.link_ber);
+  double pos = std::floor(std::log(rng.uniform()) / l1p);
+  while (pos < static_cast<double>(bits)) {
+    lf.flipped_bits.push_back(static_cast<uint64_t>(pos));
+    pos += 1 + std::floor(std::log(rng.uniform()) / l1p);
+  }
+  return lf;
+}
+
+void apply_flips(std::vector<uint64_t>& words, const std::vector<uint64_t>& bits) {
+  for (uint64_t b : bits) {
+    const size_t w = static_cast<size_t>(b / 32);
+    if (w < words.size()) words[w] ^= uint64_t{1} << (b % 32);
+  }
+}
+
+}  // namespace sepia

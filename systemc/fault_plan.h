@@ -1,0 +1,69 @@
+// Faults on the links, decided as pure functions of (seed, what, source, destination,
+// frame, tile, attempt): never of event order or timing, so every fidelity level (and every
+// thread count) sees the same faults for the same --seed.
+//
+// A packet of `bits` bits on a link with bit error rate `link_ber` gets each bit flipped
+// independently with that probability (the flips' positions are drawn by geometric skips,
+// so a clean packet costs one draw); `drop` is the probability it is lost whole (it never
+// arrives: the sender's timeout catches it).
+#pragma once
+
+#include <cstdint>
+#include <systemc>
+#include <vector>
+
+namespace sepia {
+
+struct FaultConfig {
+  uint64_t seed = 1;
+  double link_ber = 0;  // per bit, on every link a packet crosses (once end to end)
+  double drop = 0;      // per packet
+  // Resends of one packet before the transmitter gives it up (the tile is then lost).
+  int max_retries = 8;
+  // A packet not answered this long after it started is resent (ServerNet-II's
+  // transaction timeout; well above a 32x32 tile's 33 us on a 125 MB/s link).
+  sc_core::sc_time ack_timeout = sc_core::sc_time(100, sc_core::SC_US);
+  bool active() const { return link_ber > 0 || drop > 0; }
+};
+
+struct LinkFault {
+  bool dropped = false;
+  std::vector<uint64_t> flipped_bits;  // ascending bit positions (bit b: word b / 32, bit b % 32)
+};
+
+// What one attempt of a data packet suffers.
+LinkFault link_fault(const FaultConfig& f, int src, int dst, int frame, int tile, int attempt,
+                     uint64_t bits);
+
+// Flips the bits in 32-bit link words (the low 32 bits of each word).
+void apply_flips(std::vector<uint64_t>& words, const std::vector<uint64_t>& bits);
+
+// The delivery counts of a frame (or of a run): what the transmitters' retry loop did.
+struct DeliveryCounts {
+  uint64_t packets = 0;     // data packets delivered (each once)
+  uint64_t attempts = 0;    // data packets put on the links, resends included
+  uint64_t retries = 0;     // resends (after a NACK or a timeout)
+  uint64_t crc_errors = 0;  // damaged packets the receiver's check rejected (NACKed)
+  uint64_t timeouts = 0;    // attempts never answered (the packet was lost)
+  uint64_t failovers = 0;   // paths moved to the other fabric
+  uint64_t lost_tiles = 0;  // packets given up after max_retries
+  uint64_t acks = 0;        // ACK and NACK packets sent back
+  DeliveryCounts& operator+=(const DeliveryCounts& o) {
+    packets += o.packets;
+    attempts += o.attempts;
+    retries += o.retries;
+    crc_errors += o.crc_errors;
+    timeouts += o.timeouts;
+    failovers += o.failovers;
+    lost_tiles += o.lost_tiles;
+    acks += o.acks;
+    return *this;
+  }
+  friend bool operator==(const DeliveryCounts& a, const DeliveryCounts& b) {
+    return a.packets == b.packets && a.attempts == b.attempts && a.retries == b.retries &&
+           a.crc_errors == b.crc_errors && a.timeouts == b.timeouts && a.failovers == b.failovers &&
+           a.lost_tiles == b.lost_tiles && a.acks == b.acks;
+  }
+};
+
+}  // namespace sepia
