@@ -39,6 +39,8 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
   cfg.network.faults.link_ber = opt.link_ber;
   cfg.network.faults.drop = opt.drop;
   cfg.board.max_retries = opt.max_retries;
+  cfg.failures = opt.failures;
+  cfg.watchdog_periods = opt.watchdog_periods;
   cfg.board.quantum_cycles = opt.quantum_cycles;
   cfg.threads = opt.threads;
   cfg.board_ops = sepia::board_ops(opt.blend_op);

@@ -36,7 +36,15 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
     return (fs::path(opt_.out_dir) / name).string();
   };
   const auto g0 = std::chrono::steady_clock::now();
-  const ImageRgba8 golden = golden_compose_sbp(cf.scene, cf.plan);
+  ImageRgba8 golden = golden_compose_sbp(cf.scene, cf.plan);
+  if (missing_) {  // a lost frame claims only the tiles that arrived
+    for (int id : *missing_) {
+      paste_tile_pixels(golden, cf.scene.grid, id,
+                        std::vector<uint32_t>(static_cast<size_t>(cf.scene.grid.tile_width(id)) *
+                                                  cf.scene.grid.tile_height(id),
+                                              0));
+    }
+  }
   d_.golden_wall_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
   const bool same = sbp.px == golden.px;
@@ -71,6 +79,13 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
     }
     d_.psnr_db.push_back(psnr(final_image, truth));
   }
+}
+
+void FrameDisplay::frame_lost(const ClusterFrame& cf, ImageRgba8 sbp,
+                              const std::vector<int>& missing, const sc_core::sc_time& done) {
+  missing_ = &missing;
+  frame_done(cf, std::move(sbp), done);
+  missing_ = nullptr;
 }
 
 }  // namespace sepia

@@ -33,6 +33,11 @@ class FrameDisplay final : public FrameSink {
   // Throws if a PNG cannot be written; names a frame that differs on stderr, and for the
   // first such frame where it first went wrong (the board, tile, pixel and cycle).
   void frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time& done) override;
+  // A frame the watchdog ended: checked against golden with its missing tiles transparent,
+  // as the display shows it (the tiles that did arrive must be exact); the report marks it
+  // lost.
+  void frame_lost(const ClusterFrame& cf, ImageRgba8 sbp, const std::vector<int>& missing,
+                  const sc_core::sc_time& done) override;
   const DisplayResult& result() const { return d_; }
   // Bind to every board's tap (ClusterConfig::tap): their tiles, for locating a mismatch.
   tile_tap_if& tap() { return locator_; }
@@ -42,6 +47,7 @@ class FrameDisplay final : public FrameSink {
   const RunScene& scene_;
   DisplayResult d_;
   MismatchLocator locator_;
+  const std::vector<int>* missing_ = nullptr;  // during frame_lost: the tiles that never came
 };
 
 }  // namespace sepia

@@ -262,6 +262,27 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "Resends of one packet (after a NACK or a timeout) before the transmitter "
                  "gives it up (default 8)")
       ->check(CLI::Range(0, 64));
+  std::vector<std::string> fail_specs, stall_specs;
+  app.add_option("--fail", fail_specs,
+                 "A component dies at frame F. board:N@F: from F on board N's brick is left "
+                 "out, the pipeline remapped around it, the frames marked degraded, naming the "
+                 "brick (switched network only). fabric:X@F (or Y): a whole fabric. "
+                 "switch:[X.|Y.]L<level>.<word>@F: one crossbar (the timeline's names; L0 "
+                 "the leaves, endpoint E's leaf is L0.<E/6>). link:[X.|Y.]<E>@F: endpoint E's "
+                 "link to its leaf switch (a chain: cable E to E+1; the display is endpoint "
+                 "N). Packets on a path through a dead part are lost; their sender times out "
+                 "and fails the path over to the other fabric. May repeat")
+      ->take_all();
+  app.add_option("--stall", stall_specs,
+                 "board:N@F: board N stops answering at frame F (it takes no more frames and "
+                 "acknowledges no packet): the watchdog ends those frames, marked lost. May "
+                 "repeat")
+      ->take_all();
+  app.add_option("--watchdog", opts.watchdog_periods,
+                 "A frame's deadline, in frame periods after its tick (or after the previous "
+                 "frame ended, if later); a frame not complete by then is ended, marked lost "
+                 "(default 4)")
+      ->check(CLI::Range(1, 1000));
   app.set_config("--config", "",
                  "Read options from a TOML or INI file (report.json's 'config' is one: any "
                  "run can be repeated from its report); flags on the command line win");
@@ -364,6 +385,39 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     err = "--tile " + std::to_string(opts.tile_size) + ": rtl boards take tiles of at most " +
           std::to_string(max_tile) + "x" + std::to_string(max_tile) +
           " (their receive slot holds " + std::to_string(BoardDriver::kSlotWords) + " pixels)";
+  }
+  for (const auto* specs : {&fail_specs, &stall_specs}) {
+    for (const std::string& spec : *specs) {
+      Failure f;
+      const auto kind = specs == &fail_specs ? Failure::kBoardFail : Failure::kBoardStall;
+      if (err.empty() && parse_failure(spec, kind, &f, &err)) opts.failures.push_back(f);
+      const bool board = f.kind == Failure::kBoardFail || f.kind == Failure::kBoardStall;
+      if (err.empty() && board && f.index >= opts.nodes) {
+        err = std::string(kind == Failure::kBoardFail ? "--fail " : "--stall ") + spec +
+              ": board " + std::to_string(f.index) + " does not exist (--nodes " +
+              std::to_string(opts.nodes) + ")";
+      }
+    }
+  }
+  for (const Failure& f : opts.failures) {
+    if (err.empty() && opts.topology == Topology::Chain && f.kind == Failure::kBoardFail) {
+      err =
+          "--fail board: a daisy chain has no path around a dead board (use --topology "
+          "switched)";
+    }
+    if (err.empty() && opts.topology == Topology::Chain && f.kind == Failure::kSwitch) {
+      err = "--fail switch: a daisy chain has no switches (use --topology switched)";
+    }
+    if (err.empty() && f.kind == Failure::kLink && f.index > opts.nodes) {
+      err = "--fail link: endpoint " + std::to_string(f.index) + " does not exist (0.." +
+            std::to_string(opts.nodes) + ", " + std::to_string(opts.nodes) + " the display)";
+    }
+  }
+  if (err.empty() && opts.fidelity == Fidelity::Golden &&
+      (opts.link_ber > 0 || opts.drop > 0 || !opts.failures.empty())) {
+    err =
+        "--link-ber, --drop, --fail and --stall need --fidelity model or rtl (golden runs no "
+        "network)";
   }
   if (!opts.rtl_boards.empty() && opts.fidelity == Fidelity::Golden && err.empty()) {
     err = "--rtl-boards needs --fidelity model or rtl (golden runs no boards)";

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "fault_plan.h"
 #include "golden_blend.h"
 #include "partition.h"
 #include "shear_warp_renderer.h"
@@ -59,9 +60,11 @@ struct SimOptions {
   int save_first = 0, save_last = 1 << 30;  // frames whose PNGs are written (none: 1 > 0)
   // Faults (README, "Faults"): deterministic for a seed.
   uint64_t seed = 1;
-  double link_ber = 0;  // per bit, on every link
-  double drop = 0;      // per packet
-  int max_retries = 8;  // resends of a packet before it is given up
+  double link_ber = 0;            // per bit, on every link
+  double drop = 0;                // per packet
+  int max_retries = 8;            // resends of a packet before it is given up
+  std::vector<Failure> failures;  // --fail, --stall
+  int watchdog_periods = 4;       // a frame's deadline, in frame periods
   // The whole resolved configuration as a --config file (TOML) would give it.
   std::string config_toml;
 };

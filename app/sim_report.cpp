@@ -122,6 +122,11 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
     report["lost_tiles"] = r.delivery.lost_tiles;
     report["acks"] = r.delivery.acks;
     report["rtl_rx_errors"] = r.rtl_rx_errors;
+    report["watchdog_periods"] = opt.watchdog_periods;
+    report["frames_ok"] = r.frames_ok;
+    report["frames_recovered"] = r.frames_recovered;
+    report["frames_degraded"] = r.frames_degraded;
+    report["frames_lost"] = r.frames_lost;
   } else {
     report["simulated_fps"] = nullptr;
     report["simulated_fps_measured"] = false;
@@ -202,15 +207,23 @@ std::string write_report(const SimOptions& opt, const RunScene& scene, const nlo
   };
   if (opt.fidelity != Fidelity::Golden) {
     arrays.emplace("frame_latency_ms", array_of(r.latency_ms, [](double x, size_t) { return x; }));
-    const auto& dpf = r.delivery_per_frame;
-    arrays.emplace("retries_per_frame",
-                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.retries; }));
-    arrays.emplace("crc_errors_per_frame",
-                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.crc_errors; }));
-    arrays.emplace("timeouts_per_frame",
-                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.timeouts; }));
-    arrays.emplace("failovers_per_frame",
-                   array_of(dpf, [](const DeliveryCounts& c, size_t) { return c.failovers; }));
+    // Every frame's entry from the compact record: a status byte a frame, the rest sparse.
+    using St = ClusterResult::FrameStatus;
+    const auto& fs = r.frame_status;
+    const auto count = [&r](uint64_t DeliveryCounts::*k) {
+      return [&r, k](St, size_t f) { return r.delivery_of(static_cast<int>(f)).*k; };
+    };
+    arrays.emplace("retries_per_frame", array_of(fs, count(&DeliveryCounts::retries)));
+    arrays.emplace("crc_errors_per_frame", array_of(fs, count(&DeliveryCounts::crc_errors)));
+    arrays.emplace("timeouts_per_frame", array_of(fs, count(&DeliveryCounts::timeouts)));
+    arrays.emplace("failovers_per_frame", array_of(fs, count(&DeliveryCounts::failovers)));
+    arrays.emplace("frame_status_per_frame",
+                   array_of(fs, [](St s, size_t) { return ClusterResult::status_name(s); }));
+    arrays.emplace("missing_bricks_per_frame", array_of(fs, [&r](St, size_t f) {
+                     return r.missing_bricks(static_cast<int>(f));
+                   }));
+    arrays.emplace("lost_reason_per_frame",
+                   array_of(fs, [&r](St, size_t f) { return r.reason(static_cast<int>(f)); }));
   }
   {
     std::ofstream out(path);
@@ -227,6 +240,16 @@ std::string write_report(const SimOptions& opt, const RunScene& scene, const nlo
                                  : "derived from one frame: 1 / max(busiest, frame tick)",
         r.tick_bound ? "bound by the frame tick" : "resource bound", r.busiest_resource.c_str(),
         r.latency_ms.back(), 100 * r.link_utilization_max);
+  }
+  if (opt.fidelity != Fidelity::Golden) {
+    std::printf(
+        "  frames: %d ok, %d recovered, %d degraded, %d lost; retries %llu, crc errors "
+        "%llu, timeouts %llu, failovers %llu\n",
+        r.frames_ok, r.frames_recovered, r.frames_degraded, r.frames_lost,
+        static_cast<unsigned long long>(r.delivery.retries),
+        static_cast<unsigned long long>(r.delivery.crc_errors),
+        static_cast<unsigned long long>(r.delivery.timeouts),
+        static_cast<unsigned long long>(r.delivery.failovers));
   }
   std::printf("  board cycles %llu, wall %.3f s (SystemC run %.3f s)\n",
               static_cast<unsigned long long>(r.board_cycles), times.wall_seconds,

@@ -9,7 +9,10 @@
 #   3. simulation.csv / simulation.png: wall time per frame against timing error (frame
 #      latency against rtl at quantum 1) per fidelity level and quantum, and what the
 #      automatic fidelity and the touched SBP region save;
-#   4. orbit.csv / orbit.png: PSNR across a full orbit, principal-axis switches marked.
+#   4. orbit.csv / orbit.png: PSNR across a full orbit, principal-axis switches marked;
+#   5. faults.csv / faults.png: link BER 1e-9..1e-3 against delivered frames/s, frame
+#      latency and frames recovered, degraded and lost, 8 nodes, model level with rtl spot
+#      points (FAULTS_ONLY=1 scripts/sweep.sh runs this one alone).
 # It prints its own run time at the end (3 min 46 s to 5 min on 2 cores on 2026-12-13).
 #
 #   scripts/sweep.sh [BUILD_DIR] [OUT]
@@ -21,10 +24,11 @@ SIM=$BUILD/sepia-sim
 . scripts/report_json.sh
 need_built sweep.sh "$SIM" "$BUILD/bench/sweep_renderer" "$BUILD/bench/sweep_blend_depth"
 command -v gnuplot > /dev/null || { echo "sweep.sh: gnuplot not found: run scripts/setup.sh" >&2; exit 1; }
-rm -rf "$OUT"
+[ -n "${FAULTS_ONLY:-}" ] || rm -rf "$OUT"
 mkdir -p "$OUT/runs"
 log() { echo "sweep: $*" >&2; }
 
+if [ -z "${FAULTS_ONLY:-}" ]; then
 log "1/4 renderer modes (phantom and brainsmall, 256x256, 5 views)"
 "$BUILD/bench/sweep_renderer" > "$OUT/renderer.csv"
 
@@ -80,8 +84,34 @@ paste -d, <(report_array "$OUT/runs/orbit/report.json" yaw_deg_per_frame) \
           <(report_array "$OUT/runs/orbit/report.json" psnr_vs_reference_db_per_frame) \
           <(report_array "$OUT/runs/orbit/report.json" principal_axis_per_frame) |
   { echo "yaw_deg,psnr_db,principal_axis"; cat; } > "$OUT/orbit.csv"
+fi
+
+log "5/5 faults: link BER 1e-9..1e-3, phantom, 8 bricks, 8 frames, model (rtl spot points)"
+echo "ber,fidelity,delivered_fps,latency_ms,ok,recovered,degraded,lost,retries,crc_errors,timeouts,bitexact" > "$OUT/faults.csv"
+fault_run() {  # fault_run FIDELITY BER: one run, a line of faults.csv
+  local label="faults_$1_$2" r
+  "$SIM" --nodes 8 --frames 8 --orbit-deg 10 --image 128x128 --no-reference --quiet \
+    --save-frames none --fidelity "$1" --link-ber "$2" --seed 1 --out "$OUT/runs/$label" \
+    > "$OUT/runs/$label.log" 2>&1 ||
+    { echo "sweep.sh: sepia-sim --link-ber $2 failed, see $OUT/runs/$label.log" >&2; exit 1; }
+  r="$OUT/runs/$label/report.json"
+  # Delivered: the frames not lost, at the rate frames completed; latency over those.
+  local lat
+  lat=$(paste <(report_array "$r" frame_latency_ms) <(report_array "$r" frame_status_per_frame) |
+        awk '$2 != "lost" {s += $1; n++} END {if (n) printf "%.4f", s / n; else print "nan"}')
+  printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n" "$2" "$1" \
+    "$(awk -v f="$(report_scalar "$r" simulated_fps)" -v l="$(report_scalar "$r" frames_lost)" \
+         -v n="$(report_scalar "$r" frames)" 'BEGIN {printf "%.3f", f * (n - l) / n}')" "$lat" \
+    "$(report_scalar "$r" frames_ok)" "$(report_scalar "$r" frames_recovered)" \
+    "$(report_scalar "$r" frames_degraded)" "$(report_scalar "$r" frames_lost)" \
+    "$(report_scalar "$r" retries)" "$(report_scalar "$r" crc_errors)" \
+    "$(report_scalar "$r" timeouts)" "$(report_scalar "$r" bitexact_vs_golden)" >> "$OUT/faults.csv"
+}
+for ber in 1e-9 1e-8 1e-7 1e-6 3e-6 1e-5 3e-5 1e-4 3e-4 1e-3; do fault_run model "$ber"; done
+for ber in 1e-6 1e-5 1e-4; do fault_run rtl "$ber"; done
 
 log "charts"
 MACHINE="$(date -u +%Y-%m-%d), $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
-gnuplot -e "out='$OUT'; machine='$MACHINE'" scripts/sweep_charts.gp
-log "done in $((SECONDS / 60)) min $((SECONDS % 60)) s: $OUT/{renderer,blend_depth,simulation,orbit}.{csv,png}"
+[ -n "${FAULTS_ONLY:-}" ] || gnuplot -e "out='$OUT'; machine='$MACHINE'" scripts/sweep_charts.gp
+gnuplot -e "out='$OUT'; machine='$MACHINE'" scripts/sweep_faults.gp
+log "done in $((SECONDS / 60)) min $((SECONDS % 60)) s: $OUT/{renderer,blend_depth,simulation,orbit,faults}.{csv,png}"

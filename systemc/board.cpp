@@ -93,6 +93,7 @@ void Board::run() {
     }
     const FrameConfigPtr cfg = std::move(started_.front().first);
     started_.pop_front();
+    if (cfg->frame >= stall_from_) wait(never_);  // stuck: only the watchdog ends its frames
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     run_frame(*cfg);
     if (timeline_) timeline_->span(frame_track_, "frame", t0, sc_core::sc_time_stamp(), cfg->frame);

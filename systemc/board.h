@@ -79,6 +79,8 @@ class Board : public sc_core::sc_module {
   const std::string& last_error() const { return last_error_; }
   // Record this board's frames and transmitted tiles (--timeline); null: none.
   void set_timeline(Timeline* t);
+  // From frame f on, the board stops (--stall): it takes no more frames.
+  void stall_from(int f) { stall_from_ = f; }
   // Packets the transmitter gave up after max_retries resends, by frame.
   const std::map<int, uint64_t>& lost_tiles() const { return lost_tiles_; }
   // rtl: packets its net_rx dropped (CRC, header and length errors, CSRs) and damaged
@@ -139,6 +141,8 @@ class Board : public sc_core::sc_module {
   TileMailbox local_;
   sc_core::sc_fifo<Outgoing> tx_;
   std::map<int, uint64_t> lost_tiles_;
+  int stall_from_ = 1 << 30;
+  sc_core::sc_event never_;  // what a stalled board waits for
 };
 
 // The merge with golden pixels, timed as the Verilated board top runs it under BoardRtl at

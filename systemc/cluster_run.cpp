@@ -63,24 +63,80 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   r.packets = top.network().packets_sent();
   r.contention_waits = top.network().contention_waits();
   r.network_levels = top.network().levels();
-  r.delivery_per_frame.assign(static_cast<size_t>(nframes), DeliveryCounts{});
-  for (const auto& [f, c] : top.network().frame_counts()) {
-    if (f >= 0 && f < nframes) r.delivery_per_frame[static_cast<size_t>(f)] += c;
-  }
+  r.delivery = top.network().totals();
+  r.delivery_faults = top.network().frame_faults();
   for (const auto& b : top.boards()) {
     for (const auto& [f, n] : b->lost_tiles()) {
-      if (f >= 0 && f < nframes) r.delivery_per_frame[static_cast<size_t>(f)].lost_tiles += n;
+      r.delivery_faults[f].lost_tiles += n;
+      r.delivery.lost_tiles += n;
     }
     if (std::string(b->fidelity()) == "rtl") {
       r.rtl_rx_errors += b->rx_errors();
       r.rtl_damaged += top.network().damaged_to(b->id());
     }
   }
-  for (const auto& c : r.delivery_per_frame) r.delivery += c;
+  r.failures = top.failures();
+  r.frame_status.reserve(static_cast<size_t>(nframes));
+  for (int f = 0; f < nframes; ++f) {
+    const DeliveryCounts c = r.delivery_of(f);
+    const auto missing = disp.missing_tiles().find(f);
+    if (missing != disp.missing_tiles().end()) {
+      std::string reason =
+          "watchdog: " + std::to_string(missing->second) + " tile(s) missing at the deadline";
+      if (c.lost_tiles) {
+        reason += ", " + std::to_string(c.lost_tiles) + " packet(s) given up after max retries";
+      }
+      for (const Failure& fl : r.failures) {
+        if (fl.kind == Failure::kBoardStall && fl.frame <= f) {
+          reason += ", board " + std::to_string(fl.index) + " stalled";
+        }
+      }
+      r.lost_reason[f] = reason;
+      r.frame_status.push_back(ClusterResult::kLost);
+      ++r.frames_lost;
+    } else if (!failed_boards(r.failures, f).empty()) {
+      r.frame_status.push_back(ClusterResult::kDegraded);
+      ++r.frames_degraded;
+    } else if (c.retries || c.failovers) {
+      r.frame_status.push_back(ClusterResult::kRecovered);
+      ++r.frames_recovered;
+    } else {
+      r.frame_status.push_back(ClusterResult::kOk);
+      ++r.frames_ok;
+    }
+  }
   return r;
 }
 
 }  // namespace
+
+DeliveryCounts ClusterResult::delivery_of(int frame) const {
+  const auto it = delivery_faults.find(frame);
+  return it == delivery_faults.end() ? DeliveryCounts{} : it->second;
+}
+
+const char* ClusterResult::status_name(FrameStatus s) {
+  switch (s) {
+    case kOk:
+      return "ok";
+    case kRecovered:
+      return "recovered";
+    case kDegraded:
+      return "degraded";
+    case kLost:
+      return "lost";
+  }
+  return "?";
+}
+
+std::string ClusterResult::reason(int frame) const {
+  const auto it = lost_reason.find(frame);
+  return it == lost_reason.end() ? std::string() : it->second;
+}
+
+std::vector<int> ClusterResult::missing_bricks(int frame) const {
+  return failed_boards(failures, frame);
+}
 
 std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jobs, bool progress) {
   using namespace sc_core;

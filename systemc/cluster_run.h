@@ -2,6 +2,7 @@
 // One call per process: SystemC elaborates once.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,12 +37,28 @@ struct ClusterResult {
   double render_wait_seconds = 0;   // of the run's wall time, waiting for frames to render
   double display_wall_seconds = 0;  // of it, the display sink's work (checks, PNGs)
   int network_levels = 0;
-  // Delivery (network.h): by frame, and in all; lost_tiles from the transmitters.
-  std::vector<DeliveryCounts> delivery_per_frame;
+  // Delivery (network.h) in all, and (sparse) the frames where something went wrong:
+  // retries, crc_errors, timeouts, failovers, lost_tiles (the transmitters' give-ups).
   DeliveryCounts delivery;
+  std::map<int, DeliveryCounts> delivery_faults;
+  DeliveryCounts delivery_of(int frame) const;  // zero for a clean frame
   // rtl boards: packets their net_rx dropped (CSRs), and the damaged packets the links
   // brought them; equal when the RTL rejects every packet the golden check rejects.
   uint64_t rtl_rx_errors = 0, rtl_damaged = 0;
+  // By frame: ok (nothing went wrong), recovered (packets resent or paths failed over, the
+  // frame whole), degraded (whole but for the bricks of dead boards: missing_bricks),
+  // lost (the watchdog ended it: lost_reason says why). A byte a frame.
+  enum FrameStatus : uint8_t { kOk, kRecovered, kDegraded, kLost };
+  std::vector<FrameStatus> frame_status;
+  static const char* status_name(FrameStatus s);
+  std::string status(int frame) const {
+    return status_name(frame_status.at(static_cast<size_t>(frame)));
+  }
+  std::map<int, std::string> lost_reason;  // the lost frames only
+  std::string reason(int frame) const;
+  std::vector<Failure> failures;                     // what the run broke
+  std::vector<int> missing_bricks(int frame) const;  // the boards dead by then
+  int frames_ok = 0, frames_recovered = 0, frames_degraded = 0, frames_lost = 0;
 };
 
 // Frames rendered in the loop (frame_source.h): the hosts take each from `frames` at its

@@ -20,6 +20,29 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   if (!cfg.timeline_path.empty()) timeline_ = std::make_unique<Timeline>(cfg.timeline_path);
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
   network_->set_timeline(timeline_.get());
+  failures_ = cfg.failures;
+  for (const Failure& f : failures_) {
+    if (f.kind == Failure::kFabric || f.kind == Failure::kSwitch || f.kind == Failure::kLink) {
+      network_->fail(f);
+      continue;
+    }
+    if (f.index < 0 || f.index >= nodes) {
+      throw std::invalid_argument("board " + std::to_string(f.index) + " named by --" +
+                                  (f.kind == Failure::kBoardStall ? "stall" : "fail") +
+                                  " does not exist (boards 0.." + std::to_string(nodes - 1) + ")");
+    }
+    if (f.kind == Failure::kBoardFail && !cfg.network.switched) {
+      throw std::invalid_argument(
+          "--fail board: a daisy chain has no path around a dead board (use a switched "
+          "network)");
+    }
+    if (f.kind == Failure::kBoardStall) network_->stall_endpoint(f.index, f.frame);
+  }
+  FrameSource* seen = &frames;
+  if (!failed_boards(failures_, 1 << 30).empty()) {
+    remapped_ = std::make_unique<RemappedFrames>(frames, failures_, nodes + 1);
+    seen = remapped_.get();
+  }
 
   for (int n = 0; n < nodes; ++n) {
     BoardSpec spec;
@@ -29,6 +52,9 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     if (n < static_cast<int>(cfg.traces.size())) spec.trace = cfg.traces[static_cast<size_t>(n)];
     boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
     Board& b = *boards_.back();
+    for (const Failure& f : failures_) {
+      if (f.kind == Failure::kBoardStall && f.index == n) b.stall_from(f.frame);
+    }
     if (auto* rtl = dynamic_cast<BoardRtl*>(&b)) rtl->set_batch_pool(pool);
     b.set_timeline(timeline_.get());
     b.net(*network_);
@@ -39,12 +65,13 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   for (int n = 0; n < nodes; ++n) {
     hosts_.push_back(std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
     hosts_.back()->board.bind(boards_[static_cast<size_t>(n)]->host);
-    hosts_.back()->frames(frames);
+    hosts_.back()->frames(*seen);
     hosts_.back()->set_timeline(timeline_.get());
   }
   display_ = std::make_unique<DisplayNode>("display", cfg.host.frame_period);
   display_->in(network_->inbox[static_cast<size_t>(display_id)]);
-  display_->frames(frames);
+  display_->frames(*seen);
+  display_->set_watchdog(cfg.watchdog_periods);
   display_->sink(sink);
   display_->set_timeline(timeline_.get());
 }

@@ -14,6 +14,7 @@
 #include "board_factory.h"
 #include "board_rtl.h"
 #include "display_node.h"
+#include "fault_frames.h"
 #include "frame_source.h"
 #include "host_node.h"
 #include "network.h"
@@ -40,6 +41,10 @@ struct ClusterConfig {
   // The operators the run's frames use (bit k for golden::BlendOp k: PipelinePlan::op and
   // src, board_ops()); the rtl boards' build has them (BoardRtl::untraced_build).
   uint32_t board_ops = BoardDriver::build_ops(BoardBuild::kOver);
+  // Boards that die or stop answering at a frame (fault_plan.h; README, "Faults").
+  std::vector<Failure> failures;
+  // The display's watchdog, in frame periods (display_node.h); 0: none.
+  int watchdog_periods = 4;
 };
 
 class ClusterTop : public sc_core::sc_module {
@@ -56,9 +61,12 @@ class ClusterTop : public sc_core::sc_module {
   const Network& network() const { return *network_; }
   const std::vector<std::unique_ptr<Board>>& boards() const { return boards_; }
   const std::vector<std::unique_ptr<HostNode>>& hosts() const { return hosts_; }
+  const std::vector<Failure>& failures() const { return failures_; }
 
  private:
   std::unique_ptr<Timeline> timeline_;  // before the modules that hold it
+  std::vector<Failure> failures_;
+  std::unique_ptr<RemappedFrames> remapped_;  // with dead boards: what hosts and display see
   std::unique_ptr<Network> network_;
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;

@@ -21,16 +21,37 @@ void DisplayNode::run() {
     const ClusterFramePtr cf = frames->frame(f);
     const TileGrid& grid = cf->scene.grid;
     ImageRgba8 sbp(grid.width, grid.height, 0);
+    // From the tick, or from the previous frame's end if later: a resource-bound run whose
+    // frames queue up behind each other is slow, not stuck.
+    const sc_core::sc_time from = f > 0 && last_done_ > tick ? last_done_ : tick;
+    const sc_core::sc_time deadline = from + period_ * static_cast<double>(watchdog_periods_);
+    std::vector<int> missing;
     for (int id : *cf->active) {
-      const TilePtr t = in->take(cf->scene.frame, id);
-      paste_tile_pixels(sbp, grid, id, t->px);
+      if (watchdog_periods_ <= 0) {
+        paste_tile_pixels(sbp, grid, id, in->take(cf->scene.frame, id)->px);
+        continue;
+      }
+      TilePtr t;
+      while (!(t = in->try_take(cf->scene.frame, id)) && sc_core::sc_time_stamp() < deadline) {
+        wait(deadline - sc_core::sc_time_stamp(), in->arrival_event());
+      }
+      if (t) {
+        paste_tile_pixels(sbp, grid, id, t->px);
+      } else {
+        missing.push_back(id);
+      }
     }
+    if (!missing.empty()) missing_tiles_[f] = static_cast<int>(missing.size());
     const sc_core::sc_time done = sc_core::sc_time_stamp();
     if (f == 0) first_done_ = done;
     last_done_ = done;
     latency_ms_.push_back((done.to_seconds() - period_.to_seconds() * f) * 1e3);
     if (timeline_) timeline_->span(track_, "frame", tick, done, cf->scene.frame);
-    sink->frame_done(*cf, std::move(sbp), done);
+    if (missing.empty()) {
+      sink->frame_done(*cf, std::move(sbp), done);
+    } else {
+      sink->frame_lost(*cf, std::move(sbp), missing, done);
+    }
   }
 }
 

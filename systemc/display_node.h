@@ -3,6 +3,7 @@
 // frame completed.
 #pragma once
 
+#include <map>
 #include <systemc>
 #include <vector>
 
@@ -30,6 +31,13 @@ class DisplayNode : public sc_core::sc_module {
   const sc_core::sc_time& last_done() const { return last_done_; }
   // Record each frame, its tick to its last tile here (--timeline); null: none.
   void set_timeline(Timeline* t);
+  // The watchdog: frame f's deadline is `periods` frame periods after its tick, or after
+  // frame f-1 ended if that is later. A frame whose
+  // tiles have not all arrived by then is ended there, lost (its missing tiles stay
+  // transparent): no fault can hang the display. 0: no deadline.
+  void set_watchdog(int periods) { watchdog_periods_ = periods; }
+  // The frames the watchdog ended, and how many active tiles each was missing.
+  const std::map<int, int>& missing_tiles() const { return missing_tiles_; }
 
  private:
   void run();
@@ -39,6 +47,8 @@ class DisplayNode : public sc_core::sc_module {
   sc_core::sc_time first_done_, last_done_;
   Timeline* timeline_ = nullptr;
   int track_ = 0;
+  int watchdog_periods_ = 4;
+  std::map<int, int> missing_tiles_;
 };
 
 }  // namespace sepia

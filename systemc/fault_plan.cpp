@@ -1,6 +1,8 @@
 #include "fault_plan.h"
 
+#include <algorithm>
 #include <cmath>
+#include <regex>
 
 namespace sepia {
 namespace {
@@ -55,6 +57,60 @@ void apply_flips(std::vector<uint64_t>& words, const std::vector<uint64_t>& bits
     const size_t w = static_cast<size_t>(b / 32);
     if (w < words.size()) words[w] ^= uint64_t{1} << (b % 32);
   }
+}
+
+bool parse_failure(const std::string& spec, Failure::Kind kind, Failure* out, std::string* error) {
+  const char* flag = kind == Failure::kBoardStall ? "--stall" : "--fail";
+  static const std::regex board(R"(board:([0-9]{1,4})@([0-9]{1,7}))");
+  static const std::regex fabric(R"(fabric:([XY])@([0-9]{1,7}))");
+  static const std::regex sw(R"(switch:(?:([XY])\.)?L([0-9]{1,2})\.([0-9]{1,6})@([0-9]{1,7}))");
+  static const std::regex link(R"(link:(?:([XY])\.)?([0-9]{1,5})@([0-9]{1,7}))");
+  std::smatch m;
+  *out = Failure{};
+  auto fab = [](const std::ssub_match& s) { return s.matched && s.str() == "Y" ? 1 : 0; };
+  if (std::regex_match(spec, m, board)) {
+    out->kind = kind;
+    out->index = std::stoi(m[1].str());
+    out->frame = std::stoi(m[2].str());
+    return true;
+  }
+  if (kind == Failure::kBoardFail && std::regex_match(spec, m, fabric)) {
+    out->kind = Failure::kFabric;
+    out->fabric = fab(m[1]);
+    out->frame = std::stoi(m[2].str());
+    return true;
+  }
+  if (kind == Failure::kBoardFail && std::regex_match(spec, m, sw)) {
+    out->kind = Failure::kSwitch;
+    out->fabric = fab(m[1]);
+    out->level = std::stoi(m[2].str());
+    out->index = std::stoi(m[3].str());
+    out->frame = std::stoi(m[4].str());
+    return true;
+  }
+  if (kind == Failure::kBoardFail && std::regex_match(spec, m, link)) {
+    out->kind = Failure::kLink;
+    out->fabric = fab(m[1]);
+    out->index = std::stoi(m[2].str());
+    out->frame = std::stoi(m[3].str());
+    return true;
+  }
+  *error = std::string(flag) + " " + spec +
+           (kind == Failure::kBoardStall
+                ? ": expected board:N@F (board N, from frame F)"
+                : ": expected board:N@F, fabric:X@F (or Y), switch:[X.]L<level>.<word>@F or "
+                  "link:[X.]<endpoint>@F (from frame F)");
+  return false;
+}
+
+std::vector<int> failed_boards(const std::vector<Failure>& failures, int frame) {
+  std::vector<int> b;
+  for (const Failure& f : failures) {
+    if (f.kind == Failure::kBoardFail && f.frame <= frame) b.push_back(f.index);
+  }
+  std::sort(b.begin(), b.end());
+  b.erase(std::unique(b.begin(), b.end()), b.end());
+  return b;
 }
 
 }  // namespace sepia

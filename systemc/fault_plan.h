@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <systemc>
 #include <vector>
 
@@ -65,5 +66,29 @@ struct DeliveryCounts {
            a.lost_tiles == b.lost_tiles && a.acks == b.acks;
   }
 };
+
+// A component that breaks at a frame (--fail, --stall).
+struct Failure {
+  enum Kind {
+    kBoardFail,   // board N dies at frame F: frames from F are remapped around it (degraded)
+    kBoardStall,  // board N stops answering at frame F: its frames never end (the watchdog)
+    kFabric,      // fabric X or Y dies at frame F: every path on it fails over
+    kSwitch,      // a crossbar of one fabric dies (its level and word, network.h's names)
+    kLink,        // endpoint E's link to its leaf switch on one fabric (a chain: cable E)
+  };
+  Kind kind = kBoardFail;
+  int index = 0;   // the board, the switch's word, the link's endpoint
+  int frame = 0;   // from this frame on (the frame a packet belongs to)
+  int fabric = 0;  // 0 X, 1 Y
+  int level = 0;   // a switch's level, 0 the leaves
+};
+
+// Parses one --fail / --stall value; false with *error naming what is wrong. --fail takes
+// board:N@F, fabric:X@F (or Y), switch:[X.|Y.]L<level>.<word>@F, link:[X.|Y.]<endpoint>@F;
+// --stall takes board:N@F.
+bool parse_failure(const std::string& spec, Failure::Kind kind, Failure* out, std::string* error);
+
+// The boards failed (kBoardFail) at or before `frame`, ascending.
+std::vector<int> failed_boards(const std::vector<Failure>& failures, int frame);
 
 }  // namespace sepia

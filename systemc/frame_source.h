@@ -48,6 +48,13 @@ class FrameSink : public virtual sc_core::sc_interface {
  public:
   // Frame f's SBP as the display assembled it, at `done` in simulated time.
   virtual void frame_done(const ClusterFrame& f, ImageRgba8 sbp, const sc_core::sc_time& done) = 0;
+  // A frame the display's watchdog ended (display_node.h): `sbp` holds the tiles that
+  // arrived, the tiles in `missing` (ascending) are transparent. By default, as any frame.
+  virtual void frame_lost(const ClusterFrame& f, ImageRgba8 sbp, const std::vector<int>& missing,
+                          const sc_core::sc_time& done) {
+    (void)missing;
+    frame_done(f, std::move(sbp), done);
+  }
 };
 
 // Frames made beforehand (tests): all of them held, none rendered in the loop.

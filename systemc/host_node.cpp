@@ -72,7 +72,10 @@ void HostNode::run() {
   for (int f = 0; f < frames->frame_count(); ++f) {
     const sc_core::sc_time tick = timing_.frame_period * static_cast<double>(f);
     if (sc_core::sc_time_stamp() < tick) wait(tick - sc_core::sc_time_stamp());
-    const HostFrame hf = host_frame(*frames->frame(f), node_, display_id);
+    const ClusterFramePtr cf = frames->frame(f);
+    // A node out of the frame's pipeline (its board dead: --fail) has nothing to do.
+    if (cf->stage_of_node.at(static_cast<size_t>(node_)) < 0) continue;
+    const HostFrame hf = host_frame(*cf, node_, display_id);
     // The configuration's writes take csr_write in all (the board syncs to it before the
     // frame starts).
     sc_core::sc_time delay = timing_.csr_write;

@@ -8,6 +8,8 @@ namespace sepia {
 namespace {
 
 enum LinkKind { kEndpointUp, kEndpointDown, kSwitchUp, kSwitchDown, kCable, kCableBack };
+// Fabric Y's links are fabric X's kinds plus this (X keeps the names it always had).
+constexpr int kFabricY = 8;
 
 int digit(long v, int i, int k) {
   for (int j = 0; j < i; ++j) v /= k;
@@ -39,8 +41,6 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
   }
   damaged_.resize(static_cast<size_t>(endpoints_));
   damaged_total_.assign(static_cast<size_t>(endpoints_), 0);
-  SC_HAS_PROCESS(Network);
-  SC_THREAD(ack_loop);
 }
 
 // Endpoint p has n base-k digits d0..d(n-1); its leaf switch's word is d1..d(n-1). Going
@@ -48,6 +48,14 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
 // going down from level l sets word digit l-1 to the destination's digit l. Links below
 // different destinations are disjoint above the leaf, so a permutation (each board sends
 // one stream, each receives one) meets contention only where routes truly share links.
+std::vector<Network::LinkKey> Network::route(int src, int dst, int fabric) const {
+  std::vector<LinkKey> path = route(src, dst);
+  if (fabric) {
+    for (auto& key : path) std::get<0>(key) += kFabricY;
+  }
+  return path;
+}
+
 std::vector<Network::LinkKey> Network::route(int src, int dst) const {
   std::vector<LinkKey> path;
   if (!cfg_.switched) {
@@ -79,22 +87,65 @@ std::vector<Network::LinkKey> Network::route(int src, int dst) const {
 }
 
 // A chain's cables are full duplex: an answer goes back on the cable's other direction.
-std::vector<Network::LinkKey> Network::ack_route(int src, int dst) const {
-  if (!cfg_.switched) return {LinkKey(kCableBack, 0, dst, 0)};
-  return route(src, dst);
+std::vector<Network::LinkKey> Network::ack_route(int src, int dst, int fabric) const {
+  if (!cfg_.switched) return {LinkKey(kCableBack + (fabric ? kFabricY : 0), 0, dst, 0)};
+  return route(src, dst, fabric);
+}
+
+void Network::fail(const Failure& f) {
+  if (f.kind == Failure::kSwitch && !cfg_.switched) {
+    throw std::invalid_argument("--fail switch: a daisy chain has no switches");
+  }
+  if (f.kind == Failure::kLink && (f.index < 0 || f.index >= endpoints_)) {
+    throw std::invalid_argument("--fail link: endpoint " + std::to_string(f.index) +
+                                " does not exist (endpoints 0.." + std::to_string(endpoints_ - 1) +
+                                ", the last the display)");
+  }
+  if (f.kind == Failure::kSwitch && (f.level >= levels_ || f.index < 0)) {
+    throw std::invalid_argument("--fail switch: L" + std::to_string(f.level) + "." +
+                                std::to_string(f.index) + " is not a switch of this network (" +
+                                std::to_string(levels_) + " level(s))");
+  }
+  dead_.push_back(f);
+}
+
+// Whether a component on the path is dead for a packet of `frame`. A switch is on the path
+// if a link leaves it (or, at the leaves, an endpoint's link meets it).
+bool Network::path_dead(const std::vector<LinkKey>& path, int fabric, int frame) const {
+  const int k = cfg_.ports_down;
+  for (const Failure& f : dead_) {
+    if (f.frame > frame || f.fabric != fabric) continue;
+    if (f.kind == Failure::kFabric) return true;
+    for (const auto& [kind_f, level, word, port] : path) {
+      const int kind = kind_f % kFabricY;
+      (void)port;
+      if (f.kind == Failure::kLink &&
+          (kind == kEndpointUp || kind == kEndpointDown || kind == kCable || kind == kCableBack) &&
+          word == f.index) {
+        return true;
+      }
+      if (f.kind == Failure::kSwitch) {
+        const bool endpoint = kind == kEndpointUp || kind == kEndpointDown;
+        const int l = endpoint ? 0 : level;
+        const long w = endpoint ? word / k : word;
+        if (l == f.level && w == f.index) return true;
+      }
+    }
+  }
+  return false;
 }
 
 sc_core::sc_time Network::reserve(const std::vector<LinkKey>& path, const sc_core::sc_time& at,
                                   const sc_core::sc_time& ser, const char* what, int frame,
-                                  int tile) {
+                                  int tile, bool ack) {
   sc_core::sc_time start = at;
   for (const auto& key : path) {
     const Link& l = links_[key];
-    if (l.free_at > start) start = l.free_at;
+    if (!ack && l.free_at > start) start = l.free_at;
   }
   for (const auto& key : path) {
     Link& l = links_[key];
-    l.free_at = start + ser;
+    if (!ack) l.free_at = start + ser;
     l.busy += ser;
     if (timeline_) {
       if (l.track < 0) l.track = timeline_->track(Timeline::kLinks, link_name(key));
@@ -122,22 +173,39 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     throw std::logic_error("network: bad route " + std::to_string(src) + " -> " +
                            std::to_string(dst));
   }
-  const auto path = route(src, dst);
+  // The path's fabric: X, until a timeout on it moves the path to the other (ServerNet-II's
+  // failover); the sender's packets follow in order, so the same at every fidelity level.
+  int& fabric = fabric_of_[{src, dst}];
+  const auto path = route(src, dst, fabric);
   const uint64_t bytes = wire_bytes(*tile);
   const sc_core::sc_time ser(static_cast<double>(bytes) / cfg_.link_bytes_per_second,
                              sc_core::SC_SEC);
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   const sc_core::sc_time start = reserve(path, now, ser, "packet", tile->frame, tile->tile_id);
   if (start > now) ++contention_waits_;
-  DeliveryCounts& c = counts_[tile->frame];
+  // Totals for every packet; by frame only what went wrong (a long run keeps no per-frame
+  // record of its clean frames).
+  DeliveryCounts& c = totals_;
+  auto faulty = [&]() -> DeliveryCounts& { return faults_[tile->frame]; };
   ++c.attempts;
-  if (attempt > 0) ++c.retries;
+  if (attempt > 0) {
+    ++c.retries;
+    ++faulty().retries;
+  }
   const sc_core::sc_time arrival = start + ser + setup(path);
   const LinkFault fault =
       link_fault(cfg_.faults, src, dst, tile->frame, tile->tile_id, attempt, bytes * 8);
   TransferResult r;
-  if (fault.dropped) {
+  const auto st = stalled_.find(dst);
+  const bool dead = !dead_.empty() && path_dead(path, fabric, tile->frame);
+  if (fault.dropped || dead || (st != stalled_.end() && tile->frame >= st->second)) {
     ++c.timeouts;
+    ++faulty().timeouts;
+    if (cfg_.fabrics == 2) {
+      fabric ^= 1;
+      ++c.failovers;
+      ++faulty().failovers;
+    }
     r.outcome = TransferResult::kTimeout;
     r.answer_at = start + cfg_.faults.ack_timeout;
     sc_core::wait(start + ser - now);
@@ -157,6 +225,7 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     const packet::Parsed parsed = packet::parse(words, 8);
     if (parsed.error != packet::Error::kNone) {
       ++c.crc_errors;
+      ++faulty().crc_errors;
       damaged_[static_cast<size_t>(dst)].push_back({arrival, src, tile, fault.flipped_bits});
       ++damaged_total_[static_cast<size_t>(dst)];
       // The sender waits for the NACK, which leaves the receiver once the packet's trailer
@@ -165,9 +234,9 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
       ++c.acks;
       r.outcome = TransferResult::kNack;
       if (cfg_.acks) {
-        const auto back = ack_route(dst, src);
+        const auto back = ack_route(dst, src, fabric);
         const sc_core::sc_time a =
-            reserve(back, arrival, ack_ser(), "nack", tile->frame, tile->tile_id);
+            reserve(back, arrival, ack_ser(), "nack", tile->frame, tile->tile_id, true);
         r.answer_at = a + ack_ser() + setup(back);
       } else {
         r.answer_at = arrival;
@@ -182,34 +251,12 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   ++c.packets;
   ++c.acks;
   ++packets_;
-  if (cfg_.acks) {
-    pending_acks_.emplace(arrival, std::make_pair(dst, src));
-    ack_event_.notify(sc_core::SC_ZERO_TIME);
-  }
+  // Queued with nothing, an ACK's time on the links is known now (it leaves at arrival).
+  if (cfg_.acks) reserve(ack_route(dst, src, fabric), arrival, ack_ser(), "ack", -1, -1, true);
   mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
   r.answer_at = arrival;
   sc_core::wait(start + ser - now);
   return r;
-}
-
-// The ACKs of good packets: the sender does not wait for them (it keeps the packet until
-// the answer comes, and a good packet's answer always comes), but they take their links.
-void Network::ack_loop() {
-  for (;;) {
-    if (pending_acks_.empty()) {
-      sc_core::wait(ack_event_);
-      continue;
-    }
-    const auto it = pending_acks_.begin();
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
-    if (it->first > now) {
-      sc_core::wait(it->first - now, ack_event_);
-      continue;
-    }
-    const auto [from, to] = it->second;
-    pending_acks_.erase(it);
-    reserve(ack_route(from, to), now, ack_ser(), "ack", -1, -1);
-  }
 }
 
 std::vector<DamagedPacket> Network::take_damaged(int endpoint) {
@@ -224,7 +271,11 @@ std::vector<DamagedPacket> Network::take_damaged(int endpoint) {
 }
 
 std::string Network::link_name(const LinkKey& key) {
-  const auto& [kind, level, word, port] = key;
+  const auto& [kind_f, level, word, port] = key;
+  if (kind_f >= kFabricY) {
+    return "Y " + link_name(LinkKey(kind_f - kFabricY, level, word, port));
+  }
+  const int kind = kind_f;
   switch (kind) {
     case kEndpointUp:
       return "endpoint " + std::to_string(word) + " up";

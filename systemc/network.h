@@ -16,7 +16,14 @@
 // left them (fault_plan.h decides the flips and drops); a damaged packet is also queued
 // for its receiver (take_damaged), so an rtl board's Verilated net_rx sees and drops it.
 // A packet lost whole is never answered: the sender's timeout fires. The retry policy is
-// the transmitter's (Board::transmit).
+// the transmitter's (Board::transmit). An answer takes its bytes' time on the links of the
+// way back (their busy time, the timeline) but is not queued with the data: it leaves as
+// the packet's check ends, and no data packet waits for it. Queued, whether a 16-byte
+// answer went before or after a board's next packet would turn on a clock's difference in
+// when that board sends (the model is within a clock a hop of rtl, by design) or on the
+// order of events at one simulated time, and results with them. The error: a NACK that
+// meets a data packet on the way back arrives up to that packet's time (8.3 us for a 16x16
+// tile) early; a data packet that meets an answer leaves up to 128 ns early.
 //
 // A channel: senders call network_if::send through an sc_port; endpoint e's receiver binds
 // its sc_port<tile_inbox_if> to the export inbox[e].
@@ -46,6 +53,9 @@ struct NetworkConfig {
   // Acknowledgement packets on the links (header + CRC words); off: answers are free and
   // instant (the delivery before acknowledgements, for comparison).
   bool acks = true;
+  // Fabrics: 2, X and Y, identical and unconnected, every endpoint on both (ServerNet-II);
+  // a path uses X until a timeout on it, then moves to the other. 1: X alone, no failover.
+  int fabrics = 2;
 };
 
 class Network : public sc_core::sc_module, public network_if {
@@ -57,8 +67,15 @@ class Network : public sc_core::sc_module, public network_if {
   void send(int src, int dst, TilePtr tile) override;
   TransferResult transfer(int src, int dst, TilePtr tile, int attempt) override;
   std::vector<DamagedPacket> take_damaged(int endpoint) override;
-  // Delivery counts by frame (all zero but packets, attempts and acks without faults).
-  const std::map<int, DeliveryCounts>& frame_counts() const { return counts_; }
+  // A fabric, switch or link dead from a frame on (Failure::kFabric, kSwitch, kLink): a
+  // packet on a path through it is lost (its sender times out and fails over).
+  void fail(const Failure& f);
+  // From frame f on, packets to `endpoint` are never answered (a stalled board, --stall).
+  void stall_endpoint(int endpoint, int f) { stalled_[endpoint] = f; }
+  // Delivery counts in all, and by frame the frames where something went wrong (retries,
+  // crc_errors, timeouts, failovers; the rest zero there).
+  const DeliveryCounts& totals() const { return totals_; }
+  const std::map<int, DeliveryCounts>& frame_faults() const { return faults_; }
   // Damaged packets queued for each endpoint so far (what its net_rx must have dropped).
   uint64_t damaged_to(int endpoint) const {
     return damaged_total_.at(static_cast<size_t>(endpoint));
@@ -76,20 +93,23 @@ class Network : public sc_core::sc_module, public network_if {
   // (kind, level, switch word or endpoint, port)
   using LinkKey = std::tuple<int, int, long, int>;
   struct Link {
-    sc_core::sc_time free_at;
+    sc_core::sc_time free_at;  // when the link is next free for a data packet
     sc_core::sc_time busy;
     int track = -1;  // its timeline track, made on its first packet
   };
   static std::string link_name(const LinkKey& key);
   std::vector<LinkKey> route(int src, int dst) const;
-  std::vector<LinkKey> ack_route(int src, int dst) const;  // from the receiver src back to dst
+  std::vector<LinkKey> route(int src, int dst, int fabric) const;
+  std::vector<LinkKey> ack_route(int src, int dst, int fabric) const;  // receiver src back to dst
+  bool path_dead(const std::vector<LinkKey>& path, int fabric, int frame) const;
   // Books `path` for `ser` from the first time at or after `at` when all its links are free;
-  // returns that start.
+  // returns that start. An answer (ack) starts at `at` whatever is on its links, and no
+  // data packet waits for it (see the class comment).
   sc_core::sc_time reserve(const std::vector<LinkKey>& path, const sc_core::sc_time& at,
-                           const sc_core::sc_time& ser, const char* what, int frame, int tile);
+                           const sc_core::sc_time& ser, const char* what, int frame, int tile,
+                           bool ack = false);
   sc_core::sc_time setup(const std::vector<LinkKey>& path) const;
   sc_core::sc_time ack_ser() const;
-  void ack_loop();  // sends the ACKs of delivered packets at their times
 
   NetworkConfig cfg_;
   int endpoints_;
@@ -98,11 +118,13 @@ class Network : public sc_core::sc_module, public network_if {
   std::map<LinkKey, Link> links_;
   uint64_t packets_ = 0, contention_waits_ = 0;
   Timeline* timeline_ = nullptr;
-  std::map<int, DeliveryCounts> counts_;
+  DeliveryCounts totals_;
+  std::map<int, DeliveryCounts> faults_;
   std::vector<std::vector<DamagedPacket>> damaged_;  // by endpoint, oldest first
   std::vector<uint64_t> damaged_total_;
-  std::multimap<sc_core::sc_time, std::pair<int, int>> pending_acks_;  // time -> (from, to)
-  sc_core::sc_event ack_event_;
+  std::map<int, int> stalled_;  // endpoint -> first frame it does not answer
+  std::vector<Failure> dead_;
+  std::map<std::pair<int, int>, int> fabric_of_;  // (src, dst) -> the path's fabric
 };
 
 }  // namespace sepia

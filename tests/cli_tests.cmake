@@ -33,6 +33,13 @@ sepia_bad_flag(bad_blend "--blend" --scene layers --blend multiply)
 sepia_bad_flag(blend_depth "--blend depth: depth compare needs a depth word" --scene layers --blend depth)
 sepia_bad_flag(blend_on_volume "--blend atop: a volume is rendered front to back with over, or with mip" --blend atop)
 sepia_bad_flag(minip_on_volume "--blend minip: on a volume" --blend minip)
+sepia_bad_flag(bad_link_ber "--link-ber" --link-ber 0.5)
+sepia_bad_flag(bad_drop "--drop" --drop -1)
+sepia_bad_flag(bad_fail_spec "--fail board:x@1: expected board:N@F" --fail board:x@1)
+sepia_bad_flag(bad_stall_spec "--stall switch:L0.0@1: expected board:N@F" --stall switch:L0.0@1)
+sepia_bad_flag(fail_board_out_of_range "--fail board:9@1: board 9 does not exist" --nodes 4 --fail board:9@1)
+sepia_bad_flag(fail_board_on_chain "--fail board: a daisy chain" --topology chain --partition slabs --fail board:1@1)
+sepia_bad_flag(faults_at_golden "need --fidelity model or rtl" --fidelity golden --link-ber 1e-6)
 # MIP of a volume through the cluster: 7 bricks at rtl, two orbiting frames, every frame
 # bit-exact with golden (sepia-sim exits non-zero otherwise).
 add_test(NAME cli.mip_volume_bitexact_rtl

@@ -1,0 +1,370 @@
+// Faults in the loop (README, "Faults"): damaged and lost packets are NACKed or time out
+// and are resent, so every frame still equals golden; the faults are a pure function of
+// the seed, so rtl and model see the same ones and count the same. One SystemC simulation
+// per test case (ctest runs each case in its own process).
+#include <catch2/catch.hpp>
+
+#include "cluster_run.h"
+#include "golden_sbp.h"
+#include "layer_scene.h"
+
+using namespace sepia;
+
+namespace {
+
+struct Case {
+  int nodes = 8, frames = 18, width = 160, height = 160;
+  double ber = 0, drop = 0;
+  uint64_t seed = 1;
+};
+
+PlannedFrames frames_of(const Case& c) {
+  std::vector<FrameScene> scenes;
+  for (int f = 0; f < c.frames; ++f) {
+    scenes.push_back(layer_frame_scene(c.nodes, c.width, c.height, 16, f));
+  }
+  return plan_frames(std::move(scenes), false);
+}
+
+ClusterConfig config_of(const Case& c, bool rtl) {
+  ClusterConfig cfg;
+  cfg.network.faults.link_ber = c.ber;
+  cfg.network.faults.drop = c.drop;
+  cfg.network.faults.seed = c.seed;
+  cfg.board_is_rtl.assign(static_cast<size_t>(c.nodes), rtl);
+  return cfg;
+}
+
+void check_pixels(const ClusterResult& r, const PlannedFrames& p) {
+  REQUIRE(r.sbps.size() == p.golden.size());
+  for (size_t f = 0; f < p.golden.size(); ++f) {
+    INFO("frame " << f);
+    CHECK(r.sbps[f].px == p.golden[f].px);
+  }
+}
+
+// Every failed attempt was resent and none was given up: each damaged packet recovered.
+void check_recovered(const ClusterResult& r) {
+  CHECK(r.delivery.lost_tiles == 0);
+  CHECK(r.delivery.retries == r.delivery.crc_errors + r.delivery.timeouts);
+  CHECK(r.delivery.attempts == r.delivery.packets + r.delivery.retries);
+  CHECK(r.delivery.acks == r.delivery.packets + r.delivery.crc_errors);
+  CHECK(r.delivery_faults.size() <= r.frame_status.size());
+}
+
+// The bound: at a link BER of 3e-5 a 16x16 tile's 1040-byte packet is damaged with
+// probability 1 - (1 - 3e-5)^8320 = 0.22, so 8 resends all fail with 0.22^9 ~ 1e-6.
+void ber_case(double ber) {
+  Case c;
+  c.ber = ber;
+  c.drop = 1e-3;
+  const PlannedFrames p = frames_of(c);
+  const ClusterResult r = run_cluster(p.frames, p.plans, config_of(c, false), false);
+  INFO("packets " << r.delivery.packets << ", crc errors " << r.delivery.crc_errors << ", timeouts "
+                  << r.delivery.timeouts);
+  CHECK(r.delivery.packets >= 10000);
+  CHECK(r.delivery.crc_errors > 0);
+  CHECK(r.delivery.timeouts > 0);
+  check_recovered(r);
+  check_pixels(r, p);
+}
+
+}  // namespace
+
+TEST_CASE("faults: no faults, every packet acknowledged once, none resent", "[sc][faults]") {
+  Case c;
+  c.frames = 2;
+  const PlannedFrames p = frames_of(c);
+  const ClusterResult r = run_cluster(p.frames, p.plans, config_of(c, false), false);
+  CHECK(r.delivery.packets == r.packets);
+  CHECK(r.delivery.packets > 0);
+  CHECK(r.delivery.acks == r.delivery.packets);
+  CHECK(r.delivery.retries == 0);
+  CHECK(r.delivery.crc_errors == 0);
+  CHECK(r.delivery.timeouts == 0);
+  check_pixels(r, p);
+}
+
+TEST_CASE("faults: no faults, the answers cost link time and no latency", "[sc][faults]") {
+  Case c;
+  c.frames = 3;
+  const PlannedFrames p = frames_of(c);
+  ClusterConfig with = config_of(c, false), without = with;
+  without.network.acks = false;
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, {with, without}, false);
+  CHECK(rs[0].latency_ms == rs[1].latency_ms);
+  CHECK(rs[0].link_utilization_max > rs[1].link_utilization_max);
+  // An answer is 16 bytes against a 16x16 tile's 1040: a link's busy time grows by at most
+  // 16/1040 of the data it carries back the other way.
+  CHECK(rs[0].link_utilization_max <= rs[1].link_utilization_max * (1 + 16.0 / 1040) + 1e-12);
+  WARN("busiest link with answers " << rs[0].link_utilization_max << ", without "
+                                    << rs[1].link_utilization_max);
+}
+
+TEST_CASE("faults: link BER 1e-6, drop 1e-3, >= 10^4 packets: every frame golden", "[sc][faults]") {
+  ber_case(1e-6);
+}
+
+TEST_CASE("faults: link BER 1e-5, drop 1e-3, >= 10^4 packets: every frame golden", "[sc][faults]") {
+  ber_case(1e-5);
+}
+
+TEST_CASE(
+    "faults: link BER 3e-5 (the stated bound), drop 1e-3, >= 10^4 packets: every frame "
+    "golden",
+    "[sc][faults]") {
+  ber_case(3e-5);
+}
+
+TEST_CASE("faults: rtl and model see the same faults and count the same, frame by frame",
+          "[sc][faults]") {
+  Case c;
+  c.nodes = 5;
+  c.frames = 3;
+  c.width = 67;
+  c.height = 45;
+  c.ber = 3e-5;
+  c.drop = 5e-3;
+  c.seed = 7;
+  const PlannedFrames p = frames_of(c);
+  const auto rs =
+      run_clusters_lockstep(p.frames, p.plans, {config_of(c, false), config_of(c, true)}, false);
+  const ClusterResult &model = rs.at(0), &rtl = rs.at(1);
+  check_pixels(model, p);
+  check_pixels(rtl, p);
+  check_recovered(rtl);
+  CHECK(rtl.delivery.crc_errors > 0);
+  CHECK(model.delivery == rtl.delivery);
+  for (int f = 0; f < c.frames; ++f) {
+    INFO("frame " << f);
+    CHECK(model.delivery_of(f) == rtl.delivery_of(f));
+    CHECK(model.status(f) == rtl.status(f));
+  }
+  // The Verilated net_rx dropped (and counted in its CSRs) every damaged packet the links
+  // brought an rtl board, as the golden check did.
+  CHECK(rtl.rtl_damaged > 0);
+  CHECK(rtl.rtl_rx_errors == rtl.rtl_damaged);
+}
+
+TEST_CASE("faults: the faults are the seed's: same seed, same counts, another seed, other counts",
+          "[sc][faults]") {
+  Case c;
+  c.nodes = 5;
+  c.frames = 3;
+  c.ber = 3e-5;
+  c.drop = 5e-3;
+  const PlannedFrames p = frames_of(c);
+  Case other = c;
+  other.seed = 2;
+  const auto rs = run_clusters_lockstep(
+      p.frames, p.plans, {config_of(c, false), config_of(c, false), config_of(other, false)},
+      false);
+  CHECK(rs[0].delivery == rs[1].delivery);
+  CHECK(rs[0].latency_ms == rs[1].latency_ms);
+  CHECK_FALSE(rs[0].delivery == rs[2].delivery);
+  for (const auto& r : rs) check_pixels(r, p);
+}
+
+namespace {
+
+// Tile `id` of an SBP image.
+std::vector<uint32_t> tile_of(const ImageRgba8& img, const TileGrid& g, int id) {
+  std::vector<uint32_t> px;
+  for (int y = g.y0(id); y < g.y0(id) + g.tile_height(id); ++y) {
+    for (int x = g.x0(id); x < g.x0(id) + g.tile_width(id); ++x) px.push_back(img.at(x, y));
+  }
+  return px;
+}
+
+// A frame never lies: one whole is golden; a lost one's every tile is golden's or was
+// never shown (transparent), and some tile is missing.
+void check_never_lies(const ClusterResult& r, const PlannedFrames& p) {
+  REQUIRE(r.sbps.size() == p.golden.size());
+  REQUIRE(r.frame_status.size() == p.golden.size());
+  for (size_t f = 0; f < p.golden.size(); ++f) {
+    const int fi = static_cast<int>(f);
+    INFO("frame " << f << ": " << r.status(fi) << " " << r.reason(fi));
+    if (r.status(fi) != "lost") {
+      CHECK(r.sbps[f].px == p.golden[f].px);
+      continue;
+    }
+    CHECK_FALSE(r.reason(fi).empty());
+    const TileGrid& g = p.frames[f].grid;
+    int missing = 0;
+    for (int id : active_tiles(p.frames[f])) {
+      const auto got = tile_of(r.sbps[f], g, id);
+      if (got == tile_of(p.golden[f], g, id)) continue;
+      ++missing;
+      CHECK(got == std::vector<uint32_t>(got.size(), 0));
+    }
+    CHECK(missing > 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("faults: a stalled board: the watchdog ends its frames, lost, and the run ends",
+          "[sc][faults]") {
+  Case c;
+  c.nodes = 5;
+  c.frames = 4;
+  c.width = 67;
+  c.height = 45;
+  const PlannedFrames p = frames_of(c);
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  for (auto& cfg : cfgs) cfg.failures = {Failure{Failure::kBoardStall, 2, 1}};
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  for (const ClusterResult& r : rs) {
+    REQUIRE(r.frame_status.size() == 4);
+    CHECK(r.status(0) == "ok");
+    for (int f = 1; f < 4; ++f) {
+      INFO("frame " << f);
+      CHECK(r.status(f) == "lost");
+      CHECK(r.reason(f).find("board 2 stalled") != std::string::npos);
+    }
+    CHECK(r.frames_lost == 3);
+    CHECK(r.delivery.timeouts > 0);  // nobody answered for board 2
+    check_never_lies(r, p);
+  }
+  CHECK(rs[0].frame_status == rs[1].frame_status);
+  CHECK(rs[0].delivery_faults == rs[1].delivery_faults);
+}
+
+TEST_CASE("faults: a dead board: later frames remapped around it, degraded naming its brick",
+          "[sc][faults]") {
+  Case c;
+  c.nodes = 5;
+  c.frames = 4;
+  c.width = 67;
+  c.height = 45;
+  const PlannedFrames p = frames_of(c);
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  for (auto& cfg : cfgs) cfg.failures = {Failure{Failure::kBoardFail, 3, 2}};
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  for (const ClusterResult& r : rs) {
+    REQUIRE(r.frame_status.size() == 4);
+    REQUIRE(r.sbps.size() == 4);
+    for (size_t f = 0; f < 4; ++f) {
+      INFO("frame " << f);
+      const int fi = static_cast<int>(f);
+      if (f < 2) {
+        CHECK(r.status(fi) == "ok");
+        CHECK(r.missing_bricks(fi).empty());
+        CHECK(r.sbps[f].px == p.golden[f].px);
+        continue;
+      }
+      CHECK(r.status(fi) == "degraded");
+      CHECK(r.missing_bricks(fi) == std::vector<int>{3});
+      // Golden without brick 3: its base plane gone, its node out of the pipeline.
+      FrameScene s = p.frames[f];
+      s.nodes[3].img = ImageRgba8();
+      PipelinePlan plan = p.plans[f];
+      plan.chain.erase(std::find(plan.chain.begin(), plan.chain.end(), 3));
+      CHECK(r.sbps[f].px == golden_compose_sbp(s, plan).px);
+      CHECK(r.sbps[f].px != p.golden[f].px);  // the brick is missing indeed
+    }
+    CHECK(r.frames_degraded == 2);
+  }
+  CHECK(rs[0].frame_status == rs[1].frame_status);
+}
+
+TEST_CASE("faults: at a BER past the bound, every frame is golden or marked lost", "[sc][faults]") {
+  Case c;
+  c.nodes = 5;
+  c.frames = 6;
+  c.width = 67;
+  c.height = 45;
+  c.ber = 1.5e-4;  // a packet damaged with probability 0.71: some give up after 8 resends
+  c.seed = 3;
+  const PlannedFrames p = frames_of(c);
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  for (const ClusterResult& r : rs) {
+    CHECK(r.delivery.lost_tiles > 0);
+    CHECK(r.frames_lost > 0);
+    check_never_lies(r, p);
+  }
+  CHECK(rs[0].frame_status == rs[1].frame_status);
+  CHECK(rs[0].delivery_faults == rs[1].delivery_faults);
+}
+
+namespace {
+
+// A part of fabric X dies at frame 1: the frame-1 packets on paths through it time out and
+// fail over to Y (frame 1 recovered); from frame 2 on every path is on Y already: ok.
+void failover_case(const Failure& dead, bool with_rtl) {
+  Case c;
+  c.frames = 4;
+  c.width = 96;
+  c.height = 80;
+  const PlannedFrames p = frames_of(c);
+  std::vector<ClusterConfig> cfgs = {config_of(c, false)};
+  if (with_rtl) cfgs.push_back(config_of(c, true));
+  for (auto& cfg : cfgs) cfg.failures = {dead};
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  for (const ClusterResult& r : rs) {
+    check_pixels(r, p);
+    REQUIRE(r.frame_status.size() == 4);
+    CHECK(r.status(0) == "ok");
+    CHECK(r.status(1) == "recovered");
+    CHECK(r.delivery_of(1).failovers > 0);
+    CHECK(r.delivery_of(1).failovers == r.delivery_of(1).timeouts);
+    CHECK(r.status(2) == "ok");  // the stated bound: ok again one frame later
+    CHECK(r.status(3) == "ok");
+    CHECK(r.delivery.lost_tiles == 0);
+  }
+  if (with_rtl) {
+    CHECK(rs[0].frame_status == rs[1].frame_status);
+    CHECK(rs[0].delivery_faults == rs[1].delivery_faults);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("faults: a dead leaf switch on X: failover to Y, ok again a frame later",
+          "[sc][faults]") {
+  Failure f;
+  f.kind = Failure::kSwitch;
+  f.level = 0;
+  f.index = 0;  // the leaf of endpoints 0..5
+  f.frame = 1;
+  failover_case(f, true);
+}
+
+TEST_CASE("faults: fabric X dies: every path fails over to Y, ok again a frame later",
+          "[sc][faults]") {
+  Failure f;
+  f.kind = Failure::kFabric;
+  f.frame = 1;
+  failover_case(f, false);
+}
+
+TEST_CASE("faults: a dead endpoint link on X: its paths fail over, ok again a frame later",
+          "[sc][faults]") {
+  Failure f;
+  f.kind = Failure::kLink;
+  f.index = 4;
+  f.frame = 1;
+  failover_case(f, false);
+}
+
+TEST_CASE("faults: --fail and --stall specs parse, and bad ones are named", "[faults]") {
+  Failure f;
+  std::string err;
+  REQUIRE(parse_failure("switch:Y.L1.0@3", Failure::kBoardFail, &f, &err));
+  CHECK(f.kind == Failure::kSwitch);
+  CHECK(f.fabric == 1);
+  CHECK(f.level == 1);
+  CHECK(f.index == 0);
+  CHECK(f.frame == 3);
+  REQUIRE(parse_failure("link:7@2", Failure::kBoardFail, &f, &err));
+  CHECK(f.kind == Failure::kLink);
+  CHECK(f.fabric == 0);
+  CHECK(f.index == 7);
+  REQUIRE(parse_failure("board:2@5", Failure::kBoardStall, &f, &err));
+  CHECK(f.kind == Failure::kBoardStall);
+  CHECK_FALSE(parse_failure("fabric:X@1", Failure::kBoardStall, &f, &err));
+  CHECK(err.find("--stall fabric:X@1") != std::string::npos);
+  CHECK_FALSE(parse_failure("board:2", Failure::kBoardFail, &f, &err));
+  CHECK(err.find("--fail board:2") != std::string::npos);
+}
