@@ -17,20 +17,19 @@ set ytics nomirror
 set y2tics
 set yrange [0:*]
 set y2range [0:*]
-m(f) = strcol(2) eq f
-plot out."/faults.csv" every ::1 using ($2 eq "model" ? $1 : 1/0):3 with linespoints pt 7 title "frames/s, model", \
-     '' every ::1 using ($2 eq "rtl" ? $1 : 1/0):3 with points pt 6 ps 2 title "frames/s, rtl", \
-     '' every ::1 using ($2 eq "model" ? $1 : 1/0):4 axes x1y2 with linespoints pt 5 dt 2 title "latency, model", \
-     '' every ::1 using ($2 eq "rtl" ? $1 : 1/0):4 axes x1y2 with points pt 4 ps 2 title "latency, rtl"
+plot out."/faults.csv" every ::1 using (strcol(2) eq "model" ? $1 : 1/0):3 with linespoints pt 7 title "frames/s, model", \
+     '' every ::1 using (strcol(2) eq "rtl" ? $1 : 1/0):3 with points pt 6 ps 2 title "frames/s, rtl", \
+     '' every ::1 using (strcol(2) eq "model" ? $1 : 1/0):4 axes x1y2 with linespoints pt 5 dt 2 title "latency, model", \
+     '' every ::1 using (strcol(2) eq "rtl" ? $1 : 1/0):4 axes x1y2 with points pt 4 ps 2 title "latency, rtl"
 unset y2tics
 unset y2label
 set ytics mirror
 set ylabel "frames (of 8)"
 set yrange [0:8.5]
-plot out."/faults.csv" every ::1 using ($2 eq "model" ? $1 : 1/0):5 with linespoints pt 7 title "ok, model", \
-     '' every ::1 using ($2 eq "model" ? $1 : 1/0):6 with linespoints pt 5 title "recovered, model", \
-     '' every ::1 using ($2 eq "model" ? $1 : 1/0):7 with linespoints pt 9 title "degraded, model", \
-     '' every ::1 using ($2 eq "model" ? $1 : 1/0):8 with linespoints pt 11 title "lost, model", \
-     '' every ::1 using ($2 eq "rtl" ? $1 : 1/0):6 with points pt 4 ps 2 title "recovered, rtl", \
-     '' every ::1 using ($2 eq "rtl" ? $1 : 1/0):8 with points pt 10 ps 2 title "lost, rtl"
+plot out."/faults.csv" every ::1 using (strcol(2) eq "model" ? $1 : 1/0):5 with linespoints pt 7 title "ok, model", \
+     '' every ::1 using (strcol(2) eq "model" ? $1 : 1/0):6 with linespoints pt 5 title "recovered, model", \
+     '' every ::1 using (strcol(2) eq "model" ? $1 : 1/0):7 with linespoints pt 9 title "degraded, model", \
+     '' every ::1 using (strcol(2) eq "model" ? $1 : 1/0):8 with linespoints pt 11 title "lost, model", \
+     '' every ::1 using (strcol(2) eq "rtl" ? $1 : 1/0):6 with points pt 4 ps 2 title "recovered, rtl", \
+     '' every ::1 using (strcol(2) eq "rtl" ? $1 : 1/0):8 with points pt 10 ps 2 title "lost, rtl"
 unset multiplot
