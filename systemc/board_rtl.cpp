@@ -155,7 +155,12 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       // changes nothing but the CYCLES counter (run_at_rest checks it), at the same
       // SystemC time either way.
       const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-      wait(net_inbox().arrival_event() | local_inbox().arrival_event());
+      sc_core::sc_time damaged_at;  // a damaged packet wakes the board as a good one does
+      if (net->next_damaged(id(), &damaged_at) && damaged_at > t0) {
+        wait(damaged_at - t0, net_inbox().arrival_event() | local_inbox().arrival_event());
+      } else {
+        wait(net_inbox().arrival_event() | local_inbox().arrival_event());
+      }
       const auto gap =
           static_cast<uint64_t>((sc_core::sc_time_stamp() - t0) / timing_.clock_period);
       if (in_flight) busy_cycles_ += gap;

@@ -46,6 +46,12 @@ class network_if : public virtual sc_core::sc_interface {
     (void)endpoint;
     return {};
   }
+  // When the next damaged packet for `endpoint` arrives, if one is on its way.
+  virtual bool next_damaged(int endpoint, sc_core::sc_time* at) const {
+    (void)endpoint;
+    (void)at;
+    return false;
+  }
 };
 
 class tile_inbox_if : public virtual sc_core::sc_interface {

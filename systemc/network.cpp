@@ -1,5 +1,6 @@
 #include "network.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "sepia_packet.h"
@@ -226,7 +227,11 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     if (parsed.error != packet::Error::kNone) {
       ++c.crc_errors;
       ++faulty().crc_errors;
-      damaged_[static_cast<size_t>(dst)].push_back({arrival, src, tile, fault.flipped_bits});
+      auto& q = damaged_[static_cast<size_t>(dst)];  // in arrival order
+      const auto at = std::upper_bound(
+          q.begin(), q.end(), arrival,
+          [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
+      q.insert(at, DamagedPacket{arrival, src, tile, fault.flipped_bits});
       ++damaged_total_[static_cast<size_t>(dst)];
       // The sender waits for the NACK, which leaves the receiver once the packet's trailer
       // is checked (its arrival).
@@ -257,6 +262,13 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   r.answer_at = arrival;
   sc_core::wait(start + ser - now);
   return r;
+}
+
+bool Network::next_damaged(int endpoint, sc_core::sc_time* at) const {
+  const auto& q = damaged_.at(static_cast<size_t>(endpoint));
+  if (q.empty()) return false;
+  *at = q.front().arrival;
+  return true;
 }
 
 std::vector<DamagedPacket> Network::take_damaged(int endpoint) {

@@ -67,6 +67,7 @@ class Network : public sc_core::sc_module, public network_if {
   void send(int src, int dst, TilePtr tile) override;
   TransferResult transfer(int src, int dst, TilePtr tile, int attempt) override;
   std::vector<DamagedPacket> take_damaged(int endpoint) override;
+  bool next_damaged(int endpoint, sc_core::sc_time* at) const override;
   // A fabric, switch or link dead from a frame on (Failure::kFabric, kSwitch, kLink): a
   // packet on a path through it is lost (its sender times out and fails over).
   void fail(const Failure& f);
