@@ -35,6 +35,12 @@ sepia::ClusterConfig cluster_config(const sepia::SimOptions& opt,
   namespace fs = std::filesystem;
   sepia::ClusterConfig cfg;
   cfg.network.switched = opt.topology == sepia::Topology::Switched;
+  cfg.network.faults.seed = opt.seed;
+  cfg.network.faults.link_ber = opt.link_ber;
+  cfg.network.faults.drop = opt.drop;
+  cfg.board.max_retries = opt.max_retries;
+  cfg.failures = opt.failures;
+  cfg.watchdog_periods = opt.watchdog_periods;
   cfg.board.quantum_cycles = opt.quantum_cycles;
   cfg.board.set_channel_bits(opt.channel_bits);
   cfg.threads = opt.threads;

@@ -42,6 +42,11 @@ class FrameDisplay final : public FrameSink {
   // reference) as its 8-bit rounding.
   void frame_done_wide(const ClusterFrame& cf, ImageWide sbp,
                        const sc_core::sc_time& done) override;
+  // A frame the watchdog ended: checked against golden with its missing tiles transparent,
+  // as the display shows it (the tiles that did arrive must be exact); the report marks it
+  // lost.
+  void frame_lost(const ClusterFrame& cf, ImageRgba8 sbp, const std::vector<int>& missing,
+                  const sc_core::sc_time& done) override;
   const DisplayResult& result() const { return d_; }
   // Bind to every board's tap (ClusterConfig::tap): their tiles, for locating a mismatch.
   tile_tap_if& tap() { return locator_; }
@@ -53,6 +58,7 @@ class FrameDisplay final : public FrameSink {
   MismatchLocator locator_;
   // The 8-bit part of a frame's handling: the image, its PNG and the reference.
   void show(const ClusterFrame& cf, const ImageRgba8& sbp);
+  const std::vector<int>* missing_ = nullptr;  // during frame_lost: the tiles that never came
 };
 
 }  // namespace sepia

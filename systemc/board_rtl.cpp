@@ -4,6 +4,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "fault_plan.h"
 #include "sepia_packet.h"
 
 namespace sepia {
@@ -69,6 +70,29 @@ void BoardRtl::clock(uint64_t max_cycles) {
   advance(batch_cycles_);
 }
 
+uint64_t BoardRtl::rx_errors() {
+  const BoardStatus s = board_.status();
+  return uint64_t{s.crc_errors} + s.header_errors + s.length_errors;
+}
+
+// The packet as the wrapper builds a good one (padded to the configured tile), with the
+// links' flips applied: a flip past the unpadded packet's end lands in the padding, which
+// the trailer's CRC covers just the same.
+void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc) {
+  for (const DamagedPacket& d : net->take_damaged(id())) {
+    packet::Header h;
+    h.source = 0;
+    h.destination = bc.node;
+    h.frame = static_cast<uint32_t>(d.tile->frame);
+    h.tile = static_cast<uint16_t>(d.tile->tile_id);
+    h.length = bc.tile_words;
+    auto pkt = packet::build(h, padded<uint64_t>(*d.tile, cfg), board_.width());
+    apply_flips(pkt, d.flipped_bits, 4 * board_.width());
+    board_.push_rx_packet(std::move(pkt));  // ends rest
+    ++damaged_fed_;
+  }
+}
+
 void BoardRtl::run_frame(const FrameConfig& cfg) {
   const size_t words = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
   if (words > BoardDriver::kSlotWords) {
@@ -105,6 +129,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   size_t sent_net = 0, sent_local = 0;  // of the tiles sent, those with a network / local input
   uint64_t spent = 0;                   // cycles clocked this frame
   while (sent < expected) {
+    feed_damaged(cfg, bc);
     while (fed_net < cfg.net_tiles.size()) {
       const TilePtr t = net_inbox().try_take(cfg.frame, cfg.net_tiles[fed_net]);
       if (!t) break;
@@ -132,7 +157,12 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       // changes nothing but the CYCLES counter (run_at_rest checks it), at the same
       // SystemC time either way.
       const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-      wait(net_inbox().arrival_event() | local_inbox().arrival_event());
+      sc_core::sc_time damaged_at;  // a damaged packet wakes the board as a good one does
+      if (net->next_damaged(id(), &damaged_at) && damaged_at > t0) {
+        wait(damaged_at - t0, net_inbox().arrival_event() | local_inbox().arrival_event());
+      } else {
+        wait(net_inbox().arrival_event() | local_inbox().arrival_event());
+      }
       const auto gap =
           static_cast<uint64_t>((sc_core::sc_time_stamp() - t0) / timing_.clock_period);
       if (in_flight) busy_cycles_ += gap;

@@ -53,6 +53,13 @@ class FrameSink : public virtual sc_core::sc_interface {
   virtual void frame_done_wide(const ClusterFrame& f, ImageWide sbp, const sc_core::sc_time& done) {
     frame_done(f, to_rgba8(sbp), done);
   }
+  // A frame the display's watchdog ended (display_node.h): `sbp` holds the tiles that
+  // arrived, the tiles in `missing` (ascending) are transparent. By default, as any frame.
+  virtual void frame_lost(const ClusterFrame& f, ImageRgba8 sbp, const std::vector<int>& missing,
+                          const sc_core::sc_time& done) {
+    (void)missing;
+    frame_done(f, std::move(sbp), done);
+  }
 };
 
 // Frames made beforehand (tests): all of them held, none rendered in the loop.

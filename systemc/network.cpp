@@ -1,11 +1,16 @@
 #include "network.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "sepia_packet.h"
 
 namespace sepia {
 namespace {
 
-enum LinkKind { kEndpointUp, kEndpointDown, kSwitchUp, kSwitchDown, kCable };
+enum LinkKind { kEndpointUp, kEndpointDown, kSwitchUp, kSwitchDown, kCable, kCableBack };
+// Fabric Y's links are fabric X's kinds plus this (X keeps the names it always had).
+constexpr int kFabricY = 8;
 
 int digit(long v, int i, int k) {
   for (int j = 0; j < i; ++j) v /= k;
@@ -35,6 +40,8 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
     mailboxes_.push_back(std::make_unique<TileMailbox>(("mailbox" + std::to_string(e)).c_str()));
     inbox[static_cast<size_t>(e)].bind(*mailboxes_.back());
   }
+  damaged_.resize(static_cast<size_t>(endpoints_));
+  damaged_total_.assign(static_cast<size_t>(endpoints_), 0);
 }
 
 // Endpoint p has n base-k digits d0..d(n-1); its leaf switch's word is d1..d(n-1). Going
@@ -42,6 +49,14 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
 // going down from level l sets word digit l-1 to the destination's digit l. Links below
 // different destinations are disjoint above the leaf, so a permutation (each board sends
 // one stream, each receives one) meets contention only where routes truly share links.
+std::vector<Network::LinkKey> Network::route(int src, int dst, int fabric) const {
+  std::vector<LinkKey> path = route(src, dst);
+  if (fabric) {
+    for (auto& key : path) std::get<0>(key) += kFabricY;
+  }
+  return path;
+}
+
 std::vector<Network::LinkKey> Network::route(int src, int dst) const {
   std::vector<LinkKey> path;
   if (!cfg_.switched) {
@@ -72,41 +87,208 @@ std::vector<Network::LinkKey> Network::route(int src, int dst) const {
   return path;
 }
 
-void Network::send(int src, int dst, TilePtr tile) {
+// A chain's cables are full duplex: an answer goes back on the cable's other direction.
+std::vector<Network::LinkKey> Network::ack_route(int src, int dst, int fabric) const {
+  if (!cfg_.switched) return {LinkKey(kCableBack + (fabric ? kFabricY : 0), 0, dst, 0)};
+  return route(src, dst, fabric);
+}
+
+void Network::fail(const Failure& f) {
+  if (f.kind == Failure::kSwitch && !cfg_.switched) {
+    throw std::invalid_argument("--fail switch: a daisy chain has no switches");
+  }
+  if (f.kind == Failure::kLink && (f.index < 0 || f.index >= endpoints_)) {
+    throw std::invalid_argument("--fail link: endpoint " + std::to_string(f.index) +
+                                " does not exist (endpoints 0.." + std::to_string(endpoints_ - 1) +
+                                ", the last the display)");
+  }
+  if (f.kind == Failure::kSwitch && (f.level >= levels_ || f.index < 0)) {
+    throw std::invalid_argument("--fail switch: L" + std::to_string(f.level) + "." +
+                                std::to_string(f.index) + " is not a switch of this network (" +
+                                std::to_string(levels_) + " level(s))");
+  }
+  dead_.push_back(f);
+}
+
+// Whether a component on the path is dead for a packet of `frame`. A switch is on the path
+// if a link leaves it (or, at the leaves, an endpoint's link meets it).
+bool Network::path_dead(const std::vector<LinkKey>& path, int fabric, int frame) const {
+  const int k = cfg_.ports_down;
+  for (const Failure& f : dead_) {
+    if (f.frame > frame || f.fabric != fabric) continue;
+    if (f.kind == Failure::kFabric) return true;
+    for (const auto& [kind_f, level, word, port] : path) {
+      const int kind = kind_f % kFabricY;
+      (void)port;
+      if (f.kind == Failure::kLink &&
+          (kind == kEndpointUp || kind == kEndpointDown || kind == kCable || kind == kCableBack) &&
+          word == f.index) {
+        return true;
+      }
+      if (f.kind == Failure::kSwitch) {
+        const bool endpoint = kind == kEndpointUp || kind == kEndpointDown;
+        const int l = endpoint ? 0 : level;
+        const long w = endpoint ? word / k : word;
+        if (l == f.level && w == f.index) return true;
+      }
+    }
+  }
+  return false;
+}
+
+sc_core::sc_time Network::reserve(const std::vector<LinkKey>& path, const sc_core::sc_time& at,
+                                  const sc_core::sc_time& ser, const char* what, int frame,
+                                  int tile, bool ack) {
+  sc_core::sc_time start = at;
+  for (const auto& key : path) {
+    const Link& l = links_[key];
+    if (!ack && l.free_at > start) start = l.free_at;
+  }
+  for (const auto& key : path) {
+    Link& l = links_[key];
+    if (!ack) l.free_at = start + ser;
+    l.busy += ser;
+    if (timeline_) {
+      if (l.track < 0) l.track = timeline_->track(Timeline::kLinks, link_name(key));
+      timeline_->span(l.track, what, start, start + ser, frame, tile);
+    }
+  }
+  return start;
+}
+
+sc_core::sc_time Network::setup(const std::vector<LinkKey>& path) const {
+  const int switches = static_cast<int>(path.size()) - 1;
+  return cfg_.switched ? cfg_.switch_latency * static_cast<double>(switches) : cfg_.switch_latency;
+}
+
+// An answer is a packet of a header and the CRC trailer, no payload, in link words of the
+// run's width.
+sc_core::sc_time Network::ack_ser(unsigned bits) const {
+  const double bytes = static_cast<double>(packet::word_bytes(bits) * (packet::kHeaderWords + 1));
+  return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
+}
+
+void Network::send(int src, int dst, TilePtr tile) { transfer(src, dst, std::move(tile), 0); }
+
+TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   if (src < 0 || src >= endpoints_ || dst < 0 || dst >= endpoints_ || src == dst) {
     throw std::logic_error("network: bad route " + std::to_string(src) + " -> " +
                            std::to_string(dst));
   }
-  const auto path = route(src, dst);
+  // The path's fabric: X, until a timeout on it moves the path to the other (ServerNet-II's
+  // failover); the sender's packets follow in order, so the same at every fidelity level.
+  int& fabric = fabric_of_[{src, dst}];
+  const auto path = route(src, dst, fabric);
   const uint64_t bytes = wire_bytes(*tile);
   const sc_core::sc_time ser(static_cast<double>(bytes) / cfg_.link_bytes_per_second,
                              sc_core::SC_SEC);
   const sc_core::sc_time now = sc_core::sc_time_stamp();
-  sc_core::sc_time start = now;
-  for (const auto& key : path) {
-    const Link& l = links_[key];
-    if (l.free_at > start) start = l.free_at;
-  }
+  const sc_core::sc_time start = reserve(path, now, ser, "packet", tile->frame, tile->tile_id);
   if (start > now) ++contention_waits_;
-  for (const auto& key : path) {
-    Link& l = links_[key];
-    l.free_at = start + ser;
-    l.busy += ser;
-    if (timeline_) {
-      if (l.track < 0) l.track = timeline_->track(Timeline::kLinks, link_name(key));
-      timeline_->span(l.track, "packet", start, start + ser, tile->frame, tile->tile_id);
-    }
+  // Totals for every packet; by frame only what went wrong (a long run keeps no per-frame
+  // record of its clean frames).
+  DeliveryCounts& c = totals_;
+  auto faulty = [&]() -> DeliveryCounts& { return faults_[tile->frame]; };
+  ++c.attempts;
+  if (attempt > 0) {
+    ++c.retries;
+    ++faulty().retries;
   }
+  const sc_core::sc_time arrival = start + ser + setup(path);
+  const LinkFault fault =
+      link_fault(cfg_.faults, src, dst, tile->frame, tile->tile_id, attempt, bytes * 8);
+  TransferResult r;
+  const auto st = stalled_.find(dst);
+  const bool dead = !dead_.empty() && path_dead(path, fabric, tile->frame);
+  if (fault.dropped || dead || (st != stalled_.end() && tile->frame >= st->second)) {
+    ++c.timeouts;
+    ++faulty().timeouts;
+    if (cfg_.fabrics == 2) {
+      fabric ^= 1;
+      ++c.failovers;
+      ++faulty().failovers;
+    }
+    r.outcome = TransferResult::kTimeout;
+    r.answer_at = start + cfg_.faults.ack_timeout;
+    sc_core::wait(start + ser - now);
+    return r;
+  }
+  if (!fault.flipped_bits.empty()) {
+    // The receiver checks the packet as the links left it.
+    packet::Header h;
+    h.source = static_cast<uint8_t>(src);
+    h.destination = static_cast<uint8_t>(dst);
+    h.frame = static_cast<uint32_t>(tile->frame);
+    h.tile = static_cast<uint16_t>(tile->tile_id);
+    h.length = static_cast<uint16_t>(tile->px.size());
+    std::vector<uint64_t> words = packet::build(h, tile->px, tile->bits);
+    apply_flips(words, fault.flipped_bits, 4 * tile->bits);
+    const packet::Parsed parsed = packet::parse(words, tile->bits);
+    if (parsed.error != packet::Error::kNone) {
+      ++c.crc_errors;
+      ++faulty().crc_errors;
+      auto& q = damaged_[static_cast<size_t>(dst)];  // in arrival order
+      const auto at = std::upper_bound(
+          q.begin(), q.end(), arrival,
+          [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
+      q.insert(at, DamagedPacket{arrival, src, tile, fault.flipped_bits});
+      ++damaged_total_[static_cast<size_t>(dst)];
+      // The sender waits for the NACK, which leaves the receiver once the packet's trailer
+      // is checked (its arrival).
+      sc_core::wait(arrival - now);
+      ++c.acks;
+      r.outcome = TransferResult::kNack;
+      if (cfg_.acks) {
+        const auto back = ack_route(dst, src, fabric);
+        const sc_core::sc_time a =
+            reserve(back, arrival, ack_ser(tile->bits), "nack", tile->frame, tile->tile_id, true);
+        r.answer_at = a + ack_ser(tile->bits) + setup(back);
+      } else {
+        r.answer_at = arrival;
+      }
+      return r;
+    }
+    // CRC-32 missed it (about 2^-32 of multi-bit errors): delivered as the links left it.
+    auto t = std::make_shared<Tile>(*tile);
+    for (size_t i = 0; i < t->px.size(); ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
+    tile = t;
+  }
+  ++c.packets;
+  ++c.acks;
   ++packets_;
-  const int switches = static_cast<int>(path.size()) - 1;
-  const sc_core::sc_time setup =
-      cfg_.switched ? cfg_.switch_latency * static_cast<double>(switches) : cfg_.switch_latency;
-  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), start + ser + setup);
+  // Queued with nothing, an ACK's time on the links is known now (it leaves at arrival).
+  if (cfg_.acks)
+    reserve(ack_route(dst, src, fabric), arrival, ack_ser(tile->bits), "ack", -1, -1, true);
+  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
+  r.answer_at = arrival;
   sc_core::wait(start + ser - now);
+  return r;
+}
+
+bool Network::next_damaged(int endpoint, sc_core::sc_time* at) const {
+  const auto& q = damaged_.at(static_cast<size_t>(endpoint));
+  if (q.empty()) return false;
+  *at = q.front().arrival;
+  return true;
+}
+
+std::vector<DamagedPacket> Network::take_damaged(int endpoint) {
+  auto& q = damaged_.at(static_cast<size_t>(endpoint));
+  std::vector<DamagedPacket> out;
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  size_t n = 0;
+  while (n < q.size() && q[n].arrival <= now) ++n;
+  out.assign(q.begin(), q.begin() + static_cast<long>(n));
+  q.erase(q.begin(), q.begin() + static_cast<long>(n));
+  return out;
 }
 
 std::string Network::link_name(const LinkKey& key) {
-  const auto& [kind, level, word, port] = key;
+  const auto& [kind_f, level, word, port] = key;
+  if (kind_f >= kFabricY) {
+    return "Y " + link_name(LinkKey(kind_f - kFabricY, level, word, port));
+  }
+  const int kind = kind_f;
   switch (kind) {
     case kEndpointUp:
       return "endpoint " + std::to_string(word) + " up";
@@ -118,6 +300,8 @@ std::string Network::link_name(const LinkKey& key) {
     case kSwitchDown:
       return "switch L" + std::to_string(level) + "." + std::to_string(word) + " down port " +
              std::to_string(port);
+    case kCableBack:
+      return "cable " + std::to_string(word) + " back";
     default:
       return "cable " + std::to_string(word);
   }
