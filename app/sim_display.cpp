@@ -12,6 +12,19 @@
 
 namespace sepia {
 
+namespace {
+
+// Adds the wall time from its construction to its destruction to `total`.
+struct WallTimer {
+  double& total;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  ~WallTimer() {
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+};
+
+}  // namespace
+
 FrameDisplay::FrameDisplay(const SimOptions& opt, const RunScene& scene)
     : opt_(opt), scene_(scene) {
   // A few bytes a frame, reserved once: a long run grows by nothing else.
@@ -22,14 +35,7 @@ FrameDisplay::FrameDisplay(const SimOptions& opt, const RunScene& scene)
 }
 
 void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time&) {
-  const auto t0 = std::chrono::steady_clock::now();
-  struct Timer {  // the display's time, however frame_done returns
-    std::chrono::steady_clock::time_point t0;
-    double& total;
-    ~Timer() {
-      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-  } timer{t0, d_.wall_seconds};
+  const WallTimer timer{d_.wall_seconds};  // the display's time, however it returns
   const int f = cf.scene.frame;
   const auto g0 = std::chrono::steady_clock::now();
   ImageRgba8 golden = golden_compose_sbp(cf.scene, cf.plan);
@@ -55,14 +61,7 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
 }
 
 void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const sc_core::sc_time&) {
-  const auto t0 = std::chrono::steady_clock::now();
-  struct Timer {  // the display's time, however frame_done_wide returns
-    std::chrono::steady_clock::time_point t0;
-    double& total;
-    ~Timer() {
-      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-  } timer{t0, d_.wall_seconds};
+  const WallTimer timer{d_.wall_seconds};  // the display's time, however it returns
   const int f = cf.scene.frame;
   const auto g0 = std::chrono::steady_clock::now();
   const ImageWide golden = golden_compose_sbp_wide(cf.scene, cf.plan);
