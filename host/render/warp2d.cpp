@@ -124,6 +124,29 @@ glm::vec4 bilinear(const Px& px, int sw, int sh, int u0, int v0, float wu, float
   return top * (1 - wv) + bot * wv;
 }
 
+#if defined(__SSE2__)
+// An inner pixel of the float SBP: the bounds-free bilinear of the taps at p0, p0 + 4 (the
+// next texel) and a row (`row` floats) below, then to_rgba8 (clamp, x 255 + 0.5, colour
+// capped at alpha), four channels at a time. Inlined, so inside the AVX2 row it is VEX code.
+__attribute__((always_inline)) inline uint32_t sse_bilinear_rgba8(const float* p0, size_t row,
+                                                                  float wu, float wv) {
+  const float* p1 = p0 + row;
+  const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
+  const __m128 top =
+      _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p0), a), _mm_mul_ps(_mm_loadu_ps(p0 + 4), b));
+  const __m128 bot =
+      _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p1), a), _mm_mul_ps(_mm_loadu_ps(p1 + 4), b));
+  __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
+  c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+  c = _mm_add_ps(_mm_mul_ps(c, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
+  __m128i q = _mm_cvttps_epi32(c);                                      // r g b a
+  q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
+  q = _mm_packs_epi32(q, q);
+  q = _mm_packus_epi16(q, q);
+  return static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+}
+#endif
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SEPIA_WARP_AVX2 1
 bool cpu_has_avx2() {
@@ -187,21 +210,8 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
     if (transparent_at(lo, hi, u0, v0)) return;
     const float wu = static_cast<float>(frac(fu)) * kFrac,
                 wv = static_cast<float>(frac(fv)) * kFrac;
-    const float* p0 = &sbp[static_cast<size_t>(v0) * sw + u0].x;
-    const float* p1 = p0 + 4 * static_cast<size_t>(sw);
-    const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
-    const __m128 top =
-        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p0), a), _mm_mul_ps(_mm_loadu_ps(p0 + 4), b));
-    const __m128 bot =
-        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p1), a), _mm_mul_ps(_mm_loadu_ps(p1 + 4), b));
-    __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
-    c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-    c = _mm_add_ps(_mm_mul_ps(c, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
-    __m128i q = _mm_cvttps_epi32(c);
-    q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));
-    q = _mm_packs_epi32(q, q);
-    q = _mm_packus_epi16(q, q);
-    out[x] = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+    out[x] = sse_bilinear_rgba8(&sbp[static_cast<size_t>(v0) * sw + u0].x,
+                                4 * static_cast<size_t>(sw), wu, wv);
   }
 }
 #endif
@@ -242,21 +252,8 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
   // the same arithmetic as edge() (bilinear, then to_rgba8), four channels at a time
   const auto inner = [&](int x, int y, int u0, int v0, float wu, float wv) {
     if (transparent(u0, v0)) return;
-    const float* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0].x;
-    const float* p1 = p0 + 4 * static_cast<size_t>(sw);
-    const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
-    const __m128 top =
-        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p0), a), _mm_mul_ps(_mm_loadu_ps(p0 + 4), b));
-    const __m128 bot =
-        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(p1), a), _mm_mul_ps(_mm_loadu_ps(p1 + 4), b));
-    __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
-    c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-    c = _mm_add_ps(_mm_mul_ps(c, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
-    __m128i q = _mm_cvttps_epi32(c);                                      // r g b a
-    q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
-    q = _mm_packs_epi32(q, q);
-    q = _mm_packus_epi16(q, q);
-    out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+    out.at(x, y) = sse_bilinear_rgba8(&sbp.px[static_cast<size_t>(v0) * sw + u0].x,
+                                      4 * static_cast<size_t>(sw), wu, wv);
   };
   if (simd) {
 #if defined(SEPIA_WARP_AVX2)
