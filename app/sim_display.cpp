@@ -43,6 +43,9 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
     std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
   }
   locator_.forget(f);  // a frame's tiles are kept only until it is checked
+  // minip: the pixels no sample reached (still min's identity) become transparent, as in
+  // the one-volume image (finish_sbp); over and mip are left as they are.
+  finish_sbp(sbp, scene_.settings().composite);
   show(cf, sbp);
 }
 
@@ -71,6 +74,7 @@ void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const 
               << p / golden.width << ")\n";
   }
   locator_.forget(f);
+  finish_sbp(sbp, scene_.settings().composite);  // at the SBP's width, before the rounding
   show(cf, to_rgba8(sbp));
 }
 

@@ -22,6 +22,7 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   rs_.empty_space_skipping = opt.skip;
   rs_.channel_bits = opt.channel_bits;
   if (opt.blend_op == golden::BlendOp::kMax) rs_.composite = Composite::Mip;
+  if (opt.blend_op == golden::BlendOp::kMin) rs_.composite = Composite::Minip;
   // The volume is classified once, with --tf's table or the volume's own.
   const bool builtin = opt.volume_path.empty();
   name_ = builtin ? opt.scene : opt.volume_path;
@@ -79,8 +80,9 @@ ClusterFramePtr RunScene::make_frame(int f) const {
 
 void widen_to_full_sbp(FrameScene& s) {
   for (auto& bp : s.nodes) {
-    ImageRgba8 full(s.grid.width, s.grid.height, 0);
-    std::vector<uint64_t> wide(bp.wide.empty() ? 0 : full.px.size(), 0);
+    // Filled with the BP's empty pixel (min's identity for MINIP), as its tiles are padded.
+    ImageRgba8 full(s.grid.width, s.grid.height, to_rgba8(bp.empty, s.channel_bits));
+    std::vector<uint64_t> wide(bp.wide.empty() ? 0 : full.px.size(), bp.empty);
     for (int y = 0; y < bp.img.height; ++y) {
       for (int x = 0; x < bp.img.width; ++x) {
         full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);

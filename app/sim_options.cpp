@@ -115,7 +115,12 @@ const std::vector<std::pair<std::string, golden::BlendOp>>& blend_modes() {
 }
 
 bool sends_full_sbp(const SimOptions& opts) {
-  return opts.full_sbp || !transparent_is_identity(opts.blend_op);
+  // MINIP on a volume pads each node's tiles with min's identity (white, opaque;
+  // NodeBasePlane::empty), so the touched tiles alone give the whole composition.
+  const bool volume = !(opts.volume_path.empty() && opts.scene == "layers");
+  const bool pads_with_identity =
+      transparent_is_identity(opts.blend_op) || (volume && opts.blend_op == golden::BlendOp::kMin);
+  return opts.full_sbp || !pads_with_identity;
 }
 
 int parse_sim_options(int argc, char** argv, SimOptions& opts) {
@@ -202,7 +207,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "composition (they pass its board unchanged) and each later node's blend in: "
                  "pixman compositing the layers in the stream's sequence. Operators whose "
                  "identity is not a transparent pixel (clear, src, dst, in, out, atop and their "
-                 "reverses, min) send every SBP tile, as --full-sbp. Volumes: over only for now; "
+                 "reverses, min) send every SBP tile, as --full-sbp. Volumes: over, mip or minip "
+                 "(minip pads each node's tiles with min's identity, white opaque, so it sends "
+                 "only the touched tiles; pixels no sample reaches end transparent); "
                  "depth needs depth words, which packets do not carry")
       ->check(CLI::IsMember(blend_names));
   app.add_option("--channel-bits", opts.channel_bits_arg,
@@ -293,21 +300,15 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   if (err.empty() && opts.blend_op == golden::BlendOp::kDepth) {
     err = "--blend depth: depth compare needs a depth word per pixel, and packets carry none";
   }
-  // A volume is rendered front to back with over, or as a maximum intensity projection
-  // (--blend mip: the renderer's per-channel max, composited with the boards' max).
-  // MINIP needs each node's empty pixels to be min's identity (white, opaque) in the tiles
-  // it sends, where the cluster pads with transparent pixels: not built yet.
+  // A volume is rendered front to back with over, or as a maximum (--blend mip) or minimum
+  // (--blend minip) intensity projection: the renderer's per-channel max or min,
+  // composited with the boards' max or min.
   const bool volume = !(opts.volume_path.empty() && opts.scene == "layers");
-  if (err.empty() && volume && opts.blend_op == golden::BlendOp::kMin) {
-    err =
-        "--blend minip: on a volume it needs tiles padded with min's identity, which the "
-        "cluster does not do yet (MINIP renders in host/, see README); use --scene layers";
-  }
   if (err.empty() && volume && opts.blend_op != golden::BlendOp::kOver &&
-      opts.blend_op != golden::BlendOp::kMax) {
+      opts.blend_op != golden::BlendOp::kMax && opts.blend_op != golden::BlendOp::kMin) {
     err = "--blend " + opts.blend +
-          ": a volume is rendered front to back with over, or with mip; other operators need "
-          "--scene layers";
+          ": a volume is rendered front to back with over, or with mip or minip; other "
+          "operators need --scene layers";
   }
   if (opts.channel_bits_arg == "auto") {
     const ChannelBitsChoice c = auto_channel_bits(opts.nodes);

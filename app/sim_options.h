@@ -76,9 +76,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts);
 // mip (max), minip (min), then every golden::BlendOp by its golden name.
 const std::vector<std::pair<std::string, golden::BlendOp>>& blend_modes();
 
-// Every node sends every SBP tile: --full-sbp, or an operator whose identity is not a
-// transparent pixel (a tile only one stream has passes the board unchanged, which is then
-// not the tile blended with transparent; golden_sbp.h transparent_is_identity).
+// Every node sends every SBP tile: --full-sbp, or an operator whose identity is not the
+// pixel the tiles are padded with (a tile only one stream has passes the board unchanged,
+// which is then not the tile blended with the padding; golden_sbp.h
+// transparent_is_identity). The padding is transparent, but min's identity for minip on a
+// volume (NodeBasePlane::empty), which thus sends only the touched tiles.
 bool sends_full_sbp(const SimOptions& opts);
 
 }  // namespace sepia

@@ -40,7 +40,7 @@ std::vector<int> active_tiles(const FrameScene& scene) {
 std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& grid, int id) {
   const int tw = grid.tile_width(id), th = grid.tile_height(id);
   const int tx0 = grid.x0(id), ty0 = grid.y0(id);
-  std::vector<uint32_t> px(static_cast<size_t>(tw) * th, 0);
+  std::vector<uint32_t> px(static_cast<size_t>(tw) * th, static_cast<uint32_t>(bp.empty));
   for (int y = 0; y < th; ++y) {
     const int by = ty0 + y - bp.y0;
     if (by < 0 || by >= bp.img.height) continue;
@@ -55,7 +55,7 @@ std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& gr
 std::vector<uint64_t> bp_tile_words(const NodeBasePlane& bp, const TileGrid& grid, int id) {
   const int tw = grid.tile_width(id), th = grid.tile_height(id);
   const int tx0 = grid.x0(id), ty0 = grid.y0(id);
-  std::vector<uint64_t> px(static_cast<size_t>(tw) * th, 0);
+  std::vector<uint64_t> px(static_cast<size_t>(tw) * th, bp.empty);
   for (int y = 0; y < th; ++y) {
     const int by = ty0 + y - bp.y0;
     if (by < 0 || by >= bp.img.height) continue;
@@ -179,7 +179,7 @@ ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& p
     for (int sy = ty0; sy < ty1; ++sy) {
       for (int sx = tx0; sx < tx1; ++sx) {
         const bool in = sx >= x_lo && sx <= x_hi && sy >= y_lo && sy <= y_hi;
-        const uint64_t v = in ? bp_pixel(bp, sx - bp.x0, sy - bp.y0) : 0;
+        const uint64_t v = in ? bp_pixel(bp, sx - bp.x0, sy - bp.y0) : bp.empty;
         const size_t i = static_cast<size_t>(sy) * g.width + sx;
         uint64_t& acc = sbp.px[i];
         if (!started[i]) {

@@ -45,6 +45,11 @@ struct NodeBasePlane {
   // row-major, img's size), what the node DMAs and the boards blend; img then holds
   // them rounded to 8 bits (to_rgba8). Empty at 8 bits: img is the BP.
   std::vector<uint64_t> wide;
+  // The BP's pixel where it has none (at the scene's width): what pads its tiles. 0,
+  // transparent, the identity of over and max; all ones (white, opaque) for MINIP, min's
+  // identity, so that a tile the BP only partly covers leaves the other nodes' pixels as
+  // they are. Its low 32 bits are the 8-bit pixel (0 and all ones alike).
+  uint64_t empty = 0;
 };
 // A BP's pixel (x, y) at the scene's width.
 inline uint64_t bp_pixel(const NodeBasePlane& bp, int x, int y) {
@@ -79,7 +84,7 @@ std::vector<int> tiles_touched(const NodeBasePlane& bp, const TileGrid& grid);
 // sent and blended; the rest of the SBP is transparent.
 std::vector<int> active_tiles(const FrameScene& scene);
 
-// Tile `id` of the BP, in SBP coordinates (transparent where the BP has no pixel).
+// Tile `id` of the BP, in SBP coordinates (bp.empty where the BP has no pixel).
 std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& grid, int id);
 // The same at the BP's width (bp_pixel): what its node DMAs to the board.
 std::vector<uint64_t> bp_tile_words(const NodeBasePlane& bp, const TileGrid& grid, int id);
@@ -137,7 +142,7 @@ std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePl
 
 // The golden composition along the plan, pixel by pixel, as the boards define it: at a
 // pixel, the composition starts with the first node in the chain whose BP touches the
-// pixel's tile (its pixel, or transparent where the BP has none: the tile's padding), and
+// pixel's tile (its pixel, or bp.empty where the BP has none: the tile's padding), and
 // each later node touching that tile blends in with plan.op at scene.channel_bits: acc = op(acc,
 // bp) (local behind) or op(bp, acc) (local in front). Pixels of tiles no node touches are
 // transparent. For operators whose identity is transparent this is the composition of

@@ -109,3 +109,52 @@ TEST_CASE("mip: 7 bricks equal 1 node bit for bit, brainsmall, pitch 45", "[app]
     CHECK(std::count(one.px.begin(), one.px.end(), 0u) < static_cast<long>(one.px.size()));
   }
 }
+
+// --blend minip on a volume: the renderer's per-channel minimum, composited by the boards'
+// min, is exact too, once each node's tiles are padded with min's identity (white, opaque)
+// where it has no sample: 7 bricks give the 1-node image bit for bit, and both are the
+// one-volume image (render_final: the whole volume's SBP, finished, warped). The SBP is
+// finished as the display finishes it (finish_sbp: pixels no sample reached, still the
+// identity, become transparent); brainsmall.den at pitch 45.
+TEST_CASE("minip: 7 bricks equal 1 node bit for bit, brainsmall, pitch 45", "[app][renderer]") {
+  SimOptions opt;
+  opt.volume_path = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
+  opt.pitch_deg = 45;
+  opt.reference = false;
+  opt.blend = "minip";
+  opt.blend_op = golden::BlendOp::kMin;
+  struct Images {
+    ImageRgba8 cluster, one_volume;
+  };
+  auto images = [](const SimOptions& o) {
+    const RunScene scene(o);
+    REQUIRE(scene.settings().composite == Composite::Minip);
+    const ClusterFramePtr cf = scene.make_frame(0);
+    REQUIRE(cf->plan.op == golden::BlendOp::kMin);
+    // The BPs are cropped (not widened to the SBP): their tiles' padding carries the identity.
+    REQUIRE_FALSE(sends_full_sbp(o));
+    for (const NodeBasePlane& bp : cf->scene.nodes) REQUIRE(bp.empty == 0xFFFFFFFFu);
+    if (o.nodes > 1) REQUIRE(cf->scene.nodes[0].img.width < cf->scene.grid.width);
+    const auto& vv = *std::static_pointer_cast<const VolumeView>(cf->host_data);
+    ImageRgba8 sbp = golden_compose_sbp(cf->scene, cf->plan);
+    finish_sbp(sbp, Composite::Minip);
+    return Images{warp_to_final(sbp, vv.geometry, o.width, o.height),
+                  render_final(scene.prepared(), vv.view, scene.settings())};
+  };
+  for (const double yaw : {30.0, 250.0}) {
+    opt.yaw_deg = yaw;
+    opt.nodes = 1;
+    const Images one = images(opt);
+    opt.nodes = 7;
+    const Images seven = images(opt);
+    INFO("yaw " << yaw << ": max " << max_abs_diff(seven.cluster, one.cluster) << " LSB");
+    CHECK(seven.cluster.px == one.cluster.px);
+    CHECK(one.cluster.px == one.one_volume.px);
+    // Some pixels are a minimum (not transparent, not the identity) and some are empty.
+    const auto n = static_cast<long>(one.cluster.px.size());
+    const long empty = std::count(one.cluster.px.begin(), one.cluster.px.end(), 0u);
+    CHECK(empty > 0);
+    CHECK(empty < n);
+    CHECK(std::count(one.cluster.px.begin(), one.cluster.px.end(), 0xFFFFFFFFu) == 0);
+  }
+}

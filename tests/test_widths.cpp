@@ -1,12 +1,13 @@
 // --channel-bits 8|12|16 through the whole cluster: a phantom's frames made as sepia-sim
 // makes them (RunScene: the float render quantized to the width), on an odd node count,
 // as slabs (daisy chain) and bricks (switched network), over a 3-frame orbit, with over
-// and mip. In one SystemC run two clusters in lockstep, every board at rtl (the board top
-// verilated at that width, quantum 1) and every board at model level: every frame of both
+// and with mip and minip. In one SystemC run two clusters in lockstep, every board at rtl (the
+// board top verilated at that width, quantum 1) and every board at model level: every frame of both
 // equals the golden composition at that width, and the golden board path, word for word;
 // the model's frame latency is within a clock a node (plus one) of the rtl's, which holds
-// the model's core latency (width + 2) to the RTL's at each width. MINIP stays refused on
-// volumes (tests/cli_tests.cmake).
+// the model's core latency (width + 2) to the RTL's at each width. MINIP's nodes send only
+// the tiles they touch, padded with min's identity (NodeBasePlane::empty), so the cropped
+// base planes and that padding are what the boards compose.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -23,7 +24,7 @@ namespace {
 
 constexpr double kClockMs = 15.152e-6;  // a board clock at 66 MHz
 
-SimOptions options(unsigned bits, bool mip, bool bricks) {
+SimOptions options(unsigned bits, const std::string& blend, bool bricks) {
   SimOptions o;
   o.scene = "phantom";
   o.volume_size = 32;
@@ -35,15 +36,20 @@ SimOptions options(unsigned bits, bool mip, bool bricks) {
   o.orbit_deg = 40.0;
   o.tile_size = 16;
   o.channel_bits = bits;
-  o.blend = mip ? "mip" : "over";
-  o.blend_op = mip ? golden::BlendOp::kMax : golden::BlendOp::kOver;
+  o.blend = blend;
+  for (const auto& [name, op] : blend_modes())
+    if (name == blend) o.blend_op = op;
   o.threads = 1;
   return o;
 }
 
-void check_width(unsigned bits, bool mip, bool bricks) {
-  const SimOptions opt = options(bits, mip, bricks);
+void check_width(unsigned bits, const std::string& blend, bool bricks) {
+  const SimOptions opt = options(bits, blend, bricks);
   const RunScene scene(opt);
+  const bool minip = blend == "minip";
+  REQUIRE(opt.blend_op == (minip            ? golden::BlendOp::kMin
+                           : blend == "mip" ? golden::BlendOp::kMax
+                                            : golden::BlendOp::kOver));
   std::vector<FrameScene> scenes;
   std::vector<PipelinePlan> plans;
   for (int f = 0; f < opt.frames; ++f) {
@@ -72,6 +78,26 @@ void check_width(unsigned bits, bool mip, bool bricks) {
   if (bits > 8) {
     CHECK(above_255 > 0);
     CHECK(off_8bit_grid > 0);
+  }
+  if (minip) {
+    // The touched tiles only, each BP cropped and padded with min's identity: some tile a
+    // node sends holds padding (a pixel outside its BP), so the padding is composed.
+    CHECK_FALSE(sends_full_sbp(opt));
+    const uint64_t identity = composite_identity(Composite::Minip, bits);
+    size_t padded = 0;
+    for (const FrameScene& s : scenes) {
+      for (const NodeBasePlane& bp : s.nodes) {
+        CHECK(bp.empty == identity);
+        for (int id : tiles_touched(bp, s.grid)) {
+          const TileGrid& g = s.grid;
+          for (int y = g.y0(id); y < g.y0(id) + g.tile_height(id); ++y)
+            for (int x = g.x0(id); x < g.x0(id) + g.tile_width(id); ++x)
+              padded +=
+                  x < bp.x0 || y < bp.y0 || x >= bp.x0 + bp.img.width || y >= bp.y0 + bp.img.height;
+        }
+      }
+    }
+    CHECK(padded > 0);
   }
   ClusterConfig rtl, model;
   rtl.network.switched = model.network.switched = bricks;
@@ -111,28 +137,34 @@ void check_width(unsigned bits, bool mip, bool bricks) {
 }  // namespace
 
 // One SystemC simulation per process: one test case per width, mode and partition.
-#define WIDTH_CASE(bits, mode, mip, kind, bricks)                                               \
+#define WIDTH_CASE(bits, mode, kind, bricks)                                                    \
   TEST_CASE("widths: " #bits " bits, " #mode ", " #kind ": rtl = model = golden", "[widths]") { \
-    check_width(bits, mip, bricks);                                                             \
+    check_width(bits, #mode, bricks);                                                           \
   }
-WIDTH_CASE(8, over, false, slabs, false)
-WIDTH_CASE(8, over, false, bricks, true)
-WIDTH_CASE(8, mip, true, slabs, false)
-WIDTH_CASE(8, mip, true, bricks, true)
-WIDTH_CASE(12, over, false, slabs, false)
-WIDTH_CASE(12, over, false, bricks, true)
-WIDTH_CASE(12, mip, true, slabs, false)
-WIDTH_CASE(12, mip, true, bricks, true)
-WIDTH_CASE(16, over, false, slabs, false)
-WIDTH_CASE(16, over, false, bricks, true)
-WIDTH_CASE(16, mip, true, slabs, false)
-WIDTH_CASE(16, mip, true, bricks, true)
+WIDTH_CASE(8, over, slabs, false)
+WIDTH_CASE(8, over, bricks, true)
+WIDTH_CASE(8, mip, slabs, false)
+WIDTH_CASE(8, mip, bricks, true)
+WIDTH_CASE(8, minip, slabs, false)
+WIDTH_CASE(8, minip, bricks, true)
+WIDTH_CASE(12, over, slabs, false)
+WIDTH_CASE(12, over, bricks, true)
+WIDTH_CASE(12, mip, slabs, false)
+WIDTH_CASE(12, mip, bricks, true)
+WIDTH_CASE(12, minip, slabs, false)
+WIDTH_CASE(12, minip, bricks, true)
+WIDTH_CASE(16, over, slabs, false)
+WIDTH_CASE(16, over, bricks, true)
+WIDTH_CASE(16, mip, slabs, false)
+WIDTH_CASE(16, mip, bricks, true)
+WIDTH_CASE(16, minip, slabs, false)
+WIDTH_CASE(16, minip, bricks, true)
 
 // The display's check works at the width: a wide SBP equal to golden passes, one that
 // differs from it by one LSB of the width in one channel of one pixel (invisible at 8 bits
 // once rounded, for most values) fails the run.
 TEST_CASE("widths: the display checks a 16-bit SBP against golden at 16 bits", "[widths]") {
-  SimOptions opt = options(16, false, true);
+  SimOptions opt = options(16, "over", true);
   opt.frames = 1;
   opt.reference = false;
   opt.save_first = 1;  // no PNGs

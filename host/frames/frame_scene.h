@@ -24,7 +24,7 @@ PlannedFrames plan_frames(std::vector<FrameScene> scenes, bool daisy_chain);
 
 // A node's full-SBP render cropped to the bounding box of its pixels other than `empty`
 // (transparent; for MINIP, min's identity): tiles outside it are neither sent nor blended
-// (the scene's touched region).
+// (the scene's touched region); the BP's `empty` is `empty`, what pads its tiles.
 NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t empty = 0);
 // The same for a base plane wider than 8 bits: the BP's `wide` pixels, its img their
 // 8-bit rounding (to_rgba8).

@@ -136,6 +136,13 @@ void finish_sbp(ImageRgba8& sbp, Composite c) {
     if (p == composite_identity(c)) p = 0;
 }
 
+void finish_sbp(ImageWide& sbp, Composite c) {
+  if (c != Composite::Minip) return;
+  const uint64_t identity = composite_identity(c, sbp.bits);
+  for (uint64_t& p : sbp.px)
+    if (p == identity) p = 0;
+}
+
 ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
                         const RenderSettings& rs) {
   const FrameGeometry g = factorize(scene, view, rs);

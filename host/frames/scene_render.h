@@ -122,6 +122,9 @@ ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<i
 // After the last composition, before the warp: minip pixels still at the identity (no
 // sample on the ray) become transparent; over and mip are left as they are.
 void finish_sbp(ImageRgba8& sbp, Composite c);
+// The same at the SBP's width (composite_identity(c, sbp.bits) -> 0), before it is rounded
+// to 8 bits: a minimum just below the identity stays, though its rounding is all ones.
+void finish_sbp(ImageWide& sbp, Composite c);
 
 // A float base plane at W bits: each channel of clamp(x, 0, 1) * (2^W - 1) rounded to
 // nearest (half up), colour capped at alpha (a valid premultiplied pixel), as to_rgba8
