@@ -32,7 +32,12 @@ sepia_bad_flag(rtl_board_out_of_range "--rtl-boards" --nodes 2 --rtl-boards 5)
 sepia_bad_flag(bad_blend "--blend" --scene layers --blend multiply)
 sepia_bad_flag(blend_depth "--blend depth: depth compare needs a depth word" --scene layers --blend depth)
 sepia_bad_flag(blend_on_volume "--blend atop: a volume is rendered front to back with over, or with mip" --blend atop)
-sepia_bad_flag(minip_on_volume "--blend minip: on a volume" --blend minip)
+# MINIP of a volume the same way: each node's tiles padded with min's identity (white,
+# opaque), every frame bit-exact with golden at rtl.
+add_test(NAME cli.minip_volume_bitexact_rtl
+         COMMAND ${SIM} --blend minip --nodes 7 --frames 2 --orbit-deg 40 --pitch 45
+                 --volume-size 64 --image 128x128 --fidelity rtl --quiet --save-frames none
+                 --out ${CLI_OUT}/minip)
 # MIP of a volume through the cluster: 7 bricks at rtl, two orbiting frames, every frame
 # bit-exact with golden (sepia-sim exits non-zero otherwise).
 add_test(NAME cli.mip_volume_bitexact_rtl
@@ -45,7 +50,11 @@ sepia_bad_flag(bad_channel_bits "--channel-bits" --channel-bits 10)
 sepia_bad_flag(channel_bits_layers "--channel-bits 16: the layers scene is 8-bit" --scene layers --channel-bits 16)
 sepia_bad_flag(channel_bits_fixed "--channel-bits 12: base planes wider than 8 bits come from the float renderer" --render-mode fixed --channel-bits 12)
 sepia_bad_flag(channel_bits_trace "--channel-bits 16: only the 8-bit board top is built with tracing" --trace /tmp/x.fst --channel-bits 16)
-sepia_bad_flag(minip_on_volume_wide "--blend minip: on a volume" --blend minip --channel-bits 12)
+# and at 12 bits (the board top verilated at 12, identity all ones at 12 bits)
+add_test(NAME cli.minip_volume_bitexact_rtl_wide
+         COMMAND ${SIM} --blend minip --channel-bits 12 --nodes 7 --frames 2 --orbit-deg 40
+                 --pitch 45 --volume-size 64 --image 128x128 --fidelity rtl --quiet
+                 --save-frames none --out ${CLI_OUT}/minip_wide)
 # --channel-bits auto: report.json says which width and why (1024 stages: 16 bits)
 add_test(NAME cli.channel_bits_auto_reports_choice
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/channel_bits_auto

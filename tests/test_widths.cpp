@@ -8,6 +8,7 @@
 // the model's core latency (width + 2) to the RTL's at each width. MINIP's nodes send only
 // the tiles they touch, padded with min's identity (NodeBasePlane::empty), so the cropped
 // base planes and that padding are what the boards compose.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -183,6 +184,28 @@ TEST_CASE("widths: the display checks a 16-bit SBP against golden at 16 bits", "
   FrameDisplay bad(opt, scene);
   bad.frame_done_wide(*cf, off, sc_core::SC_ZERO_TIME);
   CHECK_FALSE(bad.result().bitexact);
+}
+
+// The display finishes a minip SBP before the warp: pixels no sample reached (still min's
+// identity, white) end transparent, so its image is the one-volume image (render_final)
+// and its PSNR against the reference is that image's, to the last bit.
+TEST_CASE("widths: the display's minip image is the one-volume image", "[widths]") {
+  SimOptions opt = options(8, "minip", true);
+  opt.frames = 1;
+  opt.save_first = 1;  // no PNGs
+  opt.save_last = 0;
+  const RunScene scene(opt);
+  const ClusterFramePtr cf = scene.make_frame(0);
+  const auto& vv = *std::static_pointer_cast<const VolumeView>(cf->host_data);
+  const ImageRgba8 golden = golden_compose_sbp(cf->scene, cf->plan);
+  REQUIRE(std::count(golden.px.begin(), golden.px.end(), 0xFFFFFFFFu) > 0);  // some empty ray
+  FrameDisplay display(opt, scene);
+  display.frame_done(*cf, golden, sc_core::SC_ZERO_TIME);
+  CHECK(display.result().bitexact);
+  REQUIRE(display.result().psnr_db.size() == 1);
+  const ImageRgba8 one_volume = render_final(scene.prepared(), vv.view, scene.settings());
+  const ImageRgba8 truth = reference_image(scene.prepared(), vv.view, scene.settings());
+  CHECK(display.result().psnr_db[0] == psnr(one_volume, truth));
 }
 
 // On the links a pixel is one payload word of 4W bits: a tile's packet (3 header words,
