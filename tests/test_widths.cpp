@@ -208,6 +208,33 @@ TEST_CASE("widths: the display's minip image is the one-volume image", "[widths]
   CHECK(display.result().psnr_db[0] == psnr(one_volume, truth));
 }
 
+// At 16 bits the display finishes the SBP at 16 bits (identity: all ones at 16), then
+// rounds it to 8: its PSNR against the reference is the 8-bit one-volume image's within
+// kDb (the two may differ by the double rounding of the float render, 16 then 8 bits,
+// against one rounding to 8; measured equal, 58.24 dB, on this phantom). Unfinished, the
+// empty rays stay white: 4.1 dB.
+TEST_CASE("widths: the display finishes a 16-bit minip SBP at 16 bits", "[widths]") {
+  constexpr double kDb = 0.5;
+  SimOptions opt = options(16, "minip", true);
+  opt.frames = 1;
+  opt.save_first = 1;  // no PNGs
+  opt.save_last = 0;
+  const RunScene scene(opt);
+  const ClusterFramePtr cf = scene.make_frame(0);
+  const auto& vv = *std::static_pointer_cast<const VolumeView>(cf->host_data);
+  FrameDisplay display(opt, scene);
+  display.frame_done_wide(*cf, golden_compose_sbp_wide(cf->scene, cf->plan), sc_core::SC_ZERO_TIME);
+  CHECK(display.result().bitexact);
+  REQUIRE(display.result().psnr_db.size() == 1);
+  RenderSettings rs8 = scene.settings();
+  rs8.channel_bits = 8;
+  const double one_volume_db = psnr(render_final(scene.prepared(), vv.view, rs8),
+                                    reference_image(scene.prepared(), vv.view, scene.settings()));
+  INFO("display " << display.result().psnr_db[0] << " dB, 8-bit one-volume " << one_volume_db
+                  << " dB");
+  CHECK(std::abs(display.result().psnr_db[0] - one_volume_db) <= kDb);
+}
+
 // On the links a pixel is one payload word of 4W bits: a tile's packet (3 header words,
 // its pixels, the CRC word) takes 4, 6 or 8 bytes a word, which the network's link time
 // charges (systemc/network.cpp).
