@@ -45,7 +45,7 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
   locator_.forget(f);  // a frame's tiles are kept only until it is checked
   // minip: the pixels no sample reached (still min's identity) become transparent, as in
   // the one-volume image (finish_sbp); over and mip are left as they are.
-  finish_sbp(sbp, scene_.settings().composite);
+  finish_sbp(sbp, scene_.settings().composite);  // minip: identity -> transparent
   show(cf, sbp);
 }
 

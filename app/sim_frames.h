@@ -46,9 +46,8 @@ class RunScene {
 };
 
 // Every node's base plane widened to the whole SBP with its empty pixel (transparent; min's
-// identity for MINIP): each node
-// then sends, and each board blends, every tile (--full-sbp, for measuring what the
-// touched region saves). The rendering, done before, is unchanged.
+// identity for MINIP): each node then sends, and each board blends, every tile (--full-sbp,
+// for measuring what the touched region saves). The rendering, done before, is unchanged.
 void widen_to_full_sbp(FrameScene& scene);
 
 }  // namespace sepia

@@ -114,6 +114,9 @@ ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan
     throw std::invalid_argument(
         "golden_board_pipeline: more tiles or tile pixels than a board's 16-bit CSRs hold");
   }
+  // An edge tile padded to the full tile the boards take: the operators are per pixel and
+  // the padding is cut off again at the paste, so its value (transparent) never reaches the
+  // SBP, whatever the operator's identity.
   auto padded = [&](std::vector<uint64_t> px) {
     std::vector<uint64_t> w(words, 0);
     std::copy(px.begin(), px.end(), w.begin());

@@ -145,10 +145,11 @@ std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePl
 // pixel's tile (its pixel, or bp.empty where the BP has none: the tile's padding), and
 // each later node touching that tile blends in with plan.op at scene.channel_bits: acc = op(acc,
 // bp) (local behind) or op(bp, acc) (local in front). Pixels of tiles no node touches are
-// transparent. For operators whose identity is transparent this is the composition of
-// every BP over the whole SBP. The board path must match it bit for bit.
-// At scene.channel_bits: the _wide form; the 8-bit one is for scenes at 8 bits (at a
-// wider width it returns the wide result rounded to 8 bits, to_rgba8).
+// transparent (for MINIP that is where finish_sbp puts the identity too, so the finished
+// SBP is min over every BP on the whole SBP, the one-volume SBP finished). For operators whose
+// identity is transparent this is the composition of every BP over the whole SBP. The board path
+// must match it bit for bit. At scene.channel_bits: the _wide form; the 8-bit one is for scenes at
+// 8 bits (at a wider width it returns the wide result rounded to 8 bits, to_rgba8).
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan);
 ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& plan);
 

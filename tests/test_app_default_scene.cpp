@@ -112,10 +112,12 @@ TEST_CASE("mip: 7 bricks equal 1 node bit for bit, brainsmall, pitch 45", "[app]
 
 // --blend minip on a volume: the renderer's per-channel minimum, composited by the boards'
 // min, is exact too, once each node's tiles are padded with min's identity (white, opaque)
-// where it has no sample: 7 bricks give the 1-node image bit for bit, and both are the
-// one-volume image (render_final: the whole volume's SBP, finished, warped). The SBP is
-// finished as the display finishes it (finish_sbp: pixels no sample reached, still the
-// identity, become transparent); brainsmall.den at pitch 45.
+// where it has no sample: 7 bricks give the 1-node image bit for bit, at 8 and 16 bits,
+// with only the touched tiles sent and with --full-sbp (the BPs widened with the
+// identity); at 8 bits both are the one-volume image (render_final: the whole volume's
+// SBP, finished, warped). The SBP is finished as the display finishes it (finish_sbp at
+// the width: pixels no sample reached, still the identity, become transparent), then
+// rounded to 8 bits; brainsmall.den at pitch 45.
 TEST_CASE("minip: 7 bricks equal 1 node bit for bit, brainsmall, pitch 45", "[app][renderer]") {
   SimOptions opt;
   opt.volume_path = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
@@ -123,38 +125,47 @@ TEST_CASE("minip: 7 bricks equal 1 node bit for bit, brainsmall, pitch 45", "[ap
   opt.reference = false;
   opt.blend = "minip";
   opt.blend_op = golden::BlendOp::kMin;
-  struct Images {
-    ImageRgba8 cluster, one_volume;
-  };
-  auto images = [](const SimOptions& o) {
+  auto final_image = [](const SimOptions& o) {
     const RunScene scene(o);
     REQUIRE(scene.settings().composite == Composite::Minip);
     const ClusterFramePtr cf = scene.make_frame(0);
     REQUIRE(cf->plan.op == golden::BlendOp::kMin);
-    // The BPs are cropped (not widened to the SBP): their tiles' padding carries the identity.
-    REQUIRE_FALSE(sends_full_sbp(o));
-    for (const NodeBasePlane& bp : cf->scene.nodes) REQUIRE(bp.empty == 0xFFFFFFFFu);
-    if (o.nodes > 1) REQUIRE(cf->scene.nodes[0].img.width < cf->scene.grid.width);
+    const uint64_t identity = composite_identity(Composite::Minip, o.channel_bits);
+    for (const NodeBasePlane& bp : cf->scene.nodes) REQUIRE(bp.empty == identity);
+    // Without --full-sbp the BPs are cropped (not widened to the SBP): the padding of
+    // their tiles carries the identity.
+    REQUIRE(sends_full_sbp(o) == o.full_sbp);
+    if (o.nodes > 1 && !o.full_sbp) REQUIRE(cf->scene.nodes[0].img.width < cf->scene.grid.width);
     const auto& vv = *std::static_pointer_cast<const VolumeView>(cf->host_data);
-    ImageRgba8 sbp = golden_compose_sbp(cf->scene, cf->plan);
+    ImageWide sbp = golden_compose_sbp_wide(cf->scene, cf->plan);
     finish_sbp(sbp, Composite::Minip);
-    return Images{warp_to_final(sbp, vv.geometry, o.width, o.height),
-                  render_final(scene.prepared(), vv.view, scene.settings())};
+    return warp_to_final(to_rgba8(sbp), vv.geometry, o.width, o.height);
   };
-  for (const double yaw : {30.0, 250.0}) {
-    opt.yaw_deg = yaw;
-    opt.nodes = 1;
-    const Images one = images(opt);
-    opt.nodes = 7;
-    const Images seven = images(opt);
-    INFO("yaw " << yaw << ": max " << max_abs_diff(seven.cluster, one.cluster) << " LSB");
-    CHECK(seven.cluster.px == one.cluster.px);
-    CHECK(one.cluster.px == one.one_volume.px);
-    // Some pixels are a minimum (not transparent, not the identity) and some are empty.
-    const auto n = static_cast<long>(one.cluster.px.size());
-    const long empty = std::count(one.cluster.px.begin(), one.cluster.px.end(), 0u);
-    CHECK(empty > 0);
-    CHECK(empty < n);
-    CHECK(std::count(one.cluster.px.begin(), one.cluster.px.end(), 0xFFFFFFFFu) == 0);
+  for (const unsigned bits : {8u, 16u}) {
+    opt.channel_bits = bits;
+    for (const double yaw : {30.0, 250.0}) {
+      opt.yaw_deg = yaw;
+      opt.nodes = 1;
+      opt.full_sbp = false;
+      const ImageRgba8 one = final_image(opt);
+      opt.nodes = 7;
+      const ImageRgba8 seven = final_image(opt);
+      opt.full_sbp = true;
+      const ImageRgba8 seven_full = final_image(opt);
+      INFO(bits << " bits, yaw " << yaw << ": max " << max_abs_diff(seven, one) << " LSB");
+      CHECK(seven.px == one.px);
+      CHECK(seven_full.px == one.px);
+      if (bits == 8) {
+        const RunScene scene(opt);
+        CHECK(one.px ==
+              render_final(scene.prepared(), ViewParams{yaw, opt.pitch_deg}, scene.settings()).px);
+      }
+      // Some pixels are a minimum (not transparent, not the identity) and some are empty.
+      const auto n = static_cast<long>(one.px.size());
+      const long empty = std::count(one.px.begin(), one.px.end(), 0u);
+      CHECK(empty > 0);
+      CHECK(empty < n);
+      CHECK(std::count(one.px.begin(), one.px.end(), 0xFFFFFFFFu) == 0);
+    }
   }
 }

@@ -74,7 +74,7 @@ NodeBasePlane crop_to_content(const ImageRgba8& sbp, uint64_t samples, uint32_t 
   const ContentBox b = content_box(sbp, empty);
   NodeBasePlane bp;
   bp.samples = samples;
-  bp.empty = empty;  // what pads its tiles
+  bp.empty = empty;  // pads its tiles (8 bits)
   if (b.x_hi < 0) return bp;
   bp.x0 = b.x_lo;
   bp.y0 = b.y_lo;
@@ -89,7 +89,7 @@ NodeBasePlane crop_to_content(const ImageWide& sbp, uint64_t samples, uint64_t e
   const ContentBox b = content_box(sbp, empty);
   NodeBasePlane bp;
   bp.samples = samples;
-  bp.empty = empty;  // what pads its tiles
+  bp.empty = empty;  // pads its tiles (at the width)
   if (b.x_hi < 0) return bp;
   bp.x0 = b.x_lo;
   bp.y0 = b.y_lo;
