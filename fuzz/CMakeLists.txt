@@ -29,9 +29,13 @@ sepia_fuzzer(fuzz_volume sepia_host)
 sepia_fuzzer(fuzz_transfer_function sepia_host)
 sepia_fuzzer(fuzz_packet sepia_golden)
 sepia_fuzzer(fuzz_board_rx sepia_drivers)
-# sepia-sim's option parser alone (app/sim_options.cpp; the rest of app/ needs SystemC).
-sepia_fuzzer(fuzz_sim_options sepia_drivers sepia_host CLI11::CLI11)
-target_sources(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app/sim_options.cpp)
-target_include_directories(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app)
+# sepia-sim's option parser alone (app/sim_options.cpp, with the --fail/--stall parser of
+# systemc/fault_plan.cpp, whose header needs SystemC's sc_time; the rest of app/ needs the
+# whole cluster model).
+sepia_fuzzer(fuzz_sim_options sepia_drivers sepia_host CLI11::CLI11 PkgConfig::SYSTEMC)
+target_sources(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app/sim_options.cpp
+                                        ${CMAKE_SOURCE_DIR}/systemc/fault_plan.cpp)
+target_include_directories(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app
+                                                    ${CMAKE_SOURCE_DIR}/systemc)
 add_custom_target(fuzzers DEPENDS fuzz_volume fuzz_transfer_function fuzz_packet fuzz_board_rx
                                   fuzz_sim_options)
