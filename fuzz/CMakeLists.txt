@@ -31,10 +31,11 @@ sepia_fuzzer(fuzz_packet sepia_golden)
 sepia_fuzzer(fuzz_board_rx sepia_drivers)
 # sepia-sim's option parser alone (app/sim_options.cpp, with the --fail/--stall parser of
 # systemc/fault_plan.cpp, whose header needs SystemC's sc_time; the rest of app/ needs the
-# whole cluster model).
+# whole cluster model); libsystemc wants an sc_main, which the stub gives and nothing calls.
 sepia_fuzzer(fuzz_sim_options sepia_drivers sepia_host CLI11::CLI11 PkgConfig::SYSTEMC)
 target_sources(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app/sim_options.cpp
-                                        ${CMAKE_SOURCE_DIR}/systemc/fault_plan.cpp)
+                                        ${CMAKE_SOURCE_DIR}/systemc/fault_plan.cpp
+                                        ${CMAKE_SOURCE_DIR}/tests/sc_main_stub.cpp)
 target_include_directories(fuzz_sim_options PRIVATE ${CMAKE_SOURCE_DIR}/app
                                                     ${CMAKE_SOURCE_DIR}/systemc)
 add_custom_target(fuzzers DEPENDS fuzz_volume fuzz_transfer_function fuzz_packet fuzz_board_rx
