@@ -54,6 +54,16 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   orbit_.frames = opt.frames;
 }
 
+RunScene::Frames RunScene::make_frames(int n) const {
+  Frames fs;
+  for (int f = 0; f < n; ++f) {
+    const ClusterFramePtr cf = make_frame(f);
+    fs.scenes.push_back(cf->scene);
+    fs.plans.push_back(cf->plan);
+  }
+  return fs;
+}
+
 ClusterFramePtr RunScene::make_frame(int f) const {
   FrameScene scene;
   std::shared_ptr<const void> view;

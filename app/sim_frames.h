@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "frame_source.h"
 #include "sim_options.h"
@@ -35,6 +36,12 @@ class RunScene {
   // the visibility order, which they do not depend on). Throws when the topology cannot
   // composite it. Thread-safe.
   ClusterFramePtr make_frame(int f) const;
+  // Frames 0..n-1, each made as make_frame does, all held (tests, lockstep runs).
+  struct Frames {
+    std::vector<FrameScene> scenes;
+    std::vector<PipelinePlan> plans;
+  };
+  Frames make_frames(int n) const;
 
  private:
   SimOptions opt_;

@@ -19,13 +19,7 @@ using namespace sepia;
 TEST_CASE("cluster timing, default scene: rtl and model agree on the busiest resource", "[sc]") {
   const SimOptions opt;
   const RunScene scene(opt);
-  std::vector<FrameScene> scenes;
-  std::vector<PipelinePlan> plans;
-  for (int f = 0; f < opt.frames; ++f) {
-    const ClusterFramePtr cf = scene.make_frame(f);
-    scenes.push_back(cf->scene);
-    plans.push_back(cf->plan);
-  }
+  const auto [scenes, plans] = scene.make_frames(opt.frames);
   ClusterConfig rtl, rtl1, model;
   rtl.board_is_rtl.assign(static_cast<size_t>(opt.nodes), true);
   rtl1.board_is_rtl = rtl.board_is_rtl;

@@ -51,13 +51,7 @@ void check_width(unsigned bits, const std::string& blend, bool bricks) {
   REQUIRE(opt.blend_op == (minip            ? golden::BlendOp::kMin
                            : blend == "mip" ? golden::BlendOp::kMax
                                             : golden::BlendOp::kOver));
-  std::vector<FrameScene> scenes;
-  std::vector<PipelinePlan> plans;
-  for (int f = 0; f < opt.frames; ++f) {
-    const ClusterFramePtr cf = scene.make_frame(f);
-    scenes.push_back(cf->scene);
-    plans.push_back(cf->plan);
-  }
+  const auto [scenes, plans] = scene.make_frames(opt.frames);
   // The base planes are at the width: at 12 and 16 bits some channel is above 255 and
   // not the 8-bit value scaled (a wide word is not an 8-bit one in disguise).
   size_t above_255 = 0, off_8bit_grid = 0;

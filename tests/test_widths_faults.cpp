@@ -25,13 +25,7 @@ void check_faults_at(unsigned bits) {
   o.channel_bits = bits;
   o.threads = 1;
   const RunScene scene(o);
-  std::vector<FrameScene> scenes;
-  std::vector<PipelinePlan> plans;
-  for (int f = 0; f < o.frames; ++f) {
-    const ClusterFramePtr cf = scene.make_frame(f);
-    scenes.push_back(cf->scene);
-    plans.push_back(cf->plan);
-  }
+  const auto [scenes, plans] = scene.make_frames(o.frames);
   ClusterConfig rtl, model;
   for (ClusterConfig* c : {&rtl, &model}) {
     c->board.set_channel_bits(bits);
@@ -60,9 +54,11 @@ void check_faults_at(unsigned bits) {
 
 }  // namespace
 
-TEST_CASE("widths faults: 12 bits, BER 1e-5: every damaged packet resent, rtl = model", "[widths]") {
+TEST_CASE("widths faults: 12 bits, BER 1e-5: every damaged packet resent, rtl = model",
+          "[widths]") {
   check_faults_at(12);
 }
-TEST_CASE("widths faults: 16 bits, BER 1e-5: every damaged packet resent, rtl = model", "[widths]") {
+TEST_CASE("widths faults: 16 bits, BER 1e-5: every damaged packet resent, rtl = model",
+          "[widths]") {
   check_faults_at(16);
 }
