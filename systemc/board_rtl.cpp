@@ -18,6 +18,19 @@ std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
   return w;
 }
 
+// A network tile as the board's receiver gets it: its packet, padded to the configured
+// tile, at the board's width (a damaged one is this with the links' flips applied).
+std::vector<uint64_t> rx_packet(const Tile& t, const FrameConfig& cfg,
+                                const golden::BoardFrameConfig& bc, unsigned width) {
+  packet::Header h;
+  h.source = 0;
+  h.destination = bc.node;
+  h.frame = static_cast<uint32_t>(t.frame);
+  h.tile = static_cast<uint16_t>(t.tile_id);
+  h.length = bc.tile_words;
+  return packet::build(h, padded<uint64_t>(t, cfg), width);
+}
+
 }  // namespace
 
 BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timing,
@@ -75,18 +88,12 @@ uint64_t BoardRtl::rx_errors() {
   return uint64_t{s.crc_errors} + s.header_errors + s.length_errors;
 }
 
-// The packet as the wrapper builds a good one (padded to the configured tile), with the
-// links' flips applied: a flip past the unpadded packet's end lands in the padding, which
-// the trailer's CRC covers just the same.
+// The packet as the wrapper builds a good one (rx_packet), with the links' flips applied: a
+// flip past the unpadded packet's end lands in the padding, which the trailer's CRC covers
+// just the same.
 void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc) {
   for (const DamagedPacket& d : net->take_damaged(id())) {
-    packet::Header h;
-    h.source = 0;
-    h.destination = bc.node;
-    h.frame = static_cast<uint32_t>(d.tile->frame);
-    h.tile = static_cast<uint16_t>(d.tile->tile_id);
-    h.length = bc.tile_words;
-    auto pkt = packet::build(h, padded<uint64_t>(*d.tile, cfg), board_.width());
+    auto pkt = rx_packet(*d.tile, cfg, bc, board_.width());
     apply_flips(pkt, d.flipped_bits, 4 * board_.width());
     board_.push_rx_packet(std::move(pkt));  // ends rest
     ++damaged_fed_;
@@ -133,14 +140,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     while (fed_net < cfg.net_tiles.size()) {
       const TilePtr t = net_inbox().try_take(cfg.frame, cfg.net_tiles[fed_net]);
       if (!t) break;
-      packet::Header h;
-      h.source = 0;
-      h.destination = bc.node;
-      h.frame = bc.frame;
-      h.tile = static_cast<uint16_t>(t->tile_id);
-      h.length = bc.tile_words;
-      board_.push_rx_packet(
-          packet::build(h, padded<uint64_t>(*t, cfg), board_.width()));  // ends rest
+      board_.push_rx_packet(rx_packet(*t, cfg, bc, board_.width()));  // ends rest
       ++fed_net;
     }
     while (fed_local < cfg.local_tiles.size()) {

@@ -250,12 +250,11 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     }
     // CRC-32 missed it (about 2^-32 of multi-bit errors): delivered as the links left it.
     auto t = std::make_shared<Tile>(*tile);
-    for (size_t i = 0; i < t->px.size(); ++i) t->px[i] = static_cast<uint32_t>(parsed.payload[i]);
+    t->px = parsed.payload;  // 4W-bit words, as the tile's pixels
     tile = t;
   }
   ++c.packets;
   ++c.acks;
-  ++packets_;
   // Queued with nothing, an ACK's time on the links is known now (it leaves at arrival).
   if (cfg_.acks)
     reserve(ack_route(dst, src, fabric), arrival, ack_ser(tile->bits), "ack", -1, -1, true);

@@ -85,7 +85,7 @@ class Network : public sc_core::sc_module, public network_if {
   int levels() const { return levels_; }
   // Busy time of the busiest link.
   sc_core::sc_time busiest_link_time() const;
-  uint64_t packets_sent() const { return packets_; }
+  uint64_t packets_sent() const { return totals_.packets; }
   uint64_t contention_waits() const { return contention_waits_; }
   // Record each link's packets (--timeline); null: none.
   void set_timeline(Timeline* t) { timeline_ = t; }
@@ -117,7 +117,7 @@ class Network : public sc_core::sc_module, public network_if {
   int levels_ = 1;
   std::vector<std::unique_ptr<TileMailbox>> mailboxes_;  // behind inbox[]
   std::map<LinkKey, Link> links_;
-  uint64_t packets_ = 0, contention_waits_ = 0;
+  uint64_t contention_waits_ = 0;
   Timeline* timeline_ = nullptr;
   DeliveryCounts totals_;
   std::map<int, DeliveryCounts> faults_;
