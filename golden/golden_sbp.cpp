@@ -37,34 +37,35 @@ std::vector<int> active_tiles(const FrameScene& scene) {
   return {ids.begin(), ids.end()};
 }
 
-std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& grid, int id) {
+namespace {
+
+// Tile `id` of a node's base plane, each pixel pixel(bx, by) of the BP, `empty` outside it.
+template <class Px, class Pixel>
+std::vector<Px> bp_tile(const NodeBasePlane& bp, const TileGrid& grid, int id, Px empty,
+                        Pixel pixel) {
   const int tw = grid.tile_width(id), th = grid.tile_height(id);
   const int tx0 = grid.x0(id), ty0 = grid.y0(id);
-  std::vector<uint32_t> px(static_cast<size_t>(tw) * th, static_cast<uint32_t>(bp.empty));
+  std::vector<Px> px(static_cast<size_t>(tw) * th, empty);
   for (int y = 0; y < th; ++y) {
     const int by = ty0 + y - bp.y0;
     if (by < 0 || by >= bp.img.height) continue;
     for (int x = 0; x < tw; ++x) {
       const int bx = tx0 + x - bp.x0;
-      if (bx >= 0 && bx < bp.img.width) px[static_cast<size_t>(y) * tw + x] = bp.img.at(bx, by);
+      if (bx >= 0 && bx < bp.img.width) px[static_cast<size_t>(y) * tw + x] = pixel(bx, by);
     }
   }
   return px;
 }
 
+}  // namespace
+
+std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& grid, int id) {
+  return bp_tile(bp, grid, id, static_cast<uint32_t>(bp.empty),
+                 [&](int x, int y) { return bp.img.at(x, y); });
+}
+
 std::vector<uint64_t> bp_tile_words(const NodeBasePlane& bp, const TileGrid& grid, int id) {
-  const int tw = grid.tile_width(id), th = grid.tile_height(id);
-  const int tx0 = grid.x0(id), ty0 = grid.y0(id);
-  std::vector<uint64_t> px(static_cast<size_t>(tw) * th, bp.empty);
-  for (int y = 0; y < th; ++y) {
-    const int by = ty0 + y - bp.y0;
-    if (by < 0 || by >= bp.img.height) continue;
-    for (int x = 0; x < tw; ++x) {
-      const int bx = tx0 + x - bp.x0;
-      if (bx >= 0 && bx < bp.img.width) px[static_cast<size_t>(y) * tw + x] = bp_pixel(bp, bx, by);
-    }
-  }
-  return px;
+  return bp_tile(bp, grid, id, bp.empty, [&](int x, int y) { return bp_pixel(bp, x, y); });
 }
 
 uint32_t to_rgba8(uint64_t px, unsigned bits) {
