@@ -9,7 +9,7 @@
 namespace sepia {
 
 RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
-  if (opt.volume_path.empty() && opt.scene == "layers") {
+  if (!renders_volume(opt)) {
     name_ = "layers";
     return;
   }

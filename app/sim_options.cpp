@@ -117,7 +117,7 @@ const std::vector<std::pair<std::string, golden::BlendOp>>& blend_modes() {
 bool sends_full_sbp(const SimOptions& opts) {
   // MINIP on a volume pads each node's tiles with min's identity (white, opaque;
   // NodeBasePlane::empty), so the touched tiles alone give the whole composition.
-  const bool volume = !(opts.volume_path.empty() && opts.scene == "layers");
+  const bool volume = renders_volume(opts);
   const bool pads_with_identity =
       transparent_is_identity(opts.blend_op) || (volume && opts.blend_op == golden::BlendOp::kMin);
   return opts.full_sbp || !pads_with_identity;
@@ -339,7 +339,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   // A volume is rendered front to back with over, or as a maximum (--blend mip) or minimum
   // (--blend minip) intensity projection: the renderer's per-channel max or min,
   // composited with the boards' max or min.
-  const bool volume = !(opts.volume_path.empty() && opts.scene == "layers");
+  const bool volume = renders_volume(opts);
   if (err.empty() && volume && opts.blend_op != golden::BlendOp::kOver &&
       opts.blend_op != golden::BlendOp::kMax && opts.blend_op != golden::BlendOp::kMin) {
     err = "--blend " + opts.blend +

@@ -90,5 +90,9 @@ const std::vector<std::pair<std::string, golden::BlendOp>>& blend_modes();
 // transparent_is_identity). The padding is transparent, but min's identity for minip on a
 // volume (NodeBasePlane::empty), which thus sends only the touched tiles.
 bool sends_full_sbp(const SimOptions& opts);
+// Whether the run renders a volume (a file or a built-in one), not the 'layers' scene.
+inline bool renders_volume(const SimOptions& opts) {
+  return !(opts.volume_path.empty() && opts.scene == "layers");
+}
 
 }  // namespace sepia
