@@ -35,6 +35,24 @@ ClusterConfig config_of(const Case& c, bool rtl) {
   return cfg;
 }
 
+// A 5-node cluster on a 67x45 image (odd sizes: edge tiles), `frames` frames.
+Case small_case(int frames) {
+  Case c;
+  c.nodes = 5;
+  c.frames = frames;
+  c.width = 67;
+  c.height = 45;
+  return c;
+}
+
+// The frames of c run at model and at rtl side by side, both with `failures`.
+std::vector<ClusterResult> model_and_rtl(const Case& c, const PlannedFrames& p,
+                                         const std::vector<Failure>& failures = {}) {
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  for (auto& cfg : cfgs) cfg.failures = failures;
+  return run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+}
+
 void check_pixels(const ClusterResult& r, const PlannedFrames& p) {
   REQUIRE(r.sbps.size() == p.golden.size());
   for (size_t f = 0; f < p.golden.size(); ++f) {
@@ -118,17 +136,12 @@ TEST_CASE(
 
 TEST_CASE("faults: rtl and model see the same faults and count the same, frame by frame",
           "[sc][faults]") {
-  Case c;
-  c.nodes = 5;
-  c.frames = 3;
-  c.width = 67;
-  c.height = 45;
+  Case c = small_case(3);
   c.ber = 3e-5;
   c.drop = 5e-3;
   c.seed = 7;
   const PlannedFrames p = frames_of(c);
-  const auto rs =
-      run_clusters_lockstep(p.frames, p.plans, {config_of(c, false), config_of(c, true)}, false);
+  const auto rs = model_and_rtl(c, p);
   const ClusterResult &model = rs.at(0), &rtl = rs.at(1);
   check_pixels(model, p);
   check_pixels(rtl, p);
@@ -205,15 +218,9 @@ void check_never_lies(const ClusterResult& r, const PlannedFrames& p) {
 
 TEST_CASE("faults: a stalled board: the watchdog ends its frames, lost, and the run ends",
           "[sc][faults]") {
-  Case c;
-  c.nodes = 5;
-  c.frames = 4;
-  c.width = 67;
-  c.height = 45;
+  const Case c = small_case(4);
   const PlannedFrames p = frames_of(c);
-  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
-  for (auto& cfg : cfgs) cfg.failures = {Failure{Failure::kBoardStall, 2, 1}};
-  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  const auto rs = model_and_rtl(c, p, {Failure{Failure::kBoardStall, 2, 1}});
   for (const ClusterResult& r : rs) {
     REQUIRE(r.frame_status.size() == 4);
     CHECK(r.status(0) == "ok");
@@ -232,15 +239,9 @@ TEST_CASE("faults: a stalled board: the watchdog ends its frames, lost, and the 
 
 TEST_CASE("faults: a dead board: later frames remapped around it, degraded naming its brick",
           "[sc][faults]") {
-  Case c;
-  c.nodes = 5;
-  c.frames = 4;
-  c.width = 67;
-  c.height = 45;
+  const Case c = small_case(4);
   const PlannedFrames p = frames_of(c);
-  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
-  for (auto& cfg : cfgs) cfg.failures = {Failure{Failure::kBoardFail, 3, 2}};
-  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  const auto rs = model_and_rtl(c, p, {Failure{Failure::kBoardFail, 3, 2}});
   for (const ClusterResult& r : rs) {
     REQUIRE(r.frame_status.size() == 4);
     REQUIRE(r.sbps.size() == 4);
@@ -269,16 +270,11 @@ TEST_CASE("faults: a dead board: later frames remapped around it, degraded namin
 }
 
 TEST_CASE("faults: at a BER past the bound, every frame is golden or marked lost", "[sc][faults]") {
-  Case c;
-  c.nodes = 5;
-  c.frames = 6;
-  c.width = 67;
-  c.height = 45;
+  Case c = small_case(6);
   c.ber = 1.5e-4;  // a packet damaged with probability 0.71: some give up after 8 resends
   c.seed = 3;
   const PlannedFrames p = frames_of(c);
-  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
-  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  const auto rs = model_and_rtl(c, p);
   for (const ClusterResult& r : rs) {
     CHECK(r.delivery.lost_tiles > 0);
     CHECK(r.frames_lost > 0);
