@@ -1,6 +1,5 @@
 #include "display_node.h"
 
-#include <algorithm>
 
 namespace sepia {
 
@@ -49,14 +48,12 @@ void DisplayNode::run() {
     last_done_ = done;
     latency_ms_.push_back((done.to_seconds() - period_.to_seconds() * f) * 1e3);
     if (timeline_) timeline_->span(track_, "frame", tick, done, cf->scene.frame);
+    // At 8 bits to_rgba8 is the words' low 32 bits. A frame the watchdog ended is marked
+    // lost; above 8 bits it is shown and checked as its 8-bit rounding.
     if (!missing.empty()) {
-      // A frame the watchdog ended is marked lost; above 8 bits it is shown and checked as
-      // its 8-bit rounding (to_rgba8 of a W = 8 image is its low 32 bits).
       sink->frame_lost(*cf, to_rgba8(sbp), missing, done);
     } else if (sbp.bits == 8) {
-      ImageRgba8 sbp8(grid.width, grid.height);
-      std::copy(sbp.px.begin(), sbp.px.end(), sbp8.px.begin());  // the low 32 bits: RGBA8
-      sink->frame_done(*cf, std::move(sbp8), done);
+      sink->frame_done(*cf, to_rgba8(sbp), done);
     } else {
       sink->frame_done_wide(*cf, std::move(sbp), done);
     }
