@@ -1,6 +1,5 @@
 #include "display_node.h"
 
-
 namespace sepia {
 
 DisplayNode::DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& frame_period)
