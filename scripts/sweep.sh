@@ -14,7 +14,8 @@
 #   5. faults.csv / faults.png: link BER 1e-9..1e-3 against delivered frames/s, frame
 #      latency and frames recovered, degraded and lost, 8 nodes, model level with rtl spot
 #      points (FAULTS_ONLY=1 scripts/sweep.sh runs this one alone).
-# It prints its own run time at the end (3 min 46 s to 5 min on 2 cores on 2026-12-13).
+# It prints its own run time at the end (3 min 46 s to 5 min on 2 cores on 2026-12-13, before
+# chart 2 came from sepia-sim runs and chart 5 was added: not measured since).
 #
 #   scripts/sweep.sh [BUILD_DIR] [OUT]
 set -euo pipefail
