@@ -53,7 +53,7 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
   d_.bitexact = d_.bitexact && same;
   if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden model\n";
   if (!same && !d_.first_mismatch) {
-    d_.first_mismatch = locator_.locate(cf, sbp, golden);
+    d_.first_mismatch = locator_.locate(cf, to_wide(sbp), to_wide(golden));
     std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
   }
   locator_.forget(f);  // a frame's tiles are kept only until it is checked
@@ -73,12 +73,12 @@ void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const 
   const bool same = sbp.bits == golden.bits && sbp.px == golden.px;
   d_.bitexact = d_.bitexact && same;
   if (!same) {
-    // The board-by-board locator is 8-bit; at a wider width the first pixel that differs.
-    size_t p = 0;
-    while (p < golden.px.size() && p < sbp.px.size() && sbp.px[p] == golden.px[p]) ++p;
     std::cerr << "sepia-sim: frame " << f << " differs from the golden model at "
-              << cf.scene.channel_bits << " bits, first at SBP pixel (" << p % golden.width << ", "
-              << p / golden.width << ")\n";
+              << cf.scene.channel_bits << " bits\n";
+  }
+  if (!same && !d_.first_mismatch) {
+    d_.first_mismatch = locator_.locate(cf, sbp, golden);
+    std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
   }
   locator_.forget(f);
   finish_sbp(sbp, scene_.settings().composite);  // at the SBP's width, before the rounding

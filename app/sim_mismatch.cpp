@@ -25,13 +25,15 @@ size_t MismatchLocator::held_tiles() const {
   return sent_.size();
 }
 
-Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
-                                 const ImageRgba8& golden) const {
+Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageWide& sbp,
+                                 const ImageWide& golden) const {
   const std::lock_guard<std::mutex> lock(mu_);
   const TileGrid& g = cf.scene.grid;
+  const unsigned bits = golden.bits;
   Mismatch m;
   m.frame = cf.scene.frame;
   m.stages = static_cast<int>(cf.stages.size());
+  m.bits = bits;
   auto at_pixel = [&](int id, size_t i) {
     const int tw = g.tile_width(id);
     m.tile = id;
@@ -44,19 +46,25 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
   for (const Sent& x : sent_) {
     if (x.tile->frame == m.frame) by_board[x.board][x.tile->tile_id] = &x;
   }
-  // The golden stream after each stage, by tile id: what golden_compose_sbp computes over
-  // the whole SBP, kept per tile and stopped after each stage (a tile the stage does not
-  // touch passes through it unchanged).
-  std::map<int, std::vector<uint32_t>> acc;
+  // The golden stream after each stage, by tile id, as golden_compose_sbp_wide defines it:
+  // a tile starts as the first stage's local tile that touches it (a tile one stream has
+  // passes as src), and each later stage touching it blends in with plan.op on its side.
+  // A tile the stage does not touch passes through it unchanged.
+  std::map<int, std::vector<uint64_t>> acc;
   for (size_t k = 0; k < cf.stages.size(); ++k) {
     const PipelineStage& s = cf.stages[k];
     const NodeBasePlane& bp = cf.scene.nodes.at(static_cast<size_t>(s.node));
     for (int id : s.local_tiles) {
-      std::vector<uint32_t>& a = acc[id];
-      const std::vector<uint32_t> local = bp_tile_pixels(bp, g, id);
-      a.resize(local.size(), 0);
+      std::vector<uint64_t> local = bp_tile_words(bp, g, id);
+      const auto [it, first] = acc.try_emplace(id);
+      if (first) {
+        it->second = std::move(local);
+        continue;
+      }
+      std::vector<uint64_t>& a = it->second;
       for (size_t i = 0; i < local.size(); ++i) {
-        a[i] = cf.plan.local_front ? golden::over8(local[i], a[i]) : golden::over8(a[i], local[i]);
+        a[i] = cf.plan.local_front ? golden::blend(cf.plan.op, local[i], a[i], bits)
+                                   : golden::blend(cf.plan.op, a[i], local[i], bits);
       }
     }
     const auto board_it = by_board.find(s.node);
@@ -66,7 +74,7 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageRgba8& sbp,
       if (t == board_it->second.end()) continue;
       const std::vector<uint64_t>& got = t->second->tile->px;
       for (size_t i = 0; i < want.size(); ++i) {
-        const uint32_t actual = i < got.size() ? static_cast<uint32_t>(got[i]) : 0;
+        const uint64_t actual = i < got.size() ? got[i] : 0;
         if (actual == want[i]) continue;
         at_pixel(id, i);
         m.board = s.node;
@@ -102,6 +110,7 @@ nlohmann::json to_json(const std::optional<Mismatch>& m) {
   j["tile"] = m->tile;
   j["pixel"] = {m->x, m->y};
   j["pixel_index"] = m->pixel_index;
+  j["channel_bits"] = m->bits;
   j["expected"] = m->expected;
   j["actual"] = m->actual;
   j["cycle"] = m->board >= 0 ? nlohmann::json(m->cycle) : nlohmann::json(nullptr);
@@ -112,11 +121,12 @@ nlohmann::json to_json(const std::optional<Mismatch>& m) {
 }
 
 std::string describe(const Mismatch& m) {
-  auto rgba = [](uint32_t p) {
-    char s[40];
-    std::snprintf(s, sizeof s, "rgba(%u,%u,%u,%u)", channel8(p, 0), channel8(p, 1), channel8(p, 2),
-                  channel8(p, 3));
-    return std::string(s);
+  auto rgba = [&m](uint64_t p) {
+    char s[64];
+    std::snprintf(s, sizeof s, "rgba(%u,%u,%u,%u)", golden::channel(p, 0, m.bits),
+                  golden::channel(p, 1, m.bits), golden::channel(p, 2, m.bits),
+                  golden::channel(p, 3, m.bits));
+    return std::string(s) + (m.bits == 8 ? "" : " at " + std::to_string(m.bits) + " bits");
   };
   char where[160];
   std::snprintf(where, sizeof where, "tile %d, pixel (%d, %d) (index %d in the tile)", m.tile, m.x,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "frame_source.h"
+#include "golden_sbp.h"
 #include "tile_tap.h"
 
 namespace sepia {
@@ -26,14 +27,15 @@ struct Mismatch {
   int tile = 0;
   int x = 0, y = 0;       // the pixel, in SBP coordinates
   int pixel_index = 0;    // the pixel, row-major in the tile
-  uint32_t expected = 0;  // premultiplied RGBA8, as image.h packs it
-  uint32_t actual = 0;
+  unsigned bits = 8;      // the frame's channel width
+  uint64_t expected = 0;  // premultiplied RGBA at `bits`, packed as golden::pack
+  uint64_t actual = 0;
   uint64_t cycle = 0;  // the board's clock cycle at which the tile left it (tile_tap.h)
   uint64_t time_ps = 0;
 };
 
-// {frame, board, stage, tile, pixel: [x, y], pixel_index, expected, actual, cycle, time_ns,
-// time_ps} or null; board (and stage, cycle, time) null when every board was right and
+// {frame, board, stage, tile, pixel: [x, y], pixel_index, channel_bits, expected, actual,
+// cycle, time_ns, time_ps} or null; board (and stage, cycle, time) null when every board was right and
 // the display's SBP was not.
 nlohmann::json to_json(const std::optional<Mismatch>& m);
 // One line: the board, tile, pixel, both values and the cycle.
@@ -43,8 +45,9 @@ class MismatchLocator final : public tile_tap_if {
  public:
   void tile_sent(int board, const TilePtr& tile, const TileLeft& left) override;
   // Frame cf, whose SBP (as the display assembled it) differs from golden: the first
-  // divergence. Call before forget(frame).
-  Mismatch locate(const ClusterFrame& cf, const ImageRgba8& sbp, const ImageRgba8& golden) const;
+  // divergence, at the frame's operator (cf.plan.op) and channel width (the SBP's). Call
+  // before forget(frame).
+  Mismatch locate(const ClusterFrame& cf, const ImageWide& sbp, const ImageWide& golden) const;
   void forget(int frame);  // the display has checked it
   size_t held_tiles() const;
 
