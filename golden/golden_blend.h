@@ -165,6 +165,11 @@ constexpr uint64_t blend(BlendOp op, uint64_t src, uint64_t dst, unsigned width)
   return out;
 }
 
+// Depth (sort-last compositing, kDepth frames): 24-bit unsigned, smaller is nearer; a
+// pixel's depth word carries it in bits [23:0], the other bits zero. kDepthFar: no surface
+// on the ray (its colour is 0, transparent), the identity of the depth compare.
+constexpr uint32_t kDepthFar = 0xFFFFFF;
+
 // A pixel with its depth word (sort-last compositing). The output depth is the smaller
 // of the two for every operator; for kDepth the pixel with the smaller depth wins, and on
 // equal depths src wins (so the operator stays associative given a fixed src/dst order).

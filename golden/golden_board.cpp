@@ -1,6 +1,29 @@
 #include "golden_board.h"
 
+#include <stdexcept>
+
 namespace sepia::golden {
+
+std::vector<uint64_t> depth_words(const std::vector<uint64_t>& px, const std::vector<uint32_t>& z) {
+  if (px.size() != z.size()) throw std::invalid_argument("depth_words: a depth a pixel");
+  std::vector<uint64_t> w(2 * px.size());
+  for (size_t k = 0; k < px.size(); ++k) {
+    w[2 * k] = px[k];
+    w[2 * k + 1] = z[k] & kDepthFar;
+  }
+  return w;
+}
+
+void split_depth_words(const std::vector<uint64_t>& words, std::vector<uint64_t>* px,
+                       std::vector<uint32_t>* z) {
+  if (words.size() % 2) throw std::invalid_argument("split_depth_words: an odd count of words");
+  px->resize(words.size() / 2);
+  z->resize(words.size() / 2);
+  for (size_t k = 0; k < px->size(); ++k) {
+    (*px)[k] = words[2 * k];
+    (*z)[k] = static_cast<uint32_t>(words[2 * k + 1]) & kDepthFar;
+  }
+}
 
 BoardResult board_frame(const BoardFrameConfig& cfg, const std::vector<BoardTile>& net,
                         const std::vector<BoardTile>& local, unsigned width) {
@@ -14,6 +37,17 @@ BoardResult board_frame(const BoardFrameConfig& cfg, const std::vector<BoardTile
     t.frame = cfg.frame;
     t.tile = tile;
     t.px.resize(cfg.tile_words);
+    if (cfg.depth && dst) {  // colour and depth words in pairs
+      for (size_t k = 0; k + 1 < t.px.size(); k += 2) {
+        const DepthPixel o =
+            blend_depth(op, {src->px[k], static_cast<uint32_t>(src->px[k + 1]) & kDepthFar},
+                        {dst->px[k], static_cast<uint32_t>(dst->px[k + 1]) & kDepthFar}, width);
+        t.px[k] = o.rgba;
+        t.px[k + 1] = o.depth;
+      }
+      r.out.push_back(std::move(t));
+      return;
+    }
     for (size_t k = 0; k < t.px.size(); ++k)
       t.px[k] = blend(op, src->px[k], dst ? dst->px[k] : 0, width);
     r.out.push_back(std::move(t));

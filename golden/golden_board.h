@@ -27,7 +27,11 @@ struct BoardFrameConfig {
   uint8_t node = 0;          // this board's id (packets must be addressed to it)
   uint8_t next_hop = 0;      // destination of the packets it sends
   uint32_t frame = 0;
-  uint16_t tile_words = 0;   // pixels a tile
+  uint16_t tile_words = 0;  // words a tile: its pixels, twice that in a depth frame
+  // A depth frame (FrameScene::depth, op kDepth): each pixel is two words, its colour and
+  // its depth word (depth_words), and a blend takes them in pairs (blend_depth); a tile
+  // passed through keeps its words, depth included.
+  bool depth = false;
   uint16_t tile_ids = 0;     // ids 0 .. tile_ids-1
   uint16_t net_tiles = 0;    // network tiles expected this frame
   uint16_t local_tiles = 0;  // local tiles expected this frame
@@ -55,6 +59,12 @@ struct BoardResult {
   BoardCounts counts;
   bool done = false;  // both streams finished (the board's STATUS.frame_done)
 };
+
+// A depth frame's tile as words: colour, depth word, colour, depth word ... (px.size() ==
+// z.size()), and back (an odd count of words: std::invalid_argument).
+std::vector<uint64_t> depth_words(const std::vector<uint64_t>& px, const std::vector<uint32_t>& z);
+void split_depth_words(const std::vector<uint64_t>& words, std::vector<uint64_t>* px,
+                       std::vector<uint32_t>* z);
 
 BoardResult board_frame(const BoardFrameConfig& cfg, const std::vector<BoardTile>& net,
                         const std::vector<BoardTile>& local, unsigned width);

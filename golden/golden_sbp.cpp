@@ -68,6 +68,23 @@ std::vector<uint64_t> bp_tile_words(const NodeBasePlane& bp, const TileGrid& gri
   return bp_tile(bp, grid, id, bp.empty, [&](int x, int y) { return bp_pixel(bp, x, y); });
 }
 
+std::vector<uint32_t> bp_tile_depth(const NodeBasePlane& bp, const TileGrid& grid, int id) {
+  return bp_tile(bp, grid, id, golden::kDepthFar, [&](int x, int y) {
+    return bp.depth.empty() ? 0u : bp.depth[static_cast<size_t>(y) * bp.img.width + x];
+  });
+}
+
+namespace {
+
+void check_depth_frame(const FrameScene& scene, const PipelinePlan& plan, const char* who) {
+  if (scene.depth && plan.op != golden::BlendOp::kDepth) {
+    throw std::invalid_argument(std::string(who) + ": a depth frame's operator is depth, not " +
+                                golden::blend_op_name(plan.op));
+  }
+}
+
+}  // namespace
+
 uint32_t to_rgba8(uint64_t px, unsigned bits) {
   if (bits == 8) return static_cast<uint32_t>(px);
   const uint32_t m = golden::channel_max(bits);
@@ -107,10 +124,13 @@ ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& pl
   return to_rgba8(golden_board_pipeline_wide(scene, plan));
 }
 
-ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan& plan) {
+ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan& plan,
+                                     std::vector<uint32_t>* depth) {
+  check_depth_frame(scene, plan, "golden_board_pipeline");
   const TileGrid& g = scene.grid;
   const unsigned bits = scene.channel_bits;
-  const size_t words = static_cast<size_t>(g.tile_size) * g.tile_size;
+  const size_t pixels = static_cast<size_t>(g.tile_size) * g.tile_size;
+  const size_t words = scene.depth ? 2 * pixels : pixels;  // a depth frame: two a pixel
   if (g.count() > 0xffff || words > 0xffff) {
     throw std::invalid_argument(
         "golden_board_pipeline: more tiles or tile pixels than a board's 16-bit CSRs hold");
@@ -128,12 +148,20 @@ ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan
     const NodeBasePlane& bp = scene.nodes.at(static_cast<size_t>(s.node));
     std::vector<golden::BoardTile> local;
     for (int id : s.local_tiles) {
-      local.push_back({static_cast<uint32_t>(scene.frame), static_cast<uint16_t>(id),
-                       padded(bp_tile_words(bp, g, id))});
+      std::vector<uint64_t> px = bp_tile_words(bp, g, id);
+      if (scene.depth) {
+        // The padding past an edge tile's pixels is cut off at the paste, whatever it is.
+        px.resize(pixels, 0);
+        std::vector<uint32_t> z = bp_tile_depth(bp, g, id);
+        z.resize(pixels, golden::kDepthFar);
+        px = golden::depth_words(px, z);
+      }
+      local.push_back({static_cast<uint32_t>(scene.frame), static_cast<uint16_t>(id), padded(px)});
     }
     golden::BoardFrameConfig cfg;
     cfg.op = plan.op;
     cfg.local_front = plan.local_front;
+    cfg.depth = scene.depth;
     cfg.frame = static_cast<uint32_t>(scene.frame);
     cfg.tile_words = static_cast<uint16_t>(words);
     cfg.tile_ids = static_cast<uint16_t>(g.count());
@@ -144,9 +172,17 @@ ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan
     stream = std::move(r.out);
   }
   ImageWide sbp(g.width, g.height, bits, 0);
+  if (depth) {
+    depth->assign(scene.depth ? sbp.px.size() : 0, golden::kDepthFar);
+  }
   for (const golden::BoardTile& t : stream) {
     const size_t n = static_cast<size_t>(g.tile_width(t.tile)) * g.tile_height(t.tile);
-    paste_tile_pixels(sbp, g, t.tile, std::vector<uint64_t>(t.px.begin(), t.px.begin() + n));
+    std::vector<uint64_t> px = t.px;
+    std::vector<uint32_t> z;
+    if (scene.depth) golden::split_depth_words(t.px, &px, &z);
+    paste_tile_pixels(sbp, g, t.tile, std::vector<uint64_t>(px.begin(), px.begin() + n));
+    if (depth && scene.depth)
+      paste_tile_depth(*depth, g, t.tile, std::vector<uint32_t>(z.begin(), z.begin() + n));
   }
   return sbp;
 }
@@ -155,7 +191,9 @@ ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan)
   return to_rgba8(golden_compose_sbp_wide(scene, plan));
 }
 
-ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& plan) {
+ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& plan,
+                                  std::vector<uint32_t>* depth) {
+  check_depth_frame(scene, plan, "golden_compose_sbp");
   const TileGrid& g = scene.grid;
   const unsigned bits = scene.channel_bits;
   if (!valid_channel_bits(bits)) {
@@ -164,6 +202,8 @@ ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& p
   }
   ImageWide sbp(g.width, g.height, bits, 0);
   std::vector<uint8_t> started(sbp.px.size(), 0);  // a node's tile has reached the pixel
+  // A depth frame's depths: no surface where no node's tile reaches.
+  std::vector<uint32_t> zbuf(scene.depth ? sbp.px.size() : 0, golden::kDepthFar);
   const golden::BlendOp op = plan.op;
   auto blend = [op, bits](uint64_t src, uint64_t dst) {
     return op == golden::BlendOp::kOver ? golden::over(src, dst, bits)
@@ -186,6 +226,24 @@ ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& p
         const uint64_t v = in ? bp_pixel(bp, sx - bp.x0, sy - bp.y0) : bp.empty;
         const size_t i = static_cast<size_t>(sy) * g.width + sx;
         uint64_t& acc = sbp.px[i];
+        if (scene.depth) {
+          const size_t bi = static_cast<size_t>(sy - bp.y0) * bp.img.width + (sx - bp.x0);
+          const uint32_t vz = !in ? golden::kDepthFar : bp.depth.empty() ? 0u : bp.depth[bi];
+          const golden::DepthPixel mine{v, vz};
+          if (!started[i]) {
+            acc = v;
+            zbuf[i] = vz;
+            started[i] = 1;
+          } else {
+            const golden::DepthPixel stream{acc, zbuf[i]};
+            const golden::DepthPixel o = plan.local_front
+                                             ? golden::blend_depth(op, mine, stream, bits)
+                                             : golden::blend_depth(op, stream, mine, bits);
+            acc = o.rgba;
+            zbuf[i] = o.depth;
+          }
+          continue;
+        }
         if (!started[i]) {
           acc = v;  // the first stream's tile passes the board unchanged
           started[i] = 1;
@@ -195,6 +253,7 @@ ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& p
       }
     }
   }
+  if (depth) *depth = std::move(zbuf);
   return sbp;
 }
 
@@ -214,6 +273,17 @@ void paste_tile_pixels(ImageWide& sbp, const TileGrid& grid, int id,
   for (int y = 0; y < th; ++y) {
     for (int x = 0; x < tw; ++x) {
       sbp.at(grid.x0(id) + x, grid.y0(id) + y) = px[static_cast<size_t>(y) * tw + x];
+    }
+  }
+}
+
+void paste_tile_depth(std::vector<uint32_t>& sbp_depth, const TileGrid& grid, int id,
+                      const std::vector<uint32_t>& z) {
+  const int tw = grid.tile_width(id), th = grid.tile_height(id);
+  for (int y = 0; y < th; ++y) {
+    for (int x = 0; x < tw; ++x) {
+      sbp_depth[static_cast<size_t>(grid.y0(id) + y) * grid.width + grid.x0(id) + x] =
+          z[static_cast<size_t>(y) * tw + x];
     }
   }
 }

@@ -50,6 +50,10 @@ struct NodeBasePlane {
   // identity, so that a tile the BP only partly covers leaves the other nodes' pixels as
   // they are. Its low 32 bits are the 8-bit pixel (0 and all ones alike).
   uint64_t empty = 0;
+  // A depth frame's (FrameScene::depth): each pixel's depth (golden::kDepthFar where the
+  // ray met no surface, its colour then 0), row-major, img's size. Empty in other frames,
+  // and in a depth frame every pixel at depth 0 (all tie: the front stream wins).
+  std::vector<uint32_t> depth;
 };
 // A BP's pixel (x, y) at the scene's width.
 inline uint64_t bp_pixel(const NodeBasePlane& bp, int x, int y) {
@@ -75,6 +79,12 @@ struct FrameScene {
   std::vector<int> order;            // node ids, front-most first
   // The boards' channel width (--channel-bits): 8, or 12 / 16 with every BP's `wide`.
   unsigned channel_bits = 8;
+  // A depth frame: the boards z-composite (the plan's op must be golden::BlendOp::kDepth)
+  // and every pixel travels as two words, its colour and its depth (golden::depth_words;
+  // a packet's length field, the DMA and the board's TILE_WORDS count both). Where a BP
+  // has no pixel its tiles are padded with colour 0 at depth kDepthFar, the compare's
+  // identity, so the touched tiles alone give the whole composition.
+  bool depth = false;
 };
 
 // The tile ids a BP touches, ascending.
@@ -88,6 +98,10 @@ std::vector<int> active_tiles(const FrameScene& scene);
 std::vector<uint32_t> bp_tile_pixels(const NodeBasePlane& bp, const TileGrid& grid, int id);
 // The same at the BP's width (bp_pixel): what its node DMAs to the board.
 std::vector<uint64_t> bp_tile_words(const NodeBasePlane& bp, const TileGrid& grid, int id);
+
+// The same tile's depths (a depth frame): the BP's (0 where it has pixels but no depth
+// vector), golden::kDepthFar where it has no pixel.
+std::vector<uint32_t> bp_tile_depth(const NodeBasePlane& bp, const TileGrid& grid, int id);
 
 // The order in which the SBP stream visits the nodes, and on which side each node's BP
 // goes. A switched network streams in visibility order with the local BP behind; a fixed
@@ -145,13 +159,18 @@ std::vector<PipelineStage> plan_stages(const FrameScene& scene, const PipelinePl
 // pixel's tile (its pixel, or bp.empty where the BP has none: the tile's padding), and
 // each later node touching that tile blends in with plan.op at scene.channel_bits: acc = op(acc,
 // bp) (local behind) or op(bp, acc) (local in front). Pixels of tiles no node touches are
-// transparent (for MINIP that is where finish_sbp puts the identity too, so the finished
-// SBP is min over every BP on the whole SBP, the one-volume SBP finished). For operators whose
-// identity is transparent this is the composition of every BP over the whole SBP. The board path
-// must match it bit for bit. At scene.channel_bits: the _wide form; the 8-bit one is for scenes at
-// 8 bits (at a wider width it returns the wide result rounded to 8 bits, to_rgba8).
+// transparent (at depth kDepthFar in a depth frame; for MINIP that is where finish_sbp puts the
+// identity too, so the finished SBP is min over every BP on the whole SBP, the one-volume SBP
+// finished). For operators whose identity is transparent this is the composition of every BP over
+// the whole SBP. The board path must match it bit for bit. At scene.channel_bits: the _wide form;
+// the 8-bit one is for scenes at 8 bits (at a wider width it returns the wide result rounded to 8
+// bits, to_rgba8). A depth frame (scene.depth; plan.op must be kDepth, else std::invalid_argument)
+// blends each pixel with its depth (golden::blend_depth: the nearer wins, on a tie src) and, given
+// `depth`, leaves the composed depth of every SBP pixel there (row-major; kDepthFar where no
+// surface is); other frames leave it empty.
 ImageRgba8 golden_compose_sbp(const FrameScene& scene, const PipelinePlan& plan);
-ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& plan);
+ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& plan,
+                                  std::vector<uint32_t>* depth = nullptr);
 
 // The same frame made as the boards make it, with no time (fidelity `golden`): stage by
 // stage, golden::board_frame merges the stream with the node's tiles (padded to full
@@ -159,13 +178,19 @@ ImageWide golden_compose_sbp_wide(const FrameScene& scene, const PipelinePlan& p
 // last stage's tiles are pasted into the SBP. It shares no code with golden_compose_sbp
 // but the rounding contract, so holding one against the other checks the tile merge,
 // the stage lists, the padding and the operator.
+// A depth frame's tiles carry two words a pixel (golden::BoardFrameConfig::depth) and
+// `depth`, given, gets the SBP's depth as golden_compose_sbp_wide's.
 ImageRgba8 golden_board_pipeline(const FrameScene& scene, const PipelinePlan& plan);
-ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan& plan);
+ImageWide golden_board_pipeline_wide(const FrameScene& scene, const PipelinePlan& plan,
+                                     std::vector<uint32_t>* depth = nullptr);
 
 // Writes a tile's pixels into an SBP image.
 void paste_tile_pixels(ImageRgba8& sbp, const TileGrid& grid, int id,
                        const std::vector<uint32_t>& px);
 void paste_tile_pixels(ImageWide& sbp, const TileGrid& grid, int id,
                        const std::vector<uint64_t>& px);
+// A tile's depths into an SBP's (row-major, grid.width x grid.height).
+void paste_tile_depth(std::vector<uint32_t>& sbp_depth, const TileGrid& grid, int id,
+                      const std::vector<uint32_t>& z);
 
 }  // namespace sepia

@@ -59,7 +59,8 @@ void Board::send(const FrameConfig& cfg, TilePtr t, const TileLeft& left,
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     const sc_core::sc_time end = ready > now ? ready : now;
     const uint64_t words =
-        static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size + timing_.packet_overhead_cycles;
+        (cfg.depth ? 2u : 1u) * static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size +
+        timing_.packet_overhead_cycles;
     const sc_core::sc_time len = timing_.clock_period * static_cast<double>(words);
     timeline_->span(tx_track_, "packet out", end > len ? end - len : sc_core::SC_ZERO_TIME, end,
                     cfg.frame, t->tile_id);
@@ -113,8 +114,10 @@ sc_core::sc_time BoardModel::board_time(const sc_core::sc_time& t) const {
 
 void BoardModel::run_frame(const FrameConfig& cfg) {
   using sc_core::sc_time;
-  // A full tile (edge tiles are padded), framed as a packet on the links.
-  const uint64_t tile_words = static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size;
+  // A full tile (edge tiles are padded), framed as a packet on the links; a depth frame's
+  // has two words a pixel, which the core takes a word a clock.
+  const uint64_t tile_words =
+      (cfg.depth ? 2u : 1u) * static_cast<uint64_t>(cfg.tile_size) * cfg.tile_size;
   const uint64_t words = tile_words + timing_.packet_overhead_cycles;
   // The host's CSR writes clock the board before any tile of the frame can go in.
   wait(cycles(timing_.csr_config_cycles));
@@ -162,11 +165,13 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
     const int id_loc = loc.tile ? loc.tile->tile_id : INT32_MAX;
     TilePtr out;
     if (id_net == id_loc) {
+      const bool z_ok = !cfg.depth || (net.tile->z.size() == net.tile->px.size() &&
+                                       loc.tile->z.size() == loc.tile->px.size());
       if (net.tile->px.size() != loc.tile->px.size() || net.tile->bits != timing_.channel_bits ||
-          loc.tile->bits != timing_.channel_bits) {
+          loc.tile->bits != timing_.channel_bits || !z_ok) {
         SC_REPORT_ERROR(
             name(), ("tile " + std::to_string(id_net) + " of frame " + std::to_string(cfg.frame) +
-                     ": network and local tiles differ in size or channel width")
+                     ": network and local tiles differ in size, channel width or depth")
                         .c_str());  // throws: SystemC's action for errors
       }
       const auto& front = cfg.local_front ? loc.tile->px : net.tile->px;
@@ -176,8 +181,20 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
       t->tile_id = id_net;
       t->bits = timing_.channel_bits;
       t->px.resize(front.size());
-      for (size_t k = 0; k < front.size(); ++k) {
-        t->px[k] = golden::blend(cfg.op, front[k], back[k], timing_.channel_bits);
+      if (cfg.depth) {  // each pixel with its depth: the nearer wins, on a tie the front
+        const auto& front_z = cfg.local_front ? loc.tile->z : net.tile->z;
+        const auto& back_z = cfg.local_front ? net.tile->z : loc.tile->z;
+        t->z.resize(front.size());
+        for (size_t k = 0; k < front.size(); ++k) {
+          const golden::DepthPixel o = golden::blend_depth(
+              cfg.op, {front[k], front_z[k]}, {back[k], back_z[k]}, timing_.channel_bits);
+          t->px[k] = o.rgba;
+          t->z[k] = o.depth;
+        }
+      } else {
+        for (size_t k = 0; k < front.size(); ++k) {
+          t->px[k] = golden::blend(cfg.op, front[k], back[k], timing_.channel_bits);
+        }
       }
       out = t;
       first_in = std::min(net.fed, loc.fed);

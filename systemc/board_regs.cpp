@@ -22,7 +22,8 @@ std::vector<Write> frame_writes(const FrameConfig& cfg) {
   reg(csr::kNode, static_cast<uint32_t>(cfg.node & 0xffff) |
                       (static_cast<uint32_t>(cfg.next_hop & 0xffff) << 16));
   reg(csr::kFrame, static_cast<uint32_t>(cfg.frame));
-  reg(csr::kTileWords, static_cast<uint32_t>(cfg.tile_size * cfg.tile_size));
+  // A depth frame's tile is two words a pixel (its colour and its depth).
+  reg(csr::kTileWords, static_cast<uint32_t>((cfg.depth ? 2 : 1) * cfg.tile_size * cfg.tile_size));
   reg(csr::kTileIds, static_cast<uint32_t>(ids));
   reg(csr::kTileCount, static_cast<uint32_t>(cfg.net_tiles.size()) |
                            (static_cast<uint32_t>(cfg.local_tiles.size()) << 16));
@@ -117,11 +118,19 @@ RegisterFile::Result RegisterFile::start() {
   }
   c->frame = static_cast<int>(csr_[csr::kFrame]);
   const uint32_t words = csr_[csr::kTileWords];
-  c->tile_size = static_cast<int>(std::lround(std::sqrt(static_cast<double>(words))));
-  if (words == 0 || static_cast<uint32_t>(c->tile_size * c->tile_size) != words ||
-      words > kLocalTileStride / 4) {
-    return fail(tlm::TLM_GENERIC_ERROR_RESPONSE, "TILE_WORDS: " + std::to_string(words) +
-                                                     " is not a square tile of the port's size");
+  // A square tile's pixels, or with the depth operator twice that (2 n^2 is no square): a
+  // depth frame, two words a pixel.
+  const auto square = [](uint32_t n) {
+    const auto e = static_cast<uint32_t>(std::lround(std::sqrt(static_cast<double>(n))));
+    return e * e == n ? static_cast<int>(e) : 0;
+  };
+  c->depth = c->op == golden::BlendOp::kDepth && words % 2 == 0 && square(words) == 0 &&
+             square(words / 2) > 0;
+  c->tile_size = square(c->depth ? words / 2 : words);
+  if (words == 0 || c->tile_size == 0 || words > kLocalTileStride / 4) {
+    return fail(tlm::TLM_GENERIC_ERROR_RESPONSE,
+                "TILE_WORDS: " + std::to_string(words) +
+                    " is not a square tile (or, with op depth, twice one) of the port's size");
   }
   const uint32_t ids = csr_[csr::kTileIds];
   if (ids > table_.size()) {
@@ -159,8 +168,9 @@ RegisterFile::Result RegisterFile::dma(tlm::tlm_generic_payload& p, int tile_id)
                                                      std::to_string(c.frame));
   }
   const size_t n = static_cast<size_t>((*c.tile_pixels)[static_cast<size_t>(tile_id)]);
+  const size_t nw = c.depth ? 2 * n : n;  // a depth frame: a colour and a depth word a pixel
   const unsigned bpp = dma_bytes_per_pixel(bits_);
-  if (p.get_data_length() != bpp * n) {
+  if (p.get_data_length() != bpp * nw) {
     return fail(tlm::TLM_BURST_ERROR_RESPONSE,
                 "DMA tile " + std::to_string(tile_id) + ": length is not its pixels");
   }
@@ -168,14 +178,15 @@ RegisterFile::Result RegisterFile::dma(tlm::tlm_generic_payload& p, int tile_id)
   t->frame = c.frame;
   t->tile_id = tile_id;
   t->bits = bits_;
-  t->px.resize(n);
+  std::vector<uint64_t> words(nw);
   if (bpp == sizeof(uint64_t)) {
-    std::memcpy(t->px.data(), p.get_data_ptr(), bpp * n);
+    std::memcpy(words.data(), p.get_data_ptr(), bpp * nw);
   } else {
-    std::vector<uint32_t> w(n);
-    std::memcpy(w.data(), p.get_data_ptr(), bpp * n);
-    std::copy(w.begin(), w.end(), t->px.begin());
+    std::vector<uint32_t> w(nw);
+    std::memcpy(w.data(), p.get_data_ptr(), bpp * nw);
+    std::copy(w.begin(), w.end(), words.begin());
   }
+  set_payload_words(*t, words, c.depth);
   Result r;
   r.local_tile = std::move(t);
   return r;

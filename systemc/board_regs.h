@@ -11,6 +11,9 @@
 //   kLocalTileBase + id * kStride    the local-tile DMA port: the tile's  writes, 4 bytes a
 //                                    pixels (premultiplied RGBA8)         pixel
 //
+// A depth frame (OP = depth and TILE_WORDS = 2 x a square: FrameConfig::depth) DMAs two
+// words a pixel, its colour then its depth word (tile.h payload_words).
+//
 // CSR fields are rtl/sepia_csr.v's, widened where a cluster of up to 65535 endpoints needs
 // it: NODE holds the board's endpoint in [15:0] and the next hop in [31:16] (the RTL has 8
 // bits each; BoardRtl gives it the low bytes). The RTL needs only the tile counts; the

@@ -10,12 +10,17 @@
 namespace sepia {
 namespace {
 
-// The tile's pixels padded with transparent ones to the full tile the board expects.
-template <class Word>
-std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
-  std::vector<Word> w(static_cast<size_t>(cfg.tile_size) * cfg.tile_size, 0);
+// The tile's words padded to the full tile the board expects: transparent pixels (at
+// depth kDepthFar in a depth frame, its words then the colour and depth of each pixel in
+// turn); the padding is cut off on the way out.
+std::vector<uint64_t> padded(const Tile& t, const FrameConfig& cfg) {
+  const size_t n = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
+  std::vector<uint64_t> w(n, 0);
   std::copy(t.px.begin(), t.px.end(), w.begin());
-  return w;
+  if (!cfg.depth) return w;
+  std::vector<uint32_t> z(n, golden::kDepthFar);
+  std::copy(t.z.begin(), t.z.end(), z.begin());
+  return golden::depth_words(w, z);
 }
 
 // A network tile as the board's receiver gets it: its packet, padded to the configured
@@ -28,7 +33,7 @@ std::vector<uint64_t> rx_packet(const Tile& t, const FrameConfig& cfg,
   h.frame = static_cast<uint32_t>(t.frame);
   h.tile = static_cast<uint16_t>(t.tile_id);
   h.length = bc.tile_words;
-  return packet::build(h, padded<uint64_t>(t, cfg), width);
+  return packet::build(h, padded(t, cfg), width);
 }
 
 }  // namespace
@@ -101,9 +106,10 @@ void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConf
 }
 
 void BoardRtl::run_frame(const FrameConfig& cfg) {
-  const size_t words = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
+  // A full tile's words: its pixels, twice that in a depth frame (TILE_WORDS).
+  const size_t words = (cfg.depth ? 2u : 1u) * static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
   if (words > BoardDriver::kSlotWords) {
-    SC_REPORT_ERROR(name(), ("tile of " + std::to_string(words) + " pixels exceeds the board's " +
+    SC_REPORT_ERROR(name(), ("tile of " + std::to_string(words) + " words exceeds the board's " +
                              std::to_string(BoardDriver::kSlotWords) + "-word receive slot")
                                 .c_str());  // throws: SystemC's action for errors
   }
@@ -113,6 +119,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   golden::BoardFrameConfig bc;
   bc.op = cfg.op;
   bc.local_front = cfg.local_front;
+  bc.depth = cfg.depth;
   bc.node = static_cast<uint8_t>(id() & 0xff);
   bc.next_hop = static_cast<uint8_t>(cfg.next_hop & 0xff);
   bc.frame = static_cast<uint32_t>(cfg.frame);
@@ -146,7 +153,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     while (fed_local < cfg.local_tiles.size()) {
       const TilePtr t = take_local_if_arrived(cfg.frame, cfg.local_tiles[fed_local]);
       if (!t) break;
-      board_.push_local_tile(static_cast<uint16_t>(t->tile_id), padded<uint64_t>(*t, cfg));
+      board_.push_local_tile(static_cast<uint16_t>(t->tile_id), padded(*t, cfg));
       ++fed_local;
     }
     // Busy: a tile is in the board (fed, not yet wholly sent), as BoardModel counts.
@@ -197,7 +204,12 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       t->tile_id = parsed.header.tile;
       const size_t n = static_cast<size_t>((*cfg.tile_pixels)[t->tile_id]);
       t->bits = board_.width();
-      t->px.assign(parsed.payload.begin(), parsed.payload.begin() + static_cast<std::ptrdiff_t>(n));
+      const size_t nw = cfg.depth ? 2 * n : n;  // a depth frame: colour and depth words
+      set_payload_words(
+          *t,
+          std::vector<uint64_t>(parsed.payload.begin(),
+                                parsed.payload.begin() + static_cast<std::ptrdiff_t>(nw)),
+          cfg.depth);
       sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
       const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;

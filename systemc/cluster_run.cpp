@@ -209,6 +209,7 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& 
   for (size_t i = 0; i < results.size(); ++i) {
     results[i].sbps = sinks[i]->take();
     results[i].wide_sbps = sinks[i]->take_wide();
+    results[i].depth_sbps = sinks[i]->take_depth();
   }
   return results;
 }

@@ -13,7 +13,8 @@ namespace sepia {
 struct ClusterResult {
   std::vector<ImageRgba8> sbps;      // the display's SBP of each frame
   std::vector<ImageWide> wide_sbps;  // frames at channel_bits > 8: the SBPs at that width
-  std::vector<double> latency_ms;    // frame tick to the display's last tile
+  std::vector<std::vector<uint32_t>> depth_sbps;  // depth frames: each SBP pixel's depth
+  std::vector<double> latency_ms;                 // frame tick to the display's last tile
   // Sustained frame rate. Measured, (frames - 1) / (last completion - first completion),
   // from 2 frames on; for 1 frame derived: 1 / max(busiest resource's busy time, frame
   // period), with simulated_fps_measured false.

@@ -21,6 +21,12 @@ void DisplayNode::run() {
     const ClusterFramePtr cf = frames->frame(f);
     const TileGrid& grid = cf->scene.grid;
     ImageWide sbp(grid.width, grid.height, cf->scene.channel_bits, 0);
+    // A depth frame's depths: kDepthFar (no surface) where no tile brings one.
+    std::vector<uint32_t> zbuf(cf->scene.depth ? sbp.px.size() : 0, golden::kDepthFar);
+    auto paste = [&](int id, const Tile& t) {
+      paste_tile_pixels(sbp, grid, id, t.px);
+      if (cf->scene.depth) paste_tile_depth(zbuf, grid, id, t.z);
+    };
     // From the tick, or from the previous frame's end if later: a resource-bound run whose
     // frames queue up behind each other is slow, not stuck.
     const sc_core::sc_time from = f > 0 && last_done_ > tick ? last_done_ : tick;
@@ -28,7 +34,7 @@ void DisplayNode::run() {
     std::vector<int> missing;
     for (int id : *cf->active) {
       if (watchdog_periods_ <= 0) {
-        paste_tile_pixels(sbp, grid, id, in->take(cf->scene.frame, id)->px);
+        paste(id, *in->take(cf->scene.frame, id));
         continue;
       }
       TilePtr t;
@@ -36,7 +42,7 @@ void DisplayNode::run() {
         wait(deadline - sc_core::sc_time_stamp(), in->arrival_event());
       }
       if (t) {
-        paste_tile_pixels(sbp, grid, id, t->px);
+        paste(id, *t);
       } else {
         missing.push_back(id);
       }
@@ -51,6 +57,8 @@ void DisplayNode::run() {
     // lost; above 8 bits it is shown and checked as its 8-bit rounding.
     if (!missing.empty()) {
       sink->frame_lost(*cf, to_rgba8(sbp), missing, done);
+    } else if (cf->scene.depth) {
+      sink->frame_done_depth(*cf, std::move(sbp), std::move(zbuf), done);
     } else if (sbp.bits == 8) {
       sink->frame_done(*cf, to_rgba8(sbp), done);
     } else {

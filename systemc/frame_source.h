@@ -53,6 +53,18 @@ class FrameSink : public virtual sc_core::sc_interface {
   virtual void frame_done_wide(const ClusterFrame& f, ImageWide sbp, const sc_core::sc_time& done) {
     frame_done(f, to_rgba8(sbp), done);
   }
+  // The same for a depth frame (scene.depth): its colour at scene.channel_bits and each SBP
+  // pixel's depth (row-major; kDepthFar where no tile brought a surface). By default the
+  // colour goes on as any frame's.
+  virtual void frame_done_depth(const ClusterFrame& f, ImageWide sbp, std::vector<uint32_t> depth,
+                                const sc_core::sc_time& done) {
+    (void)depth;
+    if (sbp.bits == 8) {
+      frame_done(f, to_rgba8(sbp), done);
+    } else {
+      frame_done_wide(f, std::move(sbp), done);
+    }
+  }
   // A frame the display's watchdog ended (display_node.h): `sbp` holds the tiles that
   // arrived, the tiles in `missing` (ascending) are transparent. By default, as any frame.
   virtual void frame_lost(const ClusterFrame& f, ImageRgba8 sbp, const std::vector<int>& missing,
@@ -123,12 +135,20 @@ class FrameCollector final : public FrameSink {
     wide_.push_back(sbp);
     frame_done(f, to_rgba8(sbp), t);
   }
+  // Depth frames: their depths kept (take_depth), their colour as any frame's.
+  void frame_done_depth(const ClusterFrame& f, ImageWide sbp, std::vector<uint32_t> depth,
+                        const sc_core::sc_time& t) override {
+    depth_.push_back(std::move(depth));
+    FrameSink::frame_done_depth(f, std::move(sbp), {}, t);
+  }
   std::vector<ImageRgba8> take() { return std::move(sbps_); }
   std::vector<ImageWide> take_wide() { return std::move(wide_); }
+  std::vector<std::vector<uint32_t>> take_depth() { return std::move(depth_); }
 
  private:
   std::vector<ImageRgba8> sbps_;
   std::vector<ImageWide> wide_;
+  std::vector<std::vector<uint32_t>> depth_;
 };
 
 }  // namespace sepia

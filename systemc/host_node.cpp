@@ -20,6 +20,7 @@ HostFrame host_frame(const ClusterFrame& cf, int node, int display_id) {
   c->op = cf.plan.op;
   c->next_hop = st.next_hop < 0 ? display_id : st.next_hop;
   c->node = node;
+  c->depth = cf.scene.depth;
   HostFrame hf;
   hf.samples = bp.samples;
   for (int t : c->local_tiles) {
@@ -28,6 +29,7 @@ HostFrame host_frame(const ClusterFrame& cf, int node, int display_id) {
     tile->tile_id = t;
     tile->px = bp_tile_words(bp, cf.scene.grid, t);
     tile->bits = cf.scene.channel_bits;
+    if (c->depth) tile->z = bp_tile_depth(bp, cf.scene.grid, t);
     hf.local_tiles.push_back(tile);
   }
   hf.config = c;
@@ -93,14 +95,16 @@ void HostNode::run() {
     if (timeline_) timeline_->span(render_track_, "render", r0, sc_core::sc_time_stamp(), f);
     const sc_core::sc_time d0 = sc_core::sc_time_stamp();
     for (const TilePtr& t : hf.local_tiles) {
-      // The DMA's words: 32 bits a pixel at 8-bit channels, 64 above (board_regs.h).
-      const size_t n32 = t->px.size() * regs::RegisterFile::dma_bytes_per_pixel(t->bits) / 4;
+      // The DMA's words: 32 bits a pixel at 8-bit channels, 64 above (board_regs.h); in a
+      // depth frame two a pixel, its colour and its depth word.
+      const std::vector<uint64_t> words = payload_words(*t);
+      const size_t n32 = words.size() * regs::RegisterFile::dma_bytes_per_pixel(t->bits) / 4;
       sc_core::sc_time dma = dma_time(n32);
       if (t->bits == 8) {
-        const std::vector<uint32_t> w(t->px.begin(), t->px.end());
+        const std::vector<uint32_t> w(words.begin(), words.end());
         write(regs::local_tile_addr(t->tile_id), w.data(), n32, dma);
       } else {  // each 64-bit word as its two 32-bit halves, low first (little-endian)
-        write(regs::local_tile_addr(t->tile_id), reinterpret_cast<const uint32_t*>(t->px.data()),
+        write(regs::local_tile_addr(t->tile_id), reinterpret_cast<const uint32_t*>(words.data()),
               n32, dma);
       }
       if (dma > sc_core::SC_ZERO_TIME) wait(dma);

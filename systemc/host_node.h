@@ -52,10 +52,11 @@ class HostNode : public sc_core::sc_module {
 
   HostNode(sc_core::sc_module_name name, int node, const HostTiming& timing);
 
-  // The PCI time of one local tile's DMA: a burst's set-up, then 4 bytes a pixel.
-  sc_core::sc_time dma_time(size_t pixels) const {
+  // The PCI time of one local tile's DMA of n32 32-bit words: a burst's set-up, then 4
+  // bytes a word.
+  sc_core::sc_time dma_time(size_t n32) const {
     return timing_.dma_setup +
-           sc_core::sc_time(4.0 * static_cast<double>(pixels) / timing_.pci_bytes_per_second,
+           sc_core::sc_time(4.0 * static_cast<double>(n32) / timing_.pci_bytes_per_second,
                             sc_core::SC_SEC);
   }
 

@@ -220,8 +220,9 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     h.destination = static_cast<uint8_t>(dst);
     h.frame = static_cast<uint32_t>(tile->frame);
     h.tile = static_cast<uint16_t>(tile->tile_id);
-    h.length = static_cast<uint16_t>(tile->px.size());
-    std::vector<uint64_t> words = packet::build(h, tile->px, tile->bits);
+    const std::vector<uint64_t> payload = payload_words(*tile);  // a depth frame: 2 a pixel
+    h.length = static_cast<uint16_t>(payload.size());
+    std::vector<uint64_t> words = packet::build(h, payload, tile->bits);
     apply_flips(words, fault.flipped_bits, 4 * tile->bits);
     const packet::Parsed parsed = packet::parse(words, tile->bits);
     if (parsed.error != packet::Error::kNone) {
@@ -250,7 +251,7 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     }
     // CRC-32 missed it (about 2^-32 of multi-bit errors): delivered as the links left it.
     auto t = std::make_shared<Tile>(*tile);
-    t->px = parsed.payload;  // 4W-bit words, as the tile's pixels
+    set_payload_words(*t, parsed.payload, !tile->z.empty());  // 4W-bit words, as the pixels
     tile = t;
   }
   ++c.packets;

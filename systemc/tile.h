@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "golden_blend.h"
+#include "golden_board.h"
 #include "sepia_packet.h"
 
 namespace sepia {
@@ -18,12 +19,30 @@ namespace sepia {
 // channel c (0 R, 1 G, 2 B, 3 A) at bits [W*c + W-1 : W*c], the bits above 4W zero. On the
 // links a pixel is one packet payload word of 4W bits (golden/sepia_packet.h: 32, 48 or
 // 64); the host DMAs it as a 32-bit word at W = 8, else as a 64-bit word (board_regs.h).
+// A depth frame's pixel (FrameConfig::depth) is two such words, its colour then its depth
+// word (golden::depth_words): payload_words.
 struct Tile {
   int frame = 0;
   int tile_id = 0;
   std::vector<uint64_t> px;
-  unsigned bits = 8;  // W
+  unsigned bits = 8;        // W
+  std::vector<uint32_t> z;  // a depth frame: each pixel's depth (px.size() of them), else empty
 };
+
+// The tile's words as a packet's payload and the DMA carry them: px, or in a depth frame
+// each pixel's colour and depth words in turn.
+inline std::vector<uint64_t> payload_words(const Tile& t) {
+  return t.z.empty() ? t.px : golden::depth_words(t.px, t.z);
+}
+// The inverse: a payload's words into t's pixels (and depths, in a depth frame).
+inline void set_payload_words(Tile& t, const std::vector<uint64_t>& words, bool depth) {
+  if (depth) {
+    golden::split_depth_words(words, &t.px, &t.z);
+  } else {
+    t.px = words;
+    t.z.clear();
+  }
+}
 using TilePtr = std::shared_ptr<const Tile>;
 
 // What the host driver writes into a board's CSRs for one frame. The SBP stream carries,
@@ -40,13 +59,17 @@ struct FrameConfig {
   golden::BlendOp op = golden::BlendOp::kOver;          // op(src, dst), src the one in front
   int next_hop = 0;                                     // network node the result goes to
   int node = 0;                                         // the board this config is for
+  // A depth frame (FrameScene::depth, op kDepth): two words a pixel (Tile::z), so the
+  // board's TILE_WORDS is 2 x tile_size^2.
+  bool depth = false;
 };
 using FrameConfigPtr = std::shared_ptr<const FrameConfig>;
 
 // Bytes a tile occupies on the wire: the packet of golden/sepia_packet.h (header words,
-// one word a pixel, the CRC-32 trailer word), each word 4W bits.
+// one word a pixel and in a depth frame one more for its depth, the CRC-32 trailer word),
+// each word 4W bits.
 inline uint64_t wire_bytes(const Tile& t) {
-  return packet::word_bytes(t.bits) * (packet::kHeaderWords + t.px.size() + 1);
+  return packet::word_bytes(t.bits) * (packet::kHeaderWords + t.px.size() + t.z.size() + 1);
 }
 
 }  // namespace sepia
