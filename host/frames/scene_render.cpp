@@ -31,6 +31,7 @@ ShearWarpOptions shear_warp_options(const RenderSettings& rs) {
   o.mode = rs.mode;
   o.composite = rs.composite;
   o.minip_threshold = rs.minip_threshold;
+  o.iso_threshold = rs.iso_threshold;
   o.early_termination = rs.early_termination;
   o.supersample = rs.supersample;
   o.empty_space_skipping = rs.empty_space_skipping;
@@ -101,6 +102,8 @@ golden::BlendOp board_op(Composite c) {
       return golden::BlendOp::kMax;
     case Composite::Minip:
       return golden::BlendOp::kMin;
+    case Composite::Iso:
+      return golden::BlendOp::kDepth;
     case Composite::Over:
       break;
   }
@@ -112,6 +115,8 @@ uint32_t composite_identity(Composite c) { return c == Composite::Minip ? 0xFFFF
 ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<int>& order,
                         Composite c) {
   if (c == Composite::Over) return compose_front_to_back(sbps, order);
+  if (c == Composite::Iso)
+    throw std::invalid_argument("compose_sbps: iso planes need depths (compose_isos)");
   if (sbps.empty()) throw std::invalid_argument("compose_sbps: no layers");
   std::vector<int> seq = order;
   if (seq.empty())
@@ -126,6 +131,43 @@ ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<i
       throw std::invalid_argument("compose_sbps: layers differ in size");
     for (size_t i = 0; i < out.px.size(); ++i)
       out.px[i] = static_cast<uint32_t>(golden::blend(op, l.px[i], out.px[i], 8));
+  }
+  return out;
+}
+
+std::vector<IsoPlane> render_node_isos(const PreparedScene& scene, const FrameGeometry& g,
+                                       const Partition& p, const RenderSettings& rs) {
+  RenderSettings r = rs;
+  r.composite = Composite::Iso;
+  const ShearWarpOptions opt = shear_warp_options(r, scene);
+  std::vector<IsoPlane> out(p.boxes.size());
+  for (size_t n = 0; n < p.boxes.size(); ++n)
+    out[n].rgba = render_sbp(scene.classified, g, p.boxes[n], scene.shading, opt, &out[n].depth);
+  return out;
+}
+
+IsoPlane compose_isos(const std::vector<IsoPlane>& planes, const std::vector<int>& order) {
+  if (planes.empty()) throw std::invalid_argument("compose_isos: no planes");
+  std::vector<int> seq = order;
+  if (seq.empty())
+    for (size_t n = 0; n < planes.size(); ++n) seq.push_back(static_cast<int>(n));
+  IsoPlane out;
+  out.rgba = ImageRgba8(planes[0].rgba.width, planes[0].rgba.height, 0u);
+  out.depth.assign(out.rgba.px.size(), kIsoFar);
+  for (int n : seq) {
+    if (n < 0 || static_cast<size_t>(n) >= planes.size())
+      throw std::invalid_argument("compose_isos: order names a missing plane");
+    const IsoPlane& l = planes[static_cast<size_t>(n)];
+    if (l.rgba.width != out.rgba.width || l.rgba.height != out.rgba.height ||
+        l.depth.size() != out.depth.size())
+      throw std::invalid_argument("compose_isos: planes differ in size");
+    for (size_t i = 0; i < out.depth.size(); ++i) {
+      // the accumulator (the planes before this one in the order) is src: it wins ties
+      const golden::DepthPixel z = golden::blend_depth(
+          golden::BlendOp::kDepth, {out.rgba.px[i], out.depth[i]}, {l.rgba.px[i], l.depth[i]}, 8);
+      out.rgba.px[i] = static_cast<uint32_t>(z.rgba);
+      out.depth[i] = z.depth;
+    }
   }
   return out;
 }
@@ -169,6 +211,7 @@ ImageRgba8 reference_image(const PreparedScene& scene, const ViewParams& view,
   ro.threads = rs.threads;
   ro.composite = rs.composite;
   ro.minip_threshold = rs.minip_threshold;
+  ro.iso_threshold = rs.iso_threshold;
   ro.supersample = rs.supersample;
   return to_rgba8(reference_render(scene.volume, scene.tf, scene.shading, view, rs.image_width,
                                    rs.image_height, ro));

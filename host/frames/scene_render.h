@@ -23,6 +23,13 @@
 //   ImageRgba8 final_image = warp_to_final(sbp, g, rs.image_width, rs.image_height);
 // N nodes equal 1 node bit for bit, in any order (tests/test_mip.cpp).
 //
+// Isosurfaces: rs.composite = Composite::Iso (the first sample of alpha >= rs.iso_threshold
+// along each ray, shear_warp_renderer.h), then
+//   std::vector<IsoPlane> planes = render_node_isos(scene, g, p, rs);  // colour + depth
+//   IsoPlane sbp = compose_isos(planes, order);         // z-composite (golden kDepth)
+//   ImageRgba8 final_image = warp_to_final(sbp.rgba, g, rs.image_width, rs.image_height);
+// N nodes equal 1 node bit for bit, colour and depth, in any order (tests/test_iso.cpp).
+//
 // Every SBP is premultiplied RGBA8 in the frame's common SBP coordinates
 // (g.sbp_width x g.sbp_height), transparent where its node has no data. `order` is the
 // front-to-back visibility order of the nodes (node n = sbps[n], box partition(...).boxes[n]).
@@ -62,7 +69,14 @@ struct RenderSettings {
   // over (front to back), mip or minip (shear_warp_renderer.h); the boards compose the
   // node SBPs with board_op(composite)
   Composite composite = Composite::Over;
-  double minip_threshold = 0.02;    // Minip: the least sample alpha (0..1) that counts
+  double minip_threshold = 0.02;  // Minip: the least sample alpha (0..1) that counts
+  // Iso: the least sample alpha, in (0, 1], that is the ray's hit. What is thresholded is
+  // the resampled classified opacity per unit length (the transfer function's opacity of
+  // the scalar, times its gradient modulation), without opacity correction: the classified
+  // volume keeps no scalar. 0.1: on brainsmall.den (opacity ramps to 1 at density 24/255)
+  // the head's skin; on the phantom (shell 0.05, ball 0.08 to 0.35) the inner ball, inside
+  // the faint shell.
+  double iso_threshold = 0.1;
   double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables; over only
   int supersample = 1;              // sample planes per slice (trilinear when > 1)
   bool shading = true;              // Phong with one directional light, else unlit
@@ -107,18 +121,42 @@ std::vector<ImageRgba8> render_node_sbps(const PreparedScene& scene, const Frame
                                          const Partition& p, const RenderSettings& rs);
 
 // The board operator that composes node SBPs in this mode: kOver (front to back, in
-// visibility order), kMax (mip), kMin (minip); max and min are commutative and
-// associative, so any order gives the same SBP bit for bit.
+// visibility order), kMax (mip), kMin (minip), kDepth (iso, with a depth word per pixel);
+// max and min are commutative and associative, so any order gives the same SBP bit for
+// bit, and so does the depth compare of iso planes (compose_isos).
 golden::BlendOp board_op(Composite c);
 // The SBP pixel of a ray without samples, the identity of board_op(c): 0 (transparent) for
-// over and mip, 0xFFFFFFFF (white, opaque) for minip. The boards' accumulator starts at it;
-// node SBPs hold it where the node has no samples.
+// over, mip and iso (whose depth is then kIsoFar), 0xFFFFFFFF (white, opaque) for minip.
+// The boards' accumulator starts at it; node SBPs hold it where the node has no samples.
 uint32_t composite_identity(Composite c);
 // Node SBPs composed as the boards do: over -> compose_front_to_back(sbps, order); mip,
 // minip -> golden::blend(board_op(c)) of every SBP into composite_identity(c) (`order`,
 // if given, only sets the sequence, which does not change the result). Not finished.
+// Iso needs depths: std::invalid_argument (use compose_isos).
 ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<int>& order,
                         Composite c);
+
+// An iso base plane: colour (8-bit premultiplied; opaque where the ray hit, else 0) and
+// depth per pixel (row-major, rgba's size; iso_depth of the hit, smaller is nearer,
+// kIsoFar = 0xFFFFFF without a hit), in common SBP coordinates.
+struct IsoPlane {
+  ImageRgba8 rgba;
+  std::vector<uint32_t> depth;
+};
+// One iso plane per node of the partition (rs.composite is taken as Iso whatever it is),
+// each rendered from its box with a one-voxel ghost layer, the size and offset of
+// render_node_sbps's SBPs (the whole SBP; colour 0 and depth kIsoFar where the node has
+// no hit).
+std::vector<IsoPlane> render_node_isos(const PreparedScene& scene, const FrameGeometry& g,
+                                       const Partition& p, const RenderSettings& rs);
+// The host's z-composite, as the boards' golden::BlendOp::kDepth (golden::blend_depth):
+// the pixel of smaller depth wins whole, the depth is the minimum. Tie rule: the plane
+// earlier in `order` wins (it is src, the stream in front; the accumulator of the earlier
+// planes is src to each later one). `order` empty: 0, 1, ... Ties between two nodes' hits
+// cannot arise (a depth names one sample plane of the ray, owned by one node); a node
+// without a hit has colour 0 at kIsoFar, the identity. Throws std::invalid_argument on no
+// planes, a bad order, or planes of different sizes.
+IsoPlane compose_isos(const std::vector<IsoPlane>& planes, const std::vector<int>& order);
 // After the last composition, before the warp: minip pixels still at the identity (no
 // sample on the ray) become transparent; over and mip are left as they are.
 void finish_sbp(ImageRgba8& sbp, Composite c);
@@ -136,11 +174,12 @@ std::vector<ImageWide> render_node_sbps_wide(const PreparedScene& scene, const F
 // composite_identity at a width: all ones for minip, else 0.
 uint64_t composite_identity(Composite c, unsigned bits);
 
-// The one-volume final image (SBP of the whole volume, finished, warped).
+// The one-volume final image (SBP of the whole volume, finished, warped; iso: its colour).
 ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
                         const RenderSettings& rs);
 
-// The float64 reference ray caster's image of the same view, rounded to 8 bits.
+// The float64 reference ray caster's image of the same view, rounded to 8 bits (iso: the
+// first hit of rs.iso_threshold along each image pixel's ray, reference_raycaster.h).
 ImageRgba8 reference_image(const PreparedScene& scene, const ViewParams& view,
                            const RenderSettings& rs);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -84,6 +85,22 @@ std::pair<glm::dvec4, bool> extremum(const ReferenceOptions& opt, int nc, At at)
   return {acc, any};
 }
 
+// Iso: the first sample at(m / s) of alpha >= iso_threshold, front to back over the planes
+// m in [-s, n s) (increasing m when k_increasing): (colour, m), or (0, none).
+template <class At>
+std::pair<glm::dvec4, std::optional<int>> first_hit(const ReferenceOptions& opt, int nc,
+                                                    bool k_increasing, At at) {
+  const int ss = std::max(1, opt.supersample);
+  const int count = (nc + 1) * ss;
+  for (int step = 0; step < count; ++step) {
+    const int m = k_increasing ? -ss + step : nc * ss - 1 - step;
+    const glm::dvec4 s = at(static_cast<double>(m) / ss);
+    if (s.a > 0.0 && s.a >= opt.iso_threshold)
+      return {glm::dvec4(glm::min(glm::dvec3(s) / s.a, glm::dvec3(1.0)), 1.0), m};
+  }
+  return {glm::dvec4(0.0), std::nullopt};
+}
+
 }  // namespace
 
 ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
@@ -104,8 +121,12 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
       for (int x = 0; x < width; ++x) {
         const glm::dvec3 o = glm::dvec3(inv * glm::dvec4(x + 0.5, y + 0.5, 0.0, 1.0));
         // the ray's crossing with the plane of object coordinate c = z
-        const auto r = extremum(opt, v.dims()[c],
-                                [&](double z) { return sample(o + ((z - o[c]) / dir[c]) * dir); });
+        const auto at = [&](double z) { return sample(o + ((z - o[c]) / dir[c]) * dir); };
+        if (opt.composite == Composite::Iso) {
+          out.at(x, y) = glm::vec4(first_hit(opt, v.dims()[c], g.k_increasing, at).first);
+          continue;
+        }
+        const auto r = extremum(opt, v.dims()[c], at);
         out.at(x, y) = r.second ? glm::vec4(r.first) : glm::vec4(0.0f);
       }
     });
@@ -144,21 +165,33 @@ ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
 namespace sepia {
 
 ImageRgbaF reference_sbp(const Volume& v, const TransferFunction& tf, const ShadingParams& shading,
-                         const FrameGeometry& g, const ReferenceOptions& opt) {
+                         const FrameGeometry& g, const ReferenceOptions& opt,
+                         std::vector<uint32_t>* depth) {
   if (opt.composite == Composite::Over)
-    throw std::invalid_argument("reference_sbp: mip or minip only");
+    throw std::invalid_argument("reference_sbp: mip, minip or iso only");
   if (g.dims != v.dims())
     throw std::invalid_argument("reference_sbp: geometry is for another volume");
   const Grid grid = make_grid(v, tf, shading, g, opt.threads);
   ImageRgbaF out(g.sbp_width, g.sbp_height);
+  const bool iso = opt.composite == Composite::Iso;
+  if (iso && depth) depth->assign(out.px.size(), kIsoFar);
   parallel_tasks(g.sbp_height, opt.threads, nullptr, [&](int y) {
     for (int x = 0; x < g.sbp_width; ++x) {
-      const auto r = extremum(opt, g.dims[g.axis], [&](double k) {
+      const auto at = [&](double k) {
         const glm::dvec3 ijk(x - (g.shear_i * k + g.trans_i), y - (g.shear_j * k + g.trans_j), k);
         glm::dvec3 p;
         for (int t = 0; t < 3; ++t) p[g.perm[t]] = ijk[t];
         return grid.sample(p);
-      });
+      };
+      if (iso) {
+        const auto h = first_hit(opt, g.dims[g.axis], g.k_increasing, at);
+        out.at(x, y) = glm::vec4(h.first);
+        if (depth && h.second)
+          (*depth)[static_cast<size_t>(y) * g.sbp_width + x] =
+              iso_depth(g, std::max(1, opt.supersample), *h.second);
+        continue;
+      }
+      const auto r = extremum(opt, g.dims[g.axis], at);
       out.at(x, y) = glm::vec4(r.first);  // Minip without samples: the identity, 1
     }
   });

@@ -15,7 +15,13 @@
 // crossing, so the differences to the renderer are its 12-bit voxels (and 8-bit weights in
 // fixed mode), the 8-bit base plane and the 2D warp. Minip takes the samples of alpha at
 // least minip_threshold (and above 0); a ray with none is transparent.
+//
+// Iso: the same samples, front to back; the first of alpha >= iso_threshold is the hit:
+// colour (a c) / a capped at 1, opaque; a ray without a hit is transparent.
 #pragma once
+
+#include <cstdint>
+#include <vector>
 
 #include "image_float.h"
 #include "shading.h"
@@ -32,20 +38,23 @@ struct ReferenceOptions {
   int threads = 0;
   Composite composite = Composite::Over;
   double minip_threshold = 0.02;  // Minip: the least sample alpha that counts
-  int supersample = 1;            // Mip, Minip: sample planes per slice
+  double iso_threshold = 0.1;     // Iso: the least sample alpha of a hit, > 0
+  int supersample = 1;            // Mip, Minip, Iso: sample planes per slice
 };
 
 ImageRgbaF reference_render(const Volume& v, const TransferFunction& tf,
                             const ShadingParams& shading, const ViewParams& view, int width,
                             int height, const ReferenceOptions& opt = {});
 
-// Mip and Minip only (std::invalid_argument for Over): the base plane (g.sbp_width x
+// Mip, Minip and Iso only (std::invalid_argument for Over): the base plane (g.sbp_width x
 // g.sbp_height) of the same samples in double. Base-plane pixel (u, v)'s ray takes, at
 // sample plane k = m / supersample, the trilinear sample at (i, j, k) = (u - shear_i k -
 // trans_i, v - shear_j k - trans_j, k) (shear_warp.h), the sample the renderer takes in
 // exact arithmetic. A Minip ray without samples is the identity (1, 1, 1, 1), as in the
-// renderer's unfinished base plane.
+// renderer's unfinished base plane. Iso: if depth is given, it receives iso_depth of each
+// pixel's hit (kIsoFar without one), as the renderer's.
 ImageRgbaF reference_sbp(const Volume& v, const TransferFunction& tf, const ShadingParams& shading,
-                         const FrameGeometry& g, const ReferenceOptions& opt);
+                         const FrameGeometry& g, const ReferenceOptions& opt,
+                         std::vector<uint32_t>* depth = nullptr);
 
 }  // namespace sepia

@@ -194,6 +194,11 @@ struct FloatMode {
   static float threshold(double t) { return static_cast<float>(t); }
   static float select(double t) { return static_cast<float>(t); }
   static Acc identity(Composite c) { return Acc(c == Composite::Minip ? 1.0f : 0.0f); }
+  // Iso: a hit (sel > 0, so s.a > 0 below) and its colour, unpremultiplied and opaque
+  static bool iso_hit(const Vox& s, float sel) { return s.a >= sel; }
+  static Acc iso_colour(const Vox& s) {
+    return Acc(glm::min(glm::vec3(s) / s.a, glm::vec3(1.0f)), 1.0f);
+  }
 };
 
 struct FixedMode {
@@ -254,6 +259,17 @@ struct FixedMode {
     return std::max(1u, static_cast<uint32_t>(std::ceil(std::clamp(t, 0.0, 1.0) * 4095.0)));
   }
   static Acc identity(Composite c) { return Acc(c == Composite::Minip ? 65535 : 0); }
+  // Iso: sel is at least 1 (select()); colour channel c / a to 16 bits, rounded (the
+  // samples' colour never exceeds their alpha, so no cap is needed beyond the min)
+  static bool iso_hit(const Vox& s, uint32_t sel) { return s.a >= sel; }
+  static Acc iso_colour(const Vox& s) {
+    Acc out;
+    const uint32_t a = s.a;
+    for (int c = 0; c < 3; ++c)
+      out[c] = static_cast<uint16_t>(std::min(65535u, (s[c] * 65535u + a / 2) / a));
+    out.a = 65535;
+    return out;
+  }
 };
 
 // One base-plane row's compositing over the pixels [b, e), all open: slice buffer rows
@@ -310,7 +326,9 @@ struct Span {
   typename Mode::W w;
   decltype(Mode::threshold(0.0)) thr;
   bool ert;
-  decltype(Mode::select(0.0)) sel;  // Minip: the least sample alpha that counts
+  decltype(Mode::select(0.0)) sel;  // Minip: the least sample alpha that counts; Iso: a hit's
+  uint32_t* depth = nullptr;        // Iso: the row's depths, indexed by pixel
+  uint32_t d = 0;                   // Iso: this sample plane's depth (iso_depth)
 };
 
 template <class Mode, Composite C = Composite::Over>
@@ -322,6 +340,13 @@ void composite_scalar(const Span<Mode>& sp, int b, int e) {
       Mode::mip(sp.acc[u], s);
     } else if constexpr (C == Composite::Minip) {
       Mode::minip(sp.acc[u], s, sp.sel);
+    } else if constexpr (C == Composite::Iso) {
+      // only open pixels come here (Iso always closes): the ray's first hit
+      if (Mode::iso_hit(s, sp.sel)) {
+        sp.acc[u] = Mode::iso_colour(s);
+        sp.depth[u] = sp.d;
+        close(sp.closed, u);
+      }
     } else {
       if (Mode::over(sp.acc[u], s, sp.thr) && sp.ert) close(sp.closed, u);
     }
@@ -630,11 +655,12 @@ template <class Mode>
 using SpanFn = void (*)(const Span<Mode>&, int, int);
 
 // The compositing function of a frame: scalar, or the vector code where the CPU has it
-// (Over only: Mip and Minip are scalar).
+// (Over only: Mip, Minip and Iso are scalar).
 template <class Mode>
 SpanFn<Mode> span_function(bool simd, bool two, Composite comp) {
   if (comp == Composite::Mip) return composite_scalar<Mode, Composite::Mip>;
   if (comp == Composite::Minip) return composite_scalar<Mode, Composite::Minip>;
+  if (comp == Composite::Iso) return composite_scalar<Mode, Composite::Iso>;
 #if defined(SEPIA_AVX2)
   if (simd && cpu_has_avx2()) {
     if constexpr (std::is_same_v<Mode, FloatMode>)
@@ -661,9 +687,11 @@ struct Job {
   int s;
   bool ess;
   bool simd;
-  double threshold;  // early termination (>= 1: off, as for Mip and Minip)
+  double threshold;  // early termination (>= 1: off, as for Mip and Minip; Iso: 0, on)
   Composite comp;
   double minip_threshold;
+  double iso_threshold;
+  uint32_t* depth;  // Iso: the base plane's depths (W x H), else null
 };
 
 template <class Mode>
@@ -780,7 +808,8 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   sc.closed.assign(static_cast<size_t>(band) * cw, 0);
   for (int r = 0; r < band; ++r) sc.closed[static_cast<size_t>(r) * cw] = ~uint64_t{0};
   const auto thr = Mode::threshold(job.threshold);
-  const auto sel = Mode::select(job.minip_threshold);
+  const bool iso = job.comp == Composite::Iso;
+  const auto sel = Mode::select(iso ? job.iso_threshold : job.minip_threshold);
   const bool ert = job.threshold < 1.0;
   uint64_t samples = 0;  // a local, so the compositing loop keeps it in a register
   const int m_lo = job.lo.z * job.s, m_hi = job.hi.z * job.s;  // planes [m_lo, m_hi)
@@ -854,7 +883,18 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       const Vox* a1 = a0 + W2;
       const Vox* b0 = two ? sc.buf[1].data() + static_cast<size_t>(r) * W2 + 1 + di : nullptr;
       const Vox* b1 = two ? b0 + W2 : nullptr;
-      const Span<Mode> sp{orow, closed, a0, a1, b0, b1, w, thr, ert, sel};
+      const Span<Mode> sp{orow,
+                          closed,
+                          a0,
+                          a1,
+                          b0,
+                          b1,
+                          w,
+                          thr,
+                          ert,
+                          sel,
+                          iso ? job.depth + static_cast<size_t>(v) * W : nullptr,
+                          iso ? iso_depth(g, job.s, m) : 0u};
       if (!ert) {
         composite(sp, ub, ue);
         samples += static_cast<uint64_t>(ue - ub);
@@ -885,14 +925,27 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
 template <class Mode>
 std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const FrameGeometry& g,
                                             const VoxelBox& box, const ShadingParams& shading,
-                                            const ShearWarpOptions& opt) {
+                                            const ShearWarpOptions& opt,
+                                            std::vector<uint32_t>* depth) {
   if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
   if (opt.supersample < 1 || opt.supersample > 8)
     throw std::invalid_argument("render_sbp: supersample must be 1..8");
   if (!(opt.minip_threshold >= 0.0 && opt.minip_threshold <= 1.0))
     throw std::invalid_argument("render_sbp: minip_threshold must be 0..1");
+  const bool iso = opt.composite == Composite::Iso;
+  // above 0: skipped (transparent) samples must not be hits
+  if (iso && !(opt.iso_threshold > 0.0 && opt.iso_threshold <= 1.0))
+    throw std::invalid_argument("render_sbp: iso_threshold must be in (0, 1]");
+  if (iso &&
+      static_cast<uint64_t>(g.dims[g.axis] + 1) * static_cast<uint64_t>(opt.supersample) > kIsoFar)
+    throw std::invalid_argument("render_sbp: too many sample planes for a 24-bit depth");
   const int W = g.sbp_width, H = g.sbp_height;
   std::vector<typename Mode::Acc> out(static_cast<size_t>(W) * H, Mode::identity(opt.composite));
+  std::vector<uint32_t> own_depth;
+  if (iso) {
+    if (!depth) depth = &own_depth;
+    depth->assign(out.size(), kIsoFar);
+  }
   if (glm::any(glm::lessThan(box.lo, glm::ivec3(0))) || glm::any(glm::greaterThan(box.hi, g.dims)))
     throw std::invalid_argument("render_sbp: box outside the volume");
   if (glm::any(glm::lessThanEqual(box.hi, box.lo))) return out;
@@ -911,9 +964,12 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   job.s = opt.supersample;
   job.ess = opt.empty_space_skipping;
   job.simd = opt.simd;
-  job.threshold = over ? opt.early_termination : 1.0;  // every sample counts for an extremum
+  // every sample counts for an extremum; an iso ray ends at its hit
+  job.threshold = over ? opt.early_termination : iso ? 0.0 : 1.0;
   job.comp = opt.composite;
   job.minip_threshold = opt.minip_threshold;
+  job.iso_threshold = opt.iso_threshold;
+  job.depth = iso ? depth->data() : nullptr;
   const int threads = resolve_threads(opt.threads);
   const int band_h = std::max(4, std::min(32, H / (4 * threads) + 1));
   const int bands = (H + band_h - 1) / band_h;
@@ -945,14 +1001,22 @@ const char* to_string(Composite c) {
       return "mip";
     case Composite::Minip:
       return "minip";
+    case Composite::Iso:
+      return "iso";
   }
   return "?";
 }
 
 Composite parse_composite(const std::string& name) {
-  for (Composite c : {Composite::Over, Composite::Mip, Composite::Minip})
+  for (Composite c : {Composite::Over, Composite::Mip, Composite::Minip, Composite::Iso})
     if (name == to_string(c)) return c;
-  throw std::invalid_argument("unknown compositing mode '" + name + "' (valid: over, mip, minip)");
+  throw std::invalid_argument("unknown compositing mode '" + name +
+                              "' (valid: over, mip, minip, iso)");
+}
+
+uint32_t iso_depth(const FrameGeometry& g, int supersample, int m) {
+  const int nk = g.dims[g.axis];
+  return static_cast<uint32_t>(g.k_increasing ? m + supersample : nk * supersample - 1 - m);
 }
 
 bool render_simd_available() {
@@ -964,18 +1028,21 @@ bool render_simd_available() {
 }
 
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
-                            const ShadingParams& shading, const ShearWarpOptions& opt) {
+                            const ShadingParams& shading, const ShearWarpOptions& opt,
+                            std::vector<uint32_t>* depth) {
   ImageRgbaF img;
   img.width = g.sbp_width;
   img.height = g.sbp_height;
-  img.px = render_impl<FloatMode>(cv, g, box, shading, opt);
+  img.px = render_impl<FloatMode>(cv, g, box, shading, opt, depth);
   return img;
 }
 
 ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
-                      const ShadingParams& shading, const ShearWarpOptions& opt) {
-  if (opt.mode == RenderMode::Float) return to_rgba8(render_sbp_float(cv, g, box, shading, opt));
-  const auto acc = render_impl<FixedMode>(cv, g, box, shading, opt);
+                      const ShadingParams& shading, const ShearWarpOptions& opt,
+                      std::vector<uint32_t>* depth) {
+  if (opt.mode == RenderMode::Float)
+    return to_rgba8(render_sbp_float(cv, g, box, shading, opt, depth));
+  const auto acc = render_impl<FixedMode>(cv, g, box, shading, opt, depth);
   ImageRgba8 img(g.sbp_width, g.sbp_height);
   static_assert(sizeof(acc[0]) == 8);
   const uint16_t* a16 = &acc[0][0];

@@ -32,6 +32,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "classified_volume.h"
 #include "image.h"
@@ -61,11 +62,37 @@ enum class RenderMode { Float, Fixed };
 // to 8 bits is monotone, so it commutes with max and min. Early ray termination does not
 // apply to Mip and Minip (every sample counts); empty-space skipping is exact for both
 // (skipped samples are transparent: max's identity, and excluded from the minimum).
-enum class Composite { Over, Mip, Minip };
+//   Iso: the isosurface of the classified opacity. Front to back, the first sample whose
+//     alpha (the classified opacity per unit length, 0..1, without opacity correction; so
+//     a threshold on the transfer function's value of the scalar, times the gradient
+//     modulation if the table has it) reaches iso_threshold (> 0) is the ray's hit: the
+//     pixel is that sample's shaded colour (its premultiplied colour over its alpha,
+//     capped at 1), opaque, and its depth (iso_depth) is the sample plane's position along
+//     the ray, the same number in every node's render. A ray without a hit is transparent
+//     (0) with depth kIsoFar. The hit ends the ray (the ray's pixel is closed, as for
+//     early termination, whatever early_termination says: no later sample changes it, so
+//     this is exact), and empty-space skipping is exact (skipped samples have alpha 0,
+//     below any threshold above 0). The boards z-composite the nodes' planes
+//     (golden::BlendOp::kDepth): the sample of the first hit belongs to exactly one node,
+//     whose own first hit it is (its earlier samples are the ray's earlier samples), and
+//     the other nodes' hits lie behind it, so N nodes equal 1 node bit for bit; two nodes
+//     never hit at the same depth (one sample plane, one owner), so the tie rule only
+//     meets rays without a hit, whose colour is 0 in every node.
+enum class Composite { Over, Mip, Minip, Iso };
 
 const char* to_string(Composite c);
-// "over", "mip", "minip"; throws std::invalid_argument naming the valid ones otherwise.
+// "over", "mip", "minip", "iso"; throws std::invalid_argument naming the valid ones
+// otherwise.
 Composite parse_composite(const std::string& name);
+
+// Iso: the depth of a ray without a hit (far), as golden's kDepthFar (24 bits).
+constexpr uint32_t kIsoFar = 0xFFFFFF;
+// Iso: the depth of a hit at sample plane m (object coordinate m / supersample along the
+// principal axis, m in [-supersample, nk * supersample) over the volume and its zero
+// border, nk = g.dims[g.axis]): its index in front-to-back order, 0 the first plane of the
+// frame's rays. Smaller is nearer; it is the slice's index front to back times the
+// supersample count plus the plane between slices, and the same in every node.
+uint32_t iso_depth(const FrameGeometry& g, int supersample, int m);
 
 // What a render did, for tests that show a switch changes the work (skipping, early
 // termination, supersampling). A render adds its counts to these.
@@ -78,6 +105,7 @@ struct ShearWarpOptions {
   RenderMode mode = RenderMode::Float;
   Composite composite = Composite::Over;
   double minip_threshold = 0.02;    // Minip: the least alpha (0..1) of a sample that counts
+  double iso_threshold = 0.1;       // Iso: the least sample alpha (0..1], above 0, of a hit
   double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables; Over only
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
@@ -98,12 +126,15 @@ bool render_simd_available();
 
 // Base plane of the box's samples in common SBP coordinates (g.sbp_width x g.sbp_height),
 // transparent where the box has no samples (Minip: the identity, (1, 1, 1, 1)). Float mode
-// only.
+// only. Iso: if depth is given, it receives each pixel's depth (row-major, the base plane's
+// size; kIsoFar where the box has no hit); other modes leave it as it is.
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
-                            const ShadingParams& shading, const ShearWarpOptions& opt);
+                            const ShadingParams& shading, const ShearWarpOptions& opt,
+                            std::vector<uint32_t>* depth = nullptr);
 
 // The same in the options' mode, as 8-bit premultiplied pixels.
 ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
-                      const ShadingParams& shading, const ShearWarpOptions& opt);
+                      const ShadingParams& shading, const ShearWarpOptions& opt,
+                      std::vector<uint32_t>* depth = nullptr);
 
 }  // namespace sepia
