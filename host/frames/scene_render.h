@@ -73,10 +73,11 @@ struct RenderSettings {
   // Iso: the least sample alpha, in (0, 1], that is the ray's hit. What is thresholded is
   // the resampled classified opacity per unit length (the transfer function's opacity of
   // the scalar, times its gradient modulation), without opacity correction: the classified
-  // volume keeps no scalar. 0.1: on brainsmall.den (opacity ramps to 1 at density 24/255)
-  // the head's skin; on the phantom (shell 0.05, ball 0.08 to 0.35) the inner ball, inside
-  // the faint shell.
-  double iso_threshold = 0.1;
+  // volume keeps no scalar. 0.06: on brainsmall.den (opacity ramps to 1 at density 24/255,
+  // at least 0.05 where not 0) the head's skin; on the phantom the ball inside the faint
+  // shell (its opacity ramps 0.03 to 0.08 between scalars 0.35 and 0.45; the shell's is a
+  // plateau of 0.05, which a threshold at it would split on rounding).
+  double iso_threshold = 0.06;
   double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables; over only
   int supersample = 1;              // sample planes per slice (trilinear when > 1)
   bool shading = true;              // Phong with one directional light, else unlit

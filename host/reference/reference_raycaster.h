@@ -38,7 +38,7 @@ struct ReferenceOptions {
   int threads = 0;
   Composite composite = Composite::Over;
   double minip_threshold = 0.02;  // Minip: the least sample alpha that counts
-  double iso_threshold = 0.1;     // Iso: the least sample alpha of a hit, > 0
+  double iso_threshold = 0.06;    // Iso: the least sample alpha of a hit, > 0
   int supersample = 1;            // Mip, Minip, Iso: sample planes per slice
 };
 

@@ -105,7 +105,7 @@ struct ShearWarpOptions {
   RenderMode mode = RenderMode::Float;
   Composite composite = Composite::Over;
   double minip_threshold = 0.02;    // Minip: the least alpha (0..1) of a sample that counts
-  double iso_threshold = 0.1;       // Iso: the least sample alpha (0..1], above 0, of a hit
+  double iso_threshold = 0.06;      // Iso: the least sample alpha (0..1], above 0, of a hit
   double early_termination = 0.95;  // ray opacity that ends a ray; >= 1 disables; Over only
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
