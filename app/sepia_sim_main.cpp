@@ -107,7 +107,11 @@ int main(int argc, char** argv) {
       const auto b0 = std::chrono::steady_clock::now();
       for (int f = 0; f < opt.frames; ++f) {
         const sepia::ClusterFramePtr cf = frames.frame(f);
-        if (cf->scene.channel_bits == 8) {
+        if (cf->scene.depth) {
+          std::vector<uint32_t> z;
+          sepia::ImageWide sbp = sepia::golden_board_pipeline_wide(cf->scene, cf->plan, &z);
+          display.frame_done_depth(*cf, std::move(sbp), std::move(z), sc_core::SC_ZERO_TIME);
+        } else if (cf->scene.channel_bits == 8) {
           display.frame_done(*cf, sepia::golden_board_pipeline(cf->scene, cf->plan),
                              sc_core::SC_ZERO_TIME);
         } else {

@@ -85,6 +85,30 @@ void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const 
   show(cf, to_rgba8(sbp));
 }
 
+void FrameDisplay::frame_done_depth(const ClusterFrame& cf, ImageWide sbp,
+                                    std::vector<uint32_t> depth, const sc_core::sc_time&) {
+  const WallTimer timer{d_.wall_seconds};  // the display's time, however it returns
+  const int f = cf.scene.frame;
+  const auto g0 = std::chrono::steady_clock::now();
+  std::vector<uint32_t> golden_z;
+  const ImageWide golden = golden_compose_sbp_wide(cf.scene, cf.plan, &golden_z);
+  d_.golden_wall_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+  const bool same = sbp.bits == golden.bits && sbp.px == golden.px && depth == golden_z;
+  d_.bitexact = d_.bitexact && same;
+  if (!same) {
+    // The first pixel whose colour or depth differs.
+    size_t p = 0;
+    while (p < golden.px.size() && p < sbp.px.size() && p < depth.size() &&
+           sbp.px[p] == golden.px[p] && depth[p] == golden_z[p])
+      ++p;
+    std::cerr << "sepia-sim: frame " << f << " differs from the golden z-composite, first at SBP "
+              << "pixel (" << p % golden.width << ", " << p / golden.width << ")\n";
+  }
+  locator_.forget(f);
+  show(cf, to_rgba8(sbp));
+}
+
 void FrameDisplay::show(const ClusterFrame& cf, const ImageRgba8& sbp) {
   namespace fs = std::filesystem;
   const int f = cf.scene.frame;

@@ -42,6 +42,10 @@ class FrameDisplay final : public FrameSink {
   // reference) as its 8-bit rounding.
   void frame_done_wide(const ClusterFrame& cf, ImageWide sbp,
                        const sc_core::sc_time& done) override;
+  // --blend depth: colour and depth checked against golden's z-composite, then shown as
+  // any 8-bit frame.
+  void frame_done_depth(const ClusterFrame& cf, ImageWide sbp, std::vector<uint32_t> depth,
+                        const sc_core::sc_time& done) override;
   // A frame the watchdog ended: checked against golden with its missing tiles transparent,
   // as the display shows it (the tiles that did arrive must be exact); the report marks it
   // lost.

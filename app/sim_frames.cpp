@@ -1,5 +1,6 @@
 #include "sim_frames.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -7,6 +8,65 @@
 #include "layer_scene.h"
 
 namespace sepia {
+
+namespace {
+
+// A node's iso plane as its base plane: cropped to the box of its rays that hit (the rest is
+// colour 0 at kDepthFar, what pads its tiles: the depth compare's identity), colour and
+// depth alike.
+NodeBasePlane iso_base_plane(const IsoPlane& p, uint64_t samples) {
+  int x_lo = p.rgba.width, y_lo = p.rgba.height, x_hi = -1, y_hi = -1;
+  for (int y = 0; y < p.rgba.height; ++y) {
+    for (int x = 0; x < p.rgba.width; ++x) {
+      if (p.depth[static_cast<size_t>(y) * p.rgba.width + x] == golden::kDepthFar) continue;
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+      y_lo = std::min(y_lo, y);
+      y_hi = std::max(y_hi, y);
+    }
+  }
+  NodeBasePlane bp;
+  bp.samples = samples;
+  if (x_hi < 0) return bp;  // no hit: nothing to send
+  bp.x0 = x_lo;
+  bp.y0 = y_lo;
+  bp.img = ImageRgba8(x_hi - x_lo + 1, y_hi - y_lo + 1, 0);
+  bp.depth.resize(bp.img.px.size());
+  for (int y = 0; y < bp.img.height; ++y) {
+    for (int x = 0; x < bp.img.width; ++x) {
+      const size_t i = static_cast<size_t>(y_lo + y) * p.rgba.width + x_lo + x;
+      bp.img.at(x, y) = p.rgba.px[i];
+      bp.depth[static_cast<size_t>(y) * bp.img.width + x] = p.depth[i];
+    }
+  }
+  return bp;
+}
+
+// --blend depth's frame: every node's isosurface with its depths, a depth frame.
+VolumeFrame render_iso_frame(const PreparedScene& prepared, const Partition& p,
+                             const ViewParams& view, int frame, const RenderSettings& rs,
+                             int tile_size) {
+  VolumeFrame vf;
+  vf.view = view;
+  vf.composite = Composite::Iso;
+  vf.geometry = factorize(prepared, view, rs);
+  vf.scene.frame = frame;
+  vf.scene.grid = TileGrid{vf.geometry.sbp_width, vf.geometry.sbp_height, tile_size};
+  vf.scene.channel_bits = 8;
+  vf.scene.depth = true;
+  const std::vector<IsoPlane> planes = render_node_isos(prepared, vf.geometry, p, rs);
+  for (size_t n = 0; n < p.boxes.size(); ++n) {
+    // The VolumePro resamples every voxel of its subvolume once per frame.
+    const glm::ivec3 size = p.boxes[n].hi - p.boxes[n].lo;
+    vf.scene.nodes.push_back(iso_base_plane(
+        planes[n],
+        static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample)));
+  }
+  vf.scene.order = visibility_order(p, vf.geometry);
+  return vf;
+}
+
+}  // namespace
 
 RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   if (!renders_volume(opt)) {
@@ -23,6 +83,8 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   rs_.channel_bits = opt.channel_bits;
   if (opt.blend_op == golden::BlendOp::kMax) rs_.composite = Composite::Mip;
   if (opt.blend_op == golden::BlendOp::kMin) rs_.composite = Composite::Minip;
+  if (opt.blend_op == golden::BlendOp::kDepth) rs_.composite = Composite::Iso;
+  rs_.iso_threshold = opt.iso_threshold;
   // The volume is classified once, with --tf's table or the volume's own.
   const bool builtin = opt.volume_path.empty();
   name_ = builtin ? opt.scene : opt.volume_path;
@@ -70,8 +132,11 @@ ClusterFramePtr RunScene::make_frame(int f) const {
   if (!prepared_) {
     scene = layer_frame_scene(opt_.nodes, opt_.width, opt_.height, opt_.tile_size, f);
   } else {
-    VolumeFrame vf =
-        render_volume_frame(*prepared_, partition_, orbit_view(orbit_, f), f, rs_, opt_.tile_size);
+    VolumeFrame vf = rs_.composite == Composite::Iso
+                         ? render_iso_frame(*prepared_, partition_, orbit_view(orbit_, f), f, rs_,
+                                            opt_.tile_size)
+                         : render_volume_frame(*prepared_, partition_, orbit_view(orbit_, f), f,
+                                               rs_, opt_.tile_size);
     scene = std::move(vf.scene);
     view = std::make_shared<const VolumeView>(VolumeView{vf.view, vf.geometry});
   }
@@ -93,15 +158,22 @@ void widen_to_full_sbp(FrameScene& s) {
     // Filled with the BP's empty pixel (min's identity for MINIP), as its tiles are padded.
     ImageRgba8 full(s.grid.width, s.grid.height, to_rgba8(bp.empty, s.channel_bits));
     std::vector<uint64_t> wide(bp.wide.empty() ? 0 : full.px.size(), bp.empty);
+    // A depth frame's: no surface off the BP; on it its depths (0 if it has none, as
+    // bp_tile_depth has them).
+    std::vector<uint32_t> depth(s.depth ? full.px.size() : 0, golden::kDepthFar);
     for (int y = 0; y < bp.img.height; ++y) {
       for (int x = 0; x < bp.img.width; ++x) {
         full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
         if (!wide.empty())
           wide[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] = bp_pixel(bp, x, y);
+        if (!depth.empty())
+          depth[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] =
+              bp.depth.empty() ? 0u : bp.depth[static_cast<size_t>(y) * bp.img.width + x];
       }
     }
     bp.img = std::move(full);
     bp.wide = std::move(wide);
+    bp.depth = std::move(depth);
     bp.x0 = bp.y0 = 0;
   }
 }

@@ -118,8 +118,11 @@ bool sends_full_sbp(const SimOptions& opts) {
   // MINIP on a volume pads each node's tiles with min's identity (white, opaque;
   // NodeBasePlane::empty), so the touched tiles alone give the whole composition.
   const bool volume = renders_volume(opts);
-  const bool pads_with_identity =
-      transparent_is_identity(opts.blend_op) || (volume && opts.blend_op == golden::BlendOp::kMin);
+  // Depth on a volume pads with colour 0 at kDepthFar (no surface): the depth compare's
+  // identity, so that too sends only the touched tiles.
+  const bool pads_with_identity = transparent_is_identity(opts.blend_op) ||
+                                  (volume && (opts.blend_op == golden::BlendOp::kMin ||
+                                              opts.blend_op == golden::BlendOp::kDepth));
   return opts.full_sbp || !pads_with_identity;
 }
 
@@ -163,6 +166,11 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--early-termination", opts.early_termination,
                  "Ray opacity that ends a ray (early ray termination); 1 turns it off")
       ->check(finite_in(0.5, 1.0));
+  app.add_option("--iso-threshold", opts.iso_threshold,
+                 "--blend depth: the least sample opacity (classified, per unit length) that is "
+                 "a ray's isosurface hit, in (0, 1]; 0.06 finds the skin of brainsmall.den and "
+                 "the phantom's ball")
+      ->check(finite_in(0.001, 1.0));
   std::string shading = opts.shading ? "on" : "off", skip = opts.skip ? "on" : "off";
   app.add_option("--shading", shading, "Phong shading with one directional light, or unlit")
       ->check(CLI::IsMember({"on", "off"}));
@@ -209,8 +217,12 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
                  "identity is not a transparent pixel (clear, src, dst, in, out, atop and their "
                  "reverses, min) send every SBP tile, as --full-sbp. Volumes: over, mip or minip "
                  "(minip pads each node's tiles with min's identity, white opaque, so it sends "
-                 "only the touched tiles; pixels no sample reaches end transparent); "
-                 "depth needs depth words, which packets do not carry")
+                 "only the touched tiles; pixels no sample reaches end transparent), or depth: "
+                 "each node renders its brick's isosurface (the first sample of opacity >= "
+                 "--iso-threshold on each ray, with a 24-bit depth), packets carry a depth word "
+                 "after each pixel, and the boards z-composite (the nearer wins, on a tie the "
+                 "front stream); 8-bit channels, and volumes only (the layers scene has no "
+                 "depth)")
       ->check(CLI::IsMember(blend_names));
   app.add_option("--channel-bits", opts.channel_bits_arg,
                  "The boards' channel width: 8, 12 or 16 bits (the renderer's base planes are "
@@ -333,20 +345,30 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
     if (name == opts.blend) opts.blend_op = op;
   }
   std::string err = parse_image_size(image, opts.width, opts.height);
-  if (err.empty() && opts.blend_op == golden::BlendOp::kDepth) {
-    err = "--blend depth: depth compare needs a depth word per pixel, and packets carry none";
-  }
-  // A volume is rendered front to back with over, or as a maximum (--blend mip) or minimum
-  // (--blend minip) intensity projection: the renderer's per-channel max or min,
-  // composited with the boards' max or min.
+  // A volume is rendered front to back with over, as a maximum (--blend mip) or minimum
+  // (--blend minip) intensity projection (the renderer's per-channel max or min, composited
+  // with the boards' max or min), or as isosurfaces with a depth a pixel (--blend depth,
+  // z-composited with the boards' depth compare).
   const bool volume = renders_volume(opts);
-  if (err.empty() && volume && opts.blend_op != golden::BlendOp::kOver &&
-      opts.blend_op != golden::BlendOp::kMax && opts.blend_op != golden::BlendOp::kMin) {
-    err = "--blend " + opts.blend +
-          ": a volume is rendered front to back with over, or with mip or minip; other "
-          "operators need --scene layers";
+  const bool depth = opts.blend_op == golden::BlendOp::kDepth;
+  if (err.empty() && depth && !volume) {
+    err =
+        "--blend depth: the layers scene has no depth (its discs are flat); depth compare "
+        "z-composites isosurfaces of a volume";
   }
-  if (opts.channel_bits_arg == "auto") {
+  if (err.empty() && volume && opts.blend_op != golden::BlendOp::kOver &&
+      opts.blend_op != golden::BlendOp::kMax && opts.blend_op != golden::BlendOp::kMin && !depth) {
+    err = "--blend " + opts.blend +
+          ": a volume is rendered front to back with over, with mip or minip, or as "
+          "isosurfaces with depth; other operators need --scene layers";
+  }
+  if (depth && opts.channel_bits_arg == "auto") {
+    // The depth compare picks whole pixels and rounds nothing: any pipeline depth is exact.
+    opts.channel_bits = 8;
+    opts.channel_bits_reason =
+        "depth compare selects whole pixels and rounds nothing, so 8 bits are exact at any "
+        "pipeline depth";
+  } else if (opts.channel_bits_arg == "auto") {
     const ChannelBitsChoice c = auto_channel_bits(opts.nodes);
     opts.channel_bits = c.bits;
     opts.channel_bits_reason = c.reason;
@@ -355,7 +377,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   }
   if (err.empty() && opts.channel_bits != 8) {
     const std::string w = "--channel-bits " + std::to_string(opts.channel_bits);
-    if (!volume) {
+    if (depth) {
+      err = w + ": --blend depth's isosurface planes are rendered at 8 bits; use 8";
+    } else if (!volume) {
       err = w + ": the layers scene is 8-bit (pixman's reference); use a volume";
     } else if (opts.render_mode != RenderMode::Float) {
       err = w +
@@ -409,13 +433,17 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   }
   const bool any_rtl = opts.fidelity == Fidelity::Rtl || opts.fidelity == Fidelity::Auto ||
                        !opts.rtl_boards.empty() || !opts.trace_path.empty();
-  // the rtl board's receive slot holds a whole tile
+  // the rtl board's receive slot holds a whole tile (a depth frame's: two words a pixel)
+  const int per_pixel = depth ? 2 : 1;
   int max_tile = 1;
-  while ((max_tile + 1) * (max_tile + 1) <= static_cast<int>(BoardDriver::kSlotWords)) ++max_tile;
+  while (per_pixel * (max_tile + 1) * (max_tile + 1) <= static_cast<int>(BoardDriver::kSlotWords))
+    ++max_tile;
   if (err.empty() && any_rtl && opts.tile_size > max_tile) {
-    err = "--tile " + std::to_string(opts.tile_size) + ": rtl boards take tiles of at most " +
-          std::to_string(max_tile) + "x" + std::to_string(max_tile) +
-          " (their receive slot holds " + std::to_string(BoardDriver::kSlotWords) + " pixels)";
+    err = "--tile " + std::to_string(opts.tile_size) + ": rtl boards take " +
+          (depth ? "depth " : "") + "tiles of at most " + std::to_string(max_tile) + "x" +
+          std::to_string(max_tile) + " (their receive slot holds " +
+          std::to_string(BoardDriver::kSlotWords) +
+          (depth ? " words, two a pixel with depth)" : " pixels)");
   }
   for (const auto* specs : {&fail_specs, &stall_specs}) {
     for (const std::string& spec : *specs) {

@@ -29,6 +29,9 @@ struct SimOptions {
   RenderMode render_mode = RenderMode::Float;
   // The software VolumePro's settings (host/frames/scene_render.h RenderSettings).
   double early_termination = 0.99;  // ray opacity that ends a ray; 1 turns it off
+  // --blend depth: the least sample alpha that is a ray's isosurface hit (RenderSettings::
+  // iso_threshold: the classified opacity per unit length, before opacity correction).
+  double iso_threshold = 0.06;
   bool shading = true;
   int supersample = 1;    // sample planes per slice
   bool skip = true;       // empty-space skipping
@@ -88,7 +91,8 @@ const std::vector<std::pair<std::string, golden::BlendOp>>& blend_modes();
 // pixel the tiles are padded with (a tile only one stream has passes the board unchanged,
 // which is then not the tile blended with the padding; golden_sbp.h
 // transparent_is_identity). The padding is transparent, but min's identity for minip on a
-// volume (NodeBasePlane::empty), which thus sends only the touched tiles.
+// volume (NodeBasePlane::empty), which thus sends only the touched tiles; so does depth on
+// a volume, whose padding (colour 0 at golden::kDepthFar) is the depth compare's identity.
 bool sends_full_sbp(const SimOptions& opts);
 // Whether the run renders a volume (a file or a built-in one), not the 'layers' scene.
 inline bool renders_volume(const SimOptions& opts) {

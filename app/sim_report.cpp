@@ -75,6 +75,9 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["full_sbp"] = sends_full_sbp(opt);  // --full-sbp, or forced by --blend
   report["blend"] = opt.blend;
   report["blend_op"] = golden::blend_op_name(opt.blend_op);
+  // --blend depth: the boards z-composite isosurfaces, two words a pixel (colour, depth).
+  report["depth_frames"] = opt.blend_op == golden::BlendOp::kDepth && scene.is_volume();
+  if (opt.blend_op == golden::BlendOp::kDepth) report["iso_threshold"] = opt.iso_threshold;
   report["channel_bits"] = opt.channel_bits;
   if (!opt.channel_bits_reason.empty()) report["channel_bits_reason"] = opt.channel_bits_reason;
   report["trace_paths"] = trace_paths;

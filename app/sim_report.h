@@ -27,8 +27,7 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
                            const nlohmann::json& speed, const RunTimes& times);
 
 // Writes the report and prints the summary; returns the report's path.
-std::string write_report(const SimOptions& opt, const RunScene& scene,
-                         const nlohmann::json& report, const ClusterResult& r,
-                         const DisplayResult& d, const RunTimes& times);
+std::string write_report(const SimOptions& opt, const RunScene& scene, const nlohmann::json& report,
+                         const ClusterResult& r, const DisplayResult& d, const RunTimes& times);
 
 }  // namespace sepia
