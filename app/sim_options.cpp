@@ -359,7 +359,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   if (err.empty() && volume && opts.blend_op != golden::BlendOp::kOver &&
       opts.blend_op != golden::BlendOp::kMax && opts.blend_op != golden::BlendOp::kMin && !depth) {
     err = "--blend " + opts.blend +
-          ": a volume is rendered front to back with over, with mip or minip, or as "
+          ": a volume is rendered front to back with over, or with mip or minip, or as "
           "isosurfaces with depth; other operators need --scene layers";
   }
   if (depth && opts.channel_bits_arg == "auto") {

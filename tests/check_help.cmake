@@ -8,7 +8,7 @@ foreach(flag --out --scene --volume --volume-size --tf --partition --yaw --pitch
              --full-sbp --blend --rtl-boards --topology --frame-hz --quantum --threads --quiet
              --trace --trace-frames --trace-boards --trace-on-mismatch --timeline
              --early-termination --shading --supersample --skip --channel-bits --seed --link-ber
-             --drop --max-retries --fail --stall --watchdog --help)
+             --drop --max-retries --fail --stall --watchdog --iso-threshold --help)
   # An option entry: a line that starts with the flag (after CLI11's two-space indent and
   # an optional short name, as in "  -h,--help"), the whole flag, not a prefix of a longer
   # one (--trace of --trace-frames) nor a mention in another flag's description.

@@ -30,7 +30,12 @@ sepia_bad_flag(bad_partition "--partition" --partition cubes)
 sepia_bad_flag(bad_scene "--scene" --scene teapot)
 sepia_bad_flag(rtl_board_out_of_range "--rtl-boards" --nodes 2 --rtl-boards 5)
 sepia_bad_flag(bad_blend "--blend" --scene layers --blend multiply)
-sepia_bad_flag(blend_depth "--blend depth: depth compare needs a depth word" --scene layers --blend depth)
+sepia_bad_flag(blend_depth "--blend depth: the layers scene has no depth" --scene layers --blend depth)
+sepia_bad_flag(blend_depth_wide "--channel-bits 12: --blend depth's isosurface planes are rendered at 8 bits" --blend depth --channel-bits 12)
+# --blend depth: isosurfaces z-composited on the boards, 7 bricks = 1 node bit for bit
+add_test(NAME cli.depth_bricks_equal_one_node_model
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/depth_model -DFIDELITY=model
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_depth_bricks.cmake)
 sepia_bad_flag(blend_on_volume "--blend atop: a volume is rendered front to back with over, or with mip" --blend atop)
 sepia_bad_flag(bad_link_ber "--link-ber" --link-ber 0.5)
 sepia_bad_flag(bad_drop "--drop" --drop -1)
