@@ -12,4 +12,5 @@ sepia_net_tx.v
 sepia_crc32.v
 sepia_tile_align.v
 sepia_blend_core.v
+sepia_depth_split.v
 sepia_stream_check.v

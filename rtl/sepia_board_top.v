@@ -5,20 +5,30 @@
 //   network rx (AXI-Stream, credits) -> sepia_net_rx (CRC/header checks, Slots-tile
 //   buffer) -> sepia_tile_align (pairs with the local tiles from host DMA) ->
 //   sepia_blend_core (the frame's operator; pass-through tiles as op src) ->
+//   sepia_depth_split (a depth pixel back to two words) ->
 //   sepia_net_tx (packets with CRC to the next hop, credits) -> network tx (AXI-Stream)
 //   sepia_csr: per-frame configuration and status counters on a register bus.
 //
-// Depth words are not carried by the network packets yet: the core's depth inputs are
-// tied equal, so the depth operator (16) keeps src.
+// Depth frames (OP = 16, depth compare; rtl/README.md): every pixel is two words, on the
+// link (packet payloads), on the DMA stream (loc_data_i) and in the packets sent: its
+// colour word, then its depth word (24-bit depth in bits [23:0], every other bit zero;
+// smaller is nearer). TILE_WORDS and the packets' length count words, 2 x pixels, so a
+// 16x16 tile with depth is 512 words: SlotWords. The aligner pairs the words of a blended
+// tile into one pixel with its depths for the core (DepthWidth 25: bit 24 marks such a
+// pixel, so that sepia_depth_split knows to send its depth word after it); tiles passed
+// through alone go word by word, their depth words unchanged. Other frames are cycle for
+// cycle as without depth.
 // Latency: a tile's first pixel leaves Width + 3 cycles after the cycle both of its heads
 // are present (one of decision, then the blend core's Width + 2; the 3 header words go
-// out meanwhile, from 2 cycles after), given a credit and an idle transmitter.
-// Throughput: one pixel a clock within a tile; a packet costs its payload + 4 link words
-// plus one cycle of decision. Reset (rst_ni low, synchronous, at least 2 cycles) empties
-// every buffer and clears the CSRs; no frame is active until CTRL.start.
+// out meanwhile, from 2 cycles after), given a credit and an idle transmitter; a depth
+// frame's blended tile Width + 4 (its colour words wait a cycle for its depth words).
+// Throughput: one link word a clock within a tile, so one pixel a clock, one pixel every
+// two clocks in a depth frame; a packet costs its payload + 4 link words plus one cycle
+// of decision. Reset (rst_ni low, synchronous, at least 2 cycles) empties every buffer
+// and clears the CSRs; no frame is active until CTRL.start.
 module sepia_board_top #(
   parameter integer Width     = 8,    // channel width in bits: 8, 12 or 16
-  parameter integer SlotWords = 256,  // the rx buffer's tile size limit, a power of 2
+  parameter integer SlotWords = 512,  // the rx buffer's tile size limit in words, a power of 2
   parameter integer Slots     = 2,    // rx buffer tiles = credits a sender holds
   // The blend core's operators (sepia_blend_core's OpMask): a board verilated with fewer
   // is cycle-exact on those it keeps and faster to simulate. Pass-through tiles use src.
@@ -52,6 +62,7 @@ module sepia_board_top #(
   output wire               frame_done_o
 );
   localparam integer PixW = 4 * Width;
+  localparam integer ZW   = 25;  // the core's depth: {a depth pixel, the 24-bit depth}
 
   wire        start, net_end, cfg_local_front;
   wire [`SEPIA_OP_W-1:0] cfg_op;
@@ -70,15 +81,19 @@ module sepia_board_top #(
   wire            bl_valid, bl_ready;
   wire [`SEPIA_OP_W-1:0] bl_op;
   wire [PixW-1:0] bl_src, bl_dst;
+  wire            bl_pair;
+  wire [23:0]     bl_src_z, bl_dst_z;
   wire            desc_valid, desc_ready;
   wire [`SEPIA_FRAME_W-1:0] desc_frame;
   wire [`SEPIA_TILE_W-1:0] desc_tile, desc_len;
   wire [`SEPIA_NODE_W-1:0] desc_dst;
   wire ev_blend, ev_pass_net, ev_pass_local, ev_stale, ev_net_bad, ev_local_bad;
 
-  wire            px_valid, px_ready;
+  wire            co_valid, co_ready;  // the core's output
+  wire [PixW-1:0] co_data;
+  wire [ZW-1:0]   co_depth;
+  wire            px_valid, px_ready;  // to the transmitter: words
   wire [PixW-1:0] px_data;
-  wire            bl_depth;
   wire            ev_sent, ev_tx_stall, ev_credit_wait;
 
   sepia_csr u_csr (
@@ -173,6 +188,9 @@ module sepia_board_top #(
     .bl_op_o           (bl_op),
     .bl_src_o          (bl_src),
     .bl_dst_o          (bl_dst),
+    .bl_pair_o         (bl_pair),
+    .bl_src_z_o        (bl_src_z),
+    .bl_dst_z_o        (bl_dst_z),
     .desc_valid_o      (desc_valid),
     .desc_ready_i      (desc_ready),
     .desc_frame_o      (desc_frame),
@@ -191,7 +209,7 @@ module sepia_board_top #(
 
   sepia_blend_core #(
     .Width      (Width),
-    .DepthWidth (1),
+    .DepthWidth (ZW),
     .OpMask     (OpMask)
   ) u_blend (
     .clk_i          (clk_i),
@@ -200,13 +218,28 @@ module sepia_board_top #(
     .in_ready_o     (bl_ready),
     .in_op_i        (bl_op),
     .in_src_i       (bl_src),
-    .in_src_depth_i (1'b0),
+    .in_src_depth_i ({bl_pair, bl_src_z}),
     .in_dst_i       (bl_dst),
-    .in_dst_depth_i (1'b0),
-    .out_valid_o    (px_valid),
-    .out_ready_i    (px_ready),
-    .out_data_o     (px_data),
-    .out_depth_o    (bl_depth)
+    .in_dst_depth_i ({bl_pair, bl_dst_z}),
+    .out_valid_o    (co_valid),
+    .out_ready_i    (co_ready),
+    .out_data_o     (co_data),
+    .out_depth_o    (co_depth)
+  );
+
+  // Out depth = min of the two: bit 24 stays set for a depth pixel (both had it), and is
+  // clear for every other (neither had it).
+  sepia_depth_split #(.Width(Width)) u_split (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .in_valid_i  (co_valid),
+    .in_ready_o  (co_ready),
+    .in_data_i   (co_data),
+    .in_pair_i   (co_depth[24]),
+    .in_depth_i  (co_depth[23:0]),
+    .out_valid_o (px_valid),
+    .out_ready_i (px_ready),
+    .out_data_o  (px_data)
   );
 
   sepia_net_tx #(
@@ -235,8 +268,5 @@ module sepia_board_top #(
     .ev_stall_o       (ev_tx_stall),
     .ev_credit_wait_o (ev_credit_wait)
   );
-
-  // The depth output is unused until packets carry depth words.
-  wire unused = bl_depth;
 endmodule
 `default_nettype wire

@@ -26,9 +26,18 @@
 // the tile starts, and the tile keeps the operator and order it started with, so the host
 // may configure the next frame once frame_done_o is up while this one drains.
 // frame_done_o: both streams finished and the last tile wholly issued to the core.
+// Depth frames (operator 16, depth compare): each pixel is two words on both streams, its
+// colour word then its depth word (depth in bits [23:0], every other bit zero), and
+// cfg_tile_words_i counts words, so it must be even. A blended tile pairs them: the
+// colour words are held a clock, then the pixel goes to the core with both depths and
+// bl_pair_o high (the core's output pixel is then split back into two words, the board
+// top's sepia_depth_split). A tile passed through alone goes word by word (op src, depth
+// words unchanged), as in any frame.
 // Latency: a tile's first pixel goes out the cycle after both heads are seen (a cycle of
-// decision between tiles). Throughput: one pixel a clock within a tile. Reset (rst_ni low,
-// synchronous) leaves no frame active; start_i begins a frame and clears its state.
+// decision between tiles; a depth frame's blended tile one cycle later, after its colour
+// words). Throughput: one pixel a clock within a tile (one word a clock: in a depth
+// frame's blended tile, one pixel every two clocks). Reset (rst_ni low, synchronous)
+// leaves no frame active; start_i begins a frame and clears its state.
 module sepia_tile_align #(
   parameter integer Width = 8  // channel width in bits: 8, 12 or 16
 ) (
@@ -63,6 +72,9 @@ module sepia_tile_align #(
   output reg  [`SEPIA_OP_W-1:0] bl_op_o,
   output reg  [4*Width-1:0] bl_src_o,
   output reg  [4*Width-1:0] bl_dst_o,
+  output reg                bl_pair_o,   // a depth pixel: src/dst with depths (op 16)
+  output reg  [23:0]        bl_src_z_o,  // their depths; 0 unless bl_pair_o
+  output reg  [23:0]        bl_dst_z_o,
   // one descriptor a tile sent on (sepia_net_tx)
   output reg                desc_valid_o,
   input  wire               desc_ready_i,
@@ -83,7 +95,7 @@ module sepia_tile_align #(
   localparam integer PixW = 4 * Width;
   localparam [2:0] SIdle = 3'd0, SBlend = 3'd1, SPassNet = 3'd2, SPassLoc = 3'd3,
                    SDropNet = 3'd4, SDropLoc = 3'd5;
-  localparam [`SEPIA_OP_W-1:0] OpSrc = `SEPIA_OP_SRC;
+  localparam [`SEPIA_OP_W-1:0] OpSrc = `SEPIA_OP_SRC, OpDepth = `SEPIA_OP_DEPTH;
 
   // Parameter checks: a bad value stops verilator and yosys at elaboration (rtl/README.md).
   if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width
@@ -103,6 +115,11 @@ module sepia_tile_align #(
   reg  [15:0] word_q, word_d;
   reg  [4:0]  op_q;     // the operator and order of the tile being streamed,
   reg         front_q;  // latched at its start
+  // A depth frame's blended tile: the pixel's colour words, held while its depth words come.
+  reg  [4*Width-1:0] col_src_q, col_dst_q;
+  wire        pair = op_q == OpDepth;
+  wire [4*Width-1:0] front_data = front_q ? loc_data_i : net_data_i;
+  wire [4*Width-1:0] back_data  = front_q ? net_data_i : loc_data_i;
 
   // After net_end_i the network is finished once its buffer is empty.
   wire        net_count_done = net_cnt_q == cfg_net_tiles_i;
@@ -135,6 +152,9 @@ module sepia_tile_align #(
     bl_op_o         = OpSrc;
     bl_src_o        = net_data_i;
     bl_dst_o        = {PixW{1'b0}};
+    bl_pair_o       = 1'b0;
+    bl_src_z_o      = 24'd0;
+    bl_dst_z_o      = 24'd0;
     desc_valid_o    = 1'b0;
     desc_tile_o     = net_tile_i;
     ev_blend_o      = 1'b0;
@@ -173,15 +193,32 @@ module sepia_tile_align #(
         end
       end
       SBlend: begin
-        bl_valid_o  = net_valid_i && loc_valid_i;
-        net_ready_o = bl_ready_i && loc_valid_i;
-        loc_ready_o = bl_ready_i && net_valid_i;
-        bl_op_o     = op_q;
-        bl_src_o    = front_q ? loc_data_i : net_data_i;
-        bl_dst_o    = front_q ? net_data_i : loc_data_i;
-        if (bl_valid_o && bl_ready_i) begin
-          word_d = word_q + 16'd1;
-          if (loc_end) state_d = SIdle;
+        bl_op_o = op_q;
+        bl_src_o = front_data;
+        bl_dst_o = back_data;
+        if (pair && !word_q[0]) begin
+          // a depth pixel's colour words: taken into col_*_q, nothing to the core yet
+          net_ready_o = loc_valid_i;
+          loc_ready_o = net_valid_i;
+          if (net_valid_i && loc_valid_i) begin
+            word_d = word_q + 16'd1;
+            if (loc_end) state_d = SIdle;
+          end
+        end else begin
+          bl_valid_o  = net_valid_i && loc_valid_i;
+          net_ready_o = bl_ready_i && loc_valid_i;
+          loc_ready_o = bl_ready_i && net_valid_i;
+          if (pair) begin  // its depth words: the whole pixel goes to the core
+            bl_pair_o  = 1'b1;
+            bl_src_o   = col_src_q;
+            bl_dst_o   = col_dst_q;
+            bl_src_z_o = front_data[23:0];
+            bl_dst_z_o = back_data[23:0];
+          end
+          if (bl_valid_o && bl_ready_i) begin
+            word_d = word_q + 16'd1;
+            if (loc_end) state_d = SIdle;
+          end
         end
       end
       SPassNet: begin
@@ -233,6 +270,10 @@ module sepia_tile_align #(
 
   always @(posedge clk_i) begin
     word_q <= word_d;
+    if (state_q == SBlend && pair && !word_q[0]) begin
+      col_src_q <= front_data;
+      col_dst_q <= back_data;
+    end
     if (ev_blend_o) begin
       op_q    <= cfg_op_i;
       front_q <= cfg_local_front_i;
@@ -262,7 +303,7 @@ module sepia_tile_align #(
   `SEPIA_ASSERT_STREAM(u_check_loc, clk_i, rst_ni, loc_valid_i, loc_ready_o,
                        ({loc_data_i, loc_tile_i}))
   `SEPIA_ASSERT_STREAM(u_check_bl, clk_i, rst_ni, bl_valid_o, bl_ready_i,
-                       ({bl_op_o, bl_src_o, bl_dst_o}))
+                       ({bl_op_o, bl_src_o, bl_dst_o, bl_pair_o, bl_src_z_o, bl_dst_z_o}))
   `SEPIA_ASSERT_STREAM(u_check_desc, clk_i, rst_ni, desc_valid_o, desc_ready_i,
                        ({desc_frame_o, desc_tile_o, desc_len_o, desc_dst_o}))
 endmodule

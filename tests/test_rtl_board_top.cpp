@@ -1,6 +1,7 @@
 // The Verilated board (rtl/sepia_board_top.v: net rx, tile alignment, blend core, net tx,
 // CSRs) through drivers/board_driver.h, against the golden board (golden/golden_board.h)
-// and the golden link (golden/sepia_packet.h, CRC by zlib), bit for bit.
+// and the golden link (golden/sepia_packet.h, CRC by zlib), bit for bit. Depth frames
+// (op depth: each pixel two words, colour then depth) against tests/depth_frame_golden.h.
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "board_driver.h"
+#include "depth_frame_golden.h"
 #include "golden_board.h"
 #include "rx_verdict.h"
 #include "sepia_packet.h"
@@ -40,10 +42,21 @@ struct Scenario {
   std::vector<BoardTile> net, local;
 };
 
-// Each tile id present on the network with probability p_net, locally with p_local.
+uint64_t word_mask(unsigned width) { return width >= 16 ? ~0ull : (1ull << (4 * width)) - 1; }
+
+// A depth word: half the time one of a few values, so that the two sides' depths often
+// tie, and the ends of the range (0, and 0xFFFFFF: no surface).
+uint64_t depth_word(std::mt19937_64& rng) {
+  static constexpr uint32_t kFew[] = {0, 1, 2, 0x800000, 0xFFFFFE, 0xFFFFFF};
+  return rng() % 2 ? kFew[rng() % 6] : rng() & test::kDepthMask;
+}
+
+// Each tile id present on the network with probability p_net, locally with p_local. In a
+// depth frame (op depth) tile_words counts words, two a pixel: colour then depth, a far
+// pixel's colour 0.
 Scenario make_scenario(std::mt19937_64& rng, uint32_t frame, BlendOp op, bool local_front,
                        uint16_t tile_ids, uint16_t tile_words, double p_net = 0.7,
-                       double p_local = 0.7) {
+                       double p_local = 0.7, unsigned width = 8) {
   Scenario s;
   s.cfg.op = op;
   s.cfg.local_front = local_front;
@@ -55,7 +68,11 @@ Scenario make_scenario(std::mt19937_64& rng, uint32_t frame, BlendOp op, bool lo
   std::uniform_real_distribution<double> u(0, 1);
   auto tile = [&](uint16_t id) {
     BoardTile t{frame, id, std::vector<uint64_t>(tile_words)};
-    for (auto& p : t.px) p = rng() & 0xffffffffu;
+    for (auto& p : t.px) p = rng() & word_mask(width);
+    for (size_t k = 0; op == BlendOp::kDepth && k + 1 < t.px.size(); k += 2) {
+      t.px[k + 1] = depth_word(rng);
+      if (t.px[k + 1] == test::kDepthMask) t.px[k] = 0;
+    }
     return t;
   };
   for (uint16_t id = 0; id < tile_ids; ++id) {
@@ -80,7 +97,8 @@ struct Run {
   std::vector<BoardTile> out;
   BoardStatus st;
   uint64_t cycles = 0;
-  size_t bad_packets = 0;  // tx packets that fail packet::parse or carry a wrong header
+  size_t bad_packets = 0;         // tx packets that fail packet::parse or carry a wrong header
+  std::vector<uint64_t> done_at;  // run_wide: each packet's last word, cycles from the start
 };
 
 // Feeds the frame (network packets as given, so they may be corrupted), clocks until the
@@ -132,7 +150,8 @@ Run run_scenario(BoardDriver& b, const Scenario& s) {
 void check_against_golden(const Scenario& s, const std::vector<BoardTile>& good_net, const Run& r) {
   BoardFrameConfig g = s.cfg;
   g.net_tiles = static_cast<uint16_t>(good_net.size());
-  const auto want = golden::board_frame(g, good_net, s.local, 8);
+  const auto want = g.op == BlendOp::kDepth ? test::depth_board_frame(g, good_net, s.local, 8)
+                                            : golden::board_frame(g, good_net, s.local, 8);
   CHECK(want.done);
   CHECK(!want.out.empty());
   CHECK(r.bad_packets == 0);
@@ -606,5 +625,250 @@ TEST_CASE("board: frame ids across 2^31 and across the 32-bit wrap", "[rtl][boar
       check_against_golden(s, s.net, r);
       for (const auto& t : r.out) CHECK(t.frame == s.cfg.frame);
     }
+  }
+}
+
+// ---- depth frames (op depth): every pixel two words, its colour word then its depth
+// word (depth in [23:0]), on the link, on the DMA stream and in the packets sent ----
+namespace {
+
+// run_scenario at the board's width (link and DMA words of 4 x width bits), stall-free
+// unless the board has stalls set; packets parsed at that width.
+Run run_wide(BoardDriver& b, const Scenario& s) {
+  Run r;
+  const unsigned w = b.width();
+  b.set_tx_auto_credit(true);
+  const uint64_t c0 = b.cycles();
+  b.configure_frame(s.cfg);
+  for (const auto& t : s.net) {
+    packet::Header h{kUpstream, s.cfg.node, t.frame, t.tile, static_cast<uint16_t>(t.px.size())};
+    b.push_rx_packet(packet::build(h, t.px, w));
+  }
+  for (const auto& t : s.local) b.push_local_tile(t.tile, t.px);
+  for (int guard = 0; guard < 100000; ++guard) {
+    b.run(2048);
+    TxPacket p;
+    while (b.pop_tx_packet(&p)) {
+      const packet::Parsed q = packet::parse(p.words, w);
+      if (q.error != packet::Error::kNone || q.header.source != s.cfg.node ||
+          q.header.destination != s.cfg.next_hop || q.header.frame != s.cfg.frame ||
+          q.header.length != s.cfg.tile_words) {
+        ++r.bad_packets;
+        continue;
+      }
+      r.out.push_back({q.header.frame, q.header.tile, q.payload});
+      r.done_at.push_back(p.cycle - c0);
+    }
+    if (b.quiescent() && b.tx_packets() == 0) break;
+  }
+  r.st = b.status();
+  r.cycles = b.cycles() - c0;
+  return r;
+}
+
+// Every word of every tile sent (colour and depth) against the golden depth frame, and
+// this frame's counters (the board's are cumulative: `before` is the status before it).
+void check_depth_frame(const Scenario& s, const Run& r, const BoardStatus& before, unsigned width) {
+  const auto want = s.cfg.op == BlendOp::kDepth
+                        ? test::depth_board_frame(s.cfg, s.net, s.local, width)
+                        : golden::board_frame(s.cfg, s.net, s.local, width);
+  REQUIRE(want.done);
+  CHECK(r.bad_packets == 0);
+  REQUIRE(r.out.size() == want.out.size());
+  size_t bad_words = 0, words = 0;
+  for (size_t i = 0; i < r.out.size(); ++i) {
+    CHECK(r.out[i].tile == want.out[i].tile);
+    REQUIRE(r.out[i].px.size() == want.out[i].px.size());
+    for (size_t k = 0; k < r.out[i].px.size(); ++k, ++words)
+      bad_words += r.out[i].px[k] != want.out[i].px[k];
+  }
+  CHECK(words == want.out.size() * s.cfg.tile_words);
+  CHECK(bad_words == 0);
+  CHECK(r.st.blended - before.blended == want.counts.blended);
+  CHECK(r.st.pass_net - before.pass_net == want.counts.pass_net);
+  CHECK(r.st.pass_local - before.pass_local == want.counts.pass_local);
+  CHECK(r.st.frames_done - before.frames_done == 1);
+  CHECK(r.st.overflows == 0);
+  CHECK(r.st.header_errors == 0);
+}
+
+}  // namespace
+
+// Random 16x16 tiles with depth (512 words: the receive slot's size), blended, passed on
+// from the network alone and from the host alone, local in front and behind.
+TEST_CASE("board: depth frames of 16x16 tiles equal the golden depth compare, word by word",
+          "[rtl][board][depth]") {
+  BoardDriver b;
+  std::mt19937_64 rng(31);
+  for (int f = 0; f < 6; ++f) {
+    const bool front = f % 2 == 1;
+    INFO("frame " << f << ", local front " << front);
+    const Scenario s = make_scenario(rng, 300 + f, BlendOp::kDepth, front, 12, 512);
+    const BoardStatus before = b.status();
+    const Run r = run_wide(b, s);
+    check_depth_frame(s, r, before, 8);
+    CHECK(r.st.blended - before.blended > 0);
+  }
+  CHECK(b.handshake_violations() == 0);
+}
+
+// Stall-free, every tile blended: the link carries one word a clock (one pixel every two),
+// so a depth frame's packets leave as those of an over frame of as many words do (512:
+// 256 pixels with depth, or 512 without), each one cycle later: a blended tile's first
+// pixel reaches the core a cycle later (its colour words wait for its depth words), and
+// from then on the transmitter, one word a clock, sets the pace for both.
+TEST_CASE("board: a stall-free depth frame runs at one link word a clock", "[rtl][board][depth]") {
+  std::mt19937_64 rng(32);
+  const uint64_t n = 16, words = 512 + 4;
+  Run r[2];
+  for (const bool depth : {false, true}) {
+    BoardDriver b;
+    const Scenario s =
+        make_scenario(rng, 40, depth ? BlendOp::kDepth : BlendOp::kOver, true, n, 512, 1.0, 1.0);
+    r[depth] = run_wide(b, s);
+    check_depth_frame(s, r[depth], BoardStatus{}, 8);
+    CHECK(r[depth].st.tx_stall_cycles == 0);
+    REQUIRE(r[depth].done_at.size() == n);
+  }
+  for (size_t k = 0; k < n; ++k) CHECK(r[1].done_at[k] == r[0].done_at[k] + 1);
+  // packet k completes (k + 1) x (words + 1) cycles after the first starts: link-bound
+  for (size_t k = 1; k < n; ++k) CHECK(r[1].done_at[k] - r[1].done_at[k - 1] == words + 1);
+  WARN("16 tiles x 512 words (16x16 with depth), stall-free: last packet done at cycle "
+       << r[1].done_at.back() << " (over, 512 pixels: " << r[0].done_at.back() << ")");
+  const uint64_t done = words + 9 + n * words + (n - 1);
+  CHECK(r[1].cycles == 7 + (done + 63) / 64 * 64);
+}
+
+// The corner cases, each pixel's winner written out: equal depths (src wins: the local
+// pixel when local is in front, else the network's), depth 0 against anything, 0xFFFFFF
+// (far, colour 0) on one side and on both, and tiles present on one side only (passed on
+// with their depth words unchanged).
+TEST_CASE("board: depth frame corner cases: ties, depth 0, far, one-sided tiles",
+          "[rtl][board][depth]") {
+  struct Px {
+    uint32_t net_rgba, net_z, loc_rgba, loc_z;
+  };
+  constexpr uint32_t kFar = test::kDepthMask;
+  const Px px[] = {
+      {0x11223344, 100, 0x55667788, 100},        // tie
+      {0x11223344, 0, 0x55667788, 0},            // tie at 0
+      {0x00000000, kFar, 0x00000000, kFar},      // both far
+      {0x00000000, kFar, 0xa0b0c0d0, 7},         // network far
+      {0x01020304, 0xFFFFFE, 0x00000000, kFar},  // local far, network just nearer
+      {0xdeadbeef, 0, 0x0badf00d, 1},            // network at 0
+      {0xdeadbeef, 1, 0x0badf00d, 0},            // local at 0
+      {0xffffffff, 0x800000, 0x80808080, 0x7fffff},
+  };
+  const size_t n = sizeof px / sizeof px[0];
+  for (const bool front : {false, true}) {
+    INFO("local front " << front);
+    Scenario s;
+    s.cfg.op = BlendOp::kDepth;
+    s.cfg.local_front = front;
+    s.cfg.node = 3;
+    s.cfg.next_hop = 9;
+    s.cfg.frame = 60 + front;
+    s.cfg.tile_words = static_cast<uint16_t>(2 * n);
+    s.cfg.tile_ids = 4;
+    BoardTile net0{s.cfg.frame, 0, {}}, loc0{s.cfg.frame, 0, {}};
+    std::vector<uint64_t> want0;
+    for (const Px& p : px) {
+      net0.px.insert(net0.px.end(), {p.net_rgba, p.net_z});
+      loc0.px.insert(loc0.px.end(), {p.loc_rgba, p.loc_z});
+      // src = the pixel in front; it wins when not farther
+      const uint32_t src_rgba = front ? p.loc_rgba : p.net_rgba, src_z = front ? p.loc_z : p.net_z;
+      const uint32_t dst_rgba = front ? p.net_rgba : p.loc_rgba, dst_z = front ? p.net_z : p.loc_z;
+      if (src_z <= dst_z)
+        want0.insert(want0.end(), {src_rgba, src_z});
+      else
+        want0.insert(want0.end(), {dst_rgba, dst_z});
+    }
+    // tile 1 only on the network, tile 3 only local: their words go on as they came
+    BoardTile net1{s.cfg.frame, 1, net0.px}, loc3{s.cfg.frame, 3, loc0.px};
+    s.net = {net0, net1};
+    s.local = {loc0, loc3};
+    s.cfg.net_tiles = 2;
+    s.cfg.local_tiles = 2;
+    BoardDriver b;
+    const Run r = run_wide(b, s);
+    REQUIRE(r.out.size() == 3);
+    CHECK(r.out[0].tile == 0);
+    CHECK(r.out[0].px == want0);
+    CHECK(r.out[1].tile == 1);
+    CHECK(r.out[1].px == net1.px);
+    CHECK(r.out[2].tile == 3);
+    CHECK(r.out[2].px == loc3.px);
+    check_depth_frame(s, r, BoardStatus{}, 8);
+    CHECK(r.st.blended == 1);
+    CHECK(r.st.pass_net == 1);
+    CHECK(r.st.pass_local == 1);
+  }
+}
+
+// Depth frames between frames of other operators on one board, at each width the board
+// top is built at, under random stalls: a depth frame leaves no trace in the next frame,
+// and the next frame none in it.
+TEST_CASE("board: depth and other frames back to back, at 8, 12 and 16 bits, with stalls",
+          "[rtl][board][depth]") {
+  const BlendOp ops[] = {BlendOp::kOver,  BlendOp::kDepth, BlendOp::kXor,   BlendOp::kDepth,
+                         BlendOp::kDepth, BlendOp::kMax,   BlendOp::kDepth, BlendOp::kSrc};
+  for (const unsigned width : {8u, 12u, 16u}) {
+    for (const bool stalls : {false, true}) {
+      BoardDriver b(false, BoardBuild::kFull, width);
+      if (stalls) b.set_stalls(BoardStalls{25, 25, 25, width});
+      std::mt19937_64 rng(40 + width);
+      uint32_t frame = 700;
+      for (size_t f = 0; f < sizeof ops / sizeof ops[0]; ++f) {
+        INFO("width " << width << ", stalls " << stalls << ", frame " << f << ": "
+                      << golden::blend_op_name(ops[f]));
+        const uint16_t words = ops[f] == BlendOp::kDepth ? 128 : 64;
+        const Scenario s =
+            make_scenario(rng, frame++, ops[f], (f / 2) % 2 == 1, 10, words, 0.7, 0.7, width);
+        const BoardStatus before = b.status();
+        const Run r = run_wide(b, s);
+        check_depth_frame(s, r, before, width);
+      }
+      CHECK(b.handshake_violations() == 0);
+    }
+  }
+}
+
+// A depth frame configured while an over frame drains, and an over frame while a depth
+// frame drains: each tile keeps the operator (and word format) it started with.
+TEST_CASE("board: a depth frame configured while another frame drains, and the reverse",
+          "[rtl][board][depth]") {
+  for (const bool depth_first : {false, true}) {
+    INFO("depth first " << depth_first);
+    std::mt19937_64 rng(50 + depth_first);
+    const BlendOp op_a = depth_first ? BlendOp::kDepth : BlendOp::kOver;
+    const BlendOp op_c = depth_first ? BlendOp::kOver : BlendOp::kDepth;
+    const Scenario a = make_scenario(rng, 500, op_a, false, 8, 128, 1.0, 1.0);
+    const Scenario c = make_scenario(rng, 501, op_c, true, 8, 128, 1.0, 1.0);
+    BoardDriver b;
+    b.set_tx_auto_credit(true);
+    b.configure_frame(a.cfg);
+    for (const auto& t : a.net) b.push_rx_packet(packet_of(a.cfg, t));
+    for (const auto& t : a.local) b.push_local_tile(t.tile, to32(t.px));
+    for (int i = 0; i < 100000 && !(b.read_csr(csr::kStatus) & 2); ++i) b.run(1);
+    REQUIRE(b.status().frame_done);
+    CHECK(b.read_csr(csr::kTilesOut) < a.net.size());  // the last tile is still on its way
+    b.configure_frame(c.cfg);
+    for (const auto& t : c.net) b.push_rx_packet(packet_of(c.cfg, t));
+    for (const auto& t : c.local) b.push_local_tile(t.tile, to32(t.px));
+    b.run(200000);
+    std::vector<BoardTile> out_a, out_c;
+    TxPacket p;
+    while (b.pop_tx_packet(&p)) {
+      const auto q = packet::parse(p.words, 8);
+      REQUIRE(q.error == packet::Error::kNone);
+      (q.header.frame == a.cfg.frame ? out_a : out_c)
+          .push_back({q.header.frame, q.header.tile, q.payload});
+    }
+    auto want = [](const Scenario& s) {
+      return s.cfg.op == BlendOp::kDepth ? test::depth_board_frame(s.cfg, s.net, s.local, 8).out
+                                         : golden::board_frame(s.cfg, s.net, s.local, 8).out;
+    };
+    CHECK(out_a == want(a));
+    CHECK(out_c == want(c));
   }
 }

@@ -6,7 +6,9 @@
 // the blend and descriptor outputs. The descriptors name the golden tiles in order, the
 // pixel pairs blended with the operator sent alongside are the golden pixels, the event
 // pulses count what the golden model counts, frame_done_o rises, and the outputs keep the
-// handshake rules.
+// handshake rules. Depth frames (op depth) carry each pixel as two words, colour then
+// depth: their blended pixels come out paired with both depths (bl_pair_o) and are checked
+// against tests/depth_frame_golden.h.
 #include <catch2/catch.hpp>
 #include <deque>
 #include <random>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "Vsepia_tile_align8.h"
+#include "depth_frame_golden.h"
 #include "golden_blend.h"
 #include "golden_board.h"
 #include "stall_rng.h"
@@ -32,9 +35,22 @@ struct Frame {
   std::vector<BoardTile> net, local;
 };
 
-BoardTile make_tile(std::mt19937_64& rng, uint32_t frame, uint16_t id, unsigned words) {
+// A depth word: often one of a few values, so that the two streams' depths tie, and the
+// ends of the range (0, and 0xFFFFFF: no surface).
+uint64_t depth_word(std::mt19937_64& rng) {
+  static constexpr uint32_t kFew[] = {0, 1, 2, 0x800000, 0xFFFFFE, 0xFFFFFF};
+  return rng() % 2 ? kFew[rng() % 6] : rng() & test::kDepthMask;
+}
+
+// A depth frame's tile: colour, depth, colour, depth...; a far pixel's colour is 0.
+BoardTile make_tile(std::mt19937_64& rng, uint32_t frame, uint16_t id, unsigned words,
+                    bool depth = false) {
   BoardTile t{frame, id, std::vector<uint64_t>(words)};
   for (auto& p : t.px) p = rng() & 0xffffffffu;
+  for (size_t k = 0; depth && k + 1 < words; k += 2) {
+    t.px[k + 1] = depth_word(rng);
+    if (t.px[k + 1] == test::kDepthMask) t.px[k] = 0;
+  }
   return t;
 }
 
@@ -48,11 +64,13 @@ Frame make_frame(std::mt19937_64& rng, uint32_t frame) {
   f.cfg.next_hop = static_cast<uint8_t>(rng());
   f.cfg.frame = frame;
   f.cfg.tile_words = static_cast<uint16_t>(1 + rng() % 12);
+  const bool z = f.cfg.op == BlendOp::kDepth;  // two words a pixel
+  if (z) f.cfg.tile_words = static_cast<uint16_t>(2 * (1 + f.cfg.tile_words % 6));
   f.cfg.tile_ids = static_cast<uint16_t>(4 + rng() % 12);
   const unsigned w = f.cfg.tile_words;
   for (uint16_t id = 0; id < f.cfg.tile_ids; ++id) {
-    if (rng() % 100 < 60) f.net.push_back(make_tile(rng, frame, id, w));
-    if (rng() % 100 < 60) f.local.push_back(make_tile(rng, frame, id, w));
+    if (rng() % 100 < 60) f.net.push_back(make_tile(rng, frame, id, w, z));
+    if (rng() % 100 < 60) f.local.push_back(make_tile(rng, frame, id, w, z));
   }
   f.cfg.net_tiles = static_cast<uint16_t>(f.net.size());
   f.cfg.local_tiles = static_cast<uint16_t>(f.local.size());
@@ -92,7 +110,8 @@ struct Aligner {
   Vsepia_tile_align8 m{&ctx};
   StallRng rng;
   stream::Source net_src, loc_src;
-  stream::Sink<std::tuple<uint8_t, uint32_t, uint32_t>> bl;              // op, src, dst
+  // op, src, dst, pair, src depth, dst depth
+  stream::Sink<std::tuple<uint8_t, uint32_t, uint32_t, bool, uint32_t, uint32_t>> bl;
   stream::Sink<std::tuple<uint32_t, uint16_t, uint16_t, uint8_t>> desc;  // frame, tile, len, dst
   uint64_t cycles = 0;
 
@@ -169,15 +188,28 @@ Result run_frame(Aligner& a, const Frame& f, size_t want_tiles) {
                     m.desc_dst_o != f.cfg.next_hop;
       r.out.push_back(BoardTile{m.desc_frame_o, m.desc_tile_o, {}});
     }
-    if (a.bl.take(m.bl_valid_o, {m.bl_op_o, m.bl_src_o, m.bl_dst_o})) {
-      // pixels belong to the oldest tile still short of its words
-      const uint64_t px =
-          golden::blend(static_cast<BlendOp>(m.bl_op_o), m.bl_src_o, m.bl_dst_o, kWidth);
-      if (px_in_tile < r.out.size()) {
-        r.out[px_in_tile].px.push_back(px);
-        if (r.out[px_in_tile].px.size() == words) ++px_in_tile;
+    if (a.bl.take(m.bl_valid_o,
+                  {m.bl_op_o, m.bl_src_o, m.bl_dst_o, m.bl_pair_o, m.bl_src_z_o, m.bl_dst_z_o})) {
+      // pixels belong to the oldest tile still short of its words; a depth pixel (paired)
+      // is two words, as the board sends it: colour, then depth
+      std::vector<uint64_t> px;
+      if (m.bl_pair_o) {
+        const golden::DepthPixel o =
+            golden::blend_depth(static_cast<BlendOp>(m.bl_op_o), {m.bl_src_o, m.bl_src_z_o},
+                                {m.bl_dst_o, m.bl_dst_z_o}, kWidth);
+        px = {o.rgba, o.depth};
       } else {
-        ++r.bad_desc;  // a pixel with no descriptor before it
+        px = {golden::blend(static_cast<BlendOp>(m.bl_op_o), m.bl_src_o, m.bl_dst_o, kWidth)};
+        // unpaired pixels carry no depth
+        r.bad_desc += m.bl_src_z_o != 0 || m.bl_dst_z_o != 0;
+      }
+      for (const uint64_t w : px) {
+        if (px_in_tile < r.out.size()) {
+          r.out[px_in_tile].px.push_back(w);
+          if (r.out[px_in_tile].px.size() == words) ++px_in_tile;
+        } else {
+          ++r.bad_desc;  // a pixel with no descriptor before it
+        }
       }
     }
     r.counts.blended += m.ev_blend_o;
@@ -214,7 +246,9 @@ void check_frames(const Stalls& s, int frames, uint64_t seed) {
   Aligner a(s);
   for (int k = 0; k < frames; ++k) {
     const Frame f = make_frame(rng, 10 + static_cast<uint32_t>(k));
-    const golden::BoardResult want = golden::board_frame(f.cfg, f.net, f.local, kWidth);
+    const golden::BoardResult want = f.cfg.op == BlendOp::kDepth
+                                         ? test::depth_board_frame(f.cfg, f.net, f.local, kWidth)
+                                         : golden::board_frame(f.cfg, f.net, f.local, kWidth);
     INFO("frame " << k << ": op " << golden::blend_op_name(f.cfg.op) << ", local front "
                   << f.cfg.local_front << ", " << f.net.size() << " network / " << f.local.size()
                   << " local tiles");
