@@ -10,6 +10,14 @@
 namespace sepia {
 namespace {
 
+// The board top takes every frame with the depth operator as a depth frame (two words a
+// pixel, rtl/README.md). A frame with that operator but no depths (FrameConfig::depth
+// false: a scene without depth, whose tiles have no Tile::z) goes to it with every depth 0,
+// its padding's too: every pixel ties and src wins, golden::blend's depth operator on
+// colours alone, word for word (the board's cycles are then a depth frame's, not the
+// model's).
+bool paired(const FrameConfig& cfg) { return cfg.depth || cfg.op == golden::BlendOp::kDepth; }
+
 // The tile's words padded to the full tile the board expects: transparent pixels (at
 // depth kDepthFar in a depth frame, its words then the colour and depth of each pixel in
 // turn); the padding is cut off on the way out.
@@ -17,8 +25,8 @@ std::vector<uint64_t> padded(const Tile& t, const FrameConfig& cfg) {
   const size_t n = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
   std::vector<uint64_t> w(n, 0);
   std::copy(t.px.begin(), t.px.end(), w.begin());
-  if (!cfg.depth) return w;
-  std::vector<uint32_t> z(n, golden::kDepthFar);
+  if (!paired(cfg)) return w;
+  std::vector<uint32_t> z(n, cfg.depth ? golden::kDepthFar : 0u);
   std::copy(t.z.begin(), t.z.end(), z.begin());
   return golden::depth_words(w, z);
 }
@@ -107,7 +115,7 @@ void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConf
 
 void BoardRtl::run_frame(const FrameConfig& cfg) {
   // A full tile's words: its pixels, twice that in a depth frame (TILE_WORDS).
-  const size_t words = (cfg.depth ? 2u : 1u) * static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
+  const size_t words = (paired(cfg) ? 2u : 1u) * static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
   if (words > BoardDriver::kSlotWords) {
     SC_REPORT_ERROR(name(), ("tile of " + std::to_string(words) + " words exceeds the board's " +
                              std::to_string(BoardDriver::kSlotWords) + "-word receive slot")
@@ -119,7 +127,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   golden::BoardFrameConfig bc;
   bc.op = cfg.op;
   bc.local_front = cfg.local_front;
-  bc.depth = cfg.depth;
+  bc.depth = paired(cfg);
   bc.node = static_cast<uint8_t>(id() & 0xff);
   bc.next_hop = static_cast<uint8_t>(cfg.next_hop & 0xff);
   bc.frame = static_cast<uint32_t>(cfg.frame);
@@ -204,12 +212,13 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       t->tile_id = parsed.header.tile;
       const size_t n = static_cast<size_t>((*cfg.tile_pixels)[t->tile_id]);
       t->bits = board_.width();
-      const size_t nw = cfg.depth ? 2 * n : n;  // a depth frame: colour and depth words
+      const size_t nw = paired(cfg) ? 2 * n : n;  // a depth frame: colour and depth words
       set_payload_words(
           *t,
           std::vector<uint64_t>(parsed.payload.begin(),
                                 parsed.payload.begin() + static_cast<std::ptrdiff_t>(nw)),
-          cfg.depth);
+          paired(cfg));
+      if (!cfg.depth) t->z.clear();  // the depths 0 it was given: the frame has none
       sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
       const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;

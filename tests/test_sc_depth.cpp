@@ -9,6 +9,7 @@
 // in its own process).
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "board_regs.h"
@@ -222,7 +223,7 @@ TEST_CASE("depth: golden, boards' golden path, host z-composite and brute force 
         const DepthFrames d = depth_frames(c);
         if (nodes > 1) {
           check_goldens(d, nodes >= 5);  // two random rectangles may not meet
-        } else {  // one node: no ties to decide, the BP as it is
+        } else {                         // one node: no ties to decide, the BP as it is
           int ties = 0;
           DepthImage g;
           g.rgba = golden_compose_sbp_wide(d.scenes[0], d.plans[0], &g.depth);
@@ -402,4 +403,102 @@ TEST_CASE("depth: faults in depth frames: damaged packets resent, every frame go
     CHECK(r.sbps[f].px == to_rgba8(golden[f].rgba).px);
     CHECK(r.depth_sbps[f] == golden[f].depth);
   }
+}
+
+// One SystemC simulation: each case at rtl and at model side by side, each with its own
+// frames. The Verilated board top pairs the words into its core (rtl/README.md); its
+// tiles equal the model's and golden's, colour and depth.
+void rtl_model_golden(const std::vector<DepthCase>& cases) {
+  std::vector<DepthFrames> frames;
+  std::vector<std::vector<DepthImage>> goldens;
+  for (const DepthCase& c : cases) {
+    frames.push_back(depth_frames(c));
+    goldens.push_back(check_goldens(frames.back()));
+  }
+  std::vector<ClusterJob> jobs;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    // rtl at quantum 1, where the model's time is the rtl's (README: busy cycles within 0.1%)
+    ClusterConfig rtl = depth_config(cases[i], true);
+    rtl.board.quantum_cycles = 1;
+    jobs.push_back({&frames[i].scenes, &frames[i].plans, rtl});
+    jobs.push_back({&frames[i].scenes, &frames[i].plans, depth_config(cases[i], false)});
+  }
+  const std::vector<ClusterResult> res = run_clusters_lockstep(jobs, false);
+  REQUIRE(res.size() == jobs.size());
+  for (size_t i = 0; i < cases.size(); ++i) {
+    INFO(cases[i].bits << " bits, " << (cases[i].chain ? "chain" : "switched") << ", "
+                       << cases[i].nodes << " nodes");
+    const ClusterResult& rtl = res[2 * i];
+    const ClusterResult& model = res[2 * i + 1];
+    CHECK(rtl.rtl_board_cycles == rtl.board_cycles);
+    CHECK(rtl.rtl_board_cycles > 0);
+    CHECK(rtl.handshake_violations == 0);
+    check_run(rtl, goldens[i]);
+    check_run(model, goldens[i]);
+    // the model's time is the rtl's, two words a pixel: busy cycles within 0.1%
+    const double b_rtl = static_cast<double>(rtl.board_busy_cycles);
+    const double b_model = static_cast<double>(model.board_busy_cycles);
+    CHECK(std::abs(b_rtl - b_model) <= 0.001 * b_rtl);
+  }
+}
+
+TEST_CASE("depth: rtl = model = golden, 8 bits, switched 7 and chain 5 nodes", "[sc][depth][rtl]") {
+  DepthCase sw;
+  sw.seed = 3;
+  DepthCase ch;
+  ch.chain = true;
+  ch.nodes = 5;
+  ch.frames = 4;
+  ch.seed = 4;
+  rtl_model_golden({sw, ch});
+}
+
+TEST_CASE("depth: rtl = model = golden, 12 and 16 bits, switched 3 and chain 5 nodes",
+          "[sc][depth][rtl]") {
+  std::vector<DepthCase> cases;
+  for (unsigned bits : {12u, 16u}) {
+    DepthCase sw;
+    sw.bits = bits;
+    sw.nodes = 3;
+    sw.seed = 5 + bits;
+    DepthCase ch;
+    ch.bits = bits;
+    ch.chain = true;
+    ch.nodes = 5;
+    ch.seed = 6 + bits;
+    cases.push_back(sw);
+    cases.push_back(ch);
+  }
+  rtl_model_golden(cases);
+}
+
+TEST_CASE("depth: faults at rtl: the board drops every damaged depth packet, frames golden",
+          "[sc][depth][rtl][faults]") {
+  DepthCase c;
+  c.nodes = 5;
+  c.frames = 4;
+  c.seed = 12;
+  const DepthFrames d = depth_frames(c);
+  const std::vector<DepthImage> golden = check_goldens(d);
+  std::vector<ClusterConfig> cfgs = {depth_config(c, true), depth_config(c, false)};
+  for (auto& cfg : cfgs) {
+    cfg.network.faults.link_ber = 2e-5;
+    cfg.network.faults.seed = 8;
+  }
+  const auto res = run_clusters_lockstep(d.scenes, d.plans, cfgs, false);
+  REQUIRE(res.size() == 2);
+  for (const ClusterResult& r : res) {
+    CHECK(r.delivery.crc_errors > 0);
+    CHECK(r.delivery.lost_tiles == 0);
+    REQUIRE(r.depth_sbps.size() == golden.size());
+    for (size_t f = 0; f < golden.size(); ++f) {
+      INFO("frame " << f);
+      CHECK(r.sbps[f].px == to_rgba8(golden[f].rgba).px);
+      CHECK(r.depth_sbps[f] == golden[f].depth);
+    }
+  }
+  // the same faults at both levels; the rtl's receivers dropped each damaged packet
+  CHECK(res[0].delivery.crc_errors == res[1].delivery.crc_errors);
+  CHECK(res[0].rtl_damaged > 0);  // of them, those to a board (the rest went to the display)
+  CHECK(res[0].rtl_rx_errors == res[0].rtl_damaged);
 }
