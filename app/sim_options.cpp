@@ -189,8 +189,10 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   app.add_option("--image", image,
                  "Final image size in pixels, WIDTHxHEIGHT (the SBP itself for 'layers')");
   app.add_option("--tile", opts.tile_size,
-                 "Tile edge in pixels (SBP tiles stream one by one); at most 16 when a board "
-                 "runs at rtl (the board's receive slot holds 256 pixels)")
+                 "Tile edge in pixels (SBP tiles stream one by one); when a board runs at rtl "
+                 "at most the largest square the board's receive slot holds (" +
+                     std::to_string(BoardDriver::kSlotWords) +
+                     " words), half that with --blend depth (two words a pixel)")
       ->check(CLI::Range(1, 1024));
   std::string fidelity = to_string(opts.fidelity);
   app.add_option("--fidelity", fidelity,

@@ -36,6 +36,9 @@ sepia_bad_flag(blend_depth_wide "--channel-bits 12: --blend depth's isosurface p
 add_test(NAME cli.depth_bricks_equal_one_node_model
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/depth_model -DFIDELITY=model
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_depth_bricks.cmake)
+add_test(NAME cli.depth_bricks_equal_one_node_rtl
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/depth_rtl -DFIDELITY=rtl
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_depth_bricks.cmake)
 sepia_bad_flag(blend_on_volume "--blend atop: a volume is rendered front to back with over, or with mip" --blend atop)
 sepia_bad_flag(bad_link_ber "--link-ber" --link-ber 0.5)
 sepia_bad_flag(bad_drop "--drop" --drop -1)
