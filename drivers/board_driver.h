@@ -184,7 +184,9 @@ class BoardDriver {
  public:
   static constexpr unsigned kWidth = 8;  // the default channel width (width())
   static constexpr unsigned kSlots = 2;  // rx buffer tiles = credits
-  static constexpr unsigned kSlotWords = 256;
+  // rx slot size in words (sepia_board_top's SlotWords): a 16x16 tile with depth, two
+  // words a pixel
+  static constexpr unsigned kSlotWords = 512;
 
   explicit BoardDriver(bool traced = false, BoardBuild build = BoardBuild::kFull,
                        unsigned width = kWidth);

@@ -15,7 +15,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 rtl=${SEPIA_RTL_DIR:-$here/rtl}
 fdir=$here/rtl/formal
 
-list="rx_overflow rx_accounting crc_linear crc_burst crc_rx align_unique streams_rx streams_align streams_tx streams_blend"
+list="rx_overflow rx_accounting crc_linear crc_burst crc_rx align_unique streams_rx streams_align streams_tx streams_blend streams_split"
 if [ "${1:-}" = "--list" ]; then
   echo "$list"
   exit 0
@@ -73,6 +73,10 @@ case $prop in
     sepia_assert=1 to_assume=("u_tx.u_check_desc.*" "u_tx.u_check_px.*")
     connects=("tx_state_q u_tx.state_q" "tx_credits_q u_tx.credits_q")
     bmc=10 ind=4 ;;
+  streams_split)
+    harness=formal_streams.v top=formal_streams_split files="sepia_depth_split.v"
+    sepia_assert=1 to_assume=("u_split.u_check_in.*")
+    engine=abc bmc=0 ind=0 ;;
   streams_blend)
     harness=formal_streams.v top=formal_streams_blend files="sepia_blend_core.v"
     sepia_assert=1 to_assume=("u_core.u_check_in.*")

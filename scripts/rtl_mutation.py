@@ -77,13 +77,6 @@ SKIP_FILES = {"sepia_stream_check.v"}
 ZERO = r"\{\s*[\w()+\-*\s]+\{1'b0\}\s*\}|\d*'[bdh]0+|0|Zero"
 ONE = r"\{\s*[\w()+\-*\s]+\{1'b1\}\s*\}|1'b1|MaxVal"
 EQUIVALENT = [
-    # The board's depth path is a stub (packets carry no depth): both inputs tied 0, the
-    # output feeds only the `unused` sink. A wider depth word of zeros, the nearer test
-    # 0 <= 1 (as true as 0 <= 0), and a stuck bit of the unused sink change nothing.
-    ("sepia_board_top.v", ".DepthWidth (1)", "1", "2"),
-    ("sepia_board_top.v", ".in_dst_depth_i (1'b0),", "1'b0", "1'b1"),
-    ("sepia_board_top.v", "wire unused = bl_depth;", "bl_depth", "(bl_depth) | 1'b1"),
-    ("sepia_board_top.v", "wire unused = bl_depth;", "bl_depth", "(bl_depth) & ~1'b1"),
     # The saturate divider's last quotient bit: t == d there means num * 2^W = q * M * sa
     # with q odd (M = 2^W - 1), so 2^W would divide sa < 2^W: never; `>` = `>=`.
     ("sepia_blend_core.v", "div_last = p[Width-1:0] | {{(Width - 1){1'b0}}, t >= d};", ">=", ">"),

@@ -51,7 +51,8 @@ module formal_align (
     .net_data_i(net_data_i), .net_last_i(net_last_i), .net_frame_i(net_frame_i),
     .net_tile_i(net_tile_i), .loc_valid_i(loc_valid_i), .loc_ready_o(loc_ready),
     .loc_data_i(loc_data_i), .loc_tile_i(loc_tile_i), .bl_valid_o(), .bl_ready_i(bl_ready_i),
-    .bl_op_o(), .bl_src_o(), .bl_dst_o(), .desc_valid_o(desc_valid),
+    .bl_op_o(), .bl_src_o(), .bl_dst_o(),
+    .bl_pair_o(), .bl_src_z_o(), .bl_dst_z_o(), .desc_valid_o(desc_valid),
     .desc_ready_i(desc_ready_i), .desc_frame_o(), .desc_tile_o(desc_tile), .desc_len_o(),
     .desc_dst_o(), .frame_active_o(active), .frame_done_o(done), .ev_blend_o(), .ev_pass_net_o(),
     .ev_pass_local_o(), .ev_stale_o(), .ev_net_bad_o(), .ev_local_bad_o());

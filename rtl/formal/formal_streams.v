@@ -44,7 +44,8 @@ module formal_streams_align (
     .net_data_i(net_data_i), .net_last_i(net_last_i), .net_frame_i(net_frame_i),
     .net_tile_i(net_tile_i), .loc_valid_i(loc_valid_i), .loc_ready_o(),
     .loc_data_i(loc_data_i), .loc_tile_i(loc_tile_i), .bl_valid_o(), .bl_ready_i(bl_ready_i),
-    .bl_op_o(), .bl_src_o(), .bl_dst_o(), .desc_valid_o(), .desc_ready_i(desc_ready_i),
+    .bl_op_o(), .bl_src_o(), .bl_dst_o(),
+    .bl_pair_o(), .bl_src_z_o(), .bl_dst_z_o(), .desc_valid_o(), .desc_ready_i(desc_ready_i),
     .desc_frame_o(), .desc_tile_o(), .desc_len_o(), .desc_dst_o(), .frame_active_o(),
     .frame_done_o(), .ev_blend_o(), .ev_pass_net_o(), .ev_pass_local_o(), .ev_stale_o(),
     .ev_net_bad_o(), .ev_local_bad_o());
@@ -121,5 +122,23 @@ module formal_streams_blend (
     .in_op_i(in_op_i), .in_src_i(in_src_i), .in_src_depth_i(in_src_depth_i),
     .in_dst_i(in_dst_i), .in_dst_depth_i(in_dst_depth_i), .out_valid_o(),
     .out_ready_i(out_ready_i), .out_data_o(), .out_depth_o());
+endmodule
+
+// The depth splitter: the core output's check (its input) is assumed; its output's, one
+// word a clock with a paired pixel's depth word after its colour word, is proved.
+module formal_streams_split (
+  input wire        clk_i,
+  input wire        in_valid_i,
+  input wire [31:0] in_data_i,
+  input wire        in_pair_i,
+  input wire [23:0] in_depth_i,
+  input wire        out_ready_i
+);
+  reg f_init = 1'b1;
+  always @(posedge clk_i) f_init <= 1'b0;
+  sepia_depth_split #(.Width(8)) u_split (
+    .clk_i(clk_i), .rst_ni(!f_init), .in_valid_i(in_valid_i), .in_ready_o(),
+    .in_data_i(in_data_i), .in_pair_i(in_pair_i), .in_depth_i(in_depth_i), .out_valid_o(),
+    .out_ready_i(out_ready_i), .out_data_o());
 endmodule
 `default_nettype wire
