@@ -4,7 +4,7 @@
 // golden::BlendOp::kDepth does (compose_isos; Lightning-2's and IceT's Z-buffer mode).
 //
 // Asserted:
-// - Partition: 2 and 3 slabs, 2, 7 and 8 bricks z-composited equal the one-volume plane bit
+// - Partition: 1, 2 and 3 slabs, 2, 7, 8 and 12 bricks z-composited equal the one-volume plane bit
 //   for bit, colour and depth, float and fixed mode, supersampling 1 and 2, at pitch 45 and
 //   several yaws, on the phantom and on brainsmall.den. Reason: the sample of the ray's
 //   first hit belongs to exactly one node and is that node's own first hit, and every
@@ -91,30 +91,33 @@ void check_partitions(const PreparedScene& scene, const ViewParams& view, const 
   REQUIRE(hits(whole) > whole.depth.size() / 20);  // the test sees a surface
   REQUIRE(hits(whole) < whole.depth.size());       // and rays without one
   CHECK(well_formed(whole));
-  for (PartitionKind kind : {PartitionKind::Slabs, PartitionKind::Bricks})
-    for (int n : {1, 2, 3, 7, 8}) {
-      if ((kind == PartitionKind::Slabs) != (n <= 3)) continue;  // slabs 1-3, bricks 2, 7, 8
-      const Partition p = make_partition(scene.volume.dims(), {kind, n});
-      const std::vector<int> order = visibility_order(p, g);
-      const std::vector<IsoPlane> planes = render_node_isos(scene, g, p, rs);
-      REQUIRE(planes.size() == static_cast<size_t>(n));
-      INFO(to_string(kind) << " " << n);
-      const IsoPlane z = compose_isos(planes, order);
-      CHECK(z.rgba.width == whole.rgba.width);
-      CHECK(z.rgba.height == whole.rgba.height);
-      CHECK(z.depth == whole.depth);
-      CHECK(z.rgba.px == whole.rgba.px);
-      CHECK(finite_ties(planes) == 0);
-      // the reverse of the visibility order: the same (no ties between hits)
-      const std::vector<int> reversed(order.rbegin(), order.rend());
-      CHECK(compose_isos(planes, reversed).rgba.px == whole.rgba.px);
-      if (n > 1) {
-        // a node's plane alone is not the answer: composition does work
-        size_t partial = 0;
-        for (const IsoPlane& pl : planes) partial += pl.depth == whole.depth ? 0 : 1;
-        CHECK(partial >= planes.size() - 1);
-      }
+  const PartitionSpec specs[] = {{PartitionKind::Slabs, 1},  {PartitionKind::Slabs, 2},
+                                 {PartitionKind::Slabs, 3},  {PartitionKind::Bricks, 2},
+                                 {PartitionKind::Bricks, 7}, {PartitionKind::Bricks, 8},
+                                 {PartitionKind::Bricks, 12}};
+  for (const PartitionSpec& spec : specs) {
+    const int n = spec.nodes;
+    const Partition p = make_partition(scene.volume.dims(), spec);
+    const std::vector<int> order = visibility_order(p, g);
+    const std::vector<IsoPlane> planes = render_node_isos(scene, g, p, rs);
+    REQUIRE(planes.size() == static_cast<size_t>(n));
+    INFO(to_string(spec.kind) << " " << n);
+    const IsoPlane z = compose_isos(planes, order);
+    CHECK(z.rgba.width == whole.rgba.width);
+    CHECK(z.rgba.height == whole.rgba.height);
+    CHECK(z.depth == whole.depth);
+    CHECK(z.rgba.px == whole.rgba.px);
+    CHECK(finite_ties(planes) == 0);
+    // the reverse of the visibility order: the same (no ties between hits)
+    const std::vector<int> reversed(order.rbegin(), order.rend());
+    CHECK(compose_isos(planes, reversed).rgba.px == whole.rgba.px);
+    if (n > 1) {
+      // a node's plane alone is not the answer: composition does work
+      size_t partial = 0;
+      for (const IsoPlane& pl : planes) partial += pl.depth == whole.depth ? 0 : 1;
+      CHECK(partial >= planes.size() - 1);
     }
+  }
 }
 
 }  // namespace
