@@ -161,6 +161,12 @@ TEST_CASE("iso: any order of composition gives the same plane; the tie rule", "[
     const Partition p = make_partition(scene.volume.dims(), {PartitionKind::Bricks, 7});
     const auto planes = render_node_isos(scene, g, p, rs);
     const IsoPlane first = compose_isos(planes, visibility_order(p, g));
+    // render_node_isos renders iso whatever rs.composite says
+    RenderSettings over = rs;
+    over.composite = Composite::Over;
+    const IsoPlane from_over = compose_isos(render_node_isos(scene, g, p, over), {});
+    CHECK(from_over.depth == first.depth);
+    CHECK(from_over.rgba.px == first.rgba.px);
     std::vector<int> perm(planes.size());
     for (size_t n = 0; n < perm.size(); ++n) perm[n] = static_cast<int>(n);
     for (int t = 0; t < 20; ++t) {
