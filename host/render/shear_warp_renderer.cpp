@@ -326,7 +326,7 @@ struct Span {
   typename Mode::W w;
   decltype(Mode::threshold(0.0)) thr;
   bool ert;
-  decltype(Mode::select(0.0)) sel;  // Minip: the least sample alpha that counts; Iso: a hit's
+  decltype(Mode::select(0.0)) sel;  // the least sample alpha that counts (Minip), or hits (Iso)
   uint32_t* depth = nullptr;        // Iso: the row's depths, indexed by pixel
   uint32_t d = 0;                   // Iso: this sample plane's depth (iso_depth)
 };
