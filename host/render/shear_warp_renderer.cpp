@@ -1039,10 +1039,9 @@ ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, 
 
 ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                       const ShadingParams& shading, const ShearWarpOptions& opt,
-                      std::vector<uint32_t>* depth) {
-  if (opt.mode == RenderMode::Float)
-    return to_rgba8(render_sbp_float(cv, g, box, shading, opt, depth));
-  const auto acc = render_impl<FixedMode>(cv, g, box, shading, opt, depth);
+                      std::vector<uint32_t>* z) {  // z: Iso's depths
+  if (opt.mode == RenderMode::Float) return to_rgba8(render_sbp_float(cv, g, box, shading, opt, z));
+  const auto acc = render_impl<FixedMode>(cv, g, box, shading, opt, z);
   ImageRgba8 img(g.sbp_width, g.sbp_height);
   static_assert(sizeof(acc[0]) == 8);
   const uint16_t* a16 = &acc[0][0];
