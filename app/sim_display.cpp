@@ -96,14 +96,10 @@ void FrameDisplay::frame_done_depth(const ClusterFrame& cf, ImageWide sbp,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
   const bool same = sbp.bits == golden.bits && sbp.px == golden.px && depth == golden_z;
   d_.bitexact = d_.bitexact && same;
-  if (!same) {
-    // The first pixel whose colour or depth differs.
-    size_t p = 0;
-    while (p < golden.px.size() && p < sbp.px.size() && p < depth.size() &&
-           sbp.px[p] == golden.px[p] && depth[p] == golden_z[p])
-      ++p;
-    std::cerr << "sepia-sim: frame " << f << " differs from the golden z-composite, first at SBP "
-              << "pixel (" << p % golden.width << ", " << p / golden.width << ")\n";
+  if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden z-composite\n";
+  if (!same && !d_.first_mismatch) {
+    d_.first_mismatch = locator_.locate(cf, sbp, golden, depth, golden_z);
+    std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
   }
   locator_.forget(f);
   show(cf, to_rgba8(sbp));

@@ -26,7 +26,8 @@ size_t MismatchLocator::held_tiles() const {
 }
 
 Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageWide& sbp,
-                                 const ImageWide& golden) const {
+                                 const ImageWide& golden, const std::vector<uint32_t>& depth,
+                                 const std::vector<uint32_t>& golden_depth) const {
   const std::lock_guard<std::mutex> lock(mu_);
   const TileGrid& g = cf.scene.grid;
   const unsigned bits = golden.bits;
@@ -34,6 +35,7 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageWide& sbp,
   m.frame = cf.scene.frame;
   m.stages = static_cast<int>(cf.stages.size());
   m.bits = bits;
+  m.depth = cf.scene.depth;
   auto at_pixel = [&](int id, size_t i) {
     const int tw = g.tile_width(id);
     m.tile = id;
@@ -49,22 +51,37 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageWide& sbp,
   // The golden stream after each stage, by tile id, as golden_compose_sbp_wide defines it:
   // a tile starts as the first stage's local tile that touches it (a tile one stream has
   // passes as src), and each later stage touching it blends in with plan.op on its side.
-  // A tile the stage does not touch passes through it unchanged.
-  std::map<int, std::vector<uint64_t>> acc;
+  // A tile the stage does not touch passes through it unchanged. In a depth frame each
+  // pixel carries its depth (golden::blend_depth); elsewhere the depths stay empty.
+  struct Stream {
+    std::vector<uint64_t> px;
+    std::vector<uint32_t> z;
+  };
+  std::map<int, Stream> acc;
   for (size_t k = 0; k < cf.stages.size(); ++k) {
     const PipelineStage& s = cf.stages[k];
     const NodeBasePlane& bp = cf.scene.nodes.at(static_cast<size_t>(s.node));
     for (int id : s.local_tiles) {
-      std::vector<uint64_t> local = bp_tile_words(bp, g, id);
+      Stream local{bp_tile_words(bp, g, id),
+                   m.depth ? bp_tile_depth(bp, g, id) : std::vector<uint32_t>{}};
       const auto [it, first] = acc.try_emplace(id);
       if (first) {
         it->second = std::move(local);
         continue;
       }
-      std::vector<uint64_t>& a = it->second;
-      for (size_t i = 0; i < local.size(); ++i) {
-        a[i] = cf.plan.local_front ? golden::blend(cf.plan.op, local[i], a[i], bits)
-                                   : golden::blend(cf.plan.op, a[i], local[i], bits);
+      Stream& a = it->second;
+      for (size_t i = 0; i < local.px.size(); ++i) {
+        if (m.depth) {
+          const golden::DepthPixel l{local.px[i], local.z[i]}, st{a.px[i], a.z[i]};
+          const golden::DepthPixel o = cf.plan.local_front
+                                           ? golden::blend_depth(cf.plan.op, l, st, bits)
+                                           : golden::blend_depth(cf.plan.op, st, l, bits);
+          a.px[i] = o.rgba;
+          a.z[i] = o.depth;
+          continue;
+        }
+        a.px[i] = cf.plan.local_front ? golden::blend(cf.plan.op, local.px[i], a.px[i], bits)
+                                      : golden::blend(cf.plan.op, a.px[i], local.px[i], bits);
       }
     }
     const auto board_it = by_board.find(s.node);
@@ -73,14 +90,20 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageWide& sbp,
       const auto t = board_it->second.find(id);
       if (t == board_it->second.end()) continue;
       const std::vector<uint64_t>& got = t->second->tile->px;
-      for (size_t i = 0; i < want.size(); ++i) {
+      const std::vector<uint32_t>& got_z = t->second->tile->z;
+      for (size_t i = 0; i < want.px.size(); ++i) {
         const uint64_t actual = i < got.size() ? got[i] : 0;
-        if (actual == want[i]) continue;
+        const uint32_t actual_z = i < got_z.size() ? got_z[i] : 0;
+        if (actual == want.px[i] && (!m.depth || actual_z == want.z[i])) continue;
         at_pixel(id, i);
         m.board = s.node;
         m.stage = static_cast<int>(k);
-        m.expected = want[i];
+        m.expected = want.px[i];
         m.actual = actual;
+        if (m.depth) {
+          m.expected_depth = want.z[i];
+          m.actual_depth = actual_z;
+        }
         m.cycle = t->second->left.cycle;
         m.time_ps =
             static_cast<uint64_t>(t->second->left.time / sc_core::sc_time(1, sc_core::SC_PS));
@@ -89,13 +112,20 @@ Mismatch MismatchLocator::locate(const ClusterFrame& cf, const ImageWide& sbp,
     }
   }
   // Every board's output was right (or none was seen): the display's SBP is what differs.
+  auto z_at = [](const std::vector<uint32_t>& z, size_t p) { return p < z.size() ? z[p] : 0u; };
   for (size_t p = 0; p < golden.px.size(); ++p) {
-    if (p < sbp.px.size() && sbp.px[p] == golden.px[p]) continue;
+    if (p < sbp.px.size() && sbp.px[p] == golden.px[p] &&
+        (!m.depth || z_at(depth, p) == z_at(golden_depth, p)))
+      continue;
     const int x = static_cast<int>(p) % g.width, y = static_cast<int>(p) / g.width;
     const int id = (y / g.tile_size) * g.cols() + x / g.tile_size;
     at_pixel(id, static_cast<size_t>((y - g.y0(id)) * g.tile_width(id) + (x - g.x0(id))));
     m.expected = golden.px[p];
     m.actual = p < sbp.px.size() ? sbp.px[p] : 0;
+    if (m.depth) {
+      m.expected_depth = z_at(golden_depth, p);
+      m.actual_depth = z_at(depth, p);
+    }
     break;
   }
   return m;
@@ -111,6 +141,10 @@ nlohmann::json to_json(const std::optional<Mismatch>& m) {
   j["pixel"] = {m->x, m->y};
   j["pixel_index"] = m->pixel_index;
   j["channel_bits"] = m->bits;
+  if (m->depth) {
+    j["expected_depth"] = m->expected_depth;
+    j["actual_depth"] = m->actual_depth;
+  }
   j["expected"] = m->expected;
   j["actual"] = m->actual;
   j["cycle"] = m->board >= 0 ? nlohmann::json(m->cycle) : nlohmann::json(nullptr);
@@ -131,7 +165,11 @@ std::string describe(const Mismatch& m) {
   char where[160];
   std::snprintf(where, sizeof where, "tile %d, pixel (%d, %d) (index %d in the tile)", m.tile, m.x,
                 m.y, m.pixel_index);
-  const std::string values = "expected " + rgba(m.expected) + ", got " + rgba(m.actual);
+  const auto z = [&m](uint32_t d) {
+    return m.depth ? " at depth " + std::to_string(d) : std::string();
+  };
+  const std::string values = "expected " + rgba(m.expected) + z(m.expected_depth) + ", got " +
+                             rgba(m.actual) + z(m.actual_depth);
   if (m.board < 0) {
     return std::string(
                "every board's output matches its stage's golden output; the display's "

@@ -30,13 +30,15 @@ struct Mismatch {
   unsigned bits = 8;      // the frame's channel width
   uint64_t expected = 0;  // premultiplied RGBA at `bits`, packed as golden::pack
   uint64_t actual = 0;
+  bool depth = false;  // a depth frame: the depths below are the pixel's too
+  uint32_t expected_depth = 0, actual_depth = 0;
   uint64_t cycle = 0;  // the board's clock cycle at which the tile left it (tile_tap.h)
   uint64_t time_ps = 0;
 };
 
 // {frame, board, stage, tile, pixel: [x, y], pixel_index, channel_bits, expected, actual,
-// cycle, time_ns, time_ps} or null; board (and stage, cycle, time) null when every board was right and
-// the display's SBP was not.
+// (depth frames: expected_depth, actual_depth), cycle, time_ns, time_ps} or null; board (and stage,
+// cycle, time) null when every board was right and the display's SBP was not.
 nlohmann::json to_json(const std::optional<Mismatch>& m);
 // One line: the board, tile, pixel, both values and the cycle.
 std::string describe(const Mismatch& m);
@@ -45,9 +47,12 @@ class MismatchLocator final : public tile_tap_if {
  public:
   void tile_sent(int board, const TilePtr& tile, const TileLeft& left) override;
   // Frame cf, whose SBP (as the display assembled it) differs from golden: the first
-  // divergence, at the frame's operator (cf.plan.op) and channel width (the SBP's). Call
-  // before forget(frame).
-  Mismatch locate(const ClusterFrame& cf, const ImageWide& sbp, const ImageWide& golden) const;
+  // divergence, at the frame's operator (cf.plan.op) and channel width (the SBP's). In a
+  // depth frame (cf.scene.depth) a pixel is its colour and its depth: `depth` and
+  // `golden_depth` are the SBP's. Call before forget(frame).
+  Mismatch locate(const ClusterFrame& cf, const ImageWide& sbp, const ImageWide& golden,
+                  const std::vector<uint32_t>& depth = {},
+                  const std::vector<uint32_t>& golden_depth = {}) const;
   void forget(int frame);  // the display has checked it
   size_t held_tiles() const;
 
