@@ -60,6 +60,7 @@ struct BoardDriver::Model {
 
   uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;
   uint8_t *tx_tvalid, *tx_tready, *tx_tlast, *tx_credit, *loc_valid, *loc_ready, *frame_done;
+  uint8_t *ans_valid, *ans_nack, *ans_seq;
   uint32_t *csr_wdata, *csr_rdata;
   // A pixel-wide port (4 x the channel width): 32 bits at 8-bit channels, Verilator's
   // 64-bit QData at 12 and 16.
@@ -115,6 +116,9 @@ struct ModelImpl final : BoardDriver::Model {
     loc_data.bind(&v->loc_data_i);
     loc_tile = &v->loc_tile_i;
     frame_done = &v->frame_done_o;
+    ans_valid = &v->net_rx_ans_valid_o;
+    ans_nack = &v->net_rx_ans_nack_o;
+    ans_seq = &v->net_rx_ans_seq_o;
     root = v->rootp;
   }
   ~ModelImpl() override { close_trace(); }  // the trace before the model (v's destructor)
@@ -256,6 +260,7 @@ void BoardDriver::reset() {
   rx_q_.clear();
   loc_q_.clear();
   tx_done_.clear();
+  answers_.clear();
   tx_cur_.clear();
   rx_pos_ = loc_pos_ = 0;
   rx_credits_ = kSlots;
@@ -349,7 +354,10 @@ BoardStatus BoardDriver::status() {
                                               {&s.tx_stall_cycles, csr::kTxStallCycles},
                                               {&s.credit_wait_cycles, csr::kCreditWaitCycles},
                                               {&s.cycles, csr::kCycles},
-                                              {&s.frames_done, csr::kFramesDone}};
+                                              {&s.frames_done, csr::kFramesDone},
+                                              {&s.acks_sent, csr::kAcksSent},
+                                              {&s.nacks_sent, csr::kNacksSent},
+                                              {&s.duplicates, csr::kDuplicates}};
   static_assert(sizeof(f) / sizeof(f[0]) == csr::kCounters, "a counter without a field");
   for (const auto& [field, addr] : f) *field = read_csr(addr);
   return s;
@@ -452,6 +460,8 @@ void BoardDriver::cycle() {
       if (tx_auto_credit_) ++tx_credit_return_;
     }
   }
+  // The receiver's answer (a registered pulse): back to the packet's sender.
+  if (*m.ans_valid) answers_.push_back({*m.ans_nack != 0, *m.ans_seq, cycles_});
   if (rx_offer && !*m.rx_tready) ++rx_violations_;   // the link never waits
   if (rx_offer && rx_uncredited_) ++rx_violations_;  // a word of a packet sent without credit
   rx_src_.fire(true);  // the word goes: the link does not wait for tready

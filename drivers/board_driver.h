@@ -140,8 +140,11 @@ enum : unsigned {
   kCreditWaitCycles = 22,
   kCycles = 23,
   kFramesDone = 24,
+  kAcksSent = 25,
+  kNacksSent = 26,
+  kDuplicates = 27,
 };
-constexpr unsigned kCounters = 17;                                   // kNetIn .. kFramesDone
+constexpr unsigned kCounters = 20;                                   // kNetIn .. kDuplicates
 constexpr unsigned kAddrBits = 8, kDataBits = 32;                    // the register bus
 constexpr uint32_t kCtrlStart = 1, kCtrlNetEnd = 2, kCtrlClear = 4;  // CTRL bits
 constexpr uint32_t kOpLocalFront = 0x100;               // OP: local tile in front (src)
@@ -158,7 +161,14 @@ struct BoardStatus {
   uint32_t net_in = 0, tiles_out = 0, crc_errors = 0, header_errors = 0, length_errors = 0,
            overflows = 0, rx_drops = 0, stale = 0, net_bad = 0, local_bad = 0, blended = 0,
            pass_net = 0, pass_local = 0, tx_stall_cycles = 0, credit_wait_cycles = 0, cycles = 0,
-           frames_done = 0;
+           frames_done = 0, acks_sent = 0, nacks_sent = 0, duplicates = 0;
+};
+
+// The receiver's answer to one packet (sepia_net_rx: ans_*), as the board put it out.
+struct RxAnswer {
+  bool nack = false;
+  uint8_t seq = 0;
+  uint64_t cycle = 0;  // cycles() during the cycle it was out
 };
 
 struct BoardStalls {
@@ -209,6 +219,13 @@ class BoardDriver {
   void push_local_tile(uint16_t tile, std::vector<uint64_t> px);
   bool pop_tx_packet(TxPacket* p);
   size_t tx_packets() const { return tx_done_.size(); }
+  // The answers the board's receiver gave, oldest first (removed): one a packet it finished.
+  bool pop_rx_answer(RxAnswer* a) {
+    if (answers_.empty()) return false;
+    *a = answers_.front();
+    answers_.pop_front();
+    return true;
+  }
   size_t rx_pending() const { return rx_q_.size(); }
   size_t local_pending() const { return loc_q_.size(); }
   void set_ignore_rx_credits(bool ignore) { ignore_rx_credits_ = ignore; }
@@ -264,6 +281,7 @@ class BoardDriver {
   // tx sink (the next hop), which checks the board's tx rules
   std::vector<uint64_t> tx_cur_;
   std::deque<TxPacket> tx_done_;
+  std::deque<RxAnswer> answers_;
   unsigned tx_credit_return_ = 0;
   bool tx_auto_credit_ = false;
   stream::Sink<std::pair<uint64_t, bool>> tx_sink_;  // {tdata, tlast}

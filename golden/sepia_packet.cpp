@@ -20,7 +20,7 @@ std::vector<uint64_t> build(const Header& h, const uint64_t* payload, size_t n, 
   w.reserve(kHeaderWords + n + 1);
   w.push_back((kMagic << 24) | (uint32_t{h.source} << 16) | (uint32_t{h.destination} << 8) |
               kVersion);
-  w.push_back(h.frame);
+  w.push_back((uint32_t{h.seq} << kFrameBits) | (h.frame & kFrameMask));
   w.push_back((uint32_t{h.tile} << 16) | h.length);
   const uint64_t mask = width >= 16 ? ~uint64_t{0} : (uint64_t{1} << (4 * width)) - 1;
   for (size_t i = 0; i < n; ++i) w.push_back(payload[i] & mask);
@@ -57,7 +57,8 @@ Parsed parse(const uint64_t* words, size_t n, unsigned width) {
   }
   p.header.source = static_cast<uint8_t>(h0 >> 16);
   p.header.destination = static_cast<uint8_t>(h0 >> 8);
-  p.header.frame = static_cast<uint32_t>(words[1]);
+  p.header.frame = static_cast<uint32_t>(words[1]) & kFrameMask;
+  p.header.seq = static_cast<uint8_t>(words[1] >> kFrameBits);
   p.header.tile = static_cast<uint16_t>(words[2] >> 16);
   p.header.length = static_cast<uint16_t>(words[2]);
   const size_t want = kHeaderWords + p.header.length + 1;

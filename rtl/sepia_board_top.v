@@ -37,6 +37,11 @@ module sepia_board_top #(
   input  wire [4*Width-1:0] net_rx_tdata_i,
   input  wire               net_rx_tlast_i,
   output wire               net_rx_credit_o,
+  // the receiver's answer to each packet (ACK, or NACK: ans_nack), a pulse, back to the
+  // sender along the packet's path (like the credit return)
+  output wire               net_rx_ans_valid_o,
+  output wire               net_rx_ans_nack_o,
+  output wire [`SEPIA_SEQ_W-1:0] net_rx_ans_seq_o,
   // network out
   output wire               net_tx_tvalid_o,
   input  wire               net_tx_tready_i,
@@ -63,9 +68,10 @@ module sepia_board_top #(
 
   wire            rxo_valid, rxo_ready, rxo_last;
   wire [PixW-1:0] rxo_data;
-  wire [`SEPIA_FRAME_W-1:0] rxo_frame;
+  wire [`SEPIA_FRAME_W-1:0] rxo_frame, rxo_frame_full;
   wire [`SEPIA_TILE_W-1:0] rxo_tile;
-  wire ev_good, ev_overflow, ev_header, ev_length, ev_crc;
+  wire ev_good, ev_overflow, ev_header, ev_length, ev_crc, ev_dup;
+  wire [`SEPIA_SEQ_W-1:0] tx_seq;
 
   wire            bl_valid, bl_ready;
   wire [`SEPIA_OP_W-1:0] bl_op;
@@ -115,7 +121,10 @@ module sepia_board_top #(
     .ev_pass_net_i     (ev_pass_net),
     .ev_pass_local_i   (ev_pass_local),
     .ev_tx_stall_i     (ev_tx_stall),
-    .ev_credit_wait_i  (ev_credit_wait)
+    .ev_credit_wait_i  (ev_credit_wait),
+    .ev_ack_i          (net_rx_ans_valid_o && !net_rx_ans_nack_o),
+    .ev_nack_i         (net_rx_ans_valid_o && net_rx_ans_nack_o),
+    .ev_dup_i          (ev_dup)
   );
 
   sepia_net_rx #(
@@ -142,8 +151,22 @@ module sepia_board_top #(
     .ev_overflow_o    (ev_overflow),
     .ev_header_o      (ev_header),
     .ev_length_o      (ev_length),
-    .ev_crc_o         (ev_crc)
+    .ev_crc_o         (ev_crc),
+    .ev_dup_o         (ev_dup),
+    .ans_valid_o      (net_rx_ans_valid_o),
+    .ans_nack_o       (net_rx_ans_nack_o),
+    .ans_seq_o        (net_rx_ans_seq_o)
   );
+
+  // A packet carries its frame id's low 24 bits: the full id is the one nearest the
+  // configured frame with those bits (within 2^23 frames either way), so the aligner's
+  // modulo-2^32 comparison (stale, current, later) holds across every wrap.
+  wire [`SEPIA_WIRE_FRAME_W-1:0] rxo_frame_delta =
+      rxo_frame[`SEPIA_WIRE_FRAME_W-1:0] - cfg_frame[`SEPIA_WIRE_FRAME_W-1:0];
+  assign rxo_frame_full = cfg_frame + {{(`SEPIA_FRAME_W - `SEPIA_WIRE_FRAME_W)
+                                         {rxo_frame_delta[`SEPIA_WIRE_FRAME_W-1]}},
+                                       rxo_frame_delta};
+  wire unused_rxo_frame_hi = ^rxo_frame[`SEPIA_FRAME_W-1:`SEPIA_WIRE_FRAME_W];
 
   sepia_tile_align #(.Width(Width)) u_align (
     .clk_i             (clk_i),
@@ -162,7 +185,7 @@ module sepia_board_top #(
     .net_ready_o       (rxo_ready),
     .net_data_i        (rxo_data),
     .net_last_i        (rxo_last),
-    .net_frame_i       (rxo_frame),
+    .net_frame_i       (rxo_frame_full),
     .net_tile_i        (rxo_tile),
     .loc_valid_i       (loc_valid_i),
     .loc_ready_o       (loc_ready_o),
@@ -231,12 +254,14 @@ module sepia_board_top #(
     .tx_tlast_o     (net_tx_tlast_o),
     .tx_credit_i    (net_tx_credit_i),
     .credits_o      (tx_credits),
+    .seq_o          (tx_seq),
     .ev_sent_o        (ev_sent),
     .ev_stall_o       (ev_tx_stall),
     .ev_credit_wait_o (ev_credit_wait)
   );
 
-  // The depth output is unused until packets carry depth words.
-  wire unused = bl_depth;
+  // The depth output is unused until packets carry depth words; the transmitter's sequence
+  // number is for the waveforms (the packets carry it).
+  wire unused = bl_depth ^ (^tx_seq);
 endmodule
 `default_nettype wire

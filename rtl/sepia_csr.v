@@ -20,7 +20,8 @@
 //                    order / out of range, 18 blended tiles, 19 network tiles passed,
 //                    20 local tiles passed, 21 tx stall cycles (tvalid && !tready),
 //                    22 credit wait cycles (a tile ready, no credit), 23 cycles,
-//                    24 frames done
+//                    24 frames done, 25 ACKs sent, 26 NACKs sent, 27 duplicates
+//                    dropped (a resend of the last packet accepted, ACKed again)
 // Configuration registers hold their value through a frame: write them, then CTRL.start.
 // Latency: a write takes effect the next cycle. Reset (rst_ni low, synchronous) clears
 // every register and counter.
@@ -60,7 +61,10 @@ module sepia_csr (
   input  wire        ev_pass_net_i,
   input  wire        ev_pass_local_i,
   input  wire        ev_tx_stall_i,
-  input  wire        ev_credit_wait_i
+  input  wire        ev_credit_wait_i,
+  input  wire        ev_ack_i,
+  input  wire        ev_nack_i,
+  input  wire        ev_dup_i
 );
   localparam integer NumCounters = `SEPIA_CSR_COUNTERS;
   // (no more localparams than these: the traced board's FST keeps its signal set)
@@ -94,6 +98,9 @@ module sepia_csr (
   assign ev[`SEPIA_CSR_CREDIT_WAIT_CYCLES - `SEPIA_CSR_NET_IN] = ev_credit_wait_i;
   assign ev[`SEPIA_CSR_CYCLES - `SEPIA_CSR_NET_IN]             = 1'b1;
   assign ev[`SEPIA_CSR_FRAMES_DONE - `SEPIA_CSR_NET_IN]        = frame_done_rise;
+  assign ev[`SEPIA_CSR_ACKS_SENT - `SEPIA_CSR_NET_IN]          = ev_ack_i;
+  assign ev[`SEPIA_CSR_NACKS_SENT - `SEPIA_CSR_NET_IN]         = ev_nack_i;
+  assign ev[`SEPIA_CSR_DUPLICATES - `SEPIA_CSR_NET_IN]         = ev_dup_i;
   reg [32*NumCounters-1:0] cnt_q;
 
   integer i;

@@ -18,6 +18,8 @@
 `define SEPIA_TILE_W 16      // tile id, tile count, tile ids
 `define SEPIA_LEN_W 16       // pixels a tile (packet length field, TILE_WORDS)
 `define SEPIA_CREDIT_W 4     // transmitter credits (STATUS[7:4])
+`define SEPIA_SEQ_W 8        // packet sequence number (header word 1 [31:24])
+`define SEPIA_WIRE_FRAME_W 24 // frame id bits a packet carries (header word 1 [23:0])
 
 // ---- CSR word addresses (rtl/sepia_csr.v) ----
 `define SEPIA_CSR_CTRL 0
@@ -46,7 +48,10 @@
 `define SEPIA_CSR_CREDIT_WAIT_CYCLES 22
 `define SEPIA_CSR_CYCLES 23
 `define SEPIA_CSR_FRAMES_DONE 24
-`define SEPIA_CSR_COUNTERS 17  // SEPIA_CSR_NET_IN .. SEPIA_CSR_FRAMES_DONE
+`define SEPIA_CSR_ACKS_SENT 25
+`define SEPIA_CSR_NACKS_SENT 26
+`define SEPIA_CSR_DUPLICATES 27
+`define SEPIA_CSR_COUNTERS 20  // SEPIA_CSR_NET_IN .. SEPIA_CSR_DUPLICATES
 
 // ---- CSR fields: bit positions ----
 `define SEPIA_CTRL_START_BIT 0     // CTRL: start the configured frame
@@ -81,7 +86,7 @@
 
 // ---- packet (golden/sepia_packet.h) ----
 `define SEPIA_PKT_MAGIC 8'h5E
-`define SEPIA_PKT_VERSION 8'h01
+`define SEPIA_PKT_VERSION 8'h02
 `define SEPIA_PKT_HEADER_WORDS 3
 
 `endif

@@ -12,6 +12,18 @@
 //              length field other than cfg_tile_words_i (or 0, or above SlotWords);
 //   length   - tlast before the trailer (truncated) or not on it (too long);
 //   crc      - the trailer is not the CRC-32 of the header and payload.
+// Delivery (ServerNet-II style): every packet that ends (its tlast) is answered on ans_*, a
+// one-cycle pulse the cycle after its tlast: ACK (ans_nack_o low) with the packet's sequence
+// number (header word 1 [31:24]) for a good one, NACK for one dropped by the checks above.
+// A NACK carries the sequence field as it arrived, which may itself be damaged (0 when the
+// packet ended before header word 1): the sender matches an answer to its one outstanding
+// packet on the path, not by this field. The answer goes back along the packet's path, so
+// a damaged source field does not misroute it.
+// Duplicates: a good packet with the source, sequence number, frame and tile of the last
+// packet accepted is the sender's resend after a lost ACK: it is dropped (its slot and
+// credit freed), counted (ev_dup_o) and ACKed again. The frame and tile are compared too,
+// so a new upstream (after a remap) or a sender reset, whose number happens to match, is not
+// taken for a resend.
 // A packet is stored speculatively and published only when its trailer checks, so no word
 // of a damaged packet ever reaches out_*: the buffer is store-and-forward.
 //
@@ -50,7 +62,12 @@ module sepia_net_rx #(
   output reg               ev_overflow_o,
   output reg               ev_header_o,
   output reg               ev_length_o,
-  output reg               ev_crc_o
+  output reg               ev_crc_o,
+  output reg               ev_dup_o,   // a duplicate dropped (and ACKed)
+  // the answer to each packet, a pulse the cycle after its tlast
+  output reg               ans_valid_o,
+  output reg               ans_nack_o,
+  output reg  [`SEPIA_SEQ_W-1:0] ans_seq_o
 );
   localparam integer PixW  = 4 * Width;
   localparam integer OffW  = $clog2(SlotWords);
@@ -82,6 +99,15 @@ module sepia_net_rx #(
   reg  [31:0]      frame_q, frame_d;
   reg  [15:0]      tile_q, tile_d;
   reg  [15:0]      len_q, len_d;
+  reg  [7:0]       src_q, src_d;        // header word 0's source
+  reg  [`SEPIA_SEQ_W-1:0] seq_q, seq_d;  // header word 1's sequence number
+  // the last packet accepted: a good one equal to it in all four is a resend (duplicate)
+  reg              last_v_q;
+  reg  [7:0]       last_src_q;
+  reg  [`SEPIA_SEQ_W-1:0] last_seq_q;
+  reg  [23:0]      last_frame_q;
+  reg  [15:0]      last_tile_q;
+  reg              dup;                 // a good packet ending now is a duplicate
   reg  [2:0]       finish;              // error kind of a packet ending now, or ENone
   reg              commit, drop, wr_en;
   reg  [SlotW-1:0] wslot_q;
@@ -111,8 +137,11 @@ module sepia_net_rx #(
     frame_d = frame_q;
     tile_d  = tile_q;
     len_d   = len_q;
+    src_d   = src_q;
+    seq_d   = seq_q;
     finish  = ENone;
     commit  = 1'b0;
+    dup     = 1'b0;
     wr_en   = 1'b0;
     if (fire) begin
       crc_d = crc_next;
@@ -122,12 +151,16 @@ module sepia_net_rx #(
           bad_d = w_lo[31:24] != Magic || w_lo[15:8] != cfg_node_id_i || w_lo[7:0] != Version ||
                   !w_hi_zero;
           cnt_d = 16'd0;
+          src_d = w_lo[23:16];
+          seq_d = {`SEPIA_SEQ_W{1'b0}};
           if (rx_tlast_i) finish = ovf_d ? EOverflow : bad_d ? EHeader : ELength;
           else state_d = SH1;
         end
         SH1: begin
           bad_d   = bad_q || !w_hi_zero;
-          frame_d = w_lo;
+          // version 2: [31:24] sequence number, [23:0] frame id
+          seq_d   = w_lo[31:32-`SEPIA_SEQ_W];
+          frame_d = {{`SEPIA_SEQ_W{1'b0}}, w_lo[31-`SEPIA_SEQ_W:0]};
           if (rx_tlast_i) finish = ovf_q ? EOverflow : bad_d ? EHeader : ELength;
           else state_d = SH2;
         end
@@ -158,7 +191,9 @@ module sepia_net_rx #(
           end else if (!w_hi_zero || w_lo != ~crc_q) begin
             finish = ECrc;
           end else begin
-            commit  = 1'b1;
+            dup = last_v_q && last_src_q == src_q && last_seq_q == seq_q &&
+                  last_frame_q == frame_q[23:0] && last_tile_q == tile_q;
+            commit  = !dup;
             state_d = SH0;
           end
         end
@@ -168,7 +203,7 @@ module sepia_net_rx #(
       endcase
       if (finish != ENone) state_d = SH0;
     end
-    drop = finish != ENone && finish != EOverflow;
+    drop = (finish != ENone && finish != EOverflow) || dup;
   end
 
   // ---- buffer ----
@@ -225,6 +260,11 @@ module sepia_net_rx #(
       ev_header_o   <= 1'b0;
       ev_length_o   <= 1'b0;
       ev_crc_o      <= 1'b0;
+      ev_dup_o      <= 1'b0;
+      ans_valid_o   <= 1'b0;
+      ans_nack_o    <= 1'b0;
+      ans_seq_o     <= {`SEPIA_SEQ_W{1'b0}};
+      last_v_q      <= 1'b0;
     end else begin
       state_q       <= state_d;
       rslot_q       <= rslot_d;
@@ -238,6 +278,11 @@ module sepia_net_rx #(
       ev_header_o   <= finish == EHeader;
       ev_length_o   <= finish == ELength;
       ev_crc_o      <= finish == ECrc;
+      ev_dup_o      <= dup;
+      ans_valid_o   <= commit || dup || finish != ENone;
+      ans_nack_o    <= finish != ENone;
+      ans_seq_o     <= seq_d;
+      if (commit) last_v_q <= 1'b1;
     end
   end
 
@@ -250,6 +295,14 @@ module sepia_net_rx #(
     frame_q <= frame_d;
     tile_q  <= tile_d;
     len_q   <= len_d;
+    src_q   <= src_d;
+    seq_q   <= seq_d;
+    if (commit) begin
+      last_src_q   <= src_q;
+      last_seq_q   <= seq_q;
+      last_frame_q <= frame_q[23:0];
+      last_tile_q  <= tile_q;
+    end
   end
 
   assign rx_credit_o = credit_pend_q != 4'd0;

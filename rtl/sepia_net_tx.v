@@ -3,8 +3,12 @@
 `include "sepia_defs.vh"
 // sepia_net_tx: the board's network transmitter. For each tile descriptor (frame, tile id,
 // length, destination) it waits for a credit from the downstream receiver, sends the three
-// header words (golden/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i), then `length`
-// payload words taken from the pixel stream, then the CRC-32 trailer with tlast.
+// header words (golden/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i, the
+// sequence number and the frame id's low 24 bits), then `length` payload words taken from the
+// pixel stream, then the CRC-32 trailer with tlast.
+// Sequence numbers: seq_o, 0 after reset, one more (mod 256) for every packet sent. A resend
+// is the host driver's (it keeps each packet's words until the receiver ACKs it, and puts the
+// same words on the link again), so it carries the same number.
 //
 // Credits: the counter starts at Credits (the receiver's slot count), a packet's header
 // spends one, and each tx_credit_i pulse returns one; it never goes below zero (no packet
@@ -42,6 +46,7 @@ module sepia_net_tx #(
   input  wire               tx_credit_i,
   // status
   output wire [`SEPIA_CREDIT_W-1:0] credits_o,
+  output wire [`SEPIA_SEQ_W-1:0] seq_o,  // the number the next (or current) packet carries
   output wire               ev_sent_o,   // a packet's trailer accepted
   output wire               ev_stall_o,       // tvalid && !tready this cycle
   output wire               ev_credit_wait_o  // a tile queued, no credit this cycle
@@ -72,6 +77,7 @@ module sepia_net_tx #(
   reg  [31:0] crc_q, crc_d;
   reg  [15:0] cnt_q, cnt_d;
   reg  [71:0] cur_q;
+  reg  [`SEPIA_SEQ_W-1:0] seq_q;
   wire        tx_fire = tx_tvalid_o && tx_tready_i;
   wire [31:0] crc_next;
   wire        take = state_q == SIdle && qn_q != 2'd0 && credits_q != 4'd0;
@@ -93,7 +99,7 @@ module sepia_net_tx #(
       end
       SH1: begin
         tx_tvalid_o = 1'b1;
-        tx_tdata_o  = {{(PixW - 32){1'b0}}, cur_q[63:32]};
+        tx_tdata_o  = {{(PixW - 32){1'b0}}, seq_q, cur_q[63-`SEPIA_SEQ_W:32]};
       end
       SH2: begin
         tx_tvalid_o = 1'b1;
@@ -146,7 +152,9 @@ module sepia_net_tx #(
       state_q   <= SIdle;
       credits_q <= MaxCredits;
       qn_q      <= 2'd0;
+      seq_q     <= {`SEPIA_SEQ_W{1'b0}};
     end else begin
+      if (ev_sent_o) seq_q <= seq_q + {{(`SEPIA_SEQ_W - 1){1'b0}}, 1'b1};
       state_q   <= state_d;
       credits_q <= credits_q - {3'd0, take} + {3'd0, tx_credit_i};
       qn_q      <= qn_q + {1'b0, q_push} - {1'b0, q_pop};
@@ -166,6 +174,9 @@ module sepia_net_tx #(
   end
 
   assign credits_o  = credits_q;
+  assign seq_o      = seq_q;
+  // The frame id's upper 8 bits stay home: the receiver restores them from its own frame.
+  wire   unused_frame_hi = ^cur_q[63:56];
   assign ev_sent_o  = tx_fire && state_q == SCrc;
   assign ev_stall_o = tx_tvalid_o && !tx_tready_i;
   assign ev_credit_wait_o = state_q == SIdle && qn_q != 2'd0 && credits_q == 4'd0;

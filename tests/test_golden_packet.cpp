@@ -41,7 +41,7 @@ TEST_CASE("packet: build and parse round trip; damage is reported", "[golden][pa
     const packet::Header h{1, 2, 12345, 7, 64};
     const auto w = packet::build(h, px, width);
     REQUIRE(w.size() == 3 + 64 + 1);
-    CHECK(w[0] == 0x5E010201u);
+    CHECK(w[0] == 0x5E010202u);
     const auto p = packet::parse(w, width);
     CHECK(p.error == packet::Error::kNone);
     CHECK(p.header == h);

@@ -71,8 +71,8 @@ std::vector<uint32_t> to32(const std::vector<uint64_t>& w) {
   return std::vector<uint32_t>(w.begin(), w.end());
 }
 
-std::vector<uint32_t> packet_of(const BoardFrameConfig& cfg, const BoardTile& t) {
-  packet::Header h{kUpstream, cfg.node, t.frame, t.tile, static_cast<uint16_t>(t.px.size())};
+std::vector<uint32_t> packet_of(const BoardFrameConfig& cfg, const BoardTile& t, uint8_t seq = 0) {
+  packet::Header h{kUpstream, cfg.node, t.frame, t.tile, static_cast<uint16_t>(t.px.size()), seq};
   return to32(packet::build(h, t.px, 8));
 }
 
@@ -105,11 +105,12 @@ Run run_frame(BoardDriver& b, const BoardFrameConfig& cfg,
           packet::parse(std::vector<uint64_t>(p.words.begin(), p.words.end()), 8);
       if (q.error != packet::Error::kNone || q.header.source != cfg.node ||
           q.header.destination != cfg.next_hop || p.destination != cfg.next_hop ||
-          q.header.frame != cfg.frame || q.header.length != cfg.tile_words) {
+          q.header.frame != (cfg.frame & packet::kFrameMask) || q.header.length != cfg.tile_words) {
         ++r.bad_packets;
         continue;
       }
-      r.out.push_back({q.header.frame, q.header.tile, q.payload});
+      // The packet carries the frame id's low 24 bits (checked above).
+      r.out.push_back({cfg.frame, q.header.tile, q.payload});
     }
     if (!ended && b.rx_pending() == 0) {
       b.run(64);  // the last packet's checks
@@ -427,7 +428,9 @@ TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are drop
   BoardTile stale = net[0];
   stale.frame = 39;
   net.insert(net.begin(), stale);
-  net.insert(net.begin() + 3, net[2]);  // duplicate of the tile before
+  // A duplicate of the tile before, in a packet of its own (its own sequence number: not a
+  // resend, which the receiver drops before the aligner sees it).
+  net.insert(net.begin() + 3, net[2]);
   net.insert(net.begin() + 6, net[1]);  // an old id again: out of order
   BoardTile far = net.back();
   far.tile = s.cfg.tile_ids;  // the first id out of range
@@ -438,7 +441,8 @@ TEST_CASE("board: stale, duplicate, out-of-order and out-of-range tiles are drop
   far_local.tile = s.cfg.tile_ids;
   local.insert(local.end() - 1, far_local);
   std::vector<std::vector<uint32_t>> packets;
-  for (const auto& t : net) packets.push_back(packet_of(s.cfg, t));
+  uint8_t seq = 0;
+  for (const auto& t : net) packets.push_back(packet_of(s.cfg, t, seq++));
   BoardDriver b;
   const Run r = run_frame(b, s.cfg, packets, local);
   const auto want = golden::board_frame(s.cfg, net, local, 8);
@@ -607,4 +611,98 @@ TEST_CASE("board: frame ids across 2^31 and across the 32-bit wrap", "[rtl][boar
       for (const auto& t : r.out) CHECK(t.frame == s.cfg.frame);
     }
   }
+}
+
+// Delivery (rtl/sepia_net_rx.v): every packet the receiver finishes is answered on
+// net_rx_ans_*, in order: ACK with the packet's sequence number for a good one, NACK for
+// a damaged one (a CRC, header or length error). A resend of the last packet accepted
+// (same source, number, frame and tile: its ACK was lost) is dropped before the aligner,
+// counted and ACKed again. The CSRs count the answers and the duplicates.
+TEST_CASE("board: ACK, NACK and duplicates on the answer port, counted", "[rtl][board][ack]") {
+  std::mt19937_64 rng(31);
+  Scenario s = make_scenario(rng, 0x01fffffeu, BlendOp::kOver, false, 12, 32, 1.0, 0.5);
+  REQUIRE(s.net.size() >= 6);
+  struct Want {
+    bool nack;
+    int seq;  // -1: a NACK's (the field as it arrived)
+  };
+  std::vector<std::vector<uint32_t>> packets;
+  std::vector<Want> want;
+  uint8_t seq = 200;  // wraps past 255 within the frame
+  for (size_t i = 0; i < s.net.size(); ++i) {
+    const auto good = packet_of(s.cfg, s.net[i], seq);
+    if (i == 1) {  // damaged payload: NACK, then the resend (same number) is ACKed
+      auto bad = good;
+      bad[5] ^= 0x100u;
+      packets.push_back(bad);
+      want.push_back({true, -1});
+    }
+    if (i == 2) {  // damaged header word 0 (the magic): NACK
+      auto bad = good;
+      bad[0] ^= 0x80000000u;
+      packets.push_back(bad);
+      want.push_back({true, -1});
+    }
+    if (i == 3) {  // truncated after header word 0: a NACK carrying 0
+      packets.push_back({good[0]});
+      want.push_back({true, 0});
+    }
+    packets.push_back(good);
+    want.push_back({false, seq});
+    if (i == 2 || i == 4) {  // its ACK lost: the same packet again, a duplicate
+      packets.push_back(good);
+      want.push_back({false, seq});
+    }
+    seq = static_cast<uint8_t>(seq + 1);
+  }
+  BoardDriver b;
+  const Run r = run_frame(b, s.cfg, packets, s.local);
+  check_against_golden(s, s.net, r);  // every tile once: no duplicate reached the aligner
+  std::vector<RxAnswer> got;
+  RxAnswer a;
+  while (b.pop_rx_answer(&a)) got.push_back(a);
+  REQUIRE(got.size() == want.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    INFO("answer " << i);
+    CHECK(got[i].nack == want[i].nack);
+    if (want[i].seq >= 0) CHECK(got[i].seq == want[i].seq);
+    if (i > 0) CHECK(got[i].cycle > got[i - 1].cycle);
+  }
+  CHECK(r.st.acks_sent == s.net.size() + 2);
+  CHECK(r.st.nacks_sent == 3);
+  CHECK(r.st.duplicates == 2);
+  CHECK(r.st.net_in == s.net.size());
+  CHECK(r.st.crc_errors == 1);
+  CHECK(r.st.header_errors == 1);
+  CHECK(r.st.length_errors == 1);
+  CHECK(r.st.net_bad == 0);
+}
+
+// The transmitter numbers its packets: 0 after reset, one more a packet, mod 256.
+TEST_CASE("board: the transmitter stamps consecutive sequence numbers", "[rtl][board][ack]") {
+  std::mt19937_64 rng(32);
+  BoardDriver b;
+  int next = 0;
+  for (uint32_t f = 0; f < 3; ++f) {
+    const Scenario s = make_scenario(rng, 0xfffffe + f, BlendOp::kOver, false, 120, 4, 0.6, 0.6);
+    b.write_csr(csr::kCtrl, csr::kCtrlClear);
+    b.set_tx_auto_credit(true);
+    b.configure_frame(s.cfg);
+    uint8_t seq = 0;
+    for (const auto& t : s.net) b.push_rx_packet(packet_of(s.cfg, t, seq++));
+    for (const auto& t : s.local) b.push_local_tile(t.tile, to32(t.px));
+    for (int guard = 0; guard < 1000 && !b.quiescent(); ++guard) b.run(256);
+    TxPacket p;
+    size_t n = 0;
+    while (b.pop_tx_packet(&p)) {
+      const auto q = packet::parse(p.words, 8);
+      REQUIRE(q.error == packet::Error::kNone);
+      CHECK(q.header.seq == (next & 255));
+      CHECK(q.header.frame == ((0xfffffe + f) & packet::kFrameMask));
+      ++next;
+      ++n;
+    }
+    CHECK(n > 0);
+  }
+  CHECK(next > 256);  // the number wrapped
 }

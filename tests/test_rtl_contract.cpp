@@ -83,6 +83,8 @@ std::map<std::string, uint64_t> cpp_contract() {
       {"SEPIA_TILE_W", bits_in(cfg.tile_ids)},
       {"SEPIA_LEN_W", bits_in(cfg.tile_words)},
       {"SEPIA_CREDIT_W", bits_of(csr::kStatusCreditsMask)},
+      {"SEPIA_SEQ_W", packet::kSeqBits},
+      {"SEPIA_WIRE_FRAME_W", packet::kFrameBits},
       // CSR addresses
       {"SEPIA_CSR_CTRL", csr::kCtrl},
       {"SEPIA_CSR_OP", csr::kOp},
@@ -109,6 +111,9 @@ std::map<std::string, uint64_t> cpp_contract() {
       {"SEPIA_CSR_CREDIT_WAIT_CYCLES", csr::kCreditWaitCycles},
       {"SEPIA_CSR_CYCLES", csr::kCycles},
       {"SEPIA_CSR_FRAMES_DONE", csr::kFramesDone},
+      {"SEPIA_CSR_ACKS_SENT", csr::kAcksSent},
+      {"SEPIA_CSR_NACKS_SENT", csr::kNacksSent},
+      {"SEPIA_CSR_DUPLICATES", csr::kDuplicates},
       {"SEPIA_CSR_COUNTERS", csr::kCounters},
       // CSR fields
       {"SEPIA_CTRL_START_BIT", log2_exact(csr::kCtrlStart)},
@@ -181,8 +186,9 @@ TEST_CASE("contract: the opcodes' names, the packet's field types and the counte
   CHECK(8 * sizeof(h.frame) == vh.at("SEPIA_FRAME_W"));
   CHECK(8 * sizeof(h.tile) == vh.at("SEPIA_TILE_W"));
   CHECK(8 * sizeof(h.length) == vh.at("SEPIA_LEN_W"));
+  CHECK(8 * sizeof(h.seq) == vh.at("SEPIA_SEQ_W"));
   // The counters are one block from NET_IN, in the order the status struct reads them.
-  CHECK(vh.at("SEPIA_CSR_FRAMES_DONE") + 1 - vh.at("SEPIA_CSR_NET_IN") ==
+  CHECK(vh.at("SEPIA_CSR_DUPLICATES") + 1 - vh.at("SEPIA_CSR_NET_IN") ==
         vh.at("SEPIA_CSR_COUNTERS"));
   CHECK(vh.at("SEPIA_CSR_NET_IN") == vh.at("SEPIA_CSR_STATUS") + 1);
 }

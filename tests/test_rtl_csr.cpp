@@ -68,6 +68,9 @@ const Event kEvents[] = {
     {"pass local", PORT(ev_pass_local_i), csr::kPassLocal},
     {"tx stall", PORT(ev_tx_stall_i), csr::kTxStallCycles},
     {"credit wait", PORT(ev_credit_wait_i), csr::kCreditWaitCycles},
+    {"ack", PORT(ev_ack_i), csr::kAcksSent},
+    {"nack", PORT(ev_nack_i), csr::kNacksSent},
+    {"duplicate", PORT(ev_dup_i), csr::kDuplicates},
 };
 #undef PORT
 

@@ -174,7 +174,8 @@ TEST_CASE("net: tx to rx, packets on the wire are the golden ones", "[rtl][net]"
   CHECK(r.out == tiles);
   REQUIRE(r.wire.size() == tiles.size());
   for (size_t i = 0; i < tiles.size(); ++i) {
-    const packet::Header h{4, 5, tiles[i].frame, tiles[i].tile, 64};
+    // The transmitter numbers its packets from 0 after reset.
+    const packet::Header h{4, 5, tiles[i].frame, tiles[i].tile, 64, static_cast<uint8_t>(i)};
     const std::vector<uint64_t> px(tiles[i].px.begin(), tiles[i].px.end());
     CHECK(r.wire[i] == packet::build(h, px, 8));
   }
