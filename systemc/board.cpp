@@ -53,6 +53,25 @@ void Board::set_timeline(Timeline* t) {
 
 void Board::send(const FrameConfig& cfg, TilePtr t, const TileLeft& left,
                  const sc_core::sc_time& ready) {
+  // The packet's sequence number: the transmitter's count of packets sent, mod 256. An rtl
+  // board's sepia_net_tx stamped it (the wrapper read it off the packet): it must be this.
+  const int seq = static_cast<int>(tx_seq_++ & 0xff);
+  if (t->src == id_ && t->seq != seq) {
+    SC_REPORT_ERROR(name(), ("the transmitter stamped sequence number " + std::to_string(t->seq) +
+                             ", the driver expected " + std::to_string(seq))
+                                .c_str());  // throws: SystemC's action for errors
+  }
+  if (t.use_count() == 1) {
+    // Ours alone (made non-const by make_shared<Tile>): stamped in place, no pixel copy.
+    Tile* own = const_cast<Tile*>(t.get());
+    own->src = id_;
+    own->seq = seq;
+  } else {
+    auto c = std::make_shared<Tile>(*t);
+    c->src = id_;
+    c->seq = seq;
+    t = std::move(c);
+  }
   if (tap.size() > 0) tap->tile_sent(id_, t, left);
   if (timeline_) {
     // The packet's words leave one a clock, the last at `ready` (or now).

@@ -94,6 +94,16 @@ class Board : public sc_core::sc_module {
   // packets fed to it; the model has no receiver of its own (0, 0).
   virtual uint64_t rx_errors() { return 0; }
   virtual uint64_t damaged_fed() const { return 0; }
+  // rtl: the answers its net_rx gave and the duplicates it dropped (CSRs ACKS_SENT,
+  // NACKS_SENT, DUPLICATES); the model: none of its own (golden's are the network's).
+  struct AnswerCounts {
+    uint64_t acks = 0, nacks = 0, duplicates = 0;
+  };
+  virtual AnswerCounts rx_answer_counts() { return {}; }
+  // rtl: after the simulation, the packets still queued for net_rx (damaged ones and
+  // duplicates that came after its last frame) fed and answered, so every packet the
+  // network brought it has the RTL's answer.
+  virtual void finish_answers() {}
 
  protected:
   // One frame, from the CSR writes to the last tile sent.
@@ -148,6 +158,7 @@ class Board : public sc_core::sc_module {
   TileMailbox local_;
   sc_core::sc_fifo<Outgoing> tx_;
   std::map<int, uint64_t> lost_tiles_;
+  uint64_t tx_seq_ = 0;  // packets sent: the next one's sequence number, mod 256
   int stall_from_ = 1 << 30;
   sc_core::sc_event never_;  // what a stalled board waits for
 };

@@ -23,7 +23,8 @@ std::vector<Word> padded(const Tile& t, const FrameConfig& cfg) {
 std::vector<uint64_t> rx_packet(const Tile& t, const FrameConfig& cfg,
                                 const golden::BoardFrameConfig& bc, unsigned width) {
   packet::Header h;
-  h.source = 0;
+  h.source = static_cast<uint8_t>(t.src < 0 ? 0 : t.src);
+  h.seq = static_cast<uint8_t>(t.seq < 0 ? 0 : t.seq);
   h.destination = bc.node;
   h.frame = static_cast<uint32_t>(t.frame);
   h.tile = static_cast<uint16_t>(t.tile_id);
@@ -91,14 +92,74 @@ uint64_t BoardRtl::rx_errors() {
 // The packet as the wrapper builds a good one (rx_packet), with the links' flips applied: a
 // flip past the unpadded packet's end lands in the padding, which the trailer's CRC covers
 // just the same.
-void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc) {
-  for (const DamagedPacket& d : net->take_damaged(id())) {
-    auto pkt = rx_packet(*d.tile, cfg, bc, board_.width());
-    apply_flips(pkt, d.flipped_bits, 4 * board_.width());
+// A duplicate (a resend whose ACK was lost) goes in only after the packet it repeats, as
+// on the link: one of a later frame, or of this frame's tiles not yet fed, waits.
+void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc,
+                            size_t fed_net) {
+  for (DamagedPacket& d : net->take_damaged(id())) held_.push_back(std::move(d));
+  for (auto it = held_.begin(); it != held_.end();) {
+    const Tile& t = *it->tile;
+    if (it->duplicate()) {
+      const bool after_original =
+          t.frame < cfg.frame ||
+          (t.frame == cfg.frame &&
+           std::find(cfg.net_tiles.begin(), cfg.net_tiles.begin() + static_cast<long>(fed_net),
+                     t.tile_id) != cfg.net_tiles.begin() + static_cast<long>(fed_net));
+      if (!after_original) {
+        ++it;
+        continue;
+      }
+    }
+    auto pkt = rx_packet(t, cfg, bc, board_.width());
+    apply_flips(pkt, it->flipped_bits, 4 * board_.width());
     board_.push_rx_packet(std::move(pkt));  // ends rest
-    ++damaged_fed_;
+    fed_.push_back(RxAnswerAt{t.src, t.frame, t.tile_id, t.seq, false, {}});
+    if (!it->duplicate()) ++damaged_fed_;
+    it = held_.erase(it);
   }
 }
+
+// The receiver's answers since the last call, each to the packet fed in that order, to the
+// network (which holds them against golden's and wakes a sender waiting for a NACK).
+void BoardRtl::post_answers() {
+  RxAnswer a;
+  while (board_.pop_rx_answer(&a)) {
+    if (fed_.empty()) {
+      SC_REPORT_ERROR(name(), "the receiver answered a packet it was never fed");  // throws
+    }
+    RxAnswerAt r = fed_.front();
+    fed_.pop_front();
+    r.nack = a.nack;
+    const double edge = static_cast<double>(a.cycle - batch_cycle_) + 0.5;
+    r.at = batch_time_ + timing_.clock_period * edge;
+    if (r.at > sc_core::sc_time_stamp()) r.at = sc_core::sc_time_stamp();
+    net->rtl_answer(id(), r);
+  }
+}
+
+Board::AnswerCounts BoardRtl::rx_answer_counts() {
+  const BoardStatus s = board_.status();
+  return {s.acks_sent, s.nacks_sent, s.duplicates};
+}
+
+void BoardRtl::finish_answers() {
+  for (DamagedPacket& d : net->take_damaged(id())) held_.push_back(std::move(d));
+  for (const DamagedPacket& d : held_) {
+    auto pkt = rx_packet(*d.tile, last_cfg_, last_bc_, board_.width());
+    apply_flips(pkt, d.flipped_bits, 4 * board_.width());
+    board_.push_rx_packet(std::move(pkt));
+    fed_.push_back(RxAnswerAt{d.tile->src, d.tile->frame, d.tile->tile_id, d.tile->seq, false, {}});
+    if (!d.duplicate()) ++damaged_fed_;
+  }
+  held_.clear();
+  if (fed_.empty()) return;
+  batch_time_ = sc_core::sc_time_stamp();
+  batch_cycle_ = board_.cycles();
+  cycles_ += board_.run_to_rest(kFrameCycleLimit);
+  post_answers();
+}
+
+void BoardRtl::start_of_simulation() { net->answers_from_rtl(id()); }
 
 void BoardRtl::run_frame(const FrameConfig& cfg) {
   const size_t words = static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
@@ -120,9 +181,14 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   bc.tile_ids = static_cast<uint16_t>(cfg.tile_pixels->size());
   bc.net_tiles = static_cast<uint16_t>(cfg.net_tiles.size());
   bc.local_tiles = static_cast<uint16_t>(cfg.local_tiles.size());
+  last_cfg_ = cfg;
+  last_bc_ = bc;
   const uint64_t c0 = board_.cycles();
   sync_trace_time();
+  batch_time_ = sc_core::sc_time_stamp();
+  batch_cycle_ = c0;
   board_.configure_frame(bc);
+  post_answers();
   cycles_ += board_.cycles() - c0;
   busy_cycles_ += board_.cycles() - c0;
   advance(board_.cycles() - c0);
@@ -136,12 +202,14 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   size_t sent_net = 0, sent_local = 0;  // of the tiles sent, those with a network / local input
   uint64_t spent = 0;                   // cycles clocked this frame
   while (sent < expected) {
-    feed_damaged(cfg, bc);
+    feed_damaged(cfg, bc, fed_net);
     while (fed_net < cfg.net_tiles.size()) {
       const TilePtr t = net_inbox().try_take(cfg.frame, cfg.net_tiles[fed_net]);
       if (!t) break;
       board_.push_rx_packet(rx_packet(*t, cfg, bc, board_.width()));  // ends rest
+      fed_.push_back(RxAnswerAt{t->src, t->frame, t->tile_id, t->seq, false, {}});
       ++fed_net;
+      feed_damaged(cfg, bc, fed_net);  // a duplicate of it right behind it
     }
     while (fed_local < cfg.local_tiles.size()) {
       const TilePtr t = take_local_if_arrived(cfg.frame, cfg.local_tiles[fed_local]);
@@ -179,13 +247,15 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     const uint64_t before = board_.cycles();
     clock(timing_.quantum_cycles);
     const uint64_t clocked = board_.cycles() - before;
+    post_answers();
     spent += clocked;
     if (in_flight) busy_cycles_ += clocked;
     TxPacket p;
     while (board_.pop_tx_packet(&p)) {
       const packet::Parsed parsed = packet::parse(p.words, board_.width());
-      if (parsed.error != packet::Error::kNone || parsed.header.frame != bc.frame ||
-          sent >= expected || parsed.header.tile != out_tiles[sent]) {
+      if (parsed.error != packet::Error::kNone ||
+          parsed.header.frame != (bc.frame & packet::kFrameMask) || sent >= expected ||
+          parsed.header.tile != out_tiles[sent]) {
         // A board that sends a broken packet is a bug the run must stop on.
         SC_REPORT_ERROR(
             name(),
@@ -197,12 +267,25 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       t->tile_id = parsed.header.tile;
       const size_t n = static_cast<size_t>((*cfg.tile_pixels)[t->tile_id]);
       t->bits = board_.width();
+      t->src = id();
+      t->seq = parsed.header.seq;  // sepia_net_tx's number (Board::send checks it)
       t->px.assign(parsed.payload.begin(), parsed.payload.begin() + static_cast<std::ptrdiff_t>(n));
       sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
       const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;
       send(cfg, std::move(t), TileLeft{p.cycle, batch_time_ + timing_.clock_period * edge});
       ++sent;
+    }
+    if (sent == expected && !fed_.empty()) {
+      // Every tile is out, but a damaged packet or a duplicate fed to net_rx is not yet
+      // answered (a sender may be waiting for the NACK): clock on until it is.
+      while (!fed_.empty() && spent <= kFrameCycleLimit) {
+        const uint64_t b0 = board_.cycles();
+        clock(timing_.quantum_cycles);
+        spent += board_.cycles() - b0;
+        post_answers();
+        if (board_.cycles() == b0) break;  // at rest: nothing more will come
+      }
     }
     if (spent > kFrameCycleLimit) {
       SC_REPORT_ERROR(

@@ -30,6 +30,7 @@
 // which needs SystemC's time to have caught up.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <systemc>
@@ -80,6 +81,8 @@ class BoardRtl final : public Board {
   uint64_t handshake_violations() const override { return board_.handshake_violations(); }
   uint64_t rx_errors() override;
   uint64_t damaged_fed() const override { return damaged_fed_; }
+  AnswerCounts rx_answer_counts() override;
+  void finish_answers() override;
 
  protected:
   void run_frame(const FrameConfig& cfg) override;
@@ -89,7 +92,10 @@ class BoardRtl final : public Board {
   void advance(uint64_t cycles);  // the board clocked `cycles`: sync SystemC's time to it
   void sync_trace_time();         // traced boards: the next cycles are dumped at SystemC's time
   // Damaged packets that reached this board's endpoint: into net_rx, which must drop them.
-  void feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc);
+  // Duplicates (resends whose ACK was lost) too, each after the packet it repeats.
+  void feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc, size_t fed_net);
+  void post_answers();  // the receiver's answers to the network (rtl_answer)
+  void start_of_simulation() override;
 
   BoardTrace trace_;
   // The batch being clocked began at this SystemC time and board cycle: a packet out of
@@ -104,6 +110,10 @@ class BoardRtl final : public Board {
   uint64_t worker_batches_ = 0;
   uint64_t gated_cycles_ = 0;
   uint64_t damaged_fed_ = 0;
+  std::deque<DamagedPacket> held_;  // taken from the network, not yet fed
+  std::deque<RxAnswerAt> fed_;      // packets fed to net_rx, not yet answered
+  FrameConfig last_cfg_;            // the last frame's, for finish_answers
+  golden::BoardFrameConfig last_bc_;
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang
 };
 

@@ -63,6 +63,8 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   r.packets = top.network().packets_sent();
   r.contention_waits = top.network().contention_waits();
   r.network_levels = top.network().levels();
+  // rtl boards: the packets still queued for their net_rx answered (after the run).
+  for (const auto& b : top.boards()) b->finish_answers();
   r.delivery = top.network().totals();
   r.delivery_faults = top.network().frame_faults();
   for (const auto& b : top.boards()) {
@@ -73,6 +75,18 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
     if (std::string(b->fidelity()) == "rtl") {
       r.rtl_rx_errors += b->rx_errors();
       r.rtl_damaged += top.network().damaged_to(b->id());
+      const Board::AnswerCounts a = b->rx_answer_counts();
+      r.rtl_answer_csrs.acks += a.acks;
+      r.rtl_answer_csrs.nacks += a.nacks;
+      r.rtl_answer_csrs.duplicates += a.duplicates;
+    }
+  }
+  r.answers = top.network().answers();
+  r.answer_mismatches = top.network().answer_mismatches();
+  r.answers_pending = top.network().answers_pending();
+  for (const auto& b : top.boards()) {
+    if (std::string(b->fidelity()) == "rtl") {
+      r.rtl_duplicates_sent += top.network().duplicates_to(b->id());
     }
   }
   r.failures = top.failures();

@@ -46,6 +46,13 @@ struct ClusterResult {
   // rtl boards: packets their net_rx dropped (CSRs), and the damaged packets the links
   // brought them; equal when the RTL rejects every packet the golden check rejects.
   uint64_t rtl_rx_errors = 0, rtl_damaged = 0;
+  // Every answer a receiver gave (Network::answers: the RTL's at rtl boards), the RTL answers
+  // that differ from golden's or came after the sender's timeout, the rtl boards' CSR counts
+  // of answers and duplicates, and the duplicates the network brought them.
+  std::vector<Network::Answer> answers;
+  uint64_t answer_mismatches = 0, answers_pending = 0;
+  Board::AnswerCounts rtl_answer_csrs;
+  uint64_t rtl_duplicates_sent = 0;
   // By frame: ok (nothing went wrong), recovered (packets resent or paths failed over, the
   // frame whole), degraded (whole but for the bricks of dead boards: missing_bricks),
   // lost (the watchdog ended it: lost_reason says why). A byte a frame.

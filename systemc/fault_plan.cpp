@@ -28,11 +28,13 @@ struct KeyRng {
 
 }  // namespace
 
-LinkFault link_fault(const FaultConfig& f, int src, int dst, int frame, int tile, int attempt,
-                     uint64_t bits) {
+namespace {
+
+LinkFault fault_of(const FaultConfig& f, int what, int src, int dst, int frame, int tile,
+                   int attempt, uint64_t bits) {
   LinkFault lf;
   if (!f.active()) return lf;
-  KeyRng rng(f.seed, {0 /* data packet */, src, dst, frame, tile, attempt});
+  KeyRng rng(f.seed, {what, src, dst, frame, tile, attempt});
   if (f.drop > 0 && rng.uniform() <= f.drop) {
     lf.dropped = true;
     return lf;
@@ -50,6 +52,18 @@ LinkFault link_fault(const FaultConfig& f, int src, int dst, int frame, int tile
     pos += 1 + std::floor(std::log(rng.uniform()) / l1p);
   }
   return lf;
+}
+
+}  // namespace
+
+LinkFault link_fault(const FaultConfig& f, int src, int dst, int frame, int tile, int attempt,
+                     uint64_t bits) {
+  return fault_of(f, 0 /* data packet */, src, dst, frame, tile, attempt, bits);
+}
+
+LinkFault answer_fault(const FaultConfig& f, int src, int dst, int frame, int tile, int attempt,
+                       uint64_t bits) {
+  return fault_of(f, 1 /* answer */, src, dst, frame, tile, attempt, bits);
 }
 
 void apply_flips(std::vector<uint64_t>& words, const std::vector<uint64_t>& bits,

@@ -35,6 +35,11 @@ struct LinkFault {
 // What one attempt of a data packet suffers.
 LinkFault link_fault(const FaultConfig& f, int src, int dst, int frame, int tile, int attempt,
                      uint64_t bits);
+// What the answer (ACK or NACK) to that attempt suffers on its way back from the receiver
+// `src` to the sender `dst`: lost with --drop, damaged with --link-ber over its `bits`. The
+// sender's interface drops a damaged answer (its CRC), so either way the sender times out.
+LinkFault answer_fault(const FaultConfig& f, int src, int dst, int frame, int tile, int attempt,
+                       uint64_t bits);
 
 // Flips the bits in a packet's link words of word_bits bits each (4W at channel width W):
 // bit b is bit b % word_bits of word b / word_bits.
@@ -51,6 +56,10 @@ struct DeliveryCounts {
   uint64_t failovers = 0;   // paths moved to the other fabric
   uint64_t lost_tiles = 0;  // packets given up after max_retries
   uint64_t acks = 0;        // ACK and NACK packets sent back
+  uint64_t nacks = 0;       // of them NACKs
+  uint64_t duplicates = 0;  // resends of a packet already accepted (its ACK lost): ACKed again
+  uint64_t acks_lost = 0;   // ACKs lost or damaged on the way back (the sender timed out)
+  uint64_t nacks_lost = 0;  // NACKs likewise
   DeliveryCounts& operator+=(const DeliveryCounts& o) {
     packets += o.packets;
     attempts += o.attempts;
@@ -60,12 +69,18 @@ struct DeliveryCounts {
     failovers += o.failovers;
     lost_tiles += o.lost_tiles;
     acks += o.acks;
+    nacks += o.nacks;
+    duplicates += o.duplicates;
+    acks_lost += o.acks_lost;
+    nacks_lost += o.nacks_lost;
     return *this;
   }
   friend bool operator==(const DeliveryCounts& a, const DeliveryCounts& b) {
     return a.packets == b.packets && a.attempts == b.attempts && a.retries == b.retries &&
            a.crc_errors == b.crc_errors && a.timeouts == b.timeouts && a.failovers == b.failovers &&
-           a.lost_tiles == b.lost_tiles && a.acks == b.acks;
+           a.lost_tiles == b.lost_tiles && a.acks == b.acks && a.nacks == b.nacks &&
+           a.duplicates == b.duplicates && a.acks_lost == b.acks_lost &&
+           a.nacks_lost == b.nacks_lost;
   }
 };
 

@@ -19,13 +19,23 @@ struct TransferResult {
   sc_core::sc_time answer_at;  // NACK: when it reached the sender; timeout: when it fires
 };
 
-// A damaged packet that reached a receiver, which must reject it (network.h): the tile it
-// carried and the bits the links flipped in its words.
+// A packet that reached a receiver and is not a new tile (network.h): damaged (the bits the
+// links flipped in its words; the receiver must NACK it) or a duplicate (a resend of the
+// last packet it accepted, whose ACK was lost: it must drop it and ACK again).
 struct DamagedPacket {
   sc_core::sc_time arrival;
   int src = 0;
   TilePtr tile;
-  std::vector<uint64_t> flipped_bits;
+  std::vector<uint64_t> flipped_bits;  // empty: a duplicate
+  bool duplicate() const { return flipped_bits.empty(); }
+};
+
+// A receiving network interface's answer to one packet, as its RTL gave it (sepia_net_rx's
+// ans_*): for the packet (src, frame, tile, seq) the receiver was fed.
+struct RxAnswerAt {
+  int src = 0, frame = 0, tile = 0, seq = 0;
+  bool nack = false;
+  sc_core::sc_time at;  // when it left the receiver
 };
 
 class network_if : public virtual sc_core::sc_interface {
@@ -51,6 +61,13 @@ class network_if : public virtual sc_core::sc_interface {
     (void)endpoint;
     (void)at;
     return false;
+  }
+  // Endpoint `endpoint`'s answers come from its RTL (an rtl board): the network waits for
+  // them (rtl_answer) instead of deciding them with the golden check.
+  virtual void answers_from_rtl(int endpoint) { (void)endpoint; }
+  virtual void rtl_answer(int endpoint, const RxAnswerAt& a) {
+    (void)endpoint;
+    (void)a;
   }
 };
 

@@ -42,6 +42,9 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
   }
   damaged_.resize(static_cast<size_t>(endpoints_));
   damaged_total_.assign(static_cast<size_t>(endpoints_), 0);
+  rtl_rx_.assign(static_cast<size_t>(endpoints_), false);
+  duplicates_total_.assign(static_cast<size_t>(endpoints_), 0);
+  last_accepted_.resize(static_cast<size_t>(endpoints_));
 }
 
 // Endpoint p has n base-k digits d0..d(n-1); its leaf switch's word is d1..d(n-1). Going
@@ -188,7 +191,8 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   // Totals for every packet; by frame only what went wrong (a long run keeps no per-frame
   // record of its clean frames).
   DeliveryCounts& c = totals_;
-  auto faulty = [&]() -> DeliveryCounts& { return faults_[tile->frame]; };
+  const int frame = tile->frame;  // (tile is moved into the mailbox below)
+  auto faulty = [&, frame]() -> DeliveryCounts& { return faults_[frame]; };
   ++c.attempts;
   if (attempt > 0) {
     ++c.retries;
@@ -198,9 +202,9 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   const LinkFault fault =
       link_fault(cfg_.faults, src, dst, tile->frame, tile->tile_id, attempt, bytes * 8);
   TransferResult r;
-  const auto st = stalled_.find(dst);
-  const bool dead = !dead_.empty() && path_dead(path, fabric, tile->frame);
-  if (fault.dropped || dead || (st != stalled_.end() && tile->frame >= st->second)) {
+  // Unanswered (the packet or its answer lost): the sender's timer fires, and the path
+  // moves to the other fabric.
+  auto time_out = [&]() {
     ++c.timeouts;
     ++faulty().timeouts;
     if (cfg_.fabrics == 2) {
@@ -210,9 +214,22 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     }
     r.outcome = TransferResult::kTimeout;
     r.answer_at = start + cfg_.faults.ack_timeout;
+  };
+  const auto st = stalled_.find(dst);
+  const bool dead = !dead_.empty() && path_dead(path, fabric, tile->frame);
+  if (fault.dropped || dead || (st != stalled_.end() && tile->frame >= st->second)) {
+    time_out();
     sc_core::wait(start + ser - now);
     return r;
   }
+  const int seq = tile->seq & 0xff;
+  const unsigned answer_words = packet::kHeaderWords + 1;
+  const LinkFault af = answer_fault(cfg_.faults, dst, src, tile->frame, tile->tile_id, attempt,
+                                    uint64_t{packet::word_bytes(tile->bits)} * answer_words * 8);
+  const bool answer_lost = af.dropped || !af.flipped_bits.empty();
+  const bool rtl = rtl_rx_[static_cast<size_t>(dst)];
+  const auto key = std::make_tuple(dst, src, tile->frame, tile->tile_id, seq);
+  ++c.acks;  // every packet that arrives is answered
   if (!fault.flipped_bits.empty()) {
     // The receiver checks the packet as the links left it.
     packet::Header h;
@@ -221,30 +238,45 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     h.frame = static_cast<uint32_t>(tile->frame);
     h.tile = static_cast<uint16_t>(tile->tile_id);
     h.length = static_cast<uint16_t>(tile->px.size());
+    h.seq = static_cast<uint8_t>(seq);
     std::vector<uint64_t> words = packet::build(h, tile->px, tile->bits);
     apply_flips(words, fault.flipped_bits, 4 * tile->bits);
     const packet::Parsed parsed = packet::parse(words, tile->bits);
     if (parsed.error != packet::Error::kNone) {
       ++c.crc_errors;
       ++faulty().crc_errors;
+      ++c.nacks;
+      ++faulty().nacks;
       auto& q = damaged_[static_cast<size_t>(dst)];  // in arrival order
       const auto at = std::upper_bound(
           q.begin(), q.end(), arrival,
           [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
       q.insert(at, DamagedPacket{arrival, src, tile, fault.flipped_bits});
       ++damaged_total_[static_cast<size_t>(dst)];
-      // The sender waits for the NACK, which leaves the receiver once the packet's trailer
-      // is checked (its arrival).
-      sc_core::wait(arrival - now);
-      ++c.acks;
+      if (rtl) {
+        expect_[key].push_back(Expect{true});
+      } else {
+        answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, true});
+      }
+      sc_core::wait(start + ser - now);  // the packet has left
+      if (answer_lost) {
+        ++c.nacks_lost;
+        ++faulty().nacks_lost;
+        time_out();
+        return r;
+      }
+      // The NACK leaves the receiver once the packet's trailer is checked, a word a clock
+      // after its arrival.
+      const sc_core::sc_time leaves =
+          arrival + cfg_.rx_word_time * static_cast<double>(words.size());
       r.outcome = TransferResult::kNack;
       if (cfg_.acks) {
         const auto back = ack_route(dst, src, fabric);
         const sc_core::sc_time a =
-            reserve(back, arrival, ack_ser(tile->bits), "nack", tile->frame, tile->tile_id, true);
+            reserve(back, leaves, ack_ser(tile->bits), "nack", tile->frame, tile->tile_id, true);
         r.answer_at = a + ack_ser(tile->bits) + setup(back);
       } else {
-        r.answer_at = arrival;
+        r.answer_at = leaves;
       }
       return r;
     }
@@ -253,15 +285,71 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     t->px = parsed.payload;  // 4W-bit words, as the tile's pixels
     tile = t;
   }
-  ++c.packets;
-  ++c.acks;
+  // Intact: a new packet, or a resend of the last one this receiver accepted (its ACK was
+  // lost), which it drops and ACKs again. Either way an ACK.
+  Accepted& last = last_accepted_[static_cast<size_t>(dst)];
+  const int frame24 = static_cast<int>(static_cast<uint32_t>(tile->frame) & packet::kFrameMask);
+  const bool duplicate = last.valid && last.src == src && last.seq == seq &&
+                         last.frame == frame24 && last.tile == tile->tile_id;
+  if (rtl) {
+    expect_[key].push_back(Expect{false});
+  } else {
+    answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, false});
+  }
   // Queued with nothing, an ACK's time on the links is known now (it leaves at arrival).
   if (cfg_.acks)
     reserve(ack_route(dst, src, fabric), arrival, ack_ser(tile->bits), "ack", -1, -1, true);
-  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
-  r.answer_at = arrival;
+  if (duplicate) {
+    ++c.duplicates;
+    ++faulty().duplicates;
+    ++duplicates_total_[static_cast<size_t>(dst)];
+    // An rtl receiver's net_rx must see it, drop it and ACK it again.
+    auto& q = damaged_[static_cast<size_t>(dst)];
+    const auto at = std::upper_bound(
+        q.begin(), q.end(), arrival,
+        [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
+    q.insert(at, DamagedPacket{arrival, src, tile, {}});
+  } else {
+    ++c.packets;
+    last = Accepted{true, src, seq, frame24, tile->tile_id};
+    mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
+  }
   sc_core::wait(start + ser - now);
+  if (answer_lost) {
+    ++c.acks_lost;
+    ++faulty().acks_lost;
+    time_out();
+    return r;
+  }
+  r.answer_at = arrival;
   return r;
+}
+
+void Network::answers_from_rtl(int endpoint) { rtl_rx_.at(static_cast<size_t>(endpoint)) = true; }
+
+void Network::rtl_answer(int endpoint, const RxAnswerAt& a) {
+  answers_.push_back({endpoint, a.src, a.frame, a.tile, a.seq & 0xff, a.nack});
+  const auto it = expect_.find(std::make_tuple(endpoint, a.src, a.frame, a.tile, a.seq & 0xff));
+  if (it == expect_.end() || it->second.empty()) {
+    ++answer_mismatches_;  // an answer to a packet the network never delivered
+    return;
+  }
+  const Expect e = it->second.front();
+  it->second.pop_front();
+  if (it->second.empty()) expect_.erase(it);
+  if (e.nack != a.nack) ++answer_mismatches_;
+}
+
+uint64_t Network::answers_pending() const {
+  uint64_t n = 0;
+  for (const auto& [key, q] : expect_) n += q.size();
+  return n;
+}
+
+std::vector<Network::Answer> Network::answers() const {
+  std::vector<Answer> a = answers_;
+  std::sort(a.begin(), a.end());
+  return a;
 }
 
 bool Network::next_damaged(int endpoint, sc_core::sc_time* at) const {

@@ -9,13 +9,28 @@
 // start + serialisation + per-switch path set-up. The sender's thread is held until its
 // packet has left (link-level flow control back to the board's transmitter).
 //
-// Delivery (ServerNet-II style): every data packet is answered by the receiving network
-// interface with a short acknowledgement packet (header + CRC: 16 bytes) back to the sender,
-// ACK if its check passed, NACK if not; the answers cost their bytes on the reverse path's
-// links. The check is golden/sepia_packet's parse() on the packet's words as the links
-// left them (fault_plan.h decides the flips and drops); a damaged packet is also queued
-// for its receiver (take_damaged), so an rtl board's Verilated net_rx sees and drops it.
-// A packet lost whole is never answered: the sender's timeout fires. The retry policy is
+// Delivery (ServerNet-II style): every data packet carries its sender's sequence number and
+// is answered by the receiving network interface with a short acknowledgement packet
+// (header + CRC: 16 bytes) back to the sender, ACK if its check passed, NACK if not; the
+// answers cost their bytes on the reverse path's links, and suffer faults there too (lost
+// with --drop, damaged with --link-ber: the sender drops a damaged one), which the sender
+// sees as a timeout. Who decides the answer:
+//  - the sender's retry (Board::transmit, the driver) acts on golden's answer: parse() on
+//    the words as the links left them (fault_plan.h decides the flips and drops), and a
+//    duplicate is a good packet equal in source, sequence number, frame and tile to the
+//    last one the receiver accepted. A NACK leaves the receiver a word a clock
+//    (rx_word_time) after the packet's arrival, once its trailer is checked.
+//  - an rtl board (answers_from_rtl) answers from its Verilated sepia_net_rx too: damaged
+//    packets and duplicates are queued for it (take_damaged), its wrapper feeds them to the
+//    RTL with the good ones and hands each answer the RTL gives to rtl_answer(), which
+//    holds it against golden's for that packet (answer_mismatches; answers() lists the
+//    RTL's). Why golden's answer drives the retry: the wrapper does not clock a board that
+//    is blocked sending (its whole Verilated pipeline waits) or between frames, so an RTL
+//    answer can come after the sender's timeout, where the hardware's receiver, which never
+//    stops, would have answered in time; acting on it would make rtl count differently
+//    from model for a reason of the wrapper's, not of the RTL's.
+// A packet lost whole is never answered: the sender's timeout fires. A packet whose ACK was
+// lost is resent; its receiver drops the duplicate, counts it and ACKs again. The retry policy is
 // the transmitter's (Board::transmit). An answer takes its bytes' time on the links of the
 // way back (their busy time, the timeline) but is not queued with the data: it leaves as
 // the packet's check ends, and no data packet waits for it. Queued, whether a 16-byte
@@ -29,6 +44,7 @@
 // its sc_port<tile_inbox_if> to the export inbox[e].
 #pragma once
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -56,6 +72,9 @@ struct NetworkConfig {
   // Fabrics: 2, X and Y, identical and unconnected, every endpoint on both (ServerNet-II);
   // a path uses X until a timeout on it, then moves to the other. 1: X alone, no failover.
   int fabrics = 2;
+  // A model receiver checks a packet a word a clock (the board's 66 MHz): its NACK leaves
+  // this long a word after the packet's arrival.
+  sc_core::sc_time rx_word_time = sc_core::sc_time(15152, sc_core::SC_PS);
 };
 
 class Network : public sc_core::sc_module, public network_if {
@@ -68,6 +87,23 @@ class Network : public sc_core::sc_module, public network_if {
   TransferResult transfer(int src, int dst, TilePtr tile, int attempt) override;
   std::vector<DamagedPacket> take_damaged(int endpoint) override;
   bool next_damaged(int endpoint, sc_core::sc_time* at) const override;
+  void answers_from_rtl(int endpoint) override;
+  void rtl_answer(int endpoint, const RxAnswerAt& a) override;
+  // Every answer a receiver gave, sorted (the RTL's for rtl boards, golden's otherwise): the
+  // same seed gives the same list at every fidelity level.
+  struct Answer {
+    int dst, src, frame, tile, seq;
+    bool nack;
+    auto key() const { return std::tie(dst, src, frame, tile, seq, nack); }
+    bool operator<(const Answer& o) const { return key() < o.key(); }
+    bool operator==(const Answer& o) const { return key() == o.key(); }
+  };
+  std::vector<Answer> answers() const;
+  // RTL answers that differ from golden's (or answer no packet the network brought), and
+  // packets an rtl board was sent that its RTL has not answered yet: 0 and 0 after a sound
+  // run (BoardRtl::finish_answers).
+  uint64_t answer_mismatches() const { return answer_mismatches_; }
+  uint64_t answers_pending() const;
   // A fabric, switch or link dead from a frame on (Failure::kFabric, kSwitch, kLink): a
   // packet on a path through it is lost (its sender times out and fails over).
   void fail(const Failure& f);
@@ -80,6 +116,10 @@ class Network : public sc_core::sc_module, public network_if {
   // Damaged packets queued for each endpoint so far (what its net_rx must have dropped).
   uint64_t damaged_to(int endpoint) const {
     return damaged_total_.at(static_cast<size_t>(endpoint));
+  }
+  // Duplicates (resends of a packet it had accepted) brought to each endpoint so far.
+  uint64_t duplicates_to(int endpoint) const {
+    return duplicates_total_.at(static_cast<size_t>(endpoint));
   }
 
   int levels() const { return levels_; }
@@ -122,10 +162,24 @@ class Network : public sc_core::sc_module, public network_if {
   DeliveryCounts totals_;
   std::map<int, DeliveryCounts> faults_;
   std::vector<std::vector<DamagedPacket>> damaged_;  // by endpoint, oldest first
-  std::vector<uint64_t> damaged_total_;
+  std::vector<uint64_t> damaged_total_, duplicates_total_;
   std::map<int, int> stalled_;  // endpoint -> first frame it does not answer
   std::vector<Failure> dead_;
   std::map<std::pair<int, int>, int> fabric_of_;  // (src, dst) -> the path's fabric
+  // Delivery: golden's answer to each packet an rtl board's net_rx was sent, by (receiver,
+  // src, frame, tile, seq), oldest first, until the RTL gives its own (rtl_answer).
+  struct Expect {
+    bool nack = false;
+  };
+  std::map<std::tuple<int, int, int, int, int>, std::deque<Expect>> expect_;
+  std::vector<bool> rtl_rx_;  // by endpoint: its answers come from its RTL
+  struct Accepted {
+    bool valid = false;
+    int src = 0, seq = 0, frame = 0, tile = 0;
+  };
+  std::vector<Accepted> last_accepted_;  // by endpoint: golden's duplicate check
+  std::vector<Answer> answers_;
+  uint64_t answer_mismatches_ = 0;
 };
 
 }  // namespace sepia

@@ -23,6 +23,9 @@ struct Tile {
   int tile_id = 0;
   std::vector<uint64_t> px;
   unsigned bits = 8;  // W
+  // The packet that carried it (golden/sepia_packet.h): its sender's node and sequence
+  // number, stamped by Board::send; -1 before.
+  int src = -1, seq = -1;
 };
 using TilePtr = std::shared_ptr<const Tile>;
 

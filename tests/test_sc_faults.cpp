@@ -64,9 +64,12 @@ void check_pixels(const ClusterResult& r, const PlannedFrames& p) {
 // Every failed attempt was resent and none was given up: each damaged packet recovered.
 void check_recovered(const ClusterResult& r) {
   CHECK(r.delivery.lost_tiles == 0);
-  CHECK(r.delivery.retries == r.delivery.crc_errors + r.delivery.timeouts);
+  // A NACK lost on the way back is a CRC error the sender saw as a timeout: one resend.
+  CHECK(r.delivery.retries == r.delivery.crc_errors - r.delivery.nacks_lost + r.delivery.timeouts);
   CHECK(r.delivery.attempts == r.delivery.packets + r.delivery.retries);
-  CHECK(r.delivery.acks == r.delivery.packets + r.delivery.crc_errors);
+  // Every packet that arrived was answered: new ones, damaged ones and duplicates.
+  CHECK(r.delivery.acks == r.delivery.packets + r.delivery.crc_errors + r.delivery.duplicates);
+  CHECK(r.delivery.nacks == r.delivery.crc_errors);
   CHECK(r.delivery_faults.size() <= r.frame_status.size());
 }
 
@@ -157,6 +160,51 @@ TEST_CASE("faults: rtl and model see the same faults and count the same, frame b
   // brought an rtl board, as the golden check did.
   CHECK(rtl.rtl_damaged > 0);
   CHECK(rtl.rtl_rx_errors == rtl.rtl_damaged);
+}
+
+// Delivery in the RTL (rtl/sepia_net_rx.v): at rtl every board's answers are its net_rx's,
+// read off the board top's answer port, and the driver's retry acts on them; at model golden
+// decides them. Answers suffer faults too (lost with --drop, damaged with --link-ber), so
+// some ACKs are lost, their packets resent, and the receivers drop the duplicates and ACK
+// again. For the same seed both levels give the same answer to every packet, the same
+// counts, and the CSRs count what golden counts.
+TEST_CASE("faults: rtl's net_rx and golden give the same answer to every packet",
+          "[sc][faults][ack]") {
+  Case c = small_case(3);
+  c.ber = 3e-5;
+  c.drop = 2e-2;
+  c.seed = 11;
+  const PlannedFrames p = frames_of(c);
+  const auto rs = model_and_rtl(c, p);
+  const ClusterResult &model = rs.at(0), &rtl = rs.at(1);
+  check_pixels(model, p);
+  check_pixels(rtl, p);
+  check_recovered(model);
+  check_recovered(rtl);
+  CHECK(rtl.answer_mismatches == 0);
+  CHECK(rtl.answers_pending == 0);
+  REQUIRE(model.answers.size() == rtl.answers.size());
+  CHECK(model.answers == rtl.answers);
+  CHECK(model.delivery == rtl.delivery);
+  for (int f = 0; f < c.frames; ++f) {
+    INFO("frame " << f);
+    CHECK(model.delivery_of(f) == rtl.delivery_of(f));
+    CHECK(model.status(f) == rtl.status(f));
+  }
+  // Each kind happened: NACKs, lost answers, duplicates.
+  CHECK(rtl.delivery.nacks > 0);
+  CHECK(rtl.delivery.acks_lost > 0);
+  CHECK(rtl.delivery.duplicates > 0);
+  // The CSRs of the rtl boards count golden's answers to the boards' packets.
+  uint64_t acks = 0, nacks = 0;
+  for (const auto& a : model.answers) {
+    if (a.dst < c.nodes) ++(a.nack ? nacks : acks);
+  }
+  CHECK(nacks > 0);
+  CHECK(rtl.rtl_answer_csrs.acks == acks);
+  CHECK(rtl.rtl_answer_csrs.nacks == nacks);
+  CHECK(rtl.rtl_answer_csrs.duplicates == rtl.rtl_duplicates_sent);
+  CHECK(rtl.rtl_duplicates_sent > 0);
 }
 
 TEST_CASE("faults: the faults are the seed's: same seed, same counts, another seed, other counts",
