@@ -4,11 +4,14 @@
 // wholly free: any words, gaps and tlast, credits obeyed or not (so overflows happen too);
 // out_ready is free. A packet is one run of words up to tlast. Counters (mod 256):
 //   ended     packets whose tlast the link gave (up to the last cycle);
-//   events    the receiver's event pulses: good, overflow, header, length, crc, one cycle
-//             after a packet's tlast; two in a cycle would be a packet counted twice;
+//   events    the receiver's event pulses: good, overflow, header, length, crc, duplicate,
+//             one cycle after a packet's tlast; two in a cycle would be a packet counted
+//             twice;
 //   read_out  tiles read out whole (out_last taken).
 // Asserted: at most one event pulse a cycle; events == ended; the good ones are the tiles
-// read out plus the tiles waiting in the buffer (delivered, or still to be).
+// read out plus the tiles waiting in the buffer (delivered, or still to be); an answer
+// (ans_valid) exactly with each event, a NACK exactly with each drop for an error (a
+// duplicate is ACKed).
 // Small buffer: 2 slots of 4 words. Reset: rst_ni is low at the first step only.
 module formal_rx_account (
   input wire        clk_i,
@@ -26,14 +29,16 @@ module formal_rx_account (
   always @(posedge clk_i) f_init <= 1'b0;
   wire rst_ni = !f_init;
 
-  wire out_valid, out_last, ev_good, ev_overflow, ev_header, ev_length, ev_crc;
+  wire out_valid, out_last, ev_good, ev_overflow, ev_header, ev_length, ev_crc, ev_dup;
+  wire ans_valid, ans_nack;
   sepia_net_rx #(.Width(8), .SlotWords(4), .Slots(2)) u_rx (
     .clk_i(clk_i), .rst_ni(rst_ni), .cfg_node_id_i(cfg_node_id_i),
     .cfg_tile_words_i(cfg_tile_words_i), .rx_tvalid_i(rx_tvalid_i), .rx_tready_o(),
     .rx_tdata_i(rx_tdata_i), .rx_tlast_i(rx_tlast_i), .rx_credit_o(),
     .out_valid_o(out_valid), .out_ready_i(out_ready_i), .out_data_o(), .out_last_o(out_last),
     .out_frame_o(), .out_tile_o(), .ev_good_o(ev_good), .ev_overflow_o(ev_overflow),
-    .ev_header_o(ev_header), .ev_length_o(ev_length), .ev_crc_o(ev_crc));
+    .ev_header_o(ev_header), .ev_length_o(ev_length), .ev_crc_o(ev_crc), .ev_dup_o(ev_dup),
+    .ans_valid_o(ans_valid), .ans_nack_o(ans_nack), .ans_seq_o());
 
   // u_rx's registers, for the invariants: scripts/formal.sh drives these with yosys
   // `connect` after flattening (yosys 0.23 reads no hierarchical references).
@@ -43,7 +48,7 @@ module formal_rx_account (
 
   reg  [7:0] ended, events, good, read_out;
   wire [2:0] pulses = {2'd0, ev_good} + {2'd0, ev_overflow} + {2'd0, ev_header} +
-                      {2'd0, ev_length} + {2'd0, ev_crc};
+                      {2'd0, ev_length} + {2'd0, ev_crc} + {2'd0, ev_dup};
   always @(posedge clk_i) begin
     if (!rst_ni) begin
       ended    <= 8'd0;
@@ -64,6 +69,8 @@ module formal_rx_account (
       never_both: assert (pulses <= 3'd1);
       never_neither: assert (events + {5'd0, pulses} == ended);
       good_delivered: assert (good + {7'd0, ev_good} == read_out + {6'd0, rx_full_q});
+      answered: assert (ans_valid == (pulses != 3'd0));
+      nack_on_drop: assert (ans_nack == (ev_overflow || ev_header || ev_length || ev_crc));
 `endif
       // Invariants that make it inductive: the parser's state is one of its six, a
       // skipped packet ends with an event, and a packet that may still be published
