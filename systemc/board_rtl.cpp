@@ -184,9 +184,9 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   last_cfg_ = cfg;
   last_bc_ = bc;
   const uint64_t c0 = board_.cycles();
-  sync_trace_time();
-  batch_time_ = sc_core::sc_time_stamp();
+  batch_time_ = sc_core::sc_time_stamp();  // the answers of the CSR writes' cycles, if any
   batch_cycle_ = c0;
+  sync_trace_time();
   board_.configure_frame(bc);
   post_answers();
   cycles_ += board_.cycles() - c0;
