@@ -68,6 +68,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<std::vector<uint32_t>> packets;
   std::vector<BoardTile> good;
   size_t expect[4] = {0, 0, 0, 0};
+  size_t dups = 0;
+  packet::Header last;
+  bool have_last = false;
   const size_t npackets = in.ConsumeIntegralInRange<size_t>(0, 12);
   for (size_t k = 0; k < npackets && in.remaining_bytes() > 0; ++k) {
     std::vector<uint32_t> w;
@@ -110,6 +113,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (p.error != packet::Error::kNone) finding("classify and packet::parse disagree");
       // A later frame's tile would wait in its slot for a frame this run never starts.
       if (static_cast<int32_t>(p.header.frame - cfg.frame) > 0) continue;
+      // A resend of the last packet accepted (source, sequence number, frame, tile): the
+      // receiver drops it as a duplicate (and ACKs it) before the aligner sees it.
+      if (have_last && p.header.source == last.source && p.header.seq == last.seq &&
+          p.header.frame == last.frame && p.header.tile == last.tile) {
+        ++dups;
+        packets.push_back(std::move(w));
+        continue;
+      }
+      last = p.header;
+      have_last = true;
       good.push_back({p.header.frame, p.header.tile, p.payload});
     }
     ++expect[kind];
@@ -138,11 +151,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           packet::parse(std::vector<uint64_t>(p.words.begin(), p.words.end()), 8);
       if (q.error != packet::Error::kNone || q.header.source != cfg.node ||
           q.header.destination != cfg.next_hop || p.destination != cfg.next_hop ||
-          q.header.frame != cfg.frame || q.header.length != cfg.tile_words) {
+          q.header.frame != (cfg.frame & packet::kFrameMask) || q.header.length != cfg.tile_words) {
         ++bad_out;
         continue;
       }
-      out.push_back({q.header.frame, q.header.tile, q.payload});
+      out.push_back({cfg.frame, q.header.tile, q.payload});  // the frame's low 24 bits: checked
     }
     if (!ended && b.rx_pending() == 0) {
       b.run(64);  // the last packet's checks
@@ -160,7 +173,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (st.header_errors != expect[kHeader]) finding("header_errors miscounted");
   if (st.length_errors != expect[kLength]) finding("length_errors miscounted");
   if (st.crc_errors != expect[kCrc]) finding("crc_errors miscounted");
-  if (st.rx_drops != packets.size() - expect[kGood]) finding("rx_drops miscounted");
+  if (st.rx_drops != packets.size() - expect[kGood] - dups) finding("rx_drops miscounted");
+  if (st.duplicates != dups) finding("duplicates miscounted");
   // The golden board fed the intact tiles: first with no count (what it takes), then with
   // the count it took, as closing the network side tells the board.
   BoardFrameConfig g = cfg;

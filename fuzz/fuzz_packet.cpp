@@ -37,7 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     h.source = static_cast<uint8_t>(words[0]);
     h.destination = static_cast<uint8_t>(words[0] >> 8);
     h.tile = static_cast<uint16_t>(words[0] >> 16);
-    h.frame = static_cast<uint32_t>(words[1]);
+    h.frame = static_cast<uint32_t>(words[1]) & packet::kFrameMask;  // 24 bits on the wire
+    h.seq = static_cast<uint8_t>(words[1] >> packet::kFrameBits);
     const std::vector<uint64_t> payload(words.begin() + 2, words.end());
     h.length = static_cast<uint16_t>(payload.size());
     std::vector<uint64_t> built = packet::build(h, payload, width);
