@@ -27,6 +27,9 @@ struct Tile {
   std::vector<uint64_t> px;
   unsigned bits = 8;        // W
   std::vector<uint32_t> z;  // a depth frame: each pixel's depth (px.size() of them), else empty
+  // The packet that carried it (golden/sepia_packet.h): its sender's node and sequence
+  // number, stamped by Board::send; -1 before.
+  int src = -1, seq = -1;
 };
 
 // The tile's words as a packet's payload and the DMA carry them: px, or in a depth frame
