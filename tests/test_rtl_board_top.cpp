@@ -875,6 +875,7 @@ TEST_CASE("board: a depth frame configured while another frame drains, and the r
     CHECK(out_a == want(a));
     CHECK(out_c == want(c));
   }
+}
 
 // Delivery (rtl/sepia_net_rx.v): every packet the receiver finishes is answered on
 // net_rx_ans_*, in order: ACK with the packet's sequence number for a good one, NACK for
