@@ -32,11 +32,14 @@ NodeBasePlane iso_base_plane(const IsoPlane& p, uint64_t samples) {
   bp.y0 = y_lo;
   bp.img = ImageRgba8(x_hi - x_lo + 1, y_hi - y_lo + 1, 0);
   bp.depth.resize(bp.img.px.size());
+  bp.wide.resize(p.wide.empty() ? 0 : bp.img.px.size());  // above 8 bits: the colour at W
   for (int y = 0; y < bp.img.height; ++y) {
     for (int x = 0; x < bp.img.width; ++x) {
       const size_t i = static_cast<size_t>(y_lo + y) * p.rgba.width + x_lo + x;
+      const size_t o = static_cast<size_t>(y) * bp.img.width + x;
       bp.img.at(x, y) = p.rgba.px[i];
-      bp.depth[static_cast<size_t>(y) * bp.img.width + x] = p.depth[i];
+      bp.depth[o] = p.depth[i];
+      if (!bp.wide.empty()) bp.wide[o] = p.wide[i];
     }
   }
   return bp;
@@ -52,7 +55,7 @@ VolumeFrame render_iso_frame(const PreparedScene& prepared, const Partition& p,
   vf.geometry = factorize(prepared, view, rs);
   vf.scene.frame = frame;
   vf.scene.grid = TileGrid{vf.geometry.sbp_width, vf.geometry.sbp_height, tile_size};
-  vf.scene.channel_bits = 8;
+  vf.scene.channel_bits = rs.channel_bits;
   vf.scene.depth = true;
   const std::vector<IsoPlane> planes = render_node_isos(prepared, vf.geometry, p, rs);
   for (size_t n = 0; n < p.boxes.size(); ++n) {

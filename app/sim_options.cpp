@@ -379,9 +379,7 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
   }
   if (err.empty() && opts.channel_bits != 8) {
     const std::string w = "--channel-bits " + std::to_string(opts.channel_bits);
-    if (depth) {
-      err = w + ": --blend depth's isosurface planes are rendered at 8 bits; use 8";
-    } else if (!volume) {
+    if (!volume) {
       err = w + ": the layers scene is 8-bit (pixman's reference); use a volume";
     } else if (opts.render_mode != RenderMode::Float) {
       err = w +

@@ -31,7 +31,7 @@ sepia_bad_flag(bad_scene "--scene" --scene teapot)
 sepia_bad_flag(rtl_board_out_of_range "--rtl-boards" --nodes 2 --rtl-boards 5)
 sepia_bad_flag(bad_blend "--blend" --scene layers --blend multiply)
 sepia_bad_flag(blend_depth "--blend depth: the layers scene has no depth" --scene layers --blend depth)
-sepia_bad_flag(blend_depth_wide "--channel-bits 12: --blend depth's isosurface planes are rendered at 8 bits" --blend depth --channel-bits 12)
+sepia_bad_flag(blend_depth_wide_fixed "--channel-bits 12: base planes wider than 8 bits come from the float renderer" --blend depth --channel-bits 12 --render-mode fixed)
 # --blend depth: isosurfaces z-composited on the boards, 7 bricks = 1 node bit for bit
 add_test(NAME cli.depth_bricks_equal_one_node_model
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/depth_model -DFIDELITY=model
@@ -39,6 +39,13 @@ add_test(NAME cli.depth_bricks_equal_one_node_model
 add_test(NAME cli.depth_bricks_equal_one_node_rtl
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/depth_rtl -DFIDELITY=rtl
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_depth_bricks.cmake)
+# The same at 12 bits (model) and 16 bits (rtl): the iso planes' colour at the width.
+add_test(NAME cli.depth_bricks_equal_one_node_model_w12
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/depth_model_w12 -DFIDELITY=model
+                 -DBITS=12 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_depth_bricks.cmake)
+add_test(NAME cli.depth_bricks_equal_one_node_rtl_w16
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DOUT=${CLI_OUT}/depth_rtl_w16 -DFIDELITY=rtl
+                 -DBITS=16 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_depth_bricks.cmake)
 sepia_bad_flag(blend_on_volume "--blend atop: a volume is rendered front to back with over, or with mip" --blend atop)
 sepia_bad_flag(bad_link_ber "--link-ber" --link-ber 0.5)
 sepia_bad_flag(bad_drop "--drop" --drop -1)

@@ -141,8 +141,21 @@ std::vector<IsoPlane> render_node_isos(const PreparedScene& scene, const FrameGe
   r.composite = Composite::Iso;
   const ShearWarpOptions opt = shear_warp_options(r, scene);
   std::vector<IsoPlane> out(p.boxes.size());
-  for (size_t n = 0; n < p.boxes.size(); ++n)
-    out[n].rgba = render_sbp(scene.classified, g, p.boxes[n], scene.shading, opt, &out[n].depth);
+  for (size_t n = 0; n < p.boxes.size(); ++n) {
+    if (rs.channel_bits == 8) {
+      out[n].rgba = render_sbp(scene.classified, g, p.boxes[n], scene.shading, opt, &out[n].depth);
+      continue;
+    }
+    if (rs.mode != RenderMode::Float) {
+      throw std::invalid_argument("iso planes wider than 8 bits need the float renderer");
+    }
+    // The hit's colour is opaque, so quantizing it keeps it a valid pixel at any width.
+    ImageWide w = quantize_sbp(
+        render_sbp_float(scene.classified, g, p.boxes[n], scene.shading, opt, &out[n].depth),
+        rs.channel_bits);
+    out[n].rgba = to_rgba8(w);
+    out[n].wide = std::move(w.px);
+  }
   return out;
 }
 

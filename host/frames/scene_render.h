@@ -140,9 +140,13 @@ ImageRgba8 compose_sbps(const std::vector<ImageRgba8>& sbps, const std::vector<i
 // An iso base plane: colour (8-bit premultiplied; opaque where the ray hit, else 0) and
 // depth per pixel (row-major, rgba's size; iso_depth of the hit, smaller is nearer,
 // kIsoFar = 0xFFFFFF without a hit), in common SBP coordinates.
+// At rs.channel_bits > 8 (float mode) `wide` holds the colour at that width (golden::pack
+// words, rgba's size; quantize_sbp of the float render) and rgba its 8-bit rounding; empty
+// at 8 bits.
 struct IsoPlane {
   ImageRgba8 rgba;
   std::vector<uint32_t> depth;
+  std::vector<uint64_t> wide;
 };
 // One iso plane per node of the partition (rs.composite is taken as Iso whatever it is),
 // each rendered from its box with a one-voxel ghost layer, the size and offset of
