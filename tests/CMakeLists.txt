@@ -27,7 +27,9 @@ foreach(src ${SEPIA_TEST_SOURCES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${name}.cmake)
   endif()
-  catch_discover_tests(${name} TEST_SPEC "~[slow]")
+  # -w NoTests: a ctest entry whose name matches no test case fails (ctest cuts a name at
+  # ';', and Catch2 would pass the stump by running nothing).
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" EXTRA_ARGS -w NoTests)
   file(READ ${src} text)
   string(FIND "${text}" "[slow]" has_slow)
   if(NOT has_slow EQUAL -1)

@@ -210,7 +210,7 @@ TEST_CASE("board build: the over build for over's operators, the full one for an
   }
 }
 
-TEST_CASE("board registers: OP carries the operator; a code past the last is refused",
+TEST_CASE("board registers: OP carries the operator, a code past the last is refused",
           "[app][blend]") {
   auto start = [](uint32_t op_word, std::string* err) {
     FrameConfig cfg;

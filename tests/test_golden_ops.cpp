@@ -132,7 +132,7 @@ TEST_CASE("golden ops: saturate is the exact X Render formula at every width", "
   }
 }
 
-TEST_CASE("golden ops: depth compare, nearer wins, src on a tie; depth out is the min",
+TEST_CASE("golden ops: depth compare, nearer wins, src on a tie, depth out is the min",
           "[golden]") {
   const DepthPixel a{pack(1, 2, 3, 4, 8), 10}, b{pack(5, 6, 7, 8, 8), 20};
   CHECK(blend_depth(BlendOp::kDepth, a, b, 8) == DepthPixel{a.rgba, 10});

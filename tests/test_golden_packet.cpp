@@ -33,7 +33,7 @@ TEST_CASE("packet: CRC-32 is zlib's crc32 over the words' bytes, least significa
   CHECK(packet::crc(w.data(), 2, 8) == crc32(crc32(0L, Z_NULL, 0), nine, 8));
 }
 
-TEST_CASE("packet: build and parse round trip; damage is reported", "[golden][packet]") {
+TEST_CASE("packet: build and parse round trip, damage is reported", "[golden][packet]") {
   std::mt19937_64 rng(2);
   for (unsigned width : {8u, 12u, 16u}) {
     std::vector<uint64_t> px(64);

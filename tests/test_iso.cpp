@@ -150,7 +150,7 @@ TEST_CASE("iso: N nodes z-composited equal 1 node bit for bit, brainsmall.den at
   }
 }
 
-TEST_CASE("iso: any order of composition gives the same plane; the tie rule", "[iso]") {
+TEST_CASE("iso: any order of composition gives the same plane, the tie rule", "[iso]") {
   const PreparedScene& scene = phantom_scene();
   std::mt19937 rng(11);
   for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed}) {

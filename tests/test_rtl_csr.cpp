@@ -154,7 +154,7 @@ TEST_CASE("csr: CTRL pulses and STATUS", "[rtl][csr]") {
       }
 }
 
-TEST_CASE("csr: each counter counts its event at its address; clear zeroes them", "[rtl][csr]") {
+TEST_CASE("csr: each counter counts its event at its address, clear zeroes them", "[rtl][csr]") {
   Csr c;
   std::mt19937_64 rng(2);
   for (const Event& e : kEvents) {

@@ -234,7 +234,7 @@ TEST_CASE("depth: golden, boards' golden path, host z-composite and brute force 
   }
 }
 
-TEST_CASE("depth: a depth frame wants the depth operator; other frames carry no depth",
+TEST_CASE("depth: a depth frame wants the depth operator, other frames carry no depth",
           "[sc][depth]") {
   DepthCase c;
   DepthFrames d = depth_frames(c);
