@@ -136,6 +136,12 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
     report["failovers"] = r.delivery.failovers;
     report["lost_tiles"] = r.delivery.lost_tiles;
     report["acks"] = r.delivery.acks;
+    report["nacks"] = r.delivery.nacks;
+    report["duplicates"] = r.delivery.duplicates;
+    report["acks_lost"] = r.delivery.acks_lost;
+    report["nacks_lost"] = r.delivery.nacks_lost;
+    // rtl: net_rx's answers that differ from golden's (0 at model: nothing to compare)
+    report["answer_mismatches"] = r.answer_mismatches;
     report["rtl_rx_errors"] = r.rtl_rx_errors;
     report["watchdog_periods"] = opt.watchdog_periods;
     report["frames_ok"] = r.frames_ok;
@@ -232,6 +238,10 @@ std::string write_report(const SimOptions& opt, const RunScene& scene, const nlo
     arrays.emplace("crc_errors_per_frame", array_of(fs, count(&DeliveryCounts::crc_errors)));
     arrays.emplace("timeouts_per_frame", array_of(fs, count(&DeliveryCounts::timeouts)));
     arrays.emplace("failovers_per_frame", array_of(fs, count(&DeliveryCounts::failovers)));
+    arrays.emplace("nacks_per_frame", array_of(fs, count(&DeliveryCounts::nacks)));
+    arrays.emplace("duplicates_per_frame", array_of(fs, count(&DeliveryCounts::duplicates)));
+    arrays.emplace("acks_lost_per_frame", array_of(fs, count(&DeliveryCounts::acks_lost)));
+    arrays.emplace("nacks_lost_per_frame", array_of(fs, count(&DeliveryCounts::nacks_lost)));
     arrays.emplace("frame_status_per_frame",
                    array_of(fs, [](St s, size_t) { return ClusterResult::status_name(s); }));
     arrays.emplace("missing_bricks_per_frame", array_of(fs, [&r](St, size_t f) {

@@ -11,7 +11,10 @@ endif()
 file(READ ${OUT}/report.json report)
 foreach(key frames nodes pixels board_cycles wall_seconds bitexact_vs_golden fidelity
             image_paths psnr_vs_reference_db simulated_fps frame_latency_ms
-            link_utilization_max sim_board_cycles_per_second)
+            link_utilization_max sim_board_cycles_per_second
+            retries crc_errors timeouts failovers nacks duplicates acks_lost nacks_lost
+            answer_mismatches retries_per_frame nacks_per_frame duplicates_per_frame
+            acks_lost_per_frame nacks_lost_per_frame)
   string(JSON value ERROR_VARIABLE missing GET "${report}" ${key})
   if(missing)
     message(FATAL_ERROR "report.json has no '${key}'")
