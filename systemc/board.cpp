@@ -87,18 +87,28 @@ void Board::send(const FrameConfig& cfg, TilePtr t, const TileLeft& left,
   tx_.write({cfg.next_hop, std::move(t), ready});
 }
 
+void Board::pass_absent(const FrameConfig& cfg, const TilePtr& marker) {
+  net->tile_absent(id_, cfg.next_hop, marker, marker->absent_retries);
+}
+
+void Board::drop_tainted(const FrameConfig& cfg, const TilePtr& marker) {
+  ++tx_seq_;  // the board transmitted it (an rtl board's net_tx numbered it)
+  pass_absent(cfg, marker);
+}
+
 void Board::transmit() {
   for (;;) {
     Outgoing o = tx_.read();
     if (o.ready > sc_core::sc_time_stamp()) wait(o.ready - sc_core::sc_time_stamp());
     // The retransmit buffer: the packet stays here until it is acknowledged, and is sent
-    // again on a NACK or a timeout, up to max_retries times (then its tile is lost and the
-    // display's watchdog marks the frame).
+    // again on a NACK or a timeout, up to max_retries times (then its tile is lost: the
+    // receiver is told, and the frame is aborted, marked lost, down the chain).
     for (int attempt = 0;; ++attempt) {
       const TransferResult r = net->transfer(id_, o.dst, o.tile, attempt);
       if (r.outcome == TransferResult::kAck) break;
       if (attempt >= timing_.max_retries) {
         ++lost_tiles_[o.tile->frame];
+        net->tile_absent(id_, o.dst, o.tile, attempt);  // frame abort: the receiver goes on
         break;
       }
       if (r.answer_at > sc_core::sc_time_stamp()) wait(r.answer_at - sc_core::sc_time_stamp());
@@ -159,10 +169,23 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
   Head net, loc;
   size_t i = 0, j = 0;  // tiles of each stream taken
   const size_t nn = cfg.net_tiles.size(), nl = cfg.local_tiles.size();
+  std::map<int, TilePtr> absent;  // network tiles that will not come, by id: their markers
   for (;;) {
-    if (!net.tile && i < nn) {
+    while (!net.tile && i < nn) {
       sc_time at;
       net.tile = take_net(cfg.frame, cfg.net_tiles[i++], &at);
+      if (net.tile->absent) {
+        // Frame abort: the stream goes on without it (as the RTL's aligner after
+        // CTRL.net_end); without a local tile of that id the marker goes on now.
+        const int id = net.tile->tile_id;
+        if (!std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), id)) {
+          pass_absent(cfg, net.tile);
+        } else {
+          absent[id] = net.tile;
+        }
+        net.tile = nullptr;
+        continue;
+      }
       net.fed = std::max(board_time(at), frame_start);
       net.present = std::max(net.fed, rx_free_) + cycles(words);  // receive
       rx_free_ = net.present;
@@ -239,6 +262,11 @@ void BoardModel::run_frame(const FrameConfig& cfg) {
     const sc_time out_real = tx_end + stopped_;
     if (out_real > sc_core::sc_time_stamp()) wait(out_real - sc_core::sc_time_stamp());
     const sc_time call = sc_core::sc_time_stamp();
+    const auto tainted = absent.find(out->tile_id);
+    if (tainted != absent.end()) {
+      drop_tainted(cfg, tainted->second);
+      continue;
+    }
     send(cfg, std::move(out),
          TileLeft{static_cast<uint64_t>(tx_end / timing_.clock_period + 0.5), call});
     const sc_time held = sc_core::sc_time_stamp() - call;

@@ -125,6 +125,12 @@ class Board : public sc_core::sc_module {
   void send(const FrameConfig& cfg, TilePtr t) {
     send(cfg, std::move(t), TileLeft{cycles_, sc_core::sc_time_stamp()});
   }
+  // Frame abort: a network tile that will not come (its marker, Tile::absent) is passed on
+  // to the next hop in place of the tile...
+  void pass_absent(const FrameConfig& cfg, const TilePtr& marker);
+  // ... and so is the board's output for that tile when it had a local one (the local
+  // tile alone, which is not the frame's tile): the packet is dropped, not sent.
+  void drop_tainted(const FrameConfig& cfg, const TilePtr& marker);
   static constexpr int kTxCredits = 2;
   tile_inbox_if& net_inbox() { return *net_in.operator->(); }
   TileMailbox& local_inbox() { return local_; }

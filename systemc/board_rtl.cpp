@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <map>
 #include <stdexcept>
 
 #include "fault_plan.h"
@@ -212,15 +213,33 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   std::vector<int> out_tiles;
   std::set_union(cfg.net_tiles.begin(), cfg.net_tiles.end(), cfg.local_tiles.begin(),
                  cfg.local_tiles.end(), std::back_inserter(out_tiles));
-  const size_t expected = out_tiles.size();
+  size_t expected = out_tiles.size();
   size_t fed_net = 0, fed_local = 0, sent = 0;
+  // Frame abort: network tiles that will not come (their markers) with a local tile of that
+  // id, whose output is dropped; once every other network tile is in, CTRL.net_end.
+  std::map<int, TilePtr> absent;
+  bool net_short = false, net_ended = false;
   size_t sent_net = 0, sent_local = 0;  // of the tiles sent, those with a network / local input
   uint64_t spent = 0;                   // cycles clocked this frame
-  while (sent < expected) {
+  while (sent < expected || (net_short && !net_ended)) {
     feed_damaged(cfg, bc, fed_net);
     while (fed_net < cfg.net_tiles.size()) {
       const TilePtr t = net_inbox().try_take(cfg.frame, cfg.net_tiles[fed_net]);
       if (!t) break;
+      if (t->absent) {
+        ++fed_net;
+        net_short = true;
+        if (std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id)) {
+          absent[t->tile_id] = t;  // the local tile passes alone: its output is dropped
+        } else {
+          // The board will not send that tile at all.
+          out_tiles.erase(std::find(out_tiles.begin() + static_cast<std::ptrdiff_t>(sent),
+                                    out_tiles.end(), t->tile_id));
+          expected = out_tiles.size();
+          pass_absent(cfg, t);
+        }
+        continue;
+      }
       board_.push_rx_packet(rx_packet(*t, cfg, bc, board_.width()));  // ends rest
       fed_.push_back(RxAnswerAt{t->src, t->frame, t->tile_id, t->seq, false, {}});
       ++fed_net;
@@ -234,6 +253,17 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     }
     // Busy: a tile is in the board (fed, not yet wholly sent), as BoardModel counts.
     const bool in_flight = fed_net > sent_net || fed_local > sent_local;
+    if (net_short && !net_ended && fed_net == cfg.net_tiles.size() && board_.at_rest()) {
+      // Every network tile that will come is in and through net_rx (at rest): the stream
+      // is closed (the aligner would wait for its count), tiles received still count.
+      const uint64_t e0 = board_.cycles();
+      board_.end_network();
+      cycles_ += board_.cycles() - e0;
+      busy_cycles_ += board_.cycles() - e0;
+      advance(board_.cycles() - e0);
+      net_ended = true;
+      continue;
+    }
     if (board_.at_rest()) {
       // Nothing can change in the board before more input arrives: gate its clock until
       // then. The gap's cycles are skipped (gate_idle_clock) or clocked at rest, which
@@ -293,6 +323,12 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       t->seq = parsed.header.seq;  // sepia_net_tx's number (Board::send checks it)
       sent_net += std::binary_search(cfg.net_tiles.begin(), cfg.net_tiles.end(), t->tile_id);
       sent_local += std::binary_search(cfg.local_tiles.begin(), cfg.local_tiles.end(), t->tile_id);
+      const auto tainted = absent.find(t->tile_id);
+      if (tainted != absent.end()) {
+        drop_tainted(cfg, tainted->second);
+        ++sent;
+        continue;
+      }
       const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;
       send(cfg, std::move(t), TileLeft{p.cycle, batch_time_ + timing_.clock_period * edge});
       ++sent;

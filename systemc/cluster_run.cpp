@@ -94,7 +94,12 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   for (int f = 0; f < nframes; ++f) {
     const DeliveryCounts c = r.delivery_of(f);
     const auto missing = disp.missing_tiles().find(f);
-    if (missing != disp.missing_tiles().end()) {
+    const auto aborted = disp.aborted().find(f);
+    if (aborted != disp.aborted().end()) {
+      r.lost_reason[f] = aborted->second;  // not the watchdog: told the tile would not come
+      r.frame_status.push_back(ClusterResult::kLost);
+      ++r.frames_lost;
+    } else if (missing != disp.missing_tiles().end()) {
       std::string reason =
           "watchdog: " + std::to_string(missing->second) + " tile(s) missing at the deadline";
       if (c.lost_tiles) {

@@ -33,15 +33,23 @@ void DisplayNode::run() {
     const sc_core::sc_time deadline = from + period_ * static_cast<double>(watchdog_periods_);
     std::vector<int> missing;
     for (int id : *cf->active) {
-      if (watchdog_periods_ <= 0) {
-        paste(id, *in->take(cf->scene.frame, id));
-        continue;
-      }
       TilePtr t;
-      while (!(t = in->try_take(cf->scene.frame, id)) && sc_core::sc_time_stamp() < deadline) {
-        wait(deadline - sc_core::sc_time_stamp(), in->arrival_event());
+      if (watchdog_periods_ <= 0) {
+        t = in->take(cf->scene.frame, id);
+      } else {
+        while (!(t = in->try_take(cf->scene.frame, id)) && sc_core::sc_time_stamp() < deadline) {
+          wait(deadline - sc_core::sc_time_stamp(), in->arrival_event());
+        }
       }
-      if (t) {
+      if (t && t->absent) {
+        // Frame abort: the tile will not come; the frame is lost, the others still shown.
+        missing.push_back(id);
+        if (!aborted_.count(f)) {
+          aborted_[f] = "tile " + std::to_string(id) + " given up between " +
+                        std::to_string(t->absent_from) + " and " + std::to_string(t->absent_to) +
+                        " after " + std::to_string(t->absent_retries) + " retries";
+        }
+      } else if (t) {
         paste(id, *t);
       } else {
         missing.push_back(id);

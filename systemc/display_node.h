@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <string>
 #include <systemc>
 #include <vector>
 
@@ -38,6 +39,8 @@ class DisplayNode : public sc_core::sc_module {
   void set_watchdog(int periods) { watchdog_periods_ = periods; }
   // The frames the watchdog ended, and how many active tiles each was missing.
   const std::map<int, int>& missing_tiles() const { return missing_tiles_; }
+  // Frames aborted (a tile given up on the way), by frame: why, for the first such tile.
+  const std::map<int, std::string>& aborted() const { return aborted_; }
 
  private:
   void run();
@@ -49,6 +52,7 @@ class DisplayNode : public sc_core::sc_module {
   int track_ = 0;
   int watchdog_periods_ = 4;
   std::map<int, int> missing_tiles_;
+  std::map<int, std::string> aborted_;
 };
 
 }  // namespace sepia

@@ -69,6 +69,15 @@ class network_if : public virtual sc_core::sc_interface {
     (void)endpoint;
     (void)a;
   }
+  // Frame abort: the sender's driver tells `dst`'s that `tile` will not come (given up
+  // after `retries` resends, or a marker passed on: tile->absent). Out of band, at once; a
+  // channel without faults gives nothing up.
+  virtual void tile_absent(int src, int dst, TilePtr tile, int retries) {
+    (void)src;
+    (void)dst;
+    (void)tile;
+    (void)retries;
+  }
 };
 
 class tile_inbox_if : public virtual sc_core::sc_interface {

@@ -319,11 +319,34 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   if (answer_lost) {
     ++c.acks_lost;
     ++faulty().acks_lost;
+    // The receiver has it: should the sender give it up, it is not absent (tile_absent).
+    accepted_unacked_.insert(key);
     time_out();
     return r;
   }
   r.answer_at = arrival;
   return r;
+}
+
+void Network::tile_absent(int src, int dst, TilePtr tile, int retries) {
+  if (!tile->absent) {
+    // Given up: unless the receiver accepted it after all (only its ACKs were lost), the
+    // tile will not come, and the receiver is told so in its place.
+    if (accepted_unacked_.erase(std::make_tuple(dst, src, tile->frame, tile->tile_id, tile->seq))) {
+      return;
+    }
+    auto m = std::make_shared<Tile>();
+    m->frame = tile->frame;
+    m->tile_id = tile->tile_id;
+    m->bits = tile->bits;
+    m->src = src;
+    m->absent = true;
+    m->absent_from = src;
+    m->absent_to = dst;
+    m->absent_retries = retries;
+    tile = std::move(m);
+  }
+  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), sc_core::sc_time_stamp());
 }
 
 void Network::answers_from_rtl(int endpoint) { rtl_rx_.at(static_cast<size_t>(endpoint)) = true; }

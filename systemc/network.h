@@ -47,6 +47,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <systemc>
 #include <tuple>
@@ -89,6 +90,7 @@ class Network : public sc_core::sc_module, public network_if {
   bool next_damaged(int endpoint, sc_core::sc_time* at) const override;
   void answers_from_rtl(int endpoint) override;
   void rtl_answer(int endpoint, const RxAnswerAt& a) override;
+  void tile_absent(int src, int dst, TilePtr tile, int retries) override;
   // Every answer a receiver gave, sorted (the RTL's for rtl boards, golden's otherwise): the
   // same seed gives the same list at every fidelity level.
   struct Answer {
@@ -177,7 +179,11 @@ class Network : public sc_core::sc_module, public network_if {
     bool valid = false;
     int src = 0, seq = 0, frame = 0, tile = 0;
   };
-  std::vector<Accepted> last_accepted_;  // by endpoint: golden's duplicate check
+  std::vector<Accepted> last_accepted_;
+  // Packets accepted whose ACK was lost (dst, src, frame, tile, seq): a give-up of one of
+  // them is no frame abort.
+  std::set<std::tuple<int, int, int, int, int>>
+      accepted_unacked_;  // by endpoint: golden's duplicate check
   std::vector<Answer> answers_;
   uint64_t answer_mismatches_ = 0;
 };

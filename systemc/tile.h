@@ -30,6 +30,12 @@ struct Tile {
   // The packet that carried it (golden/sepia_packet.h): its sender's node and sequence
   // number, stamped by Board::send; -1 before.
   int src = -1, seq = -1;
+  // A marker, not a tile (frame abort): the tile will not come, because its transmitter
+  // gave it up on the hop absent_from -> absent_to after absent_retries resends. A board
+  // that takes one counts the tile as absent and passes the marker on; the display marks
+  // the frame lost with that reason.
+  bool absent = false;
+  int absent_from = -1, absent_to = -1, absent_retries = 0;
 };
 
 // The tile's words as a packet's payload and the DMA carry them: px, or in a depth frame

@@ -3,6 +3,7 @@
 // the seed, so rtl and model see the same ones and count the same. One SystemC simulation
 // per test case (ctest runs each case in its own process).
 #include <catch2/catch.hpp>
+#include <regex>
 
 #include "cluster_run.h"
 #include "golden_sbp.h"
@@ -11,6 +12,10 @@
 using namespace sepia;
 
 namespace {
+
+// A seed whose drops at 2e-3 give up packets in some of small_case(6)'s frames, with
+// frames after the first lost one (found by trying seeds 1 to 40; 4 loses frame 4 alone).
+constexpr uint64_t kAbortSeed = 4;
 
 struct Case {
   int nodes = 8, frames = 18, width = 160, height = 160;
@@ -263,6 +268,49 @@ void check_never_lies(const ClusterResult& r, const PlannedFrames& p) {
 }
 
 }  // namespace
+
+// Frame abort: with no resends, a packet lost on the way is given up; its receiver is told,
+// ends that frame's network stream (CTRL.net_end at rtl) and passes the news on, so the
+// frame is lost at once with the hop's name, and the frames after it run as usual.
+TEST_CASE("faults: a tile given up aborts its frame alone: lost with the reason, later ok",
+          "[sc][faults]") {
+  Case c = small_case(6);
+  c.drop = 2e-3;
+  c.seed = kAbortSeed;
+  const PlannedFrames p = frames_of(c);
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  for (auto& cfg : cfgs) cfg.board.max_retries = 0;
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  const std::regex given_up("tile [0-9]+ given up between [0-9] and [0-9] after 0 retries");
+  for (const ClusterResult& r : rs) {
+    REQUIRE(r.frame_status.size() == 6);
+    CHECK(r.delivery.lost_tiles > 0);
+    int lost = 0, whole_after_lost = 0;
+    for (int f = 0; f < 6; ++f) {
+      INFO("frame " << f << ": " << r.status(f) << " " << r.reason(f));
+      if (r.status(f) == "lost") {
+        ++lost;
+        CHECK(std::regex_match(r.reason(f), given_up));
+        CHECK(r.delivery_of(f).lost_tiles > 0);
+        // Not the watchdog's: the frame ended well before its deadline (4 periods).
+        CHECK(r.latency_ms[static_cast<size_t>(f)] < 2 * 1000.0 / 30);
+      } else {
+        CHECK(r.reason(f).empty());
+        if (lost > 0) ++whole_after_lost;
+      }
+    }
+    CHECK(lost > 0);
+    CHECK(whole_after_lost > 0);  // a later frame is not affected
+    CHECK(r.frames_lost == lost);
+    check_never_lies(r, p);
+  }
+  CHECK(rs[0].frame_status == rs[1].frame_status);
+  for (int f = 0; f < 6; ++f) CHECK(rs[0].reason(f) == rs[1].reason(f));
+  CHECK(rs[0].delivery_faults == rs[1].delivery_faults);
+  CHECK(rs[0].delivery == rs[1].delivery);
+  CHECK(rs[1].answer_mismatches == 0);
+  CHECK(rs[1].answers_pending == 0);
+}
 
 TEST_CASE("faults: a stalled board: the watchdog ends its frames, lost, and the run ends",
           "[sc][faults]") {
