@@ -100,6 +100,9 @@ class Board : public sc_core::sc_module {
     uint64_t acks = 0, nacks = 0, duplicates = 0;
   };
   virtual AnswerCounts rx_answer_counts() { return {}; }
+  // rtl: frames its board top finished (CSR FRAMES_DONE): an aborted frame too, once its
+  // network stream was ended (CTRL.net_end); the model: 0.
+  virtual uint64_t rtl_frames_done() { return 0; }
   // rtl: after the simulation, the packets still queued for net_rx (damaged ones and
   // duplicates that came after its last frame) fed and answered, so every packet the
   // network brought it has the RTL's answer.

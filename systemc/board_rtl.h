@@ -82,6 +82,7 @@ class BoardRtl final : public Board {
   uint64_t rx_errors() override;
   uint64_t damaged_fed() const override { return damaged_fed_; }
   AnswerCounts rx_answer_counts() override;
+  uint64_t rtl_frames_done() override { return board_.status().frames_done; }
   void finish_answers() override;
 
  protected:

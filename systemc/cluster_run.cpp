@@ -79,6 +79,7 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
       r.rtl_answer_csrs.acks += a.acks;
       r.rtl_answer_csrs.nacks += a.nacks;
       r.rtl_answer_csrs.duplicates += a.duplicates;
+      r.rtl_frames_done += b->rtl_frames_done();
     }
   }
   r.answers = top.network().answers();

@@ -53,6 +53,7 @@ struct ClusterResult {
   std::vector<Network::Answer> answers;
   uint64_t answer_mismatches = 0, answers_pending = 0;
   Board::AnswerCounts rtl_answer_csrs;
+  uint64_t rtl_frames_done = 0;  // the rtl boards' FRAMES_DONE CSRs, summed
   uint64_t rtl_duplicates_sent = 0;
   // By frame: ok (nothing went wrong), recovered (packets resent or paths failed over, the
   // frame whole), degraded (whole but for the bricks of dead boards: missing_bricks),

@@ -13,10 +13,6 @@ using namespace sepia;
 
 namespace {
 
-// A seed whose drops at 2e-3 give up packets in some of small_case(6)'s frames, with
-// frames after the first lost one (found by trying seeds 1 to 40; 4 loses frame 4 alone).
-constexpr uint64_t kAbortSeed = 4;
-
 struct Case {
   int nodes = 8, frames = 18, width = 160, height = 160;
   double ber = 0, drop = 0;
@@ -271,12 +267,15 @@ void check_never_lies(const ClusterResult& r, const PlannedFrames& p) {
 
 // Frame abort: with no resends, a packet lost on the way is given up; its receiver is told,
 // ends that frame's network stream (CTRL.net_end at rtl) and passes the news on, so the
-// frame is lost at once with the hop's name, and the frames after it run as usual.
-TEST_CASE("faults: a tile given up aborts its frame alone: lost with the reason, later ok",
-          "[sc][faults]") {
+// frame is lost at once with the hop's name, and the frames after it run as usual. Seeds
+// (found by trying 1 to 40 at drop 2e-3 on small_case(6)): 4 gives up one tile, of frame 4
+// alone; 10 also gives up packets that had arrived (only their ACKs were lost): no abort.
+namespace {
+
+std::vector<ClusterResult> abort_case(uint64_t seed) {
   Case c = small_case(6);
   c.drop = 2e-3;
-  c.seed = kAbortSeed;
+  c.seed = seed;
   const PlannedFrames p = frames_of(c);
   std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
   for (auto& cfg : cfgs) cfg.board.max_retries = 0;
@@ -310,6 +309,35 @@ TEST_CASE("faults: a tile given up aborts its frame alone: lost with the reason,
   CHECK(rs[0].delivery == rs[1].delivery);
   CHECK(rs[1].answer_mismatches == 0);
   CHECK(rs[1].answers_pending == 0);
+  // Every rtl board top finished every frame, the aborted one too (CTRL.net_end).
+  CHECK(rs[1].rtl_frames_done == 5 * 6);
+  return rs;
+}
+
+}  // namespace
+
+TEST_CASE("faults: a tile given up aborts its frame alone: lost with the reason, later ok",
+          "[sc][faults]") {
+  const auto rs = abort_case(4);
+  for (const ClusterResult& r : rs) {
+    for (int f = 0; f < 6; ++f) {
+      INFO("frame " << f);
+      CHECK(r.status(f) == (f == 4 ? "lost" : "ok"));
+    }
+    CHECK(r.delivery.lost_tiles == 1);
+  }
+}
+
+TEST_CASE("faults: a packet given up that had arrived (its ACKs lost) aborts nothing",
+          "[sc][faults]") {
+  const auto rs = abort_case(10);
+  for (const ClusterResult& r : rs) {
+    int arrived_given_up = 0;  // frames with a give-up that are whole
+    for (int f = 0; f < 6; ++f) {
+      if (r.status(f) != "lost" && r.delivery_of(f).lost_tiles > 0) ++arrived_given_up;
+    }
+    CHECK(arrived_given_up > 0);
+  }
 }
 
 TEST_CASE("faults: a stalled board: the watchdog ends its frames, lost, and the run ends",
