@@ -3,6 +3,7 @@
 // the seed, so rtl and model see the same ones and count the same. One SystemC simulation
 // per test case (ctest runs each case in its own process).
 #include <catch2/catch.hpp>
+#include <regex>
 
 #include "cluster_run.h"
 #include "golden_sbp.h"
@@ -263,6 +264,81 @@ void check_never_lies(const ClusterResult& r, const PlannedFrames& p) {
 }
 
 }  // namespace
+
+// Frame abort: with no resends, a packet lost on the way is given up; its receiver is told,
+// ends that frame's network stream (CTRL.net_end at rtl) and passes the news on, so the
+// frame is lost at once with the hop's name, and the frames after it run as usual. Seeds
+// (found by trying 1 to 40 at drop 2e-3 on small_case(6)): 4 gives up one tile, of frame 4
+// alone; 10 also gives up packets that had arrived (only their ACKs were lost): no abort.
+namespace {
+
+std::vector<ClusterResult> abort_case(uint64_t seed) {
+  Case c = small_case(6);
+  c.drop = 2e-3;
+  c.seed = seed;
+  const PlannedFrames p = frames_of(c);
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  for (auto& cfg : cfgs) cfg.board.max_retries = 0;
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  const std::regex given_up("tile [0-9]+ given up between [0-9] and [0-9] after 0 retries");
+  for (const ClusterResult& r : rs) {
+    REQUIRE(r.frame_status.size() == 6);
+    CHECK(r.delivery.lost_tiles > 0);
+    int lost = 0, whole_after_lost = 0;
+    for (int f = 0; f < 6; ++f) {
+      INFO("frame " << f << ": " << r.status(f) << " " << r.reason(f));
+      if (r.status(f) == "lost") {
+        ++lost;
+        CHECK(std::regex_match(r.reason(f), given_up));
+        CHECK(r.delivery_of(f).lost_tiles > 0);
+        // Not the watchdog's: the frame ended well before its deadline (4 periods).
+        CHECK(r.latency_ms[static_cast<size_t>(f)] < 2 * 1000.0 / 30);
+      } else {
+        CHECK(r.reason(f).empty());
+        if (lost > 0) ++whole_after_lost;
+      }
+    }
+    CHECK(lost > 0);
+    CHECK(whole_after_lost > 0);  // a later frame is not affected
+    CHECK(r.frames_lost == lost);
+    check_never_lies(r, p);
+  }
+  CHECK(rs[0].frame_status == rs[1].frame_status);
+  for (int f = 0; f < 6; ++f) CHECK(rs[0].reason(f) == rs[1].reason(f));
+  CHECK(rs[0].delivery_faults == rs[1].delivery_faults);
+  CHECK(rs[0].delivery == rs[1].delivery);
+  CHECK(rs[1].answer_mismatches == 0);
+  CHECK(rs[1].answers_pending == 0);
+  // Every rtl board top finished every frame, the aborted one too (CTRL.net_end).
+  CHECK(rs[1].rtl_frames_done == 5 * 6);
+  return rs;
+}
+
+}  // namespace
+
+TEST_CASE("faults: a tile given up aborts its frame alone: lost with the reason, later ok",
+          "[sc][faults]") {
+  const auto rs = abort_case(4);
+  for (const ClusterResult& r : rs) {
+    for (int f = 0; f < 6; ++f) {
+      INFO("frame " << f);
+      CHECK(r.status(f) == (f == 4 ? "lost" : "ok"));
+    }
+    CHECK(r.delivery.lost_tiles == 1);
+  }
+}
+
+TEST_CASE("faults: a packet given up that had arrived (its ACKs lost) aborts nothing",
+          "[sc][faults]") {
+  const auto rs = abort_case(10);
+  for (const ClusterResult& r : rs) {
+    int arrived_given_up = 0;  // frames with a give-up that are whole
+    for (int f = 0; f < 6; ++f) {
+      if (r.status(f) != "lost" && r.delivery_of(f).lost_tiles > 0) ++arrived_given_up;
+    }
+    CHECK(arrived_given_up > 0);
+  }
+}
 
 TEST_CASE("faults: a stalled board: the watchdog ends its frames, lost, and the run ends",
           "[sc][faults]") {
