@@ -78,7 +78,7 @@ struct Tx {
 // packet sent and each credit returned, and the credit-wait event is high exactly while a
 // tile is queued with no credit.
 TEST_CASE(
-    "net tx: credits_o counts down per packet and up per credit; credit wait only with a tile "
+    "net tx: credits_o counts down per packet and up per credit, credit wait only with a tile "
     "queued",
     "[net][rtl]") {
   Tx tx;
