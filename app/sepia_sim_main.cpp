@@ -158,6 +158,13 @@ int main(int argc, char** argv) {
       }
     }
     sepia::write_report(opt, scene, report, r, shown, times);
+    // The retry follows golden's answer to each packet; an rtl network interface that
+    // answered otherwise is a board bug, however right the frames are.
+    if (r.answer_mismatches > 0) {
+      std::cerr << "sepia-sim: error: the rtl boards' sepia_net_rx answered " << r.answer_mismatches
+                << " packet(s) otherwise than golden (report.json answer_mismatches)\n";
+      return 1;
+    }
     return shown.bitexact ? 0 : 1;
   } catch (const sc_core::sc_report& e) {
     // An exception out of a SystemC process (a frame the topology cannot composite)
