@@ -37,7 +37,8 @@ TEST_CASE("packet: build and parse round trip, damage is reported", "[golden][pa
   std::mt19937_64 rng(2);
   for (unsigned width : {8u, 12u, 16u}) {
     std::vector<uint64_t> px(64);
-    for (auto& p : px) p = rng() & ((uint64_t{1} << (4 * width)) - 1 | (width == 16 ? ~0ull : 0));
+    const uint64_t mask = width == 16 ? ~uint64_t{0} : (uint64_t{1} << (4 * width)) - 1;
+    for (auto& p : px) p = rng() & mask;
     const packet::Header h{1, 2, 12345, 7, 64};
     const auto w = packet::build(h, px, width);
     REQUIRE(w.size() == 3 + 64 + 1);
