@@ -9,68 +9,6 @@
 
 namespace sepia {
 
-namespace {
-
-// A node's iso plane as its base plane: cropped to the box of its rays that hit (the rest is
-// colour 0 at kDepthFar, what pads its tiles: the depth compare's identity), colour and
-// depth alike.
-NodeBasePlane iso_base_plane(const IsoPlane& p, uint64_t samples) {
-  int x_lo = p.rgba.width, y_lo = p.rgba.height, x_hi = -1, y_hi = -1;
-  for (int y = 0; y < p.rgba.height; ++y) {
-    for (int x = 0; x < p.rgba.width; ++x) {
-      if (p.depth[static_cast<size_t>(y) * p.rgba.width + x] == golden::kDepthFar) continue;
-      x_lo = std::min(x_lo, x);
-      x_hi = std::max(x_hi, x);
-      y_lo = std::min(y_lo, y);
-      y_hi = std::max(y_hi, y);
-    }
-  }
-  NodeBasePlane bp;
-  bp.samples = samples;
-  if (x_hi < 0) return bp;  // no hit: nothing to send
-  bp.x0 = x_lo;
-  bp.y0 = y_lo;
-  bp.img = ImageRgba8(x_hi - x_lo + 1, y_hi - y_lo + 1, 0);
-  bp.depth.resize(bp.img.px.size());
-  bp.wide.resize(p.wide.empty() ? 0 : bp.img.px.size());  // above 8 bits: the colour at W
-  for (int y = 0; y < bp.img.height; ++y) {
-    for (int x = 0; x < bp.img.width; ++x) {
-      const size_t i = static_cast<size_t>(y_lo + y) * p.rgba.width + x_lo + x;
-      const size_t o = static_cast<size_t>(y) * bp.img.width + x;
-      bp.img.at(x, y) = p.rgba.px[i];
-      bp.depth[o] = p.depth[i];
-      if (!bp.wide.empty()) bp.wide[o] = p.wide[i];
-    }
-  }
-  return bp;
-}
-
-// --blend depth's frame: every node's isosurface with its depths, a depth frame.
-VolumeFrame render_iso_frame(const PreparedScene& prepared, const Partition& p,
-                             const ViewParams& view, int frame, const RenderSettings& rs,
-                             int tile_size) {
-  VolumeFrame vf;
-  vf.view = view;
-  vf.composite = Composite::Iso;
-  vf.geometry = factorize(prepared, view, rs);
-  vf.scene.frame = frame;
-  vf.scene.grid = TileGrid{vf.geometry.sbp_width, vf.geometry.sbp_height, tile_size};
-  vf.scene.channel_bits = rs.channel_bits;
-  vf.scene.depth = true;
-  const std::vector<IsoPlane> planes = render_node_isos(prepared, vf.geometry, p, rs);
-  for (size_t n = 0; n < p.boxes.size(); ++n) {
-    // The VolumePro resamples every voxel of its subvolume once per frame.
-    const glm::ivec3 size = p.boxes[n].hi - p.boxes[n].lo;
-    vf.scene.nodes.push_back(iso_base_plane(
-        planes[n],
-        static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample)));
-  }
-  vf.scene.order = visibility_order(p, vf.geometry);
-  return vf;
-}
-
-}  // namespace
-
 RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   if (!renders_volume(opt)) {
     name_ = "layers";
@@ -135,11 +73,8 @@ ClusterFramePtr RunScene::make_frame(int f) const {
   if (!prepared_) {
     scene = layer_frame_scene(opt_.nodes, opt_.width, opt_.height, opt_.tile_size, f);
   } else {
-    VolumeFrame vf = rs_.composite == Composite::Iso
-                         ? render_iso_frame(*prepared_, partition_, orbit_view(orbit_, f), f, rs_,
-                                            opt_.tile_size)
-                         : render_volume_frame(*prepared_, partition_, orbit_view(orbit_, f), f,
-                                               rs_, opt_.tile_size);
+    VolumeFrame vf =
+        render_volume_frame(*prepared_, partition_, orbit_view(orbit_, f), f, rs_, opt_.tile_size);
     scene = std::move(vf.scene);
     view = std::make_shared<const VolumeView>(VolumeView{vf.view, vf.geometry});
   }

@@ -160,29 +160,12 @@ std::vector<IsoPlane> render_node_isos(const PreparedScene& scene, const FrameGe
 }
 
 IsoPlane compose_isos(const std::vector<IsoPlane>& planes, const std::vector<int>& order) {
-  if (planes.empty()) throw std::invalid_argument("compose_isos: no planes");
-  std::vector<int> seq = order;
-  if (seq.empty())
-    for (size_t n = 0; n < planes.size(); ++n) seq.push_back(static_cast<int>(n));
-  IsoPlane out;
-  out.rgba = ImageRgba8(planes[0].rgba.width, planes[0].rgba.height, 0u);
-  out.depth.assign(out.rgba.px.size(), kIsoFar);
-  for (int n : seq) {
-    if (n < 0 || static_cast<size_t>(n) >= planes.size())
-      throw std::invalid_argument("compose_isos: order names a missing plane");
-    const IsoPlane& l = planes[static_cast<size_t>(n)];
-    if (l.rgba.width != out.rgba.width || l.rgba.height != out.rgba.height ||
-        l.depth.size() != out.depth.size())
-      throw std::invalid_argument("compose_isos: planes differ in size");
-    for (size_t i = 0; i < out.depth.size(); ++i) {
-      // the accumulator (the planes before this one in the order) is src: it wins ties
-      const golden::DepthPixel z = golden::blend_depth(
-          golden::BlendOp::kDepth, {out.rgba.px[i], out.depth[i]}, {l.rgba.px[i], l.depth[i]}, 8);
-      out.rgba.px[i] = static_cast<uint32_t>(z.rgba);
-      out.depth[i] = z.depth;
-    }
-  }
-  return out;
+  // golden's z-composite of whole images, on the 8-bit colours.
+  std::vector<DepthImage> layers;
+  layers.reserve(planes.size());
+  for (const IsoPlane& l : planes) layers.push_back({to_wide(l.rgba), l.depth});
+  DepthImage z = compose_depth(layers, order);
+  return {to_rgba8(z.rgba), std::move(z.depth), {}};
 }
 
 void finish_sbp(ImageRgba8& sbp, Composite c) {

@@ -155,12 +155,12 @@ struct IsoPlane {
 std::vector<IsoPlane> render_node_isos(const PreparedScene& scene, const FrameGeometry& g,
                                        const Partition& p, const RenderSettings& rs);
 // The host's z-composite, as the boards' golden::BlendOp::kDepth (golden::blend_depth):
-// the pixel of smaller depth wins whole, the depth is the minimum. Tie rule: the plane
-// earlier in `order` wins (it is src, the stream in front; the accumulator of the earlier
-// planes is src to each later one). `order` empty: 0, 1, ... Ties between two nodes' hits
-// cannot arise (a depth names one sample plane of the ray, owned by one node); a node
-// without a hit has colour 0 at kIsoFar, the identity. Throws std::invalid_argument on no
-// planes, a bad order, or planes of different sizes.
+// (golden compose_depth on the 8-bit colours) the pixel of smaller depth wins whole, the depth is
+// the minimum. Tie rule: the plane earlier in `order` wins (it is src, the stream in front; the
+// accumulator of the earlier planes is src to each later one). `order` empty: 0, 1, ... Ties
+// between two nodes' hits cannot arise (a depth names one sample plane of the ray, owned by one
+// node); a node without a hit has colour 0 at kIsoFar, the identity. Throws std::invalid_argument
+// on no planes, a bad order, or planes of different sizes.
 IsoPlane compose_isos(const std::vector<IsoPlane>& planes, const std::vector<int>& order);
 // After the last composition, before the warp: minip pixels still at the identity (no
 // sample on the ray) become transparent; over and mip are left as they are.

@@ -2,6 +2,33 @@
 
 namespace sepia {
 
+namespace {
+
+// A node's iso plane as its base plane: cropped to the box of its rays that hit (the rest is
+// colour 0 at kDepthFar, what pads its tiles: the depth compare's identity), colour and
+// depth alike. A hit's colour is opaque and a miss's is 0, so the colour's content box is
+// the hits'.
+NodeBasePlane iso_base_plane(const IsoPlane& p, unsigned bits, uint64_t samples) {
+  NodeBasePlane bp;
+  if (p.wide.empty()) {
+    bp = crop_to_content(p.rgba, samples);
+  } else {
+    ImageWide w(p.rgba.width, p.rgba.height, bits);
+    w.px = p.wide;
+    bp = crop_to_content(w, samples);
+  }
+  bp.depth.resize(bp.img.px.size());
+  for (int y = 0; y < bp.img.height; ++y) {
+    for (int x = 0; x < bp.img.width; ++x) {
+      bp.depth[static_cast<size_t>(y) * bp.img.width + x] =
+          p.depth[static_cast<size_t>(bp.y0 + y) * p.rgba.width + bp.x0 + x];
+    }
+  }
+  return bp;
+}
+
+}  // namespace
+
 ViewParams orbit_view(const OrbitSpec& orbit, int f) {
   ViewParams v = orbit.first_view;
   v.yaw_deg += orbit.orbit_deg * f;
@@ -18,10 +45,16 @@ VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& p,
   vf.scene.frame = frame;
   vf.scene.grid = TileGrid{vf.geometry.sbp_width, vf.geometry.sbp_height, tile_size};
   vf.scene.channel_bits = rs.channel_bits;
-  // At 8 bits the renderer's own RGBA8; wider, its float render quantized to the width.
+  // Iso: each node's isosurface with its depths, a depth frame. Else at 8 bits the
+  // renderer's own RGBA8; wider, its float render quantized to the width.
+  const bool iso = rs.composite == Composite::Iso;
+  vf.scene.depth = iso;
+  std::vector<IsoPlane> isos;
   std::vector<ImageRgba8> sbps;
   std::vector<ImageWide> wide;
-  if (rs.channel_bits == 8) {
+  if (iso) {
+    isos = render_node_isos(scene, vf.geometry, p, rs);
+  } else if (rs.channel_bits == 8) {
     sbps = render_node_sbps(scene, vf.geometry, p, rs);
   } else {
     wide = render_node_sbps_wide(scene, vf.geometry, p, rs);
@@ -32,7 +65,8 @@ VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& p,
     const uint64_t samples =
         static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample);
     vf.scene.nodes.push_back(
-        rs.channel_bits == 8
+        iso ? iso_base_plane(isos[n], rs.channel_bits, samples)
+        : rs.channel_bits == 8
             ? crop_to_content(sbps[n], samples, composite_identity(rs.composite))
             : crop_to_content(wide[n], samples, composite_identity(rs.composite, rs.channel_bits)));
   }
