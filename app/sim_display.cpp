@@ -63,24 +63,31 @@ void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_c
   show(cf, sbp);
 }
 
-void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const sc_core::sc_time&) {
-  const WallTimer timer{d_.wall_seconds};  // the display's time, however it returns
-  const int f = cf.scene.frame;
+void FrameDisplay::check_wide(const ClusterFrame& cf, const ImageWide& sbp,
+                              const std::vector<uint32_t>* depth) {
   const auto g0 = std::chrono::steady_clock::now();
-  const ImageWide golden = golden_compose_sbp_wide(cf.scene, cf.plan);
+  std::vector<uint32_t> golden_z;
+  const ImageWide golden = golden_compose_sbp_wide(cf.scene, cf.plan, depth ? &golden_z : nullptr);
   d_.golden_wall_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
-  const bool same = sbp.bits == golden.bits && sbp.px == golden.px;
+  const bool same =
+      sbp.bits == golden.bits && sbp.px == golden.px && (!depth || *depth == golden_z);
   d_.bitexact = d_.bitexact && same;
   if (!same) {
-    std::cerr << "sepia-sim: frame " << f << " differs from the golden model at "
-              << cf.scene.channel_bits << " bits\n";
+    std::cerr << "sepia-sim: frame " << cf.scene.frame << " differs from the golden model at "
+              << cf.scene.channel_bits << " bits" << (depth ? " (colour and depth)" : "") << "\n";
   }
   if (!same && !d_.first_mismatch) {
-    d_.first_mismatch = locator_.locate(cf, sbp, golden);
+    d_.first_mismatch = depth ? locator_.locate(cf, sbp, golden, *depth, golden_z)
+                              : locator_.locate(cf, sbp, golden);
     std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
   }
-  locator_.forget(f);
+  locator_.forget(cf.scene.frame);  // a frame's tiles are kept only until it is checked
+}
+
+void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const sc_core::sc_time&) {
+  const WallTimer timer{d_.wall_seconds};  // the display's time, however it returns
+  check_wide(cf, sbp, nullptr);
   finish_sbp(sbp, scene_.settings().composite);  // at the SBP's width, before the rounding
   show(cf, to_rgba8(sbp));
 }
@@ -88,20 +95,7 @@ void FrameDisplay::frame_done_wide(const ClusterFrame& cf, ImageWide sbp, const 
 void FrameDisplay::frame_done_depth(const ClusterFrame& cf, ImageWide sbp,
                                     std::vector<uint32_t> depth, const sc_core::sc_time&) {
   const WallTimer timer{d_.wall_seconds};  // the display's time, however it returns
-  const int f = cf.scene.frame;
-  const auto g0 = std::chrono::steady_clock::now();
-  std::vector<uint32_t> golden_z;
-  const ImageWide golden = golden_compose_sbp_wide(cf.scene, cf.plan, &golden_z);
-  d_.golden_wall_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
-  const bool same = sbp.bits == golden.bits && sbp.px == golden.px && depth == golden_z;
-  d_.bitexact = d_.bitexact && same;
-  if (!same) std::cerr << "sepia-sim: frame " << f << " differs from the golden z-composite\n";
-  if (!same && !d_.first_mismatch) {
-    d_.first_mismatch = locator_.locate(cf, sbp, golden, depth, golden_z);
-    std::cerr << "sepia-sim: " << describe(*d_.first_mismatch) << "\n";
-  }
-  locator_.forget(f);
+  check_wide(cf, sbp, &depth);
   show(cf, to_rgba8(sbp));
 }
 

@@ -60,6 +60,9 @@ class FrameDisplay final : public FrameSink {
   const RunScene& scene_;
   DisplayResult d_;
   MismatchLocator locator_;
+  // A frame at its width (and, given, its depths) held against golden: the result, the
+  // first mismatch located, the frame's tiles forgotten.
+  void check_wide(const ClusterFrame& cf, const ImageWide& sbp, const std::vector<uint32_t>* depth);
   // The 8-bit part of a frame's handling: the image, its PNG and the reference.
   void show(const ClusterFrame& cf, const ImageRgba8& sbp);
   const std::vector<int>* missing_ = nullptr;  // during frame_lost: the tiles that never came

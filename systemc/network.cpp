@@ -257,7 +257,8 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
       if (rtl) {
         expect_[key].push_back(Expect{true});
       } else {
-        answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, true});
+        if (cfg_.record_answers)
+          answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, true});
       }
       sc_core::wait(start + ser - now);  // the packet has left
       if (answer_lost) {
@@ -295,7 +296,7 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   if (rtl) {
     expect_[key].push_back(Expect{false});
   } else {
-    answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, false});
+    if (cfg_.record_answers) answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, false});
   }
   // Queued with nothing, an ACK's time on the links is known now (it leaves at arrival).
   if (cfg_.acks)
@@ -352,7 +353,8 @@ void Network::tile_absent(int src, int dst, TilePtr tile, int retries) {
 void Network::answers_from_rtl(int endpoint) { rtl_rx_.at(static_cast<size_t>(endpoint)) = true; }
 
 void Network::rtl_answer(int endpoint, const RxAnswerAt& a) {
-  answers_.push_back({endpoint, a.src, a.frame, a.tile, a.seq & 0xff, a.nack});
+  if (cfg_.record_answers)
+    answers_.push_back({endpoint, a.src, a.frame, a.tile, a.seq & 0xff, a.nack});
   const auto it = expect_.find(std::make_tuple(endpoint, a.src, a.frame, a.tile, a.seq & 0xff));
   if (it == expect_.end() || it->second.empty()) {
     ++answer_mismatches_;  // an answer to a packet the network never delivered

@@ -23,7 +23,7 @@
 //  - an rtl board (answers_from_rtl) answers from its Verilated sepia_net_rx too: damaged
 //    packets and duplicates are queued for it (take_damaged), its wrapper feeds them to the
 //    RTL with the good ones and hands each answer the RTL gives to rtl_answer(), which
-//    holds it against golden's for that packet (answer_mismatches; answers() lists the
+//    holds it against golden's for that packet (answer_mismatches; answers(), with record_answers, lists the
 //    RTL's). Why golden's answer drives the retry: the wrapper does not clock a board that
 //    is blocked sending (its whole Verilated pipeline waits) or between frames, so an RTL
 //    answer can come after the sender's timeout, where the hardware's receiver, which never
@@ -76,6 +76,9 @@ struct NetworkConfig {
   // A model receiver checks a packet a word a clock (the board's 66 MHz): its NACK leaves
   // this long a word after the packet's arrival.
   sc_core::sc_time rx_word_time = sc_core::sc_time(15152, sc_core::SC_PS);
+  // Keep every packet's answer for answers() (tests hold rtl's against model's, packet by
+  // packet); off, as in sepia-sim, a run's memory does not grow with its packets.
+  bool record_answers = false;
 };
 
 class Network : public sc_core::sc_module, public network_if {

@@ -29,6 +29,7 @@ PlannedFrames frames_of(const Case& c) {
 
 ClusterConfig config_of(const Case& c, bool rtl) {
   ClusterConfig cfg;
+  cfg.network.record_answers = true;  // answers compared packet by packet
   cfg.network.faults.link_ber = c.ber;
   cfg.network.faults.drop = c.drop;
   cfg.network.faults.seed = c.seed;
