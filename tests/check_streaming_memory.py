@@ -5,7 +5,12 @@ in the loop, checked at the display and dropped; what grows is a few bytes a fra
 per-frame results (report.json's arrays). Measured 2026-12-15: 13.84 against 13.96 MB,
 1.009, 1.3 bytes a frame.
 
-usage: check_streaming_memory.py SIM OUT_DIR [FRAMES_SHORT FRAMES_LONG]
+With FRAMES_SHORT and FRAMES_LONG given, the same two runs are held instead to at most
+MAX_BYTES_PER_FRAME of growth (default 200) between them: the default test run's quick check
+(500 and 5000 frames, seconds) that still catches a leak of a few hundred bytes a frame,
+which a ratio over so few frames would not.
+
+usage: check_streaming_memory.py SIM OUT_DIR [FRAMES_SHORT FRAMES_LONG [MAX_BYTES_PER_FRAME]]
 """
 import json
 import subprocess
@@ -13,6 +18,7 @@ import sys
 
 sim, out = sys.argv[1], sys.argv[2]
 short, long_ = (int(sys.argv[3]), int(sys.argv[4])) if len(sys.argv) > 4 else (1000, 100000)
+max_per_frame = (float(sys.argv[5]) if len(sys.argv) > 5 else 200.0) if len(sys.argv) > 4 else None
 rss = {}
 for n in (short, long_):
     cmd = [sim, "--fidelity", "model", "--nodes", "2", "--volume-size", "48", "--image", "64x64",
@@ -28,6 +34,10 @@ for n in (short, long_):
     print(f"{n} frames: peak RSS {rss[n]:.2f} MB, wall {r['wall_seconds']:.1f} s")
 ratio = rss[long_] / rss[short]
 per_frame = (rss[long_] - rss[short]) * 1024 * 1024 / (long_ - short)
-print(f"peak RSS {long_} / {short} frames: {ratio:.3f} (must be at most 1.10); "
-      f"growth {per_frame:.1f} bytes a frame")
-sys.exit(0 if ratio <= 1.10 else 1)
+if max_per_frame is None:
+    print(f"peak RSS {long_} / {short} frames: {ratio:.3f} (must be at most 1.10); "
+          f"growth {per_frame:.1f} bytes a frame")
+    sys.exit(0 if ratio <= 1.10 else 1)
+print(f"peak RSS {long_} / {short} frames: {ratio:.3f}; growth {per_frame:.1f} bytes a frame "
+      f"(must be at most {max_per_frame:g})")
+sys.exit(0 if per_frame <= max_per_frame else 1)
