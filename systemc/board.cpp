@@ -15,6 +15,7 @@ Board::Board(sc_core::sc_module_name name, int id, const BoardTiming& timing)
       net("net"),
       net_in("net_in"),
       tap("tap"),
+      health("health"),
       timing_(timing),
       id_(id),
       regs_(id, timing.channel_bits),
@@ -84,7 +85,12 @@ void Board::send(const FrameConfig& cfg, TilePtr t, const TileLeft& left,
     timeline_->span(tx_track_, "packet out", end > len ? end - len : sc_core::SC_ZERO_TIME, end,
                     cfg.frame, t->tile_id);
   }
+  // A full queue holds the board (its next hop is back-pressured); the fidelity level may
+  // use the time (BoardRtl: its receiver still answers).
+  const bool held = tx_.num_free() == 0;
+  if (held) tx_held(true);
   tx_.write({cfg.next_hop, std::move(t), ready});
+  if (held) tx_held(false);
 }
 
 void Board::pass_absent(const FrameConfig& cfg, const TilePtr& marker) {
@@ -103,12 +109,19 @@ void Board::transmit() {
     // The retransmit buffer: the packet stays here until it is acknowledged, and is sent
     // again on a NACK or a timeout, up to max_retries times (then its tile is lost: the
     // receiver is told, and the frame is aborted, marked lost, down the chain).
+    int unanswered = 0;  // attempts that timed out
     for (int attempt = 0;; ++attempt) {
       const TransferResult r = net->transfer(id_, o.dst, o.tile, attempt);
       if (r.outcome == TransferResult::kAck) break;
+      if (r.outcome == TransferResult::kTimeout) ++unanswered;
       if (attempt >= timing_.max_retries) {
         ++lost_tiles_[o.tile->frame];
         net->tile_absent(id_, o.dst, o.tile, attempt);  // frame abort: the receiver goes on
+        // Never an answer, on either fabric (a timeout moves the path): the receiver is
+        // unreachable, which the cluster manager hears of. One attempt alone proves nothing.
+        if (unanswered == attempt + 1 && attempt >= 1 && health.size() > 0) {
+          health->endpoint_unreachable(o.dst, o.tile->frame);
+        }
         break;
       }
       if (r.answer_at > sc_core::sc_time_stamp()) wait(r.answer_at - sc_core::sc_time_stamp());
@@ -123,7 +136,8 @@ void Board::run() {
     }
     const FrameConfigPtr cfg = std::move(started_.front().first);
     started_.pop_front();
-    if (cfg->frame >= stall_from_) wait(never_);  // stuck: only the watchdog ends its frames
+    if (cfg->frame >= stall_from_) wait(never_);  // stuck: the cluster manager works around it
+    last_begun_ = cfg->frame;
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     run_frame(*cfg);
     if (timeline_) timeline_->span(frame_track_, "frame", t0, sc_core::sc_time_stamp(), cfg->frame);

@@ -69,6 +69,8 @@ class Board : public sc_core::sc_module {
   sc_core::sc_port<tile_inbox_if> net_in;       // packets in: this endpoint's inbox
   // Every tile sent, as it leaves (tile_tap.h); unbound: no one listens.
   sc_core::sc_port<tile_tap_if, 1, sc_core::SC_ZERO_OR_MORE_BOUND> tap;
+  // The cluster manager, told of a receiver that answers nothing; unbound: no one is.
+  sc_core::sc_port<board_health_if, 1, sc_core::SC_ZERO_OR_MORE_BOUND> health;
 
   Board(sc_core::sc_module_name name, int id, const BoardTiming& timing);
 
@@ -88,6 +90,8 @@ class Board : public sc_core::sc_module {
   void set_timeline(Timeline* t);
   // From frame f on, the board stops (--stall): it takes no more frames.
   void stall_from(int f) { stall_from_ = f; }
+  // The last frame this board began (took from its CSRs and ran): -1 before the first.
+  int last_begun() const { return last_begun_; }
   // Packets the transmitter gave up after max_retries resends, by frame.
   const std::map<int, uint64_t>& lost_tiles() const { return lost_tiles_; }
   // rtl: packets its net_rx dropped (CRC, header and length errors, CSRs) and damaged
@@ -135,6 +139,8 @@ class Board : public sc_core::sc_module {
   // tile alone, which is not the frame's tile): the packet is dropped, not sent.
   void drop_tainted(const FrameConfig& cfg, const TilePtr& marker);
   static constexpr int kTxCredits = 2;
+  // send() is about to block on a full queue (true) and has returned from it (false).
+  virtual void tx_held(bool held) { (void)held; }
   tile_inbox_if& net_inbox() { return *net_in.operator->(); }
   TileMailbox& local_inbox() { return local_; }
 
@@ -169,6 +175,7 @@ class Board : public sc_core::sc_module {
   std::map<int, uint64_t> lost_tiles_;
   uint64_t tx_seq_ = 0;  // packets sent: the next one's sequence number, mod 256
   int stall_from_ = 1 << 30;
+  int last_begun_ = -1;
   sc_core::sc_event never_;  // what a stalled board waits for
 };
 

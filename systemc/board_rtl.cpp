@@ -53,6 +53,8 @@ BoardRtl::BoardRtl(sc_core::sc_module_name name, int id, const BoardTiming& timi
     : Board(name, id, timing),
       trace_(trace),
       board_(!trace.path.empty(), untraced_build(ops, timing.channel_bits), timing.channel_bits) {
+  SC_HAS_PROCESS(BoardRtl);
+  SC_THREAD(serve_rx);
   board_.set_tx_auto_credit(true);  // the wrapper's tx queue holds the board's credits
   if (!trace_.path.empty()) {
     board_.open_trace(trace_.path);
@@ -88,8 +90,7 @@ void BoardRtl::clock(uint64_t max_cycles) {
   // A board at rest clocks nothing: no batch and no delta (run_frame gates it instead).
   if (max_cycles == 0 || board_.at_rest()) return;
   sync_trace_time();
-  batch_time_ = sc_core::sc_time_stamp();
-  batch_cycle_ = board_.cycles();
+  mark_batch();
   batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run_to_rest(max_cycles); });
   wait(sc_core::SC_ZERO_TIME);  // the other boards due now submit theirs
   const BatchPool::Ticket t = std::move(batch_);
@@ -127,8 +128,11 @@ void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConf
     auto pkt = rx_packet(t, cfg, bc, board_.width());
     apply_flips(pkt, it->flipped_bits, 4 * board_.width());
     board_.push_rx_packet(std::move(pkt));  // ends rest
-    fed_.push_back(RxAnswerAt{t.src, t.frame, t.tile_id, t.seq, false, {}});
-    if (!it->duplicate()) ++damaged_fed_;
+    fed_.push_back(Fed{RxAnswerAt{t.src, t.frame, t.tile_id, t.seq, false, {}}, !it->duplicate()});
+    if (!it->duplicate()) {
+      ++damaged_fed_;
+      ++awaited_;
+    }
     it = held_.erase(it);
   }
 }
@@ -141,11 +145,12 @@ void BoardRtl::post_answers() {
     if (fed_.empty()) {
       SC_REPORT_ERROR(name(), "the receiver answered a packet it was never fed");  // throws
     }
-    RxAnswerAt r = fed_.front();
+    RxAnswerAt r = fed_.front().answer;
+    if (fed_.front().awaited) --awaited_;
+    if (serving_) ++served_answers_;
     fed_.pop_front();
     r.nack = a.nack;
-    const double edge = static_cast<double>(a.cycle - batch_cycle_) + 0.5;
-    r.at = batch_time_ + timing_.clock_period * edge;
+    r.at = time_of(a.cycle);
     if (r.at > sc_core::sc_time_stamp()) r.at = sc_core::sc_time_stamp();
     net->rtl_answer(id(), r);
   }
@@ -162,20 +167,93 @@ void BoardRtl::finish_answers() {
     auto pkt = rx_packet(*d.tile, last_cfg_, last_bc_, board_.width());
     apply_flips(pkt, d.flipped_bits, 4 * board_.width());
     board_.push_rx_packet(std::move(pkt));
-    fed_.push_back(RxAnswerAt{d.tile->src, d.tile->frame, d.tile->tile_id, d.tile->seq, false, {}});
+    fed_.push_back(Fed{RxAnswerAt{d.tile->src, d.tile->frame, d.tile->tile_id, d.tile->seq, false, {}},
+                       false});  // after the simulation: no sender waits any more
     if (!d.duplicate()) ++damaged_fed_;
   }
   held_.clear();
   if (fed_.empty()) return;
-  batch_time_ = sc_core::sc_time_stamp();
-  batch_cycle_ = board_.cycles();
+  mark_batch();
   cycles_ += board_.run_to_rest(kFrameCycleLimit);
   post_answers();
 }
 
 void BoardRtl::start_of_simulation() { net->answers_from_rtl(id()); }
 
+void BoardRtl::mark_batch() {
+  batch_time_ = sc_core::sc_time_stamp();
+  batch_cycle_ = board_.cycles();
+  batch_base_[batch_cycle_] = batch_time_;
+  // A packet is popped within a few batches of its own: the old ones can go.
+  while (batch_base_.size() > 64) batch_base_.erase(batch_base_.begin());
+}
+
+sc_core::sc_time BoardRtl::time_of(uint64_t cycle) const {
+  auto it = batch_base_.upper_bound(cycle);
+  if (it == batch_base_.begin()) {
+    SC_REPORT_ERROR(name(), "a packet or answer from a cycle before any batch");  // throws
+  }
+  --it;
+  return it->second + timing_.clock_period * (static_cast<double>(cycle - it->first) + 0.5);
+}
+
+void BoardRtl::serve_rx() {
+  const sc_core::sc_event* damaged = net->damaged_event(id());
+  if (!damaged) return;  // a channel that damages nothing
+  for (;;) {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    sc_core::sc_time at;
+    if (net->next_damaged(id(), &at) && at > now) {
+      wait(at - now, *damaged | serve_event_);
+    } else {
+      wait(*damaged | serve_event_);
+    }
+    serve();
+  }
+}
+
+void BoardRtl::serve() {
+  if (!may_serve()) return;
+  serving_ = true;
+  feed_damaged(last_cfg_, last_bc_, fed_net_);
+  uint64_t spent = 0;
+  // At rest with a packet unanswered, it waits for a receive slot the frame's thread frees.
+  while (awaited_ > 0 && may_serve() && !board_.at_rest() && spent <= kFrameCycleLimit) {
+    const uint64_t b0 = board_.cycles();
+    clock(timing_.quantum_cycles);
+    spent += board_.cycles() - b0;
+    post_answers();
+    feed_damaged(last_cfg_, last_bc_, fed_net_);
+  }
+  serving_ = false;
+  board_free_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void BoardRtl::take_board() {
+  frame_waits_ = true;
+  while (serving_) wait(board_free_event_);
+  frame_waits_ = false;
+}
+
+void BoardRtl::tx_held(bool held) {
+  if (held) {
+    tx_held_ = true;
+    serve_event_.notify(sc_core::SC_ZERO_TIME);
+    return;
+  }
+  take_board();
+  tx_held_ = false;
+}
+
 void BoardRtl::run_frame(const FrameConfig& cfg) {
+  take_board();
+  in_frame_ = true;
+  frame(cfg);
+  in_frame_ = false;
+  serve_event_.notify(sc_core::SC_ZERO_TIME);  // between frames the receiver still answers
+}
+
+void BoardRtl::frame(const FrameConfig& cfg) {
   // A full tile's words: its pixels, twice that in a depth frame (TILE_WORDS).
   const size_t words = (paired(cfg) ? 2u : 1u) * static_cast<size_t>(cfg.tile_size) * cfg.tile_size;
   if (words > BoardDriver::kSlotWords) {
@@ -199,9 +277,10 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   bc.local_tiles = static_cast<uint16_t>(cfg.local_tiles.size());
   last_cfg_ = cfg;
   last_bc_ = bc;
+  have_cfg_ = true;
+  fed_net_ = 0;
   const uint64_t c0 = board_.cycles();
-  batch_time_ = sc_core::sc_time_stamp();  // the answers of the CSR writes' cycles, if any
-  batch_cycle_ = c0;
+  mark_batch();  // the answers of the CSR writes' cycles, if any
   sync_trace_time();
   board_.configure_frame(bc);
   post_answers();
@@ -214,7 +293,8 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
   std::set_union(cfg.net_tiles.begin(), cfg.net_tiles.end(), cfg.local_tiles.begin(),
                  cfg.local_tiles.end(), std::back_inserter(out_tiles));
   size_t expected = out_tiles.size();
-  size_t fed_net = 0, fed_local = 0, sent = 0;
+  size_t& fed_net = fed_net_;  // serve() feeds duplicates by it too
+  size_t fed_local = 0, sent = 0;
   // Frame abort: network tiles that will not come (their markers) with a local tile of that
   // id, whose output is dropped; once every other network tile is in, CTRL.net_end.
   std::map<int, TilePtr> absent;
@@ -241,7 +321,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
         continue;
       }
       board_.push_rx_packet(rx_packet(*t, cfg, bc, board_.width()));  // ends rest
-      fed_.push_back(RxAnswerAt{t->src, t->frame, t->tile_id, t->seq, false, {}});
+      fed_.push_back(Fed{RxAnswerAt{t->src, t->frame, t->tile_id, t->seq, false, {}}, false});
       ++fed_net;
       feed_damaged(cfg, bc, fed_net);  // a duplicate of it right behind it
     }
@@ -256,6 +336,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
     if (net_short && !net_ended && fed_net == cfg.net_tiles.size() && board_.at_rest()) {
       // Every network tile that will come is in and through net_rx (at rest): the stream
       // is closed (the aligner would wait for its count), tiles received still count.
+      if (sent_local < cfg.local_tiles.size()) ++net_end_local_pending_;
       const uint64_t e0 = board_.cycles();
       board_.end_network();
       cycles_ += board_.cycles() - e0;
@@ -271,10 +352,14 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
       // SystemC time either way.
       const sc_core::sc_time t0 = sc_core::sc_time_stamp();
       sc_core::sc_time damaged_at;  // a damaged packet wakes the board as a good one does
+      sc_core::sc_event_or_list wake;
+      wake |= net_inbox().arrival_event();
+      wake |= local_inbox().arrival_event();
+      if (const sc_core::sc_event* d = net->damaged_event(id())) wake |= *d;
       if (net->next_damaged(id(), &damaged_at) && damaged_at > t0) {
-        wait(damaged_at - t0, net_inbox().arrival_event() | local_inbox().arrival_event());
+        wait(damaged_at - t0, wake);
       } else {
-        wait(net_inbox().arrival_event() | local_inbox().arrival_event());
+        wait(wake);
       }
       const auto gap =
           static_cast<uint64_t>((sc_core::sc_time_stamp() - t0) / timing_.clock_period);
@@ -329,8 +414,7 @@ void BoardRtl::run_frame(const FrameConfig& cfg) {
         ++sent;
         continue;
       }
-      const double edge = static_cast<double>(p.cycle - batch_cycle_) + 0.5;
-      send(cfg, std::move(t), TileLeft{p.cycle, batch_time_ + timing_.clock_period * edge});
+      send(cfg, std::move(t), TileLeft{p.cycle, time_of(p.cycle)});
       ++sent;
     }
     if (sent == expected && !fed_.empty()) {

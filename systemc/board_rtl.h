@@ -31,6 +31,7 @@
 #pragma once
 
 #include <deque>
+#include <map>
 #include <memory>
 #include <string>
 #include <systemc>
@@ -84,6 +85,10 @@ class BoardRtl final : public Board {
   AnswerCounts rx_answer_counts() override;
   uint64_t rtl_frames_done() override { return board_.status().frames_done; }
   void finish_answers() override;
+  // Frames aborted (CTRL.net_end) while local tiles of them were still to go through.
+  uint64_t net_end_local_pending() const { return net_end_local_pending_; }
+  // Answers its net_rx gave while the frame's thread was not clocking it (serve_rx).
+  uint64_t served_answers() const { return served_answers_; }
 
  protected:
   void run_frame(const FrameConfig& cfg) override;
@@ -97,6 +102,20 @@ class BoardRtl final : public Board {
   void feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConfig& bc, size_t fed_net);
   void post_answers();  // the receiver's answers to the network (rtl_answer)
   void start_of_simulation() override;
+  // The receiver never stops (network.h): a damaged packet's sender waits for its NACK, so
+  // while the frame's thread does not clock the board (its send held by a full queue, or
+  // between frames) this thread feeds such packets and clocks the board until they are
+  // answered. Only then: a fault-free run's board is clocked as before.
+  void serve_rx();
+  void serve();
+  bool may_serve() const { return have_cfg_ && (!in_frame_ || tx_held_) && !frame_waits_; }
+  void tx_held(bool held) override;
+  void take_board();  // the frame's thread: waits until serve() has let the board go
+  void frame(const FrameConfig& cfg);
+  // Each batch's first cycle and SystemC time (a gated gap breaks the line between them),
+  // so a packet or answer maps to its cycle's time whichever thread clocked it.
+  void mark_batch();
+  sc_core::sc_time time_of(uint64_t cycle) const;
 
   BoardTrace trace_;
   // The batch being clocked began at this SystemC time and board cycle: a packet out of
@@ -111,8 +130,19 @@ class BoardRtl final : public Board {
   uint64_t worker_batches_ = 0;
   uint64_t gated_cycles_ = 0;
   uint64_t damaged_fed_ = 0;
+  uint64_t net_end_local_pending_ = 0, served_answers_ = 0;
   std::deque<DamagedPacket> held_;  // taken from the network, not yet fed
-  std::deque<RxAnswerAt> fed_;      // packets fed to net_rx, not yet answered
+  struct Fed {
+    RxAnswerAt answer;
+    bool awaited = false;  // a damaged packet: its sender waits for the answer
+  };
+  std::deque<Fed> fed_;  // packets fed to net_rx, not yet answered
+  uint64_t awaited_ = 0;  // of them, damaged ones
+  size_t fed_net_ = 0;    // the frame's network tiles fed
+  bool have_cfg_ = false, in_frame_ = false, tx_held_ = false, serving_ = false,
+       frame_waits_ = false;
+  sc_core::sc_event serve_event_, board_free_event_;
+  std::map<uint64_t, sc_core::sc_time> batch_base_;
   FrameConfig last_cfg_;            // the last frame's, for finish_answers
   golden::BoardFrameConfig last_bc_;
   static constexpr uint64_t kFrameCycleLimit = uint64_t{1} << 28;  // longer is a hang

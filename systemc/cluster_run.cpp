@@ -80,11 +80,17 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
       r.rtl_answer_csrs.nacks += a.nacks;
       r.rtl_answer_csrs.duplicates += a.duplicates;
       r.rtl_frames_done += b->rtl_frames_done();
+      if (const auto* rb = dynamic_cast<const BoardRtl*>(b.get())) {
+        r.rtl_net_end_local_pending += rb->net_end_local_pending();
+        r.rtl_served_answers += rb->served_answers();
+      }
     }
   }
   r.answers = top.network().answers();
   r.answer_mismatches = top.network().answer_mismatches();
   r.answers_pending = top.network().answers_pending();
+  r.rtl_answers_acted_on = top.network().rtl_answers_acted_on();
+  r.rtl_answers_late = top.network().rtl_answers_late();
   for (const auto& b : top.boards()) {
     if (std::string(b->fidelity()) == "rtl") {
       r.rtl_duplicates_sent += top.network().duplicates_to(b->id());

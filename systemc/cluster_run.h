@@ -55,6 +55,14 @@ struct ClusterResult {
   Board::AnswerCounts rtl_answer_csrs;
   uint64_t rtl_frames_done = 0;  // the rtl boards' FRAMES_DONE CSRs, summed
   uint64_t rtl_duplicates_sent = 0;
+  // Damaged packets to rtl boards whose sender acted on the RTL's answer, and those the RTL
+  // did not answer by the sender's timeout (Network::rtl_answers_acted_on, _late).
+  uint64_t rtl_answers_acted_on = 0, rtl_answers_late = 0;
+  // rtl: frames aborted (CTRL.net_end) while local tiles of them were still to go through.
+  uint64_t rtl_net_end_local_pending = 0;
+  // rtl: answers the boards' net_rx gave while their frame's thread was held sending or
+  // between frames (BoardRtl::serve_rx).
+  uint64_t rtl_served_answers = 0;
   // By frame: ok (nothing went wrong), recovered (packets resent or paths failed over, the
   // frame whole), degraded (whole but for the bricks of dead boards: missing_bricks),
   // lost (the watchdog ended it: lost_reason says why). A byte a frame.

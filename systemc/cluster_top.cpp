@@ -1,5 +1,7 @@
 #include "cluster_top.h"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 namespace sepia {
@@ -39,7 +41,9 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     if (f.kind == Failure::kBoardStall) network_->stall_endpoint(f.index, f.frame);
   }
   FrameSource* seen = &frames;
-  if (!failed_boards(failures_, 1 << 30).empty()) {
+  // With any fault a board may be declared dead during the run (declare_dead).
+  const FaultConfig& fc = cfg.network.faults;
+  if (!failures_.empty() || fc.link_ber > 0 || fc.drop > 0) {
     remapped_ = std::make_unique<RemappedFrames>(frames, failures_, nodes + 1);
     seen = remapped_.get();
   }
@@ -60,6 +64,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     b.net(*network_);
     b.net_in(network_->inbox[static_cast<size_t>(n)]);
     if (cfg.tap) b.tap(*cfg.tap);
+    if (remapped_) b.health(*this);
   }
 
   for (int n = 0; n < nodes; ++n) {
@@ -73,7 +78,51 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   display_->frames(*seen);
   display_->set_watchdog(cfg.watchdog_periods);
   display_->sink(sink);
+  if (remapped_) display_->health(*this);
   display_->set_timeline(timeline_.get());
+}
+
+void ClusterTop::endpoint_unreachable(int dst, int frame) {
+  if (dst < static_cast<int>(boards_.size())) declare_dead(dst, frame);
+}
+
+void ClusterTop::frame_timed_out(int frame) {
+  // A board of the frame's pipeline that never began it is stuck (the others wait for it).
+  const ClusterFramePtr cf = remapped_->recent(frame);
+  if (!cf) return;
+  for (int n : cf->plan.chain) {
+    if (boards_[static_cast<size_t>(n)]->last_begun() < frame) declare_dead(n, frame);
+  }
+}
+
+void ClusterTop::declare_dead(int board, int frame) {
+  for (const Failure& f : remapped_->failures()) {
+    if (f.kind == Failure::kBoardFail && f.index == board) return;  // declared (or to die)
+  }
+  const int from = remapped_->declare_dead(board);
+  const int display_id = static_cast<int>(boards_.size());
+  for (int g = frame; g < from; ++g) {
+    const ClusterFramePtr cf = remapped_->recent(g);
+    if (!cf || cf->stage_of_node.at(static_cast<size_t>(board)) < 0) continue;
+    // Every tile the board owed its next hop in that frame will not come.
+    const HostFrame hf = host_frame(*cf, board, display_id);
+    const FrameConfig& c = *hf.config;
+    std::vector<int> owed;
+    std::set_union(c.net_tiles.begin(), c.net_tiles.end(), c.local_tiles.begin(),
+                   c.local_tiles.end(), std::back_inserter(owed));
+    for (int id : owed) {
+      auto m = std::make_shared<Tile>();
+      m->frame = g;
+      m->tile_id = id;
+      m->bits = cf->scene.channel_bits;
+      m->src = board;
+      m->absent = true;
+      m->absent_from = board;
+      m->absent_to = c.next_hop;
+      m->absent_retries = -1;  // declared dead (display_node.cpp)
+      network_->tile_absent(board, c.next_hop, m, -1);
+    }
+  }
 }
 
 }  // namespace sepia

@@ -47,7 +47,13 @@ struct ClusterConfig {
   int watchdog_periods = 4;
 };
 
-class ClusterTop : public sc_core::sc_module {
+// Also the cluster manager (board_health_if): a board that stops answering (no attempt of a
+// packet to it answered, or not begun on a frame the watchdog ended) is declared dead: from
+// the first frame not yet handed out it is remapped around as --fail board does, and the
+// frames already under way with it in their pipeline are aborted at its next hop (each tile
+// it owed marked absent, as a given-up packet's is), so they end lost at once instead of
+// each waiting for the watchdog.
+class ClusterTop : public sc_core::sc_module, public board_health_if {
  public:
   // frames.node_count() hosts and boards; the hosts and the display take their frames from
   // `frames`, and the display hands each completed one to `sink`. The rtl boards clock
@@ -61,7 +67,10 @@ class ClusterTop : public sc_core::sc_module {
   const Network& network() const { return *network_; }
   const std::vector<std::unique_ptr<Board>>& boards() const { return boards_; }
   const std::vector<std::unique_ptr<HostNode>>& hosts() const { return hosts_; }
-  const std::vector<Failure>& failures() const { return failures_; }
+  // The failures asked for, and the boards the manager declared dead (kBoardFail).
+  const std::vector<Failure>& failures() const { return remapped_ ? remapped_->failures() : failures_; }
+  void endpoint_unreachable(int dst, int frame) override;
+  void frame_timed_out(int frame) override;
 
  private:
   std::unique_ptr<Timeline> timeline_;  // before the modules that hold it
@@ -71,6 +80,7 @@ class ClusterTop : public sc_core::sc_module {
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;
   std::unique_ptr<DisplayNode> display_;
+  void declare_dead(int board, int frame);
 };
 
 }  // namespace sepia

@@ -3,7 +3,12 @@
 namespace sepia {
 
 DisplayNode::DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& frame_period)
-    : sc_module(name), in("in"), frames("frames"), sink("sink"), period_(frame_period) {
+    : sc_module(name),
+      in("in"),
+      frames("frames"),
+      sink("sink"),
+      health("health"),
+      period_(frame_period) {
   SC_HAS_PROCESS(DisplayNode);
   SC_THREAD(run);
 }
@@ -32,6 +37,7 @@ void DisplayNode::run() {
     const sc_core::sc_time from = f > 0 && last_done_ > tick ? last_done_ : tick;
     const sc_core::sc_time deadline = from + period_ * static_cast<double>(watchdog_periods_);
     std::vector<int> missing;
+    bool timed_out = false;
     for (int id : *cf->active) {
       TilePtr t;
       if (watchdog_periods_ <= 0) {
@@ -45,16 +51,23 @@ void DisplayNode::run() {
         // Frame abort: the tile will not come; the frame is lost, the others still shown.
         missing.push_back(id);
         if (!aborted_.count(f)) {
-          aborted_[f] = "tile " + std::to_string(id) + " given up between " +
-                        std::to_string(t->absent_from) + " and " + std::to_string(t->absent_to) +
-                        " after " + std::to_string(t->absent_retries) + " retries";
+          // retries < 0: the cluster manager's marker for a board it declared dead.
+          aborted_[f] = t->absent_retries < 0
+                            ? "board " + std::to_string(t->absent_from) +
+                                  " stopped answering: declared dead, its tiles will not come"
+                            : "tile " + std::to_string(id) + " given up between " +
+                                  std::to_string(t->absent_from) + " and " +
+                                  std::to_string(t->absent_to) + " after " +
+                                  std::to_string(t->absent_retries) + " retries";
         }
       } else if (t) {
         paste(id, *t);
       } else {
         missing.push_back(id);
+        timed_out = true;
       }
     }
+    if (timed_out && health.size() > 0) health->frame_timed_out(f);
     if (!missing.empty()) missing_tiles_[f] = static_cast<int>(missing.size());
     const sc_core::sc_time done = sc_core::sc_time_stamp();
     if (f == 0) first_done_ = done;

@@ -19,6 +19,8 @@ class DisplayNode : public sc_core::sc_module {
   sc_core::sc_port<tile_inbox_if> in;  // the display's network endpoint
   sc_core::sc_port<FrameSource> frames;
   sc_core::sc_port<FrameSink> sink;
+  // The cluster manager, told of each frame the watchdog ended; unbound: no one is.
+  sc_core::sc_port<board_health_if, 1, sc_core::SC_ZERO_OR_MORE_BOUND> health;
 
   // A frame is never complete before its own tick, f x frame_period (an empty one is then).
   DisplayNode(sc_core::sc_module_name name, const sc_core::sc_time& frame_period);

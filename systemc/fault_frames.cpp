@@ -10,8 +10,12 @@ RemappedFrames::RemappedFrames(FrameSource& inner, std::vector<Failure> failures
 ClusterFramePtr RemappedFrames::frame(int f) {
   // Every taker asks the inner source (it counts its takers to forget a frame).
   ClusterFramePtr cf = inner_.frame(f);
+  asked_ = std::max(asked_, f);
   const std::vector<int> dead = failed_boards(failures_, f);
-  if (dead.empty()) return cf;
+  if (dead.empty()) {
+    remember(f, cf);
+    return cf;
+  }
   Entry& e = cache_[f];
   if (!e.frame) {
     FrameScene scene = cf->scene;
@@ -27,7 +31,30 @@ ClusterFramePtr RemappedFrames::frame(int f) {
   }
   ClusterFramePtr out = e.frame;
   if (++e.taken >= takers_) cache_.erase(f);
+  remember(f, out);
   return out;
+}
+
+void RemappedFrames::remember(int f, const ClusterFramePtr& cf) {
+  recent_[f] = cf;
+  while (recent_.size() > kRecent) recent_.erase(recent_.begin());
+}
+
+ClusterFramePtr RemappedFrames::recent(int f) const {
+  const auto it = recent_.find(f);
+  return it == recent_.end() ? nullptr : it->second;
+}
+
+int RemappedFrames::declare_dead(int n) {
+  for (const Failure& fl : failures_) {
+    if (fl.kind == Failure::kBoardFail && fl.index == n) return fl.frame;
+  }
+  Failure fl;
+  fl.kind = Failure::kBoardFail;
+  fl.index = n;
+  fl.frame = asked_ + 1;
+  failures_.push_back(fl);
+  return fl.frame;
 }
 
 }  // namespace sepia

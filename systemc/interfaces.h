@@ -62,8 +62,16 @@ class network_if : public virtual sc_core::sc_interface {
     (void)at;
     return false;
   }
-  // Endpoint `endpoint`'s answers come from its RTL (an rtl board): the network waits for
-  // them (rtl_answer) instead of deciding them with the golden check.
+  // Notified when a damaged packet or a duplicate reaches `endpoint` (at its arrival; a
+  // later one's notice may be merged into an earlier one's: check next_damaged on waking).
+  // Null: the channel brings none.
+  virtual const sc_core::sc_event* damaged_event(int endpoint) const {
+    (void)endpoint;
+    return nullptr;
+  }
+  // Endpoint `endpoint`'s answers come from its RTL (an rtl board): a sender of a damaged
+  // packet to it waits for the answer its RTL gives (rtl_answer), up to the timeout; golden's
+  // is held against it.
   virtual void answers_from_rtl(int endpoint) { (void)endpoint; }
   virtual void rtl_answer(int endpoint, const RxAnswerAt& a) {
     (void)endpoint;
@@ -78,6 +86,18 @@ class network_if : public virtual sc_core::sc_interface {
     (void)tile;
     (void)retries;
   }
+};
+
+// The cluster manager's view of its boards (ClusterTop): a board that stops answering is
+// declared dead, as a ServerNet-II driver marks an unreachable node down, and the frames
+// after it are remapped around it (degraded) instead of each waiting for the watchdog.
+class board_health_if : public virtual sc_core::sc_interface {
+ public:
+  // A transmitter gave up a packet of `frame` to endpoint `dst` with no attempt answered
+  // (on both fabrics).
+  virtual void endpoint_unreachable(int dst, int frame) = 0;
+  // The display's watchdog ended `frame` with tiles missing.
+  virtual void frame_timed_out(int frame) = 0;
 };
 
 class tile_inbox_if : public virtual sc_core::sc_interface {

@@ -45,6 +45,19 @@ Network::Network(sc_core::sc_module_name name, int boards, const NetworkConfig& 
   rtl_rx_.assign(static_cast<size_t>(endpoints_), false);
   duplicates_total_.assign(static_cast<size_t>(endpoints_), 0);
   last_accepted_.resize(static_cast<size_t>(endpoints_));
+  for (int e = 0; e < endpoints_; ++e) damaged_ev_.push_back(std::make_unique<sc_core::sc_event>());
+}
+
+void Network::queue_damaged(int dst, DamagedPacket d) {
+  auto& q = damaged_[static_cast<size_t>(dst)];
+  const sc_core::sc_time arrival = d.arrival;
+  const auto at = std::upper_bound(
+      q.begin(), q.end(), arrival,
+      [](const sc_core::sc_time& t, const DamagedPacket& p) { return t < p.arrival; });
+  q.insert(at, std::move(d));
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  damaged_ev_[static_cast<size_t>(dst)]->notify(arrival > now ? arrival - now
+                                                              : sc_core::SC_ZERO_TIME);
 }
 
 // Endpoint p has n base-k digits d0..d(n-1); its leaf switch's word is d1..d(n-1). Going
@@ -248,29 +261,49 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
       ++faulty().crc_errors;
       ++c.nacks;
       ++faulty().nacks;
-      auto& q = damaged_[static_cast<size_t>(dst)];  // in arrival order
-      const auto at = std::upper_bound(
-          q.begin(), q.end(), arrival,
-          [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
-      q.insert(at, DamagedPacket{arrival, src, tile, fault.flipped_bits});
+      queue_damaged(dst, DamagedPacket{arrival, src, tile, fault.flipped_bits});
       ++damaged_total_[static_cast<size_t>(dst)];
+      std::shared_ptr<Waiter> waiter;
       if (rtl) {
-        expect_[key].push_back(Expect{true});
+        waiter = std::make_shared<Waiter>();
+        expect_[key].push_back(Expect{true, waiter});
       } else {
         if (cfg_.record_answers)
           answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, true});
       }
       sc_core::wait(start + ser - now);  // the packet has left
+      // The NACK leaves the receiver once the packet's trailer is checked: a model receiver
+      // a word a clock after its arrival; an rtl one when its sepia_net_rx answers, which the
+      // sender waits for up to its timeout (the wrapper clocks a receiver with a packet to
+      // answer whatever else the board is doing: BoardRtl::serve_rx).
+      sc_core::sc_time leaves = arrival + cfg_.rx_word_time * static_cast<double>(words.size());
+      if (waiter) {
+        const sc_core::sc_time deadline = start + cfg_.faults.ack_timeout;
+        const sc_core::sc_time t = sc_core::sc_time_stamp();
+        if (!waiter->answered && deadline > t) sc_core::wait(deadline - t, waiter->answered_event);
+        if (!waiter->answered) {
+          ++rtl_late_;  // the RTL said nothing in time: to the sender, a lost answer
+          if (answer_lost) {
+            ++c.nacks_lost;
+            ++faulty().nacks_lost;
+          }
+          time_out();
+          return r;
+        }
+        ++rtl_acted_on_;
+        if (!waiter->nack && !answer_lost) {
+          r.outcome = TransferResult::kAck;  // the RTL took it (against golden: a mismatch)
+          r.answer_at = waiter->at;
+          return r;
+        }
+        leaves = waiter->at;
+      }
       if (answer_lost) {
         ++c.nacks_lost;
         ++faulty().nacks_lost;
         time_out();
         return r;
       }
-      // The NACK leaves the receiver once the packet's trailer is checked, a word a clock
-      // after its arrival.
-      const sc_core::sc_time leaves =
-          arrival + cfg_.rx_word_time * static_cast<double>(words.size());
       r.outcome = TransferResult::kNack;
       if (cfg_.acks) {
         const auto back = ack_route(dst, src, fabric);
@@ -306,11 +339,7 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     ++faulty().duplicates;
     ++duplicates_total_[static_cast<size_t>(dst)];
     // An rtl receiver's net_rx must see it, drop it and ACK it again.
-    auto& q = damaged_[static_cast<size_t>(dst)];
-    const auto at = std::upper_bound(
-        q.begin(), q.end(), arrival,
-        [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
-    q.insert(at, DamagedPacket{arrival, src, tile, {}});
+    queue_damaged(dst, DamagedPacket{arrival, src, tile, {}});
   } else {
     ++c.packets;
     last = Accepted{true, src, seq, frame24, tile->tile_id};
@@ -364,6 +393,12 @@ void Network::rtl_answer(int endpoint, const RxAnswerAt& a) {
   it->second.pop_front();
   if (it->second.empty()) expect_.erase(it);
   if (e.nack != a.nack) ++answer_mismatches_;
+  if (e.waiter) {
+    e.waiter->answered = true;
+    e.waiter->nack = a.nack;
+    e.waiter->at = a.at;
+    e.waiter->answered_event.notify(sc_core::SC_ZERO_TIME);
+  }
 }
 
 uint64_t Network::answers_pending() const {

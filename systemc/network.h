@@ -91,6 +91,9 @@ class Network : public sc_core::sc_module, public network_if {
   TransferResult transfer(int src, int dst, TilePtr tile, int attempt) override;
   std::vector<DamagedPacket> take_damaged(int endpoint) override;
   bool next_damaged(int endpoint, sc_core::sc_time* at) const override;
+  const sc_core::sc_event* damaged_event(int endpoint) const override {
+    return damaged_ev_.at(static_cast<size_t>(endpoint)).get();
+  }
   void answers_from_rtl(int endpoint) override;
   void rtl_answer(int endpoint, const RxAnswerAt& a) override;
   void tile_absent(int src, int dst, TilePtr tile, int retries) override;
@@ -109,6 +112,11 @@ class Network : public sc_core::sc_module, public network_if {
   // run (BoardRtl::finish_answers).
   uint64_t answer_mismatches() const { return answer_mismatches_; }
   uint64_t answers_pending() const;
+  // Damaged packets to rtl boards whose sender acted on the answer its RTL gave (a NACK, or
+  // an ACK against golden's NACK), and those whose RTL gave none by the timeout (the sender
+  // timed out: the wrapper failed to clock its receiver in time; 0 after a sound run).
+  uint64_t rtl_answers_acted_on() const { return rtl_acted_on_; }
+  uint64_t rtl_answers_late() const { return rtl_late_; }
   // A fabric, switch or link dead from a frame on (Failure::kFabric, kSwitch, kLink): a
   // packet on a path through it is lost (its sender times out and fails over).
   void fail(const Failure& f);
@@ -168,13 +176,22 @@ class Network : public sc_core::sc_module, public network_if {
   std::map<int, DeliveryCounts> faults_;
   std::vector<std::vector<DamagedPacket>> damaged_;  // by endpoint, oldest first
   std::vector<uint64_t> damaged_total_, duplicates_total_;
+  std::vector<std::unique_ptr<sc_core::sc_event>> damaged_ev_;  // by endpoint
+  void queue_damaged(int dst, DamagedPacket d);  // in arrival order, its receiver notified
   std::map<int, int> stalled_;  // endpoint -> first frame it does not answer
   std::vector<Failure> dead_;
   std::map<std::pair<int, int>, int> fabric_of_;  // (src, dst) -> the path's fabric
   // Delivery: golden's answer to each packet an rtl board's net_rx was sent, by (receiver,
   // src, frame, tile, seq), oldest first, until the RTL gives its own (rtl_answer).
+  // A sender waiting for an rtl receiver's answer to its damaged packet (rtl_answer fills it).
+  struct Waiter {
+    sc_core::sc_event answered_event;
+    bool answered = false, nack = false;
+    sc_core::sc_time at;  // when the answer left the receiver
+  };
   struct Expect {
     bool nack = false;
+    std::shared_ptr<Waiter> waiter;  // null: no sender waits for this answer
   };
   std::map<std::tuple<int, int, int, int, int>, std::deque<Expect>> expect_;
   std::vector<bool> rtl_rx_;  // by endpoint: its answers come from its RTL
@@ -189,6 +206,7 @@ class Network : public sc_core::sc_module, public network_if {
       accepted_unacked_;  // by endpoint: golden's duplicate check
   std::vector<Answer> answers_;
   uint64_t answer_mismatches_ = 0;
+  uint64_t rtl_acted_on_ = 0, rtl_late_ = 0;
 };
 
 }  // namespace sepia

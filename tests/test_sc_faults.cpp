@@ -47,6 +47,12 @@ Case small_case(int frames) {
   return c;
 }
 
+// The pipeline order of small_case's frame f (its first board has no network input).
+std::vector<int> small_plan_chain(int f) {
+  const Case c = small_case(f + 1);
+  return frames_of(c).plans.at(static_cast<size_t>(f)).chain;
+}
+
 // The frames of c run at model and at rtl side by side, both with `failures`.
 std::vector<ClusterResult> model_and_rtl(const Case& c, const PlannedFrames& p,
                                          const std::vector<Failure>& failures = {}) {
@@ -165,8 +171,8 @@ TEST_CASE("faults: rtl and model see the same faults and count the same, frame b
 }
 
 // Delivery in the RTL (rtl/sepia_net_rx.v): at rtl every board's answers are its net_rx's,
-// read off the board top's answer port, and the driver's retry acts on them; at model golden
-// decides them. Answers suffer faults too (lost with --drop, damaged with --link-ber), so
+// read off the board top's answer port, and the sender of a damaged packet waits for that
+// answer and acts on it (its time and its kind); at model golden decides them. Answers suffer faults too (lost with --drop, damaged with --link-ber), so
 // some ACKs are lost, their packets resent, and the receivers drop the duplicates and ACK
 // again. For the same seed both levels give the same answer to every packet, the same
 // counts, and the CSRs count what golden counts.
@@ -185,6 +191,15 @@ TEST_CASE("faults: rtl's net_rx and golden give the same answer to every packet"
   check_recovered(rtl);
   CHECK(rtl.answer_mismatches == 0);
   CHECK(rtl.answers_pending == 0);
+  // Every damaged packet to an rtl board was answered by its RTL before the sender's
+  // timeout, and the sender acted on that answer; the model's senders on golden's.
+  CHECK(rtl.rtl_damaged > 0);
+  CHECK(rtl.rtl_answers_acted_on == rtl.rtl_damaged);
+  CHECK(rtl.rtl_answers_late == 0);
+  CHECK(model.rtl_answers_acted_on == 0);
+  // Some of them reached a board held sending or between frames, whose receiver still
+  // answered in time (BoardRtl::serve_rx).
+  CHECK(rtl.rtl_served_answers > 0);
   REQUIRE(model.answers.size() == rtl.answers.size());
   CHECK(model.answers == rtl.answers);
   CHECK(model.delivery == rtl.delivery);
@@ -341,25 +356,89 @@ TEST_CASE("faults: a packet given up that had arrived (its ACKs lost) aborts not
   }
 }
 
-TEST_CASE("faults: a stalled board: the watchdog ends its frames, lost, and the run ends",
-          "[sc][faults]") {
-  const Case c = small_case(4);
+namespace {
+
+// Golden of frame f without the bricks of `dead`: their base planes gone, their nodes out of
+// the pipeline (a degraded frame's truth).
+std::vector<uint32_t> golden_without(const PlannedFrames& p, size_t f, const std::vector<int>& dead) {
+  FrameScene s = p.frames[f];
+  PipelinePlan plan = p.plans[f];
+  for (int n : dead) {
+    s.nodes[static_cast<size_t>(n)].img = ImageRgba8();
+    plan.chain.erase(std::find(plan.chain.begin(), plan.chain.end(), n));
+  }
+  return golden_compose_sbp(s, plan).px;
+}
+
+// A board stuck from frame 1 of 6 (--stall): the cluster manager declares it dead, so frame
+// 1 (and the frames already under way with it, at most `lost_max` in all) is lost with the
+// reason, and every later frame is degraded, naming its brick, bit-exact with golden without
+// it; rtl and model agree on every status, reason and count. Returns the first degraded.
+int stalled_case(int board, int watchdog, int lost_max, const std::string& reason1) {
+  const Case c = small_case(6);
   const PlannedFrames p = frames_of(c);
-  const auto rs = model_and_rtl(c, p, {Failure{Failure::kBoardStall, 2, 1}});
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  for (auto& cfg : cfgs) {
+    cfg.failures = {Failure{Failure::kBoardStall, board, 1}};
+    cfg.watchdog_periods = watchdog;
+  }
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  int first_degraded = -1;
   for (const ClusterResult& r : rs) {
-    REQUIRE(r.frame_status.size() == 4);
+    REQUIRE(r.frame_status.size() == 6);
     CHECK(r.status(0) == "ok");
-    for (int f = 1; f < 4; ++f) {
-      INFO("frame " << f);
-      CHECK(r.status(f) == "lost");
-      CHECK(r.reason(f).find("board 2 stalled") != std::string::npos);
+    CHECK(r.sbps[0].px == p.golden[0].px);
+    INFO("frame 1: " << r.reason(1));
+    CHECK(r.status(1) == "lost");
+    CHECK(r.reason(1).find(reason1) != std::string::npos);
+    int f = 2;
+    for (; f < 6 && r.status(f) == "lost"; ++f) {
+      INFO("frame " << f << ": " << r.reason(f));
+      CHECK(r.reason(f) == "board " + std::to_string(board) +
+                               " stopped answering: declared dead, its tiles will not come");
+      // Aborted at once, not by the watchdog.
+      CHECK(r.latency_ms[static_cast<size_t>(f)] < 1000.0 / 30);
     }
-    CHECK(r.frames_lost == 3);
-    CHECK(r.delivery.timeouts > 0);  // nobody answered for board 2
-    check_never_lies(r, p);
+    CHECK(f - 1 <= lost_max);
+    CHECK(f < 6);  // some frame after it is shown
+    for (; f < 6; ++f) {
+      INFO("frame " << f);
+      CHECK(r.status(f) == "degraded");
+      CHECK(r.missing_bricks(f) == std::vector<int>{board});
+      CHECK(r.sbps[static_cast<size_t>(f)].px ==
+            golden_without(p, static_cast<size_t>(f), {board}));
+    }
+    CHECK(r.frames_ok + r.frames_lost + r.frames_degraded == 6);
+    first_degraded = 6 - r.frames_degraded;
   }
   CHECK(rs[0].frame_status == rs[1].frame_status);
+  for (int f = 0; f < 6; ++f) CHECK(rs[0].reason(f) == rs[1].reason(f));
   CHECK(rs[0].delivery_faults == rs[1].delivery_faults);
+  CHECK(rs[0].delivery == rs[1].delivery);
+  CHECK(rs[1].answer_mismatches == 0);
+  return first_degraded;
+}
+
+}  // namespace
+
+// Its upstream sender's packets go unanswered on both fabrics until it gives them up
+// (--max-retries 8: about 1 ms): the board is declared dead then, during frame 1, which is
+// aborted at the board's next hop; frame 2 on, not yet handed out, is remapped.
+TEST_CASE("faults: a stalled board with a sender is declared dead: frame lost, later degraded",
+          "[sc][faults]") {
+  const int board = small_plan_chain(1).at(2);
+  CHECK(stalled_case(board, 4, 1, "board " + std::to_string(board) + " stopped answering") == 2);
+}
+
+// At the pipeline's head nobody sends to it: the watchdog ends frame 1 (one period, -w 1),
+// and the manager declares dead the board that never began it. Frame 2, handed out at the
+// same tick, may already hold it (then it is aborted, lost at once).
+TEST_CASE("faults: a stalled board at the head is declared dead by the watchdog, later degraded",
+          "[sc][faults]") {
+  const int board = small_plan_chain(1).at(0);
+  const int first = stalled_case(board, 1, 2, "watchdog: ");
+  CHECK(first >= 2);
+  CHECK(first <= 3);
 }
 
 TEST_CASE("faults: a dead board: later frames remapped around it, degraded naming its brick",
@@ -488,4 +567,36 @@ TEST_CASE("faults: --fail and --stall specs parse, and bad ones are named", "[fa
   CHECK(err.find("--stall fabric:X@1") != std::string::npos);
   CHECK_FALSE(parse_failure("board:2", Failure::kBoardFail, &f, &err));
   CHECK(err.find("--fail board:2") != std::string::npos);
+}
+
+// Frame abort at a board still holding local tiles: the given-up packet was the last of its
+// network stream, so a local tile of a later id waits in the aligner for that stream to
+// end (CTRL.net_end), then goes on; the frame is lost alone. Seed 45 (found by trying 1 to
+// 300 at drop 1e-3, --max-retries 0, on small_case(8)): frame 7's abort reaches board 4
+// with 1 of its 9 local tiles still to go through; frames 8 and 9 run as usual.
+TEST_CASE("faults: rtl frame abort while local tiles are pending: that frame lost alone",
+          "[sc][faults]") {
+  Case c = small_case(10);
+  c.drop = 1e-3;
+  c.seed = 45;
+  const PlannedFrames p = frames_of(c);
+  std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
+  for (auto& cfg : cfgs) cfg.board.max_retries = 0;
+  const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
+  const ClusterResult &model = rs.at(0), &rtl = rs.at(1);
+  CHECK(rtl.rtl_net_end_local_pending == 1);
+  for (const ClusterResult* r : {&model, &rtl}) {
+    REQUIRE(r->frame_status.size() == 10);
+    for (int f = 0; f < 10; ++f) {
+      INFO("frame " << f << ": " << r->reason(f));
+      CHECK(r->status(f) == (f == 7 ? "lost" : "ok"));
+    }
+    CHECK(r->reason(7).find(" given up between ") != std::string::npos);
+    check_never_lies(*r, p);
+  }
+  CHECK(model.frame_status == rtl.frame_status);
+  CHECK(model.reason(7) == rtl.reason(7));
+  CHECK(model.delivery == rtl.delivery);
+  CHECK(rtl.answer_mismatches == 0);
+  CHECK(rtl.rtl_frames_done == 5 * 10);  // every board top finished every frame, 7 too
 }
