@@ -307,7 +307,10 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       ->take_all();
   app.add_option("--stall", stall_specs,
                  "board:N@F: board N stops answering at frame F (it takes no more frames and "
-                 "acknowledges no packet): the watchdog ends those frames, marked lost. May "
+                 "acknowledges no packet); board:N@F.T: in mid-frame, after sending T packets "
+                 "of frame F (its receiver still answers that frame). The cluster manager declares it dead when its packets go "
+                 "unanswered or the watchdog ends its frame: the frames under way with it are "
+                 "lost, the later ones remapped around it, degraded, naming its brick. May "
                  "repeat")
       ->take_all();
   app.add_option("--watchdog", opts.watchdog_periods,

@@ -54,6 +54,7 @@ void Board::set_timeline(Timeline* t) {
 
 void Board::send(const FrameConfig& cfg, TilePtr t, const TileLeft& left,
                  const sc_core::sc_time& ready) {
+  count_sent(cfg, t->tile_id);
   // The packet's sequence number: the transmitter's count of packets sent, mod 256. An rtl
   // board's sepia_net_tx stamped it (the wrapper read it off the packet): it must be this.
   const int seq = static_cast<int>(tx_seq_++ & 0xff);
@@ -97,7 +98,23 @@ void Board::pass_absent(const FrameConfig& cfg, const TilePtr& marker) {
   net->tile_absent(id_, cfg.next_hop, marker, marker->absent_retries);
 }
 
+void Board::count_sent(const FrameConfig& cfg, int tile_id) {
+  if (cfg.frame == stall_from_ && stall_tiles_ > 0 &&
+      static_cast<int>(sent_ids_.size()) >= stall_tiles_) {
+    // Its pipeline hangs; its network interface answers the rest of this frame's packets
+    // (which packets those are must not turn on when, to a clock, it hung: rtl = model).
+    stop(cfg.frame + 1);
+  }
+  sent_ids_.push_back(tile_id);
+}
+
+void Board::stop(int first_unanswered) {
+  net->stop_answering(id_, first_unanswered);
+  wait(never_);  // stuck: the cluster manager works around it
+}
+
 void Board::drop_tainted(const FrameConfig& cfg, const TilePtr& marker) {
+  count_sent(cfg, marker->tile_id);
   ++tx_seq_;  // the board transmitted it (an rtl board's net_tx numbered it)
   pass_absent(cfg, marker);
 }
@@ -136,12 +153,16 @@ void Board::run() {
     }
     const FrameConfigPtr cfg = std::move(started_.front().first);
     started_.pop_front();
-    if (cfg->frame >= stall_from_) wait(never_);  // stuck: the cluster manager works around it
+    if (cfg->frame > stall_from_ || (cfg->frame == stall_from_ && stall_tiles_ == 0)) {
+      stop(cfg->frame);
+    }
     last_begun_ = cfg->frame;
+    sent_ids_.clear();
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     run_frame(*cfg);
     if (timeline_) timeline_->span(frame_track_, "frame", t0, sc_core::sc_time_stamp(), cfg->frame);
     regs_.frame_done();
+    last_done_ = cfg->frame;
   }
 }
 

@@ -89,9 +89,21 @@ class Board : public sc_core::sc_module {
   // Record this board's frames and transmitted tiles (--timeline); null: none.
   void set_timeline(Timeline* t);
   // From frame f on, the board stops (--stall): it takes no more frames.
-  void stall_from(int f) { stall_from_ = f; }
+  // In frame f, after sending `tiles` packets of it (0: from its start), the board stops
+  // (--stall): it sends, takes and answers nothing more.
+  void stall_from(int f, int tiles = 0) {
+    stall_from_ = f;
+    stall_tiles_ = tiles;
+  }
   // The last frame this board began (took from its CSRs and ran): -1 before the first.
   int last_begun() const { return last_begun_; }
+  // The last frame it finished: -1 before the first.
+  int last_done() const { return last_done_; }
+  // The tiles it has sent (or dropped for an abort) of `frame` so far: none unless it is
+  // the last frame begun.
+  std::vector<int> sent_ids(int frame) const {
+    return frame == last_begun_ ? sent_ids_ : std::vector<int>{};
+  }
   // Packets the transmitter gave up after max_retries resends, by frame.
   const std::map<int, uint64_t>& lost_tiles() const { return lost_tiles_; }
   // rtl: packets its net_rx dropped (CRC, header and length errors, CSRs) and damaged
@@ -175,7 +187,11 @@ class Board : public sc_core::sc_module {
   std::map<int, uint64_t> lost_tiles_;
   uint64_t tx_seq_ = 0;  // packets sent: the next one's sequence number, mod 256
   int stall_from_ = 1 << 30;
-  int last_begun_ = -1;
+  int stall_tiles_ = 0;
+  int last_begun_ = -1, last_done_ = -1;
+  std::vector<int> sent_ids_;  // of frame last_begun_
+  void count_sent(const FrameConfig& cfg, int tile_id);  // and stops there if stalled
+  void stop(int first_unanswered);  // for good: packets of that frame on go unanswered
   sc_core::sc_event never_;  // what a stalled board waits for
 };
 

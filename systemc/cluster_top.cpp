@@ -38,7 +38,9 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
           "--fail board: a daisy chain has no path around a dead board (use a switched "
           "network)");
     }
-    if (f.kind == Failure::kBoardStall) network_->stall_endpoint(f.index, f.frame);
+    // From its start, a stalled frame is never answered; in mid-frame the board stops the
+    // answers itself when it stops (Board::stop).
+    if (f.kind == Failure::kBoardStall && f.tiles == 0) network_->stall_endpoint(f.index, f.frame);
   }
   FrameSource* seen = &frames;
   // With any fault a board may be declared dead during the run (declare_dead).
@@ -57,7 +59,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
     Board& b = *boards_.back();
     for (const Failure& f : failures_) {
-      if (f.kind == Failure::kBoardStall && f.index == n) b.stall_from(f.frame);
+      if (f.kind == Failure::kBoardStall && f.index == n) b.stall_from(f.frame, f.tiles);
     }
     if (auto* rtl = dynamic_cast<BoardRtl*>(&b)) rtl->set_batch_pool(pool);
     b.set_timeline(timeline_.get());
@@ -87,11 +89,15 @@ void ClusterTop::endpoint_unreachable(int dst, int frame) {
 }
 
 void ClusterTop::frame_timed_out(int frame) {
-  // A board of the frame's pipeline that never began it is stuck (the others wait for it).
+  // The first board of the frame's pipeline that has not finished it is stuck: every one
+  // before it did, every one after it waits for it.
   const ClusterFramePtr cf = remapped_->recent(frame);
   if (!cf) return;
   for (int n : cf->plan.chain) {
-    if (boards_[static_cast<size_t>(n)]->last_begun() < frame) declare_dead(n, frame);
+    if (boards_[static_cast<size_t>(n)]->last_done() < frame) {
+      declare_dead(n, frame);
+      return;
+    }
   }
 }
 
@@ -101,7 +107,9 @@ void ClusterTop::declare_dead(int board, int frame) {
   }
   const int from = remapped_->declare_dead(board);
   const int display_id = static_cast<int>(boards_.size());
-  for (int g = frame; g < from; ++g) {
+  // Every frame it had not finished, from the one it stopped in, is under way with it.
+  const int stuck = std::min(frame, boards_[static_cast<size_t>(board)]->last_done() + 1);
+  for (int g = stuck; g < from; ++g) {
     const ClusterFramePtr cf = remapped_->recent(g);
     if (!cf || cf->stage_of_node.at(static_cast<size_t>(board)) < 0) continue;
     // Every tile the board owed its next hop in that frame will not come.
@@ -110,7 +118,9 @@ void ClusterTop::declare_dead(int board, int frame) {
     std::vector<int> owed;
     std::set_union(c.net_tiles.begin(), c.net_tiles.end(), c.local_tiles.begin(),
                    c.local_tiles.end(), std::back_inserter(owed));
+    const std::vector<int> sent = boards_[static_cast<size_t>(board)]->sent_ids(g);
     for (int id : owed) {
+      if (std::find(sent.begin(), sent.end(), id) != sent.end()) continue;  // it did send that
       auto m = std::make_shared<Tile>();
       m->frame = g;
       m->tile_id = id;

@@ -77,6 +77,7 @@ void apply_flips(std::vector<uint64_t>& words, const std::vector<uint64_t>& bits
 bool parse_failure(const std::string& spec, Failure::Kind kind, Failure* out, std::string* error) {
   const char* flag = kind == Failure::kBoardStall ? "--stall" : "--fail";
   static const std::regex board(R"(board:([0-9]{1,4})@([0-9]{1,7}))");
+  static const std::regex board_mid(R"(board:([0-9]{1,4})@([0-9]{1,7})\.([0-9]{1,5}))");
   static const std::regex fabric(R"(fabric:([XY])@([0-9]{1,7}))");
   static const std::regex sw(R"(switch:(?:([XY])\.)?L([0-9]{1,2})\.([0-9]{1,6})@([0-9]{1,7}))");
   static const std::regex link(R"(link:(?:([XY])\.)?([0-9]{1,5})@([0-9]{1,7}))");
@@ -87,6 +88,13 @@ bool parse_failure(const std::string& spec, Failure::Kind kind, Failure* out, st
     out->kind = kind;
     out->index = std::stoi(m[1].str());
     out->frame = std::stoi(m[2].str());
+    return true;
+  }
+  if (kind == Failure::kBoardStall && std::regex_match(spec, m, board_mid)) {
+    out->kind = kind;
+    out->index = std::stoi(m[1].str());
+    out->frame = std::stoi(m[2].str());
+    out->tiles = std::stoi(m[3].str());
     return true;
   }
   if (kind == Failure::kBoardFail && std::regex_match(spec, m, fabric)) {
@@ -112,7 +120,8 @@ bool parse_failure(const std::string& spec, Failure::Kind kind, Failure* out, st
   }
   *error = std::string(flag) + " " + spec +
            (kind == Failure::kBoardStall
-                ? ": expected board:N@F (board N, from frame F)"
+                ? ": expected board:N@F (board N, from frame F) or board:N@F.T (in frame F, "
+                  "after sending T packets of it)"
                 : ": expected board:N@F, fabric:X@F (or Y), switch:[X.]L<level>.<word>@F or "
                   "link:[X.]<endpoint>@F (from frame F)");
   return false;

@@ -98,11 +98,12 @@ struct Failure {
   int frame = 0;   // from this frame on (the frame a packet belongs to)
   int fabric = 0;  // 0 X, 1 Y
   int level = 0;   // a switch's level, 0 the leaves
+  int tiles = 0;   // kBoardStall: packets of frame F the board sends before it stops
 };
 
 // Parses one --fail / --stall value; false with *error naming what is wrong. --fail takes
 // board:N@F, fabric:X@F (or Y), switch:[X.|Y.]L<level>.<word>@F, link:[X.|Y.]<endpoint>@F;
-// --stall takes board:N@F.
+// --stall takes board:N@F or board:N@F.T (in frame F, after sending T packets of it).
 bool parse_failure(const std::string& spec, Failure::Kind kind, Failure* out, std::string* error);
 
 // The boards failed (kBoardFail) at or before `frame`, ascending.

@@ -77,6 +77,12 @@ class network_if : public virtual sc_core::sc_interface {
     (void)endpoint;
     (void)a;
   }
+  // A stalled board (--stall board:N@F.T) stops now: from frame `frame` on, no packet to
+  // `endpoint` is answered.
+  virtual void stop_answering(int endpoint, int frame) {
+    (void)endpoint;
+    (void)frame;
+  }
   // Frame abort: the sender's driver tells `dst`'s that `tile` will not come (given up
   // after `retries` resends, or a marker passed on: tile->absent). Out of band, at once; a
   // channel without faults gives nothing up.

@@ -122,6 +122,10 @@ class Network : public sc_core::sc_module, public network_if {
   void fail(const Failure& f);
   // From frame f on, packets to `endpoint` are never answered (a stalled board, --stall).
   void stall_endpoint(int endpoint, int f) { stalled_[endpoint] = f; }
+  void stop_answering(int endpoint, int frame) override {
+    const auto it = stalled_.find(endpoint);
+    if (it == stalled_.end() || it->second > frame) stalled_[endpoint] = frame;
+  }
   // Delivery counts in all, and by frame the frames where something went wrong (retries,
   // crc_errors, timeouts, failovers; the rest zero there).
   const DeliveryCounts& totals() const { return totals_; }

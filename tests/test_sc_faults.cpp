@@ -374,12 +374,15 @@ std::vector<uint32_t> golden_without(const PlannedFrames& p, size_t f, const std
 // 1 (and the frames already under way with it, at most `lost_max` in all) is lost with the
 // reason, and every later frame is degraded, naming its brick, bit-exact with golden without
 // it; rtl and model agree on every status, reason and count. Returns the first degraded.
-int stalled_case(int board, int watchdog, int lost_max, const std::string& reason1) {
+int stalled_case(int board, int watchdog, int lost_max, const std::string& reason1,
+                 int tiles = 0) {
   const Case c = small_case(6);
   const PlannedFrames p = frames_of(c);
   std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
   for (auto& cfg : cfgs) {
-    cfg.failures = {Failure{Failure::kBoardStall, board, 1}};
+    Failure stall{Failure::kBoardStall, board, 1};
+    stall.tiles = tiles;
+    cfg.failures = {stall};
     cfg.watchdog_periods = watchdog;
   }
   const auto rs = run_clusters_lockstep(p.frames, p.plans, cfgs, false);
@@ -439,6 +442,16 @@ TEST_CASE("faults: a stalled board at the head is declared dead by the watchdog,
   const int first = stalled_case(board, 1, 2, "watchdog: ");
   CHECK(first >= 2);
   CHECK(first <= 3);
+}
+
+// In mid-frame (--stall board:N@1.3): it sends 3 packets of frame 1 and hangs; its receiver
+// still answers frame 1's packets, so it is found out in frame 2, when its sender's packets go
+// unanswered: frames 1 and 2 are aborted (the tiles it did send are not marked), 3 on degraded.
+TEST_CASE("faults: a board stalled in mid-frame is declared dead: two frames lost, then degraded",
+          "[sc][faults]") {
+  const int board = small_plan_chain(1).at(2);
+  const std::string dead = "board " + std::to_string(board) + " stopped answering";
+  CHECK(stalled_case(board, 4, 2, dead, 3) == 3);
 }
 
 TEST_CASE("faults: a dead board: later frames remapped around it, degraded naming its brick",
@@ -563,6 +576,11 @@ TEST_CASE("faults: --fail and --stall specs parse, and bad ones are named", "[fa
   CHECK(f.index == 7);
   REQUIRE(parse_failure("board:2@5", Failure::kBoardStall, &f, &err));
   CHECK(f.kind == Failure::kBoardStall);
+  CHECK(f.tiles == 0);
+  REQUIRE(parse_failure("board:2@5.7", Failure::kBoardStall, &f, &err));
+  CHECK((f.index == 2 && f.frame == 5 && f.tiles == 7));
+  CHECK_FALSE(parse_failure("board:2@5.7", Failure::kBoardFail, &f, &err));  // a stall's alone
+  CHECK_FALSE(parse_failure("board:2@5.", Failure::kBoardStall, &f, &err));
   CHECK_FALSE(parse_failure("fabric:X@1", Failure::kBoardStall, &f, &err));
   CHECK(err.find("--stall fabric:X@1") != std::string::npos);
   CHECK_FALSE(parse_failure("board:2", Failure::kBoardFail, &f, &err));
