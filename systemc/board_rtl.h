@@ -23,6 +23,14 @@
 // stays on the kernel's thread. The yield happens whatever the thread count, so results
 // are the same for every count.
 //
+// The receiver never stops (network.h, delivery): while the frame's thread is held in
+// send() by a full queue, or between frames, and a damaged packet has reached the board,
+// serve_rx feeds it and clocks the board until its net_rx has answered. The rest of the
+// board runs in those cycles too (its packets out wait in the driver's queue, popped when
+// the frame's thread goes on), so a board with faults to answer runs a little ahead of its
+// model, whose clock stops while it is held: the same answers and counts, a few cycles'
+// difference in time. With no damaged packet nothing else clocks a board.
+//
 // The board's local time runs ahead of SystemC's in a tlm_utils::tlm_quantumkeeper; the
 // wrapper syncs after every batch. It does not ask need_sync() against
 // tlm_global_quantum: that quantum is one per simulation, and lockstep runs give each

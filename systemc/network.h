@@ -15,20 +15,28 @@
 // answers cost their bytes on the reverse path's links, and suffer faults there too (lost
 // with --drop, damaged with --link-ber: the sender drops a damaged one), which the sender
 // sees as a timeout. Who decides the answer:
-//  - the sender's retry (Board::transmit, the driver) acts on golden's answer: parse() on
-//    the words as the links left them (fault_plan.h decides the flips and drops), and a
-//    duplicate is a good packet equal in source, sequence number, frame and tile to the
-//    last one the receiver accepted. A NACK leaves the receiver a word a clock
-//    (rx_word_time) after the packet's arrival, once its trailer is checked.
-//  - an rtl board (answers_from_rtl) answers from its Verilated sepia_net_rx too: damaged
-//    packets and duplicates are queued for it (take_damaged), its wrapper feeds them to the
-//    RTL with the good ones and hands each answer the RTL gives to rtl_answer(), which
-//    holds it against golden's for that packet (answer_mismatches; answers(), with record_answers, lists the
-//    RTL's). Why golden's answer drives the retry: the wrapper does not clock a board that
-//    is blocked sending (its whole Verilated pipeline waits) or between frames, so an RTL
-//    answer can come after the sender's timeout, where the hardware's receiver, which never
-//    stops, would have answered in time; acting on it would make rtl count differently
-//    from model for a reason of the wrapper's, not of the RTL's.
+//  - a model receiver: golden, parse() on the words as the links left them (fault_plan.h
+//    decides the flips and drops), and a duplicate is a good packet equal in source,
+//    sequence number, frame and tile to the last one the receiver accepted. Its NACK leaves
+//    a word a clock (rx_word_time) after the packet's arrival, once its trailer is checked.
+//  - an rtl board (answers_from_rtl): its Verilated sepia_net_rx. Damaged packets and
+//    duplicates are queued for it (take_damaged, damaged_event), its wrapper feeds them to
+//    the RTL with the good ones and hands each answer the RTL gives to rtl_answer(). The
+//    sender of a damaged packet waits for that answer (a Waiter) up to its timeout and acts
+//    on it: its time (the cycle the RTL answered; the sender hears of it once the batch that
+//    clocked that cycle has synced, up to quantum_cycles later) and its kind (a NACK
+//    resends; an ACK, which golden would not give, goes on). The wrapper clocks a board whose receiver has a damaged
+//    packet to answer whatever else the board is doing: held in send() by a full queue, or
+//    between frames (BoardRtl::serve_rx), as the hardware's receiver, which never stops,
+//    would answer; it does so only then, so a fault-free board is clocked as before. An RTL
+//    that does not answer in time is to the sender a lost answer (a timeout: rtl_late_, 0
+//    after a sound run). Golden's answer to every packet is still computed and held against
+//    the RTL's (answer_mismatches; answers(), with record_answers, lists the RTL's).
+//  - an intact packet's ACK is not waited for at either level: the transmitter goes on as
+//    one with a window of outstanding packets would, and golden's verdict stands for the
+//    ACK that would reach it later (a lost ACK still times out). The RTL's ACK is held
+//    against golden's all the same; an RTL that NACKed an intact packet would not get it
+//    resent, but would fail the run (answer_mismatches).
 // A packet lost whole is never answered: the sender's timeout fires. A packet whose ACK was
 // lost is resent; its receiver drops the duplicate, counts it and ACKs again. The retry policy is
 // the transmitter's (Board::transmit). An answer takes its bytes' time on the links of the
