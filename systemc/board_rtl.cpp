@@ -128,7 +128,8 @@ void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConf
     auto pkt = rx_packet(t, cfg, bc, board_.width());
     apply_flips(pkt, it->flipped_bits, 4 * board_.width());
     board_.push_rx_packet(std::move(pkt));  // ends rest
-    fed_.push_back(Fed{RxAnswerAt{t.src, t.frame, t.tile_id, t.seq, false, {}}, !it->duplicate()});
+    fed_.push_back(
+        Fed{RxAnswerAt{t.src, t.frame, t.tile_id, t.seq, false, {}, !it->duplicate()}, !it->duplicate()});
     if (!it->duplicate()) {
       ++damaged_fed_;
       ++awaited_;
@@ -145,7 +146,7 @@ void BoardRtl::post_answers() {
     if (fed_.empty()) {
       SC_REPORT_ERROR(name(), "the receiver answered a packet it was never fed");  // throws
     }
-    RxAnswerAt r = fed_.front().answer;
+    RxAnswerAt r = fed_.front().answer;  // its `damaged` set as it was fed
     if (fed_.front().awaited) --awaited_;
     if (serving_) ++served_answers_;
     fed_.pop_front();
@@ -167,7 +168,8 @@ void BoardRtl::finish_answers() {
     auto pkt = rx_packet(*d.tile, last_cfg_, last_bc_, board_.width());
     apply_flips(pkt, d.flipped_bits, 4 * board_.width());
     board_.push_rx_packet(std::move(pkt));
-    fed_.push_back(Fed{RxAnswerAt{d.tile->src, d.tile->frame, d.tile->tile_id, d.tile->seq, false, {}},
+    fed_.push_back(Fed{RxAnswerAt{d.tile->src, d.tile->frame, d.tile->tile_id, d.tile->seq, false,
+                                  {}, !d.duplicate()},
                        false});  // after the simulation: no sender waits any more
     if (!d.duplicate()) ++damaged_fed_;
   }

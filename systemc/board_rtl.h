@@ -142,7 +142,7 @@ class BoardRtl final : public Board {
   std::deque<DamagedPacket> held_;  // taken from the network, not yet fed
   struct Fed {
     RxAnswerAt answer;
-    bool awaited = false;  // a damaged packet: its sender waits for the answer
+    bool awaited = false;  // a damaged packet fed in time: its sender waits for the answer
   };
   std::deque<Fed> fed_;  // packets fed to net_rx, not yet answered
   uint64_t awaited_ = 0;  // of them, damaged ones

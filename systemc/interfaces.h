@@ -36,6 +36,9 @@ struct RxAnswerAt {
   int src = 0, frame = 0, tile = 0, seq = 0;
   bool nack = false;
   sc_core::sc_time at;  // when it left the receiver
+  // Fed as the links damaged it: the answer is to that attempt, not to an intact one of
+  // the same packet the wrapper fed later or earlier (it feeds intact tiles in tile order).
+  bool damaged = false;
 };
 
 class network_if : public virtual sc_core::sc_interface {

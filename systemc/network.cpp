@@ -385,12 +385,19 @@ void Network::rtl_answer(int endpoint, const RxAnswerAt& a) {
   if (cfg_.record_answers)
     answers_.push_back({endpoint, a.src, a.frame, a.tile, a.seq & 0xff, a.nack});
   const auto it = expect_.find(std::make_tuple(endpoint, a.src, a.frame, a.tile, a.seq & 0xff));
-  if (it == expect_.end() || it->second.empty()) {
+  // The attempt it answers: the oldest of the packet's that arrived as the RTL was fed it
+  // (damaged or intact: a resend may be fed before an earlier intact attempt still waiting
+  // for its turn in tile order).
+  auto e_it = it == expect_.end() ? std::deque<Expect>::iterator{} : it->second.begin();
+  if (it != expect_.end()) {
+    while (e_it != it->second.end() && e_it->nack != a.damaged) ++e_it;
+  }
+  if (it == expect_.end() || e_it == it->second.end()) {
     ++answer_mismatches_;  // an answer to a packet the network never delivered
     return;
   }
-  const Expect e = it->second.front();
-  it->second.pop_front();
+  const Expect e = *e_it;
+  it->second.erase(e_it);
   if (it->second.empty()) expect_.erase(it);
   if (e.nack != a.nack) ++answer_mismatches_;
   if (e.waiter) {

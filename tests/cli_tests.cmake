@@ -178,3 +178,12 @@ sepia_bad_flag(bad_shading "--shading" --shading maybe)
 if(NOT SEPIA_SANITIZE)
   include(${CMAKE_CURRENT_SOURCE_DIR}/mismatch_tests.cmake)
 endif()
+
+# Chart 5's rtl point past the bound (link BER 1e-4): sepia-sim exits 1 if any rtl
+# sepia_net_rx answer differs from golden's. A resend fed to an rtl board before an earlier
+# intact attempt of the same packet (the wrapper feeds intact tiles in tile order) once made
+# two such mismatches here.
+add_test(NAME cli.rtl_answers_as_golden_past_the_bound
+         COMMAND ${SIM} --nodes 8 --frames 8 --orbit-deg 10 --image 128x128 --no-reference
+                 --quiet --save-frames none --fidelity rtl --link-ber 1e-4 --seed 1
+                 --out ${CLI_OUT}/rtl_ber_1e-4)

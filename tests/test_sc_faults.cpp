@@ -499,6 +499,8 @@ TEST_CASE("faults: at a BER past the bound, every frame is golden or marked lost
   }
   CHECK(rs[0].frame_status == rs[1].frame_status);
   CHECK(rs[0].delivery_faults == rs[1].delivery_faults);
+  CHECK(rs[1].answer_mismatches == 0);
+  CHECK(rs[1].answers_pending == 0);
 }
 
 namespace {
