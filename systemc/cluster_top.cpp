@@ -1,5 +1,7 @@
 #include "cluster_top.h"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 namespace sepia {
@@ -36,10 +38,14 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
           "--fail board: a daisy chain has no path around a dead board (use a switched "
           "network)");
     }
-    if (f.kind == Failure::kBoardStall) network_->stall_endpoint(f.index, f.frame);
+    // From its start, a stalled frame is never answered; in mid-frame the board stops the
+    // answers itself when it stops (Board::stop).
+    if (f.kind == Failure::kBoardStall && f.tiles == 0) network_->stall_endpoint(f.index, f.frame);
   }
   FrameSource* seen = &frames;
-  if (!failed_boards(failures_, 1 << 30).empty()) {
+  // With any fault a board may be declared dead during the run (declare_dead).
+  const FaultConfig& fc = cfg.network.faults;
+  if (!failures_.empty() || fc.link_ber > 0 || fc.drop > 0) {
     remapped_ = std::make_unique<RemappedFrames>(frames, failures_, nodes + 1);
     seen = remapped_.get();
   }
@@ -53,13 +59,14 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     boards_.push_back(make_board(cfg.board_model(n), ("board" + std::to_string(n)).c_str(), spec));
     Board& b = *boards_.back();
     for (const Failure& f : failures_) {
-      if (f.kind == Failure::kBoardStall && f.index == n) b.stall_from(f.frame);
+      if (f.kind == Failure::kBoardStall && f.index == n) b.stall_from(f.frame, f.tiles);
     }
     if (auto* rtl = dynamic_cast<BoardRtl*>(&b)) rtl->set_batch_pool(pool);
     b.set_timeline(timeline_.get());
     b.net(*network_);
     b.net_in(network_->inbox[static_cast<size_t>(n)]);
     if (cfg.tap) b.tap(*cfg.tap);
+    if (remapped_) b.health(*this);
   }
 
   for (int n = 0; n < nodes; ++n) {
@@ -73,7 +80,59 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   display_->frames(*seen);
   display_->set_watchdog(cfg.watchdog_periods);
   display_->sink(sink);
+  if (remapped_) display_->health(*this);
   display_->set_timeline(timeline_.get());
+}
+
+void ClusterTop::endpoint_unreachable(int dst, int frame) {
+  if (dst < static_cast<int>(boards_.size())) declare_dead(dst, frame);
+}
+
+void ClusterTop::frame_timed_out(int frame) {
+  // The first board of the frame's pipeline that has not finished it is stuck: every one
+  // before it did, every one after it waits for it.
+  const ClusterFramePtr cf = remapped_->recent(frame);
+  if (!cf) return;
+  for (int n : cf->plan.chain) {
+    if (boards_[static_cast<size_t>(n)]->last_done() < frame) {
+      declare_dead(n, frame);
+      return;
+    }
+  }
+}
+
+void ClusterTop::declare_dead(int board, int frame) {
+  for (const Failure& f : remapped_->failures()) {
+    if (f.kind == Failure::kBoardFail && f.index == board) return;  // declared (or to die)
+  }
+  const int from = remapped_->declare_dead(board);
+  const int display_id = static_cast<int>(boards_.size());
+  // Every frame it had not finished, from the one it stopped in, is under way with it.
+  const int stuck = std::min(frame, boards_[static_cast<size_t>(board)]->last_done() + 1);
+  for (int g = stuck; g < from; ++g) {
+    const ClusterFramePtr cf = remapped_->recent(g);
+    if (!cf || cf->stage_of_node.at(static_cast<size_t>(board)) < 0) continue;
+    // Every tile the board owed its next hop in that frame will not come.
+    const HostFrame hf = host_frame(*cf, board, display_id);
+    const FrameConfig& c = *hf.config;
+    std::vector<int> owed;
+    std::set_union(c.net_tiles.begin(), c.net_tiles.end(), c.local_tiles.begin(),
+                   c.local_tiles.end(), std::back_inserter(owed));
+    const std::vector<int> sent = boards_[static_cast<size_t>(board)]->sent_ids(g);
+    for (int id : owed) {
+      if (std::find(sent.begin(), sent.end(), id) != sent.end()) continue;  // it did send that
+      auto m = std::make_shared<Tile>();
+      m->frame = g;
+      m->tile_id = id;
+      m->bits = cf->scene.channel_bits;
+      m->src = board;
+      m->absent = true;
+      m->absent_from = board;
+      m->absent_to = c.next_hop;
+      m->absent_retries = -1;  // declared dead (display_node.cpp)
+      network_->tile_absent(board, c.next_hop, m, -1);
+    }
+  }
 }
 
 }  // namespace sepia

@@ -15,20 +15,28 @@
 // answers cost their bytes on the reverse path's links, and suffer faults there too (lost
 // with --drop, damaged with --link-ber: the sender drops a damaged one), which the sender
 // sees as a timeout. Who decides the answer:
-//  - the sender's retry (Board::transmit, the driver) acts on golden's answer: parse() on
-//    the words as the links left them (fault_plan.h decides the flips and drops), and a
-//    duplicate is a good packet equal in source, sequence number, frame and tile to the
-//    last one the receiver accepted. A NACK leaves the receiver a word a clock
-//    (rx_word_time) after the packet's arrival, once its trailer is checked.
-//  - an rtl board (answers_from_rtl) answers from its Verilated sepia_net_rx too: damaged
-//    packets and duplicates are queued for it (take_damaged), its wrapper feeds them to the
-//    RTL with the good ones and hands each answer the RTL gives to rtl_answer(), which
-//    holds it against golden's for that packet (answer_mismatches; answers(), with record_answers, lists the
-//    RTL's). Why golden's answer drives the retry: the wrapper does not clock a board that
-//    is blocked sending (its whole Verilated pipeline waits) or between frames, so an RTL
-//    answer can come after the sender's timeout, where the hardware's receiver, which never
-//    stops, would have answered in time; acting on it would make rtl count differently
-//    from model for a reason of the wrapper's, not of the RTL's.
+//  - a model receiver: golden, parse() on the words as the links left them (fault_plan.h
+//    decides the flips and drops), and a duplicate is a good packet equal in source,
+//    sequence number, frame and tile to the last one the receiver accepted. Its NACK leaves
+//    a word a clock (rx_word_time) after the packet's arrival, once its trailer is checked.
+//  - an rtl board (answers_from_rtl): its Verilated sepia_net_rx. Damaged packets and
+//    duplicates are queued for it (take_damaged, damaged_event), its wrapper feeds them to
+//    the RTL with the good ones and hands each answer the RTL gives to rtl_answer(). The
+//    sender of a damaged packet waits for that answer (a Waiter) up to its timeout and acts
+//    on it: its time (the cycle the RTL answered; the sender hears of it once the batch that
+//    clocked that cycle has synced, up to quantum_cycles later) and its kind (a NACK
+//    resends; an ACK, which golden would not give, goes on). The wrapper clocks a board whose receiver has a damaged
+//    packet to answer whatever else the board is doing: held in send() by a full queue, or
+//    between frames (BoardRtl::serve_rx), as the hardware's receiver, which never stops,
+//    would answer; it does so only then, so a fault-free board is clocked as before. An RTL
+//    that does not answer in time is to the sender a lost answer (a timeout: rtl_late_, 0
+//    after a sound run). Golden's answer to every packet is still computed and held against
+//    the RTL's (answer_mismatches; answers(), with record_answers, lists the RTL's).
+//  - an intact packet's ACK is not waited for at either level: the transmitter goes on as
+//    one with a window of outstanding packets would, and golden's verdict stands for the
+//    ACK that would reach it later (a lost ACK still times out). The RTL's ACK is held
+//    against golden's all the same; an RTL that NACKed an intact packet would not get it
+//    resent, but would fail the run (answer_mismatches).
 // A packet lost whole is never answered: the sender's timeout fires. A packet whose ACK was
 // lost is resent; its receiver drops the duplicate, counts it and ACKs again. The retry policy is
 // the transmitter's (Board::transmit). An answer takes its bytes' time on the links of the
@@ -91,6 +99,9 @@ class Network : public sc_core::sc_module, public network_if {
   TransferResult transfer(int src, int dst, TilePtr tile, int attempt) override;
   std::vector<DamagedPacket> take_damaged(int endpoint) override;
   bool next_damaged(int endpoint, sc_core::sc_time* at) const override;
+  const sc_core::sc_event* damaged_event(int endpoint) const override {
+    return damaged_ev_.at(static_cast<size_t>(endpoint)).get();
+  }
   void answers_from_rtl(int endpoint) override;
   void rtl_answer(int endpoint, const RxAnswerAt& a) override;
   void tile_absent(int src, int dst, TilePtr tile, int retries) override;
@@ -109,11 +120,20 @@ class Network : public sc_core::sc_module, public network_if {
   // run (BoardRtl::finish_answers).
   uint64_t answer_mismatches() const { return answer_mismatches_; }
   uint64_t answers_pending() const;
+  // Damaged packets to rtl boards whose sender acted on the answer its RTL gave (a NACK, or
+  // an ACK against golden's NACK), and those whose RTL gave none by the timeout (the sender
+  // timed out: the wrapper failed to clock its receiver in time; 0 after a sound run).
+  uint64_t rtl_answers_acted_on() const { return rtl_acted_on_; }
+  uint64_t rtl_answers_late() const { return rtl_late_; }
   // A fabric, switch or link dead from a frame on (Failure::kFabric, kSwitch, kLink): a
   // packet on a path through it is lost (its sender times out and fails over).
   void fail(const Failure& f);
   // From frame f on, packets to `endpoint` are never answered (a stalled board, --stall).
   void stall_endpoint(int endpoint, int f) { stalled_[endpoint] = f; }
+  void stop_answering(int endpoint, int frame) override {
+    const auto it = stalled_.find(endpoint);
+    if (it == stalled_.end() || it->second > frame) stalled_[endpoint] = frame;
+  }
   // Delivery counts in all, and by frame the frames where something went wrong (retries,
   // crc_errors, timeouts, failovers; the rest zero there).
   const DeliveryCounts& totals() const { return totals_; }
@@ -168,13 +188,22 @@ class Network : public sc_core::sc_module, public network_if {
   std::map<int, DeliveryCounts> faults_;
   std::vector<std::vector<DamagedPacket>> damaged_;  // by endpoint, oldest first
   std::vector<uint64_t> damaged_total_, duplicates_total_;
+  std::vector<std::unique_ptr<sc_core::sc_event>> damaged_ev_;  // by endpoint
+  void queue_damaged(int dst, DamagedPacket d);  // in arrival order, its receiver notified
   std::map<int, int> stalled_;  // endpoint -> first frame it does not answer
   std::vector<Failure> dead_;
   std::map<std::pair<int, int>, int> fabric_of_;  // (src, dst) -> the path's fabric
   // Delivery: golden's answer to each packet an rtl board's net_rx was sent, by (receiver,
   // src, frame, tile, seq), oldest first, until the RTL gives its own (rtl_answer).
+  // A sender waiting for an rtl receiver's answer to its damaged packet (rtl_answer fills it).
+  struct Waiter {
+    sc_core::sc_event answered_event;
+    bool answered = false, nack = false;
+    sc_core::sc_time at;  // when the answer left the receiver
+  };
   struct Expect {
     bool nack = false;
+    std::shared_ptr<Waiter> waiter;  // null: no sender waits for this answer
   };
   std::map<std::tuple<int, int, int, int, int>, std::deque<Expect>> expect_;
   std::vector<bool> rtl_rx_;  // by endpoint: its answers come from its RTL
@@ -189,6 +218,7 @@ class Network : public sc_core::sc_module, public network_if {
       accepted_unacked_;  // by endpoint: golden's duplicate check
   std::vector<Answer> answers_;
   uint64_t answer_mismatches_ = 0;
+  uint64_t rtl_acted_on_ = 0, rtl_late_ = 0;
 };
 
 }  // namespace sepia
