@@ -3,6 +3,18 @@
 // 0xEDB88320) over a DataWidth-bit word taken least significant bit first, which is the
 // word's bytes least significant first (golden/sepia_packet.h). Purely combinational: crc_o
 // is the register value after the word; start from 32'hFFFFFFFF and invert at the end.
+//
+// Two forms of the same function. Synthesis and the formal proofs (yosys: formal.crc_*)
+// read the bit-serial loop. A Verilated model (the VERILATOR macro, which verilator defines)
+// takes the classic byte-wise form instead: eight bit-steps on register c with data byte b
+// equal (c >> 8) ^ Table[c[7:0] ^ b], the table made at elaboration by the same bit-serial
+// loop. Why: Verilator evaluates this step on every eval (the receiver's hangs off the link
+// input), and unrolled bit by bit it was about a quarter of the over build's instructions a
+// cycle (bench/README.md, "Profile of the board top"); as a table it is four loads a 32-bit
+// word. yosys is not given the table: elaborating its 8192-bit constant and the indexed
+// selects into it took over 5 minutes and 7 GB in yosys 0.23 (formal.crc_linear). The
+// table form is held to zlib's crc32 at every width (tests/test_rtl_crc32.cpp), and through
+// it every Verilated test of the link; the loop is what the proofs are about.
 module sepia_crc32 #(
   parameter integer DataWidth = 32  // word width in bits, 8..64, a multiple of 8
 ) (
@@ -15,6 +27,32 @@ module sepia_crc32 #(
     $error("sepia_crc32: DataWidth must be a multiple of 8 in 8..64");
   end
 
+`ifdef VERILATOR
+  // Entry v: eight bit-steps of the register v with zero data.
+  function automatic [32*256-1:0] byte_table(input [31:0] poly);
+    integer v, k;
+    reg [31:0] t;
+    begin
+      byte_table = {(32 * 256){1'b0}};
+      for (v = 0; v < 256; v = v + 1) begin
+        t = v;
+        for (k = 0; k < 8; k = k + 1) t = (t >> 1) ^ (t[0] ? poly : 32'h0);
+        byte_table[32*v +: 32] = t;
+      end
+    end
+  endfunction
+  localparam [32*256-1:0] Table = byte_table(32'hEDB88320);
+
+  integer i;
+  reg [7:0] idx;
+  always @(*) begin
+    crc_o = crc_i;
+    for (i = 0; i < DataWidth / 8; i = i + 1) begin
+      idx   = crc_o[7:0] ^ data_i[8*i +: 8];
+      crc_o = (crc_o >> 8) ^ Table[32*idx +: 32];
+    end
+  end
+`else
   integer i;
   always @(*) begin
     crc_o = crc_i;
@@ -22,5 +60,6 @@ module sepia_crc32 #(
       crc_o = (crc_o >> 1) ^ ((crc_o[0] ^ data_i[i]) ? 32'hEDB88320 : 32'h0);
     end
   end
+`endif
 endmodule
 `default_nettype wire

@@ -79,7 +79,7 @@ module sepia_csr (
   wire        frame_done_rise = frame_done_i && !done_q;
   // Counter k counts event ev[k] and reads at SEPIA_CSR_NET_IN + k: each event at its
   // address.
-  wire [NumCounters-1:0] ev;
+  wire [NumCounters-1:0] ev /* verilator split_var */;
   assign ev[`SEPIA_CSR_NET_IN - `SEPIA_CSR_NET_IN]             = ev_net_in_i;
   assign ev[`SEPIA_CSR_TILES_OUT - `SEPIA_CSR_NET_IN]          = ev_tile_out_i;
   assign ev[`SEPIA_CSR_CRC_ERRORS - `SEPIA_CSR_NET_IN]         = ev_crc_i;
@@ -103,14 +103,15 @@ module sepia_csr (
   assign ev[`SEPIA_CSR_DUPLICATES - `SEPIA_CSR_NET_IN]         = ev_dup_i;
   reg [32*NumCounters-1:0] cnt_q;
 
-  integer i;
-  always @(posedge clk_i) begin
-    if (!rst_ni || clear) begin
-      cnt_q <= {(32 * NumCounters){1'b0}};
-    end else begin
-      for (i = 0; i < NumCounters; i = i + 1) begin
-        if (ev[i]) cnt_q[32*i +: 32] <= cnt_q[32*i +: 32] + 32'd1;
-      end
+  // One always block a counter, and ev split into its bits for Verilator (split_var): as
+  // one loop over one 20-bit ev, the Verilated model packed ev from its 20 events and walked
+  // it on every eval, about 6% of the over build's instructions a cycle (bench/README.md,
+  // "Profile of the board top"). The same registers and logic for synthesis.
+  genvar g;
+  for (g = 0; g < NumCounters; g = g + 1) begin : g_cnt
+    always @(posedge clk_i) begin
+      if (!rst_ni || clear) cnt_q[32*g +: 32] <= 32'd0;
+      else if (ev[g]) cnt_q[32*g +: 32] <= cnt_q[32*g +: 32] + 32'd1;
     end
   end
 

@@ -18,13 +18,18 @@ module sepia_stream_check #(
   reg             held_q;  // the last edge saw valid && !ready
   reg [Width-1:0] data_q;  // the data at that edge
 
+  // data_q is read only at an edge after a held one, so it is loaded only then, and the
+  // checks are enabled only then: a Verilated model otherwise copied and compared every
+  // stream's payload (up to 119 bits) on every cycle, 12 streams on the board, for
+  // nothing (bench/README.md, "Profile of the board top"). What is checked is unchanged.
+  wire hold = rst_ni && valid_i && !ready_i;
   always @(posedge clk_i) begin
-    held_q <= rst_ni && valid_i && !ready_i;
-    data_q <= data_i;
+    held_q <= hold;
+    if (hold) data_q <= data_i;
   end
 
-  `SEPIA_ASSERT_AT(valid_held, !held_q || valid_i, clk_i, rst_ni)
-  `SEPIA_ASSERT_AT(data_stable, !held_q || data_i == data_q, clk_i, rst_ni)
+  `SEPIA_ASSERT_AT(valid_held, valid_i, clk_i, rst_ni && held_q)
+  `SEPIA_ASSERT_AT(data_stable, data_i == data_q, clk_i, rst_ni && held_q)
 `else
   // Nothing instantiates it without SEPIA_ASSERT; lint reads it alone all the same.
   wire unused_ok = &{1'b0, clk_i, rst_ni, valid_i, ready_i, data_i};
