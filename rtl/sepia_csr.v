@@ -103,10 +103,13 @@ module sepia_csr (
   assign ev[`SEPIA_CSR_DUPLICATES - `SEPIA_CSR_NET_IN]         = ev_dup_i;
   reg [32*NumCounters-1:0] cnt_q;
 
-  // One always block a counter, and ev split into its bits for Verilator (split_var): as
-  // one loop over one 20-bit ev, the Verilated model packed ev from its 20 events and walked
-  // it on every eval, about 6% of the over build's instructions a cycle (bench/README.md,
-  // "Profile of the board top"). The same registers and logic for synthesis.
+  // Two forms of the same counters. A Verilated model (VERILATOR) gets one always block a
+  // counter, and ev split into its bits (split_var): as one loop over one 20-bit ev, the
+  // model packed ev from its 20 events and walked it on every eval, about 6% of the over
+  // build's instructions a cycle (bench/README.md, "Profile of the board top"). yosys
+  // keeps the loop: abc mapped the per-counter form to 135 more LUTs (4595 against 4460 at
+  // 8 bits, scripts/synth_report.sh), the same registers.
+`ifdef VERILATOR
   genvar g;
   for (g = 0; g < NumCounters; g = g + 1) begin : g_cnt
     always @(posedge clk_i) begin
@@ -114,6 +117,18 @@ module sepia_csr (
       else if (ev[g]) cnt_q[32*g +: 32] <= cnt_q[32*g +: 32] + 32'd1;
     end
   end
+`else
+  integer i;
+  always @(posedge clk_i) begin
+    if (!rst_ni || clear) begin
+      cnt_q <= {(32 * NumCounters){1'b0}};
+    end else begin
+      for (i = 0; i < NumCounters; i = i + 1) begin
+        if (ev[i]) cnt_q[32*i +: 32] <= cnt_q[32*i +: 32] + 32'd1;
+      end
+    end
+  end
+`endif
 
   always @(posedge clk_i) begin
     if (!rst_ni) begin
