@@ -33,6 +33,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Catch2 2 REQUIRED)
+# Optional: with MPI (Debian's OpenMPI), `mpirun -np K sepia-sim` spreads a run over K
+# ranks (systemc/window_sync.h); without it the build is the same less that, and sepia-sim
+# says so if launched by mpirun.
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  message(STATUS "sepia: MPI found (${MPI_C_LIBRARY_VERSION_STRING}): runs across ranks built")
+  find_program(SEPIA_MPIRUN NAMES mpirun mpiexec)
+else()
+  message(STATUS "sepia: MPI not found: sepia-sim runs in one process only")
+endif()
 
 enable_testing()
 

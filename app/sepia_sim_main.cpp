@@ -16,6 +16,7 @@
 
 #include "cluster_run.h"
 #include "frame_scene.h"
+#include "rank_exchange.h"
 #include "sim_display.h"
 #include "sim_frames.h"
 #include "sim_options.h"
@@ -81,8 +82,40 @@ int main(int argc, char** argv) {
   if (const int rc = sepia::parse_sim_options(argc, argv, opt); rc >= 0) return rc;
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
   namespace fs = std::filesystem;
+  // Under mpirun with K > 1 ranks (rank_exchange.h): each rank simulates its boards and
+  // hosts; rank 0 alone writes the frames, report.json and the summary; the others print
+  // nothing but errors.
+  sepia::RankExchange* ranks = nullptr;
+  struct Finish {
+    ~Finish() { sepia::finish_ranks(); }
+  } finish;
   try {
-    fs::create_directories(opt.out_dir);
+    ranks = sepia::start_ranks(&argc, &argv);
+  } catch (const std::exception& e) {
+    std::cerr << "sepia-sim: error: " << e.what() << "\n";
+    return 1;
+  }
+  const bool root = !ranks || ranks->rank() == 0;
+  auto fail = [&](int code) {
+    if (ranks) ranks->abort(code);  // the other ranks would wait for this one for ever
+    return code;
+  };
+  if (!root) std::cout.setstate(std::ios::failbit);
+  try {
+    if (ranks) {
+      if (opt.fidelity == sepia::Fidelity::Golden) {
+        throw std::invalid_argument("--fidelity golden has no network to spread over ranks: run it in one process");
+      }
+      if (!opt.timeline_path.empty() || !opt.trace_boards.empty() || opt.trace_on_mismatch) {
+        throw std::invalid_argument(
+            "--timeline, --trace and --trace-on-mismatch are not supported across ranks: run them in one process");
+      }
+      if (opt.nodes < ranks->size()) {
+        throw std::invalid_argument("--nodes " + std::to_string(opt.nodes) + ": fewer boards than the " +
+                                    std::to_string(ranks->size()) + " ranks");
+      }
+    }
+    if (root) fs::create_directories(opt.out_dir);
     std::cout << "sepia-sim: "
               << (opt.volume_path.empty() ? "scene '" + opt.scene + "'" : opt.volume_path) << ", "
               << opt.nodes << " nodes (" << sepia::to_string(opt.partition) << "), " << opt.width
@@ -97,7 +130,14 @@ int main(int argc, char** argv) {
     sepia::FrameDisplay display(opt, scene);
     // The renderer in the loop: every host and the display take each frame once.
     const bool golden = opt.fidelity == sepia::Fidelity::Golden;
-    sepia::RenderedFrames frames(opt.frames, opt.nodes, golden ? 1 : opt.nodes + 1,
+    int takers = golden ? 1 : opt.nodes + 1;  // this process's hosts and display
+    if (ranks) {
+      takers = 0;
+      for (int e = 0; e <= opt.nodes; ++e) {
+        takers += sepia::owner_of(e, opt.nodes, ranks->size()) == ranks->rank() ? 1 : 0;
+      }
+    }
+    sepia::RenderedFrames frames(opt.frames, opt.nodes, takers,
                                  [&](int f) { return scene.make_frame(f); });
     sepia::ClusterResult r;
     std::vector<std::string> trace_paths;
@@ -123,8 +163,10 @@ int main(int argc, char** argv) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
     } else {
       sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
-      cfg.tap = &display.tap();
+      if (root) cfg.tap = &display.tap();  // (locates a mismatch among rank 0's boards only)
+      cfg.ranks = ranks;
       r = sepia::run_cluster(frames, display, cfg, !opt.quiet);
+      if (!root) return 0;
       // The SystemC run's own time: less the waits for the renderer and the display's
       // work, which run in the loop.
       r.render_wait_seconds = frames.wait_seconds();
@@ -143,6 +185,14 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     times.golden_wall_seconds = shown.golden_wall_seconds;
     nlohmann::json report = sepia::make_report(opt, scene, r, shown, trace_paths, speed, times);
+    if (r.ranks > 1) {
+      // Only across ranks (so a one-process report is as it was): how the run was spread.
+      report["ranks"] = {{"count", r.ranks},
+                         {"lookahead_ns", r.lookahead.to_seconds() * 1e9},
+                         {"sync_windows", r.sync_windows},
+                         {"sync_windows_per_frame", static_cast<double>(r.sync_windows) / opt.frames},
+                         {"markers_across_ranks", r.markers_across_ranks}};
+    }
     if (opt.trace_on_mismatch && shown.first_mismatch && shown.first_mismatch->board >= 0) {
       // A re-run that fails is said, and the run's own report is still written.
       try {
@@ -174,9 +224,9 @@ int main(int argc, char** argv) {
       if (ch == '\n') ch = ' ';
     }
     std::cerr << "sepia-sim: error: " << msg << "\n";
-    return 1;
+    return fail(1);
   } catch (const std::exception& e) {
     std::cerr << "sepia-sim: error: " << e.what() << "\n";
-    return 1;
+    return fail(1);
   }
 }

@@ -22,6 +22,8 @@ PACKAGES=(
   clang-14             # the libFuzzer harnesses (fuzz/, scripts/fuzz.sh)
   libclang-rt-14-dev   # clang's sanitizer and -fsanitize=fuzzer runtimes, FuzzedDataProvider.h
                        #   (only recommended by clang-14, and this installs no recommends)
+  libopenmpi-dev openmpi-bin  # MPI: `mpirun -np K build/sepia-sim` spreads a run over
+                       #   processes and hosts (systemc/window_sync.h); optional to the build
   libfuzzer-14-dev     # Debian's libFuzzer package (libFuzzer.a); -fsanitize=fuzzer links the copy in libclang-rt-14-dev
 )
 missing=()

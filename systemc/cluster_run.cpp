@@ -13,14 +13,85 @@ namespace sepia {
 
 namespace {
 
+// Spread over ranks: the boards' and hosts' counts summed (or the greatest taken) over
+// every rank, on every rank; the network's are the same on every replica, and stay.
+void reduce_over_ranks(RankExchange& ranks, ClusterResult& r, double& render_busy) {
+  std::vector<uint64_t> sums = {r.board_cycles,
+                                r.rtl_board_cycles,
+                                r.worker_batches,
+                                r.board_gated_cycles,
+                                r.handshake_violations,
+                                r.board_busy_cycles,
+                                r.rtl_rx_errors,
+                                r.rtl_damaged,
+                                r.rtl_answer_csrs.acks,
+                                r.rtl_answer_csrs.nacks,
+                                r.rtl_answer_csrs.duplicates,
+                                r.rtl_frames_done,
+                                r.rtl_duplicates_sent,
+                                r.answer_mismatches,
+                                r.answers_pending};
+  ranks.sum(sums);
+  uint64_t* out[] = {&r.board_cycles,
+                     &r.rtl_board_cycles,
+                     &r.worker_batches,
+                     &r.board_gated_cycles,
+                     &r.handshake_violations,
+                     &r.board_busy_cycles,
+                     &r.rtl_rx_errors,
+                     &r.rtl_damaged,
+                     &r.rtl_answer_csrs.acks,
+                     &r.rtl_answer_csrs.nacks,
+                     &r.rtl_answer_csrs.duplicates,
+                     &r.rtl_frames_done,
+                     &r.rtl_duplicates_sent,
+                     &r.answer_mismatches,
+                     &r.answers_pending};
+  for (size_t i = 0; i < sums.size(); ++i) *out[i] = sums[i];
+  std::vector<uint64_t> maxes = {r.board_busy_cycles_max};
+  ranks.max(maxes);
+  r.board_busy_cycles_max = maxes[0];
+  std::vector<double> dmax = {render_busy};
+  ranks.max(dmax);
+  render_busy = dmax[0];
+}
+
+// The transmitters' give-ups by frame (Board::lost_tiles), of every rank's boards.
+std::map<int, uint64_t> lost_tiles_over_ranks(RankExchange* ranks, const ClusterTop& top) {
+  std::map<int, uint64_t> lost;
+  for (const auto& b : top.boards()) {
+    for (const auto& [f, n] : b->lost_tiles()) lost[f] += n;
+  }
+  if (!ranks) return lost;
+  std::vector<uint8_t> mine;
+  for (const auto& [f, n] : lost) {
+    const int64_t rec[2] = {f, static_cast<int64_t>(n)};
+    const auto* p = reinterpret_cast<const uint8_t*>(rec);
+    mine.insert(mine.end(), p, p + sizeof rec);
+  }
+  lost.clear();
+  for (const auto& bytes : ranks->allgather(mine)) {
+    for (size_t i = 0; i + 16 <= bytes.size(); i += 16) {
+      int64_t rec[2];
+      std::copy(bytes.begin() + static_cast<long>(i), bytes.begin() + static_cast<long>(i + 16),
+                reinterpret_cast<uint8_t*>(rec));
+      lost[static_cast<int>(rec[0])] += static_cast<uint64_t>(rec[1]);
+    }
+  }
+  return lost;
+}
+
 ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   const sc_core::sc_time period = cfg.host.frame_period;
-  auto& disp = top.display();
   ClusterResult r;
-  r.latency_ms = std::move(disp.latency_ms());
-  const double first_done = disp.first_done().to_seconds();
-  const double last_done = disp.last_done().to_seconds();
-
+  if (const WindowSync* w = top.window()) {
+    r.ranks = cfg.ranks->size();
+    r.sync_windows = w->windows();
+    r.lookahead = top.network().lookahead();
+    std::vector<uint64_t> crossed = {w->remote_absent()};
+    cfg.ranks->sum(crossed);
+    r.markers_across_ranks = crossed[0];
+  }
   // Busy time of each kind of resource over the run; the busiest bounds the rate.
   double board_busy = 0, render_busy = 0;
   for (const auto& b : top.boards()) {
@@ -34,13 +105,37 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
     r.board_busy_cycles += b->busy_cycles();
     r.board_busy_cycles_max = std::max(r.board_busy_cycles_max, b->busy_cycles());
   }
+  for (const auto& h : top.hosts()) {
+    render_busy = std::max(render_busy, h->render_busy().to_seconds());
+  }
+  // rtl boards: the packets still queued for their net_rx answered (after the run).
+  for (const auto& b : top.boards()) b->finish_answers();
+  for (const auto& b : top.boards()) {
+    if (std::string(b->fidelity()) == "rtl") {
+      r.rtl_rx_errors += b->rx_errors();
+      r.rtl_damaged += top.network().damaged_to(b->id());
+      const Board::AnswerCounts a = b->rx_answer_counts();
+      r.rtl_answer_csrs.acks += a.acks;
+      r.rtl_answer_csrs.nacks += a.nacks;
+      r.rtl_answer_csrs.duplicates += a.duplicates;
+      r.rtl_frames_done += b->rtl_frames_done();
+      r.rtl_duplicates_sent += top.network().duplicates_to(b->id());
+    }
+  }
+  r.answer_mismatches = top.network().answer_mismatches();
+  r.answers_pending = top.network().answers_pending();
+  if (cfg.ranks) reduce_over_ranks(*cfg.ranks, r, render_busy);
+  const std::map<int, uint64_t> lost = lost_tiles_over_ranks(cfg.ranks, top);
+  if (!top.has_display()) return r;  // another rank: rank 0 reports
+
+  auto& disp = top.display();
+  r.latency_ms = std::move(disp.latency_ms());
+  const double first_done = disp.first_done().to_seconds();
+  const double last_done = disp.last_done().to_seconds();
   // Busy cycles, not cycles clocked: an rtl board clocks only some of the cycles a tile
   // waits in it (none at rest, with its clock gated), and the busiest resource is the same
   // at both levels.
   board_busy = r.board_busy_cycles_max * cfg.board.clock_period.to_seconds();
-  for (const auto& h : top.hosts()) {
-    render_busy = std::max(render_busy, h->render_busy().to_seconds());
-  }
   const double link_busy = top.network().busiest_link_time().to_seconds();
   const double busiest = std::max({board_busy, render_busy, link_busy});
   r.busiest_resource = busiest == link_busy    ? "network link"
@@ -63,33 +158,13 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   r.packets = top.network().packets_sent();
   r.contention_waits = top.network().contention_waits();
   r.network_levels = top.network().levels();
-  // rtl boards: the packets still queued for their net_rx answered (after the run).
-  for (const auto& b : top.boards()) b->finish_answers();
   r.delivery = top.network().totals();
   r.delivery_faults = top.network().frame_faults();
-  for (const auto& b : top.boards()) {
-    for (const auto& [f, n] : b->lost_tiles()) {
-      r.delivery_faults[f].lost_tiles += n;
-      r.delivery.lost_tiles += n;
-    }
-    if (std::string(b->fidelity()) == "rtl") {
-      r.rtl_rx_errors += b->rx_errors();
-      r.rtl_damaged += top.network().damaged_to(b->id());
-      const Board::AnswerCounts a = b->rx_answer_counts();
-      r.rtl_answer_csrs.acks += a.acks;
-      r.rtl_answer_csrs.nacks += a.nacks;
-      r.rtl_answer_csrs.duplicates += a.duplicates;
-      r.rtl_frames_done += b->rtl_frames_done();
-    }
+  for (const auto& [f, n] : lost) {
+    r.delivery_faults[f].lost_tiles += n;
+    r.delivery.lost_tiles += n;
   }
   r.answers = top.network().answers();
-  r.answer_mismatches = top.network().answer_mismatches();
-  r.answers_pending = top.network().answers_pending();
-  for (const auto& b : top.boards()) {
-    if (std::string(b->fidelity()) == "rtl") {
-      r.rtl_duplicates_sent += top.network().duplicates_to(b->id());
-    }
-  }
   r.failures = top.failures();
   r.frame_status.reserve(static_cast<size_t>(nframes));
   for (int f = 0; f < nframes; ++f) {
@@ -175,9 +250,21 @@ std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jo
   }
   auto all_done = [&] {
     for (const auto& t : tops) {
-      if (!t->display().complete()) return false;
+      if (t->has_display() && !t->display().complete()) return false;
     }
     return true;
+  };
+  // Spread over ranks, every rank stops after the same period: when rank 0's display has
+  // every frame, or no rank has anything left to do.
+  RankExchange* ranks = jobs.at(0).cfg.ranks;
+  if (ranks && ranks->size() > 1 && jobs.size() != 1) {
+    throw std::invalid_argument("a run spread over ranks runs one cluster");
+  }
+  auto go_on = [&](bool done, bool pending) {
+    if (!ranks) return !done && pending;
+    std::vector<uint64_t> v = {done ? 0u : 1u, pending ? 1u : 0u};
+    ranks->max(v);
+    return v[0] && v[1];
   };
 
   // A run that takes more than 100 frame periods past its last tick, or more than a
@@ -191,16 +278,24 @@ std::vector<ClusterResult> run_streams_lockstep(const std::vector<StreamJob>& jo
   do {
     sc_start(period);
     const auto now = std::chrono::steady_clock::now();
-    if (progress && now - last_print > std::chrono::seconds(1)) {
+    if (progress && tops[0]->has_display() && now - last_print > std::chrono::seconds(1)) {
       last_print = now;
       std::fprintf(stderr, "sepia-sim: %d/%d frames at %.1f ms simulated, %.1f s wall\n",
                    tops[0]->display().completed(), nframes, sc_time_stamp().to_seconds() * 1e3,
                    std::chrono::duration<double>(now - t0).count());
     }
-  } while (!all_done() && sc_time_stamp() < limit && sc_pending_activity());
+  } while (go_on(all_done(), sc_pending_activity()) && sc_time_stamp() < limit);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (ranks) {
+    // Rank 0 has not every frame: every rank stops with the error; rank 0's says why.
+    std::vector<uint64_t> short_of = {all_done() ? 0u : 1u};
+    ranks->max(short_of);
+    if (short_of[0] && !tops[0]->has_display()) {
+      throw std::runtime_error("the run stopped short of its frames on rank 0");
+    }
+  }
   for (size_t i = 0; i < tops.size(); ++i) {
-    if (!tops[i]->display().complete()) {
+    if (tops[i]->has_display() && !tops[i]->display().complete()) {
       throw std::runtime_error(
           "simulation stopped at " + sc_time_stamp().to_string() + " with the display holding " +
           std::to_string(tops[i]->display().completed()) + " of " +

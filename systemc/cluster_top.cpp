@@ -20,6 +20,8 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   if (!cfg.timeline_path.empty()) timeline_ = std::make_unique<Timeline>(cfg.timeline_path);
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
   network_->set_timeline(timeline_.get());
+  if (cfg.ranks) window_ = std::make_unique<WindowSync>("window", *network_, nodes, *cfg.ranks);
+  auto owned = [&](int endpoint) { return !window_ || window_->owns(endpoint); };
   failures_ = cfg.failures;
   for (const Failure& f : failures_) {
     if (f.kind == Failure::kFabric || f.kind == Failure::kSwitch || f.kind == Failure::kLink) {
@@ -40,11 +42,14 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   }
   FrameSource* seen = &frames;
   if (!failed_boards(failures_, 1 << 30).empty()) {
-    remapped_ = std::make_unique<RemappedFrames>(frames, failures_, nodes + 1);
+    int takers = 0;  // the hosts and the display of this rank
+    for (int e = 0; e <= nodes; ++e) takers += owned(e) ? 1 : 0;
+    remapped_ = std::make_unique<RemappedFrames>(frames, failures_, takers);
     seen = remapped_.get();
   }
 
   for (int n = 0; n < nodes; ++n) {
+    if (!owned(n)) continue;  // simulated by its own rank
     BoardSpec spec;
     spec.id = n;
     spec.timing = cfg.board;
@@ -62,12 +67,14 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     if (cfg.tap) b.tap(*cfg.tap);
   }
 
-  for (int n = 0; n < nodes; ++n) {
+  for (const auto& b : boards_) {
+    const int n = b->id();
     hosts_.push_back(std::make_unique<HostNode>(("host" + std::to_string(n)).c_str(), n, cfg.host));
-    hosts_.back()->board.bind(boards_[static_cast<size_t>(n)]->host);
+    hosts_.back()->board.bind(b->host);
     hosts_.back()->frames(*seen);
     hosts_.back()->set_timeline(timeline_.get());
   }
+  if (!owned(display_id)) return;
   display_ = std::make_unique<DisplayNode>("display", cfg.host.frame_period);
   display_->in(network_->inbox[static_cast<size_t>(display_id)]);
   display_->frames(*seen);

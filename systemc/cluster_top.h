@@ -19,6 +19,7 @@
 #include "host_node.h"
 #include "network.h"
 #include "timeline.h"
+#include "window_sync.h"
 
 namespace sepia {
 
@@ -45,6 +46,10 @@ struct ClusterConfig {
   std::vector<Failure> failures;
   // The display's watchdog, in frame periods (display_node.h); 0: none.
   int watchdog_periods = 4;
+  // Spread over ranks (mpirun; window_sync.h): this process builds only the boards and
+  // hosts it owns (owner_of), and the display on rank 0, and the network books its sends in
+  // conservative windows. A LocalExchange: one rank through the same windows. Null: none.
+  RankExchange* ranks = nullptr;
 };
 
 class ClusterTop : public sc_core::sc_module {
@@ -56,6 +61,9 @@ class ClusterTop : public sc_core::sc_module {
   ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
              const ClusterConfig& cfg, std::shared_ptr<BatchPool> pool = nullptr);
 
+  // Null on a rank other than 0 (cfg.ranks).
+  bool has_display() const { return display_ != nullptr; }
+  const WindowSync* window() const { return window_.get(); }
   const DisplayNode& display() const { return *display_; }
   DisplayNode& display() { return *display_; }
   const Network& network() const { return *network_; }
@@ -68,6 +76,7 @@ class ClusterTop : public sc_core::sc_module {
   std::vector<Failure> failures_;
   std::unique_ptr<RemappedFrames> remapped_;  // with dead boards: what hosts and display see
   std::unique_ptr<Network> network_;
+  std::unique_ptr<WindowSync> window_;
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;
   std::unique_ptr<DisplayNode> display_;

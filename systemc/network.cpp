@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sepia_packet.h"
+#include "window_sync.h"
 
 namespace sepia {
 namespace {
@@ -171,6 +172,11 @@ sc_core::sc_time Network::ack_ser(unsigned bits) const {
   return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
 }
 
+sc_core::sc_time Network::lookahead() const {
+  const double bytes = static_cast<double>(packet::word_bytes(8) * (packet::kHeaderWords + 2));
+  return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
+}
+
 void Network::send(int src, int dst, TilePtr tile) { transfer(src, dst, std::move(tile), 0); }
 
 TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
@@ -178,6 +184,23 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     throw std::logic_error("network: bad route " + std::to_string(src) + " -> " +
                            std::to_string(dst));
   }
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  // Windowed (window_sync.h): booked with every rank's sends of the window, at its end.
+  if (window_) return window_->transfer(TransferRequest{now, src, dst, attempt, std::move(tile)});
+  const Resolved r = resolve(TransferRequest{now, src, dst, attempt, std::move(tile)});
+  sc_core::wait(r.leaves - now);  // the packet has left
+  return r.result;
+}
+
+bool Network::owns(int endpoint) const { return !window_ || window_->owns(endpoint); }
+
+// Everything a send changes, computed as at q.at: the links it books, the answer, the
+// delivery; the sender is held until `leaves` by the caller.
+Network::Resolved Network::resolve(TransferRequest q) {
+  const int src = q.src, dst = q.dst, attempt = q.attempt;
+  TilePtr tile = std::move(q.tile);
+  const sc_core::sc_time now = q.at;
+  Resolved out;
   // The path's fabric: X, until a timeout on it moves the path to the other (ServerNet-II's
   // failover); the sender's packets follow in order, so the same at every fidelity level.
   int& fabric = fabric_of_[{src, dst}];
@@ -185,8 +208,8 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   const uint64_t bytes = wire_bytes(*tile);
   const sc_core::sc_time ser(static_cast<double>(bytes) / cfg_.link_bytes_per_second,
                              sc_core::SC_SEC);
-  const sc_core::sc_time now = sc_core::sc_time_stamp();
   const sc_core::sc_time start = reserve(path, now, ser, "packet", tile->frame, tile->tile_id);
+  out.leaves = start + ser;
   if (start > now) ++contention_waits_;
   // Totals for every packet; by frame only what went wrong (a long run keeps no per-frame
   // record of its clean frames).
@@ -219,8 +242,8 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   const bool dead = !dead_.empty() && path_dead(path, fabric, tile->frame);
   if (fault.dropped || dead || (st != stalled_.end() && tile->frame >= st->second)) {
     time_out();
-    sc_core::wait(start + ser - now);
-    return r;
+    out.result = r;
+    return out;
   }
   const int seq = tile->seq & 0xff;
   const unsigned answer_words = packet::kHeaderWords + 1;
@@ -248,11 +271,7 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
       ++faulty().crc_errors;
       ++c.nacks;
       ++faulty().nacks;
-      auto& q = damaged_[static_cast<size_t>(dst)];  // in arrival order
-      const auto at = std::upper_bound(
-          q.begin(), q.end(), arrival,
-          [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
-      q.insert(at, DamagedPacket{arrival, src, tile, fault.flipped_bits});
+      if (owns(dst)) queue_damaged(dst, DamagedPacket{arrival, src, tile, fault.flipped_bits});
       ++damaged_total_[static_cast<size_t>(dst)];
       if (rtl) {
         expect_[key].push_back(Expect{true});
@@ -260,12 +279,12 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
         if (cfg_.record_answers)
           answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, true});
       }
-      sc_core::wait(start + ser - now);  // the packet has left
       if (answer_lost) {
         ++c.nacks_lost;
         ++faulty().nacks_lost;
         time_out();
-        return r;
+        out.result = r;
+        return out;
       }
       // The NACK leaves the receiver once the packet's trailer is checked, a word a clock
       // after its arrival.
@@ -280,7 +299,8 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
       } else {
         r.answer_at = leaves;
       }
-      return r;
+      out.result = r;
+      return out;
     }
     // CRC-32 missed it (about 2^-32 of multi-bit errors): delivered as the links left it.
     auto t = std::make_shared<Tile>(*tile);
@@ -306,27 +326,37 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     ++faulty().duplicates;
     ++duplicates_total_[static_cast<size_t>(dst)];
     // An rtl receiver's net_rx must see it, drop it and ACK it again.
-    auto& q = damaged_[static_cast<size_t>(dst)];
-    const auto at = std::upper_bound(
-        q.begin(), q.end(), arrival,
-        [](const sc_core::sc_time& t, const DamagedPacket& d) { return t < d.arrival; });
-    q.insert(at, DamagedPacket{arrival, src, tile, {}});
+    if (owns(dst)) queue_damaged(dst, DamagedPacket{arrival, src, tile, {}});
   } else {
     ++c.packets;
     last = Accepted{true, src, seq, frame24, tile->tile_id};
-    mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
+    if (owns(dst)) mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
   }
-  sc_core::wait(start + ser - now);
   if (answer_lost) {
     ++c.acks_lost;
     ++faulty().acks_lost;
     // The receiver has it: should the sender give it up, it is not absent (tile_absent).
     accepted_unacked_.insert(key);
     time_out();
-    return r;
+    out.result = r;
+    return out;
   }
   r.answer_at = arrival;
-  return r;
+  out.result = r;
+  return out;
+}
+
+void Network::queue_damaged(int dst, DamagedPacket d) {
+  auto& q = damaged_[static_cast<size_t>(dst)];  // in arrival order
+  const auto at = std::upper_bound(
+      q.begin(), q.end(), d.arrival,
+      [](const sc_core::sc_time& t, const DamagedPacket& p) { return t < p.arrival; });
+  // An rtl receiver at rest waits for its next arrival: a damaged packet (or a duplicate)
+  // booked after it went to rest must wake it too, at the packet's arrival, whenever it was
+  // booked (it would otherwise be fed at the next good tile: later, and, across ranks, at a
+  // time that would depend on when the window booked it).
+  if (rtl_rx_[static_cast<size_t>(dst)]) mailboxes_[static_cast<size_t>(dst)]->wake_at(d.arrival);
+  q.insert(at, std::move(d));
 }
 
 void Network::tile_absent(int src, int dst, TilePtr tile, int retries) {
@@ -347,7 +377,15 @@ void Network::tile_absent(int src, int dst, TilePtr tile, int retries) {
     m->absent_retries = retries;
     tile = std::move(m);
   }
-  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), sc_core::sc_time_stamp());
+  if (!owns(dst)) {
+    window_->absent(src, dst, std::move(tile));  // to the rank that owns dst
+    return;
+  }
+  post_absent(dst, std::move(tile));
+}
+
+void Network::post_absent(int dst, TilePtr marker) {
+  mailboxes_[static_cast<size_t>(dst)]->post(std::move(marker), sc_core::sc_time_stamp());
 }
 
 void Network::answers_from_rtl(int endpoint) { rtl_rx_.at(static_cast<size_t>(endpoint)) = true; }

@@ -81,8 +81,22 @@ struct NetworkConfig {
   bool record_answers = false;
 };
 
+class WindowSync;
+
+// One send as the sender made it (transfer's arguments and its time): what every rank's
+// replica of the network books, in one order (window_sync.h).
+struct TransferRequest {
+  sc_core::sc_time at;
+  int src = 0, dst = 0, attempt = 0;
+  TilePtr tile;
+};
+
 class Network : public sc_core::sc_module, public network_if {
  public:
+  struct Resolved {
+    TransferResult result;
+    sc_core::sc_time leaves;  // when the packet has left its sender
+  };
   sc_core::sc_vector<sc_core::sc_export<tile_inbox_if>> inbox;  // by endpoint
 
   Network(sc_core::sc_module_name name, int boards, const NetworkConfig& cfg);
@@ -135,6 +149,19 @@ class Network : public sc_core::sc_module, public network_if {
   // Record each link's packets (--timeline); null: none.
   void set_timeline(Timeline* t) { timeline_ = t; }
 
+  // Windowed (window_sync.h): transfer() hands each send to `w`, which books it here
+  // (resolve) with the window's other sends, those of every rank, in one order; endpoints
+  // `w` does not own get no deliveries on this replica. Null: each send booked as made.
+  void set_window(WindowSync* w) { window_ = w; }
+  // Books one send as at q.at and delivers what reaches an owned endpoint; no wait.
+  Resolved resolve(TransferRequest q);
+  // A frame-abort marker from another rank (tile_absent there): to its mailbox, now.
+  void post_absent(int dst, TilePtr marker);
+  // The smallest time from a send to anything it changes (its sender's release, a delivery,
+  // an answer): the serialisation of the smallest packet (a header, one word, the CRC) at
+  // the narrowest width. The conservative windows' lookahead.
+  sc_core::sc_time lookahead() const;
+
  private:
   // (kind, level, switch word or endpoint, port)
   using LinkKey = std::tuple<int, int, long, int>;
@@ -155,6 +182,9 @@ class Network : public sc_core::sc_module, public network_if {
                            const sc_core::sc_time& ser, const char* what, int frame, int tile,
                            bool ack = false);
   sc_core::sc_time setup(const std::vector<LinkKey>& path) const;
+  bool owns(int endpoint) const;
+  void queue_damaged(int dst, DamagedPacket d);
+  WindowSync* window_ = nullptr;
   sc_core::sc_time ack_ser(unsigned bits) const;
 
   NetworkConfig cfg_;

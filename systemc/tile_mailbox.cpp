@@ -20,6 +20,11 @@ void TileMailbox::post(TilePtr tile, const sc_core::sc_time& arrival) {
   arrived_.notify(at - now);
 }
 
+void TileMailbox::wake_at(const sc_core::sc_time& at) {
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  arrived_.notify(at > now ? at - now : sc_core::SC_ZERO_TIME);
+}
+
 TilePtr TileMailbox::try_take(int frame, int tile_id, sc_core::sc_time* arrival) {
   auto it = pending_.find(Key{frame, tile_id});
   if (it == pending_.end() || it->second.arrival > sc_core::sc_time_stamp()) return nullptr;

@@ -20,6 +20,9 @@ class TileMailbox : public sc_core::sc_module, public tile_inbox_if {
   // The tile becomes visible at `arrival` (>= now). Called by the mailbox's owner (the
   // network, a board's DMA port), not through the interface.
   void post(TilePtr tile, const sc_core::sc_time& arrival);
+  // Notifies arrival_event at `at` with nothing posted: a packet that is not a tile (a
+  // damaged one, network.h) wakes the receiver as a tile would.
+  void wake_at(const sc_core::sc_time& at);
   TilePtr take(int frame, int tile_id, sc_core::sc_time* arrival = nullptr) override;
   TilePtr try_take(int frame, int tile_id, sc_core::sc_time* arrival = nullptr) override;
   const sc_core::sc_event& arrival_event() const override { return arrived_.default_event(); }

@@ -178,3 +178,22 @@ sepia_bad_flag(bad_shading "--shading" --shading maybe)
 if(NOT SEPIA_SANITIZE)
   include(${CMAKE_CURRENT_SOURCE_DIR}/mismatch_tests.cmake)
 endif()
+
+# Across MPI ranks (systemc/window_sync.h): `mpirun -np 2` equals one process, report.json
+# (less wall-clock keys) and every frame, byte for byte. Registered where CMake found MPI
+# and mpirun; each about a minute or less on 2 busy cores.
+if(MPI_C_FOUND AND SEPIA_MPIRUN)
+  function(sepia_mpi_test name)
+    add_test(NAME cli.mpi_${name}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_ranks.py --sim ${SIM}
+                     --mpirun ${SEPIA_MPIRUN} --ranks 2 --out ${CLI_OUT}/mpi_${name} -- ${ARGN})
+    set_tests_properties(cli.mpi_${name} PROPERTIES TIMEOUT 300 PROCESSORS 2)
+  endfunction()
+  sepia_mpi_test(default_scene_2_ranks_equal_one)  # rtl, 4 bricks, switched
+  sepia_mpi_test(64_nodes_model_2_ranks_equal_one --nodes 64 --fidelity model --image 128x128
+                 --frames 2 --orbit-deg 30)
+  sepia_mpi_test(rtl_5_slabs_chain_2_ranks_equal_one --nodes 5 --partition slabs --topology chain
+                 --image 96x96 --frames 2 --orbit-deg 20)
+  sepia_mpi_test(rtl_7_bricks_switched_faults_2_ranks_equal_one --nodes 7 --image 96x96 --frames 3
+                 --orbit-deg 25 --link-ber 1e-5 --drop 0.03 --seed 1)
+endif()

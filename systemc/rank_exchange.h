@@ -1,0 +1,56 @@
+// The message layer between the ranks of a run spread over processes (mpirun): the few
+// collectives the conservative windows (window_sync.h) and the run's reductions
+// (cluster_run.cpp) need. MPI's (mpi_exchange.cpp, built where CMake finds MPI) or, in one
+// process, LocalExchange: one rank through the same windows, which tests hold against the
+// unwindowed run.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace sepia {
+
+class RankExchange {
+ public:
+  virtual ~RankExchange() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  // Every rank's bytes, by rank.
+  virtual std::vector<std::vector<uint8_t>> allgather(const std::vector<uint8_t>& mine) = 0;
+  virtual uint64_t min(uint64_t v) = 0;
+  // Element-wise over the ranks, the result on every rank.
+  virtual void sum(std::vector<uint64_t>& v) = 0;
+  virtual void max(std::vector<uint64_t>& v) = 0;
+  virtual void max(std::vector<double>& v) = 0;
+  // Ends every rank of the run (an error on one would leave the others waiting).
+  virtual void abort(int code) = 0;
+};
+
+class LocalExchange final : public RankExchange {
+ public:
+  int rank() const override { return 0; }
+  int size() const override { return 1; }
+  std::vector<std::vector<uint8_t>> allgather(const std::vector<uint8_t>& mine) override {
+    return {mine};
+  }
+  uint64_t min(uint64_t v) override { return v; }
+  void sum(std::vector<uint64_t>&) override {}
+  void max(std::vector<uint64_t>&) override {}
+  void max(std::vector<double>&) override {}
+  void abort(int) override {}
+};
+
+// The rank that owns endpoint e of a network of `boards` boards and the display (endpoint
+// `boards`): boards in contiguous blocks, so a chain crosses ranks K - 1 times; the display
+// on rank 0, which writes the run's output.
+int owner_of(int endpoint, int boards, int ranks);
+
+// Launched by mpirun with more than one rank: MPI initialised, its exchange returned (one
+// for the process). Otherwise null, and MPI is not touched, so a plain run needs no MPI
+// runtime. Under mpirun in a build without MPI: throws, saying so.
+RankExchange* start_ranks(int* argc, char*** argv);
+// MPI_Finalize, if start_ranks initialised it.
+void finish_ranks();
+
+}  // namespace sepia

@@ -1,0 +1,224 @@
+#include "window_sync.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace sepia {
+namespace {
+
+// A flat record of the window's sends and markers, the same bytes on every rank.
+class Writer {
+ public:
+  template <typename T>
+  void put(const T& v) {
+    const auto* p = reinterpret_cast<const uint8_t*>(&v);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  template <typename T>
+  void put_vec(const std::vector<T>& v) {
+    put<uint64_t>(v.size());
+    const auto* p = reinterpret_cast<const uint8_t*>(v.data());
+    bytes.insert(bytes.end(), p, p + v.size() * sizeof(T));
+  }
+  std::vector<uint8_t> bytes;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::vector<uint8_t>& b) : b_(b) {}
+  bool done() const { return at_ == b_.size(); }
+  template <typename T>
+  T get() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, b_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return v;
+  }
+  template <typename T>
+  std::vector<T> get_vec() {
+    const auto n = get<uint64_t>();
+    need(n * sizeof(T));
+    std::vector<T> v(n);
+    std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+    return v;
+  }
+
+ private:
+  void need(size_t n) const {
+    if (b_.size() - at_ < n) throw std::runtime_error("window exchange: a truncated record");
+  }
+  const std::vector<uint8_t>& b_;
+  size_t at_ = 0;
+};
+
+enum Kind : uint8_t { kSend, kAbsent };
+
+void put_tile(Writer& w, const Tile& t) {
+  w.put<int32_t>(t.frame);
+  w.put<int32_t>(t.tile_id);
+  w.put<uint32_t>(t.bits);
+  w.put<int32_t>(t.src);
+  w.put<int32_t>(t.seq);
+  w.put<uint8_t>(t.absent);
+  w.put<int32_t>(t.absent_from);
+  w.put<int32_t>(t.absent_to);
+  w.put<int32_t>(t.absent_retries);
+  w.put_vec(t.px);
+  w.put_vec(t.z);
+}
+
+TilePtr get_tile(Reader& r) {
+  auto t = std::make_shared<Tile>();
+  t->frame = r.get<int32_t>();
+  t->tile_id = r.get<int32_t>();
+  t->bits = r.get<uint32_t>();
+  t->src = r.get<int32_t>();
+  t->seq = r.get<int32_t>();
+  t->absent = r.get<uint8_t>() != 0;
+  t->absent_from = r.get<int32_t>();
+  t->absent_to = r.get<int32_t>();
+  t->absent_retries = r.get<int32_t>();
+  t->px = r.get_vec<uint64_t>();
+  t->z = r.get_vec<uint32_t>();
+  return t;
+}
+
+}  // namespace
+
+WindowSync::WindowSync(sc_core::sc_module_name name, Network& net, int boards,
+                       RankExchange& ranks)
+    : sc_module(name), net_(net), boards_(boards), ranks_(ranks), lookahead_(net.lookahead()) {
+  SC_HAS_PROCESS(WindowSync);
+  SC_THREAD(run);
+  net_.set_window(this);
+}
+
+bool WindowSync::owns(int endpoint) const {
+  return owner_of(endpoint, boards_, ranks_.size()) == ranks_.rank();
+}
+
+TransferResult WindowSync::transfer(TransferRequest q) {
+  auto l = std::make_shared<Local>();
+  l->q = std::move(q);
+  pending_.push_back(l);
+  sc_core::wait(l->done);
+  return l->result;
+}
+
+void WindowSync::absent(int src, int dst, TilePtr marker) {
+  absent_.push_back(Absent{sc_core::sc_time_stamp(), src, dst, std::move(marker)});
+}
+
+void WindowSync::run() {
+  using namespace sc_core;
+  const uint64_t never = std::numeric_limits<uint64_t>::max();
+  for (;;) {
+    // This rank's earliest activity: now if anything is runnable or recorded, else its
+    // next timed event.
+    const sc_time now = sc_time_stamp();
+    uint64_t mine = never;
+    if (!pending_.empty() || !absent_.empty() || sc_pending_activity_at_current_time()) {
+      mine = now.value();
+    } else if (sc_pending_activity()) {
+      mine = (now + sc_time_to_pending_activity()).value();
+    }
+    const uint64_t start = ranks_.min(mine);
+    if (start == never) return;  // nothing left on any rank: the run ends
+    const sc_time end = sc_time::from_value(start) + lookahead_;
+    wait(end - now);
+    exchange(end);
+    ++windows_;
+  }
+}
+
+void WindowSync::exchange(const sc_core::sc_time& end) {
+  using namespace sc_core;
+  // This window's records (a process that ran before this one at `end` belongs to the next).
+  std::vector<std::shared_ptr<Local>> mine, later;
+  for (auto& l : pending_) (l->q.at < end ? mine : later).push_back(std::move(l));
+  pending_ = std::move(later);
+  std::vector<Absent> markers, markers_later;
+  for (auto& a : absent_) (a.at < end ? markers : markers_later).push_back(std::move(a));
+  absent_ = std::move(markers_later);
+
+  Writer w;
+  for (const auto& l : mine) {
+    w.put<uint8_t>(kSend);
+    w.put<uint64_t>(l->q.at.value());
+    w.put<int32_t>(l->q.src);
+    w.put<int32_t>(l->q.dst);
+    w.put<int32_t>(l->q.attempt);
+    put_tile(w, *l->q.tile);
+  }
+  for (const auto& a : markers) {
+    w.put<uint8_t>(kAbsent);
+    w.put<uint64_t>(a.at.value());
+    w.put<int32_t>(a.src);
+    w.put<int32_t>(a.dst);
+    w.put<int32_t>(0);
+    put_tile(w, *a.marker);
+  }
+  const std::vector<std::vector<uint8_t>> all = ranks_.allgather(w.bytes);
+
+  // Every rank's records, in rank order and each rank's call order; this rank's keep their
+  // senders (and their tiles, shared as an unwindowed run shares them).
+  struct Entry {
+    Kind kind;
+    TransferRequest q;
+    std::shared_ptr<Local> local;
+  };
+  std::vector<Entry> entries;
+  for (int r = 0; r < static_cast<int>(all.size()); ++r) {
+    if (r == ranks_.rank()) {
+      for (auto& l : mine) entries.push_back(Entry{kSend, l->q, l});
+      for (auto& a : markers) {
+        entries.push_back(Entry{kAbsent, TransferRequest{a.at, a.src, a.dst, 0, a.marker}, {}});
+      }
+      continue;
+    }
+    Reader rd(all[static_cast<size_t>(r)]);
+    while (!rd.done()) {
+      Entry e;
+      e.kind = static_cast<Kind>(rd.get<uint8_t>());
+      e.q.at = sc_time::from_value(rd.get<uint64_t>());
+      e.q.src = rd.get<int32_t>();
+      e.q.dst = rd.get<int32_t>();
+      e.q.attempt = rd.get<int32_t>();
+      e.q.tile = get_tile(rd);
+      entries.push_back(std::move(e));
+    }
+  }
+  // The canonical order: time, then sender; a sender's own sends stay in its call order.
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.q.at != b.q.at) return a.q.at < b.q.at;
+    return a.q.src < b.q.src;
+  });
+  const sc_time now = sc_time_stamp();
+  for (Entry& e : entries) {
+    if (e.kind == kAbsent) {
+      if (owns(e.q.dst)) {
+        ++remote_absent_;
+        net_.post_absent(e.q.dst, std::move(e.q.tile));
+      }
+      continue;
+    }
+    const Network::Resolved r = net_.resolve(e.q);
+    if (r.leaves < now) {
+      throw std::logic_error("window sync: a packet of " + std::to_string(e.q.src) + " -> " +
+                             std::to_string(e.q.dst) + " left at " + r.leaves.to_string() +
+                             ", before its window's end " + now.to_string() +
+                             " (the lookahead is too long)");
+    }
+    if (e.local) {
+      e.local->result = r.result;
+      e.local->done.notify(r.leaves - now);
+    }
+  }
+}
+
+}  // namespace sepia

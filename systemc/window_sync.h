@@ -1,0 +1,67 @@
+// Conservative synchronisation of a network replicated on every rank (mpirun): each rank
+// simulates its own boards and hosts (rank_exchange.h: owner_of) with its own SystemC
+// kernel, and holds the whole Network, which books every link of a path at once.
+//
+// Time goes in windows [S, S + L). L, the lookahead, is the smallest time from a send to
+// anything it changes: its sender's release (the packet has left) or, later, its delivery
+// and its answer (Network::lookahead: the smallest packet's serialisation). Within a
+// window each sender's transfer() is recorded, not booked; at the window's end the ranks
+// exchange their records (one allgather) and every rank books all of them in one order,
+// (time, sender, the sender's call order), so every replica books the links, draws the
+// faults and counts the deliveries alike; then each rank schedules what reaches its own
+// endpoints (all at or after the window's end, because of L) and releases its senders.
+// Idle time is skipped (YAWNS): a window starts at the earliest pending activity of any
+// rank (one allreduce), so empty windows are never stepped through.
+//
+// Results equal the unwindowed run's when that run books same-time sends in the same
+// order (tests hold a one-rank windowed run, LocalExchange, against it). One exception,
+// said in the README: a frame-abort marker (tile_absent, "out of band, at once") to a board
+// on another rank reaches it at the window's end, up to L late.
+#pragma once
+
+#include <memory>
+#include <systemc>
+#include <vector>
+
+#include "network.h"
+#include "rank_exchange.h"
+
+namespace sepia {
+
+class WindowSync : public sc_core::sc_module {
+ public:
+  WindowSync(sc_core::sc_module_name name, Network& net, int boards, RankExchange& ranks);
+
+  bool owns(int endpoint) const;
+  // From a sender's thread: returns when its packet has left, with its answer.
+  TransferResult transfer(TransferRequest q);
+  // A frame-abort marker to an endpoint of another rank.
+  void absent(int src, int dst, TilePtr marker);
+  uint64_t windows() const { return windows_; }  // synchronisations so far
+  // Markers that crossed ranks (each reached its board up to L late: see above).
+  uint64_t remote_absent() const { return remote_absent_; }
+
+ private:
+  struct Local {
+    TransferRequest q;
+    sc_core::sc_event done;
+    TransferResult result;
+  };
+  struct Absent {
+    sc_core::sc_time at;
+    int src, dst;
+    TilePtr marker;
+  };
+  void run();
+  void exchange(const sc_core::sc_time& end);
+
+  Network& net_;
+  int boards_;
+  RankExchange& ranks_;
+  sc_core::sc_time lookahead_;
+  std::vector<std::shared_ptr<Local>> pending_;
+  std::vector<Absent> absent_;
+  uint64_t windows_ = 0, remote_absent_ = 0;
+};
+
+}  // namespace sepia

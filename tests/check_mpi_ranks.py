@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""A run spread over MPI ranks equals the one-process run: report.json (less its wall-clock
+keys and the `ranks` block only a spread run has) and every PNG frame, byte for byte.
+
+check_mpi_ranks.py --sim build/sepia-sim --mpirun mpirun --ranks 2 --out DIR -- ARGS...
+runs `sepia-sim ARGS --out DIR/one` (plain, no mpirun) and
+`mpirun -np 2 --oversubscribe sepia-sim ARGS --out DIR/ranks` and compares them.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+# Keys measured in wall-clock time (or memory) of the process: they differ from run to run.
+WALL_KEYS = {"wall_seconds", "sim_wall_seconds", "sim_board_cycles_per_second", "peak_rss_mb",
+             "render_wait_seconds", "display_wall_seconds", "simulation_speed",
+             "golden_wall_seconds", "worker_batches"}
+
+
+def comparable(report, out_dir):
+    r = {k: v for k, v in report.items() if k not in WALL_KEYS and k != "ranks"}
+    # Paths name the run's own output folder.
+    return json.loads(json.dumps(r).replace(os.path.abspath(out_dir), "OUT").replace(out_dir, "OUT"))
+
+
+def run(cmd, out_dir):
+    shutil.rmtree(out_dir, ignore_errors=True)
+    t0 = time.monotonic()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.monotonic() - t0
+    if p.returncode != 0:
+        sys.exit("FAIL: %s exited %d\n%s\n%s" % (" ".join(cmd), p.returncode, p.stdout, p.stderr))
+    with open(os.path.join(out_dir, "report.json")) as f:
+        return json.load(f), p.stdout, wall
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sim", required=True)
+    ap.add_argument("--mpirun", required=True)
+    ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("args", nargs=argparse.REMAINDER)
+    a = ap.parse_args()
+    args = [x for x in a.args if x != "--"]
+    one_dir, ranks_dir = os.path.join(a.out, "one"), os.path.join(a.out, "ranks")
+    one, _, wall_one = run([a.sim] + args + ["--out", one_dir], one_dir)
+    mpi = [a.mpirun, "-np", str(a.ranks), "--oversubscribe"]
+    if os.geteuid() == 0:
+        mpi.append("--allow-run-as-root")  # CI runs as root
+    spread, stdout, wall_ranks = run(mpi + [a.sim] + args + ["--out", ranks_dir], ranks_dir)
+
+    failures = []
+    info = spread.get("ranks")
+    if not info or info.get("count") != a.ranks or not info.get("sync_windows", 0) > 0:
+        failures.append("the spread run's report has no ranks block of %d ranks with windows: %r"
+                        % (a.ranks, info))
+    if stdout.count("bit-exact vs golden") != 1:
+        failures.append("expected one summary (rank 0's), got %d" % stdout.count("bit-exact vs golden"))
+    c1, c2 = comparable(one, one_dir), comparable(spread, ranks_dir)
+    for k in sorted(set(c1) | set(c2)):
+        if c1.get(k) != c2.get(k):
+            failures.append("report key %s: one process %s, %d ranks %s"
+                            % (k, json.dumps(c1.get(k))[:200], a.ranks, json.dumps(c2.get(k))[:200]))
+    pngs1 = sorted(f for f in os.listdir(one_dir) if f.endswith(".png"))
+    pngs2 = sorted(f for f in os.listdir(ranks_dir) if f.endswith(".png"))
+    if not pngs1:
+        failures.append("the one-process run wrote no PNG")
+    if pngs1 != pngs2:
+        failures.append("PNG files differ: %s vs %s" % (pngs1, pngs2))
+    for name in set(pngs1) & set(pngs2):
+        with open(os.path.join(one_dir, name), "rb") as f1, open(os.path.join(ranks_dir, name), "rb") as f2:
+            if f1.read() != f2.read():
+                failures.append("frame %s differs" % name)
+    print("one process %.2f s wall, %d ranks %.2f s wall; %s sync windows (%.1f a frame), "
+          "lookahead %s ns; %d report keys and %d PNGs compared"
+          % (wall_one, a.ranks, wall_ranks, info and info.get("sync_windows"),
+             info and info.get("sync_windows_per_frame") or 0, info and info.get("lookahead_ns"),
+             len(c1), len(pngs1)))
+    if failures:
+        print("FAIL:\n  " + "\n  ".join(failures))
+        return 1
+    print("identical")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
