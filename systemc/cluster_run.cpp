@@ -70,7 +70,7 @@ std::map<int, uint64_t> lost_tiles_over_ranks(RankExchange* ranks, const Cluster
     mine.insert(mine.end(), p, p + sizeof rec);
   }
   lost.clear();
-  for (const auto& bytes : ranks->allgather(mine)) {
+  for (const auto& bytes : ranks->allgather(0, mine).bytes) {
     for (size_t i = 0; i + 16 <= bytes.size(); i += 16) {
       int64_t rec[2];
       std::copy(bytes.begin() + static_cast<long>(i), bytes.begin() + static_cast<long>(i + 16),

@@ -40,24 +40,29 @@ class MpiExchange final : public RankExchange {
   }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
-  std::vector<std::vector<uint8_t>> allgather(const std::vector<uint8_t>& mine) override {
-    const int n = static_cast<int>(mine.size());
+  Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) override {
+    const uint64_t me[2] = {head, mine.size()};
+    std::vector<uint64_t> all_heads(2 * static_cast<size_t>(size_));
+    MPI_Allgather(me, 2, MPI_UINT64_T, all_heads.data(), 2, MPI_UINT64_T, MPI_COMM_WORLD);
+    Gathered g;
     std::vector<int> counts(static_cast<size_t>(size_)), offsets(static_cast<size_t>(size_));
-    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
     int total = 0;
     for (int r = 0; r < size_; ++r) {
+      g.heads.push_back(all_heads[2 * static_cast<size_t>(r)]);
+      counts[static_cast<size_t>(r)] = static_cast<int>(all_heads[2 * static_cast<size_t>(r) + 1]);
       offsets[static_cast<size_t>(r)] = total;
       total += counts[static_cast<size_t>(r)];
     }
+    g.bytes.resize(static_cast<size_t>(size_));
+    if (total == 0) return g;  // the common window: nobody sent
     std::vector<uint8_t> all(static_cast<size_t>(total));
-    MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
-                   MPI_COMM_WORLD);
-    std::vector<std::vector<uint8_t>> out(static_cast<size_t>(size_));
+    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_BYTE, all.data(),
+                   counts.data(), offsets.data(), MPI_BYTE, MPI_COMM_WORLD);
     for (int r = 0; r < size_; ++r) {
       const auto b = all.begin() + offsets[static_cast<size_t>(r)];
-      out[static_cast<size_t>(r)].assign(b, b + counts[static_cast<size_t>(r)]);
+      g.bytes[static_cast<size_t>(r)].assign(b, b + counts[static_cast<size_t>(r)]);
     }
-    return out;
+    return g;
   }
   uint64_t min(uint64_t v) override {
     uint64_t m = 0;

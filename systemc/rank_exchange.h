@@ -16,8 +16,13 @@ class RankExchange {
   virtual ~RankExchange() = default;
   virtual int rank() const = 0;
   virtual int size() const = 0;
-  // Every rank's bytes, by rank.
-  virtual std::vector<std::vector<uint8_t>> allgather(const std::vector<uint8_t>& mine) = 0;
+  // Every rank's `head` and bytes, by rank: one collective when no rank has bytes, two
+  // otherwise.
+  struct Gathered {
+    std::vector<uint64_t> heads;
+    std::vector<std::vector<uint8_t>> bytes;
+  };
+  virtual Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) = 0;
   virtual uint64_t min(uint64_t v) = 0;
   // Element-wise over the ranks, the result on every rank.
   virtual void sum(std::vector<uint64_t>& v) = 0;
@@ -31,8 +36,8 @@ class LocalExchange final : public RankExchange {
  public:
   int rank() const override { return 0; }
   int size() const override { return 1; }
-  std::vector<std::vector<uint8_t>> allgather(const std::vector<uint8_t>& mine) override {
-    return {mine};
+  Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) override {
+    return {{head}, {mine}};
   }
   uint64_t min(uint64_t v) override { return v; }
   void sum(std::vector<uint64_t>&) override {}

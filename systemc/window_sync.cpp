@@ -57,6 +57,7 @@ class Reader {
 };
 
 enum Kind : uint8_t { kSend, kAbsent };
+constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
 
 void put_tile(Writer& w, const Tile& t) {
   w.put<int32_t>(t.frame);
@@ -116,27 +117,19 @@ void WindowSync::absent(int src, int dst, TilePtr marker) {
 
 void WindowSync::run() {
   using namespace sc_core;
-  const uint64_t never = std::numeric_limits<uint64_t>::max();
-  for (;;) {
-    // This rank's earliest activity: now if anything is runnable or recorded, else its
-    // next timed event.
-    const sc_time now = sc_time_stamp();
-    uint64_t mine = never;
-    if (!pending_.empty() || !absent_.empty() || sc_pending_activity_at_current_time()) {
-      mine = now.value();
-    } else if (sc_pending_activity()) {
-      mine = (now + sc_time_to_pending_activity()).value();
-    }
-    const uint64_t start = ranks_.min(mine);
-    if (start == never) return;  // nothing left on any rank: the run ends
+  // Every rank starts at 0 with work to do; each window's exchange then says when the next
+  // starts (exchange's return), so a window costs one collective (two with sends).
+  uint64_t start = 0;
+  while (start != kNever) {
     const sc_time end = sc_time::from_value(start) + lookahead_;
-    wait(end - now);
-    exchange(end);
+    wait(end - sc_time_stamp());
+    start = exchange(end);
     ++windows_;
   }
+  // Nothing left on any rank: the run ends.
 }
 
-void WindowSync::exchange(const sc_core::sc_time& end) {
+uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
   using namespace sc_core;
   // This window's records (a process that ran before this one at `end` belongs to the next).
   std::vector<std::shared_ptr<Local>> mine, later;
@@ -145,6 +138,14 @@ void WindowSync::exchange(const sc_core::sc_time& end) {
   std::vector<Absent> markers, markers_later;
   for (auto& a : absent_) (a.at < end ? markers : markers_later).push_back(std::move(a));
   absent_ = std::move(markers_later);
+  // This rank's next activity but for what this window's bookings wake (its blocked
+  // senders): now if anything is runnable or already recorded, else its next timed event.
+  uint64_t next = kNever;
+  if (!pending_.empty() || !absent_.empty() || sc_pending_activity_at_current_time()) {
+    next = end.value();
+  } else if (sc_pending_activity()) {
+    next = (end + sc_time_to_pending_activity()).value();
+  }
 
   Writer w;
   for (const auto& l : mine) {
@@ -163,7 +164,12 @@ void WindowSync::exchange(const sc_core::sc_time& end) {
     w.put<int32_t>(0);
     put_tile(w, *a.marker);
   }
-  const std::vector<std::vector<uint8_t>> all = ranks_.allgather(w.bytes);
+  const RankExchange::Gathered g = ranks_.allgather(next, w.bytes);
+  const std::vector<std::vector<uint8_t>>& all = g.bytes;
+  // The next window starts at the earliest activity of any rank, or at the first release of
+  // a sender booked now (every rank books every send: the same on all); a booking's other
+  // effects (delivery, answer) come after its sender's release.
+  uint64_t start = *std::min_element(g.heads.begin(), g.heads.end());
 
   // Every rank's records, in rank order and each rank's call order; this rank's keep their
   // senders (and their tiles, shared as an unwindowed run shares them).
@@ -201,6 +207,7 @@ void WindowSync::exchange(const sc_core::sc_time& end) {
   const sc_time now = sc_time_stamp();
   for (Entry& e : entries) {
     if (e.kind == kAbsent) {
+      start = std::min<uint64_t>(start, now.value());  // posted now
       if (owns(e.q.dst)) {
         ++remote_absent_;
         net_.post_absent(e.q.dst, std::move(e.q.tile));
@@ -214,11 +221,13 @@ void WindowSync::exchange(const sc_core::sc_time& end) {
                              ", before its window's end " + now.to_string() +
                              " (the lookahead is too long)");
     }
+    start = std::min<uint64_t>(start, r.leaves.value());
     if (e.local) {
       e.local->result = r.result;
       e.local->done.notify(r.leaves - now);
     }
   }
+  return start;
 }
 
 }  // namespace sepia

@@ -11,7 +11,8 @@
 // faults and counts the deliveries alike; then each rank schedules what reaches its own
 // endpoints (all at or after the window's end, because of L) and releases its senders.
 // Idle time is skipped (YAWNS): a window starts at the earliest pending activity of any
-// rank (one allreduce), so empty windows are never stepped through.
+// rank, which each rank sends with its records (one allgather a window), so empty windows
+// are never stepped through.
 //
 // Results equal the unwindowed run's when that run books same-time sends in the same
 // order (tests hold a one-rank windowed run, LocalExchange, against it). One exception,
@@ -53,7 +54,9 @@ class WindowSync : public sc_core::sc_module {
     TilePtr marker;
   };
   void run();
-  void exchange(const sc_core::sc_time& end);
+  // Books the window ending at `end`; returns when the next starts (in sc_time values;
+  // all ones: never).
+  uint64_t exchange(const sc_core::sc_time& end);
 
   Network& net_;
   int boards_;
