@@ -101,20 +101,24 @@ int main(int argc, char** argv) {
     return code;
   };
   if (!root) std::cout.setstate(std::ios::failbit);
-  try {
-    if (ranks) {
-      if (opt.fidelity == sepia::Fidelity::Golden) {
-        throw std::invalid_argument("--fidelity golden has no network to spread over ranks: run it in one process");
-      }
-      if (!opt.timeline_path.empty() || !opt.trace_boards.empty() || opt.trace_on_mismatch) {
-        throw std::invalid_argument(
-            "--timeline, --trace and --trace-on-mismatch are not supported across ranks: run them in one process");
-      }
-      if (opt.nodes < ranks->size()) {
-        throw std::invalid_argument("--nodes " + std::to_string(opt.nodes) + ": fewer boards than the " +
-                                    std::to_string(ranks->size()) + " ranks");
-      }
+  if (ranks) {
+    // What no rank can run: every rank knows, so rank 0 alone says it, and none aborts.
+    std::string no;
+    if (opt.fidelity == sepia::Fidelity::Golden) {
+      no = "--fidelity golden has no network to spread over ranks: run it in one process";
+    } else if (!opt.timeline_path.empty() || !opt.trace_boards.empty() || opt.trace_on_mismatch) {
+      no = "--timeline, --trace and --trace-on-mismatch are not supported across ranks: run "
+           "them in one process";
+    } else if (opt.nodes < ranks->size()) {
+      no = "--nodes " + std::to_string(opt.nodes) + ": fewer boards than the " +
+           std::to_string(ranks->size()) + " ranks";
     }
+    if (!no.empty()) {
+      if (root) std::cerr << "sepia-sim: error: " << no << "\n";
+      return 1;
+    }
+  }
+  try {
     if (root) fs::create_directories(opt.out_dir);
     std::cout << "sepia-sim: "
               << (opt.volume_path.empty() ? "scene '" + opt.scene + "'" : opt.volume_path) << ", "

@@ -85,11 +85,11 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   const sc_core::sc_time period = cfg.host.frame_period;
   ClusterResult r;
   if (const WindowSync* w = top.window()) {
-    r.ranks = cfg.ranks->size();
+    r.ranks = cfg.ranks ? cfg.ranks->size() : 1;
     r.sync_windows = w->windows();
     r.lookahead = top.network().lookahead();
     std::vector<uint64_t> crossed = {w->remote_absent()};
-    cfg.ranks->sum(crossed);
+    if (cfg.ranks) cfg.ranks->sum(crossed);
     r.markers_across_ranks = crossed[0];
   }
   // Busy time of each kind of resource over the run; the busiest bounds the rate.

@@ -70,7 +70,8 @@ struct ClusterResult {
   std::vector<int> missing_bricks(int frame) const;  // the boards dead by then
   int frames_ok = 0, frames_recovered = 0, frames_degraded = 0, frames_lost = 0;
   // Spread over ranks (ClusterConfig::ranks): how many, the conservative windows' count and
-  // lookahead (window_sync.h), and the frame-abort markers that crossed ranks. 0: one process.
+  // lookahead (window_sync.h), and the frame-abort markers that crossed ranks. One process:
+  // 1 rank (its windows counted too), 0 with ClusterConfig::windowed off.
   int ranks = 0;
   uint64_t sync_windows = 0, markers_across_ranks = 0;
   sc_core::sc_time lookahead;

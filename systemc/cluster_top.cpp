@@ -20,7 +20,12 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   if (!cfg.timeline_path.empty()) timeline_ = std::make_unique<Timeline>(cfg.timeline_path);
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
   network_->set_timeline(timeline_.get());
-  if (cfg.ranks) window_ = std::make_unique<WindowSync>("window", *network_, nodes, *cfg.ranks);
+  RankExchange* ranks = cfg.ranks;
+  if (!ranks && cfg.windowed) {
+    one_rank_ = std::make_unique<LocalExchange>();
+    ranks = one_rank_.get();
+  }
+  if (ranks) window_ = std::make_unique<WindowSync>("window", *network_, nodes, *ranks);
   auto owned = [&](int endpoint) { return !window_ || window_->owns(endpoint); };
   failures_ = cfg.failures;
   for (const Failure& f : failures_) {

@@ -50,6 +50,13 @@ struct ClusterConfig {
   // hosts it owns (owner_of), and the display on rank 0, and the network books its sends in
   // conservative windows. A LocalExchange: one rank through the same windows. Null: none.
   RankExchange* ranks = nullptr;
+  // In one process, book the sends window by window too (through a LocalExchange), so that
+  // same-time sends are booked in the canonical order (time, sender) as on every rank of a
+  // spread run, rather than in the order this kernel runs their threads. Off (the default,
+  // as before): each send booked as it is made; the two agree on every scene the tests run
+  // (test_sc_window.cpp). Not the default: with links far faster than the boards the
+  // lookahead is a few ps and the windows cost far more than the run.
+  bool windowed = false;
 };
 
 class ClusterTop : public sc_core::sc_module {
@@ -76,6 +83,7 @@ class ClusterTop : public sc_core::sc_module {
   std::vector<Failure> failures_;
   std::unique_ptr<RemappedFrames> remapped_;  // with dead boards: what hosts and display see
   std::unique_ptr<Network> network_;
+  std::unique_ptr<LocalExchange> one_rank_;  // cfg.windowed in one process
   std::unique_ptr<WindowSync> window_;
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;

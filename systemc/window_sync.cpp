@@ -94,6 +94,9 @@ TilePtr get_tile(Reader& r) {
 WindowSync::WindowSync(sc_core::sc_module_name name, Network& net, int boards,
                        RankExchange& ranks)
     : sc_module(name), net_(net), boards_(boards), ranks_(ranks), lookahead_(net.lookahead()) {
+  if (lookahead_ == sc_core::SC_ZERO_TIME) {
+    throw std::invalid_argument("window sync: the links are so fast that the lookahead is 0 ps");
+  }
   SC_HAS_PROCESS(WindowSync);
   SC_THREAD(run);
   net_.set_window(this);

@@ -43,10 +43,10 @@ void require_same(const ClusterResult& a, const ClusterResult& w) {
 
 // The frames run unwindowed and windowed side by side.
 std::vector<ClusterResult> both(const PlannedFrames& p, ClusterConfig cfg) {
-  static LocalExchange one_rank;
-  ClusterConfig windowed = cfg;
-  windowed.ranks = &one_rank;
-  return run_clusters_lockstep(p.frames, p.plans, {cfg, windowed}, false);
+  ClusterConfig as_sent = cfg;
+  as_sent.windowed = false;
+  cfg.windowed = true;
+  return run_clusters_lockstep(p.frames, p.plans, {as_sent, cfg}, false);
 }
 
 ClusterConfig config(int nodes, bool rtl, bool switched) {
@@ -99,4 +99,50 @@ TEST_CASE("window: one rank windowed equals unwindowed with faults, model", "[wi
 
 TEST_CASE("window: one rank windowed equals unwindowed with faults, rtl", "[window]") {
   faulted(true);
+}
+
+namespace {
+
+// Two senders whose packets meet on the display's link at the same instant, the higher
+// endpoint's thread registered (and so, in this kernel, run) first.
+struct SameTimeSenders : sc_core::sc_module {
+  sc_core::sc_port<network_if> net;
+  std::vector<std::pair<int, sc_core::sc_time>> left;  // (sender, when its packet had left)
+  SC_HAS_PROCESS(SameTimeSenders);
+  explicit SameTimeSenders(sc_core::sc_module_name n) : sc_module(n) {
+    SC_THREAD(high);
+    SC_THREAD(low);
+  }
+  void send(int src) {
+    auto t = std::make_shared<Tile>();
+    t->tile_id = src;
+    t->px.assign(64, 0);
+    t->src = src;
+    t->seq = 0;
+    net->transfer(src, 4, t, 0);
+    left.emplace_back(src, sc_core::sc_time_stamp());
+  }
+  void high() { send(3); }
+  void low() { send(1); }
+};
+
+}  // namespace
+
+TEST_CASE("window: same-time sends are booked in sender order on every rank", "[window]") {
+  NetworkConfig cfg;
+  cfg.faults = FaultConfig{};
+  Network net("net", 4, cfg);  // endpoints 0-3 and the display, 4: one crossbar
+  LocalExchange one_rank;
+  WindowSync window("window", net, 4, one_rank);
+  SameTimeSenders s("senders");
+  s.net(net);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_MS));
+  // Both reach the display's link at 0; the canonical order gives it to sender 1 first,
+  // whichever thread the kernel ran first (an order another rank's kernel need not share).
+  REQUIRE(s.left.size() == 2);
+  CHECK(s.left[0].first == 1);
+  CHECK(s.left[1].first == 3);
+  CHECK(s.left[0].second < s.left[1].second);
+  CHECK(net.contention_waits() == 1);
+  CHECK(window.windows() > 0);
 }
