@@ -194,6 +194,9 @@ if(MPI_C_FOUND AND SEPIA_MPIRUN)
                  --frames 2 --orbit-deg 30)
   sepia_mpi_test(rtl_5_slabs_chain_2_ranks_equal_one --nodes 5 --partition slabs --topology chain
                  --image 96x96 --frames 2 --orbit-deg 20)
+  # Tiles given up (--max-retries 1 with heavy drops): frames lost, markers across ranks.
+  sepia_mpi_test(model_5_bricks_give_ups_2_ranks_equal_one --nodes 5 --fidelity model
+                 --image 96x96 --frames 3 --drop 0.3 --max-retries 1 --seed 2 --no-reference)
   sepia_mpi_test(rtl_7_bricks_switched_faults_2_ranks_equal_one --nodes 7 --image 96x96 --frames 3
                  --orbit-deg 25 --link-ber 1e-5 --drop 0.03 --seed 1)
 endif()
