@@ -19,6 +19,7 @@
 #include "host_node.h"
 #include "network.h"
 #include "timeline.h"
+#include "window_sync.h"
 
 namespace sepia {
 
@@ -45,6 +46,17 @@ struct ClusterConfig {
   std::vector<Failure> failures;
   // The display's watchdog, in frame periods (display_node.h); 0: none.
   int watchdog_periods = 4;
+  // Spread over ranks (mpirun; window_sync.h): this process builds only the boards and
+  // hosts it owns (owner_of), and the display on rank 0, and the network books its sends in
+  // conservative windows. A LocalExchange: one rank through the same windows. Null: none.
+  RankExchange* ranks = nullptr;
+  // In one process, book the sends window by window too (through a LocalExchange), so that
+  // same-time sends are booked in the canonical order (time, sender) as on every rank of a
+  // spread run, rather than in the order this kernel runs their threads. Off (the default,
+  // as before): each send booked as it is made; the two agree on every scene the tests run
+  // (test_sc_window.cpp). Not the default: with links far faster than the boards the
+  // lookahead is a few ps and the windows cost far more than the run.
+  bool windowed = false;
 };
 
 // Also the cluster manager (board_health_if): a board that stops answering (no attempt of a
@@ -62,6 +74,9 @@ class ClusterTop : public sc_core::sc_module, public board_health_if {
   ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameSink& sink,
              const ClusterConfig& cfg, std::shared_ptr<BatchPool> pool = nullptr);
 
+  // Null on a rank other than 0 (cfg.ranks).
+  bool has_display() const { return display_ != nullptr; }
+  const WindowSync* window() const { return window_.get(); }
   const DisplayNode& display() const { return *display_; }
   DisplayNode& display() { return *display_; }
   const Network& network() const { return *network_; }
@@ -77,6 +92,8 @@ class ClusterTop : public sc_core::sc_module, public board_health_if {
   std::vector<Failure> failures_;
   std::unique_ptr<RemappedFrames> remapped_;  // with dead boards: what hosts and display see
   std::unique_ptr<Network> network_;
+  std::unique_ptr<LocalExchange> one_rank_;  // cfg.windowed in one process
+  std::unique_ptr<WindowSync> window_;
   std::vector<std::unique_ptr<Board>> boards_;
   std::vector<std::unique_ptr<HostNode>> hosts_;
   std::unique_ptr<DisplayNode> display_;

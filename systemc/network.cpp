@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sepia_packet.h"
+#include "window_sync.h"
 
 namespace sepia {
 namespace {
@@ -184,6 +185,11 @@ sc_core::sc_time Network::ack_ser(unsigned bits) const {
   return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
 }
 
+sc_core::sc_time Network::lookahead() const {
+  const double bytes = static_cast<double>(packet::word_bytes(8) * (packet::kHeaderWords + 2));
+  return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
+}
+
 void Network::send(int src, int dst, TilePtr tile) { transfer(src, dst, std::move(tile), 0); }
 
 TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
@@ -191,6 +197,87 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     throw std::logic_error("network: bad route " + std::to_string(src) + " -> " +
                            std::to_string(dst));
   }
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  // Windowed (window_sync.h): booked with every rank's sends of the window, at its end.
+  Resolved r;
+  if (window_) {
+    r = window_->transfer(TransferRequest{now, src, dst, attempt, std::move(tile)});
+  } else {
+    r = resolve(TransferRequest{now, src, dst, attempt, std::move(tile)});
+    sc_core::wait(r.leaves - now);  // the packet has left
+  }
+  return r.rtl_nack ? finish_rtl_nack(*r.rtl_nack) : r.result;
+}
+
+// Unanswered (the packet or its answer lost): the sender's timer fires, and the path
+// moves to the other fabric.
+void Network::time_out_on(int frame, int& fabric, const sc_core::sc_time& start,
+                          TransferResult& r) {
+  DeliveryCounts& faulty = faults_[frame];
+  ++totals_.timeouts;
+  ++faulty.timeouts;
+  if (cfg_.fabrics == 2) {
+    fabric ^= 1;
+    ++totals_.failovers;
+    ++faulty.failovers;
+  }
+  r.outcome = TransferResult::kTimeout;
+  r.answer_at = start + cfg_.faults.ack_timeout;
+}
+
+// A damaged packet to an rtl receiver, once it has left: the sender acts on the answer its
+// RTL gives, if it gives one by the sender's timeout.
+TransferResult Network::finish_rtl_nack(const RtlNack& n) {
+  DeliveryCounts& c = totals_;
+  DeliveryCounts& faulty = faults_[n.frame];
+  int& fabric = fabric_of_[{n.src, n.dst}];
+  TransferResult r;
+  auto time_out = [&]() { time_out_on(n.frame, fabric, n.start, r); };
+  Waiter& w = *n.waiter;
+  const sc_core::sc_time deadline = n.start + cfg_.faults.ack_timeout;
+  const sc_core::sc_time t = sc_core::sc_time_stamp();
+  if (!w.answered && deadline > t) sc_core::wait(deadline - t, w.answered_event);
+  if (!w.answered) {
+    ++rtl_late_;  // the RTL said nothing in time: to the sender, a lost answer
+    if (n.answer_lost) {
+      ++c.nacks_lost;
+      ++faulty.nacks_lost;
+    }
+    time_out();
+    return r;
+  }
+  ++rtl_acted_on_;
+  if (!w.nack && !n.answer_lost) {
+    r.outcome = TransferResult::kAck;  // the RTL took it (against golden: a mismatch)
+    r.answer_at = w.at;
+    return r;
+  }
+  if (n.answer_lost) {
+    ++c.nacks_lost;
+    ++faulty.nacks_lost;
+    time_out();
+    return r;
+  }
+  r.outcome = TransferResult::kNack;
+  if (cfg_.acks) {
+    const auto back = ack_route(n.dst, n.src, fabric);
+    const sc_core::sc_time a = reserve(back, w.at, ack_ser(n.bits), "nack", n.frame, n.tile, true);
+    r.answer_at = a + ack_ser(n.bits) + setup(back);
+  } else {
+    r.answer_at = w.at;
+  }
+  return r;
+}
+
+bool Network::owns(int endpoint) const { return !window_ || window_->owns(endpoint); }
+
+// Everything a send changes, computed as at q.at: the links it books, the answer, the
+// delivery; the sender is held until `leaves` by the caller.
+Network::Resolved Network::resolve(TransferRequest q) {
+  const int src = q.src, dst = q.dst, attempt = q.attempt;
+  TilePtr tile = std::move(q.tile);
+  const sc_core::sc_time now = q.at;
+  Resolved out;
   // The path's fabric: X, until a timeout on it moves the path to the other (ServerNet-II's
   // failover); the sender's packets follow in order, so the same at every fidelity level.
   int& fabric = fabric_of_[{src, dst}];
@@ -198,8 +285,8 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   const uint64_t bytes = wire_bytes(*tile);
   const sc_core::sc_time ser(static_cast<double>(bytes) / cfg_.link_bytes_per_second,
                              sc_core::SC_SEC);
-  const sc_core::sc_time now = sc_core::sc_time_stamp();
   const sc_core::sc_time start = reserve(path, now, ser, "packet", tile->frame, tile->tile_id);
+  out.leaves = start + ser;
   if (start > now) ++contention_waits_;
   // Totals for every packet; by frame only what went wrong (a long run keeps no per-frame
   // record of its clean frames).
@@ -215,25 +302,13 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
   const LinkFault fault =
       link_fault(cfg_.faults, src, dst, tile->frame, tile->tile_id, attempt, bytes * 8);
   TransferResult r;
-  // Unanswered (the packet or its answer lost): the sender's timer fires, and the path
-  // moves to the other fabric.
-  auto time_out = [&]() {
-    ++c.timeouts;
-    ++faulty().timeouts;
-    if (cfg_.fabrics == 2) {
-      fabric ^= 1;
-      ++c.failovers;
-      ++faulty().failovers;
-    }
-    r.outcome = TransferResult::kTimeout;
-    r.answer_at = start + cfg_.faults.ack_timeout;
-  };
+  auto time_out = [&]() { time_out_on(frame, fabric, start, r); };
   const auto st = stalled_.find(dst);
   const bool dead = !dead_.empty() && path_dead(path, fabric, tile->frame);
   if (fault.dropped || dead || (st != stalled_.end() && tile->frame >= st->second)) {
     time_out();
-    sc_core::wait(start + ser - now);
-    return r;
+    out.result = r;
+    return out;
   }
   const int seq = tile->seq & 0xff;
   const unsigned answer_words = packet::kHeaderWords + 1;
@@ -261,7 +336,7 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
       ++faulty().crc_errors;
       ++c.nacks;
       ++faulty().nacks;
-      queue_damaged(dst, DamagedPacket{arrival, src, tile, fault.flipped_bits});
+      if (owns(dst)) queue_damaged(dst, DamagedPacket{arrival, src, tile, fault.flipped_bits});
       ++damaged_total_[static_cast<size_t>(dst)];
       std::shared_ptr<Waiter> waiter;
       if (rtl) {
@@ -271,38 +346,24 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
         if (cfg_.record_answers)
           answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, true});
       }
-      sc_core::wait(start + ser - now);  // the packet has left
       // The NACK leaves the receiver once the packet's trailer is checked: a model receiver
       // a word a clock after its arrival; an rtl one when its sepia_net_rx answers, which the
-      // sender waits for up to its timeout (the wrapper clocks a receiver with a packet to
-      // answer whatever else the board is doing: BoardRtl::serve_rx).
-      sc_core::sc_time leaves = arrival + cfg_.rx_word_time * static_cast<double>(words.size());
+      // sender waits for up to its timeout, once the packet has left (finish_rtl_nack; the
+      // wrapper clocks a receiver with a packet to answer whatever else the board is doing:
+      // BoardRtl::serve_rx).
       if (waiter) {
-        const sc_core::sc_time deadline = start + cfg_.faults.ack_timeout;
-        const sc_core::sc_time t = sc_core::sc_time_stamp();
-        if (!waiter->answered && deadline > t) sc_core::wait(deadline - t, waiter->answered_event);
-        if (!waiter->answered) {
-          ++rtl_late_;  // the RTL said nothing in time: to the sender, a lost answer
-          if (answer_lost) {
-            ++c.nacks_lost;
-            ++faulty().nacks_lost;
-          }
-          time_out();
-          return r;
-        }
-        ++rtl_acted_on_;
-        if (!waiter->nack && !answer_lost) {
-          r.outcome = TransferResult::kAck;  // the RTL took it (against golden: a mismatch)
-          r.answer_at = waiter->at;
-          return r;
-        }
-        leaves = waiter->at;
+        out.rtl_nack = std::make_shared<RtlNack>(
+            RtlNack{waiter, src, dst, tile->frame, tile->tile_id, tile->bits, start, answer_lost});
+        return out;
       }
+      const sc_core::sc_time leaves =
+          arrival + cfg_.rx_word_time * static_cast<double>(words.size());
       if (answer_lost) {
         ++c.nacks_lost;
         ++faulty().nacks_lost;
         time_out();
-        return r;
+        out.result = r;
+        return out;
       }
       r.outcome = TransferResult::kNack;
       if (cfg_.acks) {
@@ -313,7 +374,8 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
       } else {
         r.answer_at = leaves;
       }
-      return r;
+      out.result = r;
+      return out;
     }
     // CRC-32 missed it (about 2^-32 of multi-bit errors): delivered as the links left it.
     auto t = std::make_shared<Tile>(*tile);
@@ -339,23 +401,24 @@ TransferResult Network::transfer(int src, int dst, TilePtr tile, int attempt) {
     ++faulty().duplicates;
     ++duplicates_total_[static_cast<size_t>(dst)];
     // An rtl receiver's net_rx must see it, drop it and ACK it again.
-    queue_damaged(dst, DamagedPacket{arrival, src, tile, {}});
+    if (owns(dst)) queue_damaged(dst, DamagedPacket{arrival, src, tile, {}});
   } else {
     ++c.packets;
     last = Accepted{true, src, seq, frame24, tile->tile_id};
-    mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
+    if (owns(dst)) mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), arrival);
   }
-  sc_core::wait(start + ser - now);
   if (answer_lost) {
     ++c.acks_lost;
     ++faulty().acks_lost;
     // The receiver has it: should the sender give it up, it is not absent (tile_absent).
     accepted_unacked_.insert(key);
     time_out();
-    return r;
+    out.result = r;
+    return out;
   }
   r.answer_at = arrival;
-  return r;
+  out.result = r;
+  return out;
 }
 
 void Network::tile_absent(int src, int dst, TilePtr tile, int retries) {
@@ -376,7 +439,15 @@ void Network::tile_absent(int src, int dst, TilePtr tile, int retries) {
     m->absent_retries = retries;
     tile = std::move(m);
   }
-  mailboxes_[static_cast<size_t>(dst)]->post(std::move(tile), sc_core::sc_time_stamp());
+  if (!owns(dst)) {
+    window_->absent(src, dst, std::move(tile));  // to the rank that owns dst
+    return;
+  }
+  post_absent(dst, std::move(tile));
+}
+
+void Network::post_absent(int dst, TilePtr marker) {
+  mailboxes_[static_cast<size_t>(dst)]->post(std::move(marker), sc_core::sc_time_stamp());
 }
 
 void Network::answers_from_rtl(int endpoint) { rtl_rx_.at(static_cast<size_t>(endpoint)) = true; }

@@ -89,8 +89,39 @@ struct NetworkConfig {
   bool record_answers = false;
 };
 
+class WindowSync;
+
+// One send as the sender made it (transfer's arguments and its time): what every rank's
+// replica of the network books, in one order (window_sync.h).
+struct TransferRequest {
+  sc_core::sc_time at;
+  int src = 0, dst = 0, attempt = 0;
+  TilePtr tile;
+};
+
 class Network : public sc_core::sc_module, public network_if {
  public:
+  // An rtl receiver's answer to one packet, as its sender waits for it (rtl_answer fills it).
+  struct Waiter {
+    sc_core::sc_event answered_event;
+    bool answered = false, nack = false;
+    sc_core::sc_time at;  // when the answer left the receiver
+  };
+  // What the sender of a damaged packet to an rtl receiver needs to act on its answer.
+  struct RtlNack {
+    std::shared_ptr<Waiter> waiter;
+    int src, dst, frame, tile;
+    unsigned bits;
+    sc_core::sc_time start;  // of the packet on its link: the timeout counts from it
+    bool answer_lost;        // the answer, whatever it is, is lost or damaged on its way back
+  };
+  struct Resolved {
+    TransferResult result;
+    sc_core::sc_time leaves;  // when the packet has left its sender
+    // A damaged packet to an rtl receiver: its answer is the RTL's, awaited by the sender
+    // once the packet has left (finish_rtl_nack); result is then not yet known.
+    std::shared_ptr<RtlNack> rtl_nack;
+  };
   sc_core::sc_vector<sc_core::sc_export<tile_inbox_if>> inbox;  // by endpoint
 
   Network(sc_core::sc_module_name name, int boards, const NetworkConfig& cfg);
@@ -155,6 +186,19 @@ class Network : public sc_core::sc_module, public network_if {
   // Record each link's packets (--timeline); null: none.
   void set_timeline(Timeline* t) { timeline_ = t; }
 
+  // Windowed (window_sync.h): transfer() hands each send to `w`, which books it here
+  // (resolve) with the window's other sends, those of every rank, in one order; endpoints
+  // `w` does not own get no deliveries on this replica. Null: each send booked as made.
+  void set_window(WindowSync* w) { window_ = w; }
+  // Books one send as at q.at and delivers what reaches an owned endpoint; no wait.
+  Resolved resolve(TransferRequest q);
+  // A frame-abort marker from another rank (tile_absent there): to its mailbox, now.
+  void post_absent(int dst, TilePtr marker);
+  // The smallest time from a send to anything it changes (its sender's release, a delivery,
+  // an answer): the serialisation of the smallest packet (a header, one word, the CRC) at
+  // the narrowest width. The conservative windows' lookahead.
+  sc_core::sc_time lookahead() const;
+
  private:
   // (kind, level, switch word or endpoint, port)
   using LinkKey = std::tuple<int, int, long, int>;
@@ -175,6 +219,10 @@ class Network : public sc_core::sc_module, public network_if {
                            const sc_core::sc_time& ser, const char* what, int frame, int tile,
                            bool ack = false);
   sc_core::sc_time setup(const std::vector<LinkKey>& path) const;
+  bool owns(int endpoint) const;
+  TransferResult finish_rtl_nack(const RtlNack& n);
+  void time_out_on(int frame, int& fabric, const sc_core::sc_time& start, TransferResult& r);
+  WindowSync* window_ = nullptr;
   sc_core::sc_time ack_ser(unsigned bits) const;
 
   NetworkConfig cfg_;
@@ -196,15 +244,11 @@ class Network : public sc_core::sc_module, public network_if {
   // Delivery: golden's answer to each packet an rtl board's net_rx was sent, by (receiver,
   // src, frame, tile, seq), oldest first, until the RTL gives its own (rtl_answer).
   // A sender waiting for an rtl receiver's answer to its damaged packet (rtl_answer fills it).
-  struct Waiter {
-    sc_core::sc_event answered_event;
-    bool answered = false, nack = false;
-    sc_core::sc_time at;  // when the answer left the receiver
-  };
   struct Expect {
     bool nack = false;
     std::shared_ptr<Waiter> waiter;  // null: no sender waits for this answer
   };
+
   std::map<std::tuple<int, int, int, int, int>, std::deque<Expect>> expect_;
   std::vector<bool> rtl_rx_;  // by endpoint: its answers come from its RTL
   struct Accepted {

@@ -192,3 +192,30 @@ add_test(NAME cli.rtl_answers_as_golden_past_the_bound
          COMMAND ${SIM} --nodes 8 --frames 8 --orbit-deg 10 --image 128x128 --no-reference
                  --quiet --save-frames none --fidelity rtl --link-ber 1e-4 --seed 1
                  --out ${CLI_OUT}/rtl_ber_1e-4)
+# Across MPI ranks (systemc/window_sync.h): `mpirun -np 2` equals one process, report.json
+# (less wall-clock keys) and every frame, byte for byte. Registered where CMake found MPI
+# and mpirun; each about a minute or less on 2 busy cores.
+if(MPI_C_FOUND AND SEPIA_MPIRUN)
+  function(sepia_mpi_test name)
+    add_test(NAME cli.mpi_${name}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_ranks.py --sim ${SIM}
+                     --mpirun ${SEPIA_MPIRUN} --ranks 2 --out ${CLI_OUT}/mpi_${name} -- ${ARGN})
+    set_tests_properties(cli.mpi_${name} PROPERTIES TIMEOUT 300 PROCESSORS 2)
+  endfunction()
+  sepia_mpi_test(default_scene_2_ranks_equal_one)  # rtl, 4 bricks, switched
+  sepia_mpi_test(64_nodes_model_2_ranks_equal_one --nodes 64 --fidelity model --image 128x128
+                 --frames 2 --orbit-deg 30)
+  sepia_mpi_test(rtl_5_slabs_chain_2_ranks_equal_one --nodes 5 --partition slabs --topology chain
+                 --image 96x96 --frames 2 --orbit-deg 20)
+  # A board and a link dead from frame 1 (--fail, known to every rank from the start):
+  # frames degraded and failed over alike.
+  sepia_mpi_test(rtl_7_bricks_switched_fail_2_ranks_equal_one --nodes 7 --image 96x96 --frames 3
+                 --orbit-deg 25 --fail board:3@1 --fail link:5@1)
+  # What is decided during the run on one rank (the RTL's NACK, a board declared dead) does
+  # not cross ranks yet: refused with one line (app/sepia_sim_main.cpp).
+  add_test(NAME cli.mpi_refuses_runtime_faults
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_ranks.py --sim ${SIM}
+                   --mpirun ${SEPIA_MPIRUN} --ranks 2 --out ${CLI_OUT}/mpi_refuses
+                   --expect-error "--link-ber, --drop and --stall are not supported across ranks"
+                   -- --nodes 4 --link-ber 1e-5)
+endif()
