@@ -18,6 +18,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     : sc_module(name) {
   if (!pool) pool = std::make_shared<BatchPool>(cfg.threads);
   const int nodes = frames.node_count();
+  nodes_ = nodes;
   const int display_id = nodes;
   if (!cfg.timeline_path.empty()) timeline_ = std::make_unique<Timeline>(cfg.timeline_path);
   network_ = std::make_unique<Network>("network", nodes, cfg.network);
@@ -96,8 +97,18 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
   display_->set_timeline(timeline_.get());
 }
 
+// The cluster manager reads the boards themselves: across ranks it sees only its own, so
+// the faults that make it act are refused there (app/sepia_sim_main.cpp); this holds it.
+const Board& ClusterTop::board(int id) const {
+  for (const auto& b : boards_) {
+    if (b->id() == id) return *b;
+  }
+  throw std::logic_error("cluster manager: board " + std::to_string(id) +
+                         " is simulated by another rank");
+}
+
 void ClusterTop::endpoint_unreachable(int dst, int frame) {
-  if (dst < static_cast<int>(boards_.size())) declare_dead(dst, frame);
+  if (dst < nodes_) declare_dead(dst, frame);  // not the display
 }
 
 void ClusterTop::frame_timed_out(int frame) {
@@ -106,7 +117,7 @@ void ClusterTop::frame_timed_out(int frame) {
   const ClusterFramePtr cf = remapped_->recent(frame);
   if (!cf) return;
   for (int n : cf->plan.chain) {
-    if (boards_[static_cast<size_t>(n)]->last_done() < frame) {
+    if (board(n).last_done() < frame) {
       declare_dead(n, frame);
       return;
     }
@@ -118,9 +129,9 @@ void ClusterTop::declare_dead(int board, int frame) {
     if (f.kind == Failure::kBoardFail && f.index == board) return;  // declared (or to die)
   }
   const int from = remapped_->declare_dead(board);
-  const int display_id = static_cast<int>(boards_.size());
+  const int display_id = nodes_;
   // Every frame it had not finished, from the one it stopped in, is under way with it.
-  const int stuck = std::min(frame, boards_[static_cast<size_t>(board)]->last_done() + 1);
+  const int stuck = std::min(frame, this->board(board).last_done() + 1);
   for (int g = stuck; g < from; ++g) {
     const ClusterFramePtr cf = remapped_->recent(g);
     if (!cf || cf->stage_of_node.at(static_cast<size_t>(board)) < 0) continue;
@@ -130,7 +141,7 @@ void ClusterTop::declare_dead(int board, int frame) {
     std::vector<int> owed;
     std::set_union(c.net_tiles.begin(), c.net_tiles.end(), c.local_tiles.begin(),
                    c.local_tiles.end(), std::back_inserter(owed));
-    const std::vector<int> sent = boards_[static_cast<size_t>(board)]->sent_ids(g);
+    const std::vector<int> sent = this->board(board).sent_ids(g);
     for (int id : owed) {
       if (std::find(sent.begin(), sent.end(), id) != sent.end()) continue;  // it did send that
       auto m = std::make_shared<Tile>();

@@ -98,6 +98,8 @@ class ClusterTop : public sc_core::sc_module, public board_health_if {
   std::vector<std::unique_ptr<HostNode>> hosts_;
   std::unique_ptr<DisplayNode> display_;
   void declare_dead(int board, int frame);
+  const Board& board(int id) const;  // by id (this rank's boards only)
+  int nodes_ = 0;
 };
 
 }  // namespace sepia
