@@ -22,8 +22,9 @@
 //  - an rtl board (answers_from_rtl): its Verilated sepia_net_rx. Damaged packets and
 //    duplicates are queued for it (take_damaged, damaged_event), its wrapper feeds them to
 //    the RTL with the good ones and hands each answer the RTL gives to rtl_answer(). The
-//    sender of a damaged packet waits for that answer (a Waiter) up to its timeout and acts
-//    on it: its time (the cycle the RTL answered; the sender hears of it once the batch that
+//    sender of a damaged packet, once the packet has left (the booking, resolve(), does not
+//    wait: finish_rtl_nack does, in the sender's thread), waits for that answer (a Waiter)
+//    up to its timeout and acts on it: its time (the cycle the RTL answered; the sender hears of it once the batch that
 //    clocked that cycle has synced, up to quantum_cycles later) and its kind (a NACK
 //    resends; an ACK, which golden would not give, goes on). The wrapper clocks a board whose receiver has a damaged
 //    packet to answer whatever else the board is doing: held in send() by a full queue, or
