@@ -133,7 +133,9 @@ int parse_sim_options(int argc, char** argv, SimOptions& opts) {
       "RTL or a transaction model) and over the network to the next board in the frame's\n"
       "visibility order; the display's SBP is checked bit for bit against the golden model.\n"
       "Writes frame PNGs and report.json under --out. With no arguments: the built-in\n"
-      "phantom on 4 nodes (bricks) at rtl fidelity.",
+      "phantom on 4 nodes (bricks) at rtl fidelity.\n"
+      "Across processes or hosts: mpirun -np K sepia-sim ... splits the boards over K ranks,\n"
+      "with the same frames and report.json (README, \"Across processes and hosts (MPI)\").",
       "sepia-sim"};
   app.option_defaults()->always_capture_default();
   std::string image = std::to_string(opts.width) + "x" + std::to_string(opts.height);

@@ -18,10 +18,17 @@ need_built scaling_wall.sh "$SIM"
 NODES=${NODES:-"1 4 16 64 256 1024"}
 FRAMES=3
 mkdir -p "$OUT"
-RANKS="1"
-if command -v mpirun > /dev/null && "$SIM" --help 2>&1 | grep -q -- "mpirun"; then RANKS="1 2"; fi
 MPIRUN=(mpirun --oversubscribe)
 [ "$(id -u)" -eq 0 ] && MPIRUN+=(--allow-run-as-root)
+# 2 ranks where a small spread run works (a build without MPI refuses it in one line)
+RANKS="1"
+if command -v mpirun > /dev/null &&
+   "${MPIRUN[@]}" -np 2 "$SIM" --nodes 2 --frames 1 --image 32x32 --fidelity model \
+     --no-reference --quiet --save-frames none --out "$OUT/mpi_probe" > /dev/null 2>&1; then
+  RANKS="1 2"
+else
+  echo "scaling_wall.sh: no MPI runs (mpirun missing or sepia-sim built without MPI): 1 rank only" >&2
+fi
 
 csv=$OUT/scaling_wall.csv
 echo "nodes,fidelity,threads,ranks,wall_s_per_frame,simulated_fps,board_cycles_per_frame" > "$csv"
@@ -33,6 +40,7 @@ for fid in model rtl; do
   for t in 1 2; do
     for k in $RANKS; do
       for n in $NODES; do
+        [ "$k" -gt "$n" ] && continue  # a rank needs a board
         dir=$OUT/${fid}_${n}_t${t}_r${k}
         cmd=("$SIM" --scene phantom --volume-size 128 --partition bricks --nodes "$n"
              --frames "$FRAMES" --image 256x256 --fidelity "$fid" --threads "$t"

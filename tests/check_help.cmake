@@ -17,3 +17,7 @@ foreach(flag --out --scene --volume --volume-size --tf --partition --yaw --pitch
     message(FATAL_ERROR "--help does not document ${flag}:\n${out}")
   endif()
 endforeach()
+# and says how to run across MPI ranks
+if(NOT out MATCHES "mpirun -np K")
+  message(FATAL_ERROR "--help does not say how to run across ranks (mpirun -np K):\n${out}")
+endif()
