@@ -43,7 +43,8 @@ class Reader {
     const auto n = get<uint64_t>();
     need(n * sizeof(T));
     std::vector<T> v(n);
-    std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
+    // an empty vector's data() may be null, which memcpy must not be given (UBSan)
+    if (n) std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
     return v;
   }

@@ -133,10 +133,14 @@ add_test(NAME cli.streaming_memory_bounded
                  ${CLI_OUT}/streaming)
 set_tests_properties(cli.streaming_memory_bounded PROPERTIES LABELS slow TIMEOUT 1800)
 # Its quick form in the default run: 500 and 5000 frames, at most 200 bytes a frame of growth
-# (the slow form above once caught 1557 bytes a frame that the default run did not).
-add_test(NAME cli.streaming_memory_per_frame
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_streaming_memory.py ${SIM}
-                 ${CLI_OUT}/streaming_quick 500 5000 200)
+# (the slow form above once caught 1557 bytes a frame that the default run did not). Not in
+# a sanitizer build: AddressSanitizer's quarantine holds freed memory back, so the resident
+# size there is the sanitizer's, not the program's (measured 1072 bytes a frame).
+if(NOT SEPIA_SANITIZE)
+  add_test(NAME cli.streaming_memory_per_frame
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_streaming_memory.py ${SIM}
+                   ${CLI_OUT}/streaming_quick 500 5000 200)
+endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/formal_tests.cmake)  # formal proofs (label formal)
 # A NaN, an infinity or an out-of-range number on any flag: one line naming the flag (a
 # NaN passes a plain range check, and once ended in "cannot create std::vector larger
