@@ -183,9 +183,7 @@ void BoardRtl::finish_answers() {
 void BoardRtl::start_of_simulation() { net->answers_from_rtl(id()); }
 
 void BoardRtl::mark_batch() {
-  batch_time_ = sc_core::sc_time_stamp();
-  batch_cycle_ = board_.cycles();
-  batch_base_[batch_cycle_] = batch_time_;
+  batch_base_[board_.cycles()] = sc_core::sc_time_stamp();
   // A packet is popped within a few batches of its own: the old ones can go.
   while (batch_base_.size() > 64) batch_base_.erase(batch_base_.begin());
 }

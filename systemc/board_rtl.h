@@ -126,10 +126,6 @@ class BoardRtl final : public Board {
   sc_core::sc_time time_of(uint64_t cycle) const;
 
   BoardTrace trace_;
-  // The batch being clocked began at this SystemC time and board cycle: a packet out of
-  // it left at its own cycle's rising edge, that many periods later (as the trace shows).
-  sc_core::sc_time batch_time_;
-  uint64_t batch_cycle_ = 0;
   BoardDriver board_;
   tlm_utils::tlm_quantumkeeper qk_;
   std::shared_ptr<BatchPool> pool_ = std::make_shared<BatchPool>(1);
@@ -150,6 +146,8 @@ class BoardRtl final : public Board {
   bool have_cfg_ = false, in_frame_ = false, tx_held_ = false, serving_ = false,
        frame_waits_ = false;
   sc_core::sc_event serve_event_, board_free_event_;
+  // Each recent batch's first board cycle and SystemC time (mark_batch): a packet or answer
+  // left at its own cycle's rising edge, that many periods after its batch began (time_of).
   std::map<uint64_t, sc_core::sc_time> batch_base_;
   FrameConfig last_cfg_;            // the last frame's, for finish_answers
   golden::BoardFrameConfig last_bc_;
