@@ -16,42 +16,28 @@ namespace {
 // Spread over ranks: the boards' and hosts' counts summed (or the greatest taken) over
 // every rank, on every rank; the network's are the same on every replica, and stay.
 void reduce_over_ranks(RankExchange& ranks, ClusterResult& r, double& render_busy) {
-  std::vector<uint64_t> sums = {r.board_cycles,
-                                r.rtl_board_cycles,
-                                r.worker_batches,
-                                r.board_gated_cycles,
-                                r.handshake_violations,
-                                r.board_busy_cycles,
-                                r.rtl_rx_errors,
-                                r.rtl_damaged,
-                                r.rtl_answer_csrs.acks,
-                                r.rtl_answer_csrs.nacks,
-                                r.rtl_answer_csrs.duplicates,
-                                r.rtl_frames_done,
-                                r.rtl_duplicates_sent,
-                                r.answer_mismatches,
-                                r.answers_pending,
-                                r.rtl_net_end_local_pending,
-                                r.rtl_served_answers};
+  // One list of the summed counts (read, summed over the ranks, written back).
+  uint64_t* const summed[] = {&r.board_cycles,
+                              &r.rtl_board_cycles,
+                              &r.worker_batches,
+                              &r.board_gated_cycles,
+                              &r.handshake_violations,
+                              &r.board_busy_cycles,
+                              &r.rtl_rx_errors,
+                              &r.rtl_damaged,
+                              &r.rtl_answer_csrs.acks,
+                              &r.rtl_answer_csrs.nacks,
+                              &r.rtl_answer_csrs.duplicates,
+                              &r.rtl_frames_done,
+                              &r.rtl_duplicates_sent,
+                              &r.answer_mismatches,
+                              &r.answers_pending,
+                              &r.rtl_net_end_local_pending,
+                              &r.rtl_served_answers};
+  std::vector<uint64_t> sums;
+  for (const uint64_t* p : summed) sums.push_back(*p);
   ranks.sum(sums);
-  uint64_t* out[] = {&r.board_cycles,
-                     &r.rtl_board_cycles,
-                     &r.worker_batches,
-                     &r.board_gated_cycles,
-                     &r.handshake_violations,
-                     &r.board_busy_cycles,
-                     &r.rtl_rx_errors,
-                     &r.rtl_damaged,
-                     &r.rtl_answer_csrs.acks,
-                     &r.rtl_answer_csrs.nacks,
-                     &r.rtl_answer_csrs.duplicates,
-                     &r.rtl_frames_done,
-                     &r.rtl_duplicates_sent,
-                     &r.answer_mismatches,
-                     &r.answers_pending,
-                     &r.rtl_net_end_local_pending,
-                     &r.rtl_served_answers};
-  for (size_t i = 0; i < sums.size(); ++i) *out[i] = sums[i];
+  for (size_t i = 0; i < sums.size(); ++i) *summed[i] = sums[i];
   std::vector<uint64_t> maxes = {r.board_busy_cycles_max};
   ranks.max(maxes);
   r.board_busy_cycles_max = maxes[0];
