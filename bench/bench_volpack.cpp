@@ -225,7 +225,26 @@ PreparedScene big_scene(const RenderSettings& rs) {
 // --profile: only our renders of one case, for valgrind --tool=callgrind (no VolPack, no
 // matching, no reference): brain (float) or brain-fixed renders the N views R times,
 // big renders part 2's frame R times.
-int run_profile(const std::string& what, int frames, int rounds, int threads, bool simd) {
+// --hash: an FNV-1a hash of the first round's frames, printed, so that a change meant to
+// keep every pixel can be checked against the binary before it.
+uint64_t fnv1a(uint64_t h, const ImageRgba8& img) {
+  const auto* p = reinterpret_cast<const unsigned char*>(img.px.data());
+  for (size_t i = 0; i < img.px.size() * sizeof(img.px[0]); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+int run_profile(const std::string& what, int frames, int rounds, int threads, bool simd,
+                bool hash) {
+  uint64_t h = 14695981039346656037ull;
+  auto frame = [&](int r, const PreparedScene& s, const ViewParams& v, const RenderSettings& rs) {
+    const ImageRgba8 img = our_frame(s, v, rs, simd);
+    if (hash && r == 0) h = fnv1a(h, img);
+  };
+  auto done = [&] {
+    if (hash) std::printf("%s: frames' FNV-1a hash %016llx\n", what.c_str(),
+                          static_cast<unsigned long long>(h));
+    return 0;
+  };
   RenderSettings rs;
   rs.image_width = rs.image_height = kImage;
   rs.early_termination = 0.95;
@@ -233,16 +252,16 @@ int run_profile(const std::string& what, int frames, int rounds, int threads, bo
   if (what == "big") {
     rs.early_termination = 1.0;
     const PreparedScene s = big_scene(rs);
-    for (int r = 0; r < rounds; ++r) (void)our_frame(s, ViewParams{20.0, 10.0}, rs, simd);
-    return 0;
+    for (int r = 0; r < rounds; ++r) frame(r, s, ViewParams{20.0, 10.0}, rs);
+    return done();
   }
   if (what == "brain-fixed") rs.mode = RenderMode::Fixed;
   PreparedScene s = prepare_scene(load_volume(kBrain), default_transfer_function("brainsmall"), rs);
   s.shading = volpack_example_shading();
   for (int r = 0; r < rounds; ++r)
     for (int k = 0; k < frames; ++k)
-      (void)our_frame(s, our_view(s.volume, 130.0 + 360.0 * k / frames, -15.0), rs, simd);
-  return 0;
+      frame(r, s, our_view(s.volume, 130.0 + 360.0 * k / frames, -15.0), rs);
+  return done();
 }
 
 }  // namespace
@@ -250,7 +269,7 @@ int run_profile(const std::string& what, int frames, int rounds, int threads, bo
 int main(int argc, char** argv) {
   int frames = 36, rounds = 3, threads = 0;
   std::string out_dir, profile;
-  bool scalar = false;
+  bool scalar = false, hash = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -269,10 +288,12 @@ int main(int argc, char** argv) {
       profile = next();
     else if (a == "--scalar")
       scalar = true;
+    else if (a == "--hash")
+      hash = true;
     else {
       std::fprintf(stderr,
                    "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n"
-                   "                     [--profile brain|brain-fixed|big [--scalar]]\n");
+                   "                     [--profile brain|brain-fixed|big [--scalar] [--hash]]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -282,7 +303,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (!profile.empty()) return run_profile(profile, frames, rounds, threads, !scalar);
+    if (!profile.empty()) return run_profile(profile, frames, rounds, threads, !scalar, hash);
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
     const Volume brain = load_volume(kBrain);
     std::printf(

@@ -31,6 +31,66 @@ struct FrameTables {
   const ClassifiedVoxel* voxels_end = nullptr;
 };
 
+struct ShadeLight {
+  glm::vec3 l, h;  // light and half vector in world space
+  float intensity;
+};
+struct ShadeConstants {
+  float ka, kd, ks, shininess;
+  unsigned exponent;  // the shininess if whole
+  bool whole;
+};
+
+// The shade table's entries [c0, c1): per light two dot products and a power (by squaring
+// for a whole-number shininess), summed over the lights, then (ambient + diffuse) / 255
+// and specular. One pass over blocks of 256 normals with the per-light factors in arrays
+// of one block (in L1; the whole table's passes over 64 KB arrays, one per operation, were
+// 4% of a brainsmall frame), each entry's operations in the order of one normal at a time,
+// so that any vector width gives the same floats (no FMA: it rounds once where this
+// rounds twice).
+__attribute__((always_inline)) inline void shade_table_block(const float* nx, const float* ny,
+                                                             const float* nz,
+                                                             const std::vector<ShadeLight>& lights,
+                                                             const ShadeConstants& k,
+                                                             glm::vec2* out, int c0, int c1) {
+  constexpr int kBlock = 256;
+  float diff[kBlock], spec[kBlock], x[kBlock], r[kBlock];
+  for (int b = c0; b < c1; b += kBlock) {
+    const int n = std::min(kBlock, c1 - b);
+    for (int c = 0; c < n; ++c) diff[c] = spec[c] = 0.0f;
+    for (const ShadeLight& L : lights) {
+      const float *px = nx + b, *py = ny + b, *pz = nz + b;
+      for (int c = 0; c < n; ++c) {
+        diff[c] += std::abs(px[c] * L.l.x + py[c] * L.l.y + pz[c] * L.l.z) * L.intensity;
+        x[c] = std::abs(px[c] * L.h.x + py[c] * L.h.y + pz[c] * L.h.z);
+        r[c] = 1.0f;
+      }
+      if (k.whole) {
+        for (unsigned e = k.exponent; e; e >>= 1) {
+          if (e & 1u)
+            for (int c = 0; c < n; ++c) r[c] *= x[c];
+          for (int c = 0; c < n; ++c) x[c] *= x[c];
+        }
+      } else {
+        for (int c = 0; c < n; ++c) r[c] = std::pow(x[c], k.shininess);
+      }
+      for (int c = 0; c < n; ++c) spec[c] += r[c] * L.intensity;
+    }
+    for (int c = 0; c < n; ++c)
+      out[b + c] = glm::vec2((k.ka + k.kd * diff[c]) / 255.0f, k.ks * spec[c]);
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// The same loops, vectorized eight wide (AVX2 without FMA: the same floats)
+__attribute__((target("avx2"))) void shade_table_avx2(const float* nx, const float* ny,
+                                                      const float* nz,
+                                                      const std::vector<ShadeLight>& lights,
+                                                      const ShadeConstants& k, glm::vec2* out) {
+  shade_table_block(nx, ny, nz, lights, k, out, 0, kNormalCodes);
+}
+#endif
+
 // correct: the opacity correction for the sample distance (Over); else the classified
 // opacity as it is (Mip, Minip: extrema of the field's values, not an integral).
 FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int supersample,
@@ -79,39 +139,27 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
     std::fill(t.shade.begin(), t.shade.end(), glm::vec2(1.0f / 255.0f, 0.0f));
     return t;
   }
-  std::vector<float> diff(kNormalCodes, 0.0f), spec(kNormalCodes, 0.0f), x(kNormalCodes),
-      r(kNormalCodes);
+  std::vector<ShadeLight> lights;
   const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
-  const bool whole = whole_exponent(sp.shininess);
-  const float shin = static_cast<float>(sp.shininess);
   for (const auto& l : sp.lights) {
     const double ll = glm::length(l.direction_eye);
     if (!(ll > 0.0)) continue;
     const glm::dvec3 ld = l.direction_eye / ll;
-    const glm::vec3 lw(eye_to_world * ld);
-    const glm::vec3 hw(eye_to_world * half_vector(ld));
-    const float li = static_cast<float>(l.intensity);
-    const float *nx = normals.x.data(), *ny = normals.y.data(), *nz = normals.z.data();
-    for (int c = 0; c < kNormalCodes; ++c) {
-      diff[c] += std::abs(nx[c] * lw.x + ny[c] * lw.y + nz[c] * lw.z) * li;
-      x[c] = std::abs(nx[c] * hw.x + ny[c] * hw.y + nz[c] * hw.z);
-      r[c] = 1.0f;
-    }
-    if (whole) {
-      for (unsigned e = static_cast<unsigned>(sp.shininess); e; e >>= 1) {
-        if (e & 1u)
-          for (int c = 0; c < kNormalCodes; ++c) r[c] *= x[c];
-        for (int c = 0; c < kNormalCodes; ++c) x[c] *= x[c];
-      }
-    } else {
-      for (int c = 0; c < kNormalCodes; ++c) r[c] = std::pow(x[c], shin);
-    }
-    for (int c = 0; c < kNormalCodes; ++c) spec[c] += r[c] * li;
+    lights.push_back(ShadeLight{glm::vec3(eye_to_world * ld), glm::vec3(eye_to_world * half_vector(ld)),
+                                static_cast<float>(l.intensity)});
   }
-  const float ka = static_cast<float>(sp.ambient), kd = static_cast<float>(sp.diffuse),
-              ks = static_cast<float>(sp.specular);
-  for (int c = 0; c < kNormalCodes; ++c)
-    t.shade[c] = glm::vec2((ka + kd * diff[c]) / 255.0f, ks * spec[c]);
+  const ShadeConstants k{static_cast<float>(sp.ambient), static_cast<float>(sp.diffuse),
+                         static_cast<float>(sp.specular), static_cast<float>(sp.shininess),
+                         whole_exponent(sp.shininess) ? static_cast<unsigned>(sp.shininess) : 0u,
+                         whole_exponent(sp.shininess)};
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  if (__builtin_cpu_supports("avx2")) {
+    shade_table_avx2(normals.x.data(), normals.y.data(), normals.z.data(), lights, k,
+                     t.shade.data());
+  } else
+#endif
+    shade_table_block(normals.x.data(), normals.y.data(), normals.z.data(), lights, k,
+                      t.shade.data(), 0, kNormalCodes);
   // no normal (vanishing gradient): ambient only
   t.shade[kNormalCodes] = glm::vec2(static_cast<float>(sp.ambient / 255.0), 0.0f);
   return t;
