@@ -39,12 +39,24 @@ auto per_pixel(Pixel pixel) {
 // (fu + (x - xa) dfu, fv + (x - xa) dfv) in 32.32 fixed point, plus one (per_pixel()). Other pixels
 // are not visited (the output starts transparent). The inverse warp is affine: (u, v) advances by a
 // constant step along a row.
-template <class Edge, class Inner>
-void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edge, Inner inner,
-          int threads, WorkerPool* pool) {
+void scan_checks(int sw, int sh, const FrameGeometry& g, int out_w, int out_h) {
   if (out_w <= 0 || out_h <= 0) throw std::invalid_argument("warp_to_final: empty output image");
   if (sw != g.sbp_width || sh != g.sbp_height)
     throw std::invalid_argument("warp_to_final: SBP size does not match the frame geometry");
+}
+
+// The SBP's non-zero pixels lie in columns [u0, u1] and rows [v0, v1] (u0 > u1: none).
+struct Occupied {
+  int u0, u1, v0, v1;
+};
+
+// Other than the whole SBP's, `occ` limits the pixels visited to those with a tap in it
+// (the rest are transparent): the output pixels outside the warped image of the head's
+// box cost nothing, where they cost a transparency test each.
+template <class Edge, class Inner>
+void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edge, Inner inner,
+          int threads, WorkerPool* pool, const Occupied& occ) {
+  scan_checks(sw, sh, g, out_w, out_h);
   const double sx = static_cast<double>(g.image_width) / out_w;
   const double sy = static_cast<double>(g.image_height) / out_h;
   const glm::dvec3 du = g.inverse_warp * glm::dvec3(sx, 0.0, 0.0);
@@ -73,7 +85,8 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edg
         const int b = static_cast<int>(std::max(0.0, xa));
         return std::pair<int, int>(b, std::max(b, static_cast<int>(std::min<double>(out_w, xb))));
       };
-      const auto [x_begin, x_end] = range(0.0, sw + 1.0, 0.0, sh + 1.0, 1);
+      // u0 = floor(u) - 1 has a tap in [occ.u0, occ.u1] iff u is in [occ.u0, occ.u1 + 2)
+      const auto [x_begin, x_end] = range(occ.u0, occ.u1 + 2.0, occ.v0, occ.v1 + 2.0, 1);
       // Inner pixels step in 32.32 fixed point: exact integer steps, no drift along the row,
       // and, the position being linear in x, the range holds if both of its ends do.
       constexpr double kOne = 4294967296.0;
@@ -241,6 +254,15 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
     lo[v + 1] = b;
     hi[v + 1] = e;
   }
+  Occupied occ{sw, -1, sh, -1};
+  for (int v = 0; v < sh; ++v)
+    if (lo[v + 1] <= hi[v + 1]) {
+      occ = {std::min(occ.u0, lo[v + 1]), std::max(occ.u1, hi[v + 1]), std::min(occ.v0, v), v};
+    }
+  if (occ.u0 > occ.u1) {  // nothing to warp (the sizes are still checked)
+    scan_checks(sw, sh, g, out_w, out_h);
+    return out;
+  }
   // rows v0 and v0 + 1 are lo/hi[v0 + 1] and [v0 + 2]; columns u0 and u0 + 1
   const auto transparent = [&](int u0, int v0) {
     return (u0 + 1 < lo[v0 + 1] || u0 > hi[v0 + 1]) && (u0 + 1 < lo[v0 + 2] || u0 > hi[v0 + 2]);
@@ -264,15 +286,15 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
             warp_row_float_avx2(sbp.px.data(), sw, lo.data(), hi.data(), &out.at(0, y), xa, xb, fu,
                                 fv, dfu, dfv);
           },
-          threads, pool);
+          threads, pool, occ);
       return out;
     }
 #endif
-    scan(sw, sh, g, out_w, out_h, edge, per_pixel(inner), threads, pool);
+    scan(sw, sh, g, out_w, out_h, edge, per_pixel(inner), threads, pool, occ);
     return out;
   }
 #endif
-  scan(sw, sh, g, out_w, out_h, edge, per_pixel(edge), threads, pool);
+  scan(sw, sh, g, out_w, out_h, edge, per_pixel(edge), threads, pool, occ);
   return out;
 }
 
@@ -280,6 +302,21 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
                          int threads, WorkerPool* pool, bool simd) {
   (void)simd;  // without SSE2, scalar only
   ImageRgba8 out(out_w, out_h);
+  // the box of the non-zero pixels, each row from both ends (only the margins are read)
+  const int sw0 = sbp.width, sh0 = sbp.height;
+  Occupied occ{sw0, -1, sh0, -1};
+  for (int v = 0; v < sh0; ++v) {
+    const uint32_t* row = &sbp.px[static_cast<size_t>(v) * sw0];
+    int b = 0, e = sw0 - 1;
+    while (b < sw0 && row[b] == 0) ++b;
+    if (b == sw0) continue;
+    while (row[e] == 0) --e;
+    occ = {std::min(occ.u0, b), std::max(occ.u1, e), std::min(occ.v0, v), v};
+  }
+  if (occ.u0 > occ.u1) {  // nothing to warp (the sizes are still checked)
+    scan_checks(sw0, sh0, g, out_w, out_h);
+    return out;
+  }
   const auto px = [&](int u, int v) {
     const uint32_t p = sbp.at(u, v);
     return glm::vec4(channel8(p, 0), channel8(p, 1), channel8(p, 2), channel8(p, 3));
@@ -322,10 +359,10 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
     out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
   };
   if (simd)
-    scan(sbp.width, sbp.height, g, out_w, out_h, sample, per_pixel(inner), threads, pool);
+    scan(sbp.width, sbp.height, g, out_w, out_h, sample, per_pixel(inner), threads, pool, occ);
   else
 #endif
-    scan(sbp.width, sbp.height, g, out_w, out_h, sample, per_pixel(sample), threads, pool);
+    scan(sbp.width, sbp.height, g, out_w, out_h, sample, per_pixel(sample), threads, pool, occ);
   return out;
 }
 
