@@ -749,6 +749,7 @@ struct BandScratch {
   // per buffer row, the voxels [b, e) along i that this sample plane shaded (b >= e: none);
   // the buffer is zero outside them
   std::vector<Interval> shaded[2];
+  std::vector<uint64_t> hidden2;  // closed_words(W): shade_rows' per-row scratch (word -1 first)
 };
 
 // words per band row of the closed-pixel bits: one before, two after the row's width
@@ -763,7 +764,8 @@ inline size_t closed_words(int W) { return static_cast<size_t>(W + 63) / 64 + 3;
 template <class Mode>
 void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
                 int dj, int v0, int v1, uint64_t* closed_rows, int W,
-                std::vector<typename Mode::Vox>& buf, Interval* shaded, uint64_t& voxels_shaded) {
+                std::vector<typename Mode::Vox>& buf, Interval* shaded, uint64_t& voxels_shaded,
+                uint64_t* hidden2) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
@@ -782,12 +784,26 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     if (nl == 1) rows_fed[1] = rows_fed[0];
     const uint64_t *c0 = rows_fed[0], *c1 = rows_fed[1];
     typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
-    // voxels [i, i + 64) that feed an open pixel: not both of pixels i - di - 1 and i - di
-    // closed in both rows
-    const auto needed = [&](int i) {
-      const int p = i - di - 1;
-      return ~(bits_at(c0, p) & bits_at(c1, p) & bits_at(c0, p + 1) & bits_at(c1, p + 1));
-    };
+    const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k;
+    const uint32_t q0 = ax.row_first_run[rowi], q1 = ax.row_first_run[rowi + 1];
+    if (q0 == q1) continue;
+    // Pixel p is "hidden" when closed in both rows fed; voxel i is needed unless pixels
+    // i - di - 1 and i - di are both hidden. hidden2 bit p: p and p + 1 hidden, made once a
+    // row over the words its runs' voxels read (bits_at(hidden2, p) reads words p >> 6 and
+    // the next, for p from the first voxel's i - di - 1 >= -1 to the last one's <= W - 1),
+    // so that a run's test is one bits_at, not four.
+    if (ert) {
+      const int rb = std::max(ax.runs[q0].begin, i_lo), re = std::min(ax.runs[q1 - 1].end, i_hi + 1);
+      if (rb < re) {
+        const int w_lo = (rb - di - 1) >> 6, w_hi = ((re - di - 2) >> 6) + 1;
+        for (int w = w_lo; w <= w_hi; ++w) {
+          const uint64_t n0 = c0[w] & c1[w], n1 = c0[w + 1] & c1[w + 1];
+          hidden2[w] = n0 & ((n0 >> 1) | (n1 << 63));
+        }
+      }
+    }
+    // voxels [i, i + 64) that feed an open pixel
+    const auto needed = [&](int i) { return ~bits_at(hidden2, i - di - 1); };
     auto fill = [&](const VoxelRun& run) {
       const ClassifiedVoxel* run_voxels = ax.packed.data() + run.offset;
       int b = std::max(run.begin, i_lo);
@@ -810,8 +826,7 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
         shaded[r].e = last;  // runs come in ascending order
       }
     };
-    const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k;
-    for (uint32_t q = ax.row_first_run[rowi]; q < ax.row_first_run[rowi + 1]; ++q) fill(ax.runs[q]);
+    for (uint32_t q = q0; q < q1; ++q) fill(ax.runs[q]);
   }
 }
 
@@ -854,6 +869,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       sc.buf[q].assign(static_cast<size_t>(band + 1) * W2, Vox(0));
   const size_t cw = closed_words(W);
   sc.closed.assign(static_cast<size_t>(band) * cw, 0);
+  sc.hidden2.resize(cw);
   for (int r = 0; r < band; ++r) sc.closed[static_cast<size_t>(r) * cw] = ~uint64_t{0};
   const auto thr = Mode::threshold(job.threshold);
   const bool iso = job.comp == Composite::Iso;
@@ -898,7 +914,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       sc.shaded[q].assign(static_cast<size_t>(rows), Interval{std::numeric_limits<int>::max(), 0});
       shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
                        sc.closed.data() + static_cast<size_t>(vA - v0) * cw, W, sc.buf[q],
-                       sc.shaded[q].data(), counts.voxels_shaded);
+                       sc.shaded[q].data(), counts.voxels_shaded, sc.hidden2.data() + 1);
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
     if (!any) continue;
