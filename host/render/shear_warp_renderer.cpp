@@ -93,9 +93,10 @@ __attribute__((target("avx2"))) void shade_table_avx2(const float* nx, const flo
 
 // correct: the opacity correction for the sample distance (Over); else the classified
 // opacity as it is (Mip, Minip: extrema of the field's values, not an integral).
-FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int supersample,
-                        bool correct) {
-  FrameTables t;
+// Into t, whose storage is reused from frame to frame (every entry is written: sizing
+// the shade table afresh zeroed 128 KB a frame, 1% of a brainsmall frame's instructions).
+void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp, int supersample,
+                 bool correct) {
   // Both tables are rebuilt every frame (VolPack's vpShadeTable does the same), so they are
   // built in float, in loops over the entries that the compiler vectorizes.
   t.alpha.resize(4096);
@@ -137,7 +138,7 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
   t.shade.resize(kNormalCodes + 1);
   if (!sp.enabled) {
     std::fill(t.shade.begin(), t.shade.end(), glm::vec2(1.0f / 255.0f, 0.0f));
-    return t;
+    return;
   }
   std::vector<ShadeLight> lights;
   const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
@@ -162,7 +163,6 @@ FrameTables make_tables(const FrameGeometry& g, const ShadingParams& sp, int sup
                       t.shade.data(), 0, kNormalCodes);
   // no normal (vanishing gradient): ambient only
   t.shade[kNormalCodes] = glm::vec2(static_cast<float>(sp.ambient / 255.0), 0.0f);
-  return t;
 }
 
 inline int shade_index(uint16_t code) { return code == kNoNormal ? kNormalCodes : code; }
@@ -1014,7 +1014,9 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
     throw std::invalid_argument("render_sbp: box outside the volume");
   if (glm::any(glm::lessThanEqual(box.hi, box.lo))) return out;
   const bool over = opt.composite == Composite::Over;
-  FrameTables tab = make_tables(g, shading, opt.supersample, over);
+  // per calling thread (renders may run concurrently), read by the band workers
+  static thread_local FrameTables tab;
+  make_tables(tab, g, shading, opt.supersample, over);
   tab.voxels_end = cv.axes[g.axis].packed.data() + cv.axes[g.axis].packed.size();
   Job job;
   job.ax = &cv.axes[g.axis];
