@@ -175,21 +175,30 @@ inline bool transparent_at(const int* lo, const int* hi, int u0, int v0) {
 
 // The float warp's inner pixels [xa, xb) of one row, two pixels a step (one per 128-bit
 // lane), the same operations in the same order as the SSE inner pixel (and edge(): the
-// bounds-free bilinear, then to_rgba8), so the same bytes. A pair whose taps are all zero
-// is left as it is (zero); a transparent pixel computed with an open neighbour gives +0,
-// which rounds to 0, the same.
+// bounds-free bilinear, then to_rgba8), so the same bytes. The transparent pixels before
+// the first and after the last with a non-zero tap are left as they are (zero); one
+// between is computed: its taps are +0, and it rounds to 0, the same.
 __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, int sw,
                                                          const int* lo, const int* hi,
                                                          uint32_t* out, int xa, int xb, int64_t fu,
                                                          int64_t fv, int64_t dfu, int64_t dfv) {
   const __m256 one = _mm256_set1_ps(1.0f), k255 = _mm256_set1_ps(255.0f),
                half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps();
+  // Only the row's transparent margins are tested, from both ends: the pixels between are
+  // all computed (a transparent one comes out 0, as it was), with no test a pair.
+  const auto transparent_px = [&](int x) {
+    const int64_t f = fu + dfu * (x - xa), h = fv + dfv * (x - xa);
+    return transparent_at(lo, hi, static_cast<int>(f >> 32) - 1, static_cast<int>(h >> 32) - 1);
+  };
   int x = xa;
+  while (x < xb && transparent_px(x)) ++x;
+  while (xb > x && transparent_px(xb - 1)) --xb;
+  fu += dfu * (x - xa);
+  fv += dfv * (x - xa);
   for (; x + 2 <= xb; x += 2, fu += 2 * dfu, fv += 2 * dfv) {
     const int64_t fu1 = fu + dfu, fv1 = fv + dfv;
     const int ua = static_cast<int>(fu >> 32) - 1, va = static_cast<int>(fv >> 32) - 1;
     const int ub = static_cast<int>(fu1 >> 32) - 1, vb = static_cast<int>(fv1 >> 32) - 1;
-    if (transparent_at(lo, hi, ua, va) && transparent_at(lo, hi, ub, vb)) continue;
     const float wua = static_cast<float>(frac(fu)) * kFrac,
                 wva = static_cast<float>(frac(fv)) * kFrac;
     const float wub = static_cast<float>(frac(fu1)) * kFrac,
@@ -220,7 +229,6 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
   }
   if (x < xb) {  // the odd last pixel, as the SSE inner pixel
     const int u0 = static_cast<int>(fu >> 32) - 1, v0 = static_cast<int>(fv >> 32) - 1;
-    if (transparent_at(lo, hi, u0, v0)) return;
     const float wu = static_cast<float>(frac(fu)) * kFrac,
                 wv = static_cast<float>(frac(fv)) * kFrac;
     out[x] = sse_bilinear_rgba8(&sbp[static_cast<size_t>(v0) * sw + u0].x,
