@@ -237,6 +237,103 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
 }
 #endif
 
+#if defined(__SSE2__)
+// whether the four 8-bit taps at p0, p0 + 1 and a row (sw pixels) below are all zero
+inline bool taps8_zero(const uint32_t* p0, int sw) {
+  uint64_t t0, t1;
+  std::memcpy(&t0, p0, 8);
+  std::memcpy(&t1, p0 + sw, 8);
+  return (t0 | t1) == 0;
+}
+
+// An inner pixel of the 8-bit SBP: as warp_to_final's sample() on it (bilinear in float,
+// the bounds-free branch of bilinear(), then rounded), four channels at a time.
+__attribute__((always_inline)) inline uint32_t sse_bilinear8(const uint32_t* p0, int sw, float wu,
+                                                             float wv) {
+  uint64_t t0, t1;
+  std::memcpy(&t0, p0, 8);
+  std::memcpy(&t1, p0 + sw, 8);
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i r0 = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(t0)), zero);
+  const __m128i r1 = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(t1)), zero);
+  const __m128 c00 = _mm_cvtepi32_ps(_mm_unpacklo_epi16(r0, zero));
+  const __m128 c10 = _mm_cvtepi32_ps(_mm_unpackhi_epi16(r0, zero));
+  const __m128 c01 = _mm_cvtepi32_ps(_mm_unpacklo_epi16(r1, zero));
+  const __m128 c11 = _mm_cvtepi32_ps(_mm_unpackhi_epi16(r1, zero));
+  const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
+  const __m128 top = _mm_add_ps(_mm_mul_ps(c00, a), _mm_mul_ps(c10, b));
+  const __m128 bot = _mm_add_ps(_mm_mul_ps(c01, a), _mm_mul_ps(c11, b));
+  __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
+  c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(255.0f));
+  __m128i q = _mm_cvttps_epi32(_mm_add_ps(c, _mm_set1_ps(0.5f)));       // r g b a
+  q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
+  q = _mm_packs_epi32(q, q);
+  q = _mm_packus_epi16(q, q);
+  return static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+}
+#endif
+
+#if defined(SEPIA_WARP_AVX2)
+// The 8-bit warp's inner pixels [xa, xb) of one row, two pixels a step (one per 128-bit
+// lane), the same operations in the same order as sse_bilinear8, so the same bytes. As in
+// warp_row_float_avx2, only the transparent margins are tested; a pixel between with all
+// taps zero comes out 0, as it was (fixed mode's warp was 20% of its frame's
+// instructions with a test a pixel, in SSE).
+__attribute__((target("avx2"))) void warp_row_8bit_avx2(const uint32_t* sbp, int sw,
+                                                        uint32_t* out, int xa, int xb, int64_t fu,
+                                                        int64_t fv, int64_t dfu, int64_t dfv) {
+  const auto at = [&](int64_t f, int64_t h) {
+    return sbp + static_cast<size_t>(static_cast<int>(h >> 32) - 1) * sw +
+           (static_cast<int>(f >> 32) - 1);
+  };
+  const auto transparent_px = [&](int x) {
+    return taps8_zero(at(fu + dfu * (x - xa), fv + dfv * (x - xa)), sw);
+  };
+  int x = xa;
+  while (x < xb && transparent_px(x)) ++x;
+  while (xb > x && transparent_px(xb - 1)) --xb;
+  fu += dfu * (x - xa);
+  fv += dfv * (x - xa);
+  const __m256 one = _mm256_set1_ps(1.0f), k255 = _mm256_set1_ps(255.0f),
+               half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps();
+  for (; x + 2 <= xb; x += 2, fu += 2 * dfu, fv += 2 * dfv) {
+    const int64_t fu1 = fu + dfu, fv1 = fv + dfv;
+    const uint32_t *pa = at(fu, fv), *pb = at(fu1, fv1);
+    // taps u0 | u0 + 1 of each pixel's two rows, 8 channels widened to 32 bits
+    const __m256i a0 = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pa)));
+    const __m256i a1 =
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pa + sw)));
+    const __m256i b0 = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pb)));
+    const __m256i b1 =
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pb + sw)));
+    const __m256 c00 = _mm256_cvtepi32_ps(_mm256_permute2x128_si256(a0, b0, 0x20)),
+                 c10 = _mm256_cvtepi32_ps(_mm256_permute2x128_si256(a0, b0, 0x31));
+    const __m256 c01 = _mm256_cvtepi32_ps(_mm256_permute2x128_si256(a1, b1, 0x20)),
+                 c11 = _mm256_cvtepi32_ps(_mm256_permute2x128_si256(a1, b1, 0x31));
+    const float wua = static_cast<float>(frac(fu)) * kFrac,
+                wva = static_cast<float>(frac(fv)) * kFrac;
+    const float wub = static_cast<float>(frac(fu1)) * kFrac,
+                wvb = static_cast<float>(frac(fv1)) * kFrac;
+    const __m256 wu = _mm256_setr_m128(_mm_set1_ps(wua), _mm_set1_ps(wub));
+    const __m256 wv = _mm256_setr_m128(_mm_set1_ps(wva), _mm_set1_ps(wvb));
+    const __m256 a = _mm256_sub_ps(one, wu), cv = _mm256_sub_ps(one, wv);
+    const __m256 top = _mm256_add_ps(_mm256_mul_ps(c00, a), _mm256_mul_ps(c10, wu));
+    const __m256 bot = _mm256_add_ps(_mm256_mul_ps(c01, a), _mm256_mul_ps(c11, wu));
+    __m256 c = _mm256_add_ps(_mm256_mul_ps(top, cv), _mm256_mul_ps(bot, wv));
+    c = _mm256_min_ps(_mm256_max_ps(c, zero), k255);
+    __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(c, half));
+    q = _mm256_min_epi16(q, _mm256_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
+    q = _mm256_packs_epi32(q, q);
+    q = _mm256_packus_epi16(q, q);
+    out[x] = static_cast<uint32_t>(_mm256_extract_epi32(q, 0));
+    out[x + 1] = static_cast<uint32_t>(_mm256_extract_epi32(q, 4));
+  }
+  if (x < xb)  // the odd last pixel
+    out[x] = sse_bilinear8(at(fu, fv), sw, static_cast<float>(frac(fu)) * kFrac,
+                           static_cast<float>(frac(fv)) * kFrac);
+}
+#endif
+
 }  // namespace
 
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
@@ -343,29 +440,20 @@ ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_
   const int sw = sbp.width;
   const auto inner = [&](int x, int y, int u0, int v0, float wu, float wv) {
     const uint32_t* p0 = &sbp.px[static_cast<size_t>(v0) * sw + u0];
-    const uint32_t* p1 = p0 + sw;
-    uint64_t t0, t1;
-    std::memcpy(&t0, p0, 8);
-    std::memcpy(&t1, p1, 8);
-    if ((t0 | t1) == 0) return;
-    const __m128i zero = _mm_setzero_si128();
-    const __m128i r0 = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(t0)), zero);
-    const __m128i r1 = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(t1)), zero);
-    const __m128 c00 = _mm_cvtepi32_ps(_mm_unpacklo_epi16(r0, zero));
-    const __m128 c10 = _mm_cvtepi32_ps(_mm_unpackhi_epi16(r0, zero));
-    const __m128 c01 = _mm_cvtepi32_ps(_mm_unpacklo_epi16(r1, zero));
-    const __m128 c11 = _mm_cvtepi32_ps(_mm_unpackhi_epi16(r1, zero));
-    const __m128 a = _mm_set1_ps(1 - wu), b = _mm_set1_ps(wu);
-    const __m128 top = _mm_add_ps(_mm_mul_ps(c00, a), _mm_mul_ps(c10, b));
-    const __m128 bot = _mm_add_ps(_mm_mul_ps(c01, a), _mm_mul_ps(c11, b));
-    __m128 c = _mm_add_ps(_mm_mul_ps(top, _mm_set1_ps(1 - wv)), _mm_mul_ps(bot, _mm_set1_ps(wv)));
-    c = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(255.0f));
-    __m128i q = _mm_cvttps_epi32(_mm_add_ps(c, _mm_set1_ps(0.5f)));       // r g b a
-    q = _mm_min_epi16(q, _mm_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
-    q = _mm_packs_epi32(q, q);
-    q = _mm_packus_epi16(q, q);
-    out.at(x, y) = static_cast<uint32_t>(_mm_cvtsi128_si32(q));
+    if (taps8_zero(p0, sw)) return;
+    out.at(x, y) = sse_bilinear8(p0, sw, wu, wv);
   };
+#if defined(SEPIA_WARP_AVX2)
+  if (simd && cpu_has_avx2()) {
+    scan(
+        sbp.width, sbp.height, g, out_w, out_h, sample,
+        [&](int y, int xa, int xb, int64_t fu, int64_t fv, int64_t dfu, int64_t dfv) {
+          warp_row_8bit_avx2(sbp.px.data(), sw, &out.at(0, y), xa, xb, fu, fv, dfu, dfv);
+        },
+        threads, pool, occ);
+    return out;
+  }
+#endif
   if (simd)
     scan(sbp.width, sbp.height, g, out_w, out_h, sample, per_pixel(inner), threads, pool, occ);
   else
