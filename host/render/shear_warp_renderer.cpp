@@ -746,9 +746,16 @@ template <class Mode>
 struct BandScratch {
   std::vector<typename Mode::Vox> buf[2];
   std::vector<uint64_t> closed;  // per band row: closed_words(W) words (Span::closed)
-  // per buffer row, the voxels [b, e) along i that this sample plane shaded (b >= e: none);
-  // the buffer is zero outside them
+  // per buffer row, the voxels [b, e) along i that this sample plane shaded (b >= e: none)
   std::vector<Interval> shaded[2];
+  // Per buffer row (all rows of buf[q]), the voxels [b, e) that may be non-zero: the
+  // buffer is zero outside them, and inside them but for the stretches shaded last. A row
+  // is cleaned when it is next shaded (shade_rows zeroes only what the new stretches do
+  // not overwrite), not after every sample plane: on a volume with nothing to skip the
+  // clearing after each plane was a memset of every shaded voxel (16 bytes each, 270 MB
+  // a 256^3 frame).
+  std::vector<Interval> dirty[2];
+  int stride = 0;  // the row stride (W2) the buffers and dirty[] are laid out in
   std::vector<uint64_t> hidden2;  // closed_words(W): shade_rows' per-row scratch (word -1 first)
 };
 
@@ -765,14 +772,16 @@ template <class Mode>
 void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
                 int dj, int v0, int v1, uint64_t* closed_rows, int W,
                 std::vector<typename Mode::Vox>& buf, Interval* shaded, uint64_t& voxels_shaded,
-                uint64_t* hidden2) {
+                uint64_t* hidden2, Interval* dirty) {
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
   const ShadeFn<Mode> shade = shade_function<Mode>(job.simd);
-  for (int r = 0; r < rows; ++r) {
+  // Shades row r's stretches into dst, each after zero_to(from, to), which cleans the row's
+  // dirty voxels before it.
+  const auto shade_row = [&](int r, typename Mode::Vox* dst, const auto& zero_to) {
     const int j = j_first + r;
-    if (j < 0 || j >= ax.n.y) continue;
+    if (j < 0 || j >= ax.n.y) return;
     // the (up to) two pixel rows this voxel row feeds, as closed-pixel bits (one row twice
     // if it feeds only one)
     const uint64_t* rows_fed[2] = {nullptr, nullptr};
@@ -780,13 +789,12 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     for (int v = j - dj - 1; v <= j - dj; ++v)
       if (v >= v0 && v < v1)
         rows_fed[nl++] = closed_rows + static_cast<size_t>(v - v0) * closed_words(W) + 1;
-    if (nl == 0) continue;
+    if (nl == 0) return;
     if (nl == 1) rows_fed[1] = rows_fed[0];
     const uint64_t *c0 = rows_fed[0], *c1 = rows_fed[1];
-    typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
     const size_t rowi = static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k;
     const uint32_t q0 = ax.row_first_run[rowi], q1 = ax.row_first_run[rowi + 1];
-    if (q0 == q1) continue;
+    if (q0 == q1) return;
     // Pixel p is "hidden" when closed in both rows fed; voxel i is needed unless pixels
     // i - di - 1 and i - di are both hidden. hidden2 bit p: p and p + 1 hidden, made once a
     // row over the words its runs' voxels read (bits_at(hidden2, p) reads words p >> 6 and
@@ -812,6 +820,7 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
       if (b >= e) return;
       int first = e, last = b;
       auto shade_span = [&](int from, int to) {  // voxels [from, to) of this run
+        zero_to(from, to);
         shade(run_voxels + (from - run.begin), to - from, dst + from, t);
         first = std::min(first, from);
         last = to;
@@ -827,6 +836,19 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
       }
     };
     for (uint32_t q = q0; q < q1; ++q) fill(ax.runs[q]);
+  };
+  for (int r = 0; r < rows; ++r) {
+    typename Mode::Vox* dst = buf.data() + static_cast<size_t>(r) * W2 + 1;
+    Interval& d = dirty[r];
+    int z = d.b;  // zeroes the dirty voxels [z, to), and moves z past `next`
+    const auto zero_to = [&](int to, int next) {
+      to = std::min(to, d.e);
+      if (z < to) std::memset(static_cast<void*>(dst + z), 0, sizeof(typename Mode::Vox) * (to - z));
+      z = std::max(z, next);
+    };
+    shade_row(r, dst, zero_to);
+    zero_to(d.e, d.e);  // the dirty voxels after the row's last stretch
+    d = shaded[r].b < shaded[r].e ? shaded[r] : Interval{0, 0};
   }
 }
 
@@ -862,11 +884,22 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   const int ni = ax.n.x, nk = ax.n.z;
   const int W2 = ni + 2;
   const int band = v1 - v0;
-  // The slice buffers are all zero between sample planes (each plane clears what it
-  // shaded), so they are zeroed only when first made; the second only for supersampling.
+  // The slice buffers are zero outside their rows' dirty voxels (BandScratch::dirty), so
+  // they are zeroed only when made or laid out anew (another row stride: another principal
+  // axis); the second only for supersampling.
+  const size_t buf_rows = static_cast<size_t>(band + 1);
+  if (sc.stride != W2) {
+    for (int q = 0; q < 2; ++q) {
+      std::fill(sc.buf[q].begin(), sc.buf[q].end(), Vox(0));
+      sc.dirty[q].assign(sc.dirty[q].size(), Interval{0, 0});
+    }
+    sc.stride = W2;
+  }
   for (int q = 0; q < (job.s > 1 ? 2 : 1); ++q)
-    if (sc.buf[q].size() < static_cast<size_t>(band + 1) * W2)
-      sc.buf[q].assign(static_cast<size_t>(band + 1) * W2, Vox(0));
+    if (sc.buf[q].size() < buf_rows * W2 || sc.dirty[q].size() < buf_rows) {
+      sc.buf[q].assign(buf_rows * W2, Vox(0));
+      sc.dirty[q].assign(buf_rows, Interval{0, 0});
+    }
   const size_t cw = closed_words(W);
   sc.closed.assign(static_cast<size_t>(band) * cw, 0);
   sc.hidden2.resize(cw);
@@ -910,11 +943,23 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     int slices[2] = {have0 ? k0 : -1, two ? k0 + 1 : -1};
     bool any = false;
     for (int q = 0; q < 2; ++q) {
-      if (slices[q] < 0) continue;
+      if (slices[q] < 0) {
+        // a slice outside the volume (the zero border) reads buffer 0 as it is: cleaned
+        if (q == 0)
+          for (int r = 0; r < rows; ++r) {
+            Interval& d = sc.dirty[0][static_cast<size_t>(r)];
+            if (d.b < d.e)
+              std::memset(static_cast<void*>(sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + d.b),
+                          0, sizeof(Vox) * static_cast<size_t>(d.e - d.b));
+            d = Interval{0, 0};
+          }
+        continue;
+      }
       sc.shaded[q].assign(static_cast<size_t>(rows), Interval{std::numeric_limits<int>::max(), 0});
       shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
                        sc.closed.data() + static_cast<size_t>(vA - v0) * cw, W, sc.buf[q],
-                       sc.shaded[q].data(), counts.voxels_shaded, sc.hidden2.data() + 1);
+                       sc.shaded[q].data(), counts.voxels_shaded, sc.hidden2.data() + 1,
+                       sc.dirty[q].data());
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
     if (!any) continue;
@@ -972,15 +1017,6 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
             composite(sp, from, to);
             samples += static_cast<uint64_t>(to - from);
           });
-    }
-    for (int q = 0; q < 2; ++q) {
-      if (slices[q] < 0) continue;
-      for (int r = 0; r < rows; ++r) {
-        const Interval& x = sc.shaded[q][static_cast<size_t>(r)];
-        if (x.b < x.e)  // Vox(0) is all zero bytes in both modes
-          std::memset(static_cast<void*>(sc.buf[q].data() + static_cast<size_t>(r) * W2 + 1 + x.b),
-                      0, sizeof(Vox) * static_cast<size_t>(x.e - x.b));
-      }
     }
   }
   counts.samples += samples;
