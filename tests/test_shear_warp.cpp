@@ -414,3 +414,55 @@ TEST_CASE("vector warp gives the scalar warp's images bit for bit", "[shear_warp
   }
   CHECK(images == 16);
 }
+
+// The warp visits only the output pixels with a tap in the SBP's box of non-zero pixels;
+// the rest are left transparent. Two pixels set at opposite corners of the SBP make its box
+// the whole SBP: where those two alone warp to nothing, the image must be the SBP's own,
+// in both warps (float and 8-bit SBP), vector and scalar code.
+TEST_CASE("warp: the SBP's box of non-zero pixels bounds the pixels warped and nothing else",
+          "[shear_warp][warp]") {
+  RenderSettings rs;
+  const PreparedScene& s = scene("phantom");
+  int compared = 0;
+  for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{100, 40}, ViewParams{0, 45.5},
+                                 ViewParams{200, -60}}) {
+    const FrameGeometry g = factorize(s, view, rs);
+    ShearWarpOptions o;
+    o.threads = 1;
+    const ImageRgbaF f = render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, o);
+    const ImageRgba8 x = to_rgba8(f);
+    ImageRgbaF fc = f, fb = f;  // fc: only the corners; fb: the SBP and the corners
+    std::fill(fc.px.begin(), fc.px.end(), glm::vec4(0.0f));
+    ImageRgba8 xc(x.width, x.height), xb = x;
+    for (size_t i : {size_t{0}, f.px.size() - 1}) {
+      REQUIRE(f.px[i] == glm::vec4(0.0f));  // the corners are empty in the SBP itself
+      fc.px[i] = fb.px[i] = glm::vec4(0.5f);
+      xc.px[i] = xb.px[i] = pack_rgba8(128, 128, 128, 128);
+    }
+    for (bool simd : {true, false}) {
+      INFO("view " << view.yaw_deg << "," << view.pitch_deg << " simd " << simd);
+      const int w = 256, h = 256;
+      const ImageRgba8 a = warp_to_final_rgba8(f, g, w, h, 1, nullptr, simd);
+      const ImageRgba8 b = warp_to_final_rgba8(fb, g, w, h, 1, nullptr, simd);
+      const ImageRgba8 c = warp_to_final_rgba8(fc, g, w, h, 1, nullptr, simd);
+      const ImageRgba8 a8 = warp_to_final(x, g, w, h, 1, nullptr, simd);
+      const ImageRgba8 b8 = warp_to_final(xb, g, w, h, 1, nullptr, simd);
+      const ImageRgba8 c8 = warp_to_final(xc, g, w, h, 1, nullptr, simd);
+      size_t same = 0, lit = 0, corner = 0, bad = 0;
+      for (size_t i = 0; i < a.px.size(); ++i) {
+        corner += c.px[i] != 0;
+        if (c.px[i] != 0 || c8.px[i] != 0) continue;
+        bad += a.px[i] != b.px[i];
+        bad += a8.px[i] != b8.px[i];
+        lit += a.px[i] != 0;
+        ++same;
+      }
+      CHECK(bad == 0);
+      CHECK(corner > 0);  // the corners reach the image: the box was the whole SBP
+      CHECK(lit > 1000);
+      CHECK(same > a.px.size() / 2);
+      ++compared;
+    }
+  }
+  CHECK(compared == 8);
+}
