@@ -146,7 +146,8 @@ void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp
     const double ll = glm::length(l.direction_eye);
     if (!(ll > 0.0)) continue;
     const glm::dvec3 ld = l.direction_eye / ll;
-    lights.push_back(ShadeLight{glm::vec3(eye_to_world * ld), glm::vec3(eye_to_world * half_vector(ld)),
+    lights.push_back(ShadeLight{glm::vec3(eye_to_world * ld),
+                                glm::vec3(eye_to_world * half_vector(ld)),
                                 static_cast<float>(l.intensity)});
   }
   const ShadeConstants k{static_cast<float>(sp.ambient), static_cast<float>(sp.diffuse),
@@ -801,7 +802,8 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     // the next, for p from the first voxel's i - di - 1 >= -1 to the last one's <= W - 1),
     // so that a run's test is one bits_at, not four.
     if (ert) {
-      const int rb = std::max(ax.runs[q0].begin, i_lo), re = std::min(ax.runs[q1 - 1].end, i_hi + 1);
+      const int rb = std::max(ax.runs[q0].begin, i_lo);
+      const int re = std::min(ax.runs[q1 - 1].end, i_hi + 1);
       if (rb < re) {
         const int w_lo = (rb - di - 1) >> 6, w_hi = ((re - di - 2) >> 6) + 1;
         for (int w = w_lo; w <= w_hi; ++w) {
@@ -843,7 +845,8 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     int z = d.b;  // zeroes the dirty voxels [z, to), and moves z past `next`
     const auto zero_to = [&](int to, int next) {
       to = std::min(to, d.e);
-      if (z < to) std::memset(static_cast<void*>(dst + z), 0, sizeof(typename Mode::Vox) * (to - z));
+      if (z < to)
+        std::memset(static_cast<void*>(dst + z), 0, sizeof(typename Mode::Vox) * (to - z));
       z = std::max(z, next);
     };
     shade_row(r, dst, zero_to);
@@ -949,8 +952,9 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
           for (int r = 0; r < rows; ++r) {
             Interval& d = sc.dirty[0][static_cast<size_t>(r)];
             if (d.b < d.e)
-              std::memset(static_cast<void*>(sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + d.b),
-                          0, sizeof(Vox) * static_cast<size_t>(d.e - d.b));
+              std::memset(
+                  static_cast<void*>(sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + d.b), 0,
+                  sizeof(Vox) * static_cast<size_t>(d.e - d.b));
             d = Interval{0, 0};
           }
         continue;

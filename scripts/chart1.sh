@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Chart 1 alone (the renderer's speed against accuracy, docs/renderer_pareto.png in the
+# README) without the rest of scripts/sweep.sh: RUNS runs of build/bench/sweep_renderer,
+# each mode's median time over the runs (one run's times vary by a factor 2 on a shared
+# machine; its PSNR figures do not vary), then chart 1's part of scripts/sweep_charts.gp
+# (everything before chart 2). Output: OUT/renderer.csv (the medians), OUT/runs/*.csv,
+# OUT/renderer_pareto.png.
+#
+#   scripts/chart1.sh [BUILD_DIR] [OUT] [RUNS]      (defaults: build, build/chart1, 3)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${1:-build}
+OUT=${2:-$BUILD/chart1}
+RUNS=${3:-3}
+. scripts/report_json.sh
+need_built chart1.sh "$BUILD/bench/sweep_renderer"
+command -v gnuplot > /dev/null || { echo "chart1.sh: gnuplot not found: run scripts/setup.sh" >&2; exit 1; }
+[[ "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "chart1.sh: RUNS must be a positive whole number, not '$RUNS'" >&2; exit 2; }
+mkdir -p "$OUT/runs"
+for r in $(seq 1 "$RUNS"); do
+  echo "chart1: run $r of $RUNS ($(uptime | sed 's/.*load/load/'))" >&2
+  "$BUILD/bench/sweep_renderer" > "$OUT/runs/renderer_$r.csv"
+done
+# per (scene, mode): the median time over the runs, the PSNR of the first (all equal)
+python3 - "$OUT" "$RUNS" <<'PY'
+import csv, statistics, sys
+out, runs = sys.argv[1], int(sys.argv[2])
+tables = [list(csv.reader(open(f"{out}/runs/renderer_{r}.csv"))) for r in range(1, runs + 1)]
+head, rows = tables[0][0], tables[0][1:]
+with open(f"{out}/renderer.csv", "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(head)
+    for i, row in enumerate(rows):
+        times = [float(t[i + 1][2]) for t in tables]
+        assert all(t[i + 1][:2] == row[:2] for t in tables), "runs list different modes"
+        w.writerow([row[0], row[1], f"{statistics.median(times):.4g}", row[3]])
+PY
+MACHINE="$(date -u +%Y-%m-%d), $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
+sed -n '1,/^# 2\. /p' scripts/sweep_charts.gp | gnuplot -e "out='$OUT'; machine='$MACHINE'" -
+echo "chart1: $OUT/renderer_pareto.png from $RUNS runs" >&2
