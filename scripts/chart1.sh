@@ -17,10 +17,13 @@ need_built chart1.sh "$BUILD/bench/sweep_renderer"
 command -v gnuplot > /dev/null || { echo "chart1.sh: gnuplot not found: run scripts/setup.sh" >&2; exit 1; }
 [[ "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "chart1.sh: RUNS must be a positive whole number, not '$RUNS'" >&2; exit 2; }
 mkdir -p "$OUT/runs"
+loads=()  # the 1-minute load average before each run, for the chart's title
 for r in $(seq 1 "$RUNS"); do
-  echo "chart1: run $r of $RUNS ($(uptime | sed 's/.*load/load/'))" >&2
+  loads+=("$(cut -d' ' -f1 /proc/loadavg)")
+  echo "chart1: run $r of $RUNS (load ${loads[-1]})" >&2
   "$BUILD/bench/sweep_renderer" > "$OUT/runs/renderer_$r.csv"
 done
+load_range="$(printf '%s\n' "${loads[@]}" | sort -g | sed -n '1p;$p' | paste -sd- -)"
 # per (scene, mode): the median time over the runs, the PSNR of the first (all equal)
 python3 - "$OUT" "$RUNS" <<'PY'
 import csv, statistics, sys
@@ -35,6 +38,8 @@ with open(f"{out}/renderer.csv", "w", newline="") as f:
         assert all(t[i + 1][:2] == row[:2] for t in tables), "runs list different modes"
         w.writerow([row[0], row[1], f"{statistics.median(times):.4g}", row[3]])
 PY
-MACHINE="$(date -u +%Y-%m-%d), $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
-sed -n '1,/^# 2\. /p' scripts/sweep_charts.gp | gnuplot -e "out='$OUT'; machine='$MACHINE'" -
+MACHINE="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1), $(nproc) cores, $(date -u '+%Y-%m-%d %H:%M UTC'), median of $RUNS runs, load $load_range"
+# (a file: gnuplot reads a do { } block from a pipe line by line, and stops at its first line)
+sed -n '1,/^# 2\. /p' scripts/sweep_charts.gp > "$OUT/chart1.gp"
+gnuplot -e "out='$OUT'; machine='$MACHINE'" "$OUT/chart1.gp"
 echo "chart1: $OUT/renderer_pareto.png from $RUNS runs" >&2

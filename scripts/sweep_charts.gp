@@ -11,10 +11,13 @@ set grid
 # time, each of higher PSNR than every faster one).
 set output out."/renderer_pareto.png"
 set terminal pngcairo size 1100,560 font "sans,11" noenhanced
-# the scene's rows with two more columns: a short label, and the height to print it at: the
-# point's own, lowered by 4.5% of the scene's PSNR span for each earlier point that lies
-# within a factor 2 in time and 5% of the span in PSNR (coinciding modes stack their labels)
-labelled(scene) = '< awk -F, -v OFS=, -v s='.scene.' ''NR == FNR { if ($1 == s) { if (lo == "" || $4 < lo) lo = $4; if (hi == "" || $4 > hi) hi = $4 } next } $1 == s { m = $2; sub(/float ert=/, "", m); sub(/fixed ert=/, "fixed ", m); sub(/trilinear /, "", m); d = (hi - lo) + 1e-9; c = 0; for (i = 1; i <= n; i++) if (t[i] / $3 < 2 && $3 / t[i] < 2 && (p[i] - $4) ^ 2 < (0.05 * d) ^ 2) c++; n++; t[n] = $3; p[n] = $4; print $0, m, $4 - c * 0.045 * d }'' '.out.'/renderer.csv '.out.'/renderer.csv'
+# the scene's rows with three more columns: a short label, the height to print it at and
+# its side (1: right of the point, 0: left). Each label takes the first free place of: right
+# of its point at its height, left of it, then the same 4.5% of the scene's PSNR span lower,
+# higher, two steps lower...; a place is taken where it would overlap a label already
+# placed (a label is about a factor 2.5 wide on the log time axis and 4.5% of the span
+# high) or cover another point, so that crowded modes keep their labels beside them
+labelled(scene) = '< awk -F, -v OFS=, -v s='.scene.' ''NR == FNR { if ($1 == s) { if (lo == "" || $4 < lo) lo = $4; if (hi == "" || $4 > hi) hi = $4; np++; pt[np] = $3; pp[np] = $4 } next } $1 == s { m = $2; sub(/float ert=/, "", m); sub(/fixed ert=/, "fixed ", m); sub(/trilinear /, "", m); d = (hi - lo) + 1e-9; me++; for (k = 0; k < 40; k++) { L = int(k / 2); off = L % 2 ? -(L + 1) / 2 : L / 2; side = 1 - k % 2; y = $4 + off * 0.045 * d; a = side ? $3 : $3 / 2.5; b = side ? $3 * 2.5 : $3; c = 0; for (i = 1; i <= n; i++) if (a < B[i] && A[i] < b && (ly[i] - y) ^ 2 < (0.045 * d) ^ 2) c = 1; for (j = 1; j <= np; j++) if (j != me && a < pt[j] && pt[j] < b && (pp[j] - y) ^ 2 < (0.03 * d) ^ 2) c = 1; if (!c) break } n++; A[n] = a; B[n] = b; ly[n] = y; print $0, m, y, side }'' '.out.'/renderer.csv '.out.'/renderer.csv'
 pareto(scene) = sprintf("< awk -F, '$1 == \"%s\"' %s/renderer.csv | sort -t, -k3,3g | awk -F, 'BEGIN {b = -1e9} $4 > b {b = $4; print}'", scene, out)
 set multiplot layout 1,2 title "Software VolumePro: speed against accuracy, 256x256 (".machine.")"
 set key inside bottom right
@@ -24,9 +27,10 @@ set xlabel "time per frame (ms, median of 5 views x 3)"
 set ylabel "PSNR vs float64 reference (dB)"
 do for [sc in "phantom brainsmall"] {
   set title (sc eq "phantom" ? "phantom 128^3" : "brainsmall.den")
-  plot pareto(sc) using 3:4 with lines lw 2 lc rgb "#888888" title "Pareto front", \
+  plot pareto(sc) using 3:4 with linespoints lw 2 pt 6 ps 2.2 lc rgb "#888888" title "Pareto front (ringed)", \
        labelled(sc) using 3:4 with points pt 7 ps 1.2 lc rgb "#1f77b4" title "modes (label: termination threshold)", \
-       '' using 3:6:5 with labels left offset 0.8,0 font ",9" notitle
+       '' using 3:($7 > 0 ? $6 : NaN):5 with labels left offset 0.8,0 font ",9" notitle, \
+       '' using 3:($7 > 0 ? NaN : $6):5 with labels right offset -0.8,0 font ",9" notitle
 }
 unset multiplot
 unset logscale x
