@@ -173,6 +173,35 @@ inline bool transparent_at(const int* lo, const int* hi, int u0, int v0) {
   return (u0 + 1 < lo[v0 + 1] || u0 > hi[v0 + 1]) && (u0 + 1 < lo[v0 + 2] || u0 > hi[v0 + 2]);
 }
 
+// Two pixels' bilinear (one pixel per 128-bit lane, taps c00 c10 above c01 c11) at the
+// fractions of their 32.32 positions (fu, fv) and (fu1, fv1): the same operations in the
+// same order as the one-pixel SSE code of both warps.
+__attribute__((target("avx2"), always_inline)) inline __m256 bilinear2(
+    __m256 c00, __m256 c10, __m256 c01, __m256 c11, int64_t fu, int64_t fv, int64_t fu1,
+    int64_t fv1) {
+  const float wua = static_cast<float>(frac(fu)) * kFrac,
+              wva = static_cast<float>(frac(fv)) * kFrac;
+  const float wub = static_cast<float>(frac(fu1)) * kFrac,
+              wvb = static_cast<float>(frac(fv1)) * kFrac;
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256 wu = _mm256_setr_m128(_mm_set1_ps(wua), _mm_set1_ps(wub));
+  const __m256 wv = _mm256_setr_m128(_mm_set1_ps(wva), _mm_set1_ps(wvb));
+  const __m256 a = _mm256_sub_ps(one, wu), cv = _mm256_sub_ps(one, wv);
+  const __m256 top = _mm256_add_ps(_mm256_mul_ps(c00, a), _mm256_mul_ps(c10, wu));
+  const __m256 bot = _mm256_add_ps(_mm256_mul_ps(c01, a), _mm256_mul_ps(c11, wu));
+  return _mm256_add_ps(_mm256_mul_ps(top, cv), _mm256_mul_ps(bot, wv));
+}
+
+// Two pixels' rounded channels (32-bit r g b a per lane) to out[0] and out[1], colour
+// capped at alpha (premultiplied)
+__attribute__((target("avx2"), always_inline)) inline void store2_rgba8(__m256i q, uint32_t* out) {
+  q = _mm256_min_epi16(q, _mm256_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));
+  q = _mm256_packs_epi32(q, q);
+  q = _mm256_packus_epi16(q, q);
+  out[0] = static_cast<uint32_t>(_mm256_extract_epi32(q, 0));
+  out[1] = static_cast<uint32_t>(_mm256_extract_epi32(q, 4));
+}
+
 // The float warp's inner pixels [xa, xb) of one row, two pixels a step (one per 128-bit
 // lane), the same operations in the same order as the SSE inner pixel (and edge(): the
 // bounds-free bilinear, then to_rgba8), so the same bytes. The transparent pixels before
@@ -199,10 +228,6 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
     const int64_t fu1 = fu + dfu, fv1 = fv + dfv;
     const int ua = static_cast<int>(fu >> 32) - 1, va = static_cast<int>(fv >> 32) - 1;
     const int ub = static_cast<int>(fu1 >> 32) - 1, vb = static_cast<int>(fv1 >> 32) - 1;
-    const float wua = static_cast<float>(frac(fu)) * kFrac,
-                wva = static_cast<float>(frac(fv)) * kFrac;
-    const float wub = static_cast<float>(frac(fu1)) * kFrac,
-                wvb = static_cast<float>(frac(fv1)) * kFrac;
     const float* pa = &sbp[static_cast<size_t>(va) * sw + ua].x;
     const float* pb = &sbp[static_cast<size_t>(vb) * sw + ub].x;
     const size_t row = 4 * static_cast<size_t>(sw);
@@ -212,20 +237,10 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
                  c10 = _mm256_permute2f128_ps(a0, b0, 0x31);
     const __m256 c01 = _mm256_permute2f128_ps(a1, b1, 0x20),
                  c11 = _mm256_permute2f128_ps(a1, b1, 0x31);
-    const __m256 wu = _mm256_setr_m128(_mm_set1_ps(wua), _mm_set1_ps(wub));
-    const __m256 wv = _mm256_setr_m128(_mm_set1_ps(wva), _mm_set1_ps(wvb));
-    const __m256 a = _mm256_sub_ps(one, wu), cv = _mm256_sub_ps(one, wv);
-    const __m256 top = _mm256_add_ps(_mm256_mul_ps(c00, a), _mm256_mul_ps(c10, wu));
-    const __m256 bot = _mm256_add_ps(_mm256_mul_ps(c01, a), _mm256_mul_ps(c11, wu));
-    __m256 c = _mm256_add_ps(_mm256_mul_ps(top, cv), _mm256_mul_ps(bot, wv));
+    __m256 c = bilinear2(c00, c10, c01, c11, fu, fv, fu1, fv1);
     c = _mm256_min_ps(_mm256_max_ps(c, zero), one);
     c = _mm256_add_ps(_mm256_mul_ps(c, k255), half);
-    __m256i q = _mm256_cvttps_epi32(c);
-    q = _mm256_min_epi16(q, _mm256_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
-    q = _mm256_packs_epi32(q, q);
-    q = _mm256_packus_epi16(q, q);
-    out[x] = static_cast<uint32_t>(_mm256_extract_epi32(q, 0));
-    out[x + 1] = static_cast<uint32_t>(_mm256_extract_epi32(q, 4));
+    store2_rgba8(_mm256_cvttps_epi32(c), out + x);
   }
   if (x < xb) {  // the odd last pixel, as the SSE inner pixel
     const int u0 = static_cast<int>(fu >> 32) - 1, v0 = static_cast<int>(fv >> 32) - 1;
@@ -294,8 +309,8 @@ __attribute__((target("avx2"))) void warp_row_8bit_avx2(const uint32_t* sbp, int
   while (xb > x && transparent_px(xb - 1)) --xb;
   fu += dfu * (x - xa);
   fv += dfv * (x - xa);
-  const __m256 one = _mm256_set1_ps(1.0f), k255 = _mm256_set1_ps(255.0f),
-               half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps();
+  const __m256 k255 = _mm256_set1_ps(255.0f), half = _mm256_set1_ps(0.5f),
+               zero = _mm256_setzero_ps();
   for (; x + 2 <= xb; x += 2, fu += 2 * dfu, fv += 2 * dfv) {
     const int64_t fu1 = fu + dfu, fv1 = fv + dfv;
     const uint32_t *pa = at(fu, fv), *pb = at(fu1, fv1);
@@ -310,23 +325,9 @@ __attribute__((target("avx2"))) void warp_row_8bit_avx2(const uint32_t* sbp, int
                  c10 = _mm256_cvtepi32_ps(_mm256_permute2x128_si256(a0, b0, 0x31));
     const __m256 c01 = _mm256_cvtepi32_ps(_mm256_permute2x128_si256(a1, b1, 0x20)),
                  c11 = _mm256_cvtepi32_ps(_mm256_permute2x128_si256(a1, b1, 0x31));
-    const float wua = static_cast<float>(frac(fu)) * kFrac,
-                wva = static_cast<float>(frac(fv)) * kFrac;
-    const float wub = static_cast<float>(frac(fu1)) * kFrac,
-                wvb = static_cast<float>(frac(fv1)) * kFrac;
-    const __m256 wu = _mm256_setr_m128(_mm_set1_ps(wua), _mm_set1_ps(wub));
-    const __m256 wv = _mm256_setr_m128(_mm_set1_ps(wva), _mm_set1_ps(wvb));
-    const __m256 a = _mm256_sub_ps(one, wu), cv = _mm256_sub_ps(one, wv);
-    const __m256 top = _mm256_add_ps(_mm256_mul_ps(c00, a), _mm256_mul_ps(c10, wu));
-    const __m256 bot = _mm256_add_ps(_mm256_mul_ps(c01, a), _mm256_mul_ps(c11, wu));
-    __m256 c = _mm256_add_ps(_mm256_mul_ps(top, cv), _mm256_mul_ps(bot, wv));
+    __m256 c = bilinear2(c00, c10, c01, c11, fu, fv, fu1, fv1);
     c = _mm256_min_ps(_mm256_max_ps(c, zero), k255);
-    __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(c, half));
-    q = _mm256_min_epi16(q, _mm256_shuffle_epi32(q, _MM_SHUFFLE(3, 3, 3, 3)));  // colour <= alpha
-    q = _mm256_packs_epi32(q, q);
-    q = _mm256_packus_epi16(q, q);
-    out[x] = static_cast<uint32_t>(_mm256_extract_epi32(q, 0));
-    out[x + 1] = static_cast<uint32_t>(_mm256_extract_epi32(q, 4));
+    store2_rgba8(_mm256_cvttps_epi32(_mm256_add_ps(c, half)), out + x);
   }
   if (x < xb)  // the odd last pixel
     out[x] = sse_bilinear8(at(fu, fv), sw, static_cast<float>(frac(fu)) * kFrac,
