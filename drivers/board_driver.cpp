@@ -261,6 +261,7 @@ void BoardDriver::reset() {
   loc_q_.clear();
   tx_done_.clear();
   answers_.clear();
+  rx_starts_.clear();
   tx_cur_.clear();
   rx_pos_ = loc_pos_ = 0;
   rx_credits_ = kSlots;
@@ -419,6 +420,7 @@ void BoardDriver::cycle() {
     rx_in_packet_ = true;
     rx_uncredited_ = rx_credits_ == 0;
     if (rx_credits_ > 0) --rx_credits_;
+    rx_starts_.push_back(cycles_);
   }
   const bool rx_offer = rx_src_.drive(!rx_q_.empty() && *m.rst_ni && rx_in_packet_);
   *m.rx_tvalid = rx_offer;

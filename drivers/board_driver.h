@@ -48,6 +48,7 @@
 //   size_t   tx_packets() const        packets waiting to be popped
 //   size_t   rx_pending() const        packets (or the rest of one) not yet sent to the
 //                                      board; local_pending(): DMA tiles not yet taken
+//   bool     pop_rx_start(uint64_t* cycle)   the cycle each rx packet began, oldest first
 //   -- clocking --
 //   void     set_stalls(const BoardStalls&)   random idle on rx and DMA sources, random
 //                                      backpressure (tready low) on tx; 0/0/0 stall-free
@@ -229,6 +230,15 @@ class BoardDriver {
     return true;
   }
   size_t rx_pending() const { return rx_q_.size(); }
+  // The cycle each rx packet began (its first word offered, a credit in hand), oldest first
+  // (removed): how long a packet waited in this queue for a receive slot, the link's flow
+  // control holding it at its sender (network.h: the sender's timer does not run meanwhile).
+  bool pop_rx_start(uint64_t* cycle) {
+    if (rx_starts_.empty()) return false;
+    *cycle = rx_starts_.front();
+    rx_starts_.pop_front();
+    return true;
+  }
   size_t local_pending() const { return loc_q_.size(); }
   void set_ignore_rx_credits(bool ignore) { ignore_rx_credits_ = ignore; }
   void set_tx_auto_credit(bool on) { tx_auto_credit_ = on; }
@@ -271,6 +281,7 @@ class BoardDriver {
   bool ignore_rx_credits_ = false;
   bool rx_in_packet_ = false;
   bool rx_uncredited_ = false;  // the packet being sent started without a credit
+  std::deque<uint64_t> rx_starts_;  // pop_rx_start
   // DMA source, and the check of its rules (the board drives only loc_ready_o)
   struct LocalTile {
     uint16_t tile;

@@ -163,6 +163,8 @@ void Board::run() {
     if (timeline_) timeline_->span(frame_track_, "frame", t0, sc_core::sc_time_stamp(), cfg->frame);
     regs_.frame_done();
     last_done_ = cfg->frame;
+    done_at_ = sc_core::sc_time_stamp();
+    dma_event_.notify(sc_core::SC_ZERO_TIME);
   }
 }
 

@@ -62,7 +62,7 @@ struct BoardTiming {
   int max_retries = 8;
 };
 
-class Board : public sc_core::sc_module {
+class Board : public sc_core::sc_module, public local_dma_if {
  public:
   tlm_utils::simple_target_socket<Board> host;  // CSRs, tile table, local-tile DMA
   sc_core::sc_port<network_if> net;             // packets out, to the next hop
@@ -99,6 +99,12 @@ class Board : public sc_core::sc_module {
   int last_begun() const { return last_begun_; }
   // The last frame it finished: -1 before the first.
   int last_done() const { return last_done_; }
+  bool took_local(int frame) const override { return local_taken_ >= frame; }
+  bool between_frames(sc_core::sc_time* since) const override {
+    *since = done_at_;
+    return last_begun_ == last_done_;
+  }
+  const sc_core::sc_event& dma_event() const override { return dma_event_; }
   // The tiles it has sent (or dropped for an abort) of `frame` so far: none unless it is
   // the last frame begun.
   std::vector<int> sent_ids(int frame) const {
@@ -131,9 +137,9 @@ class Board : public sc_core::sc_module {
     return net_in->take(frame, id, arrival);
   }
   TilePtr take_local(int frame, int id, sc_core::sc_time* arrival = nullptr) {
-    return local_.take(frame, id, arrival);
+    return took(local_.take(frame, id, arrival));
   }
-  TilePtr take_local_if_arrived(int frame, int id) { return local_.try_take(frame, id); }
+  TilePtr take_local_if_arrived(int frame, int id) { return took(local_.try_take(frame, id)); }
   // Queues a tile for the next hop, to leave no earlier than `ready` (when the board has
   // finished transmitting it); blocks while kTxCredits tiles wait behind the one being
   // sent (kTxCredits + 1 not yet on the wire: the board's output credits). `left` is when
@@ -189,6 +195,18 @@ class Board : public sc_core::sc_module {
   int stall_from_ = 1 << 30;
   int stall_tiles_ = 0;
   int last_begun_ = -1, last_done_ = -1;
+  // The DMA port as the host driver sees it (local_dma_if): the last frame a local tile was
+  // taken of, and when the board last finished a frame.
+  int local_taken_ = -1;
+  sc_core::sc_time done_at_;
+  sc_core::sc_event dma_event_;
+  TilePtr took(TilePtr t) {
+    if (t && t->frame > local_taken_) {
+      local_taken_ = t->frame;
+      dma_event_.notify(sc_core::SC_ZERO_TIME);
+    }
+    return t;
+  }
   std::vector<int> sent_ids_;  // of frame last_begun_
   void count_sent(const FrameConfig& cfg, int tile_id);  // and stops there if stalled
   void stop(int first_unanswered);  // for good: packets of that frame on go unanswered

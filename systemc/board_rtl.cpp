@@ -141,11 +141,25 @@ void BoardRtl::feed_damaged(const FrameConfig& cfg, const golden::BoardFrameConf
 // The receiver's answers since the last call, each to the packet fed in that order, to the
 // network (which holds them against golden's and wakes a sender waiting for a NACK).
 void BoardRtl::post_answers() {
+  // First when each packet began to go in: a damaged one's sender, its timer stopped while
+  // the packet waited for a receive slot, hears when it went (Network::rtl_taken).
+  uint64_t cycle;
+  while (board_.pop_rx_start(&cycle)) {
+    if (started_ >= fed_.size()) {
+      SC_REPORT_ERROR(name(), "a packet began that was never fed");  // throws
+    }
+    const Fed& f = fed_[started_++];
+    if (!f.awaited) continue;
+    RxAnswerAt r = f.answer;
+    r.at = std::min(time_of(cycle), sc_core::sc_time_stamp());
+    net->rtl_taken(id(), r);
+  }
   RxAnswer a;
   while (board_.pop_rx_answer(&a)) {
-    if (fed_.empty()) {
+    if (fed_.empty() || started_ == 0) {
       SC_REPORT_ERROR(name(), "the receiver answered a packet it was never fed");  // throws
     }
+    --started_;
     RxAnswerAt r = fed_.front().answer;  // its `damaged` set as it was fed
     if (fed_.front().awaited) --awaited_;
     if (serving_) ++served_answers_;
@@ -182,10 +196,15 @@ void BoardRtl::finish_answers() {
 
 void BoardRtl::start_of_simulation() { net->answers_from_rtl(id()); }
 
-void BoardRtl::mark_batch() {
-  batch_base_[board_.cycles()] = sc_core::sc_time_stamp();
-  // A packet is popped within a few batches of its own: the old ones can go.
-  while (batch_base_.size() > 64) batch_base_.erase(batch_base_.begin());
+void BoardRtl::mark_batch() { batch_base_[board_.cycles()] = sc_core::sc_time_stamp(); }
+
+// Once every answer and every packet out of the cycles clocked so far is read, the next
+// cycles read are the latest batch's or later: the older bases can go. Not before: a frame
+// held in send() lets serve() clock many batches while its packets out wait (it once kept
+// the last 64, which a run at link BER 3e-4 outlived).
+void BoardRtl::forget_batches() {
+  if (board_.tx_packets() > 0 || batch_base_.size() < 2) return;
+  batch_base_.erase(batch_base_.begin(), std::prev(batch_base_.end()));
 }
 
 sc_core::sc_time BoardRtl::time_of(uint64_t cycle) const {
@@ -223,6 +242,7 @@ void BoardRtl::serve() {
     clock(timing_.quantum_cycles);
     spent += board_.cycles() - b0;
     post_answers();
+    forget_batches();
     feed_damaged(last_cfg_, last_bc_, fed_net_);
   }
   serving_ = false;
@@ -417,6 +437,7 @@ void BoardRtl::frame(const FrameConfig& cfg) {
       send(cfg, std::move(t), TileLeft{p.cycle, time_of(p.cycle)});
       ++sent;
     }
+    forget_batches();
     if (sent == expected && !fed_.empty()) {
       // Every tile is out, but a damaged packet or a duplicate fed to net_rx is not yet
       // answered (a sender may be waiting for the NACK): clock on until it is.

@@ -123,6 +123,7 @@ class BoardRtl final : public Board {
   // Each batch's first cycle and SystemC time (a gated gap breaks the line between them),
   // so a packet or answer maps to its cycle's time whichever thread clocked it.
   void mark_batch();
+  void forget_batches();  // the bases no cycle still to be read needs
   sc_core::sc_time time_of(uint64_t cycle) const;
 
   BoardTrace trace_;
@@ -141,6 +142,7 @@ class BoardRtl final : public Board {
     bool awaited = false;  // a damaged packet fed in time: its sender waits for the answer
   };
   std::deque<Fed> fed_;  // packets fed to net_rx, not yet answered
+  size_t started_ = 0;   // of them, the first that many have begun to go in (pop_rx_start)
   uint64_t awaited_ = 0;  // of them, damaged ones
   size_t fed_net_ = 0;    // the frame's network tiles fed
   bool have_cfg_ = false, in_frame_ = false, tx_held_ = false, serving_ = false,

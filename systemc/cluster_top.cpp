@@ -86,6 +86,10 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     hosts_.back()->board.bind(b->host);
     hosts_.back()->frames(*seen);
     hosts_.back()->set_timeline(timeline_.get());
+    if (remapped_) {
+      hosts_.back()->health(*this);
+      hosts_.back()->dma(*b);
+    }
   }
   if (!owned(display_id)) return;
   display_ = std::make_unique<DisplayNode>("display", cfg.host.frame_period);
@@ -110,6 +114,10 @@ const Board& ClusterTop::board(int id) const {
 void ClusterTop::endpoint_unreachable(int dst, int frame) {
   if (dst < nodes_) declare_dead(dst, frame);  // not the display
 }
+
+// Its host's driver saw it take nothing (a board at its pipeline's head has no sender to
+// find it out, and would otherwise wait for the watchdog).
+void ClusterTop::board_unresponsive(int board, int frame) { declare_dead(board, frame); }
 
 void ClusterTop::frame_timed_out(int frame) {
   // The first board of the frame's pipeline that has not finished it is stuck: every one

@@ -86,6 +86,7 @@ class ClusterTop : public sc_core::sc_module, public board_health_if {
   const std::vector<Failure>& failures() const { return remapped_ ? remapped_->failures() : failures_; }
   void endpoint_unreachable(int dst, int frame) override;
   void frame_timed_out(int frame) override;
+  void board_unresponsive(int board, int frame) override;
 
  private:
   std::unique_ptr<Timeline> timeline_;  // before the modules that hold it

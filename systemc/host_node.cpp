@@ -1,5 +1,6 @@
 #include "host_node.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "board_regs.h"
@@ -40,6 +41,30 @@ HostNode::HostNode(sc_core::sc_module_name name, int node, const HostTiming& tim
     : sc_module(name), board("board"), frames("frames"), node_(node), timing_(timing) {
   SC_HAS_PROCESS(HostNode);
   SC_THREAD(run);
+  SC_THREAD(watch_handoffs);
+}
+
+void HostNode::watch_handoffs() {
+  for (;;) {
+    while (handoffs_.empty()) wait(handoff_event_);
+    const auto [f, dma_end] = handoffs_.front();
+    for (;;) {
+      if (dma->took_local(f)) break;
+      sc_core::sc_time since;
+      if (!dma->between_frames(&since)) {
+        wait(dma->dma_event());  // busy with an earlier frame: the timer has not started
+        continue;
+      }
+      const sc_core::sc_time deadline = std::max(since, dma_end) + timing_.handoff_timeout;
+      const sc_core::sc_time now = sc_core::sc_time_stamp();
+      if (now >= deadline) {
+        health->board_unresponsive(node_, f);
+        break;
+      }
+      wait(deadline - now, dma->dma_event());
+    }
+    handoffs_.pop_front();
+  }
 }
 
 void HostNode::write(uint64_t addr, const uint32_t* words, size_t n, sc_core::sc_time& delay) {
@@ -111,6 +136,11 @@ void HostNode::run() {
     }
     if (timeline_ && !hf.local_tiles.empty()) {
       timeline_->span(dma_track_, "DMA", d0, sc_core::sc_time_stamp(), f);
+    }
+    if (health.size() > 0 && dma.size() > 0 && timing_.handoff_timeout > sc_core::SC_ZERO_TIME &&
+        hf.config->net_tiles.empty() && !hf.local_tiles.empty()) {
+      handoffs_.emplace_back(f, sc_core::sc_time_stamp());
+      handoff_event_.notify(sc_core::SC_ZERO_TIME);
     }
   }
 }

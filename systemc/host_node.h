@@ -13,6 +13,7 @@
 // error response stops the run (SC_REPORT_ERROR).
 #pragma once
 
+#include <deque>
 #include <string>
 #include <systemc>
 #include <tlm>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "frame_source.h"
+#include "interfaces.h"
 #include "tile.h"
 #include "timeline.h"
 
@@ -33,6 +35,11 @@ struct HostTiming {
   double pci_bytes_per_second = 528e6 * 0.8;  // 64 bit x 66 MHz at 80% bus efficiency
   sc_core::sc_time dma_setup = sc_core::sc_time(1, sc_core::SC_US);
   sc_core::sc_time csr_write = sc_core::sc_time(500, sc_core::SC_NS);  // per frame config
+  // The driver's DMA timeout (with the cluster manager bound: HostNode::health): a board
+  // heading the frame's pipeline (no network tiles: nothing it takes waits on anyone)
+  // that, between frames, has not taken the frame's first local tile this long after its
+  // DMA is reported (board_unresponsive). Zero: not watched (the watchdog alone).
+  sc_core::sc_time handoff_timeout = sc_core::sc_time(1, sc_core::SC_MS);
 };
 
 // What a host sends for a frame: the board's config and the local tiles it DMAs.
@@ -49,6 +56,10 @@ class HostNode : public sc_core::sc_module {
  public:
   tlm_utils::simple_initiator_socket<HostNode> board;
   sc_core::sc_port<FrameSource> frames;
+  // The cluster manager and the board's DMA port as its driver sees it: both bound, the
+  // driver reports a board that does not take its tiles (HostTiming::handoff_timeout).
+  sc_core::sc_port<board_health_if, 1, sc_core::SC_ZERO_OR_MORE_BOUND> health;
+  sc_core::sc_port<local_dma_if, 1, sc_core::SC_ZERO_OR_MORE_BOUND> dma;
 
   HostNode(sc_core::sc_module_name name, int node, const HostTiming& timing);
 
@@ -66,6 +77,12 @@ class HostNode : public sc_core::sc_module {
 
  private:
   void run();
+  // The handoff watch: each frame whose DMA ended with the board at the pipeline's head,
+  // until the board takes a tile of it, or reported once idle past the timeout. Its own
+  // thread: the driver's next frame does not wait for it.
+  void watch_handoffs();
+  std::deque<std::pair<int, sc_core::sc_time>> handoffs_;  // frame, its DMA's end
+  sc_core::sc_event handoff_event_;
   // One write to the board, annotated with `delay` (which the board may consume).
   void write(uint64_t addr, const uint32_t* words, size_t n, sc_core::sc_time& delay);
 

@@ -80,6 +80,13 @@ class network_if : public virtual sc_core::sc_interface {
     (void)endpoint;
     (void)a;
   }
+  // The receiving RTL's link began taking the packet `a` names (a.at): until then it was
+  // held at its sender by the link's flow control, waiting for a receive slot, and its
+  // sender's timer, which covers the answer, not that wait, had not started.
+  virtual void rtl_taken(int endpoint, const RxAnswerAt& a) {
+    (void)endpoint;
+    (void)a;
+  }
   // A stalled board (--stall board:N@F.T) stops now: from frame `frame` on, no packet to
   // `endpoint` is answered.
   virtual void stop_answering(int endpoint, int frame) {
@@ -107,6 +114,19 @@ class board_health_if : public virtual sc_core::sc_interface {
   virtual void endpoint_unreachable(int dst, int frame) = 0;
   // The display's watchdog ended `frame` with tiles missing.
   virtual void frame_timed_out(int frame) = 0;
+  // Host `board`'s driver: its board, between frames, did not take frame `frame`'s first
+  // local tile off its DMA port in time (HostTiming::handoff_timeout).
+  virtual void board_unresponsive(int board, int frame) = 0;
+};
+
+// The host driver's view of its board's local-tile DMA port: whether the board has taken
+// a tile of a frame off it, and whether the board is between frames (has finished every
+// frame it began), since when. HostNode's handoff watch reads it.
+class local_dma_if : public virtual sc_core::sc_interface {
+ public:
+  virtual bool took_local(int frame) const = 0;
+  virtual bool between_frames(sc_core::sc_time* since) const = 0;
+  virtual const sc_core::sc_event& dma_event() const = 0;  // either may have changed
 };
 
 class tile_inbox_if : public virtual sc_core::sc_interface {

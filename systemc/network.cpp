@@ -234,9 +234,27 @@ TransferResult Network::finish_rtl_nack(const RtlNack& n) {
   TransferResult r;
   auto time_out = [&]() { time_out_on(n.frame, fabric, n.start, r); };
   Waiter& w = *n.waiter;
-  const sc_core::sc_time deadline = n.start + cfg_.faults.ack_timeout;
-  const sc_core::sc_time t = sc_core::sc_time_stamp();
-  if (!w.answered && deadline > t) sc_core::wait(deadline - t, w.answered_event);
+  // The timer runs from the packet's start on its link, but not while the receiver's link
+  // held it at the sender for want of a receive slot (flow control: ServerNet-II's link
+  // holds a packet the next hop has no room for; the timer covers the answer). Not yet
+  // taken by the deadline: the sender waits until it is, then gives its answer the rest.
+  for (;;) {
+    if (w.answered) break;
+    sc_core::sc_time deadline = n.start + cfg_.faults.ack_timeout;
+    if (w.taken && w.taken_at > n.arrival) deadline += w.taken_at - n.arrival;
+    const sc_core::sc_time t = sc_core::sc_time_stamp();
+    if (deadline > t) {
+      sc_core::wait(deadline - t, w.answered_event);
+    } else if (!w.taken && !stopped_.count(n.dst)) {
+      sc_core::wait(w.answered_event);  // answered, taken, or its receiver stopped
+    } else {
+      break;
+    }
+  }
+  if (w.taken && w.taken_at > n.arrival) {
+    ++rtl_held_;
+    rtl_longest_hold_ = std::max(rtl_longest_hold_, w.taken_at - n.arrival);
+  }
   if (!w.answered) {
     ++rtl_late_;  // the RTL said nothing in time: to the sender, a lost answer
     if (n.answer_lost) {
@@ -353,7 +371,8 @@ Network::Resolved Network::resolve(TransferRequest q) {
       // BoardRtl::serve_rx).
       if (waiter) {
         out.rtl_nack = std::make_shared<RtlNack>(
-            RtlNack{waiter, src, dst, tile->frame, tile->tile_id, tile->bits, start, answer_lost});
+            RtlNack{waiter, src, dst, tile->frame, tile->tile_id, tile->bits, start, arrival,
+                    answer_lost});
         return out;
       }
       const sc_core::sc_time leaves =
@@ -476,6 +495,40 @@ void Network::rtl_answer(int endpoint, const RxAnswerAt& a) {
     e.waiter->nack = a.nack;
     e.waiter->at = a.at;
     e.waiter->answered_event.notify(sc_core::SC_ZERO_TIME);
+  }
+}
+
+Network::Expect* Network::find_expect(int endpoint, const RxAnswerAt& a,
+                                      bool (*pick)(const Expect&)) {
+  const auto it = expect_.find(std::make_tuple(endpoint, a.src, a.frame, a.tile, a.seq & 0xff));
+  if (it == expect_.end()) return nullptr;
+  for (Expect& e : it->second) {
+    if (e.nack == a.damaged && pick(e)) return &e;
+  }
+  return nullptr;
+}
+
+void Network::rtl_taken(int endpoint, const RxAnswerAt& a) {
+  Expect* e = find_expect(endpoint, a, [](const Expect& x) {
+    return x.waiter && !x.waiter->taken && !x.waiter->answered;
+  });
+  if (!e) return;  // no sender waits for it
+  e->waiter->taken = true;
+  e->waiter->taken_at = a.at;
+  e->waiter->answered_event.notify(sc_core::SC_ZERO_TIME);
+}
+
+void Network::stop_answering(int endpoint, int frame) {
+  const auto it = stalled_.find(endpoint);
+  if (it == stalled_.end() || it->second > frame) stalled_[endpoint] = frame;
+  // A packet held for a slot of a board that hangs will never be taken: its timer runs
+  // from its arrival after all (finish_rtl_nack).
+  stopped_.insert(endpoint);
+  for (auto& [key, q] : expect_) {
+    if (std::get<0>(key) != endpoint) continue;
+    for (Expect& e : q) {
+      if (e.waiter) e.waiter->answered_event.notify(sc_core::SC_ZERO_TIME);
+    }
   }
 }
 

@@ -26,7 +26,14 @@
 //    wait: finish_rtl_nack does, in the sender's thread), waits for that answer (a Waiter)
 //    up to its timeout and acts on it: its time (the cycle the RTL answered; the sender hears of it once the batch that
 //    clocked that cycle has synced, up to quantum_cycles later) and its kind (a NACK
-//    resends; an ACK, which golden would not give, goes on). The wrapper clocks a board whose receiver has a damaged
+//    resends; an ACK, which golden would not give, goes on). Its timer does not run while
+//    the packet waits at the receiver for a receive slot (sepia_net_rx has 2, held by good
+//    tiles the aligner has not taken yet): the RTL's link, as ServerNet-II's, holds a packet
+//    at its sender until the next hop has room, so the timer covers the answer, not that
+//    wait (rtl_taken: when the RTL's link began taking it; the wait past its arrival is
+//    added to its deadline; a board that hangs takes nothing more, and its held packets
+//    time out from their arrival). A model receiver has room for every packet and checks
+//    it as it arrives, so nothing is held there. The wrapper clocks a board whose receiver has a damaged
 //    packet to answer whatever else the board is doing: held in send() by a full queue, or
 //    between frames (BoardRtl::serve_rx), as the hardware's receiver, which never stops,
 //    would answer; it does so only then, so a fault-free board is clocked as before. An RTL
@@ -107,13 +114,18 @@ class Network : public sc_core::sc_module, public network_if {
     sc_core::sc_event answered_event;
     bool answered = false, nack = false;
     sc_core::sc_time at;  // when the answer left the receiver
+    // The receiver's link began taking the packet at `taken_at` (rtl_taken): the time it
+    // was held at the sender before then, past its arrival, is not on the sender's timer.
+    bool taken = false;
+    sc_core::sc_time taken_at;
   };
   // What the sender of a damaged packet to an rtl receiver needs to act on its answer.
   struct RtlNack {
     std::shared_ptr<Waiter> waiter;
     int src, dst, frame, tile;
     unsigned bits;
-    sc_core::sc_time start;  // of the packet on its link: the timeout counts from it
+    sc_core::sc_time start;    // of the packet on its link: the timeout counts from it
+    sc_core::sc_time arrival;  // at the receiver: held there past it, the timer waits too
     bool answer_lost;        // the answer, whatever it is, is lost or damaged on its way back
   };
   struct Resolved {
@@ -136,6 +148,7 @@ class Network : public sc_core::sc_module, public network_if {
   }
   void answers_from_rtl(int endpoint) override;
   void rtl_answer(int endpoint, const RxAnswerAt& a) override;
+  void rtl_taken(int endpoint, const RxAnswerAt& a) override;
   void tile_absent(int src, int dst, TilePtr tile, int retries) override;
   // Every answer a receiver gave, sorted (the RTL's for rtl boards, golden's otherwise): the
   // same seed gives the same list at every fidelity level.
@@ -157,15 +170,16 @@ class Network : public sc_core::sc_module, public network_if {
   // timed out: the wrapper failed to clock its receiver in time; 0 after a sound run).
   uint64_t rtl_answers_acted_on() const { return rtl_acted_on_; }
   uint64_t rtl_answers_late() const { return rtl_late_; }
+  // Of the damaged packets to rtl boards, those held at their sender past their arrival
+  // (flow control: the receiver's slots full), and the longest such hold.
+  uint64_t rtl_held() const { return rtl_held_; }
+  sc_core::sc_time rtl_longest_hold() const { return rtl_longest_hold_; }
   // A fabric, switch or link dead from a frame on (Failure::kFabric, kSwitch, kLink): a
   // packet on a path through it is lost (its sender times out and fails over).
   void fail(const Failure& f);
   // From frame f on, packets to `endpoint` are never answered (a stalled board, --stall).
   void stall_endpoint(int endpoint, int f) { stalled_[endpoint] = f; }
-  void stop_answering(int endpoint, int frame) override {
-    const auto it = stalled_.find(endpoint);
-    if (it == stalled_.end() || it->second > frame) stalled_[endpoint] = frame;
-  }
+  void stop_answering(int endpoint, int frame) override;
   // Delivery counts in all, and by frame the frames where something went wrong (retries,
   // crc_errors, timeouts, failovers; the rest zero there).
   const DeliveryCounts& totals() const { return totals_; }
@@ -240,6 +254,7 @@ class Network : public sc_core::sc_module, public network_if {
   std::vector<std::unique_ptr<sc_core::sc_event>> damaged_ev_;  // by endpoint
   void queue_damaged(int dst, DamagedPacket d);  // in arrival order, its receiver notified
   std::map<int, int> stalled_;  // endpoint -> first frame it does not answer
+  std::set<int> stopped_;       // endpoints whose board has hung (stop_answering)
   std::vector<Failure> dead_;
   std::map<std::pair<int, int>, int> fabric_of_;  // (src, dst) -> the path's fabric
   // Delivery: golden's answer to each packet an rtl board's net_rx was sent, by (receiver,
@@ -263,7 +278,11 @@ class Network : public sc_core::sc_module, public network_if {
       accepted_unacked_;  // by endpoint: golden's duplicate check
   std::vector<Answer> answers_;
   uint64_t answer_mismatches_ = 0;
-  uint64_t rtl_acted_on_ = 0, rtl_late_ = 0;
+  uint64_t rtl_acted_on_ = 0, rtl_late_ = 0, rtl_held_ = 0;
+  sc_core::sc_time rtl_longest_hold_;
+  // The Expect a receiver's report names: the oldest attempt of its packet fed as it was
+  // (damaged or not) for which `pick` holds; null if none.
+  Expect* find_expect(int endpoint, const RxAnswerAt& a, bool (*pick)(const Expect&));
 };
 
 }  // namespace sepia

@@ -188,14 +188,21 @@ if(NOT SEPIA_SANITIZE)
   include(${CMAKE_CURRENT_SOURCE_DIR}/mismatch_tests.cmake)
 endif()
 
-# Chart 5's rtl point past the bound (link BER 1e-4): sepia-sim exits 1 if any rtl
-# sepia_net_rx answer differs from golden's. A resend fed to an rtl board before an earlier
-# intact attempt of the same packet (the wrapper feeds intact tiles in tile order) once made
-# two such mismatches here.
-add_test(NAME cli.rtl_answers_as_golden_past_the_bound
-         COMMAND ${SIM} --nodes 8 --frames 8 --orbit-deg 10 --image 128x128 --no-reference
-                 --quiet --save-frames none --fidelity rtl --link-ber 1e-4 --seed 1
-                 --out ${CLI_OUT}/rtl_ber_1e-4)
+# Chart 5's runs past the bound (link BER 1e-4, 3e-4 and 1e-3, its spot point's command): rtl and
+# model agree on every delivery count, total and per frame, and every frame's status, reason
+# and missing bricks (check_fault_counts.py); sepia-sim exits 1 if any rtl sepia_net_rx
+# answer differs from golden's. A resend fed to an rtl board before an earlier intact
+# attempt of the same packet once made two such mismatches at 1e-4; a damaged packet held
+# for a receive slot past its sender's timeout (before flow control: network.h) one timeout
+# more at rtl; at 3e-4 an rtl board held sending outlived the 64 batch bases its packets'
+# times were read from (BoardRtl::forget_batches), and the run stopped.
+foreach(ber 1e-4 3e-4 1e-3)
+  add_test(NAME cli.rtl_equals_model_past_the_bound_ber_${ber}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_fault_counts.py --sim ${SIM}
+                   --out ${CLI_OUT}/faults_rtl_model_${ber} -- --nodes 8 --frames 8
+                   --orbit-deg 10 --image 128x128 --no-reference --quiet --save-frames none
+                   --link-ber ${ber} --seed 1)
+endforeach()
 # Across MPI ranks (systemc/window_sync.h): `mpirun -np 2` equals one process, report.json
 # (less wall-clock keys) and every frame, byte for byte. Registered where CMake found MPI
 # and mpirun; each about a minute or less on 2 busy cores.

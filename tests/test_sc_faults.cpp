@@ -98,6 +98,31 @@ void ber_case(double ber) {
   check_pixels(r, p);
 }
 
+// The bound at rtl: the same >= 10^4 packets at both levels side by side, every frame
+// golden, every damaged packet recovered, and rtl = model in every count and status.
+void ber_case_rtl(double ber) {
+  Case c;
+  c.ber = ber;
+  c.drop = 1e-3;
+  const PlannedFrames p = frames_of(c);
+  const auto rs = model_and_rtl(c, p);
+  const ClusterResult &model = rs.at(0), &rtl = rs.at(1);
+  INFO("packets " << rtl.delivery.packets << ", crc errors " << rtl.delivery.crc_errors
+                  << ", timeouts " << rtl.delivery.timeouts);
+  CHECK(rtl.delivery.packets >= 10000);
+  CHECK(rtl.delivery.crc_errors > 0);
+  CHECK(rtl.delivery.timeouts > 0);
+  check_recovered(rtl);
+  check_pixels(rtl, p);
+  CHECK(model.delivery == rtl.delivery);
+  for (int f = 0; f < c.frames; ++f) {
+    INFO("frame " << f);
+    CHECK(model.delivery_of(f) == rtl.delivery_of(f));
+    CHECK(model.status(f) == rtl.status(f));
+  }
+  CHECK(rtl.rtl_rx_errors == rtl.rtl_damaged);
+}
+
 }  // namespace
 
 TEST_CASE("faults: no faults, every packet acknowledged once, none resent", "[sc][faults]") {
@@ -143,6 +168,13 @@ TEST_CASE(
     "golden",
     "[sc][faults]") {
   ber_case(3e-5);
+}
+
+TEST_CASE(
+    "faults: rtl: link BER 3e-5 (the stated bound), drop 1e-3, >= 10^4 packets: every frame "
+    "golden, rtl = model",
+    "[sc][faults][rtl_bound]") {
+  ber_case_rtl(3e-5);
 }
 
 TEST_CASE("faults: rtl and model see the same faults and count the same, frame by frame",
@@ -374,12 +406,15 @@ std::vector<uint32_t> golden_without(const PlannedFrames& p, size_t f, const std
 // 1 (and the frames already under way with it, at most `lost_max` in all) is lost with the
 // reason, and every later frame is degraded, naming its brick, bit-exact with golden without
 // it; rtl and model agree on every status, reason and count. Returns the first degraded.
+// `handoff`: the host drivers watch their boards' DMA handoff (HostTiming::handoff_timeout);
+// off, the watchdog alone finds a board at the head.
 int stalled_case(int board, int watchdog, int lost_max, const std::string& reason1,
-                 int tiles = 0) {
+                 int tiles = 0, bool handoff = true) {
   const Case c = small_case(6);
   const PlannedFrames p = frames_of(c);
   std::vector<ClusterConfig> cfgs = {config_of(c, false), config_of(c, true)};
   for (auto& cfg : cfgs) {
+    if (!handoff) cfg.host.handoff_timeout = sc_core::SC_ZERO_TIME;
     Failure stall{Failure::kBoardStall, board, 1};
     stall.tiles = tiles;
     cfg.failures = {stall};
@@ -433,15 +468,26 @@ TEST_CASE("faults: a stalled board with a sender is declared dead: frame lost, l
   CHECK(stalled_case(board, 4, 1, "board " + std::to_string(board) + " stopped answering") == 2);
 }
 
-// At the pipeline's head nobody sends to it: the watchdog ends frame 1 (one period, -w 1),
-// and the manager declares dead the board that never began it. Frame 2, handed out at the
-// same tick, may already hold it (then it is aborted, lost at once).
+// At the pipeline's head nobody sends to it. With its host's driver not watching the DMA
+// handoff, the watchdog ends frame 1 (one period, -w 1), and the manager declares dead the
+// board that never began it. Frame 2, handed out at the same tick, may already hold it
+// (then it is aborted, lost at once).
 TEST_CASE("faults: a stalled board at the head is declared dead by the watchdog, later degraded",
           "[sc][faults]") {
   const int board = small_plan_chain(1).at(0);
-  const int first = stalled_case(board, 1, 2, "watchdog: ");
+  const int first = stalled_case(board, 1, 2, "watchdog: ", 0, false);
   CHECK(first >= 2);
   CHECK(first <= 3);
+}
+
+// Its host DMAs it frame 1's tiles and the board, between frames, takes none: the driver's
+// DMA timeout (1 ms) reports it, and the manager declares it dead during frame 1, long
+// before the watchdog (4 periods): frame 1 lost at once, frame 2 on remapped, degraded.
+TEST_CASE("faults: a stalled board at the head is declared dead by its host's driver, later "
+          "degraded",
+          "[sc][faults]") {
+  const int board = small_plan_chain(1).at(0);
+  CHECK(stalled_case(board, 4, 1, "board " + std::to_string(board) + " stopped answering") == 2);
 }
 
 // In mid-frame (--stall board:N@1.3): it sends 3 packets of frame 1 and hangs; its receiver
