@@ -88,7 +88,7 @@ paste -d, <(report_array "$OUT/runs/orbit/report.json" yaw_deg_per_frame) \
   { echo "yaw_deg,psnr_db,principal_axis"; cat; } > "$OUT/orbit.csv"
 fi
 
-log "5/5 faults: link BER 1e-9..1e-3, phantom, 8 bricks, 8 frames, model (rtl spot points: 1e-7 to 1e-4)"
+log "5/5 faults: link BER 1e-9..1e-3, phantom, 8 bricks, 8 frames, model (rtl spot points: 1e-7 to 1e-3)"
 echo "ber,fidelity,delivered_fps,latency_ms,ok,recovered,degraded,lost,retries,crc_errors,timeouts,bitexact" > "$OUT/faults.csv"
 fault_run() {  # fault_run FIDELITY BER: one run, a line of faults.csv
   local label="faults_$1_$2" r
@@ -110,7 +110,7 @@ fault_run() {  # fault_run FIDELITY BER: one run, a line of faults.csv
     "$(report_scalar "$r" timeouts)" "$(report_scalar "$r" bitexact_vs_golden)" >> "$OUT/faults.csv"
 }
 for ber in 1e-9 1e-8 1e-7 1e-6 3e-6 1e-5 3e-5 1e-4 3e-4 1e-3; do fault_run model "$ber"; done
-for ber in 1e-7 1e-6 3e-6 1e-5 3e-5 1e-4; do fault_run rtl "$ber"; done
+for ber in 1e-7 1e-6 3e-6 1e-5 3e-5 1e-4 3e-4 1e-3; do fault_run rtl "$ber"; done
 
 log "charts"
 MACHINE="$(date -u +%Y-%m-%d), $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"

@@ -251,10 +251,6 @@ TransferResult Network::finish_rtl_nack(const RtlNack& n) {
       break;
     }
   }
-  if (w.taken && w.taken_at > n.arrival) {
-    ++rtl_held_;
-    rtl_longest_hold_ = std::max(rtl_longest_hold_, w.taken_at - n.arrival);
-  }
   if (!w.answered) {
     ++rtl_late_;  // the RTL said nothing in time: to the sender, a lost answer
     if (n.answer_lost) {

@@ -170,10 +170,6 @@ class Network : public sc_core::sc_module, public network_if {
   // timed out: the wrapper failed to clock its receiver in time; 0 after a sound run).
   uint64_t rtl_answers_acted_on() const { return rtl_acted_on_; }
   uint64_t rtl_answers_late() const { return rtl_late_; }
-  // Of the damaged packets to rtl boards, those held at their sender past their arrival
-  // (flow control: the receiver's slots full), and the longest such hold.
-  uint64_t rtl_held() const { return rtl_held_; }
-  sc_core::sc_time rtl_longest_hold() const { return rtl_longest_hold_; }
   // A fabric, switch or link dead from a frame on (Failure::kFabric, kSwitch, kLink): a
   // packet on a path through it is lost (its sender times out and fails over).
   void fail(const Failure& f);
@@ -278,8 +274,7 @@ class Network : public sc_core::sc_module, public network_if {
       accepted_unacked_;  // by endpoint: golden's duplicate check
   std::vector<Answer> answers_;
   uint64_t answer_mismatches_ = 0;
-  uint64_t rtl_acted_on_ = 0, rtl_late_ = 0, rtl_held_ = 0;
-  sc_core::sc_time rtl_longest_hold_;
+  uint64_t rtl_acted_on_ = 0, rtl_late_ = 0;
   // The Expect a receiver's report names: the oldest attempt of its packet fed as it was
   // (damaged or not) for which `pick` holds; null if none.
   Expect* find_expect(int endpoint, const RxAnswerAt& a, bool (*pick)(const Expect&));
