@@ -1,19 +1,25 @@
 // profile_board: the bare loop of BoardDriver::bare_cycles_per_second (out of reset, inputs
-// idle, the clock toggled: one eval at clk 0, one at clk 1), on a board top that
-// bench/profile_board.sh verilated on its own as Vprof, so that callgrind counts the
-// model's instructions a cycle with nothing else in the program.
-//   profile_board CYCLES     (0: only construct and reset, the baseline to subtract)
+// idle, the clock toggled: one eval a cycle, at clk 1, the clock's memory set to 0 between,
+// drivers/clock_edge_memory.h), on a board top that bench/profile_board.sh verilated on its
+// own as Vprof, so that callgrind counts the model's instructions a cycle with nothing
+// else in the program.
+//   profile_board CYCLES [settle]   (CYCLES 0: only construct and reset, the baseline to
+//                                    subtract; settle: an eval at clk 0 too, as before)
 #include <verilated.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 
 #include "Vprof.h"
+#include "Vprof___024root.h"
+#include "clock_edge_memory.h"
 
 int main(int argc, char** argv) {
   const unsigned long long cycles = argc > 1 ? std::strtoull(argv[1], nullptr, 0) : 1000000;
+  const bool settle = argc > 2 && std::string(argv[2]) == "settle";
   VerilatedContext ctx;
   ctx.fatalOnError(false);
   auto m = std::make_unique<Vprof>(&ctx);
@@ -28,7 +34,11 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   for (unsigned long long k = 0; k < cycles; ++k) {
     m->clk_i = 0;
-    m->eval();
+    if (settle) {
+      m->eval();
+    } else {
+      sepia::forget_clock_high(m->rootp);
+    }
     m->clk_i = 1;
     m->eval();
   }

@@ -3,8 +3,9 @@
 # "Profile of the board top"). Verilates rtl/sepia_board_top.v (8-bit channels, the over
 # build's OpMask unless given) on its own with bench/profile_board.cpp's bare loop, twice:
 #   1. as rtl/CMakeLists.txt builds it (its Verilator flags, C++ at -O3): instructions a
-#      bare cycle, all, in the input-combinational region (_ico_, run on every eval, so
-#      twice a cycle) and in the clock edge's region (_nba_);
+#      bare cycle, all, in the input-combinational region (_ico_, run on every eval) and in
+#      the clock edge's region (_nba_), clocked as BoardDriver clocks it (one eval a cycle,
+#      drivers/clock_edge_memory.h) and, for comparison, with an eval at clk 0 as well;
 #   2. with verilator --prof-cfuncs (each always block and assign its own function, named
 #      after its module and line), C++ at -O2 -fno-inline so that the functions stay apart:
 #      each module's share of the instructions, and the hottest blocks.
@@ -41,23 +42,24 @@ build() {  # build NAME OPT [verilator flags...]
   shift 2
   rm -rf "${dir:?}/${name:?}"
   verilator --cc --exe "${vflags[@]}" "$@" --Mdir "$dir/$name" "${sources[@]}" "$main" \
-    -o profile_board > "$dir/$name.log" 2>&1
+    -CFLAGS "-I$PWD/drivers" -o profile_board > "$dir/$name.log" 2>&1
   make -C "$dir/$name" -f Vprof.mk VM_PROFC=0 OPT_FAST="$opt" OPT_GLOBAL="$opt" OPT_SLOW=-O1 \
     profile_board >> "$dir/$name.log" 2>&1
 }
-count() {  # count NAME CYCLES: callgrind's output file
-  valgrind --tool=callgrind --callgrind-out-file="$dir/$1.$2.cg" "$dir/$1/profile_board" "$2" \
-    > /dev/null 2>> "$dir/$1.log"
-  echo "$dir/$1.$2.cg"
+count() {  # count NAME CYCLES [settle]: callgrind's output file
+  valgrind --tool=callgrind --callgrind-out-file="$dir/$1.$2${3:-}.cg" "$dir/$1/profile_board" \
+    "$2" ${3:-} > /dev/null 2>> "$dir/$1.log"
+  echo "$dir/$1.$2${3:-}.cg"
 }
 mkdir -p "$dir"
 echo "profile_board: OpMask $mask, $cycles cycles, rtl $rtl"
 build flat -O3 || { echo "profile_board: build failed, see $dir/flat.log" >&2; exit 1; }
 build split "-O2 -fno-inline" --prof-cfuncs || {
   echo "profile_board: build failed, see $dir/split.log" >&2; exit 1; }
-echo "wall clock (load $(cut -d' ' -f1-3 /proc/loadavg)): $("$dir/flat/profile_board" 1000000)"
+echo "wall clock (load $(cut -d' ' -f1-3 /proc/loadavg)): $("$dir/flat/profile_board" 1000000)," \
+  "with the low-phase eval $("$dir/flat/profile_board" 1000000 settle)"
 python3 - "$cycles" "$(count flat "$cycles")" "$(count flat 0)" \
-  "$(count split "$cycles")" "$(count split 0)" <<'EOF'
+  "$(count split "$cycles")" "$(count split 0)" "$(count flat "$cycles" settle)" <<'EOF'
 import collections, re, subprocess, sys
 n = int(sys.argv[1])
 
@@ -79,8 +81,11 @@ flat = per_cycle(sys.argv[2], sys.argv[3])
 total = sum(flat.values())
 ico = sum(v for k, v in flat.items() if "_ico_" in k)
 nba = sum(v for k, v in flat.items() if "_nba_" in k)
-print(f"as built (-O3): {total:.0f} instructions a bare cycle: {ico:.0f} in _ico_ "
-      f"(both evals), {nba:.0f} in _nba_, {total - ico - nba:.0f} in the scheduler and the loop")
+print(f"as built (-O3): {total:.0f} instructions a bare cycle: {ico:.0f} in _ico_, "
+      f"{nba:.0f} in _nba_, {total - ico - nba:.0f} in the scheduler and the loop")
+settled = per_cycle(sys.argv[6], sys.argv[3])
+print(f"  with an eval at clk 0 as well: {sum(settled.values()):.0f} "
+      f"({sum(v for k, v in settled.items() if '_ico_' in k):.0f} in _ico_, both evals)")
 split = per_cycle(sys.argv[4], sys.argv[5])
 stotal = sum(split.values())
 mods, blocks = collections.Counter(), collections.Counter()

@@ -33,6 +33,7 @@
 #if __has_include("Vsepia_board_top_w16___024root.h")
 #include "Vsepia_board_top_w16___024root.h"
 #endif
+#include "clock_edge_memory.h"
 #include "verilated_model.h"
 
 namespace sepia {
@@ -45,6 +46,11 @@ static_assert(sizeof(decltype(Vsepia_board_top::csr_addr_i)) * 8 == csr::kAddrBi
 struct BoardDriver::Model {
   virtual ~Model() = default;
   virtual void eval() = 0;
+  // clk_i to 0, and the clock's low phase: an eval when `settle` (or when the model's edge
+  // memory is not known, below), else only Verilator's memory of the clock set to 0.
+  virtual void lower_clock(bool settle) = 0;
+  // lower_clock(false) evaluates nothing: this model's edge memory is known.
+  virtual bool lazy_low_phase() const = 0;
   virtual bool traced() const = 0;
   virtual void open_trace(const std::string& path) = 0;
   virtual void close_trace() = 0;
@@ -59,8 +65,8 @@ struct BoardDriver::Model {
   bool tracing = false;
 
   uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;
-  uint8_t *tx_tvalid, *tx_tready, *tx_tlast, *tx_credit, *loc_valid, *loc_ready, *frame_done;
-  uint8_t *ans_valid, *ans_nack, *ans_seq;
+  uint8_t *tx_tvalid, *tx_tready, *tx_tlast, *tx_credit, *loc_valid, *frame_done;
+  uint8_t *ans_valid, *ans_nack, *ans_seq, *loc_taken;
   uint32_t *csr_wdata, *csr_rdata;
   // A pixel-wide port (4 x the channel width): 32 bits at 8-bit channels, Verilator's
   // 64-bit QData at 12 and 16.
@@ -112,17 +118,28 @@ struct ModelImpl final : BoardDriver::Model {
     tx_tlast = &v->net_tx_tlast_o;
     tx_credit = &v->net_tx_credit_i;
     loc_valid = &v->loc_valid_i;
-    loc_ready = &v->loc_ready_o;
     loc_data.bind(&v->loc_data_i);
     loc_tile = &v->loc_tile_i;
     frame_done = &v->frame_done_o;
     ans_valid = &v->net_rx_ans_valid_o;
     ans_nack = &v->net_rx_ans_nack_o;
     ans_seq = &v->net_rx_ans_seq_o;
+    loc_taken = &v->loc_taken_o;
     root = v->rootp;
   }
   ~ModelImpl() override { close_trace(); }  // the trace before the model (v's destructor)
   void eval() override { v.eval(); }
+  void lower_clock(bool settle) override {
+    v->clk_i = 0;
+    if constexpr (kClockMemoryKnown<Root>) {
+      if (!settle) {
+        forget_clock_high(root);
+        return;
+      }
+    }
+    v.eval();
+  }
+  bool lazy_low_phase() const override { return kClockMemoryKnown<Root>; }
   bool stopped() const override { return v.stopped(); }
   const unsigned char* state() const override {
     return reinterpret_cast<const unsigned char*>(root);
@@ -167,7 +184,7 @@ struct ModelImpl final : BoardDriver::Model {
 
   VerilatedModel<V> v;  // its own context; $stop is turned into an exception by cycle()
   using Root = std::remove_pointer_t<decltype(std::declval<V>().rootp)>;
-  const Root* root = nullptr;
+  Root* root = nullptr;
   std::unique_ptr<VerilatedFstC> fst;
 };
 
@@ -242,9 +259,9 @@ double BoardDriver::bare_cycles_per_second(BoardBuild b, uint64_t cycles) {
   }
   *m->rst_ni = 1;
   const auto t0 = std::chrono::steady_clock::now();
+  // The clock as cycle() drives it: no low-phase eval where the model allows it.
   for (uint64_t k = 0; k < cycles; ++k) {
-    *m->clk = 0;
-    m->eval();
+    m->lower_clock(false);
     *m->clk = 1;
     m->eval();
   }
@@ -441,8 +458,13 @@ void BoardDriver::cycle() {
   *m.tx_credit = tx_credit_return_ > 0;
   if (tx_credit_return_ > 0) --tx_credit_return_;
 
-  *m.clk = 0;
-  m.eval();
+  // The clock's low phase. Every output read below until the rising edge is a register's
+  // (the tx stream, the answer, the credit; the rx link's tready is constant), so its value
+  // is the last edge's, and the low-phase eval only repeats the input logic that the edge's
+  // eval runs again: it is skipped (lower_clock) unless a waveform records the phase. The
+  // one output that follows inputs, loc_ready_o, is read after the edge, as the board
+  // registered it there (loc_taken_o).
+  m.lower_clock(m.tracing || settle_low_phase_);
   if (m.tracing) m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_);
 
   // The board's tx rules, checked by the sink.
@@ -466,16 +488,20 @@ void BoardDriver::cycle() {
   if (rx_offer && rx_uncredited_) ++rx_violations_;  // a word of a packet sent without credit
   rx_src_.fire(true);  // the word goes: the link does not wait for tready
   const bool rx_credit = *m.rx_credit;
-  // The board only drives loc_ready_o, which may do anything; the rules are the source's
-  // (this driver's): a word offered and not taken stays offered, unchanged.
-  loc_check_.check(*m.loc_valid, *m.loc_ready, {m.loc_data.get(), *m.loc_tile});
-  loc_src_.fire(*m.loc_ready);
 
   *m.clk = 1;
   m.eval();
   if (m.tracing)
     m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_ +
            trace_period_ps_ / 2);
+  // The board only drives loc_ready_o, which may do anything; the rules are the source's
+  // (this driver's): a word offered and not taken stays offered, unchanged. loc_taken_o is
+  // loc_valid_i && loc_ready_o at the edge just clocked: ready, where the word was offered.
+  const bool loc_taken = *m.loc_taken;
+  loc_check_.check(loc_offer, loc_taken, {m.loc_data.get(), *m.loc_tile});
+  loc_src_.fire(loc_taken);
+  // (checked before a stop is thrown: a broken rule is counted whether the RTL's
+  // assertion on it fired or not)
   if (m.stopped())
     throw std::runtime_error("board RTL stopped at cycle " + std::to_string(cycles_) +
                              " ($stop or $finish: the assertion printed above)");
@@ -615,6 +641,12 @@ void BoardDriver::run_at_rest(uint64_t cycles) {
     }
   }
 }
+
+std::vector<unsigned char> BoardDriver::state_bytes() const {
+  return std::vector<unsigned char>(m_->state(), m_->state() + m_->state_size());
+}
+
+bool BoardDriver::lazy_low_phase() const { return !settle_low_phase_ && m_->lazy_low_phase(); }
 
 void BoardDriver::open_trace(const std::string& path) { m_->open_trace(path); }
 void BoardDriver::trace(bool on) {

@@ -20,7 +20,9 @@
 //                                      build has, bit k for golden::BlendOp k
 //   static double bare_cycles_per_second(BoardBuild, uint64_t cycles)   the model's own
 //                                      speed: out of reset, inputs idle, only the clock
-//                                      toggled, `cycles` times (the ceiling for any driver)
+//                                      toggled, `cycles` times, as run() clocks it (one eval
+//                                      a cycle where lazy_low_phase()): the ceiling for any
+//                                      driver
 //   void     reset()                   2 cycles of rst_ni low; queues and counts cleared
 //   -- registers (rtl/sepia_csr.v map; csr:: names below) --
 //   void     write_csr(unsigned addr, uint32_t value)   one clock cycle
@@ -85,6 +87,15 @@
 //                                      set_ignore_rx_credits(true))
 //   void     set_faulty_dma(bool)      test only: the DMA source at random withdraws valid
 //                                      before ready, to show the DMA checks catch it
+//   void     set_settle_low_phase(bool) on: an eval at the clock's low phase too, every
+//                                      cycle, as a testbench toggling clk does; off (the
+//                                      default), none unless a waveform is being recorded:
+//                                      the same state after every cycle (tested), cheaper
+//   bool     lazy_low_phase() const    cycles skip the low-phase eval (off with settling on,
+//                                      or with a Verilator whose edge memory is not known)
+//   std::vector<unsigned char> state_bytes() const   the model's whole state, as at_rest()
+//                                      compares it (tests; two models differ also in
+//                                      Verilator's pointers and the struct's padding)
 //   -- errors --
 //   A $stop or $finish in the RTL (a SEPIA_ASSERT assertion firing) makes the cycle that
 //   ran it throw std::runtime_error, after Verilator printed the assertion's message.
@@ -246,6 +257,9 @@ class BoardDriver {
     return rx_violations_ + loc_check_.violations() + tx_sink_.violations();
   }
   bool traced() const;
+  void set_settle_low_phase(bool on) { settle_low_phase_ = on; }
+  bool lazy_low_phase() const;
+  std::vector<unsigned char> state_bytes() const;
 
   void open_trace(const std::string& path);
   void trace(bool on);
@@ -288,6 +302,7 @@ class BoardDriver {
   bool tx_auto_credit_ = false;
   stream::Sink<std::pair<uint64_t, bool>> tx_sink_;  // {tdata, tlast}
   uint64_t cycles_ = 0;
+  bool settle_low_phase_ = false;
   uint64_t rx_violations_ = 0;  // the rx link's own rules (credits, tready)
   uint64_t trace_base_ps_ = 0, trace_base_cycle_ = 0, trace_period_ps_ = 15152;
   // Rest (run_to_rest): the driver's part of the state, which sets the model's inputs...

@@ -52,6 +52,20 @@ foreach(width 8 12 16)
     VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=${width})
 endforeach()
 
+# Pruned cores at 8 bits, for tests/test_rtl_blend_core.cpp: the over build's (OpMask 10,
+# src and over: no operator reads the operands past the products, so its stages carry
+# only the depth) and one with max and add (17'h5000: the operands carried, no divider).
+verilate(sepia_rtl
+  SOURCES ${SEPIA_BLEND_SOURCE} ${SEPIA_CHECK_SOURCE}
+  TOP_MODULE sepia_blend_core
+  PREFIX Vsepia_blend_core8_over
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 "-GOpMask=17'h0000a")
+verilate(sepia_rtl
+  SOURCES ${SEPIA_BLEND_SOURCE} ${SEPIA_CHECK_SOURCE}
+  TOP_MODULE sepia_blend_core
+  PREFIX Vsepia_blend_core8_maxadd
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 "-GOpMask=17'h5000")
+
 # The board top at 8-bit channels, three times: plain, with FST tracing (so that tracing
 # can be switched on at run time for chosen boards only), and built with only the
 # operators "over" compositing uses, src (pass-through tiles) and over: OpMask bits 1 and 3,

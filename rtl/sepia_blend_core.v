@@ -53,7 +53,7 @@ module sepia_blend_core #(
   localparam integer Stages  = Width + 1;                      // carry stages 0 .. Width
   localparam integer Latency = Width + 2;
   localparam integer DivW    = 3 * Width;                      // {remainder, quotient}
-  localparam integer ResW    = PixW + 5;                       // {sat, big[3:0], Porter-Duff}
+  localparam integer SatW    = 5;                              // {sat, big[3:0]}
   localparam [Width-1:0] MaxVal = {Width{1'b1}};
   localparam [Width-1:0] Zero   = {Width{1'b0}};
   // a*b + 2^(W-1) < 2^(2W) for a, b <= M, so the rounded product needs no carry bit.
@@ -78,6 +78,13 @@ module sepia_blend_core #(
     $error("sepia_blend_core: OpMask must keep at least one operator");
   end
   localparam HasSaturate = OpMask[OpSaturate];
+  // Only saturate, max, min and depth read a stage's operands (and its op) after the
+  // products. Without them a stage past 0 carries just the output's depth, min(sz, dz),
+  // taken at stage 0: a Verilated core copies every stage's word on every cycle, and the
+  // over build's 9 words of 117 bits were its largest cost. (yosys would have pruned the
+  // unread bits alone; the Verilated model does not.)
+  localparam LateOps = OpMask[OpSaturate] | OpMask[OpMax] | OpMask[OpMin] | OpMask[OpDepth];
+  localparam integer LateW = LateOps ? CarryW : DepthWidth;  // a carry word past stage 0
 
   // The op a stage computes: its own code if that operator is built, else 31 (no
   // operator, all zero), so the result muxes below never select a pruned operator.
@@ -92,31 +99,25 @@ module sepia_blend_core #(
   assign in_ready_o = advance;
 
   reg [Latency-1:0]            valid_q;   // bit s: stage s holds a pixel; top bit: output
-  reg [CarryW*Stages-1:0]      carry_q;   // the operands, stage s at [CarryW*s +: CarryW]
+  reg [CarryW-1:0]             carry0_q;  // stage 0's operands
+  reg [LateW*(Stages-1)-1:0]   late_q;    // stages 1..Width at [LateW*(s-1) +: LateW]
   reg [4*ProdW-1:0]            prod_s_q;  // stage 1: sc*Fa per channel
   reg [4*ProdW-1:0]            prod_d_q;  // stage 1: dc*Fb per channel
-  reg [ResW*(Width-1)-1:0]     res_q;     // stages 2..Width at [ResW*(s-2) +: ResW]
+  reg [PixW*(Width-1)-1:0]     res_q;     // stages 2..Width at [PixW*(s-2) +: PixW]
   reg [PixW-1:0]               data_q;
   reg [DepthWidth-1:0]         depth_q;
 
   wire [CarryW-1:0] in_carry = {in_op_i, in_src_i, in_dst_i, in_src_depth_i, in_dst_depth_i};
 
-  // Operand fields of carry stage st.
-  function automatic [`SEPIA_OP_W-1:0] stage_op(input integer st);
-    stage_op = carry_q[CarryW*st + CarryW-1 -: `SEPIA_OP_W];
-  endfunction
-  function automatic [PixW-1:0] stage_src(input integer st);
-    stage_src = carry_q[CarryW*st + 2*DepthWidth + PixW +: PixW];
-  endfunction
-  function automatic [PixW-1:0] stage_dst(input integer st);
-    stage_dst = carry_q[CarryW*st + 2*DepthWidth +: PixW];
-  endfunction
+  // Operand fields of a carry word: their lowest bits.
+  localparam integer OpLo = CarryW - `SEPIA_OP_W, SrcLo = 2 * DepthWidth + PixW,
+                     DstLo = 2 * DepthWidth;
 
   // Stage 1: the products, with the Porter-Duff factors for the op (saturate: the
   // divider's dividend terms sc*(M-da) and dc*sa).
-  wire [`SEPIA_OP_W-1:0] m_op = kept(stage_op(0));
-  wire [PixW-1:0]  m_src = stage_src(0);
-  wire [PixW-1:0]  m_dst = stage_dst(0);
+  wire [`SEPIA_OP_W-1:0] m_op = kept(carry0_q[OpLo +: `SEPIA_OP_W]);
+  wire [PixW-1:0]  m_src = carry0_q[SrcLo +: PixW];
+  wire [PixW-1:0]  m_dst = carry0_q[DstLo +: PixW];
   wire [Width-1:0] m_sa  = m_src[3*Width +: Width];
   wire [Width-1:0] m_da  = m_dst[3*Width +: Width];
   reg  [Width-1:0] fa, fb;
@@ -149,49 +150,78 @@ module sepia_blend_core #(
     end
   end
 
-  // Stage 2: the rounded Porter-Duff sum; for saturate the dividend N = sc*(M-da) + dc*sa
-  // and big = N >= M*sa (the result is M).
-  wire [Width-1:0]  r_sa  = stage_sa(1);
-  wire [Width-1:0]  r_da  = carry_q[CarryW + 2*DepthWidth + 3*Width +: Width];
-  wire              r_sat = r_sa > MaxVal - r_da;
-  wire [ProdW-1:0]  r_div = {r_sa, Zero} - {Zero, r_sa};  // M * sa
-  reg  [ResW-1:0]   res_d;
-  reg  [ProdW:0]    num;
+  // Stage 2: the rounded Porter-Duff sum.
+  reg  [PixW-1:0]   res_d;
   integer k;
   always @(*) begin
-    res_d[PixW+4] = r_sat;
     for (k = 0; k < 4; k = k + 1) begin
       res_d[k*Width +: Width] = sat_add(round_shift(prod_s_q[k*ProdW +: ProdW] + Half),
                                         round_shift(prod_d_q[k*ProdW +: ProdW] + Half));
-      num = {1'b0, prod_s_q[k*ProdW +: ProdW]} + {1'b0, prod_d_q[k*ProdW +: ProdW]};
-      res_d[PixW+k] = num >= {1'b0, r_div};
     end
   end
 
-  // Output stage, from stage Width: the last quotient bit; pick the op's result.
-  wire [PixW-1:0]       o_src   = stage_src(Width);
-  wire [PixW-1:0]       o_dst   = stage_dst(Width);
-  wire [`SEPIA_OP_W-1:0] o_op  = kept(stage_op(Width));
-  wire [DepthWidth-1:0] o_sz    = carry_q[CarryW*Width + DepthWidth +: DepthWidth];
-  wire [DepthWidth-1:0] o_dz    = carry_q[CarryW*Width +: DepthWidth];
-  wire [ResW-1:0]       o_res   = res_q[ResW*(Width-2) +: ResW];
-  wire                  o_src_nearer = o_sz <= o_dz;
+  // Output stage, from stage Width: the last quotient bit; pick the op's result. Without
+  // LateOps only the default (Porter-Duff) result is ever picked, and the depth is ready.
+  wire [PixW-1:0]        o_src;
+  wire [PixW-1:0]        o_dst;
+  wire [`SEPIA_OP_W-1:0] o_op;
+  wire [DepthWidth-1:0]  o_depth;  // min(sz, dz): the nearer pixel's, src on a tie
+  wire                   o_src_nearer;
+  wire [LateW-1:0]       late_d;   // stage 1's carry word
+  wire [PixW-1:0]        o_res = res_q[PixW*(Width-2) +: PixW];
+  generate
+    if (LateOps) begin : g_late
+      localparam integer    At   = CarryW * (Width - 1);  // stage Width in late_q
+      wire [DepthWidth-1:0] o_sz = late_q[At + DepthWidth +: DepthWidth];
+      wire [DepthWidth-1:0] o_dz = late_q[At +: DepthWidth];
+      assign o_src   = late_q[At + SrcLo +: PixW];
+      assign o_dst   = late_q[At + DstLo +: PixW];
+      assign o_op    = kept(late_q[At + OpLo +: `SEPIA_OP_W]);
+      assign o_src_nearer = o_sz <= o_dz;
+      assign o_depth = o_src_nearer ? o_sz : o_dz;
+      assign late_d  = carry0_q;
+    end else begin : g_early
+      wire [DepthWidth-1:0] in_sz = carry0_q[DepthWidth +: DepthWidth];
+      wire [DepthWidth-1:0] in_dz = carry0_q[0 +: DepthWidth];
+      assign o_src   = {PixW{1'b0}};
+      assign o_dst   = {PixW{1'b0}};
+      assign o_op    = {`SEPIA_OP_W{1'b1}};
+      assign o_src_nearer = 1'b0;
+      assign o_depth = late_q[LateW*(Width-1) +: LateW];
+      assign late_d  = in_sz <= in_dz ? in_sz : in_dz;
+    end
+  endgenerate
 
   // Saturate's divider, stages 2..Width: its first step on {N, 0} in stage 2 when it
   // divides, then one quotient bit a stage, most significant first (stage st holds st - 1
-  // bits); the output stage takes the last bit. Not built when OpMask leaves saturate out.
-  wire [PixW-1:0] quot;  // the 4 channels' quotients at the output stage
+  // bits); the output stage takes the last bit. Stage 2 also finds, for the output stage,
+  // sat = sa > M - da (else the result is sc + dc) and, a channel, big = N >= M*sa (the
+  // result is M), with N = sc*(M-da) + dc*sa. Not built when OpMask leaves saturate out.
+  wire [PixW-1:0] quot;     // the 4 channels' quotients at the output stage
+  wire [SatW-1:0] o_flags;  // {sat, big[3:0]} at the output stage
   generate
     if (HasSaturate) begin : g_div
       reg [4*DivW*(Width-1)-1:0] div_q;
       reg [4*DivW*(Width-1)-1:0] div_d;
+      reg [SatW*(Width-1)-1:0]   flag_q;  // stages 2..Width at [SatW*(s-2) +: SatW]
+      reg [SatW-1:0]             flag_d;
       reg [ProdW-1:0]            n;  // N mod 2^(2W): when the divider runs, N < M*sa
-      wire [Width-1:0]           o_sa = o_src[3*Width +: Width];
+      reg [ProdW:0]              num;
+      wire [Width-1:0]           o_sa  = o_src[3*Width +: Width];
+      wire [Width-1:0]           r_sa  = stage_sa(1);
+      wire [Width-1:0]           r_da  = late_q[DstLo + 3*Width +: Width];  // stage 1's
+      wire                       r_sat = r_sa > MaxVal - r_da;
+      wire [ProdW-1:0]           r_div = {r_sa, Zero} - {Zero, r_sa};  // M * sa
       integer s, ch;
       always @(*) begin
+        flag_d[4] = r_sat;
+        for (ch = 0; ch < 4; ch = ch + 1) begin
+          num = {1'b0, prod_s_q[ch*ProdW +: ProdW]} + {1'b0, prod_d_q[ch*ProdW +: ProdW]};
+          flag_d[ch] = num >= {1'b0, r_div};
+        end
         for (ch = 0; ch < 4; ch = ch + 1) begin
           n = prod_s_q[ch*ProdW +: ProdW] + prod_d_q[ch*ProdW +: ProdW];
-          div_d[ch*DivW +: DivW] = div_step((r_sat && !res_d[PixW+ch]) ? {n, Zero}
+          div_d[ch*DivW +: DivW] = div_step((r_sat && !flag_d[ch]) ? {n, Zero}
                                                                        : {DivW{1'b0}}, r_sa, 1);
         end
         for (s = 1; s < Width - 1; s = s + 1) begin
@@ -202,14 +232,19 @@ module sepia_blend_core #(
         end
       end
       always @(posedge clk_i) begin
-        if (advance) div_q <= div_d;
+        if (advance) begin
+          div_q  <= div_d;
+          flag_q <= {flag_q[SatW*(Width-2)-1:0], flag_d};
+        end
       end
+      assign o_flags = flag_q[SatW*(Width-2) +: SatW];
       genvar g;
       for (g = 0; g < 4; g = g + 1) begin : g_last
         assign quot[g*Width +: Width] = div_last(div_q[(4*(Width-2)+g)*DivW +: DivW], o_sa);
       end
     end else begin : g_no_div
-      assign quot = {PixW{1'b0}};
+      assign quot    = {PixW{1'b0}};
+      assign o_flags = {SatW{1'b0}};
     end
   endgenerate
 
@@ -221,8 +256,8 @@ module sepia_blend_core #(
       sc = o_src[j*Width +: Width];
       dc = o_dst[j*Width +: Width];
       case (o_op)
-        OpSaturate: data_d[j*Width +: Width] = !o_res[PixW+4] ? sat_add(sc, dc) :
-                                               o_res[PixW+j] ? MaxVal : quot[j*Width +: Width];
+        OpSaturate: data_d[j*Width +: Width] = !o_flags[4] ? sat_add(sc, dc) :
+                                               o_flags[j] ? MaxVal : quot[j*Width +: Width];
         OpMax:      data_d[j*Width +: Width] = sc > dc ? sc : dc;
         OpMin:      data_d[j*Width +: Width] = sc < dc ? sc : dc;
         OpDepth:    data_d[j*Width +: Width] = o_src_nearer ? sc : dc;
@@ -241,12 +276,13 @@ module sepia_blend_core #(
 
   always @(posedge clk_i) begin
     if (advance) begin
-      carry_q  <= {carry_q[CarryW*(Stages-1)-1:0], in_carry};
+      carry0_q <= in_carry;
+      late_q   <= {late_q[LateW*(Stages-2)-1:0], late_d};
       prod_s_q <= prod_s_d;
       prod_d_q <= prod_d_d;
-      res_q    <= {res_q[ResW*(Width-2)-1:0], res_d};
+      res_q    <= {res_q[PixW*(Width-2)-1:0], res_d};
       data_q   <= data_d;
-      depth_q  <= o_src_nearer ? o_sz : o_dz;
+      depth_q  <= o_depth;
     end
   end
 
@@ -254,9 +290,9 @@ module sepia_blend_core #(
   assign out_data_o  = data_q;
   assign out_depth_o = depth_q;
 
-  // The src alpha of carry stage st.
+  // The src alpha of carry stage st (1..Width, LateOps only).
   function automatic [Width-1:0] stage_sa(input integer st);
-    stage_sa = carry_q[CarryW*st + 2*DepthWidth + PixW + 3*Width +: Width];
+    stage_sa = late_q[CarryW*(st-1) + SrcLo + 3*Width +: Width];
   endfunction
 
   // One restoring-division step on p = {remainder, quotient} by M*sa: the remainder

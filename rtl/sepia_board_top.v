@@ -65,6 +65,15 @@ module sepia_board_top #(
   input  wire [`SEPIA_TILE_W-1:0] loc_tile_i,
   // frame done (CSR STATUS bit 1), for an interrupt
   output wire               frame_done_o
+`ifdef VERILATOR
+  ,
+  // Verilated models only (yosys, so the FPGA build, has no such port): the DMA word
+  // offered at the last rising edge was taken (loc_valid_i && loc_ready_o then). loc_ready_o
+  // is the one output the C++ driver reads that follows inputs combinationally; with this
+  // registered copy it learns from the edge's eval alone whether its word went, and skips
+  // the clock's low-phase eval, a third of a bare cycle (drivers/board_driver.cpp).
+  output reg                loc_taken_o
+`endif
 );
   localparam integer PixW = 4 * Width;
   localparam integer ZW   = 25;  // the core's depth: {a depth pixel, the 24-bit depth}
@@ -292,6 +301,10 @@ module sepia_board_top #(
     .ev_stall_o       (ev_tx_stall),
     .ev_credit_wait_o (ev_credit_wait)
   );
+
+`ifdef VERILATOR
+  always @(posedge clk_i) loc_taken_o <= loc_valid_i && loc_ready_o;
+`endif
 
   // The transmitter's sequence number is for the waveforms (the packets carry it).
   wire unused = ^tx_seq;

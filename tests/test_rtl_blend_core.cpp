@@ -12,6 +12,8 @@
 #include "Vsepia_blend_core12.h"
 #include "Vsepia_blend_core16.h"
 #include "Vsepia_blend_core8.h"
+#include "Vsepia_blend_core8_maxadd.h"
+#include "Vsepia_blend_core8_over.h"
 #include "blend_rtl_driver.h"
 #include "golden_blend.h"
 
@@ -157,7 +159,45 @@ void check_run_op(unsigned w) {
   CHECK(rtl.handshake_violations() == 0);
 }
 
+// A core verilated with OpMask: each operator it keeps equals the golden blend, each it
+// leaves out blends as the undefined codes do (code 31: colour zero; the depth is every
+// op's, the nearer), on the corners and random pixels, with stalls and without; and its
+// latency is the full core's.
+template <class Model>
+void check_pruned(uint32_t mask) {
+  const Vectors v = make_vectors(8, 200000, 51);
+  size_t kept = 0, bad = 0;
+  for (const StallPattern s : {StallPattern{}, StallPattern{30, 30, 52}}) {
+    uint64_t violations = 1;
+    const Result out = run_rtl<Model>(v, s, &violations);
+    CHECK(violations == 0);
+    for (size_t i = 0; i < v.size(); ++i) {
+      const bool built = v.op[i] < golden::kBlendOpCount && (mask >> v.op[i] & 1u);
+      kept += built;
+      const auto want = golden::blend_depth(static_cast<BlendOp>(built ? v.op[i] : 31),
+                                            {v.src[i], v.src_z[i]}, {v.dst[i], v.dst_z[i]}, 8);
+      const bool ok = want.rgba == out.px[i] && want.depth == out.z[i];
+      if (!ok && bad < 5)
+        UNSCOPED_INFO("pixel " << i << " op " << unsigned{v.op[i]} << std::hex << " src "
+                               << v.src[i] << " dst " << v.dst[i] << " rtl " << out.px[i]
+                               << " depth " << out.z[i] << " golden " << want.rgba << " depth "
+                               << want.depth);
+      bad += !ok;
+    }
+  }
+  CHECK(bad == 0);
+  CHECK(kept > 1000);
+  check_timing<Model>(8);
+}
+
 }  // namespace
+
+TEST_CASE(
+    "blend core pruned at 8 bits: the over build's core (src and over) and one with max and add",
+    "[rtl][build]") {
+  check_pruned<Vsepia_blend_core8_over>((1u << 1) | (1u << 3));
+  check_pruned<Vsepia_blend_core8_maxadd>((1u << 12) | (1u << 14));
+}
 
 TEST_CASE("blend core, 8 bit: every op, RTL equals golden on corners + 3.4 M random", "[rtl]") {
   check_random<Vsepia_blend_core8>(8, 3400000, 1);

@@ -2,6 +2,7 @@
 // CSRs) through drivers/board_driver.h, against the golden board (golden/golden_board.h)
 // and the golden link (golden/sepia_packet.h, CRC by zlib), bit for bit. Depth frames
 // (op depth: each pixel two words, colour then depth) against tests/depth_frame_golden.h.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
@@ -582,6 +583,85 @@ TEST_CASE("board: the over build is cycle-exact with the full build on src and o
   cfg.tile_ids = 1;
   CHECK_THROWS_WITH(over.configure_frame(cfg), Catch::Contains("no operator 14"));
   CHECK_NOTHROW(full.configure_frame(cfg));
+}
+
+// BoardDriver skips the clock's low-phase eval (board_driver.cpp, cycle(): Verilator's
+// memory of the clock set instead, the DMA acceptance read from loc_taken_o after the
+// edge). A board clocked so is the board clocked with an eval at both phases, byte for
+// byte: the model's whole state after every cycle, for each build, through frames with
+// random stalls on every stream and a faulty DMA source, and the same packets and counts.
+// Two models differ from the start in Verilator's pointers (the module's name, the symbol
+// table) and in the padding between members (heap garbage, never written): those bytes,
+// the ones that differ out of reset, are left out, and they must be few.
+TEST_CASE("board: skipping the low-phase eval leaves the same state after every cycle",
+          "[rtl][board][build]") {
+  for (const BoardBuild build : {BoardBuild::kFull, BoardBuild::kOver}) {
+    for (const bool faulty : {false, true}) {
+      INFO("build " << to_string(build) << ", faulty DMA " << faulty);
+      BoardDriver lazy(false, build), settled(false, build);
+      settled.set_settle_low_phase(true);
+      CHECK(lazy.lazy_low_phase());  // Verilator 5.006's edge memory is known
+      CHECK_FALSE(settled.lazy_low_phase());
+      const BoardStalls stalls{25, 25, 25, 3};
+      lazy.set_stalls(stalls);
+      settled.set_stalls(stalls);
+      lazy.set_faulty_dma(faulty);
+      settled.set_faulty_dma(faulty);
+      std::vector<bool> apart;
+      {
+        const auto x = lazy.state_bytes(), y = settled.state_bytes();
+        REQUIRE(x.size() == y.size());
+        for (size_t i = 0; i < x.size(); ++i) apart.push_back(x[i] != y[i]);
+        CHECK(std::count(apart.begin(), apart.end(), true) < 64);
+      }
+      std::mt19937_64 rng(31);
+      uint64_t cycles = 0, differ = 0, taken = 0;
+      for (uint32_t frame = 1; frame <= 3; ++frame) {
+        const BlendOp op = frame == 2 ? BlendOp::kSrc : BlendOp::kOver;
+        const Scenario s = make_scenario(rng, frame, op, frame % 2 == 0, 5, 32);
+        for (BoardDriver* b : {&lazy, &settled}) {
+          b->set_tx_auto_credit(true);
+          b->configure_frame(s.cfg);
+          for (const auto& t : s.net) b->push_rx_packet(packet_of(s.cfg, t));
+          for (const auto& t : s.local) b->push_local_tile(t.tile, to32(t.px));
+        }
+        for (int k = 0; k < 20000 && !(lazy.quiescent() && settled.quiescent()); ++k) {
+          const size_t before = lazy.local_pending();
+          bool threw[2] = {false, false};
+          try {
+            lazy.run(1);
+          } catch (const std::runtime_error&) {
+            threw[0] = true;
+          }
+          try {
+            settled.run(1);
+          } catch (const std::runtime_error&) {
+            threw[1] = true;
+          }
+          REQUIRE(threw[0] == threw[1]);
+          ++cycles;
+          taken += lazy.local_pending() < before;
+          const auto x = lazy.state_bytes(), y = settled.state_bytes();
+          for (size_t i = 0; i < x.size(); ++i) differ += !apart[i] && x[i] != y[i];
+          CHECK(lazy.handshake_violations() == settled.handshake_violations());
+          if (threw[0]) break;  // the faulty source's first broken rule stops both alike
+        }
+        if (faulty) break;
+        TxPacket a, b;
+        while (lazy.pop_tx_packet(&a)) {
+          REQUIRE(settled.pop_tx_packet(&b));
+          CHECK(a.words == b.words);
+          CHECK(a.cycle == b.cycle);
+        }
+        CHECK_FALSE(settled.pop_tx_packet(&b));
+      }
+      CHECK(differ == 0);
+      CHECK(cycles > (faulty ? 0u : 500u));
+      if (!faulty) CHECK(taken > 0);  // DMA tiles went in: loc_taken_o was read as taken
+      CHECK(lazy.cycles() == settled.cycles());
+      if (faulty) CHECK(lazy.handshake_violations() > 0);
+    }
+  }
 }
 
 // The over build's pruned operators blend as the unused codes do, to transparent black
