@@ -18,6 +18,8 @@
 //                                          model's output rules (Checker below)
 //   after the rising edge
 //     src.advance() if it fired: the next item may be offered from the next cycle
+// (BoardDriver has no low-phase eval: it fires its DMA source after the edge, from the
+// handshake the board registered there, loc_taken_o; board_driver.cpp, cycle().)
 // Everything is inline: the board driver's cycle loop calls it every clock.
 #pragma once
 

@@ -81,7 +81,7 @@ module sepia_blend_core #(
   // Only saturate, max, min and depth read a stage's operands (and its op) after the
   // products. Without them a stage past 0 carries just the output's depth, min(sz, dz),
   // taken at stage 0: a Verilated core copies every stage's word on every cycle, and the
-  // over build's 9 words of 117 bits were its largest cost. (yosys would have pruned the
+  // over build's 9 words of 119 bits were its largest cost. (yosys would have pruned the
   // unread bits alone; the Verilated model does not.)
   localparam LateOps = OpMask[OpSaturate] | OpMask[OpMax] | OpMask[OpMin] | OpMask[OpDepth];
   localparam integer LateW = LateOps ? CarryW : DepthWidth;  // a carry word past stage 0
