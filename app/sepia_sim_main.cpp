@@ -140,7 +140,14 @@ int main(int argc, char** argv) {
     if (!opt.rtl_boards.empty()) std::cout << " (rtl boards: " << opt.rtl_boards.size() << ")";
     std::cout << "\n  output in " << fs::absolute(opt.out_dir).string() << "\n";
 
-    const sepia::RunScene scene(opt);
+    sepia::RunScene scene(opt);
+    // Across ranks each rank renders its own nodes' bricks, exchanging them on the
+    // renderer's thread, on a channel of its own.
+    std::unique_ptr<sepia::RankExchange> render_ranks;
+    if (ranks) {
+      render_ranks = ranks->duplicate();
+      scene.render_across(render_ranks.get());
+    }
     sepia::FrameDisplay display(opt, scene);
     // The renderer in the loop: every host and the display take each frame once.
     const bool golden = opt.fidelity == sepia::Fidelity::Golden;
@@ -154,6 +161,7 @@ int main(int argc, char** argv) {
     sepia::RenderedFrames frames(opt.frames, opt.nodes, takers,
                                  [&](int f) { return scene.make_frame(f); });
     sepia::ClusterResult r;
+    std::vector<uint64_t> base_planes_rendered;  // across ranks: by rank
     std::vector<std::string> trace_paths;
     if (golden) {
       // The boards' path with no time, held by the display against the pixel-wise
@@ -179,7 +187,15 @@ int main(int argc, char** argv) {
       sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
       if (root) cfg.tap = &display.tap();  // (locates a mismatch among rank 0's boards only)
       cfg.ranks = ranks;
+      if (ranks) cfg.min_tile_pixels = scene.smallest_tile_pixels();
       r = sepia::run_cluster(frames, display, cfg, !opt.quiet);
+      if (ranks) {
+        // Each brick rendered once over the ranks, on its owner's (sim_rank_frames.h).
+        std::vector<uint64_t> rendered(static_cast<size_t>(ranks->size()), 0);
+        rendered[static_cast<size_t>(ranks->rank())] = scene.base_planes_rendered();
+        ranks->sum(rendered);
+        base_planes_rendered = std::move(rendered);
+      }
       if (!root) return 0;
       // The SystemC run's own time: less the waits for the renderer and the display's
       // work, which run in the loop.
@@ -201,11 +217,13 @@ int main(int argc, char** argv) {
     nlohmann::json report = sepia::make_report(opt, scene, r, shown, trace_paths, speed, times);
     if (r.ranks > 1) {
       // Only across ranks (so a one-process report is as it was): how the run was spread.
-      report["ranks"] = {{"count", r.ranks},
-                         {"lookahead_ns", r.lookahead.to_seconds() * 1e9},
-                         {"sync_windows", r.sync_windows},
-                         {"sync_windows_per_frame", static_cast<double>(r.sync_windows) / opt.frames},
-                         {"markers_across_ranks", r.markers_across_ranks}};
+      report["ranks"] = {
+          {"count", r.ranks},
+          {"lookahead_ns", r.lookahead.to_seconds() * 1e9},
+          {"sync_windows", r.sync_windows},
+          {"sync_windows_per_frame", static_cast<double>(r.sync_windows) / opt.frames},
+          {"markers_across_ranks", r.markers_across_ranks},
+          {"base_planes_rendered", base_planes_rendered}};
     }
     if (opt.trace_on_mismatch && shown.first_mismatch && shown.first_mismatch->board >= 0) {
       // A re-run that fails is said, and the run's own report is still written.

@@ -6,6 +6,8 @@
 
 #include "fog_column.h"
 #include "layer_scene.h"
+#include "sim_rank_frames.h"
+#include "window_sync.h"
 
 namespace sepia {
 
@@ -57,6 +59,23 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   orbit_.frames = opt.frames;
 }
 
+int RunScene::smallest_tile_pixels() const {
+  if (!prepared_)
+    return sepia::smallest_tile_pixels(TileGrid{opt_.width, opt_.height, opt_.tile_size});
+  int fewest = opt_.tile_size * opt_.tile_size;
+  for (int f = 0; f < opt_.frames; ++f) {
+    const FrameGeometry g = factorize(*prepared_, orbit_view(orbit_, f), rs_);
+    fewest = std::min(
+        fewest, sepia::smallest_tile_pixels(TileGrid{g.sbp_width, g.sbp_height, opt_.tile_size}));
+  }
+  return fewest;
+}
+
+void RunScene::render_across(RankExchange* ranks) {
+  ranks_ = ranks;
+  if (ranks_) mine_ = nodes_of_rank(opt_.nodes, *ranks_);
+}
+
 RunScene::Frames RunScene::make_frames(int n) const {
   Frames fs;
   for (int f = 0; f < n; ++f) {
@@ -73,12 +92,24 @@ ClusterFramePtr RunScene::make_frame(int f) const {
   if (!prepared_) {
     scene = layer_frame_scene(opt_.nodes, opt_.width, opt_.height, opt_.tile_size, f);
   } else {
-    VolumeFrame vf =
-        render_volume_frame(*prepared_, partition_, orbit_view(orbit_, f), f, rs_, opt_.tile_size);
+    VolumeFrame vf = render_volume_frame(*prepared_, partition_, orbit_view(orbit_, f), f, rs_,
+                                         opt_.tile_size, ranks_ ? &mine_ : nullptr);
     scene = std::move(vf.scene);
+    // (a node left unrendered has no samples yet: its rank's share brings them)
+    rendered_ += static_cast<uint64_t>(
+        std::count_if(scene.nodes.begin(), scene.nodes.end(),
+                      [](const NodeBasePlane& bp) { return bp.samples > 0; }));
     view = std::make_shared<const VolumeView>(VolumeView{vf.view, vf.geometry});
   }
-  if (sends_full_sbp(opt_)) widen_to_full_sbp(scene);
+  if (ranks_ && prepared_) {
+    // Each rank widens its own, and the shares come widened.
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+      if (mine_[n] && sends_full_sbp(opt_)) widen_to_full_sbp(scene.nodes[n], scene);
+    }
+    share_base_planes(scene, mine_, *ranks_);
+  } else if (sends_full_sbp(opt_)) {
+    widen_to_full_sbp(scene);
+  }
   PipelinePlan plan;
   if (order_free(opt_.blend_op) && opt_.topology == Topology::Chain) {
     // max and min do not depend on the order: the chain streams 0 -> N-1, whatever the
@@ -92,28 +123,30 @@ ClusterFramePtr RunScene::make_frame(int f) const {
 }
 
 void widen_to_full_sbp(FrameScene& s) {
-  for (auto& bp : s.nodes) {
-    // Filled with the BP's empty pixel (min's identity for MINIP), as its tiles are padded.
-    ImageRgba8 full(s.grid.width, s.grid.height, to_rgba8(bp.empty, s.channel_bits));
-    std::vector<uint64_t> wide(bp.wide.empty() ? 0 : full.px.size(), bp.empty);
-    // A depth frame's: no surface off the BP; on it its depths (0 if it has none, as
-    // bp_tile_depth has them).
-    std::vector<uint32_t> depth(s.depth ? full.px.size() : 0, golden::kDepthFar);
-    for (int y = 0; y < bp.img.height; ++y) {
-      for (int x = 0; x < bp.img.width; ++x) {
-        full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
-        if (!wide.empty())
-          wide[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] = bp_pixel(bp, x, y);
-        if (!depth.empty())
-          depth[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] =
-              bp.depth.empty() ? 0u : bp.depth[static_cast<size_t>(y) * bp.img.width + x];
-      }
+  for (auto& bp : s.nodes) widen_to_full_sbp(bp, s);
+}
+
+void widen_to_full_sbp(NodeBasePlane& bp, const FrameScene& s) {
+  // Filled with the BP's empty pixel (min's identity for MINIP), as its tiles are padded.
+  ImageRgba8 full(s.grid.width, s.grid.height, to_rgba8(bp.empty, s.channel_bits));
+  std::vector<uint64_t> wide(bp.wide.empty() ? 0 : full.px.size(), bp.empty);
+  // A depth frame's: no surface off the BP; on it its depths (0 if it has none, as
+  // bp_tile_depth has them).
+  std::vector<uint32_t> depth(s.depth ? full.px.size() : 0, golden::kDepthFar);
+  for (int y = 0; y < bp.img.height; ++y) {
+    for (int x = 0; x < bp.img.width; ++x) {
+      full.at(bp.x0 + x, bp.y0 + y) = bp.img.at(x, y);
+      if (!wide.empty())
+        wide[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] = bp_pixel(bp, x, y);
+      if (!depth.empty())
+        depth[static_cast<size_t>(bp.y0 + y) * full.width + bp.x0 + x] =
+            bp.depth.empty() ? 0u : bp.depth[static_cast<size_t>(y) * bp.img.width + x];
     }
-    bp.img = std::move(full);
-    bp.wide = std::move(wide);
-    bp.depth = std::move(depth);
-    bp.x0 = bp.y0 = 0;
   }
+  bp.img = std::move(full);
+  bp.wide = std::move(wide);
+  bp.depth = std::move(depth);
+  bp.x0 = bp.y0 = 0;
 }
 
 }  // namespace sepia

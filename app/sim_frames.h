@@ -2,11 +2,14 @@
 // the cluster's frames, made when the cluster asks for it (the renderer in the loop).
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "frame_source.h"
+#include "rank_exchange.h"
 #include "sim_options.h"
 #include "volume_frames.h"
 
@@ -36,6 +39,16 @@ class RunScene {
   // the visibility order, which they do not depend on). Throws when the topology cannot
   // composite it. Thread-safe.
   ClusterFramePtr make_frame(int f) const;
+  // Across ranks: make_frame renders only this rank's nodes and shares them over `ranks`
+  // (sim_rank_frames.h), which makes it collective: every rank makes every frame, in frame
+  // order, on one thread (the renderer's: `ranks` is that thread's channel). 'layers' frames,
+  // drawn rather than rendered, are drawn whole on every rank.
+  void render_across(RankExchange* ranks);
+  // The fewest pixels of any tile of the run's frames (ClusterConfig::min_tile_pixels): the
+  // grids come from the views alone, so nothing is rendered for it.
+  int smallest_tile_pixels() const;
+  // Base planes this process rendered so far (volumes: a node's brick a frame).
+  uint64_t base_planes_rendered() const { return rendered_; }
   // Frames 0..n-1, each made as make_frame does, all held (tests, lockstep runs).
   struct Frames {
     std::vector<FrameScene> scenes;
@@ -50,11 +63,15 @@ class RunScene {
   RenderSettings rs_;
   Partition partition_;
   OrbitSpec orbit_;
+  RankExchange* ranks_ = nullptr;
+  std::vector<bool> mine_;  // across ranks: the nodes this rank renders
+  mutable std::atomic<uint64_t> rendered_{0};
 };
 
 // Every node's base plane widened to the whole SBP with its empty pixel (transparent; min's
 // identity for MINIP): each node then sends, and each board blends, every tile (--full-sbp,
 // for measuring what the touched region saves). The rendering, done before, is unchanged.
 void widen_to_full_sbp(FrameScene& scene);
+void widen_to_full_sbp(NodeBasePlane& bp, const FrameScene& scene);  // one node's
 
 }  // namespace sepia

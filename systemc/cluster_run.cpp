@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -77,7 +78,7 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   if (const WindowSync* w = top.window()) {
     r.ranks = cfg.ranks ? cfg.ranks->size() : 1;
     r.sync_windows = w->windows();
-    r.lookahead = top.network().lookahead();
+    r.lookahead = w->lookahead();
     std::vector<uint64_t> crossed = {w->remote_absent()};
     if (cfg.ranks) cfg.ranks->sum(crossed);
     r.markers_across_ranks = crossed[0];
@@ -315,6 +316,10 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& 
     lists.push_back(std::make_unique<FrameList>(*j.frames, *j.plans));
     sinks.push_back(std::make_unique<FrameCollector>());
     streams.push_back(StreamJob{lists.back().get(), sinks.back().get(), j.cfg});
+    // Every frame known before the run: the windows' lookahead from their smallest tile.
+    int fewest = std::numeric_limits<int>::max();
+    for (const FrameScene& s : *j.frames) fewest = std::min(fewest, smallest_tile_pixels(s.grid));
+    streams.back().cfg.min_tile_pixels = fewest;
   }
   std::vector<ClusterResult> results = run_streams_lockstep(streams, progress);
   for (size_t i = 0; i < results.size(); ++i) {

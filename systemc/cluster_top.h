@@ -57,6 +57,10 @@ struct ClusterConfig {
   // (test_sc_window.cpp). Not the default: with links far faster than the boards the
   // lookahead is a few ps and the windows cost far more than the run.
   bool windowed = false;
+  // Windowed: no tile a frame of the run sends has fewer pixels (smallest_tile_pixels over
+  // the frames' grids), which sets the windows' lookahead (window_sync.h). 1: any grid.
+  // Frames made beforehand (run_clusters_lockstep) set it from theirs.
+  int min_tile_pixels = 1;
 };
 
 // Also the cluster manager (board_health_if): a board that stops answering (no attempt of a

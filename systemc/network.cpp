@@ -185,8 +185,10 @@ sc_core::sc_time Network::ack_ser(unsigned bits) const {
   return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
 }
 
-sc_core::sc_time Network::lookahead() const {
-  const double bytes = static_cast<double>(packet::word_bytes(8) * (packet::kHeaderWords + 2));
+sc_core::sc_time Network::lookahead(int min_tile_pixels) const {
+  // A pixel is at least one word (two in a depth frame) of at least 8-bit channels.
+  const double bytes =
+      static_cast<double>(packet::word_bytes(8) * (packet::kHeaderWords + min_tile_pixels + 1));
   return sc_core::sc_time(bytes / cfg_.link_bytes_per_second, sc_core::SC_SEC);
 }
 

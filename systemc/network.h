@@ -196,9 +196,9 @@ class Network : public sc_core::sc_module, public network_if {
   // A frame-abort marker from another rank (tile_absent there): to its mailbox, now.
   void post_absent(int dst, TilePtr marker);
   // The smallest time from a send to anything it changes (its sender's release, a delivery,
-  // an answer): the serialisation of the smallest packet (a header, one word, the CRC) at
-  // the narrowest width. The conservative windows' lookahead.
-  sc_core::sc_time lookahead() const;
+  // an answer): the serialisation of the smallest packet (a header, a word a pixel of the
+  // smallest tile sent, the CRC) at the narrowest width. The conservative windows' lookahead.
+  sc_core::sc_time lookahead(int min_tile_pixels = 1) const;
 
  private:
   // (kind, level, switch word or endpoint, port)

@@ -1,6 +1,7 @@
 #include "rank_exchange.h"
 
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -34,56 +35,96 @@ bool g_mpi_started = false;
 
 class MpiExchange final : public RankExchange {
  public:
-  MpiExchange() {
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
+  explicit MpiExchange(MPI_Comm comm) : comm_(comm) {
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+  }
   Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) override {
-    const uint64_t me[2] = {head, mine.size()};
-    std::vector<uint64_t> all_heads(2 * static_cast<size_t>(size_));
-    MPI_Allgather(me, 2, MPI_UINT64_T, all_heads.data(), 2, MPI_UINT64_T, MPI_COMM_WORLD);
+    // One slot a rank: its head, its size and (if they fit) its bytes.
+    constexpr size_t kWords = 2 + kInlineBytes / sizeof(uint64_t);
+    std::vector<uint64_t> me(kWords, 0);
+    me[0] = head;
+    me[1] = mine.size();
+    const bool fits = mine.size() <= kInlineBytes;
+    if (fits && !mine.empty()) std::memcpy(&me[2], mine.data(), mine.size());
+    std::vector<uint64_t> all(kWords * static_cast<size_t>(size_));
+    // Only the used part of each slot would do, but one fixed-size collective is cheaper
+    // than learning the sizes first (a window's usual records are a few tiles).
+    MPI_Allgather(me.data(), static_cast<int>(kWords), MPI_UINT64_T, all.data(),
+                  static_cast<int>(kWords), MPI_UINT64_T, comm_);
     Gathered g;
+    g.bytes.resize(static_cast<size_t>(size_));
     std::vector<int> counts(static_cast<size_t>(size_)), offsets(static_cast<size_t>(size_));
     int total = 0;
+    bool all_fit = true;
     for (int r = 0; r < size_; ++r) {
-      g.heads.push_back(all_heads[2 * static_cast<size_t>(r)]);
-      counts[static_cast<size_t>(r)] = static_cast<int>(all_heads[2 * static_cast<size_t>(r) + 1]);
+      const uint64_t* slot = &all[kWords * static_cast<size_t>(r)];
+      g.heads.push_back(slot[0]);
+      counts[static_cast<size_t>(r)] = static_cast<int>(slot[1]);
       offsets[static_cast<size_t>(r)] = total;
       total += counts[static_cast<size_t>(r)];
+      all_fit = all_fit && slot[1] <= kInlineBytes;
     }
-    g.bytes.resize(static_cast<size_t>(size_));
-    if (total == 0) return g;  // the common window: nobody sent
-    std::vector<uint8_t> all(static_cast<size_t>(total));
-    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_BYTE, all.data(),
-                   counts.data(), offsets.data(), MPI_BYTE, MPI_COMM_WORLD);
+    if (all_fit) {
+      for (int r = 0; r < size_; ++r) {
+        const auto* b = reinterpret_cast<const uint8_t*>(&all[kWords * static_cast<size_t>(r) + 2]);
+        g.bytes[static_cast<size_t>(r)].assign(b, b + counts[static_cast<size_t>(r)]);
+      }
+      return g;
+    }
+    std::vector<uint8_t> flat(static_cast<size_t>(total));
+    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_BYTE, flat.data(), counts.data(),
+                   offsets.data(), MPI_BYTE, comm_);
     for (int r = 0; r < size_; ++r) {
-      const auto b = all.begin() + offsets[static_cast<size_t>(r)];
+      const auto b = flat.begin() + offsets[static_cast<size_t>(r)];
       g.bytes[static_cast<size_t>(r)].assign(b, b + counts[static_cast<size_t>(r)]);
     }
     return g;
   }
+  std::vector<std::vector<uint8_t>> gather(const std::vector<uint8_t>& mine) override {
+    const int n = static_cast<int>(mine.size());
+    std::vector<int> counts(rank_ == 0 ? static_cast<size_t>(size_) : 0);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+    std::vector<int> offsets(counts.size());
+    int total = 0;
+    for (size_t r = 0; r < counts.size(); ++r) {
+      offsets[r] = total;
+      total += counts[r];
+    }
+    std::vector<uint8_t> flat(static_cast<size_t>(total));
+    MPI_Gatherv(mine.data(), n, MPI_BYTE, flat.data(), counts.data(), offsets.data(), MPI_BYTE, 0,
+                comm_);
+    std::vector<std::vector<uint8_t>> out(counts.size());
+    for (size_t r = 0; r < counts.size(); ++r) {
+      out[r].assign(flat.begin() + offsets[r], flat.begin() + offsets[r] + counts[r]);
+    }
+    return out;
+  }
+  std::unique_ptr<RankExchange> duplicate() override {
+    MPI_Comm dup;
+    MPI_Comm_dup(comm_, &dup);
+    return std::make_unique<MpiExchange>(dup);
+  }
   uint64_t min(uint64_t v) override {
     uint64_t m = 0;
-    MPI_Allreduce(&v, &m, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
+    MPI_Allreduce(&v, &m, 1, MPI_UINT64_T, MPI_MIN, comm_);
     return m;
   }
   void sum(std::vector<uint64_t>& v) override {
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_UINT64_T, MPI_SUM,
-                  MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_UINT64_T, MPI_SUM, comm_);
   }
   void max(std::vector<uint64_t>& v) override {
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_UINT64_T, MPI_MAX,
-                  MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_UINT64_T, MPI_MAX, comm_);
   }
   void max(std::vector<double>& v) override {
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX,
-                  MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, comm_);
   }
   void abort(int code) override { MPI_Abort(MPI_COMM_WORLD, code); }
 
  private:
+  MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
 };
 #endif
@@ -94,9 +135,15 @@ RankExchange* start_ranks(int* argc, char*** argv) {
   const int launched = launcher_size();
   if (launched == 0) return nullptr;
 #ifdef SEPIA_HAVE_MPI
-  MPI_Init(argc, argv);
+  int provided = 0;
+  MPI_Init_thread(argc, argv, MPI_THREAD_MULTIPLE, &provided);
   g_mpi_started = true;
-  static MpiExchange ex;
+  if (provided < MPI_THREAD_MULTIPLE) {
+    throw std::runtime_error(
+        "this MPI gives no MPI_THREAD_MULTIPLE, which a run across ranks "
+        "needs (the renderer's thread exchanges base planes)");
+  }
+  static MpiExchange ex(MPI_COMM_WORLD);
   return ex.size() > 1 ? &ex : nullptr;
 #else
   (void)argc;

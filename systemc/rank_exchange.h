@@ -16,13 +16,19 @@ class RankExchange {
   virtual ~RankExchange() = default;
   virtual int rank() const = 0;
   virtual int size() const = 0;
-  // Every rank's `head` and bytes, by rank: one collective when no rank has bytes, two
-  // otherwise.
+  // Every rank's `head` and bytes, by rank: one collective while every rank's bytes fit a
+  // slot of kInlineBytes (a window's few sends), two otherwise.
+  static constexpr size_t kInlineBytes = 2048;
   struct Gathered {
     std::vector<uint64_t> heads;
     std::vector<std::vector<uint8_t>> bytes;
   };
   virtual Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) = 0;
+  // Every rank's bytes on rank 0, by rank (one collective); the other ranks get none.
+  virtual std::vector<std::vector<uint8_t>> gather(const std::vector<uint8_t>& mine) = 0;
+  // The same ranks on a channel of their own, for another thread: its collectives never
+  // meet this one's (MPI_Comm_dup), so each thread keeps its own order of them.
+  virtual std::unique_ptr<RankExchange> duplicate() = 0;
   virtual uint64_t min(uint64_t v) = 0;
   // Element-wise over the ranks, the result on every rank.
   virtual void sum(std::vector<uint64_t>& v) = 0;
@@ -39,6 +45,10 @@ class LocalExchange final : public RankExchange {
   Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) override {
     return {{head}, {mine}};
   }
+  std::vector<std::vector<uint8_t>> gather(const std::vector<uint8_t>& mine) override {
+    return {mine};
+  }
+  std::unique_ptr<RankExchange> duplicate() override { return std::make_unique<LocalExchange>(); }
   uint64_t min(uint64_t v) override { return v; }
   void sum(std::vector<uint64_t>&) override {}
   void max(std::vector<uint64_t>&) override {}
@@ -53,7 +63,9 @@ int owner_of(int endpoint, int boards, int ranks);
 
 // Launched by mpirun with more than one rank: MPI initialised, its exchange returned (one
 // for the process). Otherwise null, and MPI is not touched, so a plain run needs no MPI
-// runtime. Under mpirun in a build without MPI: throws, saying so.
+// runtime. MPI is initialised for threads (MPI_THREAD_MULTIPLE: the renderer's thread
+// exchanges base planes on a duplicate, app/sim_rank_frames.h); an MPI without it throws.
+// Under mpirun in a build without MPI: throws, saying so.
 RankExchange* start_ranks(int* argc, char*** argv);
 // MPI_Finalize, if start_ranks initialised it.
 void finish_ranks();

@@ -1,66 +1,19 @@
 #include "window_sync.h"
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "byte_record.h"
+
 namespace sepia {
 namespace {
-
-// A flat record of the window's sends and markers, the same bytes on every rank.
-class Writer {
- public:
-  template <typename T>
-  void put(const T& v) {
-    const auto* p = reinterpret_cast<const uint8_t*>(&v);
-    bytes.insert(bytes.end(), p, p + sizeof(T));
-  }
-  template <typename T>
-  void put_vec(const std::vector<T>& v) {
-    put<uint64_t>(v.size());
-    const auto* p = reinterpret_cast<const uint8_t*>(v.data());
-    bytes.insert(bytes.end(), p, p + v.size() * sizeof(T));
-  }
-  std::vector<uint8_t> bytes;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::vector<uint8_t>& b) : b_(b) {}
-  bool done() const { return at_ == b_.size(); }
-  template <typename T>
-  T get() {
-    need(sizeof(T));
-    T v;
-    std::memcpy(&v, b_.data() + at_, sizeof(T));
-    at_ += sizeof(T);
-    return v;
-  }
-  template <typename T>
-  std::vector<T> get_vec() {
-    const auto n = get<uint64_t>();
-    need(n * sizeof(T));
-    std::vector<T> v(n);
-    // an empty vector's data() may be null, which memcpy must not be given (UBSan)
-    if (n) std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
-    at_ += n * sizeof(T);
-    return v;
-  }
-
- private:
-  void need(size_t n) const {
-    if (b_.size() - at_ < n) throw std::runtime_error("window exchange: a truncated record");
-  }
-  const std::vector<uint8_t>& b_;
-  size_t at_ = 0;
-};
 
 enum Kind : uint8_t { kSend, kAbsent };
 constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
 
-void put_tile(Writer& w, const Tile& t) {
+void put_tile(ByteWriter& w, const Tile& t) {
   w.put<int32_t>(t.frame);
   w.put<int32_t>(t.tile_id);
   w.put<uint32_t>(t.bits);
@@ -74,7 +27,7 @@ void put_tile(Writer& w, const Tile& t) {
   w.put_vec(t.z);
 }
 
-TilePtr get_tile(Reader& r) {
+TilePtr get_tile(ByteReader& r) {
   auto t = std::make_shared<Tile>();
   t->frame = r.get<int32_t>();
   t->tile_id = r.get<int32_t>();
@@ -92,9 +45,19 @@ TilePtr get_tile(Reader& r) {
 
 }  // namespace
 
-WindowSync::WindowSync(sc_core::sc_module_name name, Network& net, int boards,
-                       RankExchange& ranks)
-    : sc_module(name), net_(net), boards_(boards), ranks_(ranks), lookahead_(net.lookahead()) {
+int smallest_tile_pixels(const TileGrid& grid) {
+  const int last = grid.count() - 1;
+  return grid.tile_width(last) * grid.tile_height(last);
+}
+
+WindowSync::WindowSync(sc_core::sc_module_name name, Network& net, int boards, RankExchange& ranks,
+                       int min_tile_pixels)
+    : sc_module(name), net_(net), boards_(boards), ranks_(ranks) {
+  if (min_tile_pixels < 1) {
+    throw std::invalid_argument("window sync: a tile of " + std::to_string(min_tile_pixels) +
+                                " pixels");
+  }
+  lookahead_ = net.lookahead(min_tile_pixels);
   if (lookahead_ == sc_core::SC_ZERO_TIME) {
     throw std::invalid_argument("window sync: the links are so fast that the lookahead is 0 ps");
   }
@@ -151,7 +114,7 @@ uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
     next = (end + sc_time_to_pending_activity()).value();
   }
 
-  Writer w;
+  ByteWriter w;
   for (const auto& l : mine) {
     w.put<uint8_t>(kSend);
     w.put<uint64_t>(l->q.at.value());
@@ -191,7 +154,7 @@ uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
       }
       continue;
     }
-    Reader rd(all[static_cast<size_t>(r)]);
+    ByteReader rd(all[static_cast<size_t>(r)]);
     while (!rd.done()) {
       Entry e;
       e.kind = static_cast<Kind>(rd.get<uint8_t>());

@@ -4,7 +4,9 @@
 //
 // Time goes in windows [S, S + L). L, the lookahead, is the smallest time from a send to
 // anything it changes: its sender's release (the packet has left) or, later, its delivery
-// and its answer (Network::lookahead: the smallest packet's serialisation). Within a
+// and its answer (Network::lookahead: the smallest packet's serialisation). Every packet
+// is a tile of some frame's grid, so the smallest is the smallest tile of every frame the
+// run may send (smallest_tile_pixels, over the run's frames; 1 pixel if unknown). Within a
 // window each sender's transfer() is recorded, not booked; at the window's end the ranks
 // exchange their records (one allgather) and every rank books all of them in one order,
 // (time, sender, the sender's call order), so every replica books the links, draws the
@@ -24,14 +26,22 @@
 #include <systemc>
 #include <vector>
 
+#include "golden_sbp.h"
 #include "network.h"
 #include "rank_exchange.h"
 
 namespace sepia {
 
+// A grid's fewest pixels in a tile: its last (bottom-right) tile's, the narrowest column's
+// and the shortest row's.
+int smallest_tile_pixels(const TileGrid& grid);
+
 class WindowSync : public sc_core::sc_module {
  public:
-  WindowSync(sc_core::sc_module_name name, Network& net, int boards, RankExchange& ranks);
+  // min_tile_pixels: no packet of the run is smaller than a tile of that many pixels.
+  WindowSync(sc_core::sc_module_name name, Network& net, int boards, RankExchange& ranks,
+             int min_tile_pixels = 1);
+  const sc_core::sc_time& lookahead() const { return lookahead_; }
 
   bool owns(int endpoint) const;
   // From a sender's thread: returns when its packet has left, with its booking (its answer,

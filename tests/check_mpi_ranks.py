@@ -72,6 +72,15 @@ def main():
     if not info or info.get("count") != a.ranks or not info.get("sync_windows", 0) > 0:
         failures.append("the spread run's report has no ranks block of %d ranks with windows: %r"
                         % (a.ranks, info))
+    # Every brick rendered once over the ranks, each on its owner's (volume scenes;
+    # 'layers' frames are drawn whole on every rank): none rendered twice, each rank some.
+    rendered = (info or {}).get("base_planes_rendered")
+    if one.get("scene") != "layers":
+        expect = one["nodes"] * one["frames"]
+        if (not isinstance(rendered, list) or len(rendered) != a.ranks or sum(rendered) != expect
+                or min(rendered) == 0):
+            failures.append("base planes rendered by rank %r: expected %d in all (nodes x frames), "
+                            "some on every rank" % (rendered, expect))
     if stdout.count("bit-exact vs golden") != 1:
         failures.append("expected one summary (rank 0's), got %d" % stdout.count("bit-exact vs golden"))
     c1, c2 = comparable(one, one_dir), comparable(spread, ranks_dir)
@@ -90,10 +99,10 @@ def main():
             if f1.read() != f2.read():
                 failures.append("frame %s differs" % name)
     print("one process %.2f s wall, %d ranks %.2f s wall; %s sync windows (%.1f a frame), "
-          "lookahead %s ns; %d report keys and %d PNGs compared"
+          "lookahead %s ns; base planes rendered by rank %s; %d report keys and %d PNGs compared"
           % (wall_one, a.ranks, wall_ranks, info and info.get("sync_windows"),
              info and info.get("sync_windows_per_frame") or 0, info and info.get("lookahead_ns"),
-             len(c1), len(pngs1)))
+             rendered, len(c1), len(pngs1)))
     if failures:
         print("FAIL:\n  " + "\n  ".join(failures))
         return 1

@@ -146,3 +146,55 @@ TEST_CASE("window: same-time sends are booked in sender order on every rank", "[
   CHECK(net.contention_waits() == 1);
   CHECK(window.windows() > 0);
 }
+
+TEST_CASE("window: a grid's smallest tile is its last, bottom-right", "[window]") {
+  CHECK(smallest_tile_pixels(TileGrid{67, 45, 16}) == 3 * 13);
+  CHECK(smallest_tile_pixels(TileGrid{64, 48, 16}) == 16 * 16);
+  CHECK(smallest_tile_pixels(TileGrid{10, 5, 16}) == 10 * 5);
+  CHECK(smallest_tile_pixels(TileGrid{33, 16, 16}) == 1 * 16);
+}
+
+namespace {
+
+// One packet of `pixels` pixels, sent at 0 to the display over a network windowed for
+// tiles of at least `min_pixels`: the window guard must let it through when the bound
+// holds (min_pixels <= pixels) and stop the run when the window is longer than the packet.
+void one_packet(int pixels, int min_pixels) {
+  struct Sender : sc_core::sc_module {
+    sc_core::sc_port<network_if> net;
+    int pixels;
+    sc_core::sc_time left;
+    SC_HAS_PROCESS(Sender);
+    Sender(sc_core::sc_module_name n, int p) : sc_module(n), pixels(p) { SC_THREAD(run); }
+    void run() {
+      auto t = std::make_shared<Tile>();
+      t->bits = 8;
+      t->px.assign(static_cast<size_t>(pixels), 0);
+      net->transfer(0, 2, t, 0);
+      left = sc_core::sc_time_stamp();
+    }
+  };
+  NetworkConfig cfg;
+  cfg.faults = FaultConfig{};
+  Network net("net", 2, cfg);
+  LocalExchange one_rank;
+  WindowSync window("window", net, 2, one_rank, min_pixels);
+  Sender s("sender", pixels);
+  s.net(net);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_MS));
+  // It left after its serialisation: the window's end at the earliest.
+  CHECK(s.left >= window.lookahead());
+  CHECK(window.lookahead() == net.lookahead(min_pixels));
+}
+
+}  // namespace
+
+TEST_CASE("window: a lookahead of the smallest tile's packet holds for that packet", "[window]") {
+  one_packet(39, 39);
+}
+
+TEST_CASE("window: a lookahead one pixel longer than the smallest packet stops the run",
+          "[window]") {
+  // The guard's message says the lookahead is too long (rather than a different result).
+  REQUIRE_THROWS_WITH(one_packet(39, 40), Catch::Contains("the lookahead is too long"));
+}

@@ -37,7 +37,13 @@ ViewParams orbit_view(const OrbitSpec& orbit, int f) {
 
 VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& p,
                                 const ViewParams& view, int frame, const RenderSettings& rs,
-                                int tile_size) {
+                                int tile_size, const std::vector<bool>* renders) {
+  // The nodes to render, as a partition of their boxes alone.
+  auto rendered = [&](size_t n) { return !renders || renders->at(n); };
+  Partition mine{p.grid, {}};
+  for (size_t n = 0; n < p.boxes.size(); ++n) {
+    if (rendered(n)) mine.boxes.push_back(p.boxes[n]);
+  }
   VolumeFrame vf;
   vf.view = view;
   vf.composite = rs.composite;
@@ -53,22 +59,27 @@ VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& p,
   std::vector<ImageRgba8> sbps;
   std::vector<ImageWide> wide;
   if (iso) {
-    isos = render_node_isos(scene, vf.geometry, p, rs);
+    isos = render_node_isos(scene, vf.geometry, mine, rs);
   } else if (rs.channel_bits == 8) {
-    sbps = render_node_sbps(scene, vf.geometry, p, rs);
+    sbps = render_node_sbps(scene, vf.geometry, mine, rs);
   } else {
-    wide = render_node_sbps_wide(scene, vf.geometry, p, rs);
+    wide = render_node_sbps_wide(scene, vf.geometry, mine, rs);
   }
-  for (size_t n = 0; n < p.boxes.size(); ++n) {
+  for (size_t n = 0, k = 0; n < p.boxes.size(); ++n) {
+    if (!rendered(n)) {
+      vf.scene.nodes.emplace_back();
+      continue;
+    }
     // The VolumePro resamples every voxel of its subvolume once per frame.
     const glm::ivec3 size = p.boxes[n].hi - p.boxes[n].lo;
     const uint64_t samples =
         static_cast<uint64_t>(size.x) * size.y * size.z * static_cast<uint64_t>(rs.supersample);
     vf.scene.nodes.push_back(
-        iso ? iso_base_plane(isos[n], rs.channel_bits, samples)
+        iso ? iso_base_plane(isos[k], rs.channel_bits, samples)
         : rs.channel_bits == 8
-            ? crop_to_content(sbps[n], samples, composite_identity(rs.composite))
-            : crop_to_content(wide[n], samples, composite_identity(rs.composite, rs.channel_bits)));
+            ? crop_to_content(sbps[k], samples, composite_identity(rs.composite))
+            : crop_to_content(wide[k], samples, composite_identity(rs.composite, rs.channel_bits)));
+    ++k;
   }
   vf.scene.order = visibility_order(p, vf.geometry);
   return vf;

@@ -34,9 +34,12 @@ ViewParams orbit_view(const OrbitSpec& orbit, int f);
 // Frame `frame` of the view: every node's subvolume rendered into its base plane (cropped
 // to the pixels it touches) and the visibility order of the subvolumes (which only over
 // needs; mip and minip give the same SBP in any order).
+// `renders`, given (a flag by node), leaves the nodes it does not flag unrendered: empty
+// base planes, for the caller to fill in (a run across ranks renders each node on its
+// owner's rank: app/sim_rank_frames.h).
 VolumeFrame render_volume_frame(const PreparedScene& scene, const Partition& partition,
                                 const ViewParams& view, int frame, const RenderSettings& rs,
-                                int tile_size);
+                                int tile_size, const std::vector<bool>* renders = nullptr);
 
 // Renders every node's subvolume for every frame. `progress(f)` is called after frame f.
 // Throws std::invalid_argument on a bad partition.
