@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
     const bool golden = opt.fidelity == sepia::Fidelity::Golden;
     int takers = golden ? 1 : opt.nodes + 1;  // this process's hosts and display
     if (ranks) {
-      takers = 0;
+      takers = 1;  // the conservative windows read each frame's tiles (window_sync.h)
       for (int e = 0; e <= opt.nodes; ++e) {
         takers += sepia::owner_of(e, opt.nodes, ranks->size()) == ranks->rank() ? 1 : 0;
       }
@@ -187,7 +187,6 @@ int main(int argc, char** argv) {
       sepia::ClusterConfig cfg = cluster_config(opt, trace_paths);
       if (root) cfg.tap = &display.tap();  // (locates a mismatch among rank 0's boards only)
       cfg.ranks = ranks;
-      if (ranks) cfg.min_tile_pixels = scene.smallest_tile_pixels();
       r = sepia::run_cluster(frames, display, cfg, !opt.quiet);
       if (ranks) {
         // Each brick rendered once over the ranks, on its owner's (sim_rank_frames.h).

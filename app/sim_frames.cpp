@@ -7,7 +7,6 @@
 #include "fog_column.h"
 #include "layer_scene.h"
 #include "sim_rank_frames.h"
-#include "window_sync.h"
 
 namespace sepia {
 
@@ -57,18 +56,6 @@ RunScene::RunScene(const SimOptions& opt) : opt_(opt) {
   orbit_.first_view.pitch_deg = opt.pitch_deg;
   orbit_.orbit_deg = opt.orbit_deg;
   orbit_.frames = opt.frames;
-}
-
-int RunScene::smallest_tile_pixels() const {
-  if (!prepared_)
-    return sepia::smallest_tile_pixels(TileGrid{opt_.width, opt_.height, opt_.tile_size});
-  int fewest = opt_.tile_size * opt_.tile_size;
-  for (int f = 0; f < opt_.frames; ++f) {
-    const FrameGeometry g = factorize(*prepared_, orbit_view(orbit_, f), rs_);
-    fewest = std::min(
-        fewest, sepia::smallest_tile_pixels(TileGrid{g.sbp_width, g.sbp_height, opt_.tile_size}));
-  }
-  return fewest;
 }
 
 void RunScene::render_across(RankExchange* ranks) {

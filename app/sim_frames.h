@@ -44,9 +44,6 @@ class RunScene {
   // order, on one thread (the renderer's: `ranks` is that thread's channel). 'layers' frames,
   // drawn rather than rendered, are drawn whole on every rank.
   void render_across(RankExchange* ranks);
-  // The fewest pixels of any tile of the run's frames (ClusterConfig::min_tile_pixels): the
-  // grids come from the views alone, so nothing is rendered for it.
-  int smallest_tile_pixels() const;
   // Base planes this process rendered so far (volumes: a node's brick a frame).
   uint64_t base_planes_rendered() const { return rendered_; }
   // Frames 0..n-1, each made as make_frame does, all held (tests, lockstep runs).

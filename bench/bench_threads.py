@@ -15,20 +15,14 @@ Default scene: 16 nodes at rtl, 256x256, switched, 6 frames (the phantom, 30 deg
 orbit a frame), no reference render, no PNGs.
 """
 import argparse
-import json
 import os
 import statistics
-import subprocess
 import sys
-import tempfile
+
+from bench_common import run_interleaved
 
 DEFAULT_FLAGS = ["--nodes", "16", "--image", "256x256", "--fidelity", "rtl", "--frames", "6",
                  "--orbit-deg", "30", "--no-reference", "--save-frames", "none"]
-# report.json keys that measure the host machine (scripts/behaviour_snapshot.py's list),
-# and the config, which holds --threads.
-WALL_KEYS = {"wall_seconds", "sim_wall_seconds", "golden_wall_seconds",
-             "sim_board_cycles_per_second", "simulation_speed", "render_wait_seconds",
-             "peak_rss_mb", "display_wall_seconds", "config", "image_paths", "reference_paths"}
 
 
 def main():
@@ -45,30 +39,17 @@ def main():
         sys.exit(f"bench_threads: no sepia-sim at {sim} (build it: cmake --build build --target sepia-sim)")
     print(f"bench_threads: {os.path.basename(sim)} {' '.join(flags)}; {a.runs} runs a count, interleaved",
           flush=True)
-    sim_s = {t: [] for t in counts}
-    proc_s = {t: [] for t in counts}
-    figures = None
-    with tempfile.TemporaryDirectory() as tmp:
-        for run in range(a.runs):
-            for t in counts:
-                out = os.path.join(tmp, f"t{t}_r{run}")
-                cmd = [sim, "--quiet", "--out", out, "--threads", str(t)] + flags
-                p = subprocess.run(cmd, capture_output=True, text=True)
-                if p.returncode != 0:
-                    sys.exit(f"bench_threads: exit {p.returncode}: {' '.join(cmd)}\n{p.stderr}")
-                with open(os.path.join(out, "report.json")) as f:
-                    r = json.load(f)
-                frames = r["frames"]
-                sim_s[t].append(r["sim_wall_seconds"] / frames)
-                proc_s[t].append(r["wall_seconds"] / frames)
-                same = {k: v for k, v in r.items() if k not in WALL_KEYS}
-                if figures is None:
-                    figures = same
-                elif same != figures:
-                    diff = sorted(k for k in set(same) | set(figures) if same.get(k) != figures.get(k))
-                    sys.exit(f"bench_threads: --threads {t} run {run} differs in {', '.join(diff)}")
-                print(f"  run {run + 1}, {t} thread(s): SystemC run {sim_s[t][-1] * 1e3:.0f} ms/frame, "
-                      f"process {proc_s[t][-1] * 1e3:.0f} ms/frame", flush=True)
+    # the config holds --threads
+    reports = run_interleaved(
+        "bench_threads", counts, a.runs,
+        lambda t, out: [sim, "--quiet", "--out", out, "--threads", str(t)] + flags,
+        ignore={"config"},
+        describe=lambda t, r: f"{t} thread(s): SystemC run "
+                              f"{r['sim_wall_seconds'] / r['frames'] * 1e3:.0f} ms/frame, "
+                              f"process {r['wall_seconds'] / r['frames'] * 1e3:.0f} ms/frame")
+    sim_s = {t: [r["sim_wall_seconds"] / r["frames"] for r in reports[t]] for t in counts}
+    proc_s = {t: [r["wall_seconds"] / r["frames"] for r in reports[t]] for t in counts}
+    figures = reports[counts[0]][0]
     base = counts[0]
     print(f"rtl board cycles {figures.get('rtl_board_cycles')}, same figures and pixels on every run")
     print("threads  SystemC run ms/frame (median, range)  process ms/frame (median)  speed-up (SystemC run)")

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -316,10 +315,6 @@ std::vector<ClusterResult> run_clusters_lockstep(const std::vector<ClusterJob>& 
     lists.push_back(std::make_unique<FrameList>(*j.frames, *j.plans));
     sinks.push_back(std::make_unique<FrameCollector>());
     streams.push_back(StreamJob{lists.back().get(), sinks.back().get(), j.cfg});
-    // Every frame known before the run: the windows' lookahead from their smallest tile.
-    int fewest = std::numeric_limits<int>::max();
-    for (const FrameScene& s : *j.frames) fewest = std::min(fewest, smallest_tile_pixels(s.grid));
-    streams.back().cfg.min_tile_pixels = fewest;
   }
   std::vector<ClusterResult> results = run_streams_lockstep(streams, progress);
   for (size_t i = 0; i < results.size(); ++i) {

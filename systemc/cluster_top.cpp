@@ -28,8 +28,10 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
     one_rank_ = std::make_unique<LocalExchange>();
     ranks = one_rank_.get();
   }
-  if (ranks)
-    window_ = std::make_unique<WindowSync>("window", *network_, nodes, *ranks, cfg.min_tile_pixels);
+  if (ranks) {
+    window_ = std::make_unique<WindowSync>("window", *network_, nodes, *ranks);
+    window_->bound_by(frames, cfg.host.frame_period);
+  }
   auto owned = [&](int endpoint) { return !window_ || window_->owns(endpoint); };
   failures_ = cfg.failures;
   for (const Failure& f : failures_) {

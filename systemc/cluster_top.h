@@ -48,7 +48,9 @@ struct ClusterConfig {
   int watchdog_periods = 4;
   // Spread over ranks (mpirun; window_sync.h): this process builds only the boards and
   // hosts it owns (owner_of), and the display on rank 0, and the network books its sends in
-  // conservative windows. A LocalExchange: one rank through the same windows. Null: none.
+  // conservative windows, sized by the frames' tiles (WindowSync::bound_by: the window is
+  // one more taker of each frame on each rank). A LocalExchange: one rank through the same
+  // windows. Null: none.
   RankExchange* ranks = nullptr;
   // In one process, book the sends window by window too (through a LocalExchange), so that
   // same-time sends are booked in the canonical order (time, sender) as on every rank of a
@@ -57,10 +59,6 @@ struct ClusterConfig {
   // (test_sc_window.cpp). Not the default: with links far faster than the boards the
   // lookahead is a few ps and the windows cost far more than the run.
   bool windowed = false;
-  // Windowed: no tile a frame of the run sends has fewer pixels (smallest_tile_pixels over
-  // the frames' grids), which sets the windows' lookahead (window_sync.h). 1: any grid.
-  // Frames made beforehand (run_clusters_lockstep) set it from theirs.
-  int min_tile_pixels = 1;
 };
 
 // Also the cluster manager (board_health_if): a board that stops answering (no attempt of a

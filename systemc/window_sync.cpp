@@ -45,9 +45,13 @@ TilePtr get_tile(ByteReader& r) {
 
 }  // namespace
 
-int smallest_tile_pixels(const TileGrid& grid) {
-  const int last = grid.count() - 1;
-  return grid.tile_width(last) * grid.tile_height(last);
+int smallest_active_tile(const ClusterFrame& cf) {
+  int fewest = 0;
+  for (int t : *cf.active) {
+    const int n = cf.tile_pixels->at(static_cast<size_t>(t));
+    if (fewest == 0 || n < fewest) fewest = n;
+  }
+  return fewest;
 }
 
 WindowSync::WindowSync(sc_core::sc_module_name name, Network& net, int boards, RankExchange& ranks,
@@ -82,13 +86,36 @@ void WindowSync::absent(int src, int dst, TilePtr marker) {
   absent_.push_back(Absent{sc_core::sc_time_stamp(), src, dst, std::move(marker)});
 }
 
+void WindowSync::bound_by(FrameSource& frames, const sc_core::sc_time& period) {
+  frames_ = &frames;
+  period_ = period;
+  lookahead_ = sc_core::SC_ZERO_TIME;  // none yet: frame 0's tiles give the first
+}
+
+sc_core::sc_time WindowSync::length_from(const sc_core::sc_time& start) {
+  if (!frames_) return lookahead_;
+  // Every frame that can send before the window's end: those ticking by then. A longer
+  // window than the last frame read allows can take in the next, which may shorten it.
+  while (frames_read_ < frames_->frame_count() &&
+         (lookahead_ == sc_core::SC_ZERO_TIME ||
+          period_ * static_cast<double>(frames_read_) <= start + lookahead_)) {
+    const int fewest = smallest_active_tile(*frames_->frame(frames_read_++));
+    if (fewest == 0) continue;  // a frame with nothing to send
+    const sc_core::sc_time l = net_.lookahead(fewest);
+    if (lookahead_ == sc_core::SC_ZERO_TIME || l < lookahead_) lookahead_ = l;
+  }
+  if (lookahead_ == sc_core::SC_ZERO_TIME) return net_.lookahead();  // no frame sends at all
+  return lookahead_;
+}
+
 void WindowSync::run() {
   using namespace sc_core;
   // Every rank starts at 0 with work to do; each window's exchange then says when the next
   // starts (exchange's return), so a window costs one collective (two with sends).
   uint64_t start = 0;
   while (start != kNever) {
-    const sc_time end = sc_time::from_value(start) + lookahead_;
+    const sc_time s = sc_time::from_value(start);
+    const sc_time end = s + length_from(s);
     wait(end - sc_time_stamp());
     start = exchange(end);
     ++windows_;

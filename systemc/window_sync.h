@@ -5,8 +5,12 @@
 // Time goes in windows [S, S + L). L, the lookahead, is the smallest time from a send to
 // anything it changes: its sender's release (the packet has left) or, later, its delivery
 // and its answer (Network::lookahead: the smallest packet's serialisation). Every packet
-// is a tile of some frame's grid, so the smallest is the smallest tile of every frame the
-// run may send (smallest_tile_pixels, over the run's frames; 1 pixel if unknown). Within a
+// is one of a frame's active tiles, sent once a host has configured its board for the
+// frame, at the frame's tick or later. So a window starting at S is as long as the
+// smallest active tile of every frame whose tick is at or before its end (bound_by):
+// each rank reads those frames from its frame source as its hosts do, and every rank has
+// the same frames' tiles, so every rank sizes every window alike. Without a frame source,
+// the smallest packet's (min_tile_pixels). Within a
 // window each sender's transfer() is recorded, not booked; at the window's end the ranks
 // exchange their records (one allgather) and every rank books all of them in one order,
 // (time, sender, the sender's call order), so every replica books the links, draws the
@@ -26,21 +30,24 @@
 #include <systemc>
 #include <vector>
 
-#include "golden_sbp.h"
+#include "frame_source.h"
 #include "network.h"
 #include "rank_exchange.h"
 
 namespace sepia {
 
-// A grid's fewest pixels in a tile: its last (bottom-right) tile's, the narrowest column's
-// and the shortest row's.
-int smallest_tile_pixels(const TileGrid& grid);
+// The fewest pixels of a frame's active tiles (0: it has none).
+int smallest_active_tile(const ClusterFrame& cf);
 
 class WindowSync : public sc_core::sc_module {
  public:
   // min_tile_pixels: no packet of the run is smaller than a tile of that many pixels.
   WindowSync(sc_core::sc_module_name name, Network& net, int boards, RankExchange& ranks,
              int min_tile_pixels = 1);
+  // Windows sized by the frames' tiles (above): frame f ticks at f * period. The window
+  // takes each frame once from `frames` (one more taker of it on this rank).
+  void bound_by(FrameSource& frames, const sc_core::sc_time& period);
+  // The lookahead so far: the smallest a window has had.
   const sc_core::sc_time& lookahead() const { return lookahead_; }
 
   bool owns(int endpoint) const;
@@ -68,11 +75,16 @@ class WindowSync : public sc_core::sc_module {
   // Books the window ending at `end`; returns when the next starts (in sc_time values;
   // all ones: never).
   uint64_t exchange(const sc_core::sc_time& end);
+  // The length of the window that starts at `start` (bound_by's frames read up to its end).
+  sc_core::sc_time length_from(const sc_core::sc_time& start);
 
   Network& net_;
   int boards_;
   RankExchange& ranks_;
   sc_core::sc_time lookahead_;
+  FrameSource* frames_ = nullptr;
+  sc_core::sc_time period_;
+  int frames_read_ = 0;  // frames 0 .. frames_read_ - 1 are in lookahead_
   std::vector<std::shared_ptr<Local>> pending_;
   std::vector<Absent> absent_;
   uint64_t windows_ = 0, remote_absent_ = 0;

@@ -147,11 +147,22 @@ TEST_CASE("window: same-time sends are booked in sender order on every rank", "[
   CHECK(window.windows() > 0);
 }
 
-TEST_CASE("window: a grid's smallest tile is its last, bottom-right", "[window]") {
-  CHECK(smallest_tile_pixels(TileGrid{67, 45, 16}) == 3 * 13);
-  CHECK(smallest_tile_pixels(TileGrid{64, 48, 16}) == 16 * 16);
-  CHECK(smallest_tile_pixels(TileGrid{10, 5, 16}) == 10 * 5);
-  CHECK(smallest_tile_pixels(TileGrid{33, 16, 16}) == 1 * 16);
+TEST_CASE("window: the lookahead is the serialisation of the frames' smallest active tile",
+          "[window]") {
+  const PlannedFrames p = small_orbit(5, true);
+  const auto r = both(p, config(5, false, true));
+  require_same(r[0], r[1]);
+  size_t fewest = 0;
+  for (const FrameScene& s : p.frames) {
+    for (int t : active_tiles(s)) {
+      const size_t n = static_cast<size_t>(s.grid.tile_width(t)) * s.grid.tile_height(t);
+      if (fewest == 0 || n < fewest) fewest = n;
+    }
+  }
+  REQUIRE(fewest > 1);
+  // A header of 3 words, a word a pixel and the CRC, 4 bytes a word, at 125 MB/s.
+  const double bytes = 4.0 * (3 + fewest + 1);
+  CHECK(r[1].lookahead == sc_core::sc_time(bytes / 125e6, sc_core::SC_SEC));
 }
 
 namespace {
