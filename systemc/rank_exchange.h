@@ -1,7 +1,8 @@
 // The message layer between the ranks of a run spread over processes (mpirun): the few
-// collectives the conservative windows (window_sync.h) and the run's reductions
-// (cluster_run.cpp) need. MPI's (mpi_exchange.cpp, built where CMake finds MPI) or, in one
-// process, LocalExchange: one rank through the same windows, which tests hold against the
+// collectives the conservative windows (window_sync.h), the frames' base planes
+// (app/sim_rank_frames.h) and the run's reductions (cluster_run.cpp) need. MPI's
+// (MpiExchange in rank_exchange.cpp, built where CMake finds MPI) or, in one process,
+// LocalExchange: one rank through the same windows, which tests hold against the
 // unwindowed run.
 #pragma once
 
