@@ -18,8 +18,9 @@ class RankExchange {
   virtual int rank() const = 0;
   virtual int size() const = 0;
   // Every rank's `head` and bytes, by rank: one collective while every rank's bytes fit a
-  // slot of kInlineBytes (a window's few sends), two otherwise.
-  static constexpr size_t kInlineBytes = 2048;
+  // slot of kInlineBytes, two otherwise. A window's record of a full 16x16 tile is a little
+  // over 2 KB (its pixels go as 64-bit words); the slot holds seven.
+  static constexpr size_t kInlineBytes = 16384;
   struct Gathered {
     std::vector<uint64_t> heads;
     std::vector<std::vector<uint8_t>> bytes;
