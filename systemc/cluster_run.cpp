@@ -77,7 +77,7 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   if (const WindowSync* w = top.window()) {
     r.ranks = cfg.ranks ? cfg.ranks->size() : 1;
     r.sync_windows = w->windows();
-    r.lookahead = top.network().lookahead();
+    r.lookahead = w->lookahead();
     std::vector<uint64_t> crossed = {w->remote_absent()};
     if (cfg.ranks) cfg.ranks->sum(crossed);
     r.markers_across_ranks = crossed[0];

@@ -48,7 +48,9 @@ struct ClusterConfig {
   int watchdog_periods = 4;
   // Spread over ranks (mpirun; window_sync.h): this process builds only the boards and
   // hosts it owns (owner_of), and the display on rank 0, and the network books its sends in
-  // conservative windows. A LocalExchange: one rank through the same windows. Null: none.
+  // conservative windows, sized by the frames' tiles (WindowSync::bound_by: the window is
+  // one more taker of each frame on each rank). A LocalExchange: one rank through the same
+  // windows. Null: none.
   RankExchange* ranks = nullptr;
   // In one process, book the sends window by window too (through a LocalExchange), so that
   // same-time sends are booked in the canonical order (time, sender) as on every rank of a

@@ -146,3 +146,66 @@ TEST_CASE("window: same-time sends are booked in sender order on every rank", "[
   CHECK(net.contention_waits() == 1);
   CHECK(window.windows() > 0);
 }
+
+TEST_CASE("window: the lookahead is the serialisation of the frames' smallest active tile",
+          "[window]") {
+  const PlannedFrames p = small_orbit(5, true);
+  const auto r = both(p, config(5, false, true));
+  require_same(r[0], r[1]);
+  size_t fewest = 0;
+  for (const FrameScene& s : p.frames) {
+    for (int t : active_tiles(s)) {
+      const size_t n = static_cast<size_t>(s.grid.tile_width(t)) * s.grid.tile_height(t);
+      if (fewest == 0 || n < fewest) fewest = n;
+    }
+  }
+  REQUIRE(fewest > 1);
+  // A header of 3 words, a word a pixel and the CRC, 4 bytes a word, at 125 MB/s.
+  const double bytes = 4.0 * (3 + fewest + 1);
+  CHECK(r[1].lookahead == sc_core::sc_time(bytes / 125e6, sc_core::SC_SEC));
+}
+
+namespace {
+
+// One packet of `pixels` pixels, sent at 0 to the display over a network windowed for
+// tiles of at least `min_pixels`: the window guard must let it through when the bound
+// holds (min_pixels <= pixels) and stop the run when the window is longer than the packet.
+void one_packet(int pixels, int min_pixels) {
+  struct Sender : sc_core::sc_module {
+    sc_core::sc_port<network_if> net;
+    int pixels;
+    sc_core::sc_time left;
+    SC_HAS_PROCESS(Sender);
+    Sender(sc_core::sc_module_name n, int p) : sc_module(n), pixels(p) { SC_THREAD(run); }
+    void run() {
+      auto t = std::make_shared<Tile>();
+      t->bits = 8;
+      t->px.assign(static_cast<size_t>(pixels), 0);
+      net->transfer(0, 2, t, 0);
+      left = sc_core::sc_time_stamp();
+    }
+  };
+  NetworkConfig cfg;
+  cfg.faults = FaultConfig{};
+  Network net("net", 2, cfg);
+  LocalExchange one_rank;
+  WindowSync window("window", net, 2, one_rank, min_pixels);
+  Sender s("sender", pixels);
+  s.net(net);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_MS));
+  // It left after its serialisation: the window's end at the earliest.
+  CHECK(s.left >= window.lookahead());
+  CHECK(window.lookahead() == net.lookahead(min_pixels));
+}
+
+}  // namespace
+
+TEST_CASE("window: a lookahead of the smallest tile's packet holds for that packet", "[window]") {
+  one_packet(39, 39);
+}
+
+TEST_CASE("window: a lookahead one pixel longer than the smallest packet stops the run",
+          "[window]") {
+  // The guard's message says the lookahead is too long (rather than a different result).
+  REQUIRE_THROWS_WITH(one_packet(39, 40), Catch::Contains("the lookahead is too long"));
+}
