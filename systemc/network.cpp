@@ -472,21 +472,14 @@ void Network::answers_from_rtl(int endpoint) { rtl_rx_.at(static_cast<size_t>(en
 void Network::rtl_answer(int endpoint, const RxAnswerAt& a) {
   if (cfg_.record_answers)
     answers_.push_back({endpoint, a.src, a.frame, a.tile, a.seq & 0xff, a.nack});
-  const auto it = expect_.find(std::make_tuple(endpoint, a.src, a.frame, a.tile, a.seq & 0xff));
-  // The attempt it answers: the oldest of the packet's that arrived as the RTL was fed it
-  // (damaged or intact: a resend may be fed before an earlier intact attempt still waiting
-  // for its turn in tile order).
-  auto e_it = it == expect_.end() ? std::deque<Expect>::iterator{} : it->second.begin();
-  if (it != expect_.end()) {
-    while (e_it != it->second.end() && e_it->nack != a.damaged) ++e_it;
-  }
-  if (it == expect_.end() || e_it == it->second.end()) {
+  const ExpectAt at = find_expect(endpoint, a, [](const Expect&) { return true; });
+  if (!at.found) {
     ++answer_mismatches_;  // an answer to a packet the network never delivered
     return;
   }
-  const Expect e = *e_it;
-  it->second.erase(e_it);
-  if (it->second.empty()) expect_.erase(it);
+  const Expect e = *at.attempt;
+  at.packet->second.erase(at.attempt);
+  if (at.packet->second.empty()) expect_.erase(at.packet);
   if (e.nack != a.nack) ++answer_mismatches_;
   if (e.waiter) {
     e.waiter->answered = true;
@@ -496,24 +489,30 @@ void Network::rtl_answer(int endpoint, const RxAnswerAt& a) {
   }
 }
 
-Network::Expect* Network::find_expect(int endpoint, const RxAnswerAt& a,
-                                      bool (*pick)(const Expect&)) {
-  const auto it = expect_.find(std::make_tuple(endpoint, a.src, a.frame, a.tile, a.seq & 0xff));
-  if (it == expect_.end()) return nullptr;
-  for (Expect& e : it->second) {
-    if (e.nack == a.damaged && pick(e)) return &e;
+Network::ExpectAt Network::find_expect(int endpoint, const RxAnswerAt& a,
+                                       bool (*pick)(const Expect&)) {
+  ExpectAt at;
+  at.packet = expect_.find(std::make_tuple(endpoint, a.src, a.frame, a.tile, a.seq & 0xff));
+  if (at.packet == expect_.end()) return at;
+  for (auto e = at.packet->second.begin(); e != at.packet->second.end(); ++e) {
+    if (e->nack == a.damaged && pick(*e)) {
+      at.attempt = e;
+      at.found = true;
+      return at;
+    }
   }
-  return nullptr;
+  return at;
 }
 
 void Network::rtl_taken(int endpoint, const RxAnswerAt& a) {
-  Expect* e = find_expect(endpoint, a, [](const Expect& x) {
+  const ExpectAt at = find_expect(endpoint, a, [](const Expect& x) {
     return x.waiter && !x.waiter->taken && !x.waiter->answered;
   });
-  if (!e) return;  // no sender waits for it
-  e->waiter->taken = true;
-  e->waiter->taken_at = a.at;
-  e->waiter->answered_event.notify(sc_core::SC_ZERO_TIME);
+  if (!at.found) return;  // no sender waits for it
+  Waiter& w = *at.attempt->waiter;
+  w.taken = true;
+  w.taken_at = a.at;
+  w.answered_event.notify(sc_core::SC_ZERO_TIME);
 }
 
 void Network::stop_answering(int endpoint, int frame) {

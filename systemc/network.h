@@ -261,7 +261,8 @@ class Network : public sc_core::sc_module, public network_if {
     std::shared_ptr<Waiter> waiter;  // null: no sender waits for this answer
   };
 
-  std::map<std::tuple<int, int, int, int, int>, std::deque<Expect>> expect_;
+  using ExpectMap = std::map<std::tuple<int, int, int, int, int>, std::deque<Expect>>;
+  ExpectMap expect_;
   std::vector<bool> rtl_rx_;  // by endpoint: its answers come from its RTL
   struct Accepted {
     bool valid = false;
@@ -276,8 +277,14 @@ class Network : public sc_core::sc_module, public network_if {
   uint64_t answer_mismatches_ = 0;
   uint64_t rtl_acted_on_ = 0, rtl_late_ = 0;
   // The Expect a receiver's report names: the oldest attempt of its packet fed as it was
-  // (damaged or not) for which `pick` holds; null if none.
-  Expect* find_expect(int endpoint, const RxAnswerAt& a, bool (*pick)(const Expect&));
+  // (damaged or intact: a resend may be fed before an earlier intact attempt still waiting
+  // for its turn in tile order) for which `pick` holds. `found` false: none.
+  struct ExpectAt {
+    ExpectMap::iterator packet;
+    std::deque<Expect>::iterator attempt;
+    bool found = false;
+  };
+  ExpectAt find_expect(int endpoint, const RxAnswerAt& a, bool (*pick)(const Expect&));
 };
 
 }  // namespace sepia
