@@ -82,10 +82,10 @@ ClusterFramePtr RunScene::make_frame(int f) const {
     VolumeFrame vf = render_volume_frame(*prepared_, partition_, orbit_view(orbit_, f), f, rs_,
                                          opt_.tile_size, ranks_ ? &mine_ : nullptr);
     scene = std::move(vf.scene);
-    // (a node left unrendered has no samples yet: its rank's share brings them)
-    rendered_ += static_cast<uint64_t>(
-        std::count_if(scene.nodes.begin(), scene.nodes.end(),
-                      [](const NodeBasePlane& bp) { return bp.samples > 0; }));
+    // The nodes render_volume_frame was told to render (a brick with nothing to sample
+    // counts too: its samples say nothing of whether it was rendered).
+    rendered_ += ranks_ ? static_cast<uint64_t>(std::count(mine_.begin(), mine_.end(), true))
+                        : scene.nodes.size();
     view = std::make_shared<const VolumeView>(VolumeView{vf.view, vf.geometry});
   }
   if (ranks_ && prepared_) {
