@@ -5,6 +5,7 @@
 // The program has its own main() rather than libsystemc's, so that the command line is
 // checked (and --help printed) before SystemC initialises and prints its banner.
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +29,20 @@
 extern "C" int sc_main(int, char**) { return 1; }
 
 namespace {
+
+std::vector<double> per_frame(const std::vector<uint64_t>& v, int frames) {
+  std::vector<double> out;
+  for (uint64_t x : v) out.push_back(static_cast<double>(x) / frames);
+  return out;
+}
+
+// This process's CPU time so far, user and system, every thread's.
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
 
 // What the command line asks of the cluster; the traced boards' FST paths go to
 // trace_paths (one file per board: NAME.bN.fst when several are traced).
@@ -162,6 +177,7 @@ int main(int argc, char** argv) {
                                  [&](int f) { return scene.make_frame(f); });
     sepia::ClusterResult r;
     std::vector<uint64_t> base_planes_rendered;  // across ranks: by rank
+    std::vector<double> cpu_seconds;             // across ranks: by rank, to the run's end
     std::vector<std::string> trace_paths;
     if (golden) {
       // The boards' path with no time, held by the display against the pixel-wise
@@ -194,6 +210,9 @@ int main(int argc, char** argv) {
         rendered[static_cast<size_t>(ranks->rank())] = scene.base_planes_rendered();
         ranks->sum(rendered);
         base_planes_rendered = std::move(rendered);
+        cpu_seconds.assign(static_cast<size_t>(ranks->size()), 0.0);
+        cpu_seconds[static_cast<size_t>(ranks->rank())] = process_cpu_seconds();
+        ranks->max(cpu_seconds);
       }
       if (!root) return 0;
       // The SystemC run's own time: less the waits for the renderer and the display's
@@ -222,7 +241,14 @@ int main(int argc, char** argv) {
           {"sync_windows", r.sync_windows},
           {"sync_windows_per_frame", static_cast<double>(r.sync_windows) / opt.frames},
           {"markers_across_ranks", r.markers_across_ranks},
-          {"base_planes_rendered", base_planes_rendered}};
+          {"base_planes_rendered", base_planes_rendered},
+          // What the windows' exchanges cost, by rank (WindowSync::Cost): collectives and
+          // bytes are the same from run to run, the seconds are wall-clock (waits included).
+          {"window_collectives_per_frame", per_frame(r.window_collectives, opt.frames)},
+          {"window_bytes_sent_per_frame", per_frame(r.window_bytes_sent, opt.frames)},
+          {"window_collective_seconds", r.window_collective_seconds},
+          {"window_booking_seconds", r.window_booking_seconds},
+          {"cpu_seconds", cpu_seconds}};
     }
     if (opt.trace_on_mismatch && shown.first_mismatch && shown.first_mismatch->board >= 0) {
       // A re-run that fails is said, and the run's own report is still written.

@@ -83,6 +83,9 @@ struct ClusterResult {
   int ranks = 0;
   uint64_t sync_windows = 0, markers_across_ranks = 0;
   sc_core::sc_time lookahead;
+  // Each rank's WindowSync::Cost, by rank (across ranks only).
+  std::vector<uint64_t> window_collectives, window_bytes_sent;
+  std::vector<double> window_collective_seconds, window_booking_seconds;
 };
 
 // Frames rendered in the loop (frame_source.h): the hosts take each from `frames` at its

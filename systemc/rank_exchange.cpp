@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -42,44 +43,35 @@ class MpiExchange final : public RankExchange {
     MPI_Comm_size(comm_, &size_);
   }
   Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) override {
-    // One slot a rank: its head, its size and (if they fit) its bytes.
-    constexpr size_t kWords = 2 + kInlineBytes / sizeof(uint64_t);
-    std::vector<uint64_t> me(kWords, 0);
-    me[0] = head;
-    me[1] = mine.size();
-    const bool fits = mine.size() <= kInlineBytes;
-    if (fits && !mine.empty()) std::memcpy(&me[2], mine.data(), mine.size());
-    std::vector<uint64_t> all(kWords * static_cast<size_t>(size_));
-    // Only the used part of each slot would do, but one fixed-size collective is cheaper
-    // than learning the sizes first (a window's usual records are a few tiles).
-    MPI_Allgather(me.data(), static_cast<int>(kWords), MPI_UINT64_T, all.data(),
-                  static_cast<int>(kWords), MPI_UINT64_T, comm_);
+    const auto n = static_cast<size_t>(size_);
+    const uint64_t me[2] = {head, mine.size()};
+    std::vector<uint64_t> all(2 * n);
+    MPI_Allgather(me, 2, MPI_UINT64_T, all.data(), 2, MPI_UINT64_T, comm_);
     Gathered g;
-    g.bytes.resize(static_cast<size_t>(size_));
-    std::vector<int> counts(static_cast<size_t>(size_)), offsets(static_cast<size_t>(size_));
-    int total = 0;
-    bool all_fit = true;
-    for (int r = 0; r < size_; ++r) {
-      const uint64_t* slot = &all[kWords * static_cast<size_t>(r)];
-      g.heads.push_back(slot[0]);
-      counts[static_cast<size_t>(r)] = static_cast<int>(slot[1]);
-      offsets[static_cast<size_t>(r)] = total;
-      total += counts[static_cast<size_t>(r)];
-      all_fit = all_fit && slot[1] <= kInlineBytes;
+    g.collectives = 1;
+    g.sent = sizeof me;
+    g.bytes.resize(n);
+    std::vector<int> counts(n), offsets(n);
+    uint64_t total = 0;
+    for (size_t r = 0; r < n; ++r) {
+      g.heads.push_back(all[2 * r]);
+      counts[r] = static_cast<int>(all[2 * r + 1]);
+      offsets[r] = static_cast<int>(total);
+      total += all[2 * r + 1];
     }
-    if (all_fit) {
-      for (int r = 0; r < size_; ++r) {
-        const auto* b = reinterpret_cast<const uint8_t*>(&all[kWords * static_cast<size_t>(r) + 2]);
-        g.bytes[static_cast<size_t>(r)].assign(b, b + counts[static_cast<size_t>(r)]);
-      }
-      return g;
+    if (total > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
+      throw std::runtime_error("rank exchange: " + std::to_string(total) +
+                               " bytes in one exchange, more than MPI's int counts");
     }
-    std::vector<uint8_t> flat(static_cast<size_t>(total));
-    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_BYTE, flat.data(), counts.data(),
-                   offsets.data(), MPI_BYTE, comm_);
-    for (int r = 0; r < size_; ++r) {
-      const auto b = flat.begin() + offsets[static_cast<size_t>(r)];
-      g.bytes[static_cast<size_t>(r)].assign(b, b + counts[static_cast<size_t>(r)]);
+    if (total == 0) return g;  // nothing to send on any rank: the sizes said so
+    std::vector<uint8_t> flat(total);
+    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_BYTE, flat.data(),
+                   counts.data(), offsets.data(), MPI_BYTE, comm_);
+    ++g.collectives;
+    g.sent += mine.size();
+    for (size_t r = 0; r < n; ++r) {
+      const auto b = flat.begin() + offsets[r];
+      g.bytes[r].assign(b, b + counts[r]);
     }
     return g;
   }

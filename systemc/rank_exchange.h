@@ -17,13 +17,16 @@ class RankExchange {
   virtual ~RankExchange() = default;
   virtual int rank() const = 0;
   virtual int size() const = 0;
-  // Every rank's `head` and bytes, by rank: one collective while every rank's bytes fit a
-  // slot of kInlineBytes, two otherwise. A window's record of a full 16x16 tile is a little
-  // over 2 KB (its pixels go as 64-bit words); the slot holds seven.
-  static constexpr size_t kInlineBytes = 16384;
+  // Every rank's `head` and bytes, by rank. Two collectives: an MPI_Allgather of each rank's
+  // head and size (16 bytes), then, only if some rank has bytes, an MPI_Allgatherv of the
+  // bytes alone. Most windows send nothing (one collective of 16 bytes); a fixed 16 KB slot
+  // gathered every window measured 20 times dearer than 16 bytes, alone
+  // (bench/bench_collectives.cpp), being past OpenMPI's 4 KB eager limit.
   struct Gathered {
     std::vector<uint64_t> heads;
     std::vector<std::vector<uint8_t>> bytes;
+    int collectives = 0;    // the MPI collectives this call took (0 in one process)
+    uint64_t sent = 0;      // bytes this rank put into them
   };
   virtual Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) = 0;
   // Every rank's bytes on rank 0, by rank (one collective); the other ranks get none.

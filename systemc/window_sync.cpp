@@ -1,6 +1,7 @@
 #include "window_sync.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -125,6 +126,8 @@ void WindowSync::run() {
 
 uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
   using namespace sc_core;
+  using clock = std::chrono::steady_clock;
+  const clock::time_point t0 = clock::now();
   // This window's records (a process that ran before this one at `end` belongs to the next).
   std::vector<std::shared_ptr<Local>> mine, later;
   for (auto& l : pending_) (l->q.at < end ? mine : later).push_back(std::move(l));
@@ -158,7 +161,12 @@ uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
     w.put<int32_t>(0);
     put_tile(w, *a.marker);
   }
+  const clock::time_point t1 = clock::now();
   const RankExchange::Gathered g = ranks_.allgather(next, w.bytes);
+  const clock::time_point t2 = clock::now();
+  cost_.collectives += static_cast<uint64_t>(g.collectives);
+  cost_.bytes_sent += g.sent;
+  cost_.collective_seconds += std::chrono::duration<double>(t2 - t1).count();
   const std::vector<std::vector<uint8_t>>& all = g.bytes;
   // The next window starts at the earliest activity of any rank, or at the first release of
   // a sender booked now (every rank books every send: the same on all); a booking's other
@@ -221,6 +229,7 @@ uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
       e.local->done.notify(r.leaves - now);
     }
   }
+  cost_.booking_seconds += std::chrono::duration<double>(clock::now() - t2 + (t1 - t0)).count();
   return start;
 }
 

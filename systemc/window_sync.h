@@ -57,6 +57,14 @@ class WindowSync : public sc_core::sc_module {
   // A frame-abort marker to an endpoint of another rank.
   void absent(int src, int dst, TilePtr marker);
   uint64_t windows() const { return windows_; }  // synchronisations so far
+  // What the windows' exchanges cost this rank: MPI collectives, the bytes it put into
+  // them, and the wall time in them (waiting for the other ranks included) and in the rest
+  // of the window's end (recording, decoding and booking every rank's sends).
+  struct Cost {
+    uint64_t collectives = 0, bytes_sent = 0;
+    double collective_seconds = 0, booking_seconds = 0;
+  };
+  const Cost& cost() const { return cost_; }
   // Markers that crossed ranks (each reached its board up to L late: see above).
   uint64_t remote_absent() const { return remote_absent_; }
 
@@ -88,6 +96,7 @@ class WindowSync : public sc_core::sc_module {
   std::vector<std::shared_ptr<Local>> pending_;
   std::vector<Absent> absent_;
   uint64_t windows_ = 0, remote_absent_ = 0;
+  Cost cost_;
 };
 
 }  // namespace sepia
