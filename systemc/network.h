@@ -180,6 +180,9 @@ class Network : public sc_core::sc_module, public network_if {
   // crc_errors, timeouts, failovers; the rest zero there).
   const DeliveryCounts& totals() const { return totals_; }
   const std::map<int, DeliveryCounts>& frame_faults() const { return faults_; }
+  // Whether a packet's bits can be flipped on the way: then booking it reads its payload
+  // (the CRC check), on every replica (window_sync.cpp).
+  bool books_payload() const { return cfg_.faults.link_ber > 0; }
   // Damaged packets queued for each endpoint so far (what its net_rx must have dropped).
   uint64_t damaged_to(int endpoint) const {
     return damaged_total_.at(static_cast<size_t>(endpoint));

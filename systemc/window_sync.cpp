@@ -14,7 +14,14 @@ namespace {
 enum Kind : uint8_t { kSend, kAbsent };
 constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
 
-void put_tile(ByteWriter& w, const Tile& t) {
+// A tile's pixels go only where something reads them: to the rank that owns its receiver
+// (which posts it), and to every rank when booking reads them (Network::books_payload).
+// Elsewhere a replica books a shell, its sizes alone (all wire_bytes needs), which it never
+// posts (Network::resolve posts only to the endpoints it owns). Within one rank's blocks of
+// boards most packets stay on their sender's rank: pixels to every rank made a window's
+// records about 50 times larger (README, "Across processes and hosts").
+void put_tile(ByteWriter& w, const Tile& t, bool pixels) {
+  w.put<uint8_t>(pixels);
   w.put<int32_t>(t.frame);
   w.put<int32_t>(t.tile_id);
   w.put<uint32_t>(t.bits);
@@ -24,11 +31,17 @@ void put_tile(ByteWriter& w, const Tile& t) {
   w.put<int32_t>(t.absent_from);
   w.put<int32_t>(t.absent_to);
   w.put<int32_t>(t.absent_retries);
-  w.put_vec(t.px);
-  w.put_vec(t.z);
+  if (pixels) {
+    w.put_vec(t.px);
+    w.put_vec(t.z);
+  } else {
+    w.put<uint64_t>(t.px.size());
+    w.put<uint64_t>(t.z.size());
+  }
 }
 
 TilePtr get_tile(ByteReader& r) {
+  const bool pixels = r.get<uint8_t>() != 0;
   auto t = std::make_shared<Tile>();
   t->frame = r.get<int32_t>();
   t->tile_id = r.get<int32_t>();
@@ -39,8 +52,17 @@ TilePtr get_tile(ByteReader& r) {
   t->absent_from = r.get<int32_t>();
   t->absent_to = r.get<int32_t>();
   t->absent_retries = r.get<int32_t>();
-  t->px = r.get_vec<uint64_t>();
-  t->z = r.get_vec<uint32_t>();
+  if (pixels) {
+    t->px = r.get_vec<uint64_t>();
+    t->z = r.get_vec<uint32_t>();
+  } else {
+    const auto px = r.get<uint64_t>(), z = r.get<uint64_t>();
+    if (px > (uint64_t{1} << 24) || z > px) {
+      throw std::runtime_error("rank exchange: a tile shell of " + std::to_string(px) + " pixels");
+    }
+    t->px.resize(px);
+    t->z.resize(z);
+  }
   return t;
 }
 
@@ -151,7 +173,7 @@ uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
     w.put<int32_t>(l->q.src);
     w.put<int32_t>(l->q.dst);
     w.put<int32_t>(l->q.attempt);
-    put_tile(w, *l->q.tile);
+    put_tile(w, *l->q.tile, !owns(l->q.dst) || net_.books_payload());
   }
   for (const auto& a : markers) {
     w.put<uint8_t>(kAbsent);
@@ -159,7 +181,7 @@ uint64_t WindowSync::exchange(const sc_core::sc_time& end) {
     w.put<int32_t>(a.src);
     w.put<int32_t>(a.dst);
     w.put<int32_t>(0);
-    put_tile(w, *a.marker);
+    put_tile(w, *a.marker, true);  // to another rank's board
   }
   const clock::time_point t1 = clock::now();
   const RankExchange::Gathered g = ranks_.allgather(next, w.bytes);

@@ -72,6 +72,15 @@ def main():
     if not info or info.get("count") != a.ranks or not info.get("sync_windows", 0) > 0:
         failures.append("the spread run's report has no ranks block of %d ranks with windows: %r"
                         % (a.ranks, info))
+    # The windows' exchanges (rank_exchange.h): collectives are collective, so every rank
+    # took as many; a window takes one (sizes) or two (sizes, then records).
+    if info:
+        per_frame = info.get("window_collectives_per_frame") or []
+        windows = info.get("sync_windows_per_frame", 0)
+        if (len(per_frame) != a.ranks or len(set(per_frame)) != 1
+                or not windows <= per_frame[0] <= 2 * windows):
+            failures.append("window collectives a frame by rank %r: expected the same on every "
+                            "rank, from %s to twice that" % (per_frame, windows))
     # Every brick rendered once over the ranks, each on its owner's (volume scenes;
     # 'layers' frames are drawn whole on every rank): none rendered twice, each rank some.
     rendered = (info or {}).get("base_planes_rendered")
