@@ -44,26 +44,40 @@ class MpiExchange final : public RankExchange {
   }
   Gathered allgather(uint64_t head, const std::vector<uint8_t>& mine) override {
     const auto n = static_cast<size_t>(size_);
-    const uint64_t me[2] = {head, mine.size()};
-    std::vector<uint64_t> all(2 * n);
-    MPI_Allgather(me, 2, MPI_UINT64_T, all.data(), 2, MPI_UINT64_T, comm_);
+    constexpr size_t kWords = 2 + kInlineBytes / sizeof(uint64_t);
+    const bool fits = mine.size() <= kInlineBytes;
+    std::vector<uint64_t> me(kWords, 0), all(kWords * n);
+    me[0] = head;
+    me[1] = mine.size();
+    if (fits && !mine.empty()) std::memcpy(&me[2], mine.data(), mine.size());
+    MPI_Allgather(me.data(), static_cast<int>(kWords), MPI_UINT64_T, all.data(),
+                  static_cast<int>(kWords), MPI_UINT64_T, comm_);
     Gathered g;
     g.collectives = 1;
-    g.sent = sizeof me;
+    g.sent = kWords * sizeof(uint64_t);
     g.bytes.resize(n);
     std::vector<int> counts(n), offsets(n);
     uint64_t total = 0;
+    bool all_fit = true;
     for (size_t r = 0; r < n; ++r) {
-      g.heads.push_back(all[2 * r]);
-      counts[r] = static_cast<int>(all[2 * r + 1]);
+      const uint64_t* slot = &all[kWords * r];
+      g.heads.push_back(slot[0]);
+      counts[r] = static_cast<int>(slot[1]);
       offsets[r] = static_cast<int>(total);
-      total += all[2 * r + 1];
+      total += slot[1];
+      all_fit = all_fit && slot[1] <= kInlineBytes;
+    }
+    if (all_fit) {
+      for (size_t r = 0; r < n; ++r) {
+        const auto* b = reinterpret_cast<const uint8_t*>(&all[kWords * r + 2]);
+        g.bytes[r].assign(b, b + counts[r]);
+      }
+      return g;
     }
     if (total > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
       throw std::runtime_error("rank exchange: " + std::to_string(total) +
                                " bytes in one exchange, more than MPI's int counts");
     }
-    if (total == 0) return g;  // nothing to send on any rank: the sizes said so
     std::vector<uint8_t> flat(total);
     MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_BYTE, flat.data(),
                    counts.data(), offsets.data(), MPI_BYTE, comm_);
@@ -127,6 +141,14 @@ RankExchange* start_ranks(int* argc, char*** argv) {
   const int launched = launcher_size();
   if (launched == 0) return nullptr;
 #ifdef SEPIA_HAVE_MPI
+  // A rank waiting in a collective yields its core (sched_yield) rather than spin, unless
+  // the user's mpirun says otherwise (--mca mpi_yield_when_idle 0: mpirun passes it in
+  // this variable, which is not overwritten). Two ranks on 2 cores that also run their
+  // renderers' threads (and, on a shared machine, other work) spent most of a window waiting
+  // for the other rank to get a core back from a spinning one: at 64 model nodes on 2
+  // loaded cores the SystemC run took 0.57 s with it against 1.05 s without (README,
+  // "Across processes and hosts"). OpenMPI's own name; other MPIs ignore it.
+  setenv("OMPI_MCA_mpi_yield_when_idle", "1", 0);
   int provided = 0;
   MPI_Init_thread(argc, argv, MPI_THREAD_MULTIPLE, &provided);
   g_mpi_started = true;

@@ -17,11 +17,15 @@ class RankExchange {
   virtual ~RankExchange() = default;
   virtual int rank() const = 0;
   virtual int size() const = 0;
-  // Every rank's `head` and bytes, by rank. Two collectives: an MPI_Allgather of each rank's
-  // head and size (16 bytes), then, only if some rank has bytes, an MPI_Allgatherv of the
-  // bytes alone. Most windows send nothing (one collective of 16 bytes); a fixed 16 KB slot
-  // gathered every window measured 20 times dearer than 16 bytes, alone
-  // (bench/bench_collectives.cpp), being past OpenMPI's 4 KB eager limit.
+  // Every rank's `head` and bytes, by rank: one MPI_Allgather of a slot a rank (its head,
+  // its size and, if they fit in kInlineBytes, its bytes), then, only if some rank's bytes
+  // did not fit, an MPI_Allgatherv of the bytes alone. The slot stays within OpenMPI's
+  // 4 KB eager limit (its shared-memory transport's btl_vader_eager_limit): a 16 KB slot
+  // gathered alone took 20 times as long as 16 bytes, a 4000-byte one 3 times
+  // (bench/bench_collectives.cpp), and every collective a window is one more wait for
+  // the other ranks. A window's records are usually a few dozen packets' sizes and
+  // times (window_sync.cpp sends pixels only where they are posted), about 800 bytes.
+  static constexpr size_t kInlineBytes = 3968;
   struct Gathered {
     std::vector<uint64_t> heads;
     std::vector<std::vector<uint8_t>> bytes;
