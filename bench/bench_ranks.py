@@ -24,6 +24,10 @@ DEFAULT_FLAGS = ["--nodes", "64", "--image", "128x128", "--fidelity", "model", "
                  "--orbit-deg", "30", "--no-reference", "--save-frames", "none"]
 
 
+def a_frames(reports):
+    return reports[-1]["frames"]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sim", default="build/sepia-sim")
@@ -50,6 +54,12 @@ def main():
     proc_s = {k: [r["wall_seconds"] for r in reports[k]] for k in counts}
     sim_s = {k: [r["sim_wall_seconds"] for r in reports[k]] for k in counts}
     windows = {k: reports[k][-1]["ranks"]["sync_windows_per_frame"] for k in counts if k > 1}
+    # The windows' exchanges (the same on every run but the seconds): collectives and bytes a
+    # frame by rank, and the median over the runs of the seconds rank 0 spent in them.
+    cost = {k: (reports[k][-1]["ranks"]["window_collectives_per_frame"][0],
+                sum(reports[k][-1]["ranks"]["window_bytes_sent_per_frame"]),
+                statistics.median(r["ranks"]["window_collective_seconds"][0] for r in reports[k]))
+            for k in counts if k > 1 and "window_collectives_per_frame" in reports[k][-1]["ranks"]}
     base = counts[0]
     print("same figures and pixels on every run")
     print("ranks  process s (median, range)  SystemC run s (median)  speed-up (process)  windows/frame")
@@ -58,6 +68,10 @@ def main():
         print(f"{k:5d}  {med:8.2f} ({min(proc_s[k]):.2f}-{max(proc_s[k]):.2f})"
               f"{statistics.median(sim_s[k]):18.2f}{statistics.median(proc_s[base]) / med:22.2f}"
               f"{windows.get(k, 0):15.0f}")
+    for k, (coll, sent, secs) in cost.items():
+        print(f"{k} ranks: {coll:.1f} collectives a frame, {sent / 1e3:.1f} KB a frame sent by all "
+              f"ranks, rank 0 {secs:.2f} s in them ({secs / (coll * a_frames(reports[k])) * 1e3:.3f} ms "
+              f"a collective, waits included)")
     return 0
 
 

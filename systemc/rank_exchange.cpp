@@ -141,14 +141,6 @@ RankExchange* start_ranks(int* argc, char*** argv) {
   const int launched = launcher_size();
   if (launched == 0) return nullptr;
 #ifdef SEPIA_HAVE_MPI
-  // A rank waiting in a collective yields its core (sched_yield) rather than spin, unless
-  // the user's mpirun says otherwise (--mca mpi_yield_when_idle 0: mpirun passes it in
-  // this variable, which is not overwritten). Two ranks on 2 cores that also run their
-  // renderers' threads (and, on a shared machine, other work) spent most of a window waiting
-  // for the other rank to get a core back from a spinning one: at 64 model nodes on 2
-  // loaded cores the SystemC run took 0.57 s with it against 1.05 s without (README,
-  // "Across processes and hosts"). OpenMPI's own name; other MPIs ignore it.
-  setenv("OMPI_MCA_mpi_yield_when_idle", "1", 0);
   int provided = 0;
   MPI_Init_thread(argc, argv, MPI_THREAD_MULTIPLE, &provided);
   g_mpi_started = true;
