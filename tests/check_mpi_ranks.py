@@ -48,6 +48,9 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--expect-error", metavar="REGEX")
     ap.add_argument("args", nargs=argparse.REMAINDER)
+    ap.add_argument("--expect-long-records", action="store_true",
+                    help="assert some window's records did not fit the slot (more collectives "
+                         "than windows)")
     a = ap.parse_args()
     args = [x for x in a.args if x != "--"]
     one_dir, ranks_dir = os.path.join(a.out, "one"), os.path.join(a.out, "ranks")
@@ -81,6 +84,10 @@ def main():
                 or not windows <= per_frame[0] <= 2 * windows):
             failures.append("window collectives a frame by rank %r: expected the same on every "
                             "rank, from %s to twice that" % (per_frame, windows))
+        elif a.expect_long_records and not per_frame[0] > windows:
+            failures.append("expected some window's records past the slot (more collectives "
+                            "than windows), got %s collectives for %s windows a frame"
+                            % (per_frame[0], windows))
     # Every brick rendered once over the ranks, each on its owner's (volume scenes;
     # 'layers' frames are drawn whole on every rank): none rendered twice, each rank some.
     rendered = (info or {}).get("base_planes_rendered")

@@ -216,6 +216,15 @@ if(MPI_C_FOUND AND SEPIA_MPIRUN)
   sepia_mpi_test(default_scene_2_ranks_equal_one)  # rtl, 4 bricks, switched
   sepia_mpi_test(64_nodes_model_2_ranks_equal_one --nodes 64 --fidelity model --image 128x128
                  --frames 2 --orbit-deg 30)
+  # 32x32 tiles: a packet to the other rank (8 KB of pixels) overflows the exchange's slot
+  # (rank_exchange.h), so its windows take the second collective.
+  add_test(NAME cli.mpi_model_32px_tiles_2_ranks_equal_one
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_ranks.py --sim ${SIM}
+                   --mpirun ${SEPIA_MPIRUN} --ranks 2 --out ${CLI_OUT}/mpi_model_32px_tiles
+                   --expect-long-records -- --nodes 6 --fidelity model --tile 32
+                   --image 128x128 --frames 2 --orbit-deg 30)
+  set_tests_properties(cli.mpi_model_32px_tiles_2_ranks_equal_one PROPERTIES TIMEOUT 300
+                       PROCESSORS 2)
   sepia_mpi_test(rtl_5_slabs_chain_2_ranks_equal_one --nodes 5 --partition slabs --topology chain
                  --image 96x96 --frames 2 --orbit-deg 20)
   # A board and a link dead from frame 1 (--fail, known to every rank from the start):
