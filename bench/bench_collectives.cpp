@@ -1,9 +1,11 @@
 // The cost of one window's exchange between ranks (systemc/rank_exchange.cpp), without the
 // simulation around it: run under `mpirun -np 2`, it times, with MPI_Wtime, many rounds of
 // each way a window's records could go and prints the median microseconds a round on rank 0.
-//   slot S:        one MPI_Allgather of S bytes a rank (the fixed slot of session 8: 16 KB)
+//   slot S:        one MPI_Allgather of S bytes a rank (session 8's fixed slot: 16 KB; now
+//                  3984 bytes, within OpenMPI's 4 KB eager limit)
 //   two-phase P:   an MPI_Allgather of 16 bytes (next activity, size), then an
-//                  MPI_Allgatherv of P bytes a rank when P > 0 (the exchange since session 9)
+//                  MPI_Allgatherv of P bytes a rank when P > 0 (what the exchange does
+//                  when a window's records overflow the slot)
 // --thread sets the level MPI_Init_thread asks for, to see what MPI_THREAD_MULTIPLE's
 // locking costs. Load-dependent (a round waits for the other rank to be scheduled): compare
 // the lines of one run with each other, not runs across loads (bench/README.md).
