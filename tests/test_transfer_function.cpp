@@ -59,6 +59,25 @@ TEST_CASE("transfer function JSON and its errors", "[transfer_function]") {
   CHECK_THROWS_AS(load_transfer_function("/nonexistent/tf.json"), std::runtime_error);
 }
 
+namespace {
+
+// The voxel slice order c stores for volume position p (transparent if no run holds it),
+// found by walking its row's runs.
+ClassifiedVoxel stored_voxel(const ClassifiedVolume& cv, int c, const glm::ivec3& p) {
+  const ClassifiedAxis& ax = cv.axes[c];
+  const int i = p[(c + 1) % 3], j = p[(c + 2) % 3], k = p[c];
+  const size_t row = static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k;
+  uint64_t offset = ax.row_first_voxel[row];
+  for (uint32_t q = ax.row_first_run[row]; q < ax.row_first_run[row + 1]; ++q) {
+    const VoxelRun& r = ax.runs[q];
+    if (i >= r.begin && i < r.end) return ax.packed[offset + static_cast<uint64_t>(i - r.begin)];
+    offset += static_cast<uint64_t>(r.end - r.begin);
+  }
+  return ClassifiedVoxel{};
+}
+
+}  // namespace
+
 TEST_CASE("default tables and classification", "[transfer_function]") {
   for (const char* name : {"phantom", "marschner-lobb", "brainsmall", "anything"}) {
     const TransferFunction tf = default_transfer_function(name);
@@ -84,19 +103,46 @@ TEST_CASE("default tables and classification", "[transfer_function]") {
     // runs start and end on a non-transparent voxel, and the gaps between the runs of a
     // row are wider than what a run bridges
     const size_t rows = static_cast<size_t>(ax.n.y) * ax.n.z;
-    for (size_t row = 0; row < rows; ++row)
+    // (a row's runs' voxels follow its first voxel, run by run), and each voxel is the one
+    // the next slice order stores for the same place in the volume
+    const glm::ivec3 perm((c + 1) % 3, (c + 2) % 3, c);
+    REQUIRE(ax.row_first_voxel.size() == rows + 1);
+    CHECK(ax.row_first_voxel[0] == 0);
+    CHECK(ax.row_first_voxel[rows] == ax.packed.size());
+    size_t compared = 0;
+    for (size_t row = 0; row < rows; ++row) {
+      uint64_t offset = ax.row_first_voxel[row];
       for (uint32_t q = ax.row_first_run[row]; q < ax.row_first_run[row + 1]; ++q) {
         const VoxelRun& r = ax.runs[q];
-        CHECK(ax.packed[r.offset].alpha != 0);
-        CHECK(ax.packed[r.offset + static_cast<uint64_t>(r.end - r.begin) - 1].alpha != 0);
+        REQUIRE(r.end <= ax.n.x);
+        CHECK(ax.packed[offset].alpha != 0);
+        CHECK(ax.packed[offset + static_cast<uint64_t>(r.end - r.begin) - 1].alpha != 0);
         if (q > ax.row_first_run[row]) CHECK(r.begin - ax.runs[q - 1].end > kRunBridge);
+        for (int i = r.begin; i < r.end; ++i) {
+          glm::ivec3 p(0);
+          p[perm[0]] = i;
+          p[perm[1]] = static_cast<int>(row % static_cast<size_t>(ax.n.y));
+          p[perm[2]] = static_cast<int>(row / static_cast<size_t>(ax.n.y));
+          const ClassifiedVoxel& a = ax.packed[offset + static_cast<uint64_t>(i - r.begin)];
+          const ClassifiedVoxel b = stored_voxel(cv, (c + 1) % 3, p);
+          CHECK(a.alpha == b.alpha);
+          CHECK(a.normal == b.normal);
+          CHECK((a.r == b.r && a.g == b.g && a.b == b.b));
+          compared += a.alpha != 0;
+        }
+        offset += static_cast<uint64_t>(r.end - r.begin);
       }
+      CHECK(offset == ax.row_first_voxel[row + 1]);
+    }
+    CHECK(compared > 0);
     for (const ClassifiedVoxel& x : ax.packed) opaque[c] += x.alpha != 0;
   }
   // every axis holds the same non-transparent voxels
   CHECK(opaque[0] == opaque[1]);
   CHECK(opaque[0] == opaque[2]);
   CHECK(opaque[0] < cv.axes[0].packed.size());  // some gaps were bridged
+  // a voxel row longer than a 16-bit run end holds is refused, not wrapped
+  CHECK_THROWS_AS(classify(Volume(kMaxRowVoxels + 1, 1, 1), tf, 1), std::length_error);
   // gradient modulation and minimum opacity
   tf.gradient_modulation = true;
   tf.gradient_low = 0.0f;

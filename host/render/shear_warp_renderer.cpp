@@ -802,8 +802,8 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     // the next, for p from the first voxel's i - di - 1 >= -1 to the last one's <= W - 1),
     // so that a run's test is one bits_at, not four.
     if (ert) {
-      const int rb = std::max(ax.runs[q0].begin, i_lo);
-      const int re = std::min(ax.runs[q1 - 1].end, i_hi + 1);
+      const int rb = std::max<int>(ax.runs[q0].begin, i_lo);
+      const int re = std::min<int>(ax.runs[q1 - 1].end, i_hi + 1);
       if (rb < re) {
         const int w_lo = (rb - di - 1) >> 6, w_hi = ((re - di - 2) >> 6) + 1;
         for (int w = w_lo; w <= w_hi; ++w) {
@@ -814,9 +814,12 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     }
     // voxels [i, i + 64) that feed an open pixel
     const auto needed = [&](int i) { return ~bits_at(hidden2, i - di - 1); };
+    const ClassifiedVoxel* row_voxels = ax.packed.data() + ax.row_first_voxel[rowi];
     auto fill = [&](const VoxelRun& run) {
-      const ClassifiedVoxel* run_voxels = ax.packed.data() + run.offset;
-      int b = std::max(run.begin, i_lo);
+      // a run's voxels follow those of the row's runs before it
+      const ClassifiedVoxel* run_voxels = row_voxels;
+      row_voxels += run.end - run.begin;
+      int b = std::max<int>(run.begin, i_lo);
       int e = run.end;
       e = std::min(e, i_hi + 1);
       if (b >= e) return;
@@ -865,12 +868,8 @@ inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
   const int ja = std::max(0, j0), jb = std::min(ax.n.y, j0 + rows);
   if (ja >= jb) return;
   const size_t base = static_cast<size_t>(ax.n.y) * k;
-  const uint32_t q0 = ax.row_first_run[base + ja], q1 = ax.row_first_run[base + jb];
-  if (q0 >= q1) return;
-  const VoxelRun& last = ax.runs[q1 - 1];
-  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.runs[q0].offset);
-  const char* e =
-      reinterpret_cast<const char*>(ax.packed.data() + last.offset + (last.end - last.begin));
+  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + ja]);
+  const char* e = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + jb]);
   // into L2 (a 256^3 band's slice rows are 50 KB, L1's size)
   for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T1);
 #else

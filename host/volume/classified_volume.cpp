@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -51,6 +53,14 @@ double classified_alpha(const Volume& v, const TransferFunction& tf, int x, int 
 }
 
 ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threads) {
+  if (std::max({v.nx, v.ny, v.nz}) > kMaxRowVoxels)
+    throw std::length_error("classify: a dimension of " + std::to_string(std::max({v.nx, v.ny, v.nz})) +
+                            " voxels is more than the " + std::to_string(kMaxRowVoxels) +
+                            " a voxel row's runs hold");
+  if (v.voxel_count() > kMaxPackedVoxels)
+    throw std::length_error("classify: " + std::to_string(v.voxel_count()) +
+                            " voxels is more than the " + std::to_string(kMaxPackedVoxels) +
+                            " a slice order's 32-bit voxel offsets hold");
   ClassifiedVolume cv;
   cv.dims = v.dims();
   cv.spacing = normalized_spacing(v.spacing);
@@ -80,19 +90,20 @@ ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threa
     const size_t si = stride[perm[0]], sj = stride[perm[1]], sk = stride[perm[2]];
     const size_t rows = static_cast<size_t>(ax.n.y) * ax.n.z;
     ax.row_first_run.assign(rows + 1, 0);
+    ax.row_first_voxel.assign(rows + 1, 0);
     ax.runs.clear();
     ax.packed.clear();
     for (int k = 0; k < ax.n.z; ++k)
       for (int j = 0; j < ax.n.y; ++j) {
-        ax.row_first_run[static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k] =
-            static_cast<uint32_t>(ax.runs.size());
+        const size_t row = static_cast<size_t>(j) + static_cast<size_t>(ax.n.y) * k;
+        ax.row_first_run[row] = static_cast<uint32_t>(ax.runs.size());
+        ax.row_first_voxel[row] = static_cast<uint32_t>(ax.packed.size());
         const ClassifiedVoxel* src = obj.data() + j * sj + k * sk;
         int i = 0;
         while (i < ax.n.x) {
           while (i < ax.n.x && src[i * si].alpha == 0) ++i;
           if (i == ax.n.x) break;
           const int b = i;
-          const uint64_t offset = ax.packed.size();
           for (;;) {
             while (i < ax.n.x && src[i * si].alpha != 0) ax.packed.push_back(src[i++ * si]);
             // a gap of up to kRunBridge transparent voxels joins the run (stored as such)
@@ -101,10 +112,11 @@ ClassifiedVolume classify(const Volume& v, const TransferFunction& tf, int threa
             if (gap > kRunBridge || i + gap == ax.n.x) break;
             for (; gap > 0; --gap) ax.packed.push_back(src[i++ * si]);
           }
-          ax.runs.push_back({b, i, offset});
+          ax.runs.push_back({static_cast<uint16_t>(b), static_cast<uint16_t>(i)});
         }
       }
     ax.row_first_run[rows] = static_cast<uint32_t>(ax.runs.size());
+    ax.row_first_voxel[rows] = static_cast<uint32_t>(ax.packed.size());
   }
   return cv;
 }
