@@ -201,10 +201,13 @@ ImageRgba8 our_frame(const PreparedScene& s, const ViewParams& v, const RenderSe
   const FrameGeometry g = factorize(s, v, rs);
   ShearWarpOptions o = shear_warp_options(rs, s);
   o.simd = simd;
-  if (rs.mode == RenderMode::Float)
-    return warp_to_final_rgba8(
-        render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, o), g, rs.image_width,
-        rs.image_height, rs.threads, o.pool, simd);
+  if (rs.mode == RenderMode::Float) {
+    RowSpans spans;
+    const ImageRgbaF sbp = render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, o,
+                                            nullptr, &spans);
+    return warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, rs.threads, o.pool, simd,
+                               &spans);
+  }
   return warp_to_final(render_sbp(s.classified, g, whole_volume(g.dims), s.shading, o), g,
                        rs.image_width, rs.image_height, rs.threads, o.pool, simd);
 }

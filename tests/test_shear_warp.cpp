@@ -415,6 +415,56 @@ TEST_CASE("vector warp gives the scalar warp's images bit for bit", "[shear_warp
   CHECK(images == 16);
 }
 
+// The bands find each SBP row's span of non-zero pixels for the warp, searching only the
+// pixels their planes composited: the spans must be those of a search of the whole row, in
+// every compositing mode (Minip's identity is not zero), for the whole volume and for a
+// subvolume (rows the box never reaches), threads 1 and 2, and the warp given them must
+// give the image it gives without them.
+TEST_CASE("the render's row spans are those of the whole rows, and the warp's image with them",
+          "[shear_warp][warp]") {
+  RenderSettings rs;
+  const PreparedScene& s = scene("phantom");
+  int compared = 0, empty_rows = 0;
+  for (Composite c : {Composite::Over, Composite::Mip, Composite::Minip, Composite::Iso})
+    for (const ViewParams& view : {ViewParams{30, 20}, ViewParams{200, -60, 1.7, 9.5, -4.25}})
+      for (int threads : {1, 2}) {
+        const FrameGeometry g = factorize(s, view, rs);
+        ShearWarpOptions o;
+        o.threads = threads;
+        o.composite = c;
+        const glm::ivec3 d = g.dims;
+        for (const VoxelBox& box : {whole_volume(d), VoxelBox{d / 4, d / 2}}) {
+          INFO(to_string(c) << " view " << view.yaw_deg << " threads " << threads << " box "
+                            << box.lo.x);
+          RowSpans spans;
+          const ImageRgbaF f =
+              render_sbp_float(s.classified, g, box, s.shading, o, nullptr, &spans);
+          REQUIRE(spans.lo.size() == static_cast<size_t>(f.height));
+          REQUIRE(spans.hi.size() == static_cast<size_t>(f.height));
+          for (int v = 0; v < f.height; ++v) {
+            int lo = 0, hi = 0;
+            nonzero_span(f.px.data() + static_cast<size_t>(v) * f.width, f.width, lo, hi);
+            CHECK(spans.lo[v] == lo);
+            CHECK(spans.hi[v] == hi);
+            empty_rows += lo > hi;
+          }
+          const ImageRgba8 with = warp_to_final_rgba8(f, g, 256, 256, threads, nullptr, true, &spans);
+          const ImageRgba8 without = warp_to_final_rgba8(f, g, 256, 256, threads, nullptr, true);
+          CHECK(with.px == without.px);
+          ++compared;
+        }
+      }
+  CHECK(compared == 32);
+  CHECK(empty_rows > 0);  // some rows hold nothing, so the "no pixel" case is exercised
+  RowSpans wrong;
+  wrong.lo.assign(3, 0);
+  wrong.hi.assign(3, 0);
+  const FrameGeometry g = factorize(s, ViewParams{30, 20}, rs);
+  const ImageRgbaF f = render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, {});
+  CHECK_THROWS_AS(warp_to_final_rgba8(f, g, 64, 64, 1, nullptr, true, &wrong),
+                  std::invalid_argument);
+}
+
 // The warp visits only the output pixels with a tap in the SBP's box of non-zero pixels;
 // the rest are left transparent. Two pixels set at opposite corners of the SBP make its box
 // the whole SBP: where those two alone warp to nothing, the image must be the SBP's own,

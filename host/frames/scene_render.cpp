@@ -192,9 +192,11 @@ ImageRgba8 render_final(const PreparedScene& scene, const ViewParams& view,
     return warp_to_final(sbp, g, rs.image_width, rs.image_height, rs.threads, opt.pool);
   }
   if (rs.mode == RenderMode::Float) {
-    const ImageRgbaF sbp =
-        render_sbp_float(scene.classified, g, whole_volume(g.dims), scene.shading, opt);
-    return warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, rs.threads, opt.pool);
+    RowSpans spans;
+    const ImageRgbaF sbp = render_sbp_float(scene.classified, g, whole_volume(g.dims),
+                                            scene.shading, opt, nullptr, &spans);
+    return warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, rs.threads, opt.pool,
+                               true, &spans);
   }
   return warp_to_final(render_sbp(scene.classified, g, whole_volume(g.dims), scene.shading, opt), g,
                        rs.image_width, rs.image_height, rs.threads, opt.pool);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace sepia {
 
@@ -9,6 +10,22 @@ ImageRgba8 to_rgba8(const ImageRgbaF& img) {
   ImageRgba8 out(img.width, img.height);
   for (size_t i = 0; i < img.px.size(); ++i) out.px[i] = to_rgba8(img.px[i]);
   return out;
+}
+
+void nonzero_span(const glm::vec4* row, int width, int& lo, int& hi) {
+  const auto zero = [&](int x) {
+    uint64_t w[2];
+    std::memcpy(w, &row[x], sizeof w);
+    return (w[0] | w[1]) == 0;
+  };
+  int b = 0, e = width - 1;
+  while (b < width && zero(b)) ++b;
+  if (b == width) {
+    lo = width, hi = -1;
+    return;
+  }
+  while (zero(e)) --e;
+  lo = b, hi = e;
 }
 
 }  // namespace sepia

@@ -33,4 +33,13 @@ inline uint32_t to_rgba8(const glm::vec4& px) {
 // The same for every pixel.
 ImageRgba8 to_rgba8(const ImageRgbaF& img);
 
+// The first and last pixel of each row whose bits are not all zero (a -0.0 counts), lo[y]
+// > hi[y] for a row without one: what the float warp skips (the transparent margins).
+struct RowSpans {
+  std::vector<int> lo, hi;  // one per row
+};
+// The span of a row of `width` pixels, searched from both ends (only the margins are
+// read): lo = width, hi = -1 if the row has no such pixel.
+void nonzero_span(const glm::vec4* row, int width, int& lo, int& hi);
+
 }  // namespace sepia

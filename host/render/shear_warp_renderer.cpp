@@ -758,6 +758,9 @@ struct BandScratch {
   std::vector<Interval> dirty[2];
   int stride = 0;  // the row stride (W2) the buffers and dirty[] are laid out in
   std::vector<uint64_t> hidden2;  // closed_words(W): shade_rows' per-row scratch (word -1 first)
+  // per band row, the pixels [b, e) that some sample plane composited: the band's output
+  // row is the identity outside them
+  std::vector<Interval> touched;
 };
 
 // words per band row of the closed-pixel bits: one before, two after the row's width
@@ -906,6 +909,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   sc.closed.assign(static_cast<size_t>(band) * cw, 0);
   sc.hidden2.resize(cw);
   for (int r = 0; r < band; ++r) sc.closed[static_cast<size_t>(r) * cw] = ~uint64_t{0};
+  sc.touched.assign(static_cast<size_t>(band), Interval{W, 0});
   const auto thr = Mode::threshold(job.threshold);
   const bool iso = job.comp == Composite::Iso;
   const auto sel = Mode::select(iso ? job.iso_threshold : job.minip_threshold);
@@ -989,6 +993,8 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
         ue = std::min(uB, e - di);
         if (ub >= ue) continue;
       }
+      Interval& touched = sc.touched[static_cast<size_t>(v - v0)];
+      touched = {std::min(touched.b, ub), std::max(touched.e, ue)};
       uint64_t* closed = sc.closed.data() + static_cast<size_t>(v - v0) * cw + 1;
       typename Mode::Acc* orow = out + static_cast<size_t>(v) * W;
       const Vox* a0 = sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + di;  // index by u
@@ -1025,11 +1031,38 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   counts.samples += samples;
 }
 
+// The RowSpans of a band's output rows [v0, v1), for the warp. Only the pixels some plane
+// composited (touched, per band row) are searched when the rest is the identity and that
+// is all zero bits: the margins were written only by the frame's first fill, long out of
+// the cache, and the warp would read them again on one thread (12% of a brainsmall
+// frame's L2 misses).
+void band_spans(const glm::vec4* out, int W, int v0, int v1, const std::vector<Interval>& touched,
+                bool zero_identity, RowSpans& spans) {
+  for (int v = v0; v < v1; ++v) {
+    const glm::vec4* row = out + static_cast<size_t>(v) * W;
+    int& lo = spans.lo[static_cast<size_t>(v)];
+    int& hi = spans.hi[static_cast<size_t>(v)];
+    const Interval t = touched[static_cast<size_t>(v - v0)];
+    if (!zero_identity) {
+      nonzero_span(row, W, lo, hi);
+    } else if (t.b >= t.e) {
+      lo = W, hi = -1;
+    } else {
+      nonzero_span(row + t.b, t.e - t.b, lo, hi);
+      if (lo > hi)
+        lo = W, hi = -1;
+      else
+        lo += t.b, hi += t.b;
+    }
+  }
+}
+
 template <class Mode>
 std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const FrameGeometry& g,
                                             const VoxelBox& box, const ShadingParams& shading,
                                             const ShearWarpOptions& opt,
-                                            std::vector<uint32_t>* depth) {
+                                            std::vector<uint32_t>* depth,
+                                            RowSpans* spans = nullptr) {
   if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
   if (opt.supersample < 1 || opt.supersample > 8)
     throw std::invalid_argument("render_sbp: supersample must be 1..8");
@@ -1082,10 +1115,18 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   // faults every frame (worker threads' malloc arenas give memory back eagerly). The slice
   // buffers are all zero between renders, as between sample planes.
   std::atomic<uint64_t> samples{0}, voxels_shaded{0};
+  const bool zero_identity = opt.composite != Composite::Minip;
+  if (spans) {
+    spans->lo.resize(static_cast<size_t>(H));
+    spans->hi.resize(static_cast<size_t>(H));
+  }
   parallel_tasks(bands, threads, opt.pool, [&](int b) {
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;
-    render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc, counts);
+    const int v0 = b * band_h, v1 = std::min(H, (b + 1) * band_h);
+    render_band<Mode>(job, v0, v1, out.data(), W, sc, counts);
+    if constexpr (std::is_same_v<typename Mode::Acc, glm::vec4>)
+      if (spans) band_spans(out.data(), W, v0, v1, sc.touched, zero_identity, *spans);
     samples += counts.samples;
     voxels_shaded += counts.voxels_shaded;
   });
@@ -1134,11 +1175,20 @@ bool render_simd_available() {
 
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                             const ShadingParams& shading, const ShearWarpOptions& opt,
-                            std::vector<uint32_t>* depth) {
+                            std::vector<uint32_t>* depth, RowSpans* spans) {
   ImageRgbaF img;
   img.width = g.sbp_width;
   img.height = g.sbp_height;
-  img.px = render_impl<FloatMode>(cv, g, box, shading, opt, depth);
+  if (spans) spans->lo.clear();
+  img.px = render_impl<FloatMode>(cv, g, box, shading, opt, depth, spans);
+  // a render that ran no bands (nothing of the box in view) left them to be found here
+  if (spans && spans->lo.size() != static_cast<size_t>(img.height)) {
+    spans->lo.resize(static_cast<size_t>(img.height));
+    spans->hi.resize(static_cast<size_t>(img.height));
+    for (int v = 0; v < img.height; ++v)
+      nonzero_span(img.px.data() + static_cast<size_t>(v) * img.width, img.width, spans->lo[v],
+                   spans->hi[v]);
+  }
   return img;
 }
 

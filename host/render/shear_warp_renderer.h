@@ -127,10 +127,13 @@ bool render_simd_available();
 // Base plane of the box's samples in common SBP coordinates (g.sbp_width x g.sbp_height),
 // transparent where the box has no samples (Minip: the identity, (1, 1, 1, 1)). Float mode
 // only. Iso: if depth is given, it receives each pixel's depth (row-major, the base plane's
-// size; kIsoFar where the box has no hit); other modes leave it as it is.
+// size; kIsoFar where the box has no hit); other modes leave it as it is. If spans is
+// given, it receives the base plane's RowSpans, for warp_to_final_rgba8: each band finds
+// its rows' spans while they are in its cache, so that the warp need not read them again
+// on one thread.
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                             const ShadingParams& shading, const ShearWarpOptions& opt,
-                            std::vector<uint32_t>* depth = nullptr);
+                            std::vector<uint32_t>* depth = nullptr, RowSpans* spans = nullptr);
 
 // The same in the options' mode, as 8-bit premultiplied pixels.
 ImageRgba8 render_sbp(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,

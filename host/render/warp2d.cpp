@@ -338,7 +338,7 @@ __attribute__((target("avx2"))) void warp_row_8bit_avx2(const uint32_t* sbp, int
 }  // namespace
 
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                               int threads, WorkerPool* pool, bool simd) {
+                               int threads, WorkerPool* pool, bool simd, const RowSpans* spans) {
   (void)simd;  // without SSE2, scalar only
   ImageRgba8 out(out_w, out_h);
   const auto px = [&](int u, int v) { return sbp.at(u, v); };
@@ -346,19 +346,17 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
   // The span of non-zero pixels of each SBP row: outside it, all four taps are zero and
   // the output pixel stays transparent. Found from both ends of the row, so that only the
   // transparent margins are read.
+  // (a -0.0 counts as data: harmless). The renderer's bands may have found them already,
+  // each in its own rows while they were in its cache (render_sbp_float's spans).
   std::vector<int> lo(static_cast<size_t>(sh) + 2, sw), hi(static_cast<size_t>(sh) + 2, -1);
-  const auto zero = [&](int u, int v) {  // all bits zero (a -0.0 counts as data: harmless)
-    uint64_t w[2];
-    std::memcpy(w, &sbp.at(u, v), sizeof w);
-    return (w[0] | w[1]) == 0;
-  };
-  for (int v = 0; v < sh; ++v) {
-    int b = 0, e = sw - 1;
-    while (b < sw && zero(b, v)) ++b;
-    if (b == sw) continue;
-    while (zero(e, v)) --e;
-    lo[v + 1] = b;
-    hi[v + 1] = e;
+  if (spans) {
+    if (spans->lo.size() != static_cast<size_t>(sh) || spans->hi.size() != spans->lo.size())
+      throw std::invalid_argument("warp_to_final_rgba8: the spans are not one a row of the SBP");
+    std::copy(spans->lo.begin(), spans->lo.end(), lo.begin() + 1);
+    std::copy(spans->hi.begin(), spans->hi.end(), hi.begin() + 1);
+  } else {
+    for (int v = 0; v < sh; ++v)
+      nonzero_span(sbp.px.data() + static_cast<size_t>(v) * sw, sw, lo[v + 1], hi[v + 1]);
   }
   Occupied occ{sw, -1, sh, -1};
   for (int v = 0; v < sh; ++v)

@@ -15,8 +15,11 @@ namespace sepia {
 // operations in the same order as the scalar code (false), so the same image bit for bit
 // (asserted in tests/test_shear_warp.cpp, "[simd]").
 // Float SBP to an 8-bit final image: bilinear in float, then to_rgba8 of each pixel.
+// spans: the SBP's RowSpans if known (render_sbp_float gives them), one a row (else
+// std::invalid_argument); without them the warp finds them itself, one row after another.
 ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, int out_w, int out_h,
-                               int threads = 0, WorkerPool* pool = nullptr, bool simd = true);
+                               int threads = 0, WorkerPool* pool = nullptr, bool simd = true,
+                               const RowSpans* spans = nullptr);
 // 8-bit in and out: bilinear in float, rounded to nearest.
 ImageRgba8 warp_to_final(const ImageRgba8& sbp, const FrameGeometry& g, int out_w, int out_h,
                          int threads = 0, WorkerPool* pool = nullptr, bool simd = true);
