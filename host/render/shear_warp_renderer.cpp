@@ -7,6 +7,7 @@
 #include <glm/gtc/type_precision.hpp>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 
 #include "golden_blend.h"
@@ -23,14 +24,6 @@ namespace {
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-struct FrameTables {
-  std::vector<float> alpha;      // 4096: corrected opacity of a 12-bit opacity
-  std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
-  // the end of the principal axis's packed voxels: the vector shading reads whole blocks
-  // of 8 voxels past a run's end while they lie before it
-  const ClassifiedVoxel* voxels_end = nullptr;
-};
-
 struct ShadeLight {
   glm::vec3 l, h;  // light and half vector in world space
   float intensity;
@@ -39,6 +32,20 @@ struct ShadeConstants {
   float ka, kd, ks, shininess;
   unsigned exponent;  // the shininess if whole
   bool whole;
+};
+
+struct FrameTables {
+  std::vector<float> alpha;      // 4096: corrected opacity of a 12-bit opacity
+  std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
+  // the end of the principal axis's packed voxels: the vector shading reads whole blocks
+  // of 8 voxels past a run's end while they lie before it
+  const ClassifiedVoxel* voxels_end = nullptr;
+  // what make_table_part needs (set by prepare_tables)
+  float len = 1.0f;   // the sample distance in slices (opacity correction)
+  bool correct = true;
+  bool shading = true;
+  std::vector<ShadeLight> lights;
+  ShadeConstants k{};
 };
 
 // The shade table's entries [c0, c1): per light two dot products and a power (by squaring
@@ -86,8 +93,9 @@ __attribute__((always_inline)) inline void shade_table_block(const float* nx, co
 __attribute__((target("avx2"))) void shade_table_avx2(const float* nx, const float* ny,
                                                       const float* nz,
                                                       const std::vector<ShadeLight>& lights,
-                                                      const ShadeConstants& k, glm::vec2* out) {
-  shade_table_block(nx, ny, nz, lights, k, out, 0, kNormalCodes);
+                                                      const ShadeConstants& k, glm::vec2* out,
+                                                      int c0, int c1) {
+  shade_table_block(nx, ny, nz, lights, k, out, c0, c1);
 }
 #endif
 
@@ -95,12 +103,43 @@ __attribute__((target("avx2"))) void shade_table_avx2(const float* nx, const flo
 // opacity as it is (Mip, Minip: extrema of the field's values, not an integral).
 // Into t, whose storage is reused from frame to frame (every entry is written: sizing
 // the shade table afresh zeroed 128 KB a frame, 1% of a brainsmall frame's instructions).
-void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp, int supersample,
-                 bool correct) {
-  // Both tables are rebuilt every frame (VolPack's vpShadeTable does the same), so they are
-  // built in float, in loops over the entries that the compiler vectorizes.
+// Both tables are rebuilt every frame (VolPack's vpShadeTable does the same), in float, in
+// loops over the entries that the compiler vectorizes, in kTableParts parts
+// (make_table_part) that the frame's threads share: built on one thread they were 6% of
+// a brainsmall frame's instructions while the other thread waited.
+constexpr int kAlphaParts = 2, kShadeParts = 4, kTableParts = kAlphaParts + kShadeParts;
+
+void prepare_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp,
+                    int supersample, bool correct) {
   t.alpha.resize(4096);
-  const float len = static_cast<float>(g.slice_distance / supersample);
+  t.len = static_cast<float>(g.slice_distance / supersample);
+  t.correct = correct;
+  t.shade.resize(kNormalCodes + 1);
+  t.shading = sp.enabled;
+  t.lights.clear();
+  const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
+  for (const auto& l : sp.lights) {
+    const double ll = glm::length(l.direction_eye);
+    if (!(ll > 0.0)) continue;
+    const glm::dvec3 ld = l.direction_eye / ll;
+    t.lights.push_back(ShadeLight{glm::vec3(eye_to_world * ld),
+                                  glm::vec3(eye_to_world * half_vector(ld)),
+                                  static_cast<float>(l.intensity)});
+  }
+  t.k = ShadeConstants{static_cast<float>(sp.ambient), static_cast<float>(sp.diffuse),
+                       static_cast<float>(sp.specular), static_cast<float>(sp.shininess),
+                       whole_exponent(sp.shininess) ? static_cast<unsigned>(sp.shininess) : 0u,
+                       whole_exponent(sp.shininess)};
+  // no normal (vanishing gradient): ambient only
+  t.shade[kNormalCodes] = glm::vec2(sp.enabled ? static_cast<float>(sp.ambient / 255.0)
+                                               : 1.0f / 255.0f,
+                                    0.0f);
+}
+
+// Part `part` of kTableParts: entries of the opacity table (the first kAlphaParts), or of
+// the shade table (the rest; blocks of 256 normals, as one pass over the table makes them,
+// so the same floats).
+void make_table_part(FrameTables& t, int part) {
   static const std::vector<float> log1m = [] {  // ln(1 - a / 4095), constant
     std::vector<float> l(4096);
     for (int a = 0; a < 4096; ++a)
@@ -108,16 +147,29 @@ void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp
                        : static_cast<float>(std::log1p(-a / 4095.0));
     return l;
   }();
-  for (int a = 0; a < 4096; ++a) {
-    // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
-    const float x = len * log1m[a];
-    t.alpha[a] = x > -1.0f / 64.0f
-                     ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
-                     : 1.0f - std::exp(x);
+  if (part < kAlphaParts) {
+    const int a0 = 4096 / kAlphaParts * part, a1 = a0 + 4096 / kAlphaParts;
+    const float len = t.len;
+    if (t.correct)
+      for (int a = a0; a < a1; ++a) {
+        // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
+        const float x = len * log1m[a];
+        t.alpha[a] = x > -1.0f / 64.0f
+                         ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
+                         : 1.0f - std::exp(x);
+      }
+    else
+      for (int a = a0; a < a1; ++a) t.alpha[a] = static_cast<float>(a / 4095.0);
+    if (a0 == 0) t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
+    return;
   }
-  t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
-  if (!correct)
-    for (int a = 0; a < 4096; ++a) t.alpha[a] = static_cast<float>(a / 4095.0);
+  static_assert(kNormalCodes % (256 * kShadeParts) == 0);
+  const int c0 = kNormalCodes / kShadeParts * (part - kAlphaParts),
+            c1 = c0 + kNormalCodes / kShadeParts;
+  if (!t.shading) {
+    std::fill(t.shade.begin() + c0, t.shade.begin() + c1, glm::vec2(1.0f / 255.0f, 0.0f));
+    return;
+  }
   // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
   // the 2^14 normals) are rotated into world space: n_eye . l = n_world . (R^T l). Then per
   // normal two dot products and a power (by squaring for whole-number shininess).
@@ -135,35 +187,14 @@ void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp
     }
     return n;
   }();
-  t.shade.resize(kNormalCodes + 1);
-  if (!sp.enabled) {
-    std::fill(t.shade.begin(), t.shade.end(), glm::vec2(1.0f / 255.0f, 0.0f));
-    return;
-  }
-  std::vector<ShadeLight> lights;
-  const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
-  for (const auto& l : sp.lights) {
-    const double ll = glm::length(l.direction_eye);
-    if (!(ll > 0.0)) continue;
-    const glm::dvec3 ld = l.direction_eye / ll;
-    lights.push_back(ShadeLight{glm::vec3(eye_to_world * ld),
-                                glm::vec3(eye_to_world * half_vector(ld)),
-                                static_cast<float>(l.intensity)});
-  }
-  const ShadeConstants k{static_cast<float>(sp.ambient), static_cast<float>(sp.diffuse),
-                         static_cast<float>(sp.specular), static_cast<float>(sp.shininess),
-                         whole_exponent(sp.shininess) ? static_cast<unsigned>(sp.shininess) : 0u,
-                         whole_exponent(sp.shininess)};
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
   if (__builtin_cpu_supports("avx2")) {
-    shade_table_avx2(normals.x.data(), normals.y.data(), normals.z.data(), lights, k,
-                     t.shade.data());
+    shade_table_avx2(normals.x.data(), normals.y.data(), normals.z.data(), t.lights, t.k,
+                     t.shade.data(), c0, c1);
   } else
 #endif
-    shade_table_block(normals.x.data(), normals.y.data(), normals.z.data(), lights, k,
-                      t.shade.data(), 0, kNormalCodes);
-  // no normal (vanishing gradient): ambient only
-  t.shade[kNormalCodes] = glm::vec2(static_cast<float>(sp.ambient / 255.0), 0.0f);
+    shade_table_block(normals.x.data(), normals.y.data(), normals.z.data(), t.lights, t.k,
+                      t.shade.data(), c0, c1);
 }
 
 inline int shade_index(uint16_t code) { return code == kNoNormal ? kNormalCodes : code; }
@@ -861,6 +892,15 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
   }
 }
 
+// a spin-wait's pause (the other hardware thread, or a sibling, gets the core's time)
+inline void cpu_relax() {
+#if defined(__SSE2__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
 // Prefetches the packed voxels of rows [j0, j0 + rows) of slice k (one contiguous range:
 // classify() stores the runs row by row, slice by slice). A band reads each slice's rows
 // once, in short stretches of a few KB far apart, which the hardware prefetcher does not
@@ -1088,7 +1128,7 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   const bool over = opt.composite == Composite::Over;
   // per calling thread (renders may run concurrently), read by the band workers
   static thread_local FrameTables tab;
-  make_tables(tab, g, shading, opt.supersample, over);
+  prepare_tables(tab, g, shading, opt.supersample, over);
   tab.voxels_end = cv.axes[g.axis].packed.data() + cv.axes[g.axis].packed.size();
   Job job;
   job.ax = &cv.axes[g.axis];
@@ -1120,7 +1160,19 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
     spans->lo.resize(static_cast<size_t>(H));
     spans->hi.resize(static_cast<size_t>(H));
   }
-  parallel_tasks(bands, threads, opt.pool, [&](int b) {
+  // The first kTableParts tasks build the frame's tables, the bands wait for them: tasks
+  // are handed out in order, so every part is under way before the first band starts (no
+  // second hand-off to the threads a frame).
+  std::atomic<int> parts_done{0};
+  FrameTables* const tables = &tab;  // the caller's: in the workers, tab names their own
+  parallel_tasks(kTableParts + bands, threads, opt.pool, [&](int task) {
+    if (task < kTableParts) {
+      make_table_part(*tables, task);
+      parts_done.fetch_add(1, std::memory_order_release);
+      return;
+    }
+    while (parts_done.load(std::memory_order_acquire) < kTableParts) cpu_relax();
+    const int b = task - kTableParts;
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;
     const int v0 = b * band_h, v1 = std::min(H, (b + 1) * band_h);
