@@ -1171,7 +1171,13 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
       parts_done.fetch_add(1, std::memory_order_release);
       return;
     }
-    while (parts_done.load(std::memory_order_acquire) < kTableParts) cpu_relax();
+    // a part takes some 10 us; one whose thread lost its core may take a time slice, so
+    // the wait gives the core away after a while rather than spin through it
+    for (int spins = 0; parts_done.load(std::memory_order_acquire) < kTableParts; ++spins)
+      if (spins < 2048)
+        cpu_relax();
+      else
+        std::this_thread::yield();
     const int b = task - kTableParts;
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;
