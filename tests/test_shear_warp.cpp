@@ -420,7 +420,7 @@ TEST_CASE("vector warp gives the scalar warp's images bit for bit", "[shear_warp
 // every compositing mode (Minip's identity is not zero), for the whole volume and for a
 // subvolume (rows the box never reaches), threads 1 and 2, and the warp given them must
 // give the image it gives without them.
-TEST_CASE("the render's row spans are those of the whole rows, and the warp's image with them",
+TEST_CASE("the render's row spans are those of the whole rows and give the warp's image",
           "[shear_warp][warp]") {
   RenderSettings rs;
   const PreparedScene& s = scene("phantom");
