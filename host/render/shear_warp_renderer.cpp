@@ -7,6 +7,7 @@
 #include <glm/gtc/type_precision.hpp>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 
 #include "golden_blend.h"
@@ -23,14 +24,6 @@ namespace {
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-struct FrameTables {
-  std::vector<float> alpha;      // 4096: corrected opacity of a 12-bit opacity
-  std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
-  // the end of the principal axis's packed voxels: the vector shading reads whole blocks
-  // of 8 voxels past a run's end while they lie before it
-  const ClassifiedVoxel* voxels_end = nullptr;
-};
-
 struct ShadeLight {
   glm::vec3 l, h;  // light and half vector in world space
   float intensity;
@@ -39,6 +32,20 @@ struct ShadeConstants {
   float ka, kd, ks, shininess;
   unsigned exponent;  // the shininess if whole
   bool whole;
+};
+
+struct FrameTables {
+  std::vector<float> alpha;      // 4096: corrected opacity of a 12-bit opacity
+  std::vector<glm::vec2> shade;  // kNormalCodes + 1 (last: no normal)
+  // the end of the principal axis's packed voxels: the vector shading reads whole blocks
+  // of 8 voxels past a run's end while they lie before it
+  const ClassifiedVoxel* voxels_end = nullptr;
+  // what make_table_part needs (set by prepare_tables)
+  float len = 1.0f;   // the sample distance in slices (opacity correction)
+  bool correct = true;
+  bool shading = true;
+  std::vector<ShadeLight> lights;
+  ShadeConstants k{};
 };
 
 // The shade table's entries [c0, c1): per light two dot products and a power (by squaring
@@ -86,8 +93,9 @@ __attribute__((always_inline)) inline void shade_table_block(const float* nx, co
 __attribute__((target("avx2"))) void shade_table_avx2(const float* nx, const float* ny,
                                                       const float* nz,
                                                       const std::vector<ShadeLight>& lights,
-                                                      const ShadeConstants& k, glm::vec2* out) {
-  shade_table_block(nx, ny, nz, lights, k, out, 0, kNormalCodes);
+                                                      const ShadeConstants& k, glm::vec2* out,
+                                                      int c0, int c1) {
+  shade_table_block(nx, ny, nz, lights, k, out, c0, c1);
 }
 #endif
 
@@ -95,12 +103,43 @@ __attribute__((target("avx2"))) void shade_table_avx2(const float* nx, const flo
 // opacity as it is (Mip, Minip: extrema of the field's values, not an integral).
 // Into t, whose storage is reused from frame to frame (every entry is written: sizing
 // the shade table afresh zeroed 128 KB a frame, 1% of a brainsmall frame's instructions).
-void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp, int supersample,
-                 bool correct) {
-  // Both tables are rebuilt every frame (VolPack's vpShadeTable does the same), so they are
-  // built in float, in loops over the entries that the compiler vectorizes.
+// Both tables are rebuilt every frame (VolPack's vpShadeTable does the same), in float, in
+// loops over the entries that the compiler vectorizes, in kTableParts parts
+// (make_table_part) that the frame's threads share: built on one thread they were 6% of
+// a brainsmall frame's instructions while the other thread waited.
+constexpr int kAlphaParts = 2, kShadeParts = 4, kTableParts = kAlphaParts + kShadeParts;
+
+void prepare_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp,
+                    int supersample, bool correct) {
   t.alpha.resize(4096);
-  const float len = static_cast<float>(g.slice_distance / supersample);
+  t.len = static_cast<float>(g.slice_distance / supersample);
+  t.correct = correct;
+  t.shade.resize(kNormalCodes + 1);
+  t.shading = sp.enabled;
+  t.lights.clear();
+  const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
+  for (const auto& l : sp.lights) {
+    const double ll = glm::length(l.direction_eye);
+    if (!(ll > 0.0)) continue;
+    const glm::dvec3 ld = l.direction_eye / ll;
+    t.lights.push_back(ShadeLight{glm::vec3(eye_to_world * ld),
+                                  glm::vec3(eye_to_world * half_vector(ld)),
+                                  static_cast<float>(l.intensity)});
+  }
+  t.k = ShadeConstants{static_cast<float>(sp.ambient), static_cast<float>(sp.diffuse),
+                       static_cast<float>(sp.specular), static_cast<float>(sp.shininess),
+                       whole_exponent(sp.shininess) ? static_cast<unsigned>(sp.shininess) : 0u,
+                       whole_exponent(sp.shininess)};
+  // no normal (vanishing gradient): ambient only
+  t.shade[kNormalCodes] = glm::vec2(sp.enabled ? static_cast<float>(sp.ambient / 255.0)
+                                               : 1.0f / 255.0f,
+                                    0.0f);
+}
+
+// Part `part` of kTableParts: entries of the opacity table (the first kAlphaParts), or of
+// the shade table (the rest; blocks of 256 normals, as one pass over the table makes them,
+// so the same floats).
+void make_table_part(FrameTables& t, int part) {
   static const std::vector<float> log1m = [] {  // ln(1 - a / 4095), constant
     std::vector<float> l(4096);
     for (int a = 0; a < 4096; ++a)
@@ -108,16 +147,29 @@ void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp
                        : static_cast<float>(std::log1p(-a / 4095.0));
     return l;
   }();
-  for (int a = 0; a < 4096; ++a) {
-    // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
-    const float x = len * log1m[a];
-    t.alpha[a] = x > -1.0f / 64.0f
-                     ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
-                     : 1.0f - std::exp(x);
+  if (part < kAlphaParts) {
+    const int a0 = 4096 / kAlphaParts * part, a1 = a0 + 4096 / kAlphaParts;
+    const float len = t.len;
+    if (t.correct)
+      for (int a = a0; a < a1; ++a) {
+        // 1 - e^x, with a series where e^x's rounding would swamp a small opacity
+        const float x = len * log1m[a];
+        t.alpha[a] = x > -1.0f / 64.0f
+                         ? -x * (1.0f + x * (0.5f + x * (1.0f / 6.0f + x * (1.0f / 24.0f))))
+                         : 1.0f - std::exp(x);
+      }
+    else
+      for (int a = a0; a < a1; ++a) t.alpha[a] = static_cast<float>(a / 4095.0);
+    if (a0 == 0) t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
+    return;
   }
-  t.alpha[0] = 0.0f;  // not -0: the transparent voxels that runs bridge shade to +0
-  if (!correct)
-    for (int a = 0; a < 4096; ++a) t.alpha[a] = static_cast<float>(a / 4095.0);
+  static_assert(kNormalCodes % (256 * kShadeParts) == 0);
+  const int c0 = kNormalCodes / kShadeParts * (part - kAlphaParts),
+            c1 = c0 + kNormalCodes / kShadeParts;
+  if (!t.shading) {
+    std::fill(t.shade.begin() + c0, t.shade.begin() + c1, glm::vec2(1.0f / 255.0f, 0.0f));
+    return;
+  }
   // Decoded normals are a constant table (structure of arrays). Per frame, the lights (not
   // the 2^14 normals) are rotated into world space: n_eye . l = n_world . (R^T l). Then per
   // normal two dot products and a power (by squaring for whole-number shininess).
@@ -135,35 +187,14 @@ void make_tables(FrameTables& t, const FrameGeometry& g, const ShadingParams& sp
     }
     return n;
   }();
-  t.shade.resize(kNormalCodes + 1);
-  if (!sp.enabled) {
-    std::fill(t.shade.begin(), t.shade.end(), glm::vec2(1.0f / 255.0f, 0.0f));
-    return;
-  }
-  std::vector<ShadeLight> lights;
-  const glm::dmat3 eye_to_world = glm::transpose(g.world_to_eye);
-  for (const auto& l : sp.lights) {
-    const double ll = glm::length(l.direction_eye);
-    if (!(ll > 0.0)) continue;
-    const glm::dvec3 ld = l.direction_eye / ll;
-    lights.push_back(ShadeLight{glm::vec3(eye_to_world * ld),
-                                glm::vec3(eye_to_world * half_vector(ld)),
-                                static_cast<float>(l.intensity)});
-  }
-  const ShadeConstants k{static_cast<float>(sp.ambient), static_cast<float>(sp.diffuse),
-                         static_cast<float>(sp.specular), static_cast<float>(sp.shininess),
-                         whole_exponent(sp.shininess) ? static_cast<unsigned>(sp.shininess) : 0u,
-                         whole_exponent(sp.shininess)};
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
   if (__builtin_cpu_supports("avx2")) {
-    shade_table_avx2(normals.x.data(), normals.y.data(), normals.z.data(), lights, k,
-                     t.shade.data());
+    shade_table_avx2(normals.x.data(), normals.y.data(), normals.z.data(), t.lights, t.k,
+                     t.shade.data(), c0, c1);
   } else
 #endif
-    shade_table_block(normals.x.data(), normals.y.data(), normals.z.data(), lights, k,
-                      t.shade.data(), 0, kNormalCodes);
-  // no normal (vanishing gradient): ambient only
-  t.shade[kNormalCodes] = glm::vec2(static_cast<float>(sp.ambient / 255.0), 0.0f);
+    shade_table_block(normals.x.data(), normals.y.data(), normals.z.data(), t.lights, t.k,
+                      t.shade.data(), c0, c1);
 }
 
 inline int shade_index(uint16_t code) { return code == kNoNormal ? kNormalCodes : code; }
@@ -758,6 +789,9 @@ struct BandScratch {
   std::vector<Interval> dirty[2];
   int stride = 0;  // the row stride (W2) the buffers and dirty[] are laid out in
   std::vector<uint64_t> hidden2;  // closed_words(W): shade_rows' per-row scratch (word -1 first)
+  // per band row, the pixels [b, e) that some sample plane composited: the band's output
+  // row is the identity outside them
+  std::vector<Interval> touched;
 };
 
 // words per band row of the closed-pixel bits: one before, two after the row's width
@@ -802,8 +836,8 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     // the next, for p from the first voxel's i - di - 1 >= -1 to the last one's <= W - 1),
     // so that a run's test is one bits_at, not four.
     if (ert) {
-      const int rb = std::max(ax.runs[q0].begin, i_lo);
-      const int re = std::min(ax.runs[q1 - 1].end, i_hi + 1);
+      const int rb = std::max<int>(ax.runs[q0].begin, i_lo);
+      const int re = std::min<int>(ax.runs[q1 - 1].end, i_hi + 1);
       if (rb < re) {
         const int w_lo = (rb - di - 1) >> 6, w_hi = ((re - di - 2) >> 6) + 1;
         for (int w = w_lo; w <= w_hi; ++w) {
@@ -814,9 +848,12 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
     }
     // voxels [i, i + 64) that feed an open pixel
     const auto needed = [&](int i) { return ~bits_at(hidden2, i - di - 1); };
+    const ClassifiedVoxel* row_voxels = ax.packed.data() + ax.row_first_voxel[rowi];
     auto fill = [&](const VoxelRun& run) {
-      const ClassifiedVoxel* run_voxels = ax.packed.data() + run.offset;
-      int b = std::max(run.begin, i_lo);
+      // a run's voxels follow those of the row's runs before it
+      const ClassifiedVoxel* run_voxels = row_voxels;
+      row_voxels += run.end - run.begin;
+      int b = std::max<int>(run.begin, i_lo);
       int e = run.end;
       e = std::min(e, i_hi + 1);
       if (b >= e) return;
@@ -855,6 +892,15 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
   }
 }
 
+// a spin-wait's pause (the other hardware thread, or a sibling, gets the core's time)
+inline void cpu_relax() {
+#if defined(__SSE2__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
 // Prefetches the packed voxels of rows [j0, j0 + rows) of slice k (one contiguous range:
 // classify() stores the runs row by row, slice by slice). A band reads each slice's rows
 // once, in short stretches of a few KB far apart, which the hardware prefetcher does not
@@ -865,12 +911,8 @@ inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
   const int ja = std::max(0, j0), jb = std::min(ax.n.y, j0 + rows);
   if (ja >= jb) return;
   const size_t base = static_cast<size_t>(ax.n.y) * k;
-  const uint32_t q0 = ax.row_first_run[base + ja], q1 = ax.row_first_run[base + jb];
-  if (q0 >= q1) return;
-  const VoxelRun& last = ax.runs[q1 - 1];
-  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.runs[q0].offset);
-  const char* e =
-      reinterpret_cast<const char*>(ax.packed.data() + last.offset + (last.end - last.begin));
+  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + ja]);
+  const char* e = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + jb]);
   // into L2 (a 256^3 band's slice rows are 50 KB, L1's size)
   for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T1);
 #else
@@ -907,6 +949,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   sc.closed.assign(static_cast<size_t>(band) * cw, 0);
   sc.hidden2.resize(cw);
   for (int r = 0; r < band; ++r) sc.closed[static_cast<size_t>(r) * cw] = ~uint64_t{0};
+  sc.touched.assign(static_cast<size_t>(band), Interval{W, 0});
   const auto thr = Mode::threshold(job.threshold);
   const bool iso = job.comp == Composite::Iso;
   const auto sel = Mode::select(iso ? job.iso_threshold : job.minip_threshold);
@@ -990,6 +1033,8 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
         ue = std::min(uB, e - di);
         if (ub >= ue) continue;
       }
+      Interval& touched = sc.touched[static_cast<size_t>(v - v0)];
+      touched = {std::min(touched.b, ub), std::max(touched.e, ue)};
       uint64_t* closed = sc.closed.data() + static_cast<size_t>(v - v0) * cw + 1;
       typename Mode::Acc* orow = out + static_cast<size_t>(v) * W;
       const Vox* a0 = sc.buf[0].data() + static_cast<size_t>(r) * W2 + 1 + di;  // index by u
@@ -1026,11 +1071,38 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
   counts.samples += samples;
 }
 
+// The RowSpans of a band's output rows [v0, v1), for the warp. Only the pixels some plane
+// composited (touched, per band row) are searched when the rest is the identity and that
+// is all zero bits: the margins were written only by the frame's first fill, long out of
+// the cache, and the warp would read them again on one thread (12% of a brainsmall
+// frame's L2 misses).
+void band_spans(const glm::vec4* out, int W, int v0, int v1, const std::vector<Interval>& touched,
+                bool zero_identity, RowSpans& spans) {
+  for (int v = v0; v < v1; ++v) {
+    const glm::vec4* row = out + static_cast<size_t>(v) * W;
+    int& lo = spans.lo[static_cast<size_t>(v)];
+    int& hi = spans.hi[static_cast<size_t>(v)];
+    const Interval t = touched[static_cast<size_t>(v - v0)];
+    if (!zero_identity) {
+      nonzero_span(row, W, lo, hi);
+    } else if (t.b >= t.e) {
+      lo = W, hi = -1;
+    } else {
+      nonzero_span(row + t.b, t.e - t.b, lo, hi);
+      if (lo > hi)
+        lo = W, hi = -1;
+      else
+        lo += t.b, hi += t.b;
+    }
+  }
+}
+
 template <class Mode>
 std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const FrameGeometry& g,
                                             const VoxelBox& box, const ShadingParams& shading,
                                             const ShearWarpOptions& opt,
-                                            std::vector<uint32_t>* depth) {
+                                            std::vector<uint32_t>* depth,
+                                            RowSpans* spans = nullptr) {
   if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
   if (opt.supersample < 1 || opt.supersample > 8)
     throw std::invalid_argument("render_sbp: supersample must be 1..8");
@@ -1056,7 +1128,7 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   const bool over = opt.composite == Composite::Over;
   // per calling thread (renders may run concurrently), read by the band workers
   static thread_local FrameTables tab;
-  make_tables(tab, g, shading, opt.supersample, over);
+  prepare_tables(tab, g, shading, opt.supersample, over);
   tab.voxels_end = cv.axes[g.axis].packed.data() + cv.axes[g.axis].packed.size();
   Job job;
   job.ax = &cv.axes[g.axis];
@@ -1083,10 +1155,36 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   // faults every frame (worker threads' malloc arenas give memory back eagerly). The slice
   // buffers are all zero between renders, as between sample planes.
   std::atomic<uint64_t> samples{0}, voxels_shaded{0};
-  parallel_tasks(bands, threads, opt.pool, [&](int b) {
+  const bool zero_identity = opt.composite != Composite::Minip;
+  if (spans) {
+    spans->lo.resize(static_cast<size_t>(H));
+    spans->hi.resize(static_cast<size_t>(H));
+  }
+  // The first kTableParts tasks build the frame's tables, the bands wait for them: tasks
+  // are handed out in order, so every part is under way before the first band starts (no
+  // second hand-off to the threads a frame).
+  std::atomic<int> parts_done{0};
+  FrameTables* const tables = &tab;  // the caller's: in the workers, tab names their own
+  parallel_tasks(kTableParts + bands, threads, opt.pool, [&](int task) {
+    if (task < kTableParts) {
+      make_table_part(*tables, task);
+      parts_done.fetch_add(1, std::memory_order_release);
+      return;
+    }
+    // a part takes some 10 us; one whose thread lost its core may take a time slice, so
+    // the wait gives the core away after a while rather than spin through it
+    for (int spins = 0; parts_done.load(std::memory_order_acquire) < kTableParts; ++spins)
+      if (spins < 2048)
+        cpu_relax();
+      else
+        std::this_thread::yield();
+    const int b = task - kTableParts;
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;
-    render_band<Mode>(job, b * band_h, std::min(H, (b + 1) * band_h), out.data(), W, sc, counts);
+    const int v0 = b * band_h, v1 = std::min(H, (b + 1) * band_h);
+    render_band<Mode>(job, v0, v1, out.data(), W, sc, counts);
+    if constexpr (std::is_same_v<typename Mode::Acc, glm::vec4>)
+      if (spans) band_spans(out.data(), W, v0, v1, sc.touched, zero_identity, *spans);
     samples += counts.samples;
     voxels_shaded += counts.voxels_shaded;
   });
@@ -1135,11 +1233,20 @@ bool render_simd_available() {
 
 ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, const VoxelBox& box,
                             const ShadingParams& shading, const ShearWarpOptions& opt,
-                            std::vector<uint32_t>* depth) {
+                            std::vector<uint32_t>* depth, RowSpans* spans) {
   ImageRgbaF img;
   img.width = g.sbp_width;
   img.height = g.sbp_height;
-  img.px = render_impl<FloatMode>(cv, g, box, shading, opt, depth);
+  if (spans) spans->lo.clear();
+  img.px = render_impl<FloatMode>(cv, g, box, shading, opt, depth, spans);
+  // a render that ran no bands (nothing of the box in view) left them to be found here
+  if (spans && spans->lo.size() != static_cast<size_t>(img.height)) {
+    spans->lo.resize(static_cast<size_t>(img.height));
+    spans->hi.resize(static_cast<size_t>(img.height));
+    for (int v = 0; v < img.height; ++v)
+      nonzero_span(img.px.data() + static_cast<size_t>(v) * img.width, img.width, spans->lo[v],
+                   spans->hi[v]);
+  }
   return img;
 }
 
