@@ -42,9 +42,14 @@ static_assert(sizeof(decltype(Vsepia_board_top::csr_addr_i)) * 8 == csr::kAddrBi
                   sizeof(decltype(Vsepia_board_top::csr_wdata_i)) * 8 == csr::kDataBits,
               "the register bus ports are csr::kAddrBits and csr::kDataBits wide");
 
-// The ports of either model, by pointer, so one cycle loop drives both.
+// The ports of any model, by pointer, for the calls between cycles (reset, the register
+// bus, the checks); the cycle itself runs on the concrete model (clock(), clock_on).
 struct BoardDriver::Model {
   virtual ~Model() = default;
+  // n cycles of BoardDriver::clock_on, on this model: one virtual call a batch.
+  virtual void clock(BoardDriver& d, uint64_t n) = 0;
+  // n bare cycles (bare_cycles_per_second): the clock alone, as clock_on clocks it.
+  virtual void clock_bare(uint64_t n) = 0;
   virtual void eval() = 0;
   // clk_i to 0, and the clock's low phase: an eval when `settle` (or when the model's edge
   // memory is not known, below), else only Verilator's memory of the clock set to 0.
@@ -98,8 +103,10 @@ template <class R>
 struct HasTraceActivity<R, std::void_t<decltype(std::declval<R&>().__Vm_traceActivity)>>
     : std::true_type {};
 
+}  // namespace
+
 template <class V, bool kTraced>
-struct ModelImpl final : BoardDriver::Model {
+struct BoardDriver::ModelImpl final : BoardDriver::Model {
   ModelImpl() : v(kTraced) {
     clk = &v->clk_i;
     rst_ni = &v->rst_ni;
@@ -128,9 +135,18 @@ struct ModelImpl final : BoardDriver::Model {
     root = v->rootp;
   }
   ~ModelImpl() override { close_trace(); }  // the trace before the model (v's destructor)
+  void clock(BoardDriver& d, uint64_t n) override { d.clock_on(*this, n); }
+  void clock_bare(uint64_t n) override {
+    v.enter();
+    for (uint64_t k = 0; k < n; ++k) {
+      lower_clock(false);
+      root->clk_i = 1;
+      v.eval_entered();
+    }
+  }
   void eval() override { v.eval(); }
   void lower_clock(bool settle) override {
-    v->clk_i = 0;
+    root->clk_i = 0;
     if constexpr (kClockMemoryKnown<Root>) {
       if (!settle) {
         forget_clock_high(root);
@@ -188,8 +204,6 @@ struct ModelImpl final : BoardDriver::Model {
   std::unique_ptr<VerilatedFstC> fst;
 };
 
-}  // namespace
-
 const char* to_string(BoardBuild b) { return b == BoardBuild::kOver ? "over" : "full"; }
 
 namespace {
@@ -202,13 +216,13 @@ std::unique_ptr<BoardDriver::Model> make_model(bool traced, BoardBuild build, un
                                   to_string(build) + " board build at " + std::to_string(width) +
                                   "-bit channels (12 and 16 bits: untraced, full only)");
     }
-    if (width == 12) return std::make_unique<ModelImpl<Vsepia_board_top_w12, false>>();
-    return std::make_unique<ModelImpl<Vsepia_board_top_w16, false>>();
+    if (width == 12) return std::make_unique<BoardDriver::ModelImpl<Vsepia_board_top_w12, false>>();
+    return std::make_unique<BoardDriver::ModelImpl<Vsepia_board_top_w16, false>>();
   }
-  if (traced) return std::make_unique<ModelImpl<Vsepia_board_top_traced, true>>();
+  if (traced) return std::make_unique<BoardDriver::ModelImpl<Vsepia_board_top_traced, true>>();
   if (build == BoardBuild::kOver)
-    return std::make_unique<ModelImpl<Vsepia_board_top_over, false>>();
-  return std::make_unique<ModelImpl<Vsepia_board_top, false>>();
+    return std::make_unique<BoardDriver::ModelImpl<Vsepia_board_top_over, false>>();
+  return std::make_unique<BoardDriver::ModelImpl<Vsepia_board_top, false>>();
 }
 
 }  // namespace
@@ -260,11 +274,7 @@ double BoardDriver::bare_cycles_per_second(BoardBuild b, uint64_t cycles) {
   *m->rst_ni = 1;
   const auto t0 = std::chrono::steady_clock::now();
   // The clock as cycle() drives it: no low-phase eval where the model allows it.
-  for (uint64_t k = 0; k < cycles; ++k) {
-    m->lower_clock(false);
-    *m->clk = 1;
-    m->eval();
-  }
+  m->clock_bare(cycles);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s > 0 ? cycles / s : 0;
 }
@@ -421,111 +431,132 @@ bool BoardDriver::quiescent() {
 }
 
 uint64_t BoardDriver::run(uint64_t max_cycles) {
+  // quiescent() before every 64th cycle, the cycles between in one batch.
   uint64_t k = 0;
-  for (; k < max_cycles; ++k) {
-    if ((k & 63) == 0 && quiescent()) break;
-    cycle();
+  while (k < max_cycles && !quiescent()) {
+    const uint64_t n = std::min<uint64_t>(64, max_cycles - k);
+    m_->clock(*this, n);
+    k += n;
   }
   return k;
 }
 
-void BoardDriver::cycle() {
-  Model& m = *m_;
-  // rx source: a packet starts only with a credit; idle only between words. The pause
-  // generators all draw from rng_, in this order: rx, DMA, tx (a seed replays a run).
-  if (!rx_q_.empty() && *m.rst_ni && !rx_in_packet_ && (rx_credits_ > 0 || ignore_rx_credits_)) {
-    rx_in_packet_ = true;
-    rx_uncredited_ = rx_credits_ == 0;
-    if (rx_credits_ > 0) --rx_credits_;
-    rx_starts_.push_back(cycles_);
-  }
-  const bool rx_offer = rx_src_.drive(!rx_q_.empty() && *m.rst_ni && rx_in_packet_);
-  *m.rx_tvalid = rx_offer;
-  if (rx_offer) {
-    const auto& w = rx_q_.front();
-    m.rx_tdata.set(w[rx_pos_]);
-    *m.rx_tlast = rx_pos_ + 1 == w.size();
-  } else {
-    *m.rx_tlast = 0;
-  }
-  // DMA source: once valid, holds until accepted (unless set_faulty_dma(true)).
-  const bool loc_offer = loc_src_.drive(!loc_q_.empty() && *m.rst_ni);
-  *m.loc_valid = loc_offer;
-  if (loc_offer) {
-    m.loc_data.set(loc_q_.front().px[loc_pos_]);
-    *m.loc_tile = loc_q_.front().tile;
-  }
-  // tx sink
-  *m.tx_tready = tx_sink_.drive();
-  *m.tx_credit = tx_credit_return_ > 0;
-  if (tx_credit_return_ > 0) --tx_credit_return_;
+void BoardDriver::cycle() { m_->clock(*this, 1); }
 
-  // The clock's low phase. Every output read below until the rising edge is a register's
-  // (the tx stream, the answer, the credit; the rx link's tready is constant), so its value
-  // is the last edge's, and the low-phase eval only repeats the input logic that the edge's
-  // eval runs again: it is skipped (lower_clock) unless a waveform records the phase. The
-  // one output that follows inputs, loc_ready_o, is read after the edge, as the board
-  // registered it there (loc_taken_o).
-  m.lower_clock(m.tracing || settle_low_phase_);
-  if (m.tracing) m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_);
-
-  // The board's tx rules, checked by the sink.
-  const uint64_t td = m.tx_tdata.get();
-  const bool tl = *m.tx_tlast;
-  if (tx_sink_.take(*m.tx_tvalid, {td, tl})) {
-    tx_cur_.push_back(td);
-    if (tl) {
-      TxPacket p;
-      p.words = std::move(tx_cur_);
-      p.destination = static_cast<uint8_t>(p.words[0] >> 8);
-      p.cycle = cycles_;
-      tx_done_.push_back(std::move(p));
-      tx_cur_.clear();
-      if (tx_auto_credit_) ++tx_credit_return_;
+// The cycle, n times. On the concrete model: its ports by name, its calls (the clock, the
+// eval, the stop check) inlined, not virtual, and a batch of cycles in one call (run()
+// clocks up to 64 between its checks); bench/README.md, "Profile of the board top",
+// counts what that saved.
+template <class Impl>
+void BoardDriver::clock_on(Impl& m, uint64_t n) {
+  // The ports in the model's root, where they live (the model's own port members are
+  // references to them: one load more each).
+  auto* const v = m.root;
+  using RxData = std::remove_reference_t<decltype(v->net_rx_tdata_i)>;
+  using LocData = std::remove_reference_t<decltype(v->loc_data_i)>;
+  m.v.enter();  // this model's context, for the batch's evals (and a settling eval's)
+  // Set between batches only: the reset (reset()), tracing (trace()) and settling.
+  const bool running = v->rst_ni, tracing = m.tracing, settle = tracing || settle_low_phase_;
+  for (uint64_t k = 0; k < n; ++k) {
+    // rx source: a packet starts only with a credit; idle only between words. The pause
+    // generators all draw from rng_, in this order: rx, DMA, tx (a seed replays a run).
+    if (!rx_q_.empty() && running && !rx_in_packet_ && (rx_credits_ > 0 || ignore_rx_credits_)) {
+      rx_in_packet_ = true;
+      rx_uncredited_ = rx_credits_ == 0;
+      if (rx_credits_ > 0) --rx_credits_;
+      rx_starts_.push_back(cycles_);
     }
-  }
-  // The receiver's answer (a registered pulse): back to the packet's sender.
-  if (*m.ans_valid) answers_.push_back({*m.ans_nack != 0, *m.ans_seq, cycles_});
-  if (rx_offer && !*m.rx_tready) ++rx_violations_;   // the link never waits
-  if (rx_offer && rx_uncredited_) ++rx_violations_;  // a word of a packet sent without credit
-  rx_src_.fire(true);  // the word goes: the link does not wait for tready
-  const bool rx_credit = *m.rx_credit;
-
-  *m.clk = 1;
-  m.eval();
-  if (m.tracing)
-    m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_ +
-           trace_period_ps_ / 2);
-  // The board only drives loc_ready_o, which may do anything; the rules are the source's
-  // (this driver's): a word offered and not taken stays offered, unchanged. loc_taken_o is
-  // loc_valid_i && loc_ready_o at the edge just clocked: ready, where the word was offered.
-  const bool loc_taken = *m.loc_taken;
-  loc_check_.check(loc_offer, loc_taken, {m.loc_data.get(), *m.loc_tile});
-  loc_src_.fire(loc_taken);
-  // (checked before a stop is thrown: a broken rule is counted whether the RTL's
-  // assertion on it fired or not)
-  if (m.stopped())
-    throw std::runtime_error("board RTL stopped at cycle " + std::to_string(cycles_) +
-                             " ($stop or $finish: the assertion printed above)");
-
-  if (rx_credit && *m.rst_ni) {
-    if (rx_credits_ >= kSlots && !ignore_rx_credits_) ++rx_violations_;  // more than it had
-    ++rx_credits_;
-  }
-  if (rx_src_.advance()) {
-    if (++rx_pos_ == rx_q_.front().size()) {
-      rx_q_.pop_front();
-      rx_pos_ = 0;
-      rx_in_packet_ = false;
+    const bool rx_offer = rx_src_.drive(!rx_q_.empty() && running && rx_in_packet_);
+    v->net_rx_tvalid_i = rx_offer;
+    if (rx_offer) {
+      const auto& w = rx_q_.front();
+      v->net_rx_tdata_i = static_cast<RxData>(w[rx_pos_]);
+      v->net_rx_tlast_i = rx_pos_ + 1 == w.size();
+    } else {
+      v->net_rx_tlast_i = 0;
     }
-  }
-  if (loc_src_.advance()) {
-    if (++loc_pos_ == loc_q_.front().px.size()) {
-      loc_q_.pop_front();
-      loc_pos_ = 0;
+    // DMA source: once valid, holds until accepted (unless set_faulty_dma(true)).
+    const bool loc_offer = loc_src_.drive(!loc_q_.empty() && running);
+    v->loc_valid_i = loc_offer;
+    if (loc_offer) {
+      const LocalTile& t = loc_q_.front();
+      v->loc_data_i = static_cast<LocData>(t.px[loc_pos_]);
+      v->loc_tile_i = t.tile;
     }
+    // tx sink
+    v->net_tx_tready_i = tx_sink_.drive();
+    const bool tx_credit = tx_credit_return_ > 0;
+    v->net_tx_credit_i = tx_credit;
+    tx_credit_return_ -= tx_credit;
+
+    // The clock's low phase. Every output read below until the rising edge is a register's
+    // (the tx stream, the answer, the credit; the rx link's tready is constant), so its value
+    // is the last edge's, and the low-phase eval only repeats the input logic that the edge's
+    // eval runs again: it is skipped (lower_clock) unless a waveform records the phase. The
+    // one output that follows inputs, loc_ready_o, is read after the edge, as the board
+    // registered it there (loc_taken_o).
+    m.lower_clock(settle);
+    if (tracing) m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_);
+
+    // The board's tx rules, checked by the sink.
+    const uint64_t td = v->net_tx_tdata_o;
+    const bool tl = v->net_tx_tlast_o;
+    if (tx_sink_.take(v->net_tx_tvalid_o, {td, tl})) {
+      tx_cur_.push_back(td);
+      if (tl) {
+        TxPacket p;
+        p.words = std::move(tx_cur_);
+        p.destination = static_cast<uint8_t>(p.words[0] >> 8);
+        p.cycle = cycles_;
+        tx_done_.push_back(std::move(p));
+        tx_cur_.clear();
+        if (tx_auto_credit_) ++tx_credit_return_;
+      }
+    }
+    // The receiver's answer (a registered pulse): back to the packet's sender.
+    if (v->net_rx_ans_valid_o)
+      answers_.push_back({v->net_rx_ans_nack_o != 0, v->net_rx_ans_seq_o, cycles_});
+    if (rx_offer && !v->net_rx_tready_o) ++rx_violations_;  // the link never waits
+    if (rx_offer && rx_uncredited_) ++rx_violations_;  // a word of a packet sent without credit
+    rx_src_.fire(true);  // the word goes: the link does not wait for tready
+    const bool rx_credit = v->net_rx_credit_o;
+
+    v->clk_i = 1;
+    m.v.eval_entered();
+    if (tracing)
+      m.dump(trace_base_ps_ + (cycles_ - trace_base_cycle_) * trace_period_ps_ +
+             trace_period_ps_ / 2);
+    // The board only drives loc_ready_o, which may do anything; the rules are the source's
+    // (this driver's): a word offered and not taken stays offered, unchanged. loc_taken_o is
+    // loc_valid_i && loc_ready_o at the edge just clocked: ready, where the word was offered.
+    const bool loc_taken = v->loc_taken_o;
+    loc_check_.check(loc_offer, loc_taken, {v->loc_data_i, v->loc_tile_i});
+    loc_src_.fire(loc_taken);
+    // (checked before a stop is thrown: a broken rule is counted whether the RTL's
+    // assertion on it fired or not)
+    if (m.v.stopped())
+      throw std::runtime_error("board RTL stopped at cycle " + std::to_string(cycles_) +
+                               " ($stop or $finish: the assertion printed above)");
+
+    if (rx_credit && running) {
+      if (rx_credits_ >= kSlots && !ignore_rx_credits_) ++rx_violations_;  // more than it had
+      ++rx_credits_;
+    }
+    if (rx_src_.advance()) {
+      if (++rx_pos_ == rx_q_.front().size()) {
+        rx_q_.pop_front();
+        rx_pos_ = 0;
+        rx_in_packet_ = false;
+      }
+    }
+    if (loc_src_.advance()) {
+      if (++loc_pos_ == loc_q_.front().px.size()) {
+        loc_q_.pop_front();
+        loc_pos_ = 0;
+      }
+    }
+    ++cycles_;
   }
-  ++cycles_;
 }
 
 // The bytes of a model's state that change on every cycle of a board at rest: the CYCLES

@@ -277,9 +277,15 @@ class BoardDriver {
   void set_trace_time(uint64_t now_ps, uint64_t period_ps);
 
   struct Model;  // the Verilated model behind a plain interface (board_driver.cpp)
+  template <class V, bool kTraced>
+  struct ModelImpl;  // one for each Verilated class (board_driver.cpp)
 
  private:
   void cycle();
+  // n cycles on the concrete model: the ports by name, the model's calls not virtual
+  // (ModelImpl::clock calls it; board_driver.cpp, "The cycle, n times").
+  template <class Impl>
+  void clock_on(Impl& m, uint64_t n);
 
   BoardBuild build_;
   unsigned width_;

@@ -10,7 +10,7 @@
 namespace sepia {
 
 double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int repeats,
-                                    BoardBuild build) {
+                                    BoardBuild build, uint64_t* clocked) {
   constexpr unsigned kTiles = 16;
   std::mt19937_64 rng(42);
   std::vector<std::vector<uint64_t>> net(kTiles);
@@ -62,6 +62,7 @@ double plain_loop_cycles_per_second(uint64_t cycles, unsigned tile_words, int re
     }
     const double s = std::chrono::duration<double>(timed).count();
     rates.push_back(s > 0 ? (board.cycles() - c0) / s : 0);
+    if (clocked) *clocked = board.cycles() - c0;
   }
   std::sort(rates.begin(), rates.end());
   return rates[rates.size() / 2];

@@ -37,17 +37,21 @@ namespace sepia::stream {
 class Pause {
  public:
   Pause() = default;
-  Pause(StallRng* rng, unsigned percent) : rng_(rng), percent_(percent) {}
-  explicit Pause(std::function<bool()> f) : f_(std::move(f)) {}
+  Pause(StallRng* rng, unsigned percent)
+      : rng_(rng), percent_(percent), may_pause_(rng != nullptr && percent > 0) {}
+  explicit Pause(std::function<bool()> f) : f_(std::move(f)), may_pause_(static_cast<bool>(f_)) {}
   bool operator()() {
+    // One test a cycle for a generator that never pauses (every stall-free run's three).
+    if (!may_pause_) return false;
     if (f_) return f_();
-    return rng_ != nullptr && rng_->chance(percent_);
+    return rng_->chance(percent_);
   }
 
  private:
   StallRng* rng_ = nullptr;
   unsigned percent_ = 0;
   std::function<bool()> f_;
+  bool may_pause_ = false;
 };
 
 // The rules a valid/ready source keeps: once valid, valid stays up and the payload
@@ -59,7 +63,7 @@ class Checker {
   bool check(bool valid, bool ready, const T& data) {
     const bool bad = held_ && (!valid || !(data == held_data_));
     held_ = valid && !ready;
-    held_data_ = data;
+    if (held_) held_data_ = data;  // read only while held
     violations_ += bad;
     return bad;
   }

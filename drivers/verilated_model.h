@@ -31,6 +31,10 @@ class VerilatedModel {
     Verilated::threadContextp(&ctx_);
     v_->eval();
   }
+  // A batch of evals with nothing else evaluated between (BoardDriver's cycle loop): the
+  // thread's context set once, by enter(), before them; eval_entered() leaves it alone.
+  void enter() { Verilated::threadContextp(&ctx_); }
+  void eval_entered() { v_->eval(); }
   bool stopped() const { return ctx_.gotFinish(); }
   V* operator->() { return v_.get(); }
   V& model() { return *v_; }
