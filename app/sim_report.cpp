@@ -110,6 +110,22 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["display_wall_seconds"] = r.display_wall_seconds;
   report["simulation_speed"] = speed;
   report["golden_wall_seconds"] = times.golden_wall_seconds;
+  // the process's CPU time so far, every thread's (user + system): what --threads costs
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  report["cpu_seconds"] = seconds(ru.ru_utime) + seconds(ru.ru_stime);
+  if (r.rtl_board_cycles > 0) {
+    // where --threads' time goes (systemc/batch_pool.h): the machine's, but batches, rounds
+    // and handoffs, which are the simulation's at a thread count
+    const BatchPool::Stats& b = r.batch_stats;
+    report["batch_pool"] = {{"batches", b.batches},
+                            {"rounds", b.rounds},
+                            {"handoffs", b.handoffs},
+                            {"worker_batches", r.worker_batches},
+                            {"worker_cycles", r.worker_cycles},
+                            {"idle_wakes", b.idle_wakes},
+                            {"kernel_waits", b.kernel_waits},
+                            {"kernel_wait_seconds", b.kernel_wait_seconds}};
+  }
   // the simulated machine's timing (golden has none)
   if (opt.fidelity != Fidelity::Golden) {
     report["simulated_fps"] = r.simulated_fps;

@@ -12,7 +12,8 @@ import tempfile
 # and the paths, which name each run's own folder.
 WALL_KEYS = {"wall_seconds", "sim_wall_seconds", "golden_wall_seconds", "worker_batches",
              "sim_board_cycles_per_second", "simulation_speed", "render_wait_seconds",
-             "peak_rss_mb", "display_wall_seconds", "image_paths", "reference_paths"}
+             "peak_rss_mb", "display_wall_seconds", "image_paths", "reference_paths",
+             "cpu_seconds", "batch_pool"}
 
 
 def run_interleaved(name, counts, runs, make_cmd, ignore=(), describe=None):

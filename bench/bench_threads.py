@@ -52,12 +52,31 @@ def main():
     figures = reports[counts[0]][0]
     base = counts[0]
     print(f"rtl board cycles {figures.get('rtl_board_cycles')}, same figures and pixels on every run")
-    print("threads  SystemC run ms/frame (median, range)  process ms/frame (median)  speed-up (SystemC run)")
+    cpu_s = {t: [r["cpu_seconds"] / r["frames"] for r in reports[t]] for t in counts}
+    print("threads  SystemC run ms/frame (median, range)  process ms/frame (median)  speed-up (SystemC run)"
+          "  CPU ms/frame (median, user+sys)  CPU against the first")
     for t in counts:
         med = statistics.median(sim_s[t])
         print(f"{t:7d}  {med * 1e3:8.0f} ({min(sim_s[t]) * 1e3:.0f}-{max(sim_s[t]) * 1e3:.0f})"
               f"{'':18s}{statistics.median(proc_s[t]) * 1e3:8.0f}"
-              f"{'':19s}{statistics.median(sim_s[base]) / med:5.2f}")
+              f"{'':19s}{statistics.median(sim_s[base]) / med:5.2f}"
+              f"{'':19s}{statistics.median(cpu_s[t]) * 1e3:8.0f}"
+              f"{'':24s}{statistics.median(cpu_s[t]) / statistics.median(cpu_s[base]):5.2f}")
+    # Where the hand-offs' time goes (report.json's batch_pool, systemc/batch_pool.h): the
+    # counts a frame are the simulation's, the rest the machine's (medians over the runs).
+    print("threads  batches/frame  rounds/frame  hand-offs/frame  worker batches/frame"
+          "  cycles/worker batch  idle wakes/frame  kernel waits/frame  kernel wait ms/frame")
+    for t in counts:
+        def med(f):
+            return statistics.median(f(r["batch_pool"]) / r["frames"] for r in reports[t])
+        per_batch = statistics.median(
+            r["batch_pool"]["worker_cycles"] / max(1, r["batch_pool"]["worker_batches"])
+            for r in reports[t])
+        print(f"{t:7d}  {med(lambda b: b['batches']):13.0f}  {med(lambda b: b['rounds']):12.0f}"
+              f"  {med(lambda b: b['handoffs']):15.0f}  {med(lambda b: b['worker_batches']):20.0f}"
+              f"  {per_batch:19.0f}  {med(lambda b: b['idle_wakes']):16.0f}"
+              f"  {med(lambda b: b['kernel_waits']):18.0f}"
+              f"  {med(lambda b: b['kernel_wait_seconds']) * 1e3:20.1f}")
     return 0
 
 

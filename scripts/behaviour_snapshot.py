@@ -32,7 +32,8 @@ CONFIGS = {
 # Keys that measure the host machine, not the simulated one.
 WALL_KEYS = {"wall_seconds", "sim_wall_seconds", "golden_wall_seconds",
              "sim_board_cycles_per_second", "simulation_speed", "render_wait_seconds", "peak_rss_mb",
-             "display_wall_seconds"}
+             "display_wall_seconds",
+             "cpu_seconds", "batch_pool"}
 
 
 def run(args):

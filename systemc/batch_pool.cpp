@@ -1,5 +1,6 @@
 #include "batch_pool.h"
 
+#include <chrono>
 #include <utility>
 
 #include "worker_pool.h"
@@ -11,6 +12,17 @@ struct BatchPool::Task {
   bool claimed = false, done = false, by_worker = false;  // guarded by the pool's mutex_
   std::exception_ptr error;                               // written by the runner before done
 };
+
+BatchPool::Stats& BatchPool::Stats::operator+=(const Stats& o) {
+  batches += o.batches;
+  rounds += o.rounds;
+  handoffs += o.handoffs;
+  by_worker += o.by_worker;
+  idle_wakes += o.idle_wakes;
+  kernel_waits += o.kernel_waits;
+  kernel_wait_seconds += o.kernel_wait_seconds;
+  return *this;
+}
 
 BatchPool::BatchPool(int threads) {
   for (int w = 1; w < resolve_threads(threads); ++w) workers_.emplace_back([this] { work(); });
@@ -25,16 +37,32 @@ BatchPool::~BatchPool() {
   for (auto& t : workers_) t.join();
 }
 
+BatchPool::Stats BatchPool::stats() const {
+  std::lock_guard<std::mutex> lk(mutex_);
+  return stats_;
+}
+
 BatchPool::Ticket BatchPool::submit(std::function<void()> fn) {
   auto t = std::make_shared<Task>();
   t->fn = std::move(fn);
-  if (workers_.empty()) return t;  // join() runs it
+  ++stats_.batches;
+  round_open_ = true;
+  if (!workers_.empty()) pending_.push_back(t);  // else join() runs it
+  return t;
+}
+
+void BatchPool::hand_off() {
+  if (pending_.size() < 2) {  // a lone batch: join() clocks it here
+    pending_.clear();
+    return;
+  }
   {
     std::lock_guard<std::mutex> lk(mutex_);
-    queue_.push_back(t);
+    for (Ticket& t : pending_) queue_.push_back(std::move(t));
+    ++stats_.handoffs;
   }
+  pending_.clear();
   wake_.notify_one();
-  return t;
 }
 
 void BatchPool::run_claimed(Task& t) {
@@ -51,6 +79,11 @@ void BatchPool::run_claimed(Task& t) {
 }
 
 bool BatchPool::join(const Ticket& t) {
+  if (round_open_) {
+    round_open_ = false;
+    ++stats_.rounds;
+    hand_off();
+  }
   std::unique_lock<std::mutex> lk(mutex_);
   if (!t->claimed) {
     t->claimed = true;
@@ -59,7 +92,7 @@ bool BatchPool::join(const Ticket& t) {
     lk.lock();
   }
   while (!t->done) {
-    // A worker has ours: help with the others rather than sit idle.
+    // A worker has ours: clock the round's others from the front rather than sit idle.
     Ticket other;
     while (!queue_.empty() && !other) {
       other = std::move(queue_.front());
@@ -72,7 +105,11 @@ bool BatchPool::join(const Ticket& t) {
       run_claimed(*other);
       lk.lock();
     } else {
-      done_.wait(lk);
+      const auto w0 = std::chrono::steady_clock::now();
+      done_.wait(lk, [&] { return t->done || !queue_.empty(); });
+      ++stats_.kernel_waits;
+      stats_.kernel_wait_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     }
   }
   const bool by_worker = t->by_worker;
@@ -86,13 +123,20 @@ void BatchPool::work() {
   for (;;) {
     wake_.wait(lk, [&] { return stop_ || !queue_.empty(); });
     if (queue_.empty()) return;  // stop_, and nothing left
-    Ticket t = std::move(queue_.front());
-    queue_.pop_front();
-    if (t->claimed) continue;
-    t->claimed = t->by_worker = true;
-    lk.unlock();
-    run_claimed(*t);
-    lk.lock();
+    bool ran = false;
+    // From the back: the kernel's thread clocks the round from the front.
+    while (!queue_.empty()) {
+      Ticket t = std::move(queue_.back());
+      queue_.pop_back();
+      if (t->claimed) continue;
+      t->claimed = t->by_worker = true;
+      ++stats_.by_worker;
+      ran = true;
+      lk.unlock();
+      run_claimed(*t);
+      lk.lock();
+    }
+    if (!ran) ++stats_.idle_wakes;
   }
 }
 

@@ -94,7 +94,10 @@ void BoardRtl::clock(uint64_t max_cycles) {
   batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run_to_rest(max_cycles); });
   wait(sc_core::SC_ZERO_TIME);  // the other boards due now submit theirs
   const BatchPool::Ticket t = std::move(batch_);
-  worker_batches_ += pool_->join(t);
+  if (pool_->join(t)) {
+    ++worker_batches_;
+    worker_cycles_ += batch_cycles_;
+  }
   cycles_ += batch_cycles_;
   advance(batch_cycles_);
 }

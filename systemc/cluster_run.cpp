@@ -89,12 +89,14 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
     if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
     if (const auto* rtl = dynamic_cast<const BoardRtl*>(b.get())) {
       r.worker_batches += rtl->worker_batches();
+      r.worker_cycles += rtl->worker_cycles();
       r.board_gated_cycles += rtl->gated_cycles();
     }
     r.handshake_violations += b->handshake_violations();
     r.board_busy_cycles += b->busy_cycles();
     r.board_busy_cycles_max = std::max(r.board_busy_cycles_max, b->busy_cycles());
   }
+  r.batch_stats = top.batch_stats();
   for (const auto& h : top.hosts()) {
     render_busy = std::max(render_busy, h->render_busy().to_seconds());
   }

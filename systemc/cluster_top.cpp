@@ -17,6 +17,7 @@ ClusterTop::ClusterTop(sc_core::sc_module_name name, FrameSource& frames, FrameS
                        const ClusterConfig& cfg, std::shared_ptr<BatchPool> pool)
     : sc_module(name) {
   if (!pool) pool = std::make_shared<BatchPool>(cfg.threads);
+  pool_ = pool;
   const int nodes = frames.node_count();
   nodes_ = nodes;
   const int display_id = nodes;

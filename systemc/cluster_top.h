@@ -84,6 +84,8 @@ class ClusterTop : public sc_core::sc_module, public board_health_if {
   const Network& network() const { return *network_; }
   const std::vector<std::unique_ptr<Board>>& boards() const { return boards_; }
   const std::vector<std::unique_ptr<HostNode>>& hosts() const { return hosts_; }
+  // Where the batches' time went (shared with the clusters that share the pool).
+  BatchPool::Stats batch_stats() const { return pool_->stats(); }
   // The failures asked for, and the boards the manager declared dead (kBoardFail).
   const std::vector<Failure>& failures() const { return remapped_ ? remapped_->failures() : failures_; }
   void endpoint_unreachable(int dst, int frame) override;
@@ -103,6 +105,7 @@ class ClusterTop : public sc_core::sc_module, public board_health_if {
   void declare_dead(int board, int frame);
   const Board& board(int id) const;  // by id (this rank's boards only)
   int nodes_ = 0;
+  std::shared_ptr<BatchPool> pool_;
 };
 
 }  // namespace sepia

@@ -20,7 +20,8 @@ import time
 # Keys measured in wall-clock time (or memory) of the process: they differ from run to run.
 WALL_KEYS = {"wall_seconds", "sim_wall_seconds", "sim_board_cycles_per_second", "peak_rss_mb",
              "render_wait_seconds", "display_wall_seconds", "simulation_speed",
-             "golden_wall_seconds", "worker_batches"}
+             "golden_wall_seconds", "worker_batches",
+             "cpu_seconds", "batch_pool"}
 
 
 def comparable(report, out_dir):

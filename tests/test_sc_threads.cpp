@@ -5,6 +5,11 @@
 // has its own), and compares every figure exactly with the one-thread run's.
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <stdexcept>
+#include <thread>
+
+#include "batch_pool.h"
 #include "cluster_run.h"
 #include "sc_small_orbit.h"
 
@@ -31,6 +36,9 @@ void check_same(const ClusterResult& a, const ClusterResult& b) {
   CHECK(a.simulated_fps == b.simulated_fps);
   CHECK(a.link_utilization_max == b.link_utilization_max);
   CHECK(a.busiest_resource == b.busiest_resource);
+  // The rounds are the simulation's: the same batches due at the same times.
+  CHECK(a.batch_stats.batches == b.batch_stats.batches);
+  CHECK(a.batch_stats.rounds == b.batch_stats.rounds);
 }
 
 // rtl: every board rtl, else the transaction model with board 1 rtl (mixed).
@@ -58,16 +66,26 @@ void same_at_every_count(bool switched, bool rtl) {
     for (size_t f = 0; f < one.sbps.size(); ++f) CHECK(one.sbps[f].px == planned[i].golden[f].px);
     CHECK(one.rtl_board_cycles > 0);
     CHECK(one.worker_batches == 0);  // one thread: SystemC's clocks every batch
+    CHECK(one.batch_stats.handoffs == 0);
+    CHECK(one.batch_stats.batches > one.batch_stats.rounds);  // some rounds of several
+    for (size_t t = 1; t < counts; ++t) {
+      // a hand-off a round of two or more batches, never one a batch
+      CHECK(r[i * counts + t].batch_stats.handoffs > 0);
+      CHECK(r[i * counts + t].batch_stats.handoffs < one.batch_stats.rounds);
+    }
     for (size_t t = 1; t < counts; ++t) {
       INFO(kThreadCounts[t] << " threads");
       check_same(one, r[i * counts + t]);
     }
   }
-  // Not a vacuous comparison: with workers, workers clocked batches (over two runs of
-  // hundreds of batches each, a worker takes some however loaded the machine is).
+  // Not a vacuous comparison: with workers, workers clocked batches (every board rtl: about
+  // 200 rounds handed off over the runs, of which workers take some however loaded the
+  // machine is). With one rtl board a cluster, the 8 or so rounds handed off (the two
+  // clusters' boards due at once) may all be clocked by SystemC's thread before a worker
+  // wakes: the hand-offs, checked above, are what is sure.
   uint64_t by_workers = 0;
   for (size_t i = 0; i < r.size(); ++i) by_workers += i % counts ? r[i].worker_batches : 0;
-  CHECK(by_workers > 0);
+  if (rtl) CHECK(by_workers > 0);
 }
 
 }  // namespace
@@ -89,4 +107,66 @@ TEST_CASE("threads: model level (one rtl board), chain, 5 and 7 nodes: the same 
 TEST_CASE("threads: model level (one rtl board), switched, 5 and 7 nodes: the same at 1, 2, 3",
           "[sc][threads]") {
   same_at_every_count(true, false);
+}
+
+// The pool alone (batch_pool.h): a lone batch stays on the kernel's thread, a round of
+// several is one hand-off, and every batch runs once whoever clocks it.
+TEST_CASE("threads: batch pool, a lone batch is clocked by the joining thread, never handed off",
+          "[sc][threads]") {
+  BatchPool pool(2);
+  const std::thread::id me = std::this_thread::get_id();
+  int on_me = 0;
+  for (int i = 0; i < 200; ++i) {
+    std::thread::id ran;
+    const BatchPool::Ticket t = pool.submit([&] { ran = std::this_thread::get_id(); });
+    CHECK_FALSE(pool.join(t));
+    on_me += ran == me;
+  }
+  CHECK(on_me == 200);
+  const BatchPool::Stats s = pool.stats();
+  CHECK(s.batches == 200);
+  CHECK(s.rounds == 200);
+  CHECK(s.handoffs == 0);
+  CHECK(s.by_worker == 0);
+}
+
+TEST_CASE("threads: batch pool, a round of batches is one hand-off, each batch run once",
+          "[sc][threads]") {
+  constexpr int kRounds = 40, kPerRound = 6;
+  BatchPool pool(3);
+  std::vector<std::atomic<int>> runs(kRounds * kPerRound);
+  uint64_t by_worker = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<BatchPool::Ticket> ts;
+    for (int k = 0; k < kPerRound; ++k) {
+      const size_t i = static_cast<size_t>(round * kPerRound + k);
+      ts.push_back(pool.submit([&runs, i] {
+        // long enough that a worker woken by the hand-off finds some left
+        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(1000);
+        while (std::chrono::steady_clock::now() < until) {
+        }
+        ++runs[i];
+      }));
+    }
+    for (const auto& t : ts) by_worker += pool.join(t);
+  }
+  for (const auto& r : runs) CHECK(r == 1);
+  const BatchPool::Stats s = pool.stats();
+  CHECK(s.batches == kRounds * kPerRound);
+  CHECK(s.rounds == kRounds);
+  CHECK(s.handoffs == kRounds);
+  CHECK(s.by_worker == by_worker);
+  CHECK(by_worker > 0);  // 40 rounds of 6 ms: the workers wake for some
+  CHECK(by_worker < kRounds * kPerRound);  // the joining thread clocks the front itself
+}
+
+TEST_CASE("threads: batch pool, a batch's error is rethrown by its join, on any thread",
+          "[sc][threads]") {
+  BatchPool pool(2);
+  for (int i = 0; i < 20; ++i) {
+    const BatchPool::Ticket a = pool.submit([] {});
+    const BatchPool::Ticket b = pool.submit([] { throw std::runtime_error("batch failed"); });
+    pool.join(a);
+    CHECK_THROWS_WITH(pool.join(b), "batch failed");
+  }
 }
