@@ -119,9 +119,13 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
     const BatchPool::Stats& b = r.batch_stats;
     report["batch_pool"] = {{"batches", b.batches},
                             {"rounds", b.rounds},
+                            {"cycles", b.work},
                             {"handoffs", b.handoffs},
-                            {"worker_batches", r.worker_batches},
-                            {"worker_cycles", r.worker_cycles},
+                            {"shared_batches", b.shared_batches},
+                            {"shared_cycles", b.shared_work},
+                            {"worker_batches", b.by_worker},
+                            {"worker_cycles", b.worker_work},
+                            {"batch_seconds", b.batch_seconds},
                             {"idle_wakes", b.idle_wakes},
                             {"kernel_waits", b.kernel_waits},
                             {"kernel_wait_seconds", b.kernel_wait_seconds}};

@@ -64,19 +64,24 @@ def main():
               f"{'':24s}{statistics.median(cpu_s[t]) / statistics.median(cpu_s[base]):5.2f}")
     # Where the hand-offs' time goes (report.json's batch_pool, systemc/batch_pool.h): the
     # counts a frame are the simulation's, the rest the machine's (medians over the runs).
-    print("threads  batches/frame  rounds/frame  hand-offs/frame  worker batches/frame"
-          "  cycles/worker batch  idle wakes/frame  kernel waits/frame  kernel wait ms/frame")
+    # shared: the share of the board cycles in rounds of two or more batches, the only ones a
+    # worker can take; batches: the share of the SystemC run spent inside batches.
+    print("threads  batches/frame  rounds/frame  hand-offs/frame  shared cycles  worker batches/frame"
+          "  cycles/worker batch  idle wakes/frame  kernel waits/frame  kernel wait ms/frame"
+          "  in batches")
     for t in counts:
         def med(f):
-            return statistics.median(f(r["batch_pool"]) / r["frames"] for r in reports[t])
-        per_batch = statistics.median(
-            r["batch_pool"]["worker_cycles"] / max(1, r["batch_pool"]["worker_batches"])
-            for r in reports[t])
-        print(f"{t:7d}  {med(lambda b: b['batches']):13.0f}  {med(lambda b: b['rounds']):12.0f}"
-              f"  {med(lambda b: b['handoffs']):15.0f}  {med(lambda b: b['worker_batches']):20.0f}"
-              f"  {per_batch:19.0f}  {med(lambda b: b['idle_wakes']):16.0f}"
-              f"  {med(lambda b: b['kernel_waits']):18.0f}"
-              f"  {med(lambda b: b['kernel_wait_seconds']) * 1e3:20.1f}")
+            return statistics.median(f(r["batch_pool"], r) for r in reports[t])
+        print(f"{t:7d}  {med(lambda b, r: b['batches'] / r['frames']):13.0f}"
+              f"  {med(lambda b, r: b['rounds'] / r['frames']):12.0f}"
+              f"  {med(lambda b, r: b['handoffs'] / r['frames']):15.0f}"
+              f"  {med(lambda b, r: b['shared_cycles'] / max(1, b['cycles'])):13.3f}"
+              f"  {med(lambda b, r: b['worker_batches'] / r['frames']):20.0f}"
+              f"  {med(lambda b, r: b['worker_cycles'] / max(1, b['worker_batches'])):19.0f}"
+              f"  {med(lambda b, r: b['idle_wakes'] / r['frames']):16.0f}"
+              f"  {med(lambda b, r: b['kernel_waits'] / r['frames']):18.0f}"
+              f"  {med(lambda b, r: b['kernel_wait_seconds'] / r['frames']) * 1e3:20.1f}"
+              f"  {med(lambda b, r: b['batch_seconds'] / r['sim_wall_seconds']):10.2f}")
     return 0
 
 

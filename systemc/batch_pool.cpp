@@ -8,16 +8,22 @@
 namespace sepia {
 
 struct BatchPool::Task {
-  std::function<void()> fn;
-  bool claimed = false, done = false, by_worker = false;  // guarded by the pool's mutex_
-  std::exception_ptr error;                               // written by the runner before done
+  std::function<uint64_t()> fn;
+  uint64_t work = 0;  // what fn returned, written by the runner before done
+  bool claimed = false, done = false, by_worker = false, shared = false;  // under mutex_
+  std::exception_ptr error;  // written by the runner before done
 };
 
 BatchPool::Stats& BatchPool::Stats::operator+=(const Stats& o) {
   batches += o.batches;
   rounds += o.rounds;
+  work += o.work;
   handoffs += o.handoffs;
+  shared_batches += o.shared_batches;
+  shared_work += o.shared_work;
   by_worker += o.by_worker;
+  worker_work += o.worker_work;
+  batch_seconds += o.batch_seconds;
   idle_wakes += o.idle_wakes;
   kernel_waits += o.kernel_waits;
   kernel_wait_seconds += o.kernel_wait_seconds;
@@ -42,7 +48,7 @@ BatchPool::Stats BatchPool::stats() const {
   return stats_;
 }
 
-BatchPool::Ticket BatchPool::submit(std::function<void()> fn) {
+BatchPool::Ticket BatchPool::submit(std::function<uint64_t()> fn) {
   auto t = std::make_shared<Task>();
   t->fn = std::move(fn);
   ++stats_.batches;
@@ -58,22 +64,32 @@ void BatchPool::hand_off() {
   }
   {
     std::lock_guard<std::mutex> lk(mutex_);
-    for (Ticket& t : pending_) queue_.push_back(std::move(t));
+    for (Ticket& t : pending_) {
+      t->shared = true;
+      queue_.push_back(std::move(t));
+    }
     ++stats_.handoffs;
+    stats_.shared_batches += pending_.size();
   }
   pending_.clear();
   wake_.notify_one();
 }
 
 void BatchPool::run_claimed(Task& t) {
+  const auto t0 = std::chrono::steady_clock::now();
   try {
-    t.fn();
+    t.work = t.fn();
   } catch (...) {
     t.error = std::current_exception();
   }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   {
     std::lock_guard<std::mutex> lk(mutex_);
     t.done = true;
+    stats_.work += t.work;
+    stats_.batch_seconds += s;
+    if (t.shared) stats_.shared_work += t.work;
+    if (t.by_worker) stats_.worker_work += t.work;
   }
   done_.notify_all();
 }

@@ -35,15 +35,19 @@ class BatchPool {
   struct Task;
   using Ticket = std::shared_ptr<Task>;
 
-  // Where the time goes. batches and rounds are the simulation's (the same at every thread
-  // count); the others measure the machine (which thread got there first).
+  // Where the time goes. batches, rounds, work and the shared ones are the simulation's (the
+  // same at every thread count); the others measure the machine (which thread got there
+  // first, and how long things took). Work is what the batches return (board cycles).
   struct Stats {
-    uint64_t batches = 0;       // submitted
-    uint64_t rounds = 0;        // groups of batches submitted before a join
-    uint64_t handoffs = 0;      // rounds offered to the workers (a wake-up each)
-    uint64_t by_worker = 0;     // batches a worker clocked
-    uint64_t idle_wakes = 0;    // a worker woke to find its round already clocked
-    uint64_t kernel_waits = 0;  // the kernel's thread slept for a worker's batch
+    uint64_t batches = 0;                          // submitted
+    uint64_t rounds = 0;                           // groups of batches submitted before a join
+    uint64_t work = 0;                             // of every batch
+    uint64_t handoffs = 0;                         // rounds offered to the workers (a wake-up each)
+    uint64_t shared_batches = 0, shared_work = 0;  // of the rounds offered (at 1 thread: 0)
+    uint64_t by_worker = 0, worker_work = 0;       // batches a worker clocked, their work
+    double batch_seconds = 0;        // inside the batches, summed over threads (steady clock)
+    uint64_t idle_wakes = 0;         // a worker woke to find its round already clocked
+    uint64_t kernel_waits = 0;       // the kernel's thread slept for a worker's batch
     double kernel_wait_seconds = 0;  // ... for so long in all (steady clock)
     Stats& operator+=(const Stats& o);
   };
@@ -56,7 +60,7 @@ class BatchPool {
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
 
   // Holds fn for the next round (the kernel's thread only, as join).
-  Ticket submit(std::function<void()> fn);
+  Ticket submit(std::function<uint64_t()> fn);  // fn returns its work
   // Returns once fn has run: here, if no worker has taken it yet; while a worker runs it,
   // this thread runs other queued tasks, or waits. Rethrows what fn threw. True if a
   // worker ran it (which depends on the machine's load, never on a result).

@@ -91,13 +91,11 @@ void BoardRtl::clock(uint64_t max_cycles) {
   if (max_cycles == 0 || board_.at_rest()) return;
   sync_trace_time();
   mark_batch();
-  batch_ = pool_->submit([this, max_cycles] { batch_cycles_ = board_.run_to_rest(max_cycles); });
+  batch_ =
+      pool_->submit([this, max_cycles] { return batch_cycles_ = board_.run_to_rest(max_cycles); });
   wait(sc_core::SC_ZERO_TIME);  // the other boards due now submit theirs
   const BatchPool::Ticket t = std::move(batch_);
-  if (pool_->join(t)) {
-    ++worker_batches_;
-    worker_cycles_ += batch_cycles_;
-  }
+  worker_batches_ += pool_->join(t);
   cycles_ += batch_cycles_;
   advance(batch_cycles_);
 }

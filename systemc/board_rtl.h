@@ -70,7 +70,6 @@ class BoardRtl final : public Board {
   void set_batch_pool(std::shared_ptr<BatchPool> pool) { pool_ = std::move(pool); }
   // Batches a worker thread clocked: a measure of the machine, not of the simulation.
   uint64_t worker_batches() const { return worker_batches_; }
-  uint64_t worker_cycles() const { return worker_cycles_; }  // the cycles of those batches
   // Cycles the clock was gated at rest (gate_idle_clock), not evaluated: cycles() +
   // gated_cycles() is what clocking every cycle from a frame's start to its end takes.
   uint64_t gated_cycles() const { return gated_cycles_; }
@@ -133,7 +132,7 @@ class BoardRtl final : public Board {
   std::shared_ptr<BatchPool> pool_ = std::make_shared<BatchPool>(1);
   BatchPool::Ticket batch_;    // the batch in flight, if any
   uint64_t batch_cycles_ = 0;  // what it clocked (written by it, read after the join)
-  uint64_t worker_batches_ = 0, worker_cycles_ = 0;
+  uint64_t worker_batches_ = 0;
   uint64_t gated_cycles_ = 0;
   uint64_t damaged_fed_ = 0;
   uint64_t net_end_local_pending_ = 0, served_answers_ = 0;

@@ -89,7 +89,6 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
     if (std::string(b->fidelity()) == "rtl") r.rtl_board_cycles += b->cycles();
     if (const auto* rtl = dynamic_cast<const BoardRtl*>(b.get())) {
       r.worker_batches += rtl->worker_batches();
-      r.worker_cycles += rtl->worker_cycles();
       r.board_gated_cycles += rtl->gated_cycles();
     }
     r.handshake_violations += b->handshake_violations();

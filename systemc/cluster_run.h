@@ -35,9 +35,8 @@ struct ClusterResult {
   // Of the rtl boards' batches, those a worker thread clocked (--threads): depends on the
   // machine's load, so it is no result of the simulation.
   uint64_t worker_batches = 0;
-  // Of their cycles, those workers clocked; and the pool's own counts (this rank's, of the
-  // pool this cluster shares with the lockstep clusters of its thread count): the machine's.
-  uint64_t worker_cycles = 0;
+  // The pool's own counts (batch_pool.h; this rank's, of the pool this cluster shares with
+  // the lockstep clusters of its thread count).
   BatchPool::Stats batch_stats;
   double sim_wall_seconds = 0;      // wall time of the SystemC run alone
   double render_wait_seconds = 0;   // of the run's wall time, waiting for frames to render

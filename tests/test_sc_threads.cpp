@@ -3,9 +3,8 @@
 // runs the same frames at 1, 2 and 3 threads, on 5 and 7 nodes, as clusters in one
 // SystemC simulation (lockstep; clusters of one thread count share a pool, so each count
 // has its own), and compares every figure exactly with the one-thread run's.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <stdexcept>
 #include <thread>
 
@@ -118,7 +117,10 @@ TEST_CASE("threads: batch pool, a lone batch is clocked by the joining thread, n
   int on_me = 0;
   for (int i = 0; i < 200; ++i) {
     std::thread::id ran;
-    const BatchPool::Ticket t = pool.submit([&] { ran = std::this_thread::get_id(); });
+    const BatchPool::Ticket t = pool.submit([&] {
+      ran = std::this_thread::get_id();
+      return uint64_t{1};
+    });
     CHECK_FALSE(pool.join(t));
     on_me += ran == me;
   }
@@ -126,7 +128,9 @@ TEST_CASE("threads: batch pool, a lone batch is clocked by the joining thread, n
   const BatchPool::Stats s = pool.stats();
   CHECK(s.batches == 200);
   CHECK(s.rounds == 200);
+  CHECK(s.work == 200);
   CHECK(s.handoffs == 0);
+  CHECK(s.shared_batches == 0);
   CHECK(s.by_worker == 0);
 }
 
@@ -146,6 +150,7 @@ TEST_CASE("threads: batch pool, a round of batches is one hand-off, each batch r
         while (std::chrono::steady_clock::now() < until) {
         }
         ++runs[i];
+        return uint64_t{i};
       }));
     }
     for (const auto& t : ts) by_worker += pool.join(t);
@@ -155,8 +160,13 @@ TEST_CASE("threads: batch pool, a round of batches is one hand-off, each batch r
   CHECK(s.batches == kRounds * kPerRound);
   CHECK(s.rounds == kRounds);
   CHECK(s.handoffs == kRounds);
+  CHECK(s.shared_batches == s.batches);
+  const uint64_t n = kRounds * kPerRound;
+  CHECK(s.work == n * (n - 1) / 2);  // every batch's work counted once
+  CHECK(s.shared_work == s.work);
   CHECK(s.by_worker == by_worker);
-  CHECK(by_worker > 0);  // 40 rounds of 6 ms: the workers wake for some
+  CHECK(s.worker_work < s.work);
+  CHECK(by_worker > 0);                    // 40 rounds of 6 ms: the workers wake for some
   CHECK(by_worker < kRounds * kPerRound);  // the joining thread clocks the front itself
 }
 
@@ -164,8 +174,9 @@ TEST_CASE("threads: batch pool, a batch's error is rethrown by its join, on any 
           "[sc][threads]") {
   BatchPool pool(2);
   for (int i = 0; i < 20; ++i) {
-    const BatchPool::Ticket a = pool.submit([] {});
-    const BatchPool::Ticket b = pool.submit([] { throw std::runtime_error("batch failed"); });
+    const BatchPool::Ticket a = pool.submit([] { return uint64_t{0}; });
+    const BatchPool::Ticket b =
+        pool.submit([]() -> uint64_t { throw std::runtime_error("batch failed"); });
     pool.join(a);
     CHECK_THROWS_WITH(pool.join(b), "batch failed");
   }
