@@ -112,6 +112,7 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
     r.board_busy_cycles += b->busy_cycles();
     r.board_busy_cycles_max = std::max(r.board_busy_cycles_max, b->busy_cycles());
   }
+  r.batch_stats = top.batch_stats();
   for (const auto& h : top.hosts()) {
     render_busy = std::max(render_busy, h->render_busy().to_seconds());
   }

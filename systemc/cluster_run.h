@@ -35,6 +35,9 @@ struct ClusterResult {
   // Of the rtl boards' batches, those a worker thread clocked (--threads): depends on the
   // machine's load, so it is no result of the simulation.
   uint64_t worker_batches = 0;
+  // The pool's own counts (batch_pool.h; this rank's, of the pool this cluster shares with
+  // the lockstep clusters of its thread count).
+  BatchPool::Stats batch_stats;
   double sim_wall_seconds = 0;      // wall time of the SystemC run alone
   double render_wait_seconds = 0;   // of the run's wall time, waiting for frames to render
   double display_wall_seconds = 0;  // of it, the display sink's work (checks, PNGs)
