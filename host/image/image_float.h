@@ -4,16 +4,42 @@
 #include <algorithm>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "image.h"
 
 namespace sepia {
 
+// An allocator whose default construction leaves the element as default-initialisation
+// does (a glm vector: unset), so that a renderer's threads can each fill their own rows
+// of a new image rather than one thread filling it all first.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+
 struct ImageRgbaF {
   int width = 0;
   int height = 0;
-  std::vector<glm::vec4> px;  // row-major, premultiplied RGBA in [0, 1]
+  // row-major, premultiplied RGBA in [0, 1]
+  std::vector<glm::vec4, DefaultInitAllocator<glm::vec4>> px;
 
   ImageRgbaF() = default;
   ImageRgbaF(int w, int h)

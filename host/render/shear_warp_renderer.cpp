@@ -1097,12 +1097,16 @@ void band_spans(const glm::vec4* out, int W, int v0, int v1, const std::vector<I
   }
 }
 
+// The base plane's accumulators, left unset when made: each band sets its own rows to the
+// identity before compositing them (render_impl), so the fill is shared by the threads.
 template <class Mode>
-std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const FrameGeometry& g,
-                                            const VoxelBox& box, const ShadingParams& shading,
-                                            const ShearWarpOptions& opt,
-                                            std::vector<uint32_t>* depth,
-                                            RowSpans* spans = nullptr) {
+using Accumulators = std::vector<typename Mode::Acc, DefaultInitAllocator<typename Mode::Acc>>;
+
+template <class Mode>
+Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& g,
+                               const VoxelBox& box, const ShadingParams& shading,
+                               const ShearWarpOptions& opt, std::vector<uint32_t>* depth,
+                               RowSpans* spans = nullptr) {
   if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
   if (opt.supersample < 1 || opt.supersample > 8)
     throw std::invalid_argument("render_sbp: supersample must be 1..8");
@@ -1116,7 +1120,8 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
       static_cast<uint64_t>(g.dims[g.axis] + 1) * static_cast<uint64_t>(opt.supersample) > kIsoFar)
     throw std::invalid_argument("render_sbp: too many sample planes for a 24-bit depth");
   const int W = g.sbp_width, H = g.sbp_height;
-  std::vector<typename Mode::Acc> out(static_cast<size_t>(W) * H, Mode::identity(opt.composite));
+  const typename Mode::Acc identity = Mode::identity(opt.composite);
+  Accumulators<Mode> out(static_cast<size_t>(W) * H);
   std::vector<uint32_t> own_depth;
   if (iso) {
     if (!depth) depth = &own_depth;
@@ -1124,7 +1129,10 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
   }
   if (glm::any(glm::lessThan(box.lo, glm::ivec3(0))) || glm::any(glm::greaterThan(box.hi, g.dims)))
     throw std::invalid_argument("render_sbp: box outside the volume");
-  if (glm::any(glm::lessThanEqual(box.hi, box.lo))) return out;
+  if (glm::any(glm::lessThanEqual(box.hi, box.lo))) {
+    std::fill(out.begin(), out.end(), identity);
+    return out;
+  }
   const bool over = opt.composite == Composite::Over;
   // per calling thread (renders may run concurrently), read by the band workers
   static thread_local FrameTables tab;
@@ -1182,6 +1190,8 @@ std::vector<typename Mode::Acc> render_impl(const ClassifiedVolume& cv, const Fr
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;
     const int v0 = b * band_h, v1 = std::min(H, (b + 1) * band_h);
+    std::fill(out.data() + static_cast<size_t>(v0) * W, out.data() + static_cast<size_t>(v1) * W,
+              identity);
     render_band<Mode>(job, v0, v1, out.data(), W, sc, counts);
     if constexpr (std::is_same_v<typename Mode::Acc, glm::vec4>)
       if (spans) band_spans(out.data(), W, v0, v1, sc.touched, zero_identity, *spans);
