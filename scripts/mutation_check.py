@@ -125,7 +125,13 @@ def main():
     os.makedirs(a.scratch, exist_ok=True)
     src = copy_tree(a.scratch)
     bdir = os.path.join(a.scratch, "build")
-    rc, out = run(["cmake", "-S", src, "-B", bdir, "-DCMAKE_BUILD_TYPE=Release"], ROOT)
+    configure = ["cmake", "-S", src, "-B", bdir, "-DCMAKE_BUILD_TYPE=Release"]
+    # The scratch copy is a full build; with ccache (when installed and not already chosen
+    # through the environment) a rerun, or a tree like one built before, takes minutes, not
+    # the 20 of a cold -j1 build.
+    if shutil.which("ccache") and "CMAKE_CXX_COMPILER_LAUNCHER" not in os.environ:
+        configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+    rc, out = run(configure, ROOT)
     if rc != 0:
         sys.exit(f"mutation_check: configuring the scratch copy failed:\n{out}")
 
