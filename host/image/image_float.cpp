@@ -28,4 +28,12 @@ void nonzero_span(const glm::vec4* row, int width, int& lo, int& hi) {
   lo = b, hi = e;
 }
 
+void row_spans(const ImageRgbaF& img, RowSpans& spans) {
+  spans.lo.resize(static_cast<size_t>(img.height));
+  spans.hi.resize(static_cast<size_t>(img.height));
+  for (int v = 0; v < img.height; ++v)
+    nonzero_span(img.px.data() + static_cast<size_t>(v) * img.width, img.width, spans.lo[v],
+                 spans.hi[v]);
+}
+
 }  // namespace sepia

@@ -67,5 +67,7 @@ struct RowSpans {
 // The span of a row of `width` pixels, searched from both ends (only the margins are
 // read): lo = width, hi = -1 if the row has no such pixel.
 void nonzero_span(const glm::vec4* row, int width, int& lo, int& hi);
+// Every row's span, searched in the whole row.
+void row_spans(const ImageRgbaF& img, RowSpans& spans);
 
 }  // namespace sepia

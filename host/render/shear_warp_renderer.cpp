@@ -1073,9 +1073,8 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
 
 // The RowSpans of a band's output rows [v0, v1), for the warp. Only the pixels some plane
 // composited (touched, per band row) are searched when the rest is the identity and that
-// is all zero bits: the margins were written only by the frame's first fill, long out of
-// the cache, and the warp would read them again on one thread (12% of a brainsmall
-// frame's L2 misses).
+// is all zero bits: the margins need no reading, where the warp would read them again on
+// one thread (12% of a brainsmall frame's L2 misses, when they were found there).
 void band_spans(const glm::vec4* out, int W, int v0, int v1, const std::vector<Interval>& touched,
                 bool zero_identity, RowSpans& spans) {
   for (int v = v0; v < v1; ++v) {
@@ -1250,13 +1249,7 @@ ImageRgbaF render_sbp_float(const ClassifiedVolume& cv, const FrameGeometry& g, 
   if (spans) spans->lo.clear();
   img.px = render_impl<FloatMode>(cv, g, box, shading, opt, depth, spans);
   // a render that ran no bands (nothing of the box in view) left them to be found here
-  if (spans && spans->lo.size() != static_cast<size_t>(img.height)) {
-    spans->lo.resize(static_cast<size_t>(img.height));
-    spans->hi.resize(static_cast<size_t>(img.height));
-    for (int v = 0; v < img.height; ++v)
-      nonzero_span(img.px.data() + static_cast<size_t>(v) * img.width, img.width, spans->lo[v],
-                   spans->hi[v]);
-  }
+  if (spans && spans->lo.size() != static_cast<size_t>(img.height)) row_spans(img, *spans);
   return img;
 }
 

@@ -348,16 +348,17 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
   // transparent margins are read.
   // (a -0.0 counts as data: harmless). The renderer's bands may have found them already,
   // each in its own rows while they were in its cache (render_sbp_float's spans).
-  std::vector<int> lo(static_cast<size_t>(sh) + 2, sw), hi(static_cast<size_t>(sh) + 2, -1);
-  if (spans) {
-    if (spans->lo.size() != static_cast<size_t>(sh) || spans->hi.size() != spans->lo.size())
-      throw std::invalid_argument("warp_to_final_rgba8: the spans are not one a row of the SBP");
-    std::copy(spans->lo.begin(), spans->lo.end(), lo.begin() + 1);
-    std::copy(spans->hi.begin(), spans->hi.end(), hi.begin() + 1);
-  } else {
-    for (int v = 0; v < sh; ++v)
-      nonzero_span(sbp.px.data() + static_cast<size_t>(v) * sw, sw, lo[v + 1], hi[v + 1]);
+  RowSpans own;
+  if (!spans) {
+    row_spans(sbp, own);
+    spans = &own;
+  } else if (spans->lo.size() != static_cast<size_t>(sh) || spans->hi.size() != spans->lo.size()) {
+    throw std::invalid_argument("warp_to_final_rgba8: the spans are not one a row of the SBP");
   }
+  // with an empty row above and below, for the taps of the edge rows
+  std::vector<int> lo(static_cast<size_t>(sh) + 2, sw), hi(static_cast<size_t>(sh) + 2, -1);
+  std::copy(spans->lo.begin(), spans->lo.end(), lo.begin() + 1);
+  std::copy(spans->hi.begin(), spans->hi.end(), hi.begin() + 1);
   Occupied occ{sw, -1, sh, -1};
   for (int v = 0; v < sh; ++v)
     if (lo[v + 1] <= hi[v + 1]) {
