@@ -60,8 +60,6 @@ struct BoardDriver::Model {
   virtual void open_trace(const std::string& path) = 0;
   virtual void close_trace() = 0;
   virtual void dump(uint64_t time) = 0;
-  // True once the RTL ran $stop, $fatal or $finish (an assertion under SEPIA_ASSERT).
-  virtual bool stopped() const = 0;
   // The model's whole state (every register, net and port: Verilator's root), as bytes,
   // and the bytes of it that are the waveform writer's bookkeeping, not the design's.
   virtual const unsigned char* state() const = 0;
@@ -69,9 +67,9 @@ struct BoardDriver::Model {
   virtual std::pair<size_t, size_t> trace_bookkeeping() const = 0;  // offset, size
   bool tracing = false;
 
-  uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tready, *rx_tlast, *rx_credit;
-  uint8_t *tx_tvalid, *tx_tready, *tx_tlast, *tx_credit, *loc_valid, *frame_done;
-  uint8_t *ans_valid, *ans_nack, *ans_seq, *loc_taken;
+  // the inputs set, and the outputs read, outside clock_on's cycles
+  uint8_t *clk, *rst_ni, *csr_addr, *csr_we, *rx_tvalid, *rx_tlast, *tx_tready, *tx_credit;
+  uint8_t *loc_valid, *frame_done;
   uint32_t *csr_wdata, *csr_rdata;
   // A pixel-wide port (4 x the channel width): 32 bits at 8-bit channels, Verilator's
   // 64-bit QData at 12 and 16.
@@ -80,7 +78,6 @@ struct BoardDriver::Model {
     uint64_t* p64 = nullptr;
     void bind(uint32_t* p) { p32 = p; }
     void bind(uint64_t* p) { p64 = p; }
-    uint64_t get() const { return p64 ? *p64 : *p32; }
     void set(uint64_t v) {
       if (p64) {
         *p64 = v;
@@ -89,7 +86,7 @@ struct BoardDriver::Model {
       }
     }
   };
-  Word rx_tdata, tx_tdata, loc_data;
+  Word rx_tdata, loc_data;
   uint16_t* loc_tile;
 };
 
@@ -115,23 +112,14 @@ struct BoardDriver::ModelImpl final : BoardDriver::Model {
     csr_wdata = &v->csr_wdata_i;
     csr_rdata = &v->csr_rdata_o;
     rx_tvalid = &v->net_rx_tvalid_i;
-    rx_tready = &v->net_rx_tready_o;
     rx_tdata.bind(&v->net_rx_tdata_i);
     rx_tlast = &v->net_rx_tlast_i;
-    rx_credit = &v->net_rx_credit_o;
-    tx_tvalid = &v->net_tx_tvalid_o;
     tx_tready = &v->net_tx_tready_i;
-    tx_tdata.bind(&v->net_tx_tdata_o);
-    tx_tlast = &v->net_tx_tlast_o;
     tx_credit = &v->net_tx_credit_i;
     loc_valid = &v->loc_valid_i;
     loc_data.bind(&v->loc_data_i);
     loc_tile = &v->loc_tile_i;
     frame_done = &v->frame_done_o;
-    ans_valid = &v->net_rx_ans_valid_o;
-    ans_nack = &v->net_rx_ans_nack_o;
-    ans_seq = &v->net_rx_ans_seq_o;
-    loc_taken = &v->loc_taken_o;
     root = v->rootp;
   }
   ~ModelImpl() override { close_trace(); }  // the trace before the model (v's destructor)
@@ -156,7 +144,6 @@ struct BoardDriver::ModelImpl final : BoardDriver::Model {
     v.eval();
   }
   bool lazy_low_phase() const override { return kClockMemoryKnown<Root>; }
-  bool stopped() const override { return v.stopped(); }
   const unsigned char* state() const override {
     return reinterpret_cast<const unsigned char*>(root);
   }
