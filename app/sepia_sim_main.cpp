@@ -5,7 +5,6 @@
 // The program has its own main() rather than libsystemc's, so that the command line is
 // checked (and --help printed) before SystemC initialises and prints its banner.
 #include <malloc.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -34,14 +33,6 @@ std::vector<double> per_frame(const std::vector<uint64_t>& v, int frames) {
   std::vector<double> out;
   for (uint64_t x : v) out.push_back(static_cast<double>(x) / frames);
   return out;
-}
-
-// This process's CPU time so far, user and system, every thread's.
-double process_cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
-  return s(u.ru_utime) + s(u.ru_stime);
 }
 
 // What the command line asks of the cluster; the traced boards' FST paths go to
@@ -206,13 +197,8 @@ int main(int argc, char** argv) {
       r = sepia::run_cluster(frames, display, cfg, !opt.quiet);
       if (ranks) {
         // Each brick rendered once over the ranks, on its owner's (sim_rank_frames.h).
-        std::vector<uint64_t> rendered(static_cast<size_t>(ranks->size()), 0);
-        rendered[static_cast<size_t>(ranks->rank())] = scene.base_planes_rendered();
-        ranks->sum(rendered);
-        base_planes_rendered = std::move(rendered);
-        cpu_seconds.assign(static_cast<size_t>(ranks->size()), 0.0);
-        cpu_seconds[static_cast<size_t>(ranks->rank())] = process_cpu_seconds();
-        ranks->max(cpu_seconds);
+        base_planes_rendered = ranks->by_rank<uint64_t>(scene.base_planes_rendered());
+        cpu_seconds = ranks->by_rank(sepia::process_cpu_seconds());
       }
       if (!root) return 0;
       // The SystemC run's own time: less the waits for the renderer and the display's

@@ -54,6 +54,13 @@ double worst(const std::vector<double>& v) { return *std::min_element(v.begin(),
 
 }  // namespace
 
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
 nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const ClusterResult& r,
                            const DisplayResult& d, const std::vector<std::string>& trace_paths,
                            const nlohmann::json& speed, const RunTimes& times) {
@@ -110,9 +117,7 @@ nlohmann::json make_report(const SimOptions& opt, const RunScene& scene, const C
   report["display_wall_seconds"] = r.display_wall_seconds;
   report["simulation_speed"] = speed;
   report["golden_wall_seconds"] = times.golden_wall_seconds;
-  // the process's CPU time so far, every thread's (user + system): what --threads costs
-  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
-  report["cpu_seconds"] = seconds(ru.ru_utime) + seconds(ru.ru_stime);
+  report["cpu_seconds"] = process_cpu_seconds();  // what --threads costs
   if (r.rtl_board_cycles > 0) {
     // where --threads' time goes (systemc/batch_pool.h): the machine's, but batches, rounds
     // and handoffs, which are the simulation's at a thread count

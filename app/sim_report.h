@@ -18,6 +18,9 @@ struct RunTimes {
   double golden_wall_seconds = 0.0;  // the display's pixel-wise golden composition
 };
 
+// This process's CPU time so far, user and system, every thread's.
+double process_cpu_seconds();
+
 // The rtl boards' simulation speed against a plain C++ loop around the same board, run
 // now (prints its line); null when no rtl board ran.
 nlohmann::json measure_simulation_speed(const SimOptions& opt, const ClusterResult& r);

@@ -82,21 +82,11 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
     if (cfg.ranks) cfg.ranks->sum(crossed);
     r.markers_across_ranks = crossed[0];
     if (cfg.ranks) {
-      // By rank: each fills its own entry, the reductions fill in the others'.
-      const auto n = static_cast<size_t>(cfg.ranks->size()), me = static_cast<size_t>(cfg.ranks->rank());
       const WindowSync::Cost& c = w->cost();
-      r.window_collectives.assign(n, 0);
-      r.window_bytes_sent.assign(n, 0);
-      r.window_collective_seconds.assign(n, 0);
-      r.window_booking_seconds.assign(n, 0);
-      r.window_collectives[me] = c.collectives;
-      r.window_bytes_sent[me] = c.bytes_sent;
-      r.window_collective_seconds[me] = c.collective_seconds;
-      r.window_booking_seconds[me] = c.booking_seconds;
-      cfg.ranks->sum(r.window_collectives);
-      cfg.ranks->sum(r.window_bytes_sent);
-      cfg.ranks->max(r.window_collective_seconds);
-      cfg.ranks->max(r.window_booking_seconds);
+      r.window_collectives = cfg.ranks->by_rank<uint64_t>(c.collectives);
+      r.window_bytes_sent = cfg.ranks->by_rank<uint64_t>(c.bytes_sent);
+      r.window_collective_seconds = cfg.ranks->by_rank(c.collective_seconds);
+      r.window_booking_seconds = cfg.ranks->by_rank(c.booking_seconds);
     }
   }
   // Busy time of each kind of resource over the run; the busiest bounds the rate.

@@ -43,6 +43,14 @@ class RankExchange {
   virtual void sum(std::vector<uint64_t>& v) = 0;
   virtual void max(std::vector<uint64_t>& v) = 0;
   virtual void max(std::vector<double>& v) = 0;
+  // Every rank's `mine` (at least 0), by rank, on every rank.
+  template <class T>
+  std::vector<T> by_rank(T mine) {
+    std::vector<T> v(static_cast<size_t>(size()), T{});
+    v[static_cast<size_t>(rank())] = mine;
+    max(v);  // the others' entries are 0 here
+    return v;
+  }
   // Ends every rank of the run (an error on one would leave the others waiting).
   virtual void abort(int code) = 0;
 };
