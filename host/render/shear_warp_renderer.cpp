@@ -19,6 +19,7 @@
 #include <immintrin.h>
 #endif
 
+
 namespace sepia {
 namespace {
 
@@ -605,7 +606,8 @@ bool cpu_has_avx2() {
 // lookups by gather, the arithmetic of Mode::shade lane by lane in the same order, then
 // transposed to RGBA pixels).
 template <class Mode>
-void shade_scalar(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst, const FrameTables& t) {
+inline void shade_scalar(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
+                         const FrameTables& t) {
   for (int i = 0; i < n; ++i)
     dst[i] = Mode::shade(v[i], t.alpha[v[i].alpha], t.shade[shade_index(v[i].normal)]);
 }
@@ -706,12 +708,24 @@ SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mo
   }
 }
 
+// Float mode shades up to this many voxels one at a time (FloatMode::shade, SSE: the scalar
+// reference itself), not by gathers: on the Zen 5 of bench/README.md a block's three
+// gathers cost more than eight voxels' table loads, and brainsmall's calls shade 3.9 voxels
+// on average, nine in ten of them at most 8 (2026-12-22: 4% less CPU time a frame).
+constexpr int kGatherMinVoxels = 9;
+
 // All n voxels in vector code, the last (n % 8) by masked loads and stores: short runs are
 // common (brainsmall: a scalar tail took 5 times the vector part's time, and a copy to a
-// padded block called memmove).
+// padded block called memmove). Float mode's short runs: see kGatherMinVoxels.
 template <class Mode>
 SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
                                   const FrameTables& t) {
+  if constexpr (std::is_same_v<Mode, FloatMode>) {
+    if (n < kGatherMinVoxels) {
+      shade_scalar<Mode>(v, n, dst, t);
+      return;
+    }
+  }
   int i = 0;
   for (; i + 8 <= n; i += 8) shade8_block<Mode>(v + i, dst + i, t);
   if (i < n) shade8_block<Mode, true>(v + i, dst + i, t, n - i);
