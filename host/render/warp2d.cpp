@@ -116,9 +116,12 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edg
       border(xi_end, x_end);
     }
   };
-  // one task per thread, each a block of at least 32 rows
-  const int tasks = std::max(1, std::min(resolve_threads(threads), out_h / 32));
-  parallel_tasks(tasks, tasks, pool,
+  // Four blocks of rows a thread (each at least 32 rows), handed out as threads free up:
+  // the image's rows differ in how much of the head they cross, and a thread's half of them
+  // left the other idle at the end of the warp.
+  const int n_threads = resolve_threads(threads);
+  const int tasks = std::max(1, std::min(4 * n_threads, out_h / 32));
+  parallel_tasks(tasks, n_threads, pool,
                  [&](int t) { rows(out_h * t / tasks, out_h * (t + 1) / tasks); });
 }
 
