@@ -483,12 +483,13 @@ inline void close2(uint64_t* closed, int u, uint64_t two) {
   closed[(u + 1) >> 6] |= (two >> 1) << ((u + 1) & 63);
 }
 
-// The vector loops return where they stopped; their callers (compiled for the baseline)
-// finish the span in scalar code. The scalar tail must not run inside the AVX2 function:
-// GCC tail-calls it without vzeroupper, and on Intel cores every SSE instruction after
-// that (the tail, the rest of the band's loop) runs with dirty upper halves of the ymm
-// registers, each with a false dependency on them: this made the vector path slower than
-// the scalar one (bench/README.md, 2026-12-15).
+// The vector loops return where they stopped, and composite_span finishes the span in
+// scalar code, inlined with them into render_band_avx2 (so VEX code too). The scalar tail
+// must not be an SSE function called from an AVX2 one: GCC tail-called it without
+// vzeroupper, and on Intel cores every SSE instruction after that (the tail, the rest of
+// the band's loop) ran with dirty upper halves of the ymm registers, each with a false
+// dependency on them: this made the vector path slower than the scalar one
+// (bench/README.md, 2026-12-15).
 template <bool Two>
 SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& span, int b, int e) {
   // a local copy: the accumulator stores cannot alias it, so its pointers and flags stay
@@ -519,12 +520,6 @@ SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& span, int
     ++u;
   }
   return u;
-}
-
-template <bool Two>
-void composite_float_avx2(const Span<FloatMode>& sp, int b, int e) {
-  const int u = composite_float_avx2_part<Two>(sp, b, e);
-  if (u < e) composite_scalar(sp, u, e);
 }
 
 // two 12-bit (voxel) or 16-bit (accumulator) pixels, widened to 32 bits a channel
@@ -588,12 +583,6 @@ SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& span, int
     ++u;
   }
   return u;
-}
-
-template <bool Two>
-void composite_fixed_avx2(const Span<FixedMode>& sp, int b, int e) {
-  const int u = composite_fixed_avx2_part<Two>(sp, b, e);
-  if (u < e) composite_scalar(sp, u, e);
 }
 
 bool cpu_has_avx2() {
@@ -732,41 +721,38 @@ SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode
 }
 #endif
 
-template <class Mode>
-using ShadeFn = void (*)(const ClassifiedVoxel*, int, typename Mode::Vox*, const FrameTables&);
-
-template <class Mode>
-ShadeFn<Mode> shade_function(bool simd) {
+// Vec: the vector code (AVX2), called only from render_band_avx2, where it is inlined;
+// else the scalar reference.
+template <class Mode, bool Vec>
+inline void shade_voxels(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
+                         const FrameTables& t) {
 #if defined(SEPIA_AVX2)
-  if (simd && cpu_has_avx2()) return shade_avx2<Mode>;
-#else
-  (void)simd;
+  if constexpr (Vec) {
+    shade_avx2<Mode>(v, n, dst, t);
+    return;
+  }
 #endif
-  return shade_scalar<Mode>;
+  shade_scalar<Mode>(v, n, dst, t);
 }
 
-template <class Mode>
-using SpanFn = void (*)(const Span<Mode>&, int, int);
-
-// The compositing function of a frame: scalar, or the vector code where the CPU has it
-// (Over only: Mip, Minip and Iso are scalar).
-template <class Mode>
-SpanFn<Mode> span_function(bool simd, bool two, Composite comp) {
-  if (comp == Composite::Mip) return composite_scalar<Mode, Composite::Mip>;
-  if (comp == Composite::Minip) return composite_scalar<Mode, Composite::Minip>;
-  if (comp == Composite::Iso) return composite_scalar<Mode, Composite::Iso>;
+// Pixels [b, e) of a span composited (Over in vector code where Vec, the rest and
+// Mip, Minip and Iso by the scalar code). two: the span has a second slice (sp.b0).
+template <class Mode, bool Vec>
+inline void composite_span(const Span<Mode>& sp, int b, int e, bool two, Composite comp) {
+  if (comp == Composite::Mip) return composite_scalar<Mode, Composite::Mip>(sp, b, e);
+  if (comp == Composite::Minip) return composite_scalar<Mode, Composite::Minip>(sp, b, e);
+  if (comp == Composite::Iso) return composite_scalar<Mode, Composite::Iso>(sp, b, e);
 #if defined(SEPIA_AVX2)
-  if (simd && cpu_has_avx2()) {
+  if constexpr (Vec) {
     if constexpr (std::is_same_v<Mode, FloatMode>)
-      return two ? composite_float_avx2<true> : composite_float_avx2<false>;
+      b = two ? composite_float_avx2_part<true>(sp, b, e) : composite_float_avx2_part<false>(sp, b, e);
     else
-      return two ? composite_fixed_avx2<true> : composite_fixed_avx2<false>;
+      b = two ? composite_fixed_avx2_part<true>(sp, b, e) : composite_fixed_avx2_part<false>(sp, b, e);
   }
 #else
-  (void)simd;
   (void)two;
 #endif
-  return composite_scalar<Mode>;
+  if (b < e) composite_scalar<Mode>(sp, b, e);
 }
 
 struct Interval {
@@ -817,7 +803,7 @@ inline size_t closed_words(int W) { return static_cast<size_t>(W + 63) / 64 + 3;
 // from the band's closed-pixel bits, 64 at a time, so voxels hidden behind terminated rays
 // are never shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel
 // lists).
-template <class Mode>
+template <class Mode, bool Vec>
 void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
                 int dj, int v0, int v1, uint64_t* closed_rows, int W,
                 std::vector<typename Mode::Vox>& buf, Interval* shaded, uint64_t& voxels_shaded,
@@ -825,7 +811,6 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
   const ClassifiedAxis& ax = *job.ax;
   const FrameTables& t = *job.tab;
   const bool ert = job.threshold < 1.0;
-  const ShadeFn<Mode> shade = shade_function<Mode>(job.simd);
   // Shades row r's stretches into dst, each after zero_to(from, to), which cleans the row's
   // dirty voxels before it.
   const auto shade_row = [&](int r, typename Mode::Vox* dst, const auto& zero_to) {
@@ -874,7 +859,7 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
       int first = e, last = b;
       auto shade_span = [&](int from, int to) {  // voxels [from, to) of this run
         zero_to(from, to);
-        shade(run_voxels + (from - run.begin), to - from, dst + from, t);
+        shade_voxels<Mode, Vec>(run_voxels + (from - run.begin), to - from, dst + from, t);
         first = std::min(first, from);
         last = to;
         voxels_shaded += static_cast<uint64_t>(to - from);
@@ -934,7 +919,7 @@ inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
 #endif
 }
 
-template <class Mode>
+template <class Mode, bool Vec>
 void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                  BandScratch<Mode>& sc, RenderCounters& counts) {
   using Vox = typename Mode::Vox;
@@ -1017,14 +1002,13 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
         continue;
       }
       sc.shaded[q].assign(static_cast<size_t>(rows), Interval{std::numeric_limits<int>::max(), 0});
-      shade_rows<Mode>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
+      shade_rows<Mode, Vec>(job, slices[q], j_first, rows, i_lo, i_hi, W2, di, dj, vA, vB,
                        sc.closed.data() + static_cast<size_t>(vA - v0) * cw, W, sc.buf[q],
                        sc.shaded[q].data(), counts.voxels_shaded, sc.hidden2.data() + 1,
                        sc.dirty[q].data());
       for (const Interval& x : sc.shaded[q]) any |= x.b < x.e;
     }
     if (!any) continue;
-    const SpanFn<Mode> composite = span_function<Mode>(job.simd, two, job.comp);
     for (int v = vA; v < vB; ++v) {
       const int r = v - vA;  // buffer rows r and r + 1
       // The pixels [ub, ue) that read any shaded voxel: voxel i feeds pixels i - di - 1 and
@@ -1068,7 +1052,7 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                           iso ? job.depth + static_cast<size_t>(v) * W : nullptr,
                           iso ? iso_depth(g, job.s, m) : 0u};
       if (!ert) {
-        composite(sp, ub, ue);
+        composite_span<Mode, Vec>(sp, ub, ue, two, job.comp);
         samples += static_cast<uint64_t>(ue - ub);
         continue;
       }
@@ -1077,13 +1061,28 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
       for_each_stretch(
           ub, ue, [&](int u) { return ~bits_at(closed, u); },
           [&](int from, int to) {
-            composite(sp, from, to);
+            composite_span<Mode, Vec>(sp, from, to, two, job.comp);
             samples += static_cast<uint64_t>(to - from);
           });
     }
   }
   counts.samples += samples;
 }
+
+#if defined(SEPIA_AVX2)
+// The band loop compiled for AVX2 with every call in it inlined (flatten): the vector
+// shading and compositing, called once a stretch (7 500 and 7 300 times a brainsmall
+// frame, on 3.9 voxels and 4.8 pixels on average), were calls through pointers to
+// functions that reloaded the frame's constants each time. No scalar (SSE) code runs in
+// it with the ymm registers' upper halves dirty: see composite_float_avx2_part.
+template <class Mode>
+__attribute__((target("avx2"), flatten)) void render_band_avx2(const Job& job, int v0, int v1,
+                                                               typename Mode::Acc* out, int W,
+                                                               BandScratch<Mode>& sc,
+                                                               RenderCounters& counts) {
+  render_band<Mode, true>(job, v0, v1, out, W, sc, counts);
+}
+#endif
 
 // The RowSpans of a band's output rows [v0, v1), for the warp. Only the pixels some plane
 // composited (touched, per band row) are searched when the rest is the identity and that
@@ -1205,7 +1204,12 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
     const int v0 = b * band_h, v1 = std::min(H, (b + 1) * band_h);
     std::fill(out.data() + static_cast<size_t>(v0) * W, out.data() + static_cast<size_t>(v1) * W,
               identity);
-    render_band<Mode>(job, v0, v1, out.data(), W, sc, counts);
+#if defined(SEPIA_AVX2)
+    if (job.simd && cpu_has_avx2())
+      render_band_avx2<Mode>(job, v0, v1, out.data(), W, sc, counts);
+    else
+#endif
+      render_band<Mode, false>(job, v0, v1, out.data(), W, sc, counts);
     if constexpr (std::is_same_v<typename Mode::Acc, glm::vec4>)
       if (spans) band_spans(out.data(), W, v0, v1, sc.touched, zero_identity, *spans);
     samples += counts.samples;
