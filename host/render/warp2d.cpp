@@ -11,7 +11,12 @@
 #include <emmintrin.h>
 #endif
 #if defined(__x86_64__)
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_ps() as their unused merge source, which
+// -Wmaybe-uninitialized reports where they are inlined (GCC bug 105593)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #endif
 
 namespace sepia {
@@ -205,19 +210,11 @@ __attribute__((target("avx2"), always_inline)) inline void store2_rgba8(__m256i 
   out[1] = static_cast<uint32_t>(_mm256_extract_epi32(q, 4));
 }
 
-// The float warp's inner pixels [xa, xb) of one row, two pixels a step (one per 128-bit
-// lane), the same operations in the same order as the SSE inner pixel (and edge(): the
-// bounds-free bilinear, then to_rgba8), so the same bytes. The transparent pixels before
-// the first and after the last with a non-zero tap are left as they are (zero); one
-// between is computed: its taps are +0, and it rounds to 0, the same.
-__attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, int sw,
-                                                         const int* lo, const int* hi,
-                                                         uint32_t* out, int xa, int xb, int64_t fu,
-                                                         int64_t fv, int64_t dfu, int64_t dfv) {
-  const __m256 one = _mm256_set1_ps(1.0f), k255 = _mm256_set1_ps(255.0f),
-               half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps();
-  // Only the row's transparent margins are tested, from both ends: the pixels between are
-  // all computed (a transparent one comes out 0, as it was), with no test a pair.
+// The float warp's row [xa, xb) trimmed of its transparent margins, tested from both ends
+// (fu, fv moved to the new xa): the pixels between are all computed (a transparent one
+// comes out 0, as it was), with no test a pixel.
+inline void trim_transparent_margins(const int* lo, const int* hi, int& xa, int& xb, int64_t& fu,
+                                     int64_t& fv, int64_t dfu, int64_t dfv) {
   const auto transparent_px = [&](int x) {
     const int64_t f = fu + dfu * (x - xa), h = fv + dfv * (x - xa);
     return transparent_at(lo, hi, static_cast<int>(f >> 32) - 1, static_cast<int>(h >> 32) - 1);
@@ -227,31 +224,129 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
   while (xb > x && transparent_px(xb - 1)) --xb;
   fu += dfu * (x - xa);
   fv += dfv * (x - xa);
-  for (; x + 2 <= xb; x += 2, fu += 2 * dfu, fv += 2 * dfv) {
-    const int64_t fu1 = fu + dfu, fv1 = fv + dfv;
-    const int ua = static_cast<int>(fu >> 32) - 1, va = static_cast<int>(fv >> 32) - 1;
-    const int ub = static_cast<int>(fu1 >> 32) - 1, vb = static_cast<int>(fv1 >> 32) - 1;
-    const float* pa = &sbp[static_cast<size_t>(va) * sw + ua].x;
-    const float* pb = &sbp[static_cast<size_t>(vb) * sw + ub].x;
-    const size_t row = 4 * static_cast<size_t>(sw);
-    const __m256 a0 = _mm256_loadu_ps(pa), a1 = _mm256_loadu_ps(pa + row);  // taps u0, u0 + 1
-    const __m256 b0 = _mm256_loadu_ps(pb), b1 = _mm256_loadu_ps(pb + row);
-    const __m256 c00 = _mm256_permute2f128_ps(a0, b0, 0x20),
-                 c10 = _mm256_permute2f128_ps(a0, b0, 0x31);
-    const __m256 c01 = _mm256_permute2f128_ps(a1, b1, 0x20),
-                 c11 = _mm256_permute2f128_ps(a1, b1, 0x31);
-    __m256 c = bilinear2(c00, c10, c01, c11, fu, fv, fu1, fv1);
-    c = _mm256_min_ps(_mm256_max_ps(c, zero), one);
-    c = _mm256_add_ps(_mm256_mul_ps(c, k255), half);
-    store2_rgba8(_mm256_cvttps_epi32(c), out + x);
+  xa = x;
+}
+
+// the first SBP float of the taps of the inner pixel at (fu, fv)
+inline const float* taps_at(const glm::vec4* sbp, int sw, int64_t fu, int64_t fv) {
+  return &sbp[static_cast<size_t>(static_cast<int>(fv >> 32) - 1) * sw +
+              (static_cast<int>(fu >> 32) - 1)]
+              .x;
+}
+
+// Inner pixels x and x + 1 of a row at (fu, fv) and one step on: two pixels a step (one per
+// 128-bit lane), the same operations in the same order as the SSE inner pixel (and edge():
+// the bounds-free bilinear, then to_rgba8), so the same bytes.
+__attribute__((target("avx2"), always_inline)) inline void warp2_float(const glm::vec4* sbp, int sw,
+                                                                       uint32_t* out, int64_t fu,
+                                                                       int64_t fv, int64_t dfu,
+                                                                       int64_t dfv) {
+  const __m256 one = _mm256_set1_ps(1.0f), k255 = _mm256_set1_ps(255.0f),
+               half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps();
+  const int64_t fu1 = fu + dfu, fv1 = fv + dfv;
+  const float* pa = taps_at(sbp, sw, fu, fv);
+  const float* pb = taps_at(sbp, sw, fu1, fv1);
+  const size_t row = 4 * static_cast<size_t>(sw);
+  const __m256 a0 = _mm256_loadu_ps(pa), a1 = _mm256_loadu_ps(pa + row);  // taps u0, u0 + 1
+  const __m256 b0 = _mm256_loadu_ps(pb), b1 = _mm256_loadu_ps(pb + row);
+  const __m256 c00 = _mm256_permute2f128_ps(a0, b0, 0x20),
+               c10 = _mm256_permute2f128_ps(a0, b0, 0x31);
+  const __m256 c01 = _mm256_permute2f128_ps(a1, b1, 0x20),
+               c11 = _mm256_permute2f128_ps(a1, b1, 0x31);
+  __m256 c = bilinear2(c00, c10, c01, c11, fu, fv, fu1, fv1);
+  c = _mm256_min_ps(_mm256_max_ps(c, zero), one);
+  c = _mm256_add_ps(_mm256_mul_ps(c, k255), half);
+  store2_rgba8(_mm256_cvttps_epi32(c), out);
+}
+
+// the odd last pixel of a row, as the SSE inner pixel
+inline uint32_t warp1_float(const glm::vec4* sbp, int sw, int64_t fu, int64_t fv) {
+  return sse_bilinear_rgba8(taps_at(sbp, sw, fu, fv), 4 * static_cast<size_t>(sw),
+                            static_cast<float>(frac(fu)) * kFrac,
+                            static_cast<float>(frac(fv)) * kFrac);
+}
+
+// The float warp's inner pixels [xa, xb) of one row, two pixels a step. The transparent
+// pixels before the first and after the last with a non-zero tap are left as they are
+// (zero); one between is computed: its taps are +0, and it rounds to 0, the same.
+__attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, int sw,
+                                                         const int* lo, const int* hi,
+                                                         uint32_t* out, int xa, int xb, int64_t fu,
+                                                         int64_t fv, int64_t dfu, int64_t dfv) {
+  trim_transparent_margins(lo, hi, xa, xb, fu, fv, dfu, dfv);
+  int x = xa;
+  for (; x + 2 <= xb; x += 2, fu += 2 * dfu, fv += 2 * dfv)
+    warp2_float(sbp, sw, out + x, fu, fv, dfu, dfv);
+  if (x < xb) out[x] = warp1_float(sbp, sw, fu, fv);
+}
+
+#define SEPIA_WARP_AVX512 1
+bool cpu_has_avx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") &&
+                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("avx512vl");
+  return has;
+}
+
+// The same row four pixels a step (one per 128-bit lane of a 512-bit vector; the last
+// pixels two a step and one, as above), each lane's operations those of the SSE inner
+// pixel in the same order, so the same bytes (no FMA: warp2d.cpp is compiled with
+// -ffp-contract=off, as AVX-512F brings fused multiply-adds that round once).
+__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl"))) void warp_row_float_avx512(
+    const glm::vec4* sbp, int sw, const int* lo, const int* hi, uint32_t* out, int xa, int xb,
+    int64_t fu, int64_t fv, int64_t dfu, int64_t dfv) {
+  trim_transparent_margins(lo, hi, xa, xb, fu, fv, dfu, dfv);
+  const __m512 one = _mm512_set1_ps(1.0f), k255 = _mm512_set1_ps(255.0f),
+               half = _mm512_set1_ps(0.5f), zero = _mm512_setzero_ps();
+  // lane q of 16 takes pixel q / 4's weight
+  const __m512i spread = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+  // from the taps u0 | u0 + 1 of pixels 0 1 (first source) and 2 3 (second): tap u0 of the
+  // four pixels (tap0), and tap u0 + 1 (tap1)
+  const __m512i tap0 = _mm512_setr_epi32(0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18, 19, 24, 25, 26, 27);
+  const __m512i tap1 = _mm512_add_epi32(tap0, _mm512_set1_epi32(4));
+  const size_t row = 4 * static_cast<size_t>(sw);
+  int x = xa;
+  for (; x + 4 <= xb; x += 4, fu += 4 * dfu, fv += 4 * dfv) {
+    int64_t pu[4], pv[4];
+    const float* p[4];
+    float wu[4], wv[4];
+    for (int q = 0; q < 4; ++q) {
+      pu[q] = fu + q * dfu;
+      pv[q] = fv + q * dfv;
+      p[q] = taps_at(sbp, sw, pu[q], pv[q]);
+      wu[q] = static_cast<float>(frac(pu[q])) * kFrac;
+      wv[q] = static_cast<float>(frac(pv[q])) * kFrac;
+    }
+    // taps u0 | u0 + 1 of pixels 0, 1 (and 2, 3), then by tap: lanes are pixels 0 1 2 3
+    const __m512 t01 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(p[0])),
+                                          _mm256_loadu_ps(p[1]), 1);
+    const __m512 t23 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(p[2])),
+                                          _mm256_loadu_ps(p[3]), 1);
+    const __m512 b01 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(p[0] + row)),
+                                          _mm256_loadu_ps(p[1] + row), 1);
+    const __m512 b23 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(p[2] + row)),
+                                          _mm256_loadu_ps(p[3] + row), 1);
+    const __m512 c00 = _mm512_permutex2var_ps(t01, tap0, t23),
+                 c10 = _mm512_permutex2var_ps(t01, tap1, t23);
+    const __m512 c01 = _mm512_permutex2var_ps(b01, tap0, b23),
+                 c11 = _mm512_permutex2var_ps(b01, tap1, b23);
+    const __m512 u = _mm512_permutexvar_ps(spread, _mm512_castps128_ps512(_mm_loadu_ps(wu)));
+    const __m512 v = _mm512_permutexvar_ps(spread, _mm512_castps128_ps512(_mm_loadu_ps(wv)));
+    const __m512 a = _mm512_sub_ps(one, u), cv = _mm512_sub_ps(one, v);
+    const __m512 top = _mm512_add_ps(_mm512_mul_ps(c00, a), _mm512_mul_ps(c10, u));
+    const __m512 bot = _mm512_add_ps(_mm512_mul_ps(c01, a), _mm512_mul_ps(c11, u));
+    __m512 c = _mm512_add_ps(_mm512_mul_ps(top, cv), _mm512_mul_ps(bot, v));
+    c = _mm512_min_ps(_mm512_max_ps(c, zero), one);
+    c = _mm512_add_ps(_mm512_mul_ps(c, k255), half);
+    __m512i q = _mm512_cvttps_epi32(c);  // 0..255 a channel
+    // colour capped at alpha (as the SSE pixel's min_epi16 on these 0..255), then a byte
+    // a channel (its packs saturate nothing here)
+    q = _mm512_min_epi32(q, _mm512_shuffle_epi32(q, _MM_PERM_DDDD));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), _mm512_cvtepi32_epi8(q));
   }
-  if (x < xb) {  // the odd last pixel, as the SSE inner pixel
-    const int u0 = static_cast<int>(fu >> 32) - 1, v0 = static_cast<int>(fv >> 32) - 1;
-    const float wu = static_cast<float>(frac(fu)) * kFrac,
-                wv = static_cast<float>(frac(fv)) * kFrac;
-    out[x] = sse_bilinear_rgba8(&sbp[static_cast<size_t>(v0) * sw + u0].x,
-                                4 * static_cast<size_t>(sw), wu, wv);
-  }
+  for (; x + 2 <= xb; x += 2, fu += 2 * dfu, fv += 2 * dfv)
+    warp2_float(sbp, sw, out + x, fu, fv, dfu, dfv);
+  if (x < xb) out[x] = warp1_float(sbp, sw, fu, fv);
 }
 #endif
 
@@ -387,6 +482,16 @@ ImageRgba8 warp_to_final_rgba8(const ImageRgbaF& sbp, const FrameGeometry& g, in
   };
   if (simd) {
 #if defined(SEPIA_WARP_AVX2)
+    if (cpu_has_avx512()) {
+      scan(
+          sw, sh, g, out_w, out_h, edge,
+          [&](int y, int xa, int xb, int64_t fu, int64_t fv, int64_t dfu, int64_t dfv) {
+            warp_row_float_avx512(sbp.px.data(), sw, lo.data(), hi.data(), &out.at(0, y), xa, xb,
+                                  fu, fv, dfu, dfv);
+          },
+          threads, pool, occ);
+      return out;
+    }
     if (cpu_has_avx2()) {
       scan(
           sw, sh, g, out_w, out_h, edge,
