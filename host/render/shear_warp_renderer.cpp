@@ -891,15 +891,6 @@ void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi
   }
 }
 
-// a spin-wait's pause (the other hardware thread, or a sibling, gets the core's time)
-inline void cpu_relax() {
-#if defined(__SSE2__)
-  _mm_pause();
-#else
-  std::this_thread::yield();
-#endif
-}
-
 // Prefetches the packed voxels of rows [j0, j0 + rows) of slice k (one contiguous range:
 // classify() stores the runs row by row, slice by slice). A band reads each slice's rows
 // once, in short stretches of a few KB far apart, which the hardware prefetcher does not

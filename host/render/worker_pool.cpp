@@ -39,7 +39,15 @@ void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
     body(task, 0);
   }
   // Every worker takes part in every generation, so none can still be in this one when
-  // the next starts.
+  // the next starts. The caller has nothing else to do: it spins a while (kDoneSpins
+  // pauses, some 40 us) for the workers' last tasks before it sleeps, since waking from a
+  // sleep took longer than that in this VM (20 to 90 us a run of two empty tasks,
+  // 2026-12-22), twice a frame, all of it serial.
+  constexpr int kDoneSpins = 2048;
+  const int workers = static_cast<int>(workers_.size());
+  for (int spins = 0; spins < kDoneSpins && finished_.load(std::memory_order_acquire) != workers;
+       ++spins)
+    cpu_relax();
   std::unique_lock<std::mutex> lk(mutex_);
   done_.wait(lk, [&] { return finished_ == static_cast<int>(workers_.size()); });
   body_ = nullptr;

@@ -3,6 +3,7 @@
 // tenth of a brainsmall frame, so the renderer reuses these instead when it has one.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -37,11 +38,21 @@ class WorkerPool {
   const std::function<void(int, int)>* body_ = nullptr;
   int tasks_ = 0;
   int next_ = 0;  // guarded by mutex_
-  int finished_ = 0;
+  std::atomic<int> finished_{0};  // written under mutex_; run() also spins on it
   uint64_t generation_ = 0;
   bool stop_ = false;
   std::vector<std::thread> workers_;
 };
+
+// A spin-wait's pause (the other hardware thread, or a sibling, gets the core's time): some
+// 19 ns on the machine of bench/README.md.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
 
 // 0: all hardware threads (at most 64); otherwise `threads`.
 int resolve_threads(int threads);
