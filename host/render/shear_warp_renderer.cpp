@@ -1183,12 +1183,10 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
       return;
     }
     // a part takes some 10 us; one whose thread lost its core may take a time slice, so
-    // the wait gives the core away after a while rather than spin through it
-    for (int spins = 0; parts_done.load(std::memory_order_acquire) < kTableParts; ++spins)
-      if (spins < 2048)
-        cpu_relax();
-      else
-        std::this_thread::yield();
+    // the wait yields the core after a while rather than spin through it
+    while (!spin_until([&] { return parts_done.load(std::memory_order_acquire) == kTableParts; },
+                       1000)) {
+    }
     const int b = task - kTableParts;
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;

@@ -5,6 +5,12 @@
 
 namespace sepia {
 
+namespace {
+// How long a hand-off's waits spin before they sleep: longer than a wake-up from a sleep
+// takes here, short against a frame (0.5 ms).
+constexpr int kSpinMicros = 50;
+}  // namespace
+
 WorkerPool::WorkerPool(int threads) {
   for (int w = 1; w < std::max(1, threads); ++w) workers_.emplace_back([this, w] { work(w); });
 }
@@ -39,15 +45,12 @@ void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
     body(task, 0);
   }
   // Every worker takes part in every generation, so none can still be in this one when
-  // the next starts. The caller has nothing else to do: it spins a while (kDoneSpins
-  // pauses, some 40 us) for the workers' last tasks before it sleeps, since waking from a
-  // sleep took longer than that in this VM (20 to 90 us a run of two empty tasks,
-  // 2026-12-22), twice a frame, all of it serial.
-  constexpr int kDoneSpins = 2048;
+  // the next starts. The caller has nothing else to do: it waits a while (kSpinMicros)
+  // for the workers' last tasks before it sleeps, since waking from a sleep took longer
+  // than that in this VM (20 to 90 us a run of two empty tasks, 2026-12-22), twice a
+  // frame, all of it serial.
   const int workers = static_cast<int>(workers_.size());
-  for (int spins = 0; spins < kDoneSpins && finished_.load(std::memory_order_acquire) != workers;
-       ++spins)
-    cpu_relax();
+  spin_until([&] { return finished_.load(std::memory_order_acquire) == workers; }, kSpinMicros);
   std::unique_lock<std::mutex> lk(mutex_);
   done_.wait(lk, [&] { return finished_ == static_cast<int>(workers_.size()); });
   body_ = nullptr;
@@ -57,6 +60,16 @@ void WorkerPool::work(int worker) {
   uint64_t seen = 0;
   std::unique_lock<std::mutex> lk(mutex_);
   for (;;) {
+    // A frame hands the workers two runs (the bands, then the warp) a few microseconds
+    // apart, and the next frame's soon after: a worker waits a while (kSpinMicros) for the
+    // next run before it sleeps, since a wake-up from a sleep took longer than that in
+    // this VM, during which the caller worked alone.
+    if (!stop_ && generation_ == seen) {
+      lk.unlock();
+      spin_until([&] { return stop_ || generation_.load(std::memory_order_relaxed) != seen; },
+                 kSpinMicros);
+      lk.lock();
+    }
     wake_.wait(lk, [&] { return stop_ || generation_ != seen; });
     if (stop_) return;
     seen = generation_;

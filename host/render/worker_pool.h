@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -39,8 +40,8 @@ class WorkerPool {
   int tasks_ = 0;
   int next_ = 0;  // guarded by mutex_
   std::atomic<int> finished_{0};  // written under mutex_; run() also spins on it
-  uint64_t generation_ = 0;
-  bool stop_ = false;
+  std::atomic<uint64_t> generation_{0};  // written under mutex_; workers also spin on it
+  std::atomic<bool> stop_{false};  // written under mutex_
   std::vector<std::thread> workers_;
 };
 
@@ -52,6 +53,24 @@ inline void cpu_relax() {
 #else
   std::this_thread::yield();
 #endif
+}
+
+// Waits until done() holds, for at most about `us` microseconds, and returns done(): 256
+// pauses first (a hand-off that comes within some 5 us costs no system call), then yields,
+// which give the core to whatever else is runnable on a loaded machine, where a pause would
+// keep it from them.
+template <class Done>
+bool spin_until(Done done, int us) {
+  for (int i = 0; i < 256; ++i) {
+    if (done()) return true;
+    cpu_relax();
+  }
+  const auto end = std::chrono::steady_clock::now() + std::chrono::microseconds(us);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::yield();
+  }
+  return true;
 }
 
 // 0: all hardware threads (at most 64); otherwise `threads`.
