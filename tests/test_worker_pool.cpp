@@ -1,5 +1,6 @@
 // The renderer's worker pool: every task runs once per run, on a named worker, run after
-// run, also when two threads share the pool (their runs never interleave).
+// run, also when two threads share the pool (their runs never interleave); and the
+// hand-off's bounded wait, spin_until.
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -103,4 +104,22 @@ TEST_CASE("worker pool shared by two threads serializes their runs", "[worker_po
   }
   // both clients ran, and the pool went back and forth between them
   CHECK(switches > 0);
+}
+
+// The hand-off's bounded wait: true as soon as the condition holds (set by another thread
+// after the pauses, so the yields see it), false once its time is up, and not before.
+TEST_CASE("spin_until returns when its condition holds, or false after its time", "[worker_pool]") {
+  using clock = std::chrono::steady_clock;
+  CHECK(spin_until([] { return true; }, 0));
+  const auto t0 = clock::now();
+  CHECK_FALSE(spin_until([] { return false; }, 2000));
+  CHECK(clock::now() - t0 >= std::chrono::microseconds(2000));
+  std::atomic<bool> flag{false};
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    flag = true;
+  });
+  CHECK(spin_until([&] { return flag.load(); }, 10000000));
+  CHECK(flag.load());
+  setter.join();
 }
