@@ -108,7 +108,8 @@ TEST_CASE("worker pool shared by two threads serializes their runs", "[worker_po
 
 // The hand-off's bounded wait: true as soon as the condition holds (set by another thread
 // after the pauses, so the yields see it), false once its time is up, and not before.
-TEST_CASE("spin_until returns when its condition holds, or false after its time", "[worker_pool]") {
+TEST_CASE("spin_until returns when its condition holds and false once its time is up",
+          "[worker_pool]") {
   using clock = std::chrono::steady_clock;
   CHECK(spin_until([] { return true; }, 0));
   const auto t0 = clock::now();
