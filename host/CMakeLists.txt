@@ -21,9 +21,11 @@ foreach(dir ${SEPIA_HOST_DIRS})
   target_include_directories(sepia_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
 endforeach()
 target_compile_options(sepia_host PRIVATE ${SEPIA_WARNINGS})
-# The warp's AVX-512 code must give the SSE code's floats: AVX-512F has fused multiply-adds,
-# which GCC would otherwise contract a * b + c into (one rounding where the SSE code has two).
-# No other code here is compiled for a target with FMA, so this changes nothing else.
-set_source_files_properties(render/warp2d.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The warp's and the renderer's AVX-512 code must give the scalar code's floats: AVX-512F
+# has fused multiply-adds, which GCC would otherwise contract a * b + c into (one rounding
+# where the scalar code has two). No other code here is compiled for a target with FMA, so
+# this changes nothing else.
+set_source_files_properties(render/warp2d.cpp render/shear_warp_renderer.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(sepia_host PUBLIC sepia_golden glm::glm PNG::PNG ZLIB::ZLIB
                                         Threads::Threads nlohmann_json::nlohmann_json)

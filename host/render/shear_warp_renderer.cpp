@@ -16,7 +16,12 @@
 #include <emmintrin.h>
 #endif
 #if defined(__x86_64__)
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_ps() as their unused merge source, which
+// -Wmaybe-uninitialized reports where they are inlined (GCC bug 105593)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #endif
 
 
@@ -522,6 +527,50 @@ SEPIA_TARGET_AVX2 int composite_float_avx2_part(const Span<FloatMode>& span, int
   return u;
 }
 
+#define SEPIA_TARGET_AVX512 __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl")))
+
+// four RGBA float pixels (16 floats) from p .. p + 3
+SEPIA_TARGET_AVX512 inline __m512 load4(const glm::vec4* p) { return _mm512_loadu_ps(&p->x); }
+SEPIA_TARGET_AVX512 inline __m512 bilerp4(const glm::vec4* r0, const glm::vec4* r1, __m512 w00,
+                                          __m512 w10, __m512 w01, __m512 w11) {
+  __m512 s = _mm512_mul_ps(load4(r0), w00);
+  s = _mm512_add_ps(s, _mm512_mul_ps(load4(r0 + 1), w10));
+  s = _mm512_add_ps(s, _mm512_mul_ps(load4(r1), w01));
+  return _mm512_add_ps(s, _mm512_mul_ps(load4(r1 + 1), w11));
+}
+
+// Pixels [b, e) four at a time (one per 128-bit lane), the same operations in the same
+// order as composite_float_avx2_part's two; returns where it stopped (fewer than four
+// left). The closed bits of the four pixels: two ORs (the second word's when they cross
+// one), no branch.
+template <bool Two>
+SEPIA_TARGET_AVX512 int composite_float_avx512_part(const Span<FloatMode>& span, int b, int e) {
+  const Span<FloatMode> sp = span;
+  const __m512 w00 = _mm512_set1_ps(sp.w.w00), w10 = _mm512_set1_ps(sp.w.w10),
+               w01 = _mm512_set1_ps(sp.w.w01), w11 = _mm512_set1_ps(sp.w.w11),
+               wk = _mm512_set1_ps(sp.w.wk), thr = _mm512_set1_ps(sp.thr),
+               one = _mm512_set1_ps(1.0f);
+  int u = b;
+  for (; u + 4 <= e; u += 4) {
+    __m512 s = bilerp4(sp.a0 + u, sp.a1 + u, w00, w10, w01, w11);
+    if (Two)
+      s = _mm512_add_ps(
+          s, _mm512_mul_ps(_mm512_sub_ps(bilerp4(sp.b0 + u, sp.b1 + u, w00, w10, w01, w11), s), wk));
+    __m512 a = _mm512_loadu_ps(&sp.acc[u].x);
+    const __m512 aa = _mm512_permute_ps(a, _MM_SHUFFLE(3, 3, 3, 3));
+    a = _mm512_add_ps(a, _mm512_mul_ps(_mm512_sub_ps(one, aa), s));
+    _mm512_storeu_ps(&sp.acc[u].x, a);
+    if (sp.ert) {
+      const uint32_t m = _mm512_cmp_ps_mask(a, thr, _CMP_GE_OQ);  // alpha: bits 3, 7, 11, 15
+      const uint64_t four = ((m >> 3) & 1u) | ((m >> 6) & 2u) | ((m >> 9) & 4u) | ((m >> 12) & 8u);
+      const int o = u & 63;
+      sp.closed[u >> 6] |= four << o;
+      sp.closed[(u >> 6) + 1] |= (four >> 1) >> (63 - o);
+    }
+  }
+  return u;
+}
+
 // two 12-bit (voxel) or 16-bit (accumulator) pixels, widened to 32 bits a channel
 SEPIA_TARGET_AVX2 inline u32x8 load2(const glm::u16vec4* p) {
   u16x8 v;
@@ -587,6 +636,13 @@ SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& span, int
 
 bool cpu_has_avx2() {
   static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+bool cpu_has_avx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") &&
+                          __builtin_cpu_supports("avx512bw") &&
+                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
   return has;
 }
 #endif
@@ -721,9 +777,9 @@ SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode
 }
 #endif
 
-// Vec: the vector code (AVX2), called only from render_band_avx2, where it is inlined;
-// else the scalar reference.
-template <class Mode, bool Vec>
+// Vec: the vector code (AVX2; 2: also AVX-512), called only from render_band_avx2 and
+// render_band_avx512, where it is inlined; 0: the scalar reference.
+template <class Mode, int Vec>
 inline void shade_voxels(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
                          const FrameTables& t) {
 #if defined(SEPIA_AVX2)
@@ -737,12 +793,15 @@ inline void shade_voxels(const ClassifiedVoxel* v, int n, typename Mode::Vox* ds
 
 // Pixels [b, e) of a span composited (Over in vector code where Vec, the rest and
 // Mip, Minip and Iso by the scalar code). two: the span has a second slice (sp.b0).
-template <class Mode, bool Vec>
+template <class Mode, int Vec>
 inline void composite_span(const Span<Mode>& sp, int b, int e, bool two, Composite comp) {
   if (comp == Composite::Mip) return composite_scalar<Mode, Composite::Mip>(sp, b, e);
   if (comp == Composite::Minip) return composite_scalar<Mode, Composite::Minip>(sp, b, e);
   if (comp == Composite::Iso) return composite_scalar<Mode, Composite::Iso>(sp, b, e);
 #if defined(SEPIA_AVX2)
+  if constexpr (Vec >= 2 && std::is_same_v<Mode, FloatMode>)
+    b = two ? composite_float_avx512_part<true>(sp, b, e)
+            : composite_float_avx512_part<false>(sp, b, e);
   if constexpr (Vec) {
     if constexpr (std::is_same_v<Mode, FloatMode>)
       b = two ? composite_float_avx2_part<true>(sp, b, e) : composite_float_avx2_part<false>(sp, b, e);
@@ -803,7 +862,7 @@ inline size_t closed_words(int W) { return static_cast<size_t>(W + 63) / 64 + 3;
 // from the band's closed-pixel bits, 64 at a time, so voxels hidden behind terminated rays
 // are never shaded (VolPack gets the same effect from its run-length-encoded opaque-pixel
 // lists).
-template <class Mode, bool Vec>
+template <class Mode, int Vec>
 void shade_rows(const Job& job, int k, int j_first, int rows, int i_lo, int i_hi, int W2, int di,
                 int dj, int v0, int v1, uint64_t* closed_rows, int W,
                 std::vector<typename Mode::Vox>& buf, Interval* shaded, uint64_t& voxels_shaded,
@@ -910,7 +969,7 @@ inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
 #endif
 }
 
-template <class Mode, bool Vec>
+template <class Mode, int Vec>
 void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                  BandScratch<Mode>& sc, RenderCounters& counts) {
   using Vox = typename Mode::Vox;
@@ -1071,7 +1130,19 @@ __attribute__((target("avx2"), flatten)) void render_band_avx2(const Job& job, i
                                                                typename Mode::Acc* out, int W,
                                                                BandScratch<Mode>& sc,
                                                                RenderCounters& counts) {
-  render_band<Mode, true>(job, v0, v1, out, W, sc, counts);
+  render_band<Mode, 1>(job, v0, v1, out, W, sc, counts);
+}
+
+// The same with the float compositing four pixels a step in AVX-512 (its last pixels two
+// a step and one, as in render_band_avx2). The whole file is compiled with
+// -ffp-contract=off: in here GCC would otherwise contract the inlined float code's
+// a * b + c into AVX-512F's fused multiply-adds, which round once where the scalar code
+// rounds twice.
+template <class Mode>
+__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl"), flatten)) void render_band_avx512(
+    const Job& job, int v0, int v1, typename Mode::Acc* out, int W, BandScratch<Mode>& sc,
+    RenderCounters& counts) {
+  render_band<Mode, 2>(job, v0, v1, out, W, sc, counts);
 }
 #endif
 
@@ -1194,11 +1265,13 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
     std::fill(out.data() + static_cast<size_t>(v0) * W, out.data() + static_cast<size_t>(v1) * W,
               identity);
 #if defined(SEPIA_AVX2)
-    if (job.simd && cpu_has_avx2())
+    if (job.simd && std::is_same_v<Mode, FloatMode> && cpu_has_avx512())
+      render_band_avx512<Mode>(job, v0, v1, out.data(), W, sc, counts);
+    else if (job.simd && cpu_has_avx2())
       render_band_avx2<Mode>(job, v0, v1, out.data(), W, sc, counts);
     else
 #endif
-      render_band<Mode, false>(job, v0, v1, out.data(), W, sc, counts);
+      render_band<Mode, 0>(job, v0, v1, out.data(), W, sc, counts);
     if constexpr (std::is_same_v<typename Mode::Acc, glm::vec4>)
       if (spans) band_spans(out.data(), W, v0, v1, sc.touched, zero_identity, *spans);
     samples += counts.samples;
