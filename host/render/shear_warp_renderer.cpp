@@ -24,7 +24,6 @@
 #pragma GCC diagnostic pop
 #endif
 
-
 namespace sepia {
 namespace {
 

@@ -110,8 +110,8 @@ struct ShearWarpOptions {
   int supersample = 1;              // sample planes per slice, 1..8
   bool empty_space_skipping = true;
   int threads = 0;  // 0: all hardware threads
-  // Vector code (AVX2, chosen at run time where the CPU has it) for shading and
-  // compositing; false runs the scalar code, the reference. Both give the same base plane
+  // Vector code (AVX2, and float compositing in AVX-512, each chosen at run time where the
+  // CPU has it) for shading and compositing; false runs the scalar code, the reference. Both give the same base plane
   // bit for bit in both modes (asserted in tests/test_shear_warp.cpp, "[simd]"). On by
   // default: faster in both modes on the machine of bench/README.md (see there).
   bool simd = true;
