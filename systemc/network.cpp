@@ -406,7 +406,7 @@ Network::Resolved Network::resolve(TransferRequest q) {
   const bool duplicate = last.valid && last.src == src && last.seq == seq &&
                          last.frame == frame24 && last.tile == tile->tile_id;
   if (rtl) {
-    expect_[key].push_back(Expect{false});
+    expect_[key].push_back(Expect{false, nullptr});
   } else {
     if (cfg_.record_answers) answers_.push_back({dst, src, tile->frame, tile->tile_id, seq, false});
   }
