@@ -637,13 +637,43 @@ SEPIA_TARGET_AVX2 inline __m256i lanes_below(int count, int base, int per) {
   return _mm256_cmpgt_epi32(_mm256_set1_epi32(count), q);
 }
 
+// The table entries of voxels v[0..8) (Tail: v[0..count), the other lanes read entry 0):
+// corrected opacity a, and the shade table's (ambient + diffuse, specular) as sx, sy. By
+// scalar loads: a gather of eight lanes took 3.6 ns on this CPU, eight loads and inserts
+// 1.5 ns, and the three gathers were most of a 256^3 frame's shading (bench/README.md,
+// 2026-12-22, 07:30 UTC). The same floats as the gathers loaded.
+template <bool Tail>
+SEPIA_TARGET_AVX2 inline void table_entries(const ClassifiedVoxel* v, int count,
+                                            const FrameTables& t, __m256& a, __m256& sx,
+                                            __m256& sy) {
+  const float* alpha = t.alpha.data();
+  const glm::vec2* shade = t.shade.data();
+  int ai[8], ni[8];
+  for (int q = 0; q < 8; ++q) {
+    const bool in = !Tail || q < count;  // nothing past the run's voxels is read
+    ai[q] = in ? v[q].alpha : 0;
+    ni[q] = in ? shade_index(v[q].normal) : 0;
+  }
+  a = _mm256_setr_ps(alpha[ai[0]], alpha[ai[1]], alpha[ai[2]], alpha[ai[3]], alpha[ai[4]],
+                     alpha[ai[5]], alpha[ai[6]], alpha[ai[7]]);
+  // entries as 64-bit pairs: q0 holds voxels 0, 1 | 4, 5, q1 voxels 2, 3 | 6, 7, so that
+  // the even and odd floats of each 128-bit lane are sx and sy in voxel order
+  const auto pair = [&](int i, int j) {
+    const __m128 lo = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(shade + i)));
+    return _mm_loadh_pi(lo, reinterpret_cast<const __m64*>(shade + j));
+  };
+  const __m256 q0 = _mm256_set_m128(pair(ni[4], ni[5]), pair(ni[0], ni[1]));
+  const __m256 q1 = _mm256_set_m128(pair(ni[6], ni[7]), pair(ni[2], ni[3]));
+  sx = _mm256_shuffle_ps(q0, q1, 0x88);
+  sy = _mm256_shuffle_ps(q0, q1, 0xdd);
+}
+
 // Voxels v[0..8) into dst[0..8); Tail: only the first `count` (masked loads and stores:
 // nothing past them is read or written, a run's voxels may end the array).
 template <class Mode, bool Tail = false>
 SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mode::Vox* dst,
                                            const FrameTables& t, int count = 8) {
   static_assert(sizeof(ClassifiedVoxel) == 8);
-  const float* shade = &t.shade[0].x;
   const int i = 0;
   {
     // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
@@ -657,17 +687,10 @@ SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mo
     const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
     const __m256i y0 = _mm256_permutevar8x32_epi32(x0, order);  // lo 0-3 | hi 0-3
     const __m256i y1 = _mm256_permutevar8x32_epi32(x1, order);  // lo 4-7 | hi 4-7
-    const __m256i lo = _mm256_permute2x128_si256(y0, y1, 0x20);
     const __m256i hi = _mm256_permute2x128_si256(y0, y1, 0x31);
     const __m256i byte = _mm256_set1_epi32(0xff);
-    const __m256i ai = _mm256_and_si256(lo, _mm256_set1_epi32(0xffff));
-    __m256i ni = _mm256_srli_epi32(lo, 16);
-    const __m256i none = _mm256_cmpeq_epi32(ni, _mm256_set1_epi32(kNoNormal));
-    ni = _mm256_blendv_epi8(ni, _mm256_set1_epi32(kNormalCodes), none);  // shade_index
-    const __m256 a = _mm256_i32gather_ps(t.alpha.data(), ai, 4);
-    const __m256i n2 = _mm256_slli_epi32(ni, 1);
-    const __m256 sx = _mm256_i32gather_ps(shade, n2, 4);
-    const __m256 sy = _mm256_i32gather_ps(shade + 1, n2, 4);
+    __m256 a, sx, sy;
+    table_entries<Tail>(v, count, t, a, sx, sy);
     const __m256 r = shade8(_mm256_and_si256(hi, byte), sx, sy, a);
     const __m256 g = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 8), byte), sx, sy, a);
     const __m256 b = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 16), byte), sx, sy, a);
