@@ -604,10 +604,29 @@ bool cpu_has_avx2() {
 // Shading of n voxels into dst: the scalar reference, and eight voxels at a time (table
 // lookups by gather, the arithmetic of Mode::shade lane by lane in the same order, then
 // transposed to RGBA pixels).
+// The voxels kPrefetchBytes past v, into L1, called once every 8 voxels (a cache line) by
+// the shading loops. A band reads each slice's rows in one contiguous range (classify()
+// stores the runs row by row, slice by slice), which the shading outran: on 256^3 with
+// nothing to skip, a fifth of the vector shading's time went to the loads of the voxels.
+// This replaced a prefetch of the next sample plane's rows into L2, made in one burst of
+// a thousand prefetches (a 256^3 band's 67 KB) before each plane, which was slower on
+// 256^3 and on brainsmall once the stream was prefetched (bench/README.md, 2026-12-22).
+// A prefetch past the end of the voxels is harmless (a hint, never a fault).
+constexpr int kPrefetchBytes = 1024;
+inline void prefetch_ahead(const ClassifiedVoxel* v) {
+#if defined(__SSE2__)
+  _mm_prefetch(reinterpret_cast<const char*>(v) + kPrefetchBytes, _MM_HINT_T0);
+#else
+  (void)v;
+#endif
+}
+
 template <class Mode>
 void shade_scalar(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst, const FrameTables& t) {
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
+    if ((i & 7) == 0) prefetch_ahead(v + i);
     dst[i] = Mode::shade(v[i], t.alpha[v[i].alpha], t.shade[shade_index(v[i].normal)]);
+  }
 }
 
 #if defined(SEPIA_AVX2)
@@ -736,7 +755,10 @@ template <class Mode>
 SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
                                   const FrameTables& t) {
   int i = 0;
-  for (; i + 8 <= n; i += 8) shade8_block<Mode>(v + i, dst + i, t);
+  for (; i + 8 <= n; i += 8) {
+    prefetch_ahead(v + i);
+    shade8_block<Mode>(v + i, dst + i, t);
+  }
   if (i < n) shade8_block<Mode, true>(v + i, dst + i, t, n - i);
 }
 #endif
@@ -924,25 +946,6 @@ inline void cpu_relax() {
 #endif
 }
 
-// Prefetches the packed voxels of rows [j0, j0 + rows) of slice k (one contiguous range:
-// classify() stores the runs row by row, slice by slice). A band reads each slice's rows
-// once, in short stretches of a few KB far apart, which the hardware prefetcher does not
-// foresee: the first loads of a row's voxels were half the vector shading's time.
-inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
-#if defined(__SSE2__)
-  if (k < 0 || k >= ax.n.z) return;
-  const int ja = std::max(0, j0), jb = std::min(ax.n.y, j0 + rows);
-  if (ja >= jb) return;
-  const size_t base = static_cast<size_t>(ax.n.y) * k;
-  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + ja]);
-  const char* e = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + jb]);
-  // into L2 (a 256^3 band's slice rows are 50 KB, L1's size)
-  for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T1);
-#else
-  (void)ax, (void)k, (void)j0, (void)rows;
-#endif
-}
-
 template <class Mode>
 void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                  BandScratch<Mode>& sc, RenderCounters& counts) {
@@ -1000,14 +1003,6 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     const int rows = vB - vA + 1;
     const int j_first = vA + dj;
     const int i_lo = std::max(0, uA + di), i_hi = std::min(ni - 1, uB + di);
-    if (step + 1 < count) {  // the next plane's slices (new ones), rows one more each side
-      const int mn = g.k_increasing ? m + 1 : m - 1;
-      const int kn = floor_div(mn, job.s);
-      const int kn2 = mn - kn * job.s != 0 ? kn + 1 : kn;  // the second slice, if any
-      for (int q : {kn, kn2})
-        if (q != k0 && !(two && q == k0 + 1) && (q == kn || kn2 != kn))
-          prefetch_rows(ax, q, j_first - 1, rows + 2);
-    }
     // shade slices into buffers
     int slices[2] = {have0 ? k0 : -1, two ? k0 + 1 : -1};
     bool any = false;
