@@ -227,7 +227,9 @@ PreparedScene big_scene(const RenderSettings& rs) {
 
 // --profile: only our renders of one case, for valgrind --tool=callgrind (no VolPack, no
 // matching, no reference): brain (float) or brain-fixed renders the N views R times,
-// big renders part 2's frame R times.
+// big renders part 2's frame R times; big-sbp renders part 2's SBP alone R times (what its
+// aim line times) and prints the median and best wall time of a render and its median CPU
+// time (the process's, all threads), which a loaded machine disturbs less than wall time.
 // --hash: an FNV-1a hash of the first round's frames, printed, so that a change meant to
 // keep every pixel can be checked against the binary before it.
 uint64_t fnv1a(uint64_t h, const ImageRgba8& img) {
@@ -257,6 +259,30 @@ int run_profile(const std::string& what, int frames, int rounds, int threads, bo
     const PreparedScene s = big_scene(rs);
     for (int r = 0; r < rounds; ++r) frame(r, s, ViewParams{20.0, 10.0}, rs);
     return done();
+  }
+  if (what == "big-sbp") {
+    rs.early_termination = 1.0;
+    const PreparedScene s = big_scene(rs);
+    const FrameGeometry g = factorize(s, ViewParams{20.0, 10.0}, rs);
+    std::vector<double> wall, cpu;
+    for (int r = 0; r < rounds; ++r) {
+      ShearWarpOptions o = shear_warp_options(rs, s);
+      o.simd = simd;
+      const double c0 = process_cpu_seconds();
+      const auto t0 = Clock::now();
+      (void)render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, o);
+      wall.push_back(seconds_since(t0));
+      cpu.push_back(process_cpu_seconds() - c0);
+    }
+    std::sort(wall.begin(), wall.end());
+    std::sort(cpu.begin(), cpu.end());
+    const size_t mid = wall.size() / 2;
+    std::printf(
+        "big-sbp: %d renders on %d threads: median %.2f ms = %.0f M samples/s, best %.2f ms = "
+        "%.0f M samples/s, CPU time median %.2f ms\n",
+        rounds, resolve_threads(threads), wall[mid] * 1e3, 256.0 * 256.0 * 256.0 / wall[mid] / 1e6,
+        wall[0] * 1e3, 256.0 * 256.0 * 256.0 / wall[0] / 1e6, cpu[mid] * 1e3);
+    return 0;
   }
   if (what == "brain-fixed") rs.mode = RenderMode::Fixed;
   PreparedScene s = prepare_scene(load_volume(kBrain), default_transfer_function("brainsmall"), rs);
@@ -296,13 +322,19 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n"
-                   "                     [--profile brain|brain-fixed|big [--scalar] [--hash]]\n");
+                   "                     [--profile brain|brain-fixed|big|big-sbp [--scalar] [--hash]]\n");
       return a == "--help" ? 0 : 2;
     }
   }
-  if (!profile.empty() && profile != "brain" && profile != "brain-fixed" && profile != "big") {
-    std::fprintf(stderr, "bench_volpack: --profile takes brain, brain-fixed or big, not %s\n",
+  if (!profile.empty() && profile != "brain" && profile != "brain-fixed" && profile != "big" &&
+      profile != "big-sbp") {
+    std::fprintf(stderr,
+                 "bench_volpack: --profile takes brain, brain-fixed, big or big-sbp, not %s\n",
                  profile.c_str());
+    return 2;
+  }
+  if (profile == "big-sbp" && (rounds < 1 || hash)) {
+    std::fprintf(stderr, "bench_volpack: --profile big-sbp needs --rounds 1 or more, and no --hash\n");
     return 2;
   }
   try {
