@@ -381,6 +381,41 @@ TEST_CASE("vector compositing gives the scalar path's base planes bit for bit",
   CHECK(planes == 80);
 }
 
+// Voxels without a normal (the gradient vanishes: every voxel of a constant volume, whose
+// differences are clamped at the border) are lit by the ambient term alone: the shade
+// table's last entry, which their code kNoNormal indexes directly. Diffuse and specular
+// light must not change the image, in either mode, vector or scalar.
+TEST_CASE("voxels without a normal get ambient light only", "[shear_warp][simd]") {
+  Volume v(12, 10, 8, 8);
+  for (int z = 0; z < v.nz; ++z)
+    for (int y = 0; y < v.ny; ++y)
+      for (int x = 0; x < v.nx; ++x) v.at(x, y, z) = 200;
+  const TransferFunction tf = make_piecewise_linear({{0.0, {0.9, 0.6, 0.3, 0.2}}, {1.0, {0.9, 0.6, 0.3, 0.2}}});
+  RenderSettings rs;
+  const PreparedScene s = prepare_scene(std::move(v), tf, rs);
+  const FrameGeometry g = factorize(s, ViewParams{30, 20}, rs);
+  ShadingParams lit = s.shading, ambient = s.shading;
+  lit.enabled = ambient.enabled = true;
+  lit.diffuse = 0.6, lit.specular = 0.5;
+  ambient.diffuse = ambient.specular = 0.0;
+  for (bool simd : {false, true}) {
+    ShearWarpOptions o;
+    o.simd = simd;
+    o.threads = 1;
+    INFO("simd " << simd);
+    const ImageRgbaF fl = render_sbp_float(s.classified, g, whole_volume(g.dims), lit, o);
+    const ImageRgbaF fa = render_sbp_float(s.classified, g, whole_volume(g.dims), ambient, o);
+    REQUIRE(fl.px.size() == fa.px.size());
+    CHECK(std::memcmp(fl.px.data(), fa.px.data(), fl.px.size() * sizeof fl.px[0]) == 0);
+    size_t lit_px = 0;
+    for (const glm::vec4& p : fl.px) lit_px += p.a > 0.1f && p.r > 0.0f;
+    CHECK(lit_px > 50);
+    o.mode = RenderMode::Fixed;
+    CHECK(render_sbp(s.classified, g, whole_volume(g.dims), lit, o).px ==
+          render_sbp(s.classified, g, whole_volume(g.dims), ambient, o).px);
+  }
+}
+
 // The warp's vector code (the inner pixels, all four taps inside the SBP) against the
 // scalar code: the same final image bit for bit, from float and 8-bit SBPs, at the
 // geometry's size and scaled, over views of every principal axis.

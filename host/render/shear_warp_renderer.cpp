@@ -197,7 +197,9 @@ void make_table_part(FrameTables& t, int part) {
                       t.shade.data(), c0, c1);
 }
 
-inline int shade_index(uint16_t code) { return code == kNoNormal ? kNormalCodes : code; }
+// the shade table's entry of a normal code: the code itself (kNoNormal is the last entry)
+static_assert(kNoNormal == kNormalCodes);
+inline int shade_index(uint16_t code) { return code; }
 
 // base colour * (ambient + diffuse) + specular, capped at 1 (before the opacity)
 inline glm::vec3 shaded_colour(const ClassifiedVoxel& v, glm::vec2 sh) {

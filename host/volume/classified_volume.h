@@ -23,9 +23,11 @@ struct ClassifiedVoxel {
   uint8_t r = 0, g = 0, b = 0, pad = 0;
 };
 
-constexpr uint16_t kNoNormal = 0xffff;
 constexpr int kNormalBits = 7;
 constexpr int kNormalCodes = 1 << (2 * kNormalBits);
+// the code after the last normal's, so that a code indexes a table of kNormalCodes + 1
+// entries (the renderer's shade table) without a test a voxel
+constexpr uint16_t kNoNormal = kNormalCodes;
 
 uint16_t encode_normal(const glm::dvec3& n);  // any non-zero vector
 glm::dvec3 decode_normal(uint16_t code);      // unit vector, or 0 for kNoNormal
