@@ -197,7 +197,9 @@ void make_table_part(FrameTables& t, int part) {
                       t.shade.data(), c0, c1);
 }
 
-inline int shade_index(uint16_t code) { return code == kNoNormal ? kNormalCodes : code; }
+// the shade table's entry of a normal code: the code itself (kNoNormal is the last entry)
+static_assert(kNoNormal == kNormalCodes);
+inline int shade_index(uint16_t code) { return code; }
 
 // base colour * (ambient + diffuse) + specular, capped at 1 (before the opacity)
 inline glm::vec3 shaded_colour(const ClassifiedVoxel& v, glm::vec2 sh) {
@@ -604,10 +606,29 @@ bool cpu_has_avx2() {
 // Shading of n voxels into dst: the scalar reference, and eight voxels at a time (table
 // lookups by gather, the arithmetic of Mode::shade lane by lane in the same order, then
 // transposed to RGBA pixels).
+// The voxels kPrefetchBytes past v, into L1, called once every 8 voxels (a cache line) by
+// the shading loops. A band reads each slice's rows in one contiguous range (classify()
+// stores the runs row by row, slice by slice), which the shading outran: on 256^3 with
+// nothing to skip, a fifth of the vector shading's time went to the loads of the voxels.
+// This replaced a prefetch of the next sample plane's rows into L2, made in one burst of
+// a thousand prefetches (a 256^3 band's 67 KB) before each plane, which was slower on
+// 256^3 and on brainsmall once the stream was prefetched (bench/README.md, 2026-12-22).
+// A prefetch past the end of the voxels is harmless (a hint, never a fault).
+constexpr int kPrefetchBytes = 1024;
+inline void prefetch_ahead(const ClassifiedVoxel* v) {
+#if defined(__SSE2__)
+  _mm_prefetch(reinterpret_cast<const char*>(v) + kPrefetchBytes, _MM_HINT_T0);
+#else
+  (void)v;
+#endif
+}
+
 template <class Mode>
 void shade_scalar(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst, const FrameTables& t) {
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
+    if ((i & 7) == 0) prefetch_ahead(v + i);
     dst[i] = Mode::shade(v[i], t.alpha[v[i].alpha], t.shade[shade_index(v[i].normal)]);
+  }
 }
 
 #if defined(SEPIA_AVX2)
@@ -637,13 +658,43 @@ SEPIA_TARGET_AVX2 inline __m256i lanes_below(int count, int base, int per) {
   return _mm256_cmpgt_epi32(_mm256_set1_epi32(count), q);
 }
 
+// The table entries of voxels v[0..8) (Tail: v[0..count), the other lanes read entry 0):
+// corrected opacity a, and the shade table's (ambient + diffuse, specular) as sx, sy. By
+// scalar loads: a gather of eight lanes took 3.6 ns on this CPU, eight loads and inserts
+// 1.5 ns, and the three gathers were most of a 256^3 frame's shading (bench/README.md,
+// 2026-12-22, 07:30 UTC). The same floats as the gathers loaded.
+template <bool Tail>
+SEPIA_TARGET_AVX2 inline void table_entries(const ClassifiedVoxel* v, int count,
+                                            const FrameTables& t, __m256& a, __m256& sx,
+                                            __m256& sy) {
+  const float* alpha = t.alpha.data();
+  const glm::vec2* shade = t.shade.data();
+  int ai[8], ni[8];
+  for (int q = 0; q < 8; ++q) {
+    const bool in = !Tail || q < count;  // nothing past the run's voxels is read
+    ai[q] = in ? v[q].alpha : 0;
+    ni[q] = in ? shade_index(v[q].normal) : 0;
+  }
+  a = _mm256_setr_ps(alpha[ai[0]], alpha[ai[1]], alpha[ai[2]], alpha[ai[3]], alpha[ai[4]],
+                     alpha[ai[5]], alpha[ai[6]], alpha[ai[7]]);
+  // entries as 64-bit pairs: q0 holds voxels 0, 1 | 4, 5, q1 voxels 2, 3 | 6, 7, so that
+  // the even and odd floats of each 128-bit lane are sx and sy in voxel order
+  const auto pair = [&](int i, int j) {
+    const __m128 lo = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(shade + i)));
+    return _mm_loadh_pi(lo, reinterpret_cast<const __m64*>(shade + j));
+  };
+  const __m256 q0 = _mm256_set_m128(pair(ni[4], ni[5]), pair(ni[0], ni[1]));
+  const __m256 q1 = _mm256_set_m128(pair(ni[6], ni[7]), pair(ni[2], ni[3]));
+  sx = _mm256_shuffle_ps(q0, q1, 0x88);
+  sy = _mm256_shuffle_ps(q0, q1, 0xdd);
+}
+
 // Voxels v[0..8) into dst[0..8); Tail: only the first `count` (masked loads and stores:
 // nothing past them is read or written, a run's voxels may end the array).
 template <class Mode, bool Tail = false>
 SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mode::Vox* dst,
                                            const FrameTables& t, int count = 8) {
   static_assert(sizeof(ClassifiedVoxel) == 8);
-  const float* shade = &t.shade[0].x;
   const int i = 0;
   {
     // dwords: voxel q's (alpha | normal << 16) at 2q, (r | g << 8 | b << 16) at 2q + 1
@@ -657,17 +708,10 @@ SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mo
     const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
     const __m256i y0 = _mm256_permutevar8x32_epi32(x0, order);  // lo 0-3 | hi 0-3
     const __m256i y1 = _mm256_permutevar8x32_epi32(x1, order);  // lo 4-7 | hi 4-7
-    const __m256i lo = _mm256_permute2x128_si256(y0, y1, 0x20);
     const __m256i hi = _mm256_permute2x128_si256(y0, y1, 0x31);
     const __m256i byte = _mm256_set1_epi32(0xff);
-    const __m256i ai = _mm256_and_si256(lo, _mm256_set1_epi32(0xffff));
-    __m256i ni = _mm256_srli_epi32(lo, 16);
-    const __m256i none = _mm256_cmpeq_epi32(ni, _mm256_set1_epi32(kNoNormal));
-    ni = _mm256_blendv_epi8(ni, _mm256_set1_epi32(kNormalCodes), none);  // shade_index
-    const __m256 a = _mm256_i32gather_ps(t.alpha.data(), ai, 4);
-    const __m256i n2 = _mm256_slli_epi32(ni, 1);
-    const __m256 sx = _mm256_i32gather_ps(shade, n2, 4);
-    const __m256 sy = _mm256_i32gather_ps(shade + 1, n2, 4);
+    __m256 a, sx, sy;
+    table_entries<Tail>(v, count, t, a, sx, sy);
     const __m256 r = shade8(_mm256_and_si256(hi, byte), sx, sy, a);
     const __m256 g = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 8), byte), sx, sy, a);
     const __m256 b = shade8(_mm256_and_si256(_mm256_srli_epi32(hi, 16), byte), sx, sy, a);
@@ -713,7 +757,10 @@ template <class Mode>
 SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
                                   const FrameTables& t) {
   int i = 0;
-  for (; i + 8 <= n; i += 8) shade8_block<Mode>(v + i, dst + i, t);
+  for (; i + 8 <= n; i += 8) {
+    prefetch_ahead(v + i);
+    shade8_block<Mode>(v + i, dst + i, t);
+  }
   if (i < n) shade8_block<Mode, true>(v + i, dst + i, t, n - i);
 }
 #endif
@@ -901,25 +948,6 @@ inline void cpu_relax() {
 #endif
 }
 
-// Prefetches the packed voxels of rows [j0, j0 + rows) of slice k (one contiguous range:
-// classify() stores the runs row by row, slice by slice). A band reads each slice's rows
-// once, in short stretches of a few KB far apart, which the hardware prefetcher does not
-// foresee: the first loads of a row's voxels were half the vector shading's time.
-inline void prefetch_rows(const ClassifiedAxis& ax, int k, int j0, int rows) {
-#if defined(__SSE2__)
-  if (k < 0 || k >= ax.n.z) return;
-  const int ja = std::max(0, j0), jb = std::min(ax.n.y, j0 + rows);
-  if (ja >= jb) return;
-  const size_t base = static_cast<size_t>(ax.n.y) * k;
-  const char* p = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + ja]);
-  const char* e = reinterpret_cast<const char*>(ax.packed.data() + ax.row_first_voxel[base + jb]);
-  // into L2 (a 256^3 band's slice rows are 50 KB, L1's size)
-  for (; p < e; p += 64) _mm_prefetch(p, _MM_HINT_T1);
-#else
-  (void)ax, (void)k, (void)j0, (void)rows;
-#endif
-}
-
 template <class Mode>
 void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
                  BandScratch<Mode>& sc, RenderCounters& counts) {
@@ -977,14 +1005,6 @@ void render_band(const Job& job, int v0, int v1, typename Mode::Acc* out, int W,
     const int rows = vB - vA + 1;
     const int j_first = vA + dj;
     const int i_lo = std::max(0, uA + di), i_hi = std::min(ni - 1, uB + di);
-    if (step + 1 < count) {  // the next plane's slices (new ones), rows one more each side
-      const int mn = g.k_increasing ? m + 1 : m - 1;
-      const int kn = floor_div(mn, job.s);
-      const int kn2 = mn - kn * job.s != 0 ? kn + 1 : kn;  // the second slice, if any
-      for (int q : {kn, kn2})
-        if (q != k0 && !(two && q == k0 + 1) && (q == kn || kn2 != kn))
-          prefetch_rows(ax, q, j_first - 1, rows + 2);
-    }
     // shade slices into buffers
     int slices[2] = {have0 ? k0 : -1, two ? k0 + 1 : -1};
     bool any = false;
