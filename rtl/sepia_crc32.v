@@ -11,7 +11,8 @@
 // loop. Why: Verilator evaluates this step on every eval (the receiver's hangs off the link
 // input), and unrolled bit by bit it was about a quarter of the over build's instructions a
 // cycle (bench/README.md, "Profile of the board top"); as a table it is four loads a 32-bit
-// word. yosys is not given the table: elaborating its 8192-bit constant and the indexed
+// word (the function in sepia_crc32_bytes.vh, which the receiver and transmitter also call
+// from their clocked next-state blocks). yosys is not given the table: elaborating its 8192-bit constant and the indexed
 // selects into it took over 5 minutes and 7 GB in yosys 0.23 (formal.crc_linear). The
 // table form is held to zlib's crc32 at every width (tests/test_rtl_crc32.cpp), and through
 // it every Verilated test of the link; the loop is what the proofs are about.
@@ -28,29 +29,12 @@ module sepia_crc32 #(
   end
 
 `ifdef VERILATOR
-  // Entry v: eight bit-steps of the register v with zero data.
-  function automatic [32*256-1:0] byte_table(input [31:0] poly);
-    integer v, k;
-    reg [31:0] t;
-    begin
-      byte_table = {(32 * 256){1'b0}};
-      for (v = 0; v < 256; v = v + 1) begin
-        t = v;
-        for (k = 0; k < 8; k = k + 1) t = (t >> 1) ^ (t[0] ? poly : 32'h0);
-        byte_table[32*v +: 32] = t;
-      end
-    end
-  endfunction
-  localparam [32*256-1:0] Table = byte_table(32'hEDB88320);
-
-  integer i;
-  reg [7:0] idx;
+`include "sepia_crc32_bytes.vh"
+  reg [63:0] data64;
   always @(*) begin
-    crc_o = crc_i;
-    for (i = 0; i < DataWidth / 8; i = i + 1) begin
-      idx   = crc_o[7:0] ^ data_i[8*i +: 8];
-      crc_o = (crc_o >> 8) ^ Table[32*idx +: 32];
-    end
+    data64 = 64'd0;
+    data64[DataWidth-1:0] = data_i;
+    crc_o = sepia_crc32_bytes(crc_i, data64, DataWidth / 8);
   end
 `else
   integer i;

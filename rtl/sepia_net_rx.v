@@ -1,6 +1,7 @@
 `default_nettype none
 `include "sepia_assert.vh"
 `include "sepia_defs.vh"
+`include "sepia_edge.vh"
 // sepia_net_rx: the board's network receiver. Takes packets (golden/sepia_packet.h) from the
 // link as an AXI-Stream (one word a beat, tlast on the CRC trailer), checks them, stores
 // good payloads in a buffer of Slots tiles and hands them on in arrival order as a pixel
@@ -117,17 +118,25 @@ module sepia_net_rx #(
   wire             fire = rx_tvalid_i;
   wire [31:0]      w_lo = rx_tdata_i[31:0];
   wire             w_hi_zero = (rx_tdata_i >> 32) == {PixW{1'b0}};
+  wire [31:0]      crc_from = state_q == SH0 ? 32'hFFFFFFFF : crc_q;
+`ifdef VERILATOR
+`include "sepia_crc32_bytes.vh"
+  reg  [63:0]      rx_data64;  // the link word for the step, zero-extended
+`else
   wire [31:0]      crc_next;
-
   sepia_crc32 #(.DataWidth(PixW)) u_crc (
-    .crc_i  (state_q == SH0 ? 32'hFFFFFFFF : crc_q),
+    .crc_i  (crc_from),
     .data_i (rx_tdata_i),
     .crc_o  (crc_next)
   );
+`endif
 
   assign rx_tready_o = 1'b1;
 
-  always @(*) begin
+  // The receive side's next state: read at the edge only (sepia_edge.vh), so Verilated
+  // models take it and the CRC step there, once a cycle, not on every eval.
+  /* verilator lint_off BLKSEQ */
+  `SEPIA_NEXT_STATE(clk_i) begin
     state_d = state_q;
     crc_d   = crc_q;
     cnt_d   = cnt_q;
@@ -144,7 +153,13 @@ module sepia_net_rx #(
     dup     = 1'b0;
     wr_en   = 1'b0;
     if (fire) begin
+`ifdef VERILATOR
+      rx_data64 = 64'd0;
+      rx_data64[PixW-1:0] = rx_tdata_i;
+      crc_d = sepia_crc32_bytes(crc_from, rx_data64, PixW / 8);
+`else
       crc_d = crc_next;
+`endif
       case (state_q)
         SH0: begin
           ovf_d = {{(32 - CntW){1'b0}}, full_q} == Slots;
@@ -205,6 +220,7 @@ module sepia_net_rx #(
     end
     drop = (finish != ENone && finish != EOverflow) || dup;
   end
+  /* verilator lint_on BLKSEQ */
 
   // ---- buffer ----
   reg [PixW-1:0]     mem [0:Slots*SlotWords-1];

@@ -1,6 +1,7 @@
 `default_nettype none
 `include "sepia_assert.vh"
 `include "sepia_defs.vh"
+`include "sepia_edge.vh"
 // sepia_net_tx: the board's network transmitter. For each tile descriptor (frame, tile id,
 // length, destination) it waits for a credit from the downstream receiver, sends the three
 // header words (golden/sepia_packet.h: source cfg_node_id_i, destination desc_dst_i, the
@@ -79,14 +80,19 @@ module sepia_net_tx #(
   reg  [71:0] cur_q;
   reg  [`SEPIA_SEQ_W-1:0] seq_q;
   wire        tx_fire = tx_tvalid_o && tx_tready_i;
-  wire [31:0] crc_next;
   wire        take = state_q == SIdle && qn_q != 2'd0 && credits_q != 4'd0;
-
+  wire [31:0] crc_from = state_q == SH0 ? 32'hFFFFFFFF : crc_q;
+`ifdef VERILATOR
+`include "sepia_crc32_bytes.vh"
+  reg  [63:0] tx_data64;  // the link word for the step, zero-extended
+`else
+  wire [31:0] crc_next;
   sepia_crc32 #(.DataWidth(PixW)) u_crc (
-    .crc_i  (state_q == SH0 ? 32'hFFFFFFFF : crc_q),
+    .crc_i  (crc_from),
     .data_i (tx_tdata_o),
     .crc_o  (crc_next)
   );
+`endif
 
   always @(*) begin
     tx_tvalid_o = 1'b0;
@@ -120,7 +126,10 @@ module sepia_net_tx #(
 
   assign px_ready_o = state_q == SPay && tx_tready_i;
 
-  always @(*) begin
+  // The next state: read at the edge only (sepia_edge.vh), so Verilated models take it and
+  // the CRC step there, once a cycle, not on every eval.
+  /* verilator lint_off BLKSEQ */
+  `SEPIA_NEXT_STATE(clk_i) begin
     state_d = state_q;
     crc_d   = crc_q;
     cnt_d   = cnt_q;
@@ -130,7 +139,13 @@ module sepia_net_tx #(
       state_d = SH0;
     end
     if (tx_fire) begin
+`ifdef VERILATOR
+      tx_data64 = 64'd0;
+      tx_data64[PixW-1:0] = tx_tdata_o;
+      crc_d = sepia_crc32_bytes(crc_from, tx_data64, PixW / 8);
+`else
       crc_d = crc_next;
+`endif
       case (state_q)
         SH0: state_d = SH1;
         SH1: state_d = SH2;
@@ -146,6 +161,7 @@ module sepia_net_tx #(
       endcase
     end
   end
+  /* verilator lint_on BLKSEQ */
 
   always @(posedge clk_i) begin
     if (!rst_ni) begin
