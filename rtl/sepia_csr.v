@@ -111,12 +111,14 @@ module sepia_csr (
   // 8 bits, scripts/synth_report.sh), the same registers.
 `ifdef VERILATOR
   genvar g;
+  /* verilator lint_off BLKSEQ */
   for (g = 0; g < NumCounters; g = g + 1) begin : g_cnt
     always @(posedge clk_i) begin
-      if (!rst_ni || clear) cnt_q[32*g +: 32] <= 32'd0;
-      else if (ev[g]) cnt_q[32*g +: 32] <= cnt_q[32*g +: 32] + 32'd1;
+      if (!rst_ni || clear) cnt_q[32*g +: 32] = 32'd0;
+      else if (ev[g]) cnt_q[32*g +: 32] = cnt_q[32*g +: 32] + 32'd1;
     end
   end
+  /* verilator lint_on BLKSEQ */
 `else
   integer i;
   always @(posedge clk_i) begin

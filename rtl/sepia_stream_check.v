@@ -22,10 +22,11 @@ module sepia_stream_check #(
   // checks are enabled only then: a Verilated model otherwise copied and compared every
   // stream's payload (up to 119 bits) on every cycle, 12 streams on the board, for
   // nothing (bench/README.md, "Profile of the board top"). What is checked is unchanged.
-  wire hold = rst_ni && valid_i && !ready_i;
+  // The test is written in the clocked block, not as a wire: Verilator evaluates a wire
+  // that reads an input on every eval and again after every edge, the block once an edge.
   always @(posedge clk_i) begin
-    held_q <= hold;
-    if (hold) data_q <= data_i;
+    held_q <= rst_ni && valid_i && !ready_i;
+    if (rst_ni && valid_i && !ready_i) data_q <= data_i;
   end
 
   `SEPIA_ASSERT_AT(valid_held, valid_i, clk_i, rst_ni && held_q)
