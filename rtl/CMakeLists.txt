@@ -70,7 +70,9 @@ verilate(sepia_rtl
 # can be switched on at run time for chosen boards only), and built with only the
 # operators "over" compositing uses, src (pass-through tiles) and over: OpMask bits 1 and 3,
 # 10. The blend core then has no saturate divider and simulates several times faster;
-# drivers/board_driver.h picks the build (BoardBuild) at run time.
+# drivers/board_driver.h picks the build (BoardBuild) at run time. The traced one keeps the
+# next-state blocks combinational (SEPIA_COMB_NEXT_STATE, rtl/sepia_edge.vh), as the
+# hardware has them, for its waveforms; the others evaluate them at the clock edge.
 verilate(sepia_rtl
   SOURCES ${SEPIA_BOARD_SOURCES}
   TOP_MODULE sepia_board_top
@@ -86,7 +88,7 @@ verilate(sepia_rtl
   TOP_MODULE sepia_board_top
   PREFIX Vsepia_board_top_traced
   TRACE_FST
-  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8)
+  VERILATOR_ARGS ${SEPIA_VERILATOR_ARGS} -GWidth=8 -DSEPIA_COMB_NEXT_STATE)
 # The board top at 12 and 16-bit channels (--channel-bits 12|16): untraced, every
 # operator, one build a width (BoardDriver picks it by the width, drivers/board_driver.h).
 # Their link and DMA words are 48 and 64 bits (4 x the width), Verilator's 64-bit ports.

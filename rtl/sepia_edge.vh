@@ -11,9 +11,20 @@
 // then not meaningful between edges (a waveform shows them changing at the edge).
 // Wrap such a block in /* verilator lint_off BLKSEQ */ ... lint_on: blocking assignments in
 // a clocked block are what Verilator's -Wall warns of.
+// SEPIA_COMB_NEXT_STATE (a Verilator -D) keeps the always @(*) form in a Verilated model:
+// the traced board's (rtl/CMakeLists.txt), whose waveforms then show the next state as the
+// hardware has it, and which tests/test_rtl_board_top.cpp holds cycle for cycle to the
+// untraced board ("the traced build's combinational next state ..."). SEPIA_EDGE_FORM is
+// defined when the edge form is taken (the receiver and transmitter then call the CRC step
+// from it, sepia_crc32_bytes.vh).
 `ifndef SEPIA_EDGE_VH
 `define SEPIA_EDGE_VH
 `ifdef VERILATOR
+`ifndef SEPIA_COMB_NEXT_STATE
+`define SEPIA_EDGE_FORM
+`endif
+`endif
+`ifdef SEPIA_EDGE_FORM
 `define SEPIA_NEXT_STATE(clk) always @(posedge clk)
 `else
 `define SEPIA_NEXT_STATE(clk) always @(*)

@@ -119,7 +119,7 @@ module sepia_net_rx #(
   wire [31:0]      w_lo = rx_tdata_i[31:0];
   wire             w_hi_zero = (rx_tdata_i >> 32) == {PixW{1'b0}};
   wire [31:0]      crc_from = state_q == SH0 ? 32'hFFFFFFFF : crc_q;
-`ifdef VERILATOR
+`ifdef SEPIA_EDGE_FORM
 `include "sepia_crc32_bytes.vh"
   reg  [63:0]      rx_data64;  // the link word for the step, zero-extended
 `else
@@ -153,7 +153,7 @@ module sepia_net_rx #(
     dup     = 1'b0;
     wr_en   = 1'b0;
     if (fire) begin
-`ifdef VERILATOR
+`ifdef SEPIA_EDGE_FORM
       rx_data64 = 64'd0;
       rx_data64[PixW-1:0] = rx_tdata_i;
       crc_d = sepia_crc32_bytes(crc_from, rx_data64, PixW / 8);

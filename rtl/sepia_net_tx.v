@@ -82,7 +82,7 @@ module sepia_net_tx #(
   wire        tx_fire = tx_tvalid_o && tx_tready_i;
   wire        take = state_q == SIdle && qn_q != 2'd0 && credits_q != 4'd0;
   wire [31:0] crc_from = state_q == SH0 ? 32'hFFFFFFFF : crc_q;
-`ifdef VERILATOR
+`ifdef SEPIA_EDGE_FORM
 `include "sepia_crc32_bytes.vh"
   reg  [63:0] tx_data64;  // the link word for the step, zero-extended
 `else
@@ -139,7 +139,7 @@ module sepia_net_tx #(
       state_d = SH0;
     end
     if (tx_fire) begin
-`ifdef VERILATOR
+`ifdef SEPIA_EDGE_FORM
       tx_data64 = 64'd0;
       tx_data64[PixW-1:0] = tx_tdata_o;
       crc_d = sepia_crc32_bytes(crc_from, tx_data64, PixW / 8);

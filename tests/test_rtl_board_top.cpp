@@ -295,6 +295,35 @@ TEST_CASE("board: random idle and backpressure on rx, DMA and tx change nothing"
   }
 }
 
+// The packet intact (3 in 10) or damaged at random: bits flipped, truncated, too long, a
+// wrong length, destination or magic with the CRC recomputed, or payload and trailer hit.
+std::vector<uint32_t> damaged(std::vector<uint32_t> p, const BoardFrameConfig& cfg,
+                              std::mt19937_64& rng) {
+  const unsigned how = rng() % 10;
+  if (how < 3) {          // intact
+  } else if (how == 3) {  // one bit anywhere
+    p[rng() % p.size()] ^= 1u << (rng() % 32);
+  } else if (how == 4) {  // 2..8 bits anywhere
+    for (unsigned k = 2 + rng() % 7; k > 0; --k) p[rng() % p.size()] ^= 1u << (rng() % 32);
+  } else if (how == 5) {  // truncated (tlast early)
+    p.resize(1 + rng() % (p.size() - 1));
+  } else if (how == 6) {  // too long: words inserted before the trailer
+    p.insert(p.end() - 1, 1 + rng() % 3, static_cast<uint32_t>(rng()));
+  } else if (how == 7) {  // wrong length field, CRC recomputed
+    p[2] = (p[2] & 0xffff0000u) | ((p[2] + 1 + rng() % 5) & 0xffffu);
+    const std::vector<uint64_t> w64(p.begin(), p.end() - 1);
+    p.back() = packet::crc(w64.data(), w64.size(), 8);
+  } else if (how == 8) {  // wrong destination or magic, CRC recomputed
+    p[0] ^= (rng() & 1) ? 0x100u << (rng() % 8) : 0x1000000u << (rng() % 8);
+    const std::vector<uint64_t> w64(p.begin(), p.end() - 1);
+    p.back() = packet::crc(w64.data(), w64.size(), 8);
+  } else {  // a payload bit and the trailer both flipped
+    p[3 + rng() % cfg.tile_words] ^= 1u << (rng() % 32);
+    p.back() ^= 1u << (rng() % 32);
+  }
+  return p;
+}
+
 TEST_CASE("board: corrupted packets are detected, counted and never blended", "[rtl][board]") {
   using rx::classify;  // what the receiver must do with each packet (drivers/rx_verdict.h)
   using rx::kCrc;
@@ -310,29 +339,7 @@ TEST_CASE("board: corrupted packets are detected, counted and never blended", "[
     std::vector<BoardTile> good;
     size_t expect[4] = {0, 0, 0, 0};
     for (const auto& t : s.net) {
-      std::vector<uint32_t> p = packet_of(s.cfg, t);
-      const unsigned how = rng() % 10;
-      if (how < 3) {          // intact
-      } else if (how == 3) {  // one bit anywhere
-        p[rng() % p.size()] ^= 1u << (rng() % 32);
-      } else if (how == 4) {  // 2..8 bits anywhere
-        for (unsigned k = 2 + rng() % 7; k > 0; --k) p[rng() % p.size()] ^= 1u << (rng() % 32);
-      } else if (how == 5) {  // truncated (tlast early)
-        p.resize(1 + rng() % (p.size() - 1));
-      } else if (how == 6) {  // too long: words inserted before the trailer
-        p.insert(p.end() - 1, 1 + rng() % 3, static_cast<uint32_t>(rng()));
-      } else if (how == 7) {  // wrong length field, CRC recomputed
-        p[2] = (p[2] & 0xffff0000u) | ((p[2] + 1 + rng() % 5) & 0xffffu);
-        const std::vector<uint64_t> w64(p.begin(), p.end() - 1);
-        p.back() = packet::crc(w64.data(), w64.size(), 8);
-      } else if (how == 8) {  // wrong destination or magic, CRC recomputed
-        p[0] ^= (rng() & 1) ? 0x100u << (rng() % 8) : 0x1000000u << (rng() % 8);
-        const std::vector<uint64_t> w64(p.begin(), p.end() - 1);
-        p.back() = packet::crc(w64.data(), w64.size(), 8);
-      } else {  // a payload bit and the trailer both flipped
-        p[3 + rng() % s.cfg.tile_words] ^= 1u << (rng() % 32);
-        p.back() ^= 1u << (rng() % 32);
-      }
+      std::vector<uint32_t> p = damaged(packet_of(s.cfg, t), s.cfg, rng);
       const Kind k = classify(p, s.cfg);
       ++expect[k];
       if (k == kGood) good.push_back(t);
@@ -662,6 +669,89 @@ TEST_CASE("board: skipping the low-phase eval leaves the same state after every 
       if (faulty) CHECK(lazy.handshake_violations() > 0);
     }
   }
+}
+
+// The traced build keeps the next-state blocks combinational (SEPIA_COMB_NEXT_STATE,
+// rtl/sepia_edge.vh: the form yosys reads, and the receiver's and transmitter's CRC step
+// through sepia_crc32); the untraced full build evaluates them at the clock edge, with the
+// CRC step called there. The two are one board at the ports, cycle for cycle: the DMA
+// words taken, every packet sent (words and cycle), every answer (kind, sequence number,
+// cycle) and every counter, through frames of intact and damaged packets, several
+// operators and random stalls on every stream.
+TEST_CASE("board: the traced build's combinational next state is the edge form, cycle for cycle",
+          "[rtl][board][build]") {
+  BoardDriver comb(true), edge(false);
+  const BoardStalls stalls{25, 25, 25, 7};
+  comb.set_stalls(stalls);
+  edge.set_stalls(stalls);
+  std::mt19937_64 rng(41);
+  uint64_t cycles = 0, sent = 0, answers = 0, dropped = 0;
+  const BlendOp ops[] = {BlendOp::kOver, BlendOp::kXor, BlendOp::kSaturate, BlendOp::kSrc};
+  for (uint32_t round = 0; round < 8; ++round) {
+    INFO("round " << round);
+    const Scenario s = make_scenario(rng, 70 + round, ops[round % 4], round & 1, 12, 32, 0.9, 0.8);
+    std::vector<std::vector<uint32_t>> packets;
+    for (const auto& t : s.net) packets.push_back(damaged(packet_of(s.cfg, t), s.cfg, rng));
+    for (BoardDriver* b : {&comb, &edge}) {
+      b->set_tx_auto_credit(true);
+      b->configure_frame(s.cfg);
+      for (const auto& p : packets) b->push_rx_packet(p);
+      for (const auto& t : s.local) b->push_local_tile(t.tile, to32(t.px));
+    }
+    bool ended = false;
+    for (int k = 0; k < 40000 && !(ended && comb.quiescent() && edge.quiescent()); ++k) {
+      if (!ended && comb.rx_pending() == 0 && edge.rx_pending() == 0) {
+        comb.end_network();  // damaged packets leave the frame short: close it
+        edge.end_network();
+        ended = true;
+      }
+      comb.run(1);
+      edge.run(1);
+      ++cycles;
+      REQUIRE(comb.local_pending() == edge.local_pending());
+      TxPacket a, b;
+      while (comb.pop_tx_packet(&a)) {
+        REQUIRE(edge.pop_tx_packet(&b));
+        CHECK(a.words == b.words);
+        CHECK(a.cycle == b.cycle);
+        ++sent;
+      }
+      CHECK_FALSE(edge.pop_tx_packet(&b));
+      RxAnswer x, y;
+      while (comb.pop_rx_answer(&x)) {
+        REQUIRE(edge.pop_rx_answer(&y));
+        CHECK(x.nack == y.nack);
+        CHECK(x.seq == y.seq);
+        CHECK(x.cycle == y.cycle);
+        ++answers;
+        dropped += x.nack;
+      }
+      CHECK_FALSE(edge.pop_rx_answer(&y));
+    }
+    const BoardStatus p = comb.status(), q = edge.status();
+    CHECK(p.frame_done);
+    CHECK(p.frame_done == q.frame_done);
+    CHECK(p.frame_active == q.frame_active);
+    CHECK(p.tx_credits == q.tx_credits);
+    const uint32_t BoardStatus::*counters[] = {
+        &BoardStatus::net_in,         &BoardStatus::tiles_out,       &BoardStatus::crc_errors,
+        &BoardStatus::header_errors,  &BoardStatus::length_errors,   &BoardStatus::overflows,
+        &BoardStatus::rx_drops,       &BoardStatus::stale,           &BoardStatus::net_bad,
+        &BoardStatus::local_bad,      &BoardStatus::blended,         &BoardStatus::pass_net,
+        &BoardStatus::pass_local,     &BoardStatus::tx_stall_cycles,
+        &BoardStatus::credit_wait_cycles, &BoardStatus::cycles,      &BoardStatus::frames_done,
+        &BoardStatus::acks_sent,      &BoardStatus::nacks_sent,      &BoardStatus::duplicates};
+    for (const auto c : counters) CHECK(p.*c == q.*c);
+  }
+  WARN("cycles " << cycles << ", packets sent " << sent << ", answers " << answers << ", NACKs "
+                  << dropped);
+  CHECK(comb.cycles() == edge.cycles());
+  CHECK(comb.handshake_violations() == 0);
+  CHECK(edge.handshake_violations() == 0);
+  CHECK(cycles > 5000);
+  CHECK(sent > 40);      // packets went out
+  CHECK(dropped > 10);   // and damaged ones were dropped: the receiver's error paths ran
+  CHECK(answers > dropped);
 }
 
 // The over build's pruned operators blend as the unused codes do, to transparent black
