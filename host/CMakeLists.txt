@@ -1,6 +1,7 @@
 # host/: plain C++ (GLM), no SystemC, in sub-folders by concern:
 #   volume/     volume types, readers, procedural volumes, transfer functions, classification
 #   render/     shear-warp factorization, the software VolumePro, the 2D warp, shading,
+#               the vector-code dispatch (cpu_features),
 #               the worker pool
 #   reference/  the float64 reference ray caster and image metrics
 #   image/      image value types and PNG files

@@ -96,6 +96,13 @@ sepia_bad_flag(bad_trace_frames "--trace-frames" --trace /tmp/x.fst --trace-fram
 sepia_bad_flag(trace_on_mismatch_golden "--trace-on-mismatch" --fidelity golden --trace-on-mismatch)
 sepia_bad_flag(trace_board_out_of_range "--trace-boards" --trace /tmp/x.fst --trace-boards 9)
 
+# A bad SEPIA_SIMD (the renderer's vector-code cap) is an error naming it, not ignored.
+add_test(NAME cli.rejects_bad_simd_cap
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DREGEX=SEPIA_SIMD
+                 "-DARGS=--fidelity;golden;--nodes;1;--volume-size;32;--image;32x32;--no-reference;--quiet;--out;${CLI_OUT}/bad_simd_cap"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_flag.cmake)
+set_tests_properties(cli.rejects_bad_simd_cap PROPERTIES ENVIRONMENT SEPIA_SIMD=avx1024)
+
 # A write that fails ends the run: report.json cannot be written over a directory.
 add_test(NAME cli.rejects_unwritable_report
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DREGEX=report.json

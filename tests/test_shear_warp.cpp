@@ -13,6 +13,7 @@
 #include <cstring>
 #include <set>
 
+#include "cpu_features.h"
 #include "scene_render.h"
 
 using namespace sepia;
@@ -342,8 +343,12 @@ TEST_CASE("default scene: 128^3 phantom at 256x256 well under a second", "[shear
 // a subvolume box (ownership at both box faces), over views of every principal axis.
 TEST_CASE("vector compositing gives the scalar path's base planes bit for bit",
           "[shear_warp][simd]") {
-  WARN("vector compositing " << (render_simd_available() ? "available (AVX2)"
-                                                         : "not available: scalar both times"));
+  // every level the CPU has: the dispatch alone would run only the widest
+  const SimdLevel level = GENERATE(SimdLevel::Avx512, SimdLevel::Avx2, SimdLevel::Sse);
+  SimdCapScope cap(level);
+  WARN("vector compositing capped at " << simd_level_name(level) << ": "
+                                       << (render_simd_available() ? "AVX2 or wider runs"
+                                                                   : "scalar both times"));
   RenderSettings rs;
   int planes = 0;
   for (const char* name : {"phantom", "marschner-lobb"}) {
@@ -381,11 +386,33 @@ TEST_CASE("vector compositing gives the scalar path's base planes bit for bit",
   CHECK(planes == 80);
 }
 
+// The cap lowers what the dispatch may pick, never raises it past the CPU.
+TEST_CASE("the SIMD cap limits the vector code the dispatch picks", "[shear_warp][simd]") {
+  const bool avx2 = cpu_has_avx2(), avx512 = cpu_has_avx512();  // uncapped (SEPIA_SIMD unset)
+  {
+    SimdCapScope cap(SimdLevel::Avx2);
+    CHECK_FALSE(cpu_has_avx512());
+    CHECK(cpu_has_avx2() == avx2);
+  }
+  {
+    SimdCapScope cap(SimdLevel::Sse);
+    CHECK_FALSE(cpu_has_avx512());
+    CHECK_FALSE(cpu_has_avx2());
+    CHECK_FALSE(render_simd_available());
+  }
+  CHECK(cpu_has_avx512() == avx512);
+  CHECK(cpu_has_avx2() == avx2);
+  CHECK(std::string(simd_level_name(simd_cap())) == "avx512");
+}
+
 // Voxels without a normal (the gradient vanishes: every voxel of a constant volume, whose
 // differences are clamped at the border) are lit by the ambient term alone: the shade
 // table's last entry, which their code kNoNormal indexes directly. Diffuse and specular
 // light must not change the image, in either mode, vector or scalar.
 TEST_CASE("voxels without a normal get ambient light only", "[shear_warp][simd]") {
+  const SimdLevel level = GENERATE(SimdLevel::Avx512, SimdLevel::Avx2, SimdLevel::Sse);
+  SimdCapScope cap(level);
+  INFO("vector code capped at " << simd_level_name(level));
   Volume v(12, 10, 8, 8);
   for (int z = 0; z < v.nz; ++z)
     for (int y = 0; y < v.ny; ++y)
@@ -420,6 +447,9 @@ TEST_CASE("voxels without a normal get ambient light only", "[shear_warp][simd]"
 // scalar code: the same final image bit for bit, from float and 8-bit SBPs, at the
 // geometry's size and scaled, over views of every principal axis.
 TEST_CASE("vector warp gives the scalar warp's images bit for bit", "[shear_warp][simd]") {
+  const SimdLevel level = GENERATE(SimdLevel::Avx512, SimdLevel::Avx2, SimdLevel::Sse);
+  SimdCapScope cap(level);
+  INFO("vector code capped at " << simd_level_name(level));
   RenderSettings rs;
   int images = 0;
   for (const char* name : {"phantom", "marschner-lobb"}) {

@@ -10,6 +10,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "cpu_features.h"
 #include "golden_blend.h"
 
 #if defined(__SSE2__)
@@ -635,17 +636,6 @@ SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& span, int
   return u;
 }
 
-bool cpu_has_avx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
-
-bool cpu_has_avx512() {
-  static const bool has = __builtin_cpu_supports("avx512f") &&
-                          __builtin_cpu_supports("avx512bw") &&
-                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
-  return has;
-}
 #endif
 
 // Shading of n voxels into dst: the scalar reference, and eight voxels at a time (table
@@ -1202,6 +1192,7 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
                                const ShearWarpOptions& opt, std::vector<uint32_t>* depth,
                                RowSpans* spans = nullptr) {
   if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
+  (void)simd_cap();  // reads SEPIA_SIMD here, so that a bad value throws on the caller's thread
   if (opt.supersample < 1 || opt.supersample > 8)
     throw std::invalid_argument("render_sbp: supersample must be 1..8");
   if (!(opt.minip_threshold >= 0.0 && opt.minip_threshold <= 1.0))

@@ -1,5 +1,7 @@
 #include "warp2d.h"
 
+#include "cpu_features.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -170,11 +172,6 @@ __attribute__((always_inline)) inline uint32_t sse_bilinear_rgba8(const float* p
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SEPIA_WARP_AVX2 1
-bool cpu_has_avx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
-
 // Rows v0, v0 + 1 of the SBP's non-zero spans lo/hi[v0 + 1], [v0 + 2] (see
 // warp_to_final_rgba8): whether all four taps of (u0, v0) are zero.
 inline bool transparent_at(const int* lo, const int* hi, int u0, int v0) {
@@ -281,13 +278,6 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
 }
 
 #define SEPIA_WARP_AVX512 1
-bool cpu_has_avx512() {
-  static const bool has = __builtin_cpu_supports("avx512f") &&
-                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
-                          __builtin_cpu_supports("avx512vl");
-  return has;
-}
-
 // The same row four pixels a step (one per 128-bit lane of a 512-bit vector; the last
 // pixels two a step and one, as above), each lane's operations those of the SSE inner
 // pixel in the same order, so the same bytes (no FMA: warp2d.cpp is compiled with
