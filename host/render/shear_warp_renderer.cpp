@@ -16,14 +16,7 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__)
-// GCC 12's AVX-512 intrinsics pass _mm512_undefined_ps() as their unused merge source, which
-// -Wmaybe-uninitialized reports where they are inlined (GCC bug 105593)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
-#endif
+#include "x86_intrinsics.h"
 
 namespace sepia {
 namespace {
@@ -638,9 +631,6 @@ SEPIA_TARGET_AVX2 int composite_fixed_avx2_part(const Span<FixedMode>& span, int
 
 #endif
 
-// Shading of n voxels into dst: the scalar reference, and eight voxels at a time (table
-// lookups by gather, the arithmetic of Mode::shade lane by lane in the same order, then
-// transposed to RGBA pixels).
 // The voxels kPrefetchBytes past v, into L1, called once every 8 voxels (a cache line) by
 // the shading loops. A band reads each slice's rows in one contiguous range (classify()
 // stores the runs row by row, slice by slice), which the shading outran: on 256^3 with
@@ -658,6 +648,9 @@ inline void prefetch_ahead(const ClassifiedVoxel* v) {
 #endif
 }
 
+// Shading of n voxels into dst: the scalar reference, and eight voxels at a time
+// (shade_avx2: the table entries by scalar loads, the arithmetic of Mode::shade lane by
+// lane in the same order, then transposed to RGBA pixels).
 template <class Mode>
 inline void shade_scalar(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
                          const FrameTables& t) {
@@ -791,16 +784,16 @@ SEPIA_TARGET_AVX2 inline void shade8_block(const ClassifiedVoxel* v, typename Mo
 // on average, nine in ten of them at most 8. Against the block's three gathers this took
 // 4% off a brainsmall frame's CPU time; against its scalar table loads (which replaced the
 // gathers) 3% (bench/README.md, 2026-12-22).
-constexpr int kGatherMinVoxels = 9;
+constexpr int kBlockMinVoxels = 9;
 
 // All n voxels in vector code, the last (n % 8) by masked loads and stores: short runs are
 // common (brainsmall: a scalar tail took 5 times the vector part's time, and a copy to a
-// padded block called memmove). Float mode's short runs: see kGatherMinVoxels.
+// padded block called memmove). Float mode's short runs: see kBlockMinVoxels.
 template <class Mode>
 SEPIA_TARGET_AVX2 void shade_avx2(const ClassifiedVoxel* v, int n, typename Mode::Vox* dst,
                                   const FrameTables& t) {
   if constexpr (std::is_same_v<Mode, FloatMode>) {
-    if (n < kGatherMinVoxels) {
+    if (n < kBlockMinVoxels) {
       shade_scalar<Mode>(v, n, dst, t);
       return;
     }
@@ -862,7 +855,9 @@ struct Job {
   glm::ivec3 lo, hi;  // ownership in (i, j, k), lo may be -1
   int s;
   bool ess;
-  bool simd;
+  // the band loop's vector code, chosen once a render on the caller's thread (so that
+  // SEPIA_SIMD is read, and a bad value throws, there): 0 scalar, 1 AVX2, 2 AVX-512
+  int vec;
   double threshold;  // early termination (>= 1: off, as for Mip and Minip; Iso: 0, on)
   Composite comp;
   double minip_threshold;
@@ -1192,7 +1187,6 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
                                const ShearWarpOptions& opt, std::vector<uint32_t>* depth,
                                RowSpans* spans = nullptr) {
   if (cv.dims != g.dims) throw std::invalid_argument("render_sbp: geometry is for another volume");
-  (void)simd_cap();  // reads SEPIA_SIMD here, so that a bad value throws on the caller's thread
   if (opt.supersample < 1 || opt.supersample > 8)
     throw std::invalid_argument("render_sbp: supersample must be 1..8");
   if (!(opt.minip_threshold >= 0.0 && opt.minip_threshold <= 1.0))
@@ -1234,7 +1228,10 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
   }
   job.s = opt.supersample;
   job.ess = opt.empty_space_skipping;
-  job.simd = opt.simd;
+  job.vec = 0;
+#if defined(SEPIA_AVX2)
+  if (opt.simd) job.vec = std::is_same_v<Mode, FloatMode> && cpu_has_avx512() ? 2 : cpu_has_avx2();
+#endif
   // every sample counts for an extremum; an iso ray ends at its hit
   job.threshold = over ? opt.early_termination : iso ? 0.0 : 1.0;
   job.comp = opt.composite;
@@ -1276,9 +1273,9 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
     std::fill(out.data() + static_cast<size_t>(v0) * W, out.data() + static_cast<size_t>(v1) * W,
               identity);
 #if defined(SEPIA_AVX2)
-    if (job.simd && std::is_same_v<Mode, FloatMode> && cpu_has_avx512())
+    if (job.vec == 2)
       render_band_avx512<Mode>(job, v0, v1, out.data(), W, sc, counts);
-    else if (job.simd && cpu_has_avx2())
+    else if (job.vec == 1)
       render_band_avx2<Mode>(job, v0, v1, out.data(), W, sc, counts);
     else
 #endif

@@ -12,14 +12,7 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__)
-// GCC 12's AVX-512 intrinsics pass _mm512_undefined_ps() as their unused merge source, which
-// -Wmaybe-uninitialized reports where they are inlined (GCC bug 105593)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
-#endif
+#include "x86_intrinsics.h"
 
 namespace sepia {
 namespace {
@@ -277,7 +270,6 @@ __attribute__((target("avx2"))) void warp_row_float_avx2(const glm::vec4* sbp, i
   if (x < xb) out[x] = warp1_float(sbp, sw, fu, fv);
 }
 
-#define SEPIA_WARP_AVX512 1
 // The same row four pixels a step (one per 128-bit lane of a 512-bit vector; the last
 // pixels two a step and one, as above), each lane's operations those of the SSE inner
 // pixel in the same order, so the same bytes (no FMA: warp2d.cpp is compiled with

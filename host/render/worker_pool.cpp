@@ -52,7 +52,7 @@ void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
   const int workers = static_cast<int>(workers_.size());
   spin_until([&] { return finished_.load(std::memory_order_acquire) == workers; }, kSpinMicros);
   std::unique_lock<std::mutex> lk(mutex_);
-  done_.wait(lk, [&] { return finished_ == static_cast<int>(workers_.size()); });
+  done_.wait(lk, [&] { return finished_ == workers; });
   body_ = nullptr;
 }
 
