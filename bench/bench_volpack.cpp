@@ -213,11 +213,13 @@ ImageRgba8 our_frame(const PreparedScene& s, const ViewParams& v, const RenderSe
 }
 
 // Part 2's volume: every voxel slightly opaque, so nothing is skipped and no ray ends.
+constexpr int kBigN = 256;
+constexpr double kBigSamples = static_cast<double>(kBigN) * kBigN * kBigN;  // a render's
 PreparedScene big_scene(const RenderSettings& rs) {
-  Volume big(256, 256, 256, 8);
-  for (int z = 0; z < 256; ++z)
-    for (int y = 0; y < 256; ++y)
-      for (int x = 0; x < 256; ++x)
+  Volume big(kBigN, kBigN, kBigN, 8);
+  for (int z = 0; z < kBigN; ++z)
+    for (int y = 0; y < kBigN; ++y)
+      for (int x = 0; x < kBigN; ++x)
         big.at(x, y, z) =
             static_cast<uint16_t>(128 + 100 * std::sin(x * 0.05) * std::cos(y * 0.07 + z * 0.03));
   const TransferFunction tf =
@@ -236,6 +238,51 @@ uint64_t fnv1a(uint64_t h, const ImageRgba8& img) {
   const auto* p = reinterpret_cast<const unsigned char*>(img.px.data());
   for (size_t i = 0; i < img.px.size() * sizeof(img.px[0]); ++i) h = (h ^ p[i]) * 1099511628211ull;
   return h;
+}
+
+// view k of the brain profiles' orbit of n views
+ViewParams profile_view(const PreparedScene& s, int k, int n) {
+  return our_view(s.volume, 130.0 + 360.0 * k / n, -15.0);
+}
+
+// --profile brain-steps: a float brainsmall frame's two steps timed apart, to see where a
+// second thread gains or loses. Each frame: the SBP render on the run's threads; then the
+// warp right after it, on the run's threads (even frames) or on one (odd frames); then the
+// warp of the same SBP again at once, on the run's threads. Medians over all frames.
+int brain_steps(const PreparedScene& s, int frames, int rounds, const RenderSettings& rs,
+                bool simd) {
+  std::vector<double> render, warp_after, warp1_after, warp_again;
+  for (int r = 0; r < rounds; ++r)
+    for (int k = 0; k < frames; ++k) {
+      const FrameGeometry g = factorize(s, profile_view(s, k, frames), rs);
+      ShearWarpOptions o = shear_warp_options(rs, s);
+      o.simd = simd;
+      RowSpans spans;
+      auto t0 = Clock::now();
+      const ImageRgbaF sbp =
+          render_sbp_float(s.classified, g, whole_volume(g.dims), s.shading, o, nullptr, &spans);
+      render.push_back(seconds_since(t0));
+      const bool one = (r * frames + k) % 2 == 1;
+      t0 = Clock::now();
+      (void)warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, one ? 1 : rs.threads,
+                                one ? nullptr : o.pool, simd, &spans);
+      (one ? warp1_after : warp_after).push_back(seconds_since(t0));
+      t0 = Clock::now();
+      (void)warp_to_final_rgba8(sbp, g, rs.image_width, rs.image_height, rs.threads, o.pool, simd,
+                                &spans);
+      warp_again.push_back(seconds_since(t0));
+    }
+  const auto median_us = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2] * 1e6;
+  };
+  std::printf(
+      "brain-steps: %zu frames on %d threads, medians: SBP render %.1f us; the warp right after "
+      "it %.1f us on %d threads, %.1f us on 1; the same warp again at once %.1f us\n",
+      render.size(), resolve_threads(rs.threads), median_us(render), median_us(warp_after),
+      resolve_threads(rs.threads), median_us(warp1_after), median_us(warp_again));
+  return 0;
 }
 
 int run_profile(const std::string& what, int frames, int rounds, int threads, bool simd,
@@ -280,16 +327,17 @@ int run_profile(const std::string& what, int frames, int rounds, int threads, bo
     std::printf(
         "big-sbp: %d renders on %d threads: median %.2f ms = %.0f M samples/s, best %.2f ms = "
         "%.0f M samples/s, CPU time median %.2f ms\n",
-        rounds, resolve_threads(threads), wall[mid] * 1e3, 256.0 * 256.0 * 256.0 / wall[mid] / 1e6,
-        wall[0] * 1e3, 256.0 * 256.0 * 256.0 / wall[0] / 1e6, cpu[mid] * 1e3);
+        rounds, resolve_threads(threads), wall[mid] * 1e3, kBigSamples / wall[mid] / 1e6,
+        wall[0] * 1e3, kBigSamples / wall[0] / 1e6, cpu[mid] * 1e3);
     return 0;
   }
   if (what == "brain-fixed") rs.mode = RenderMode::Fixed;
   PreparedScene s = prepare_scene(load_volume(kBrain), default_transfer_function("brainsmall"), rs);
   s.shading = volpack_example_shading();
+  if (what == "brain-steps") return brain_steps(s, frames, rounds, rs, simd);
   for (int r = 0; r < rounds; ++r)
     for (int k = 0; k < frames; ++k)
-      frame(r, s, our_view(s.volume, 130.0 + 360.0 * k / frames, -15.0), rs);
+      frame(r, s, profile_view(s, k, frames), rs);
   return done();
 }
 
@@ -322,19 +370,21 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: bench_volpack [--frames N] [--rounds R] [--threads T] [--out DIR]\n"
-                   "                     [--profile brain|brain-fixed|big|big-sbp [--scalar] [--hash]]\n");
+                   "                     [--profile brain|brain-fixed|brain-steps|big|big-sbp [--scalar] [--hash]]\n");
       return a == "--help" ? 0 : 2;
     }
   }
-  if (!profile.empty() && profile != "brain" && profile != "brain-fixed" && profile != "big" &&
-      profile != "big-sbp") {
+  if (!profile.empty() && profile != "brain" && profile != "brain-fixed" &&
+      profile != "brain-steps" && profile != "big" && profile != "big-sbp") {
     std::fprintf(stderr,
-                 "bench_volpack: --profile takes brain, brain-fixed, big or big-sbp, not %s\n",
+                 "bench_volpack: --profile takes brain, brain-fixed, brain-steps, big or big-sbp, "
+                 "not %s\n",
                  profile.c_str());
     return 2;
   }
-  if (profile == "big-sbp" && (rounds < 1 || hash)) {
-    std::fprintf(stderr, "bench_volpack: --profile big-sbp needs --rounds 1 or more, and no --hash\n");
+  if ((profile == "big-sbp" || profile == "brain-steps") && (rounds < 1 || hash)) {
+    std::fprintf(stderr, "bench_volpack: --profile %s needs --rounds 1 or more, and no --hash\n",
+                 profile.c_str());
     return 2;
   }
   try {
@@ -566,7 +616,7 @@ int main(int argc, char** argv) {
       (void)our_frame(bigscene, bview, bs, true);
       best_frame = std::min(best_frame, seconds_since(t0));
     }
-    const double samples = 256.0 * 256.0 * 256.0;
+    const double samples = kBigSamples;
     std::printf(
         "256^3, nothing to skip (classification %.2f s once): SBP render %.1f ms = %.0f M "
         "samples/s (%.2f x VolumePro 500's 500 M samples/s; scalar %.0f M), full frame %.1f ms "
