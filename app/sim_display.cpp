@@ -26,13 +26,7 @@ struct WallTimer {
 }  // namespace
 
 FrameDisplay::FrameDisplay(const SimOptions& opt, const RunScene& scene)
-    : opt_(opt), scene_(scene) {
-  // A few bytes a frame, reserved once: a long run grows by nothing else.
-  const size_t n = static_cast<size_t>(opt.frames);
-  d_.active_tiles.reserve(n);
-  if (scene.is_volume()) d_.principal_axis.reserve(n);
-  if (scene.is_volume() && opt.reference) d_.psnr_db.reserve(n);
-}
+    : opt_(opt), scene_(scene) {}
 
 void FrameDisplay::frame_done(const ClusterFrame& cf, ImageRgba8 sbp, const sc_core::sc_time&) {
   const WallTimer timer{d_.wall_seconds};  // the display's time, however it returns

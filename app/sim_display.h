@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_log.h"
 #include "frame_source.h"
 #include "sim_frames.h"
 #include "sim_mismatch.h"
@@ -19,13 +20,13 @@ struct DisplayResult {
   bool bitexact = true;             // every frame equal to the golden model's
   std::vector<std::string> images;  // frame_NNNN.png written
   std::vector<std::string> references;
-  std::vector<double> psnr_db;       // per frame, against the reference (empty without one)
-  std::vector<int> active_tiles;     // per frame
-  std::vector<char> principal_axis;  // per frame, 'x', 'y' or 'z' (volumes only)
+  FrameLog<double> psnr_db;       // per frame, against the reference (empty without one)
+  FrameLog<int> active_tiles;     // per frame
+  FrameLog<char> principal_axis;  // per frame, 'x', 'y' or 'z' (volumes only)
   // --scene fog-column: per frame, chart 2's measure of the SBP (fog_column.h
   // sbp_accuracy: rounded to 8 bits, against the float one-volume base plane), and the
   // worst frame's largest channel error.
-  std::vector<double> sbp_psnr_db;
+  FrameLog<double> sbp_psnr_db;
   int sbp_max_abs_err = 0;
   double golden_wall_seconds = 0;  // the pixel-wise golden composition of every frame
   double wall_seconds = 0;         // all of the display's work (checks, warps, PNGs, reference)

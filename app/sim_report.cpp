@@ -50,7 +50,11 @@ nlohmann::json measure_simulation_speed(const SimOptions& opt, const ClusterResu
 
 namespace {
 
-double worst(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+double worst(const FrameLog<double>& v) {
+  double w = v[0];
+  for (size_t i = 1; i < v.size(); ++i) w = std::min(w, v[i]);
+  return w;
+}
 
 }  // namespace
 
@@ -235,8 +239,12 @@ void write_object(std::ostream& out, const nlohmann::json& small,
 std::string write_report(const SimOptions& opt, const RunScene& scene, const nlohmann::json& report,
                          const ClusterResult& r, const DisplayResult& d, const RunTimes& times) {
   const std::string path = (std::filesystem::path(opt.out_dir) / "report.json").string();
-  std::vector<char> yaw_frames;  // a view's yaw is the orbit's: first + step x frame
-  if (scene.is_volume()) yaw_frames.resize(d.principal_axis.size());
+  struct Frames {  // a view's yaw is the orbit's (first + step x frame): only a count
+    size_t n;
+    size_t size() const { return n; }
+    bool empty() const { return n == 0; }
+    char operator[](size_t) const { return 0; }
+  } yaw_frames{scene.is_volume() ? d.principal_axis.size() : 0};
   std::map<std::string, ArrayWriter> arrays{
       {"active_tiles_per_frame", array_of(d.active_tiles, [](int n, size_t) { return n; })},
       {"principal_axis_per_frame",

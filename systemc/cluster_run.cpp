@@ -170,7 +170,6 @@ ClusterResult measure(ClusterTop& top, const ClusterConfig& cfg, int nframes) {
   }
   r.answers = top.network().answers();
   r.failures = top.failures();
-  r.frame_status.reserve(static_cast<size_t>(nframes));
   for (int f = 0; f < nframes; ++f) {
     const DeliveryCounts c = r.delivery_of(f);
     const auto missing = disp.missing_tiles().find(f);

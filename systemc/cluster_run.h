@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cluster_top.h"
+#include "frame_log.h"
 
 namespace sepia {
 
@@ -14,7 +15,7 @@ struct ClusterResult {
   std::vector<ImageRgba8> sbps;      // the display's SBP of each frame
   std::vector<ImageWide> wide_sbps;  // frames at channel_bits > 8: the SBPs at that width
   std::vector<std::vector<uint32_t>> depth_sbps;  // depth frames: each SBP pixel's depth
-  std::vector<double> latency_ms;                 // frame tick to the display's last tile
+  FrameLog<double> latency_ms;                    // frame tick to the display's last tile
   // Sustained frame rate. Measured, (frames - 1) / (last completion - first completion),
   // from 2 frames on; for 1 frame derived: 1 / max(busiest resource's busy time, frame
   // period), with simulated_fps_measured false.
@@ -70,7 +71,7 @@ struct ClusterResult {
   // frame whole), degraded (whole but for the bricks of dead boards: missing_bricks),
   // lost (the watchdog ended it: lost_reason says why). A byte a frame.
   enum FrameStatus : uint8_t { kOk, kRecovered, kDegraded, kLost };
-  std::vector<FrameStatus> frame_status;
+  FrameLog<FrameStatus> frame_status;
   static const char* status_name(FrameStatus s);
   std::string status(int frame) const {
     return status_name(frame_status.at(static_cast<size_t>(frame)));

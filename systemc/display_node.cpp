@@ -19,7 +19,6 @@ void DisplayNode::set_timeline(Timeline* t) {
 }
 
 void DisplayNode::run() {
-  latency_ms_.reserve(static_cast<size_t>(frames->frame_count()));
   for (int f = 0; f < frames->frame_count(); ++f) {
     const sc_core::sc_time tick = period_ * static_cast<double>(f);
     if (sc_core::sc_time_stamp() < tick) wait(tick - sc_core::sc_time_stamp());

@@ -8,6 +8,7 @@
 #include <systemc>
 #include <vector>
 
+#include "frame_log.h"
 #include "frame_source.h"
 #include "interfaces.h"
 #include "timeline.h"
@@ -28,7 +29,7 @@ class DisplayNode : public sc_core::sc_module {
   int completed() const { return static_cast<int>(latency_ms_.size()); }
   bool complete() const { return completed() == frames->frame_count(); }
   // Per frame: its tick to its last tile here, in ms (8 bytes a frame: all a run keeps).
-  std::vector<double>& latency_ms() { return latency_ms_; }
+  FrameLog<double>& latency_ms() { return latency_ms_; }
   // When the first and the last completed frame completed.
   const sc_core::sc_time& first_done() const { return first_done_; }
   const sc_core::sc_time& last_done() const { return last_done_; }
@@ -48,7 +49,7 @@ class DisplayNode : public sc_core::sc_module {
   void run();
 
   sc_core::sc_time period_;
-  std::vector<double> latency_ms_;
+  FrameLog<double> latency_ms_;
   sc_core::sc_time first_done_, last_done_;
   Timeline* timeline_ = nullptr;
   int track_ = 0;

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Frames stream: a run of 10^5 frames peaks at no more than 10% above the resident memory
 of a run of 10^3 (model level, a small scene, --save-frames none). Each frame is rendered
-in the loop, checked at the display and dropped; what grows is a few bytes a frame of
-per-frame results (report.json's arrays). Measured 2026-12-15: 13.84 against 13.96 MB,
-1.009, 1.3 bytes a frame.
+in the loop, checked at the display and dropped. The per-frame results (report.json's
+arrays: latency, status, active tiles, axis, PSNR) are FrameLogs (systemc/frame_log.h),
+which keep a chunk in memory and the rest in a temporary file. Measured 2026-12-22: 14.33
+against 13.95 MB, 1.027, 4.0 bytes a frame (held in memory they were 14 bytes a frame,
+and the ratio 1.13).
 
 With FRAMES_SHORT and FRAMES_LONG given, the same two runs are held instead to at most
 MAX_BYTES_PER_FRAME of growth (default 200) between them: the default test run's quick check
