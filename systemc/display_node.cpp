@@ -71,7 +71,9 @@ void DisplayNode::run() {
     const sc_core::sc_time done = sc_core::sc_time_stamp();
     if (f == 0) first_done_ = done;
     last_done_ = done;
-    latency_ms_.push_back((done.to_seconds() - period_.to_seconds() * f) * 1e3);
+    // In sc_time, exact, then to ms: the difference of two doubles in seconds left noise in
+    // the last digits (0.2686172339999987 for 0.268617234), so equal latencies differed.
+    latency_ms_.push_back((done - tick).to_seconds() * 1e3);
     if (timeline_) timeline_->span(track_, "frame", tick, done, cf->scene.frame);
     // At 8 bits to_rgba8 is the words' low 32 bits. A frame the watchdog ended is marked
     // lost; above 8 bits it is shown and checked as its 8-bit rounding.
