@@ -5,8 +5,9 @@
 #   bench/profile_loop.sh [BENCH_BINARY] [--cycles N]
 # (default build/bench/bench_board_speed, 65536 cycles). Prints, for the over build:
 #   bare:  BoardDriver::bare_cycles_per_second's instructions / its cycles;
-#   loop:  plain_loop_cycles_per_second's, less the packets' building (packet::build and
-#          the zlib CRC under it: not timed, drivers/speed_anchor.cpp) / the cycles clocked;
+#   loop:  plain_loop_cycles_per_second's, less the frame's inputs' building (not timed,
+#          drivers/speed_anchor.cpp: frame_inputs, the packets with zlib's CRC and the DMA
+#          tiles; in binaries before 2026-12-22 11:00 UTC, packet::build) / the cycles clocked;
 #   and their ratio, the instruction count's form of the aim "loop within 1.25x of bare".
 # A binary without --build (before 2026-12-22) is not supported.
 set -euo pipefail
@@ -45,11 +46,13 @@ def total(text):
     return int(re.search(r"([\d,]+)\s+\(100.0%\)\s+PROGRAM TOTALS", text).group(1).replace(",", ""))
 
 loop = annotate(f"{d}/loop.cg")
-packets = sum(int(m.group(1).replace(",", ""))
-              for m in re.finditer(r"^\s*([\d,]+) \([^)]*\)\s+\S*:sepia::packet::build\(", loop, re.M))
+def inclusive(name):
+    return sum(int(m.group(1).replace(",", ""))
+               for m in re.finditer(r"^\s*([\d,]+) \([^)]*\)\s+\S*:" + name + r"\(", loop, re.M))
+packets = inclusive(r"sepia::\(anonymous namespace\)::frame_inputs") or inclusive(r"sepia::packet::build")
 per_loop = (total(loop) - packets) / clocked
 per_bare = total(annotate(f"{d}/bare.cg")) / bare_cycles
 print(f"over build: bare {per_bare:.0f} instructions a cycle ({bare_cycles} cycles); "
-      f"plain loop {per_loop:.0f} ({clocked} cycles, the packets' building, "
+      f"plain loop {per_loop:.0f} ({clocked} cycles, the inputs' building, "
       f"{packets / clocked:.0f} a cycle, left out); loop / bare {per_loop / per_bare:.3f}")
 EOF

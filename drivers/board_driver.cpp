@@ -436,6 +436,19 @@ void BoardDriver::cycle() { m_->clock(*this, 1); }
 // counts what that saved.
 template <class Impl>
 void BoardDriver::clock_on(Impl& m, uint64_t n) {
+  // A batch with no random stall, no faulty DMA source, no waveform and no settling eval
+  // (every plain-loop and co-simulation batch without --stalls) takes the cycle compiled
+  // with those off: their tests folded away, the same cycle otherwise (tested: "the plain
+  // cycle ..." in tests/test_rtl_board_top.cpp).
+  if (stalls_quiet_ && !faulty_dma_ && !m.tracing && !settle_low_phase_) {
+    clock_cycles<true>(m, n);
+  } else {
+    clock_cycles<false>(m, n);
+  }
+}
+
+template <bool kPlain, class Impl>
+void BoardDriver::clock_cycles(Impl& m, uint64_t n) {
   // The ports in the model's root, where they live (the model's own port members are
   // references to them: one load more each).
   auto* const v = m.root;
@@ -443,7 +456,8 @@ void BoardDriver::clock_on(Impl& m, uint64_t n) {
   using LocData = std::remove_reference_t<decltype(v->loc_data_i)>;
   m.v.enter();  // this model's context, for the batch's evals (and a settling eval's)
   // Set between batches only: the reset (reset()), tracing (trace()) and settling.
-  const bool running = v->rst_ni, tracing = m.tracing, settle = tracing || settle_low_phase_;
+  const bool running = v->rst_ni;
+  const bool tracing = !kPlain && m.tracing, settle = !kPlain && (tracing || settle_low_phase_);
   for (uint64_t k = 0; k < n; ++k) {
     // rx source: a packet starts only with a credit; idle only between words. The pause
     // generators all draw from rng_, in this order: rx, DMA, tx (a seed replays a run).
@@ -453,25 +467,28 @@ void BoardDriver::clock_on(Impl& m, uint64_t n) {
       if (rx_credits_ > 0) --rx_credits_;
       rx_starts_.push_back(cycles_);
     }
-    const bool rx_offer = rx_src_.drive(!rx_q_.empty() && running && rx_in_packet_);
+    const bool rx_offer = rx_src_.drive<kPlain>(!rx_q_.empty() && running && rx_in_packet_);
     v->net_rx_tvalid_i = rx_offer;
+    // The word offered is the packet's last (read again below: a word that goes was offered
+    // this cycle, at this rx_pos_; likewise the DMA's).
+    bool rx_last = false, loc_last = false;
     if (rx_offer) {
       const auto& w = rx_q_.front();
       v->net_rx_tdata_i = static_cast<RxData>(w[rx_pos_]);
-      v->net_rx_tlast_i = rx_pos_ + 1 == w.size();
-    } else {
-      v->net_rx_tlast_i = 0;
+      rx_last = rx_pos_ + 1 == w.size();
     }
+    v->net_rx_tlast_i = rx_last;
     // DMA source: once valid, holds until accepted (unless set_faulty_dma(true)).
-    const bool loc_offer = loc_src_.drive(!loc_q_.empty() && running);
+    const bool loc_offer = loc_src_.drive<kPlain>(!loc_q_.empty() && running);
     v->loc_valid_i = loc_offer;
     if (loc_offer) {
       const LocalTile& t = loc_q_.front();
       v->loc_data_i = static_cast<LocData>(t.px[loc_pos_]);
       v->loc_tile_i = t.tile;
+      loc_last = loc_pos_ + 1 == t.px.size();
     }
     // tx sink
-    v->net_tx_tready_i = tx_sink_.drive();
+    v->net_tx_tready_i = tx_sink_.drive<kPlain>();
     const bool tx_credit = tx_credit_return_ > 0;
     v->net_tx_credit_i = tx_credit;
     tx_credit_return_ -= tx_credit;
@@ -488,7 +505,7 @@ void BoardDriver::clock_on(Impl& m, uint64_t n) {
     // The board's tx rules, checked by the sink.
     const uint64_t td = v->net_tx_tdata_o;
     const bool tl = v->net_tx_tlast_o;
-    if (tx_sink_.take(v->net_tx_tvalid_o, {td, tl})) {
+    if (tx_sink_.take<kPlain>(v->net_tx_tvalid_o, {td, tl})) {
       tx_cur_.push_back(td);
       if (tl) {
         TxPacket p;
@@ -497,6 +514,8 @@ void BoardDriver::clock_on(Impl& m, uint64_t n) {
         p.cycle = cycles_;
         tx_done_.push_back(std::move(p));
         tx_cur_.clear();
+        // The next packet is most likely as long: one allocation, not one at each doubling.
+        tx_cur_.reserve(tx_done_.back().words.size());
         if (tx_auto_credit_) ++tx_credit_return_;
       }
     }
@@ -530,14 +549,16 @@ void BoardDriver::clock_on(Impl& m, uint64_t n) {
       ++rx_credits_;
     }
     if (rx_src_.advance()) {
-      if (++rx_pos_ == rx_q_.front().size()) {
+      ++rx_pos_;
+      if (rx_last) {
         rx_q_.pop_front();
         rx_pos_ = 0;
         rx_in_packet_ = false;
       }
     }
     if (loc_src_.advance()) {
-      if (++loc_pos_ == loc_q_.front().px.size()) {
+      ++loc_pos_;
+      if (loc_last) {
         loc_q_.pop_front();
         loc_pos_ = 0;
       }

@@ -286,6 +286,9 @@ class BoardDriver {
   // (ModelImpl::clock calls it; board_driver.cpp, "The cycle, n times").
   template <class Impl>
   void clock_on(Impl& m, uint64_t n);
+  // clock_on's cycles; kPlain: no stalls, no faulty DMA, no waveform, no settling eval
+  template <bool kPlain, class Impl>
+  void clock_cycles(Impl& m, uint64_t n);
 
   BoardBuild build_;
   unsigned width_;

@@ -68,6 +68,7 @@ class Checker {
     return bad;
   }
   void reset() { held_ = false; }
+  bool held() const { return held_; }
   uint64_t violations() const { return violations_; }
 
  private:
@@ -85,7 +86,14 @@ class Source {
   void set_pause_generator(Pause p) { pause_ = std::move(p); }
   void set_withdraw(Pause p) { withdraw_ = std::move(p); }
   // This cycle's valid. have_item: the driver has an item to offer.
+  // kNeverPauses: the caller knows neither generator can fire (both stall-free): the
+  // same result without calling them.
+  template <bool kNeverPauses = false>
   bool drive(bool have_item) {
+    if constexpr (kNeverPauses) {
+      offering_ = offering_ || have_item;
+      return offering_;
+    }
     if (!offering_ && have_item && !pause_())
       offering_ = true;
     else if (offering_ && withdraw_())
@@ -119,12 +127,20 @@ template <class T>
 class Sink {
  public:
   void set_pause_generator(Pause p) { pause_ = std::move(p); }
+  template <bool kNeverPauses = false>
   bool drive() {
-    ready_ = !pause_();
+    ready_ = kNeverPauses || !pause_();
     return ready_;
   }
   bool ready() const { return ready_; }
+  // kNeverPauses: as drive's; ready every cycle, so nothing is held but a word held before
+  // (a batch with stalls), which is still checked.
+  template <bool kNeverPauses = false>
   bool take(bool valid, const T& data) {
+    if constexpr (kNeverPauses) {
+      if (check_.held()) check_.check(valid, true, data);
+      return valid;
+    }
     check_.check(valid, ready_, data);
     stall_cycles_ += valid && !ready_;
     return valid && ready_;

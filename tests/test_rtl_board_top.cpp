@@ -671,6 +671,101 @@ TEST_CASE("board: skipping the low-phase eval leaves the same state after every 
   }
 }
 
+// A stall-free batch without a waveform or settling eval runs the cycle compiled with
+// those off (BoardDriver::clock_cycles<true>); a settled board (set_settle_low_phase) runs
+// the general one. The two leave the same state after every cycle, and the same packets,
+// answers, start cycles, counters and rule checks, through frames with and without credits
+// returned at once, and after batches with tx backpressure (a word they left held is
+// still checked by the plain cycle).
+TEST_CASE("board: the plain cycle equals the general one, cycle for cycle", "[rtl][board][build]") {
+  for (const BoardBuild build : {BoardBuild::kFull, BoardBuild::kOver}) {
+    INFO("build " << to_string(build));
+    BoardDriver plain(false, build), general(false, build);
+    general.set_settle_low_phase(true);
+    std::vector<bool> apart;
+    {
+      const auto x = plain.state_bytes(), y = general.state_bytes();
+      REQUIRE(x.size() == y.size());
+      for (size_t i = 0; i < x.size(); ++i) apart.push_back(x[i] != y[i]);
+    }
+    std::mt19937_64 rng(47);
+    uint64_t cycles = 0, differ = 0, words = 0, packets = 0, stalled_before = 0;
+    for (uint32_t frame = 1; frame <= 3; ++frame) {
+      const BlendOp op = frame == 2 ? BlendOp::kSrc : BlendOp::kOver;
+      const Scenario s = make_scenario(rng, frame, op, frame % 2 == 0, 5, 32);
+      const bool auto_credit = frame != 2;
+      for (BoardDriver* b : {&plain, &general}) {
+        b->set_tx_auto_credit(auto_credit);
+        // frame 3 starts with tx backpressure, taken off after 60 batches below
+        b->set_stalls(frame == 3 ? BoardStalls{0, 0, 60, 9} : BoardStalls{});
+        b->configure_frame(s.cfg);
+        for (const auto& t : s.net) b->push_rx_packet(packet_of(s.cfg, t));
+        for (const auto& t : s.local) b->push_local_tile(t.tile, to32(t.px));
+      }
+      for (int k = 0; k < 20000 && !(plain.quiescent() && general.quiescent()); ++k) {
+        if (frame == 3 && k == 60) {
+          // the tx stream had started (both read: the register bus is in the state)
+          stalled_before += plain.status().tx_stall_cycles > 0;
+          CHECK(general.status().tx_stall_cycles == plain.status().tx_stall_cycles);
+          plain.set_stalls(BoardStalls{});
+          general.set_stalls(BoardStalls{});
+        }
+        plain.run(1 + k % 3);  // batches of 1 to 3 cycles
+        general.run(1 + k % 3);
+        ++cycles;
+        const auto x = plain.state_bytes(), y = general.state_bytes();
+        for (size_t i = 0; i < x.size(); ++i) differ += !apart[i] && x[i] != y[i];
+        REQUIRE(plain.cycles() == general.cycles());
+        CHECK(plain.handshake_violations() == general.handshake_violations());
+        TxPacket a, b;
+        if (!auto_credit && plain.tx_packets() > 0) {  // the next hop takes one, credit back
+          REQUIRE(plain.pop_tx_packet(&a));
+          REQUIRE(general.pop_tx_packet(&b));
+          CHECK(a.words == b.words);
+          CHECK(a.cycle == b.cycle);
+          ++packets;
+          words += a.words.size();
+        }
+      }
+      TxPacket a, b;
+      while (plain.pop_tx_packet(&a)) {
+        REQUIRE(general.pop_tx_packet(&b));
+        CHECK(a.words == b.words);
+        CHECK(a.destination == b.destination);
+        CHECK(a.cycle == b.cycle);
+        ++packets;
+        words += a.words.size();
+      }
+      CHECK_FALSE(general.pop_tx_packet(&b));
+      RxAnswer ra, rb;
+      while (plain.pop_rx_answer(&ra)) {
+        REQUIRE(general.pop_rx_answer(&rb));
+        CHECK(ra.nack == rb.nack);
+        CHECK(ra.seq == rb.seq);
+        CHECK(ra.cycle == rb.cycle);
+      }
+      CHECK_FALSE(general.pop_rx_answer(&rb));
+      uint64_t sa = 0, sb = 0;
+      while (plain.pop_rx_start(&sa)) {
+        REQUIRE(general.pop_rx_start(&sb));
+        CHECK(sa == sb);
+      }
+      CHECK_FALSE(general.pop_rx_start(&sb));
+    }
+    const BoardStatus x = plain.status(), y = general.status();
+    CHECK(x.tiles_out == y.tiles_out);
+    CHECK(x.blended == y.blended);
+    CHECK(x.tx_stall_cycles == y.tx_stall_cycles);
+    CHECK(x.cycles == y.cycles);
+    CHECK(x.tiles_out > 10);
+    CHECK(differ == 0);
+    CHECK(stalled_before == 1);
+    CHECK(packets > 10);
+    CHECK(words > 300);
+    CHECK(plain.handshake_violations() == 0);
+  }
+}
+
 // The traced build keeps the next-state blocks combinational (SEPIA_COMB_NEXT_STATE,
 // rtl/sepia_edge.vh: the form yosys reads, and the receiver's and transmitter's CRC step
 // through sepia_crc32); the untraced full build evaluates them at the clock edge, with the
