@@ -340,7 +340,10 @@ module sepia_blend_core #(
     reg [Width:0] sum;
     begin
       sum = {1'b0, a} + {1'b0, b};
-      sat_add = sum[Width] ? MaxVal : sum[Width-1:0];
+      // the carry ORed over the sum, not a select: the same value, and a Verilated model
+      // has no branch on the pixel data, which streams at random (bench/README.md,
+      // "Profile of the board top", 2026-12-22 11:00)
+      sat_add = sum[Width-1:0] | {Width{sum[Width]}};
     end
   endfunction
   // Assertions (sepia_assert.vh): the handshake rules on both streams.

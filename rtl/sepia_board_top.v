@@ -192,7 +192,10 @@ module sepia_board_top #(
                                        rxo_frame_delta};
   wire unused_rxo_frame_hi = ^rxo_frame[`SEPIA_FRAME_W-1:`SEPIA_WIRE_FRAME_W];
 
-  sepia_tile_align #(.Width(Width)) u_align (
+  sepia_tile_align #(
+    .Width (Width),
+    .Pairs (OpMask[`SEPIA_OP_DEPTH] ? 1 : 0)  // depth pixels paired only if the core has depth
+  ) u_align (
     .clk_i             (clk_i),
     .rst_ni            (rst_ni),
     .start_i           (start),

@@ -39,7 +39,13 @@
 // frame's blended tile, one pixel every two clocks). Reset (rst_ni low, synchronous)
 // leaves no frame active; start_i begins a frame and clears its state.
 module sepia_tile_align #(
-  parameter integer Width = 8  // channel width in bits: 8, 12 or 16
+  parameter integer Width = 8,  // channel width in bits: 8, 12 or 16
+  // 1: a depth frame's blended tiles are paired, as above. 0: the board has no depth
+  // operator (sepia_board_top's OpMask without it: the over build), so no tile is; a tile
+  // of operator 16 then blends word by word, to zero, as any operator the core lacks. The
+  // depth test, on every cycle of a streaming tile, is then gone from a Verilated model
+  // (bench/README.md, "Profile of the board top", 2026-12-22 11:00).
+  parameter integer Pairs = 1
 ) (
   input  wire               clk_i,
   input  wire               rst_ni,
@@ -101,6 +107,9 @@ module sepia_tile_align #(
   if (Width != 8 && Width != 12 && Width != 16) begin : g_check_width
     $error("sepia_tile_align: Width must be 8, 12 or 16");
   end
+  if (Pairs != 0 && Pairs != 1) begin : g_check_pairs
+    $error("sepia_tile_align: Pairs must be 0 or 1");
+  end
 
   reg  [2:0]  state_q, state_d;
   reg         active_q;
@@ -117,7 +126,7 @@ module sepia_tile_align #(
   reg         front_q;  // latched at its start
   // A depth frame's blended tile: the pixel's colour words, held while its depth words come.
   reg  [4*Width-1:0] col_src_q, col_dst_q;
-  wire        pair = op_q == OpDepth;
+  wire        pair = Pairs != 0 && op_q == OpDepth;
   wire [4*Width-1:0] front_data = front_q ? loc_data_i : net_data_i;
   wire [4*Width-1:0] back_data  = front_q ? net_data_i : loc_data_i;
 

@@ -854,7 +854,10 @@ TEST_CASE("board: the traced build's combinational next state is the edge form, 
 TEST_CASE("board: the over build blends an operator it lacks to zero", "[rtl][board][build]") {
   BoardDriver over(false, BoardBuild::kOver);
   std::mt19937_64 rng(12);
-  for (const BlendOp op : {BlendOp::kAdd, BlendOp::kSaturate, BlendOp::kMax, BlendOp::kIn}) {
+  // kDepth too: the over build's aligner pairs no depth words (sepia_tile_align's Pairs
+  // 0), so its tiles blend word by word, to zero, the depth words as well.
+  for (const BlendOp op :
+       {BlendOp::kAdd, BlendOp::kSaturate, BlendOp::kMax, BlendOp::kIn, BlendOp::kDepth}) {
     Scenario s =
         make_scenario(rng, 50 + static_cast<uint32_t>(op), BlendOp::kOver, false, 4, 16, 1.0, 1.0);
     over.configure_frame(s.cfg);
