@@ -27,6 +27,7 @@ sepia_rtl_param(net_tx_width sepia_net_tx -GWidth=10 "sepia_net_tx: Width must b
 sepia_rtl_param(net_tx_credits sepia_net_tx -GCredits=16 "sepia_net_tx: Credits must be in 1..15")
 sepia_rtl_param(tile_align_width sepia_tile_align -GWidth=10
                 "sepia_tile_align: Width must be 8, 12 or 16")
+sepia_rtl_param(tile_align_pairs sepia_tile_align -GPairs=2 "sepia_tile_align: Pairs must be 0 or 1")
 # Through the hierarchy: the board top passes its Width down to every module.
 sepia_rtl_param(board_top_width sepia_board_top -GWidth=10 "sepia_net_rx: Width must be 8, 12 or 16")
 
