@@ -151,3 +151,8 @@ add_test(NAME rtl.synth_board_top_xc7
           -DREADME=${CMAKE_CURRENT_SOURCE_DIR}/README.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/synth/check_synth.cmake)
 set_tests_properties(rtl.synth_board_top_xc7 PROPERTIES LABELS "synth;slow" TIMEOUT 900)
+# Verilator's headers and the C++ it generates are included as a system's: their warnings
+# under our -Wextra (verilated_types.h's unused parameter 'copied') are not ours to fix.
+get_target_property(SEPIA_RTL_INCLUDES sepia_rtl INTERFACE_INCLUDE_DIRECTORIES)
+set_property(TARGET sepia_rtl APPEND PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES
+             ${SEPIA_RTL_INCLUDES})
