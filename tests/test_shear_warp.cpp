@@ -191,6 +191,43 @@ TEST_CASE("empty-space skipping and threads do not change a pixel", "[shear_warp
     }
 }
 
+// Two threads take the bands, and the warp's row blocks, from both ends (TwoEndedQueue),
+// each ending where they meet: the image is the one thread's, bit for bit, on every test
+// view (every principal axis, both directions of the warp's rows over the SBP's), in both
+// modes and every compositing, on the scene's pool and on threads started for the call.
+TEST_CASE("two threads taking bands and warp rows from both ends give the one-thread image",
+          "[shear_warp]") {
+  const PreparedScene& s = scene("phantom");
+  REQUIRE(s.pool);  // the scene's pool, of all hardware threads
+  int v_rises = 0, v_falls = 0;
+  for (const ViewParams& view : test_views())
+    for (RenderMode mode : {RenderMode::Float, RenderMode::Fixed})
+      for (Composite c : {Composite::Over, Composite::Mip, Composite::Iso}) {
+        RenderSettings rs;
+        rs.mode = mode;
+        rs.composite = c;
+        rs.threads = 1;
+        const ImageRgba8 one = render_final(s, view, rs);
+        rs.threads = 2;
+        INFO("view " << view.yaw_deg << "," << view.pitch_deg << " mode "
+                     << static_cast<int>(mode) << " " << to_string(c));
+        CHECK(max_abs_diff(render_final(s, view, rs), one) == 0);
+        // without a pool: run_on_two's thread started for the call
+        const FrameGeometry g = factorize(s, view, rs);
+        ShearWarpOptions o = shear_warp_options(rs);
+        REQUIRE(o.pool == nullptr);
+        const ImageRgba8 sbp2 = render_sbp(s.classified, g, whole_volume(g.dims), s.shading, o);
+        o.threads = 1;
+        CHECK(max_abs_diff(sbp2, render_sbp(s.classified, g, whole_volume(g.dims), s.shading, o)) ==
+              0);
+        CHECK(max_abs_diff(warp_to_final(sbp2, g, 256, 256, 2, nullptr),
+                           warp_to_final(sbp2, g, 256, 256, 1, nullptr)) == 0);
+        ((g.inverse_warp * glm::dvec3(0.0, 1.0, 0.0)).y >= 0.0 ? v_rises : v_falls)++;
+      }
+  CHECK(v_rises > 0);
+  CHECK(v_falls > 0);
+}
+
 TEST_CASE("a render does not depend on what its threads rendered before", "[shear_warp]") {
   // Each thread keeps its band scratch (slice buffers, open-pixel links) from render to
   // render; renders of other volumes, axes, sizes and modes in between must leave no trace.

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <condition_variable>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -123,4 +124,72 @@ TEST_CASE("spin_until returns when its condition holds and false once its time i
   CHECK(spin_until([&] { return flag.load(); }, 10000000));
   CHECK(flag.load());
   setter.join();
+}
+
+// Two threads taking tasks from both ends: every task once, the front's a prefix taken in
+// order (0, 1, ...) and the back's the rest, taken backwards, so each thread's tasks are
+// one contiguous block.
+TEST_CASE("a two-ended queue gives each task once, the front a prefix and the back the rest",
+          "[worker_pool]") {
+  for (int round = 0; round < 3000; ++round) {
+    const int tasks = round % 13;
+    TwoEndedQueue queue(tasks);
+    std::vector<int> taken[2];
+    std::atomic<int> ready{0};
+    auto taker = [&](int end) {
+      ++ready;
+      while (ready.load() < 2) {
+      }
+      for (int t; (t = queue.take(end)) >= 0;) taken[end].push_back(t);
+    };
+    std::thread back(taker, 1);
+    taker(0);
+    back.join();
+    INFO("round " << round << ": " << taken[0].size() << " from the front, " << taken[1].size()
+                  << " from the back");
+    REQUIRE(static_cast<int>(taken[0].size() + taken[1].size()) == tasks);
+    for (size_t i = 0; i < taken[0].size(); ++i) REQUIRE(taken[0][i] == static_cast<int>(i));
+    for (size_t i = 0; i < taken[1].size(); ++i)
+      REQUIRE(taken[1][i] == tasks - 1 - static_cast<int>(i));
+    CHECK(queue.take(0) == -1);
+    CHECK(queue.take(1) == -1);
+  }
+}
+
+// run_on_two: both ends once a call; end 0 on the caller; end 1 on the pool's worker 1
+// (the same thread every time, also in a pool of three) unless the caller ran it, and on
+// another thread without a pool.
+TEST_CASE("run_on_two runs each end once, end 0 on the caller, end 1 on one other thread",
+          "[worker_pool]") {
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int threads : {0, 2, 3}) {
+    std::unique_ptr<WorkerPool> pool = threads ? std::make_unique<WorkerPool>(threads) : nullptr;
+    std::set<std::thread::id> end1_threads;
+    int on_other = 0;
+    for (int r = 0; r < 300; ++r) {
+      std::atomic<int> runs[2] = {{0}, {0}};
+      std::thread::id where[2];
+      run_on_two(pool.get(), [&](int end) {
+        REQUIRE((end == 0 || end == 1));
+        ++runs[end];
+        where[end] = std::this_thread::get_id();
+        // End 0 gives end 1 some time to start elsewhere (a loaded machine's scheduler may
+        // take milliseconds to run the worker), never forever: the caller may be the one
+        // to run it, after this.
+        if (end == 0) spin_until([&] { return runs[1].load() > 0; }, 20000);
+      });
+      REQUIRE(runs[0].load() == 1);
+      REQUIRE(runs[1].load() == 1);
+      REQUIRE(where[0] == caller);
+      if (where[1] != caller) {
+        ++on_other;
+        end1_threads.insert(where[1]);
+      }
+      if (!pool) REQUIRE(where[1] != caller);
+    }
+    INFO("pool of " << threads << ": end 1 on another thread in " << on_other << " of 300");
+    CHECK(on_other > 0);
+    // a pool's worker 1, whatever the pool's size (run_pair)
+    if (threads) CHECK(end1_threads.size() == 1);
+  }
 }

@@ -1250,23 +1250,20 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
     spans->lo.resize(static_cast<size_t>(H));
     spans->hi.resize(static_cast<size_t>(H));
   }
-  // The first kTableParts tasks build the frame's tables, the bands wait for them: tasks
-  // are handed out in order, so every part is under way before the first band starts (no
-  // second hand-off to the threads a frame).
   std::atomic<int> parts_done{0};
   FrameTables* const tables = &tab;  // the caller's: in the workers, tab names their own
-  parallel_tasks(kTableParts + bands, threads, opt.pool, [&](int task) {
-    if (task < kTableParts) {
-      make_table_part(*tables, task);
-      parts_done.fetch_add(1, std::memory_order_release);
-      return;
-    }
+  const auto table_part = [&](int part) {
+    make_table_part(*tables, part);
+    parts_done.fetch_add(1, std::memory_order_release);
+  };
+  const auto wait_for_tables = [&] {
     // a part takes some 10 us; one whose thread lost its core may take a time slice, so
     // the wait yields the core after a while rather than spin through it
     while (!spin_until([&] { return parts_done.load(std::memory_order_acquire) == kTableParts; },
                        1000)) {
     }
-    const int b = task - kTableParts;
+  };
+  const auto band = [&](int b) {
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;
     const int v0 = b * band_h, v1 = std::min(H, (b + 1) * band_h);
@@ -1284,7 +1281,30 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
       if (spans) band_spans(out.data(), W, v0, v1, sc.touched, zero_identity, *spans);
     samples += counts.samples;
     voxels_shaded += counts.voxels_shaded;
-  });
+  };
+  if (threads == 2 && bands >= 2) {
+    // Two threads take the bands from both ends (TwoEndedQueue): the caller the top rows,
+    // the other thread the bottom ones, the same rows frame after frame but for the few
+    // where they meet, so a band's base-plane rows and its intermediate lines stay in the
+    // cache of one core, and the warp (warp2d.cpp) gives each thread the output rows that
+    // read the base-plane rows it made. The table parts first, shared as they come.
+    std::atomic<int> next_part{0};
+    TwoEndedQueue queue(bands);
+    run_on_two(opt.pool, [&](int end) {
+      for (int p; (p = next_part.fetch_add(1)) < kTableParts;) table_part(p);
+      wait_for_tables();
+      for (int b; (b = queue.take(end)) >= 0;) band(b);
+    });
+  } else {
+    // The first kTableParts tasks build the frame's tables, the bands wait for them: tasks
+    // are handed out in order, so every part is under way before the first band starts (no
+    // second hand-off to the threads a frame).
+    parallel_tasks(kTableParts + bands, threads, opt.pool, [&](int task) {
+      if (task < kTableParts) return table_part(task);
+      wait_for_tables();
+      band(task - kTableParts);
+    });
+  }
   if (opt.counters) {
     opt.counters->samples += samples;
     opt.counters->voxels_shaded += voxels_shaded;

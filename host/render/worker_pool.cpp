@@ -31,6 +31,7 @@ void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
     body_ = &body;
     tasks_ = tasks;
     next_ = 0;
+    only_ = -1;
     finished_ = 0;
     ++generation_;
   }
@@ -44,6 +45,39 @@ void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
     }
     body(task, 0);
   }
+  wait_for_workers();
+}
+
+void WorkerPool::run_pair(const std::function<void(int)>& body) {
+  if (workers_.empty()) {
+    body(0);
+    body(1);
+    return;
+  }
+  const std::function<void(int, int)> second = [&](int, int) { body(1); };
+  std::lock_guard<std::mutex> run_lock(run_mutex_);
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    body_ = &second;
+    tasks_ = 1;
+    next_ = 0;
+    only_ = 1;
+    finished_ = 0;
+    ++generation_;
+  }
+  wake_.notify_all();
+  body(0);
+  bool late;  // worker 1 has not taken body(1)
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    late = next_ < tasks_;
+    next_ = tasks_;
+  }
+  if (late) body(1);
+  wait_for_workers();
+}
+
+void WorkerPool::wait_for_workers() {
   // Every worker takes part in every generation, so none can still be in this one when
   // the next starts. The caller has nothing else to do: it waits a while (kSpinMicros)
   // for the workers' last tasks before it sleeps, since waking from a sleep took longer
@@ -74,7 +108,7 @@ void WorkerPool::work(int worker) {
     if (stop_) return;
     seen = generation_;
     const auto* body = body_;
-    while (next_ < tasks_) {
+    while (next_ < tasks_ && (only_ < 0 || only_ == worker)) {
       const int task = next_++;
       lk.unlock();
       (*body)(task, worker);
@@ -106,6 +140,13 @@ void parallel_tasks(int tasks, int threads, WorkerPool* pool,
       });
     for (auto& th : spawned) th.join();
   }
+}
+
+void run_on_two(WorkerPool* pool, const std::function<void(int)>& body) {
+  if (pool && pool->size() >= 2) return pool->run_pair(body);
+  std::thread other([&] { body(1); });
+  body(0);
+  other.join();
 }
 
 }  // namespace sepia

@@ -3,6 +3,7 @@
 // tenth of a brainsmall frame, so the renderer reuses these instead when it has one.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -29,8 +30,15 @@ class WorkerPool {
   // threads are serialized; body must not call run() on the same pool.
   void run(int tasks, const std::function<void(int, int)>& body);
 
+  // Calls body(0) on the caller and body(1) on worker 1 (the same thread run after run),
+  // each once, and returns when both have returned; if worker 1 has not started body(1)
+  // when the caller is done with body(0) (it was asleep, or without a core on a loaded
+  // machine), the caller runs it. Serialized with run() as runs are with each other.
+  void run_pair(const std::function<void(int)>& body);
+
  private:
   void work(int worker);
+  void wait_for_workers();  // the end of a run: until every worker has seen it
 
   std::mutex run_mutex_;
   std::mutex mutex_;
@@ -39,6 +47,7 @@ class WorkerPool {
   const std::function<void(int, int)>* body_ = nullptr;
   int tasks_ = 0;
   int next_ = 0;  // guarded by mutex_
+  int only_ = -1;  // guarded by mutex_: the one worker (other than the caller) that takes tasks, or -1: any
   std::atomic<int> finished_{0};  // written under mutex_; run() also spins on it
   std::atomic<uint64_t> generation_{0};  // written under mutex_; workers also spin on it
   std::atomic<bool> stop_{false};  // written under mutex_
@@ -81,5 +90,41 @@ int resolve_threads(int threads);
 // else on threads started for the call. Tasks go out in order as threads free up.
 void parallel_tasks(int tasks, int threads, WorkerPool* pool,
                     const std::function<void(int)>& body);
+
+// Tasks [0, tasks) taken from both ends by two threads: end 0 takes 0, 1, 2, ..., end 1
+// takes tasks - 1, tasks - 2, ..., each task once, until they meet. Each thread's tasks are
+// then one contiguous block, and the same block call after call where the tasks' costs
+// change little between calls (a render's bands from one frame to the next): what a task
+// writes (its base-plane rows) stays in the cache of the core that wrote it the call
+// before, and a later step (the warp) can take the rows that core made. Between the two
+// vCPUs of bench/README.md's machine, reading 512 KB the other core wrote took 21 us
+// against 7.5 us for the core's own, so a shared counter, which sends the tasks to
+// whichever thread is free, moved every band's rows between the cores every frame.
+class TwoEndedQueue {
+ public:
+  explicit TwoEndedQueue(int tasks) : range_(static_cast<uint32_t>(std::max(0, tasks))) {}
+  // the next task of `end` (0: the front, else the back), or -1 once none is left
+  int take(int end) {
+    uint64_t r = range_.load(std::memory_order_relaxed);
+    for (;;) {
+      const uint32_t lo = static_cast<uint32_t>(r >> 32), hi = static_cast<uint32_t>(r);
+      if (lo >= hi) return -1;
+      const uint64_t next = end == 0 ? r + (uint64_t{1} << 32) : r - 1;
+      if (range_.compare_exchange_weak(r, next, std::memory_order_acq_rel,
+                                       std::memory_order_relaxed))
+        return static_cast<int>(end == 0 ? lo : hi - 1);
+    }
+  }
+
+ private:
+  std::atomic<uint64_t> range_;  // the tasks left: [high 32 bits, low 32 bits)
+};
+
+// Calls body(0) on the caller and body(1) on another thread (the pool's worker 1, the same
+// thread call after call, if the pool has two threads or more: WorkerPool::run_pair; else
+// a thread started for the call), each once, and returns when both have returned. If the
+// pool's worker is late, the caller runs body(1) too, after body(0): the bodies must not
+// wait for each other.
+void run_on_two(WorkerPool* pool, const std::function<void(int)>& body);
 
 }  // namespace sepia
