@@ -55,7 +55,7 @@ void WorkerPool::run_pair(const std::function<void(int)>& body) {
     return;
   }
   const std::function<void(int, int)> second = [&](int, int) { body(1); };
-  std::lock_guard<std::mutex> run_lock(run_mutex_);
+  std::lock_guard<std::mutex> pair_lock(run_mutex_);
   {
     std::lock_guard<std::mutex> lk(mutex_);
     body_ = &second;

@@ -91,15 +91,16 @@ int resolve_threads(int threads);
 void parallel_tasks(int tasks, int threads, WorkerPool* pool,
                     const std::function<void(int)>& body);
 
-// Tasks [0, tasks) taken from both ends by two threads: end 0 takes 0, 1, 2, ..., end 1
-// takes tasks - 1, tasks - 2, ..., each task once, until they meet. Each thread's tasks are
-// then one contiguous block, and the same block call after call where the tasks' costs
-// change little between calls (a render's bands from one frame to the next): what a task
-// writes (its base-plane rows) stays in the cache of the core that wrote it the call
-// before, and a later step (the warp) can take the rows that core made. Between the two
-// vCPUs of bench/README.md's machine, reading 512 KB the other core wrote took 21 us
-// against 7.5 us for the core's own, so a shared counter, which sends the tasks to
-// whichever thread is free, moved every band's rows between the cores every frame.
+// Tasks [0, tasks) taken from both ends: end 0 takes 0, 1, 2, ..., end 1 takes tasks - 1,
+// tasks - 2, ..., each task once, until they meet. With one thread at each end, each
+// thread's tasks are one contiguous block, and the same block call after call where the
+// tasks' costs change little between calls: what a task writes stays in the cache of the
+// core that wrote it the call before, and a later step can read it on that core. Between
+// the two vCPUs of bench/README.md's machine, reading 512 KB the other core had just
+// written took 21 us against 7.5 us for the core's own (2026-12-22), so a shared counter,
+// which sends each task to whichever thread is free, moved the data between the cores.
+// The warp's row blocks are taken so (warp2d.cpp), and each half of a render's bands, its
+// own thread's from one end and the other thread's from the other (render_impl).
 class TwoEndedQueue {
  public:
   explicit TwoEndedQueue(int tasks) : range_(static_cast<uint32_t>(std::max(0, tasks))) {}
