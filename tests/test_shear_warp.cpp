@@ -206,12 +206,15 @@ TEST_CASE("two threads taking bands and warp rows from both ends give the one-th
         RenderSettings rs;
         rs.mode = mode;
         rs.composite = c;
-        rs.threads = 1;
-        const ImageRgba8 one = render_final(s, view, rs);
+        // two threads first: a band they left out would hold what the memory held before,
+        // another view's pixels, not the one thread's of this view
         rs.threads = 2;
+        const ImageRgba8 two = render_final(s, view, rs);
+        rs.threads = 1;
         INFO("view " << view.yaw_deg << "," << view.pitch_deg << " mode "
                      << static_cast<int>(mode) << " " << to_string(c));
-        CHECK(max_abs_diff(render_final(s, view, rs), one) == 0);
+        CHECK(max_abs_diff(two, render_final(s, view, rs)) == 0);
+        rs.threads = 2;
         // without a pool: run_on_two's thread started for the call
         const FrameGeometry g = factorize(s, view, rs);
         ShearWarpOptions o = shear_warp_options(rs);
