@@ -129,7 +129,7 @@ TEST_CASE("spin_until returns when its condition holds and false once its time i
 // Two threads taking tasks from both ends: every task once, the front's a prefix taken in
 // order (0, 1, ...) and the back's the rest, taken backwards, so each thread's tasks are
 // one contiguous block.
-TEST_CASE("a two-ended queue gives each task once, the front a prefix and the back the rest",
+TEST_CASE("a two-ended queue gives each task once: the front a prefix and the back the rest",
           "[worker_pool]") {
   for (int round = 0; round < 3000; ++round) {
     const int tasks = round % 13;
@@ -159,7 +159,7 @@ TEST_CASE("a two-ended queue gives each task once, the front a prefix and the ba
 // run_on_two: both ends once a call; end 0 on the caller; end 1 on the pool's worker 1
 // (the same thread every time, also in a pool of three) unless the caller ran it, and on
 // another thread without a pool.
-TEST_CASE("run_on_two runs each end once, end 0 on the caller, end 1 on one other thread",
+TEST_CASE("run_on_two runs each end once: end 0 on the caller and end 1 on one other thread",
           "[worker_pool]") {
   const std::thread::id caller = std::this_thread::get_id();
   for (int threads : {0, 2, 3}) {
