@@ -193,3 +193,47 @@ TEST_CASE("run_on_two runs each end once: end 0 on the caller and end 1 on one o
     if (threads) CHECK(end1_threads.size() == 1);
   }
 }
+
+// run_halves: every task once a call; the caller's tasks are its half from the middle down
+// (mid - 1, mid - 2, ...) and then the other half's from the top end down (tasks - 1, ...),
+// the other thread's its half from the middle up and then the caller's half from 0 up;
+// before() once on each thread of the call.
+TEST_CASE("run_halves runs each task once: each thread its half from the middle out and then the other's far end",
+          "[worker_pool]") {
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int threads : {0, 2}) {
+    std::unique_ptr<WorkerPool> pool = threads ? std::make_unique<WorkerPool>(threads) : nullptr;
+    for (int round = 0; round < 600; ++round) {
+      const int tasks = round % 12, mid = tasks / 2;
+      std::mutex m;
+      std::vector<int> order[2];  // [0]: the caller's tasks, [1]: the other thread's
+      std::vector<std::atomic<int>> hits(static_cast<size_t>(tasks));
+      std::atomic<int> befores{0};
+      run_halves(
+          tasks, pool.get(),
+          [&](int t) {
+            hits[static_cast<size_t>(t)]++;
+            std::lock_guard<std::mutex> lk(m);
+            order[std::this_thread::get_id() == caller ? 0 : 1].push_back(t);
+          },
+          [&] { ++befores; });
+      INFO("pool of " << threads << ", " << tasks << " tasks");
+      for (auto& h : hits) REQUIRE(h.load() == 1);
+      CHECK(befores.load() == 2);
+      // The caller: mid - 1 down to some a, then (perhaps) tasks - 1 down to some b >= mid.
+      // If the caller also ran the other end (its thread was late), that end's tasks come
+      // after, in the other thread's order: only the other thread's order is checked then.
+      const std::vector<int>& c = order[0];
+      if (order[1].empty()) continue;
+      size_t i = 0;
+      for (int want = mid - 1; i < c.size() && c[i] == want && want >= 0; --want) ++i;
+      for (int want = tasks - 1; i < c.size() && c[i] == want && want >= mid; --want) ++i;
+      CHECK(i == c.size());
+      const std::vector<int>& o = order[1];
+      size_t j = 0;
+      for (int want = mid; j < o.size() && o[j] == want && want < tasks; ++want) ++j;
+      for (int want = 0; j < o.size() && o[j] == want && want < mid; ++want) ++j;
+      CHECK(j == o.size());
+    }
+  }
+}

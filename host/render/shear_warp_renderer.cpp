@@ -1283,26 +1283,18 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
     voxels_shaded += counts.voxels_shaded;
   };
   if (threads == 2 && bands >= 2) {
-    // Two threads, each with its half of the base plane's rows: the caller the top half,
-    // the other thread (a pool's worker 1, the same thread every frame: run_on_two) the
+    // Two threads, each with its half of the base plane's rows (run_halves): the caller
+    // the top half, the other thread (a pool's worker 1, the same thread every frame) the
     // bottom half, so that a band's rows, written every frame, stay in the cache of the
     // core that wrote them the frame before, and the warp (warp2d.cpp) gives each thread
-    // the output rows that read its rows; with bands handed to whichever thread was free,
+    // the output rows that read its rows. With bands handed to whichever thread was free,
     // every band's rows moved between the two cores, which on the machine of
-    // bench/README.md cost as much again as reading one's own. Each thread renders its half
-    // from the middle outwards (where the head is, the dear bands, first) and then takes
-    // the other half's bands from its far end (the cheap edges, last), each half a
-    // TwoEndedQueue, so the threads end together, as with bands handed out as threads free
-    // up. The table parts first, shared as they come.
+    // bench/README.md, when its two vCPUs lay far apart, cost as much again as reading
+    // one's own. The table parts first, shared as they come.
     std::atomic<int> next_part{0};
-    const int mid = bands / 2;
-    TwoEndedQueue halves[2] = {TwoEndedQueue(mid), TwoEndedQueue(bands - mid)};
-    const auto band_of = [&](int half, int i) { return half == 0 ? mid - 1 - i : mid + i; };
-    run_on_two(opt.pool, [&](int end) {
+    run_halves(bands, opt.pool, band, [&] {
       for (int p; (p = next_part.fetch_add(1)) < kTableParts;) table_part(p);
       wait_for_tables();
-      for (int i; (i = halves[end].take(0)) >= 0;) band(band_of(end, i));
-      for (int i; (i = halves[1 - end].take(1)) >= 0;) band(band_of(1 - end, i));
     });
   } else {
     // The first kTableParts tasks build the frame's tables, the bands wait for them: tasks

@@ -122,18 +122,16 @@ void scan(int sw, int sh, const FrameGeometry& g, int out_w, int out_h, Edge edg
   const int n_threads = resolve_threads(threads);
   const int tasks = std::max(1, std::min(4 * n_threads, out_h / 32));
   if (n_threads == 2 && tasks >= 2) {
-    // Two threads take the blocks from both ends (TwoEndedQueue), the caller those that
-    // read the SBP's top rows, which the renderer's caller made (render_impl's bands, taken
-    // the same way): an output row reads a slanted line of SBP rows, v = a x + b y + c, so
+    // Two threads, each its half of the blocks (run_halves), the caller's the half that
+    // reads the SBP's top rows, which the renderer's caller made (render_impl's bands,
+    // shared so): an output row reads a slanted line of SBP rows, v = a x + b y + c, so
     // the blocks go in order of v when taken in order of y if b >= 0, else backwards. Only
-    // the rows near where the two threads met read the other core's rows.
+    // the rows near the middle, and the edge blocks shared at the end, read the other
+    // core's rows.
     const bool v_rises = (g.inverse_warp * glm::dvec3(0.0, sy, 0.0)).y >= 0.0;
-    TwoEndedQueue queue(tasks);
-    run_on_two(pool, [&](int end) {
-      for (int q; (q = queue.take(end)) >= 0;) {
-        const int t = v_rises ? q : tasks - 1 - q;
-        rows(out_h * t / tasks, out_h * (t + 1) / tasks);
-      }
+    run_halves(tasks, pool, [&](int q) {
+      const int t = v_rises ? q : tasks - 1 - q;
+      rows(out_h * t / tasks, out_h * (t + 1) / tasks);
     });
     return;
   }

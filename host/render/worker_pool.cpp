@@ -149,4 +149,17 @@ void run_on_two(WorkerPool* pool, const std::function<void(int)>& body) {
   other.join();
 }
 
+void run_halves(int tasks, WorkerPool* pool, const std::function<void(int)>& body,
+                const std::function<void()>& before) {
+  const int mid = tasks / 2;
+  TwoEndedQueue halves[2] = {TwoEndedQueue(mid), TwoEndedQueue(tasks - mid)};
+  // a half's front is at the middle
+  const auto task_of = [&](int half, int i) { return half == 0 ? mid - 1 - i : mid + i; };
+  run_on_two(pool, [&](int end) {
+    if (before) before();
+    for (int i; (i = halves[end].take(0)) >= 0;) body(task_of(end, i));
+    for (int i; (i = halves[1 - end].take(1)) >= 0;) body(task_of(1 - end, i));
+  });
+}
+
 }  // namespace sepia

@@ -99,8 +99,8 @@ void parallel_tasks(int tasks, int threads, WorkerPool* pool,
 // the two vCPUs of bench/README.md's machine, reading 512 KB the other core had just
 // written took 21 us against 7.5 us for the core's own (2026-12-22), so a shared counter,
 // which sends each task to whichever thread is free, moved the data between the cores.
-// The warp's row blocks are taken so (warp2d.cpp), and each half of a render's bands, its
-// own thread's from one end and the other thread's from the other (render_impl).
+// run_halves takes each of its halves so: its own thread's from one end, the other
+// thread's from the other.
 class TwoEndedQueue {
  public:
   explicit TwoEndedQueue(int tasks) : range_(static_cast<uint32_t>(std::max(0, tasks))) {}
@@ -127,5 +127,18 @@ class TwoEndedQueue {
 // pool's worker is late, the caller runs body(1) too, after body(0): the bodies must not
 // wait for each other.
 void run_on_two(WorkerPool* pool, const std::function<void(int)>& body);
+
+// Tasks [0, tasks) on two threads (run_on_two), each its half: the caller [0, tasks / 2),
+// from tasks / 2 - 1 down to 0, the other thread [tasks / 2, tasks), from tasks / 2 up;
+// then each takes what is left of the other's half from its far end (tasks - 1 down, or 0
+// up), each half a TwoEndedQueue. Each thread keeps its half call after call but for
+// what it shares at the end, and where the tasks in the middle cost the most (a render's
+// bands through the head, the warp's rows across it) the dear ones go first and the cheap
+// edges, shared, last, so both threads end together. Taken from both ends inwards, the
+// threads met in the middle, on the dearest tasks, and one ended up to 28 us after the
+// other (bench/README.md, 2026-12-22). before(), if set, runs on each thread before its
+// tasks.
+void run_halves(int tasks, WorkerPool* pool, const std::function<void(int)>& body,
+                const std::function<void()>& before = nullptr);
 
 }  // namespace sepia
