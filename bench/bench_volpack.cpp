@@ -25,9 +25,12 @@
 // Part 2: a 256^3 volume with nothing to skip (every voxel slightly opaque, no ray
 // terminates) rendered at 256x256: samples/s = 256^3 / (time of one SBP render), set
 // against the VolumePro 500's 500 M samples/s (256^3 at 30 frames/s).
+#include <pthread.h>
+#include <sched.h>
 #include <volpack.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,6 +39,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "png_io.h"
@@ -69,6 +73,59 @@ double process_cpu_seconds() {
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// A cache line's round trip between the first two CPUs this process may run on: two threads
+// pinned there pass an atomic back and forth (the median of 5 runs of up to 20000 trips or
+// 20 ms each), or -1 without two CPUs. The two-thread figure depends on it: on the VM of
+// bench/README.md it moved between sessions from about 100 to 385 ns, and with it the
+// float renderer's two-thread ratio from 2.2 to 1.65 x VolPack, since what one core writes
+// costs the other that much more to read.
+double core_round_trip_ns() {
+  cpu_set_t allowed;
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) return -1;
+  int cpu[2], found = 0;
+  for (int c = 0; c < CPU_SETSIZE && found < 2; ++c)
+    if (CPU_ISSET(c, &allowed)) cpu[found++] = c;
+  if (found < 2) return -1;
+  const auto pin = [](int c) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(c, &one);
+    pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+  };
+  constexpr int kTrips = 20000, kStop = -1;
+  std::vector<double> ns;
+  for (int run = 0; run < 5; ++run) {
+    std::atomic<int> flag{0};
+    std::thread pong([&] {
+      pin(cpu[1]);
+      for (int i = 0;; ++i) {
+        int v;
+        while ((v = flag.load(std::memory_order_acquire)) != 2 * i + 1 && v != kStop) {
+        }
+        if (v == kStop) return;
+        flag.store(2 * i + 2, std::memory_order_release);
+      }
+    });
+    std::thread ping([&] {
+      pin(cpu[0]);
+      const auto t0 = Clock::now();
+      int i = 0;
+      // a time limit too: on a loaded machine a trip can wait for a time slice
+      for (; i < kTrips && (i % 256 || seconds_since(t0) < 0.02); ++i) {
+        flag.store(2 * i + 1, std::memory_order_release);
+        while (flag.load(std::memory_order_acquire) != 2 * i + 2) {
+        }
+      }
+      ns.push_back(seconds_since(t0) / i * 1e9);
+      flag.store(kStop, std::memory_order_release);
+    });
+    ping.join();
+    pong.join();
+  }
+  std::sort(ns.begin(), ns.end());
+  return ns[ns.size() / 2];
 }
 
 ShadingParams volpack_example_shading() {
@@ -581,6 +638,10 @@ int main(int argc, char** argv) {
     const bool one_faster = t1.wall < to.wall;
     const double ratio = (frames / std::min(to.wall, t1.wall)) / vp_fps, per_core = tv.cpu / t1.cpu;
     const bool met = ratio >= 2.0 && sum_ours >= sum_vp;
+    const double trip = core_round_trip_ns();
+    if (trip > 0)
+      std::printf("the two-thread figure's machine: a cache line's round trip between two cores "
+                  "%.0f ns (pinned ping-pong, median)\n", trip);
     std::printf(
         "aim (ours >= 2 x VolPack in frames/s, image no worse): %s: %.2f x VolPack's frames/s "
         "(float, %s), %.2f x per core (CPU time, 1 thread); %.1f dB against VolPack's %.1f dB; "

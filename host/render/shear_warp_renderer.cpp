@@ -1263,7 +1263,7 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
                        1000)) {
     }
   };
-  const auto band = [&](int b) {
+  const auto band_of = [&](const Job& job, int b) {
     static thread_local BandScratch<Mode> sc;
     RenderCounters counts;
     const int v0 = b * band_h, v1 = std::min(H, (b + 1) * band_h);
@@ -1290,12 +1290,31 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
     // the output rows that read its rows. With bands handed to whichever thread was free,
     // every band's rows moved between the two cores, which on the machine of
     // bench/README.md, when its two vCPUs lay far apart, cost as much again as reading
-    // one's own. The table parts first, shared as they come.
-    std::atomic<int> next_part{0};
-    run_halves(bands, opt.pool, band, [&] {
-      for (int p; (p = next_part.fetch_add(1)) < kTableParts;) table_part(p);
-      wait_for_tables();
-    });
+    // one's own. For the same reason each thread builds the whole of the frame's tables
+    // for itself (the caller in tab, the other thread in its own), though that is twice
+    // the work: the bands read the 144 KB at random, and with the parts shared half of the
+    // reads crossed to the other core. With the vCPUs far apart (a 300 to 430 ns round
+    // trip) that took the SBP render from 455-464 us to 367-370 us (bench/README.md,
+    // 2026-12-22 12:00).
+    static thread_local FrameTables own_tab;
+    static thread_local Job own_job;
+    static thread_local const Job* thread_job = nullptr;
+    const std::thread::id caller = std::this_thread::get_id();
+    run_halves(
+        bands, opt.pool, [&](int b) { band_of(*thread_job, b); },
+        [&] {
+          if (std::this_thread::get_id() == caller) {
+            for (int p = 0; p < kTableParts; ++p) make_table_part(tab, p);
+            thread_job = &job;
+            return;
+          }
+          prepare_tables(own_tab, g, shading, opt.supersample, over);
+          own_tab.voxels_end = tab.voxels_end;
+          for (int p = 0; p < kTableParts; ++p) make_table_part(own_tab, p);
+          own_job = job;
+          own_job.tab = &own_tab;
+          thread_job = &own_job;
+        });
   } else {
     // The first kTableParts tasks build the frame's tables, the bands wait for them: tasks
     // are handed out in order, so every part is under way before the first band starts (no
@@ -1303,7 +1322,7 @@ Accumulators<Mode> render_impl(const ClassifiedVolume& cv, const FrameGeometry& 
     parallel_tasks(kTableParts + bands, threads, opt.pool, [&](int task) {
       if (task < kTableParts) return table_part(task);
       wait_for_tables();
-      band(task - kTableParts);
+      band_of(job, task - kTableParts);
     });
   }
   if (opt.counters) {
