@@ -677,6 +677,37 @@ TEST_CASE("board: skipping the low-phase eval leaves the same state after every 
 // answers, start cycles, counters and rule checks, through frames with and without credits
 // returned at once, and after batches with tx backpressure (a word they left held is
 // still checked by the plain cycle).
+namespace {
+
+// Two drivers of the same inputs: every tx packet and every rx answer one gave, the other
+// gave the same, at the same cycle (and nothing more). Counts what was drained.
+void drain_same_tx(BoardDriver& a, BoardDriver& b, uint64_t& packets, uint64_t& words) {
+  TxPacket x, y;
+  while (a.pop_tx_packet(&x)) {
+    REQUIRE(b.pop_tx_packet(&y));
+    CHECK(x.words == y.words);
+    CHECK(x.destination == y.destination);
+    CHECK(x.cycle == y.cycle);
+    ++packets;
+    words += x.words.size();
+  }
+  CHECK_FALSE(b.pop_tx_packet(&y));
+}
+void drain_same_answers(BoardDriver& a, BoardDriver& b, uint64_t& answers, uint64_t& nacks) {
+  RxAnswer x, y;
+  while (a.pop_rx_answer(&x)) {
+    REQUIRE(b.pop_rx_answer(&y));
+    CHECK(x.nack == y.nack);
+    CHECK(x.seq == y.seq);
+    CHECK(x.cycle == y.cycle);
+    ++answers;
+    nacks += x.nack;
+  }
+  CHECK_FALSE(b.pop_rx_answer(&y));
+}
+
+}  // namespace
+
 TEST_CASE("board: the plain cycle equals the general one, cycle for cycle", "[rtl][board][build]") {
   for (const BoardBuild build : {BoardBuild::kFull, BoardBuild::kOver}) {
     INFO("build " << to_string(build));
@@ -727,24 +758,9 @@ TEST_CASE("board: the plain cycle equals the general one, cycle for cycle", "[rt
           words += a.words.size();
         }
       }
-      TxPacket a, b;
-      while (plain.pop_tx_packet(&a)) {
-        REQUIRE(general.pop_tx_packet(&b));
-        CHECK(a.words == b.words);
-        CHECK(a.destination == b.destination);
-        CHECK(a.cycle == b.cycle);
-        ++packets;
-        words += a.words.size();
-      }
-      CHECK_FALSE(general.pop_tx_packet(&b));
-      RxAnswer ra, rb;
-      while (plain.pop_rx_answer(&ra)) {
-        REQUIRE(general.pop_rx_answer(&rb));
-        CHECK(ra.nack == rb.nack);
-        CHECK(ra.seq == rb.seq);
-        CHECK(ra.cycle == rb.cycle);
-      }
-      CHECK_FALSE(general.pop_rx_answer(&rb));
+      uint64_t answers = 0, nacks = 0;
+      drain_same_tx(plain, general, packets, words);
+      drain_same_answers(plain, general, answers, nacks);
       uint64_t sa = 0, sb = 0;
       while (plain.pop_rx_start(&sa)) {
         REQUIRE(general.pop_rx_start(&sb));
@@ -780,7 +796,7 @@ TEST_CASE("board: the traced build's combinational next state is the edge form, 
   comb.set_stalls(stalls);
   edge.set_stalls(stalls);
   std::mt19937_64 rng(41);
-  uint64_t cycles = 0, sent = 0, answers = 0, dropped = 0;
+  uint64_t cycles = 0, sent = 0, sent_words = 0, answers = 0, dropped = 0;
   const BlendOp ops[] = {BlendOp::kOver, BlendOp::kXor, BlendOp::kSaturate, BlendOp::kSrc};
   for (uint32_t round = 0; round < 8; ++round) {
     INFO("round " << round);
@@ -804,24 +820,8 @@ TEST_CASE("board: the traced build's combinational next state is the edge form, 
       edge.run(1);
       ++cycles;
       REQUIRE(comb.local_pending() == edge.local_pending());
-      TxPacket a, b;
-      while (comb.pop_tx_packet(&a)) {
-        REQUIRE(edge.pop_tx_packet(&b));
-        CHECK(a.words == b.words);
-        CHECK(a.cycle == b.cycle);
-        ++sent;
-      }
-      CHECK_FALSE(edge.pop_tx_packet(&b));
-      RxAnswer x, y;
-      while (comb.pop_rx_answer(&x)) {
-        REQUIRE(edge.pop_rx_answer(&y));
-        CHECK(x.nack == y.nack);
-        CHECK(x.seq == y.seq);
-        CHECK(x.cycle == y.cycle);
-        ++answers;
-        dropped += x.nack;
-      }
-      CHECK_FALSE(edge.pop_rx_answer(&y));
+      drain_same_tx(comb, edge, sent, sent_words);
+      drain_same_answers(comb, edge, answers, dropped);
     }
     const BoardStatus p = comb.status(), q = edge.status();
     CHECK(p.frame_done);
