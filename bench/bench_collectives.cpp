@@ -20,12 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "bench_median.h"
+
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using sepia::median;
 
 // `rounds` rounds of f, in blocks of `block`: the median block's microseconds a round
 // (MPI_MAX over the ranks, so a rank's late start shows).
