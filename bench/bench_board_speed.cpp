@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "bench_median.h"
 #include "board_driver.h"
 #include "speed_anchor.h"
 
@@ -36,7 +35,10 @@ int main(int argc, char** argv) {
   // Interleaved: every round samples both builds, bare and in the loop, back to back, so
   // that a change in the machine's load hits both sides of each ratio alike; the ratios are
   // the medians of the rounds' ratios.
-  using sepia::median;
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
   std::vector<double> bare[2], loop[2], over_vs_full, loop_vs_bare[2];
   uint64_t clocked = 0;
   const BoardBuild builds[2] = {BoardBuild::kFull, BoardBuild::kOver};

@@ -20,11 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "bench_median.h"
-
 namespace {
 
-using sepia::median;
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
 
 // `rounds` rounds of f, in blocks of `block`: the median block's microseconds a round
 // (MPI_MAX over the ranks, so a rank's late start shows).

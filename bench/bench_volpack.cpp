@@ -42,7 +42,6 @@
 #include <thread>
 #include <vector>
 
-#include "bench_median.h"
 #include "png_io.h"
 #include "scene_render.h"
 
@@ -125,7 +124,8 @@ double core_round_trip_ns() {
     ping.join();
     pong.join();
   }
-  return median(ns);
+  std::sort(ns.begin(), ns.end());
+  return ns[ns.size() / 2];
 }
 
 ShadingParams volpack_example_shading() {
@@ -329,7 +329,11 @@ int brain_steps(const PreparedScene& s, int frames, int rounds, const RenderSett
                                 &spans);
       warp_again.push_back(seconds_since(t0));
     }
-  const auto median_us = [](const std::vector<double>& v) { return median(v) * 1e6; };
+  const auto median_us = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2] * 1e6;
+  };
   std::printf(
       "brain-steps: %zu frames on %d threads, medians: SBP render %.1f us; the warp right after "
       "it %.1f us on %d threads, %.1f us on 1; the same warp again at once %.1f us\n",

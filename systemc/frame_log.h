@@ -41,6 +41,7 @@ class FrameLog {
     tail_ = std::move(o.tail_);
     chunks_ = std::exchange(o.chunks_, 0);
     file_ = std::move(o.file_);
+    no_file_ = std::exchange(o.no_file_, false);
     kept_ = std::move(o.kept_);
     cache_ = std::move(o.cache_);
     cached_ = std::exchange(o.cached_, kNone);
@@ -90,7 +91,11 @@ class FrameLog {
   T back() const { return (*this)[size() - 1]; }
   // Entries held in memory (the tests' measure that the chunks went to the file).
   size_t in_memory() const { return tail_.size() + kept_.size(); }
-  std::vector<T> to_vector() const { return first(size()); }
+  std::vector<T> to_vector() const {
+    std::vector<T> v(size());
+    for (size_t i = 0; i < v.size(); ++i) v[i] = (*this)[i];
+    return v;
+  }
   friend bool operator==(const FrameLog& a, const FrameLog& b) {
     if (a.size() != b.size()) return false;
     for (size_t i = 0; i < a.size(); ++i) {
@@ -106,16 +111,18 @@ class FrameLog {
   };
   std::vector<T> tail_;  // entries chunks_ * kChunk on
   size_t chunks_ = 0;    // full chunks before tail_, in file_ (or kept_ without one)
-  // made at the first spill; none after that (tmpfile() failed, or a write did): the chunks
-  // are in kept_ from then on
   std::unique_ptr<std::FILE, Closer> file_;
+  bool no_file_ = false;  // tmpfile() failed once: keep the chunks in kept_ from then on
   std::vector<T> kept_;
   mutable std::vector<T> cache_;
   static constexpr size_t kNone = static_cast<size_t>(-1);
   mutable size_t cached_ = kNone;
 
   void spill() {
-    if (chunks_ == 0) file_.reset(std::tmpfile());
+    if (!file_ && !no_file_ && chunks_ == 0) {
+      file_.reset(std::tmpfile());
+      no_file_ = !file_;
+    }
     const size_t bytes = kChunk * sizeof(T);
     if (file_ && ::pwrite(fileno(file_.get()), tail_.data(), bytes,
                           static_cast<off_t>(chunks_ * bytes)) == static_cast<ssize_t>(bytes)) {
@@ -126,16 +133,17 @@ class FrameLog {
     // No file, or a write that failed (a full disk): from here on in memory, with what the
     // file holds read back into it, so every frame is still there.
     if (file_) {
-      kept_ = first(chunks_ * kChunk);
+      kept_ = to_vector_spilled();
       file_.reset();
+      no_file_ = true;
     }
     kept_.insert(kept_.end(), tail_.begin(), tail_.end());
     ++chunks_;
     tail_.clear();
   }
-  std::vector<T> first(size_t n) const {
-    std::vector<T> v(n);
-    for (size_t i = 0; i < n; ++i) v[i] = (*this)[i];
+  std::vector<T> to_vector_spilled() const {
+    std::vector<T> v(chunks_ * kChunk);
+    for (size_t i = 0; i < v.size(); ++i) v[i] = (*this)[i];
     return v;
   }
 };

@@ -24,22 +24,18 @@ WorkerPool::~WorkerPool() {
   for (auto& t : workers_) t.join();
 }
 
-void WorkerPool::start(const std::function<void(int, int)>* body, int tasks, int only) {
+void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
+  std::lock_guard<std::mutex> run_lock(run_mutex_);
   {
     std::lock_guard<std::mutex> lk(mutex_);
-    body_ = body;
+    body_ = &body;
     tasks_ = tasks;
     next_ = 0;
-    only_ = only;
+    only_ = -1;
     finished_ = 0;
     ++generation_;
   }
   wake_.notify_all();
-}
-
-void WorkerPool::run(int tasks, const std::function<void(int, int)>& body) {
-  std::lock_guard<std::mutex> run_lock(run_mutex_);
-  start(&body, tasks, -1);
   for (;;) {
     int task;
     {
@@ -60,7 +56,16 @@ void WorkerPool::run_pair(const std::function<void(int)>& body) {
   }
   const std::function<void(int, int)> second = [&](int, int) { body(1); };
   std::lock_guard<std::mutex> pair_lock(run_mutex_);
-  start(&second, 1, 1);
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    body_ = &second;
+    tasks_ = 1;
+    next_ = 0;
+    only_ = 1;
+    finished_ = 0;
+    ++generation_;
+  }
+  wake_.notify_all();
   body(0);
   bool late;  // worker 1 has not taken body(1)
   {

@@ -38,9 +38,6 @@ class WorkerPool {
 
  private:
   void work(int worker);
-  // the start of a run: a new generation of `tasks` tasks of body, for any worker (only < 0)
-  // or worker `only` alone
-  void start(const std::function<void(int, int)>* body, int tasks, int only);
   void wait_for_workers();  // the end of a run: until every worker has seen it
 
   std::mutex run_mutex_;
